@@ -1,0 +1,1 @@
+//! The ANFIS engine: membership functions, model, hybrid learning, file formats.

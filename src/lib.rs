@@ -1,0 +1,13 @@
+//! anfis-osl: odor source localization research in one crate.
+//!
+//! Layers, lowest first; a layer never imports a higher one:
+//! - [`sim`] and [`anfis`] side by side at the bottom, blind to each other;
+//! - [`nav`], the navigators (instructors and the ANFIS navigator);
+//! - [`experiment`], episodes, batches and data generation.
+//!
+//! The terminal dashboard sits on top in the binary.
+
+pub mod anfis;
+pub mod experiment;
+pub mod nav;
+pub mod sim;

@@ -1,0 +1,48 @@
+//! The `anfis-osl` command line: parses arguments and dispatches to `cmd/`.
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+
+/// Odor source localization research: a filament plume simulator, navigators
+/// ("instructors") and a MATLAB-compatible ANFIS engine that learns to imitate them.
+#[derive(Parser)]
+#[command(name = "anfis-osl", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one search episode headless and print its outcome.
+    Run(cmd::run::Args),
+    /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
+    PlumeStats(cmd::plume_stats::Args),
+    /// Train an ANFIS model on a CSV data set with hybrid (or backprop) learning.
+    Train(cmd::train::Args),
+    /// Evaluate a trained ANFIS model on the rows of a CSV file.
+    Predict(cmd::predict::Args),
+    /// Measure the speed of the simulator or the ANFIS engine.
+    #[command(subcommand)]
+    Bench(cmd::BenchTarget),
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => cmd::run::default_episode(),
+        Some(Command::Run(args)) => cmd::run::run(args),
+        Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
+        Some(Command::Train(args)) => cmd::train::run(args),
+        Some(Command::Predict(args)) => cmd::predict::run(args),
+        Some(Command::Bench(target)) => cmd::bench(target),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
