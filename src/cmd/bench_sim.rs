@@ -1,9 +1,42 @@
-//! Placeholder until the ANFIS engine lands (issue 2).
+//! `anfis-osl bench sim`: simulator speed on a preset.
 
-/// Arguments (to be defined with the ANFIS engine).
+use std::path::PathBuf;
+
+use anfis_osl::experiment::speed::measure;
+
+use super::common::{field_errors, load_preset};
+
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Scenario preset (RON).
+    #[arg(long, default_value = "presets/paper-test2.ron")]
+    pub preset: PathBuf,
+    /// Simulated seconds to time, after the warm-up.
+    #[arg(long, default_value_t = 300.0)]
+    pub seconds: f64,
+    /// Simulated seconds before timing starts, so the plume is developed (s).
+    #[arg(long, default_value_t = 100.0)]
+    pub warmup: f64,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet: the simulator is being built")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let preset = load_preset(&args.preset)?;
+    anyhow::ensure!(args.seconds > 0.0 && args.seconds.is_finite(), "--seconds must be > 0");
+    anyhow::ensure!(args.warmup >= 0.0 && args.warmup.is_finite(), "--warmup must be >= 0");
+    let s = measure(&preset, args.seed, args.warmup, args.seconds).map_err(|e| field_errors("bench sim", e))?;
+    if args.json {
+        println!("{}", serde_json::to_string(&s)?);
+    } else {
+        println!("preset           {}", args.preset.display());
+        println!("simulated        {:.0} s at dt = {} s (after {:.0} s warm-up)", s.sim_seconds, s.dt, args.warmup);
+        println!("wall per sim s   {:.6} s  ({:.0}x real time, {:.1} us per step)", s.wall_per_sim_s, s.realtime_factor, s.step_us);
+        println!("live puffs       mean {:.0}, max {}", s.mean_live_puffs, s.max_live_puffs);
+        println!("picture 200x120  {:.3} ms with {} puffs", s.picture_ms, s.picture_puffs);
+    }
+    Ok(())
 }

@@ -1,9 +1,50 @@
-//! Placeholder until the ANFIS engine lands (issue 2).
+//! `anfis-osl plume-stats`: a time-averaged cross-wind transect of a preset's plume, as CSV.
 
-/// Arguments (to be defined with the ANFIS engine).
+use std::io::Write;
+use std::path::PathBuf;
+
+use anfis_osl::experiment::transect::{TransectSpec, transect};
+
+use super::common::{field_errors, load_preset};
+
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Scenario preset (RON).
+    #[arg(long, default_value = super::common::DEFAULT_PRESET)]
+    pub preset: PathBuf,
+    /// Downwind position of the transect (m).
+    #[arg(long)]
+    pub x: f64,
+    /// Start of the averaging window, time since the world started (s).
+    #[arg(long = "from")]
+    pub from_s: f64,
+    /// End of the averaging window (s).
+    #[arg(long = "to")]
+    pub to_s: f64,
+    /// Spacing of the sample points along y (m).
+    #[arg(long, default_value_t = 0.5)]
+    pub dy: f64,
+    /// Lowest y sampled (m) [default: the area's y_min].
+    #[arg(long)]
+    pub y_min: Option<f64>,
+    /// Highest y sampled (m) [default: the area's y_max].
+    #[arg(long)]
+    pub y_max: Option<f64>,
+    /// Seed of the wind and plume noise [default: the preset's episode.seed].
+    #[arg(long)]
+    pub seed: Option<u64>,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet: the simulator is being built")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let preset = load_preset(&args.preset)?;
+    let seed = args.seed.unwrap_or(preset.episode.seed);
+    let y_range = Some((args.y_min.unwrap_or(preset.area.y_min), args.y_max.unwrap_or(preset.area.y_max)));
+    let spec = TransectSpec { x: args.x, from_s: args.from_s, to_s: args.to_s, dy: args.dy, y_range };
+    let points = transect(&preset, &spec, seed).map_err(|e| field_errors("plume-stats", e))?;
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "y,mean_concentration,frac_above_threshold")?;
+    for p in points {
+        writeln!(out, "{},{},{}", p.y, p.mean, p.frac_above)?;
+    }
+    Ok(())
 }

@@ -1,13 +1,63 @@
-//! Placeholder until the ANFIS engine lands (issue 2).
+//! `anfis-osl run`: one episode, headless.
 
-/// Arguments (to be defined with the ANFIS engine).
+use std::path::PathBuf;
+
+use anfis_osl::experiment::{NavigatorKind, build_navigator, io::write_atomic, run_episode, write_trace};
+
+use super::common::{default_preset_path, field_errors, load_preset};
+
 #[derive(clap::Args)]
-pub struct Args {}
-
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet: the simulator is being built")
+pub struct Args {
+    /// Scenario preset (RON).
+    #[arg(long, default_value = super::common::DEFAULT_PRESET)]
+    pub preset: PathBuf,
+    /// Navigator: zigzag.
+    #[arg(long, default_value = "zigzag")]
+    pub navigator: NavigatorKind,
+    /// Seed of the wind and plume noise [default: the preset's episode.seed].
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Print the outcome as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write every control step to this CSV file (t, x, y, psi, rho, u_x, u_y, phase, psi_c).
+    #[arg(long, value_name = "FILE.csv")]
+    pub trace: Option<PathBuf>,
 }
 
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let preset = load_preset(&args.preset)?;
+    let seed = args.seed.unwrap_or(preset.episode.seed);
+    let mut nav = build_navigator(args.navigator, &preset);
+    let result = run_episode(&preset, nav.as_mut(), seed, args.trace.is_some())
+        .map_err(|e| field_errors(&args.preset.display().to_string(), e))?;
+    if let Some(path) = &args.trace {
+        write_atomic(path, |w| write_trace(w, &result.trace))
+            .map_err(|e| anyhow::anyhow!("{}: cannot write the trace: {e}", path.display()))?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string(&result)?);
+    } else {
+        let first = result.first_detection_s.map_or("never".to_string(), |t| format!("{t:.1} s"));
+        println!(
+            "{} on {} (seed {}): {} after {:.1} s; first detection {}; path {:.1} m; final position ({:.1}, {:.1}) m",
+            result.navigator,
+            args.preset.display(),
+            seed,
+            if result.success { "found the source" } else { "did not find the source" },
+            result.time_s,
+            first,
+            result.path_length_m,
+            result.final_x,
+            result.final_y
+        );
+    }
+    Ok(())
+}
+
+/// What `anfis-osl` with no subcommand does until the dashboard lands: one zigzag episode on the
+/// default preset.
 pub fn default_episode() -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+    eprintln!("(the interactive dashboard is not built yet; running one headless episode on {})", super::common::DEFAULT_PRESET);
+    run(Args { preset: default_preset_path(), navigator: NavigatorKind::Zigzag, seed: None, json: false, trace: None })
 }

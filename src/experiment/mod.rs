@@ -1,0 +1,16 @@
+//! Experiments on top of the simulator and the navigators: presets, single episodes with their
+//! traces, plume statistics and speed measurements.
+
+pub mod episode;
+pub mod io;
+pub mod locate;
+pub mod navigators;
+pub mod preset;
+pub mod speed;
+pub mod trace;
+pub mod transect;
+
+pub use episode::{EpisodeResult, Outcome, run_episode};
+pub use trace::{TRACE_HEADER, TraceRow, write_trace};
+pub use navigators::{NavigatorKind, build_navigator};
+pub use preset::{EpisodeConfig, Preset, PresetError};

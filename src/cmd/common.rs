@@ -1,0 +1,23 @@
+//! Helpers shared by the subcommands: loading presets, reporting field errors.
+
+use std::path::{Path, PathBuf};
+
+use anfis_osl::experiment::Preset;
+use anfis_osl::sim::FieldError;
+
+/// The preset used when none is named.
+pub const DEFAULT_PRESET: &str = "presets/default.ron";
+
+pub fn load_preset(path: &Path) -> anyhow::Result<Preset> {
+    Ok(Preset::load(path)?)
+}
+
+/// Turns field errors into one error; `context` says whose fields they are.
+pub fn field_errors(context: &str, errs: Vec<FieldError>) -> anyhow::Error {
+    let lines: Vec<String> = errs.iter().map(|e| format!("{context}: `{}`: {}", e.path, e.message)).collect();
+    anyhow::anyhow!(lines.join("\n"))
+}
+
+pub fn default_preset_path() -> PathBuf {
+    PathBuf::from(DEFAULT_PRESET)
+}

@@ -1,0 +1,78 @@
+//! Plume statistics: a cross-wind transect at x = X, time-averaged, giving at each y the mean
+//! concentration and the fraction of time above the detection threshold.
+
+use super::preset::Preset;
+use crate::sim::{FieldError, World};
+
+/// Where and when to sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransectSpec {
+    /// Downwind position of the transect (m).
+    pub x: f64,
+    /// Sampling starts and ends at these times after the world starts (s).
+    pub from_s: f64,
+    pub to_s: f64,
+    /// Spacing of the sample points along y (m).
+    pub dy: f64,
+    /// Sampled span of y (m); the whole area when `None`.
+    pub y_range: Option<(f64, f64)>,
+}
+
+/// One sample point's statistics.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TransectPoint {
+    pub y: f64,
+    pub mean: f64,
+    /// Fraction of the sampled steps with concentration above the preset's threshold.
+    pub frac_above: f64,
+}
+
+/// Runs the preset's world (no robot influence) and samples the transect every control step.
+pub fn transect(preset: &Preset, spec: &TransectSpec, seed: u64) -> Result<Vec<TransectPoint>, Vec<FieldError>> {
+    let mut errs = Vec::new();
+    let a = &preset.area;
+    if !(spec.x >= a.x_min && spec.x <= a.x_max) {
+        errs.push(FieldError::new("x", format!("{} lies outside the area [{}, {}]", spec.x, a.x_min, a.x_max)));
+    }
+    if !(spec.from_s >= 0.0 && spec.to_s > spec.from_s && spec.to_s.is_finite()) {
+        errs.push(FieldError::new("to", format!("need 0 <= from < to, got {} .. {}", spec.from_s, spec.to_s)));
+    }
+    if !(spec.dy > 0.0 && spec.dy.is_finite()) {
+        errs.push(FieldError::new("dy", format!("must be > 0 m, got {}", spec.dy)));
+    }
+    let (y0, y1) = spec.y_range.unwrap_or((a.y_min, a.y_max));
+    if !(y0.is_finite() && y1.is_finite() && y1 >= y0) {
+        errs.push(FieldError::new("y_range", format!("need y_min <= y_max, got {y0} .. {y1}")));
+    }
+    if !errs.is_empty() {
+        return Err(errs);
+    }
+    let mut world = World::new(preset.world_config(), seed)?;
+    let dt = preset.episode.dt;
+    let threshold = preset.sensor.threshold;
+    let n = ((y1 - y0) / spec.dy + 1e-9).floor() as usize + 1;
+    let ys: Vec<f64> = (0..n).map(|k| y0 + k as f64 * spec.dy).collect();
+    let mut sum = vec![0.0; n];
+    let mut above = vec![0usize; n];
+    let start = (spec.from_s / dt).round() as usize;
+    let end = (spec.to_s / dt).round() as usize;
+    for _ in 0..start {
+        world.advance_environment();
+    }
+    let mut samples = 0usize;
+    for _ in start..end {
+        world.advance_environment();
+        for (k, &y) in ys.iter().enumerate() {
+            let c = world.concentration_at(spec.x, y);
+            sum[k] += c;
+            above[k] += usize::from(c > threshold);
+        }
+        samples += 1;
+    }
+    let s = samples.max(1) as f64;
+    Ok(ys
+        .iter()
+        .enumerate()
+        .map(|(k, &y)| TransectPoint { y, mean: sum[k] / s, frac_above: above[k] as f64 / s })
+        .collect())
+}

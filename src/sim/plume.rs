@@ -1,0 +1,114 @@
+//! Puffs (filaments) after Farrell 2002 / pompy's `PlumeModel`: Poisson release at the source,
+//! advection by the local wind plus a dt-independent centre-relative random walk, growth of the
+//! squared radius, removal at the border, and the concentration they make at a point.
+
+use rand::Rng;
+use rand_distr::{Distribution, Poisson, StandardNormal};
+
+use super::config::{Area, PlumeConfig, SourceConfig};
+use super::wind::WindField;
+
+/// (2 pi)^(3/2).
+const TWO_PI_POW_1_5: f64 = 15.749_609_945_722_419;
+
+/// Contributions beyond this many squared radii are below exp(-25) of a puff's peak and are
+/// skipped.
+const CUTOFF_R2: f64 = 50.0;
+
+/// The live puffs, stored as columns for speed (m, m, m^2).
+#[derive(Debug, Clone)]
+pub struct Plume {
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+    pub r2s: Vec<f64>,
+    cfg: PlumeConfig,
+    source: (f64, f64),
+    /// The release distribution, cached with the mean (puffs per step) it was built for.
+    release: Option<(f64, Poisson<f64>)>,
+    release_rate: f64,
+}
+
+impl Plume {
+    pub fn new(cfg: &PlumeConfig, source: &SourceConfig) -> Self {
+        Self {
+            xs: Vec::new(),
+            ys: Vec::new(),
+            r2s: Vec::new(),
+            cfg: cfg.clone(),
+            source: (source.x, source.y),
+            release: None,
+            release_rate: source.release_rate,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.xs.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.xs.is_empty()
+    }
+
+    pub fn config(&self) -> &PlumeConfig {
+        &self.cfg
+    }
+
+    /// One step of `dt` (s): release, move, grow, remove those outside `area`.
+    pub fn update<R: Rng + ?Sized>(&mut self, dt: f64, wind: &WindField, area: &Area, rng: &mut R) {
+        self.release_puffs(dt, rng);
+        let spread = self.cfg.sigma * dt.sqrt();
+        let grow = self.cfg.growth * dt;
+        let mut keep = 0;
+        for k in 0..self.xs.len() {
+            let (x, y) = (self.xs[k], self.ys[k]);
+            let (u, v) = wind.at(x, y);
+            let nx: f64 = StandardNormal.sample(rng);
+            let ny: f64 = StandardNormal.sample(rng);
+            let (x, y) = (x + u * dt + spread * nx, y + v * dt + spread * ny);
+            if area.contains(x, y) {
+                self.xs[keep] = x;
+                self.ys[keep] = y;
+                self.r2s[keep] = self.r2s[k] + grow;
+                keep += 1;
+            }
+        }
+        self.xs.truncate(keep);
+        self.ys.truncate(keep);
+        self.r2s.truncate(keep);
+    }
+
+    fn release_puffs<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
+        let mean = self.release_rate * dt;
+        if mean <= 0.0 {
+            return;
+        }
+        let dist = match self.release {
+            Some((m, d)) if m == mean => d,
+            _ => match Poisson::new(mean) {
+                Ok(d) => self.release.insert((mean, d)).1,
+                Err(_) => return,
+            },
+        };
+        let n = dist.sample(rng) as usize;
+        let room = self.cfg.max_puffs.saturating_sub(self.xs.len());
+        for _ in 0..n.min(room) {
+            self.xs.push(self.source.0);
+            self.ys.push(self.source.1);
+            self.r2s.push(self.cfg.r0_sq);
+        }
+    }
+
+    /// Concentration at (x, y): sum of Q / ((2 pi)^(3/2) r^3) exp(-d^2 / (2 r^2)) over puffs
+    /// (the plane through the puff centres of 3-D Gaussian puffs).
+    pub fn concentration_at(&self, x: f64, y: f64) -> f64 {
+        let mut c = 0.0;
+        for k in 0..self.xs.len() {
+            let (dx, dy, r2) = (x - self.xs[k], y - self.ys[k], self.r2s[k]);
+            let d2 = dx * dx + dy * dy;
+            if d2 < CUTOFF_R2 * r2 {
+                c += (-0.5 * d2 / r2).exp() / (r2 * r2.sqrt());
+            }
+        }
+        c * self.cfg.q / TWO_PI_POW_1_5
+    }
+}

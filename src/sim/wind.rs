@@ -1,0 +1,224 @@
+//! The wind field (Farrell 2002; pompy's `WindModel`): (u, v) on a grid of interior nodes that
+//! span the area edge to edge plus one ring of boundary nodes. Boundary corners get the mean
+//! wind plus coloured noise, edges are linear between their corners, and the interior follows
+//! du/dt = -u du/dx - v du/dy + (Kx/2) d2u/dx2 + (Ky/2) d2u/dy2 (and likewise v) by explicit
+//! Euler with centred differences. Off-grid values are bilinear.
+
+use rand::Rng;
+
+use super::config::{Area, NoiseConfig, WindConfig};
+use super::noise::ColouredNoise;
+
+#[derive(Debug, Clone)]
+pub struct WindField {
+    /// Nodes per axis including the boundary ring: interior + 2.
+    nx: usize,
+    ny: usize,
+    /// Node spacing (m).
+    dx: f64,
+    dy: f64,
+    /// Position of node (0, 0), the lower-left boundary corner (m).
+    x0: f64,
+    y0: f64,
+    u0: (f64, f64),
+    k_x: f64,
+    k_y: f64,
+    /// Row-major by y: index = j * nx + i.
+    u: Vec<f64>,
+    v: Vec<f64>,
+    du: Vec<f64>,
+    dv: Vec<f64>,
+    noise: ColouredNoise,
+    /// Sub-steps per call of `update`, so the explicit scheme stays stable for any dt.
+    substeps_per_s: f64,
+}
+
+impl WindField {
+    pub fn new(area: &Area, cfg: &WindConfig, noise: &NoiseConfig) -> Self {
+        let (ix, iy) = cfg.nodes;
+        let dx = area.width() / (ix - 1) as f64;
+        let dy = area.height() / (iy - 1) as f64;
+        let (nx, ny) = (ix + 2, iy + 2);
+        let cells = nx * ny;
+        // Stability of explicit Euler with centred differences: diffusion needs
+        // dt <= 1 / (Kx/dx^2 + Ky/dy^2), advection dt <= min(dx, dy) / |u| and, against the
+        // centred advection term, dt <= 2 (K/2) / |u|^2. |u| is bounded generously by the
+        // mean plus five corner standard deviations; a safety factor of 0.8 on top.
+        let diff_rate = cfg.k_x / (dx * dx) + cfg.k_y / (dy * dy);
+        let speed = (cfg.u0.0.hypot(cfg.u0.1) + 5.0 * noise.corner_std()).max(1e-9);
+        let k_min = cfg.k_x.min(cfg.k_y);
+        let adv_rate = speed / dx.min(dy);
+        let centred_rate = if k_min > 0.0 { speed * speed / k_min } else { 0.0 };
+        let substeps_per_s = diff_rate.max(adv_rate).max(centred_rate) / 0.8;
+        Self {
+            nx,
+            ny,
+            dx,
+            dy,
+            x0: area.x_min - dx,
+            y0: area.y_min - dy,
+            u0: cfg.u0,
+            k_x: cfg.k_x,
+            k_y: cfg.k_y,
+            u: vec![cfg.u0.0; cells],
+            v: vec![cfg.u0.1; cells],
+            du: vec![0.0; cells],
+            dv: vec![0.0; cells],
+            noise: ColouredNoise::new(noise, 8),
+            substeps_per_s,
+        }
+    }
+
+    /// Advances the field by `dt` (s), in as many equal sub-steps as stability needs.
+    pub fn update<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
+        let n = (dt * self.substeps_per_s).ceil().max(1.0) as usize;
+        let h = dt / n as f64;
+        for _ in 0..n {
+            self.apply_boundary();
+            self.noise.update(h, rng);
+            self.euler_interior(h);
+        }
+    }
+
+    /// Corners: U0 + noise (channels: u at 4 corners, then v); edges: linear between corners.
+    fn apply_boundary(&mut self) {
+        let o = self.noise.output();
+        let (nx, ny) = (self.nx, self.ny);
+        let corners = |base: f64, c: &[f64]| [base + c[0], base + c[1], base + c[2], base + c[3]];
+        let cu = corners(self.u0.0, &o[0..4]);
+        let cv = corners(self.u0.1, &o[4..8]);
+        // Corner order: (x_min, y_min), (x_max, y_min), (x_min, y_max), (x_max, y_max).
+        for (field, c) in [(&mut self.u, cu), (&mut self.v, cv)] {
+            for i in 0..nx {
+                let s = i as f64 / (nx - 1) as f64;
+                field[i] = c[0] + s * (c[1] - c[0]);
+                field[(ny - 1) * nx + i] = c[2] + s * (c[3] - c[2]);
+            }
+            for j in 0..ny {
+                let s = j as f64 / (ny - 1) as f64;
+                field[j * nx] = c[0] + s * (c[2] - c[0]);
+                field[j * nx + nx - 1] = c[1] + s * (c[3] - c[1]);
+            }
+        }
+    }
+
+    fn euler_interior(&mut self, h: f64) {
+        let (nx, ny) = (self.nx, self.ny);
+        let (ax, ay) = (0.5 / self.dx, 0.5 / self.dy);
+        let (kx, ky) = (0.5 * self.k_x / (self.dx * self.dx), 0.5 * self.k_y / (self.dy * self.dy));
+        let (u, v) = (&self.u, &self.v);
+        for j in 1..ny - 1 {
+            for i in 1..nx - 1 {
+                let c = j * nx + i;
+                let (e, w, n, s) = (c + 1, c - 1, c + nx, c - nx);
+                let (uc, vc) = (u[c], v[c]);
+                self.du[c] = -uc * (u[e] - u[w]) * ax - vc * (u[n] - u[s]) * ay
+                    + kx * (u[e] + u[w] - 2.0 * uc)
+                    + ky * (u[n] + u[s] - 2.0 * uc);
+                self.dv[c] = -uc * (v[e] - v[w]) * ax - vc * (v[n] - v[s]) * ay
+                    + kx * (v[e] + v[w] - 2.0 * vc)
+                    + ky * (v[n] + v[s] - 2.0 * vc);
+            }
+        }
+        for j in 1..ny - 1 {
+            for c in j * nx + 1..j * nx + nx - 1 {
+                self.u[c] += h * self.du[c];
+                self.v[c] += h * self.dv[c];
+            }
+        }
+    }
+
+    /// Wind (u, v) at a point (m/s), bilinear between nodes; points beyond the boundary ring
+    /// take the nearest ring value.
+    #[inline]
+    pub fn at(&self, x: f64, y: f64) -> (f64, f64) {
+        let fx = ((x - self.x0) / self.dx).clamp(0.0, (self.nx - 1) as f64);
+        let fy = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
+        let i = (fx as usize).min(self.nx - 2);
+        let j = (fy as usize).min(self.ny - 2);
+        let (tx, ty) = (fx - i as f64, fy - j as f64);
+        let c = j * self.nx + i;
+        let n = self.nx;
+        let lerp2 = |f: &[f64]| {
+            let bottom = f[c] + tx * (f[c + 1] - f[c]);
+            let top = f[c + n] + tx * (f[c + n + 1] - f[c + n]);
+            bottom + ty * (top - bottom)
+        };
+        (lerp2(&self.u), lerp2(&self.v))
+    }
+
+    /// Interior node positions and values, for drawing and statistics:
+    /// (x, y, u, v) for every interior node (m, m/s).
+    pub fn interior_nodes(&self) -> impl Iterator<Item = (f64, f64, f64, f64)> + '_ {
+        (1..self.ny - 1).flat_map(move |j| {
+            (1..self.nx - 1).map(move |i| {
+                let c = j * self.nx + i;
+                (self.x0 + i as f64 * self.dx, self.y0 + j as f64 * self.dy, self.u[c], self.v[c])
+            })
+        })
+    }
+
+    /// Mean (u, v) over the interior nodes (m/s).
+    pub fn interior_mean(&self) -> (f64, f64) {
+        let (mut su, mut sv, mut n) = (0.0, 0.0, 0.0);
+        for (_, _, u, v) in self.interior_nodes() {
+            su += u;
+            sv += v;
+            n += 1.0;
+        }
+        (su / n, sv / n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_xoshiro::Xoshiro256PlusPlus;
+
+    fn field(noise: NoiseConfig) -> WindField {
+        WindField::new(&Area::default(), &WindConfig { u0: (1.0, 0.2), ..WindConfig::default() }, &noise)
+    }
+
+    #[test]
+    fn steady_without_noise() {
+        let mut w = field(NoiseConfig { zeta: 0.0, ..NoiseConfig::default() });
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
+        for _ in 0..500 {
+            w.update(0.1, &mut rng);
+        }
+        for (x, y) in [(0.0, -50.0), (37.3, 12.9), (100.0, 50.0), (-3.0, 70.0)] {
+            let (u, v) = w.at(x, y);
+            assert!((u - 1.0).abs() < 1e-12 && (v - 0.2).abs() < 1e-12, "({x},{y}) -> ({u},{v})");
+        }
+    }
+
+    #[test]
+    fn bilinear_reproduces_a_linear_field() {
+        let mut w = field(NoiseConfig { zeta: 0.0, ..NoiseConfig::default() });
+        let (nx, ny) = (w.nx, w.ny);
+        for j in 0..ny {
+            for i in 0..nx {
+                let (x, y) = (w.x0 + i as f64 * w.dx, w.y0 + j as f64 * w.dy);
+                w.u[j * nx + i] = 0.5 + 0.01 * x - 0.02 * y;
+                w.v[j * nx + i] = 0.03 * y;
+            }
+        }
+        for (x, y) in [(12.5, -7.25), (99.9, 49.0), (0.1, 0.0)] {
+            let (u, v) = w.at(x, y);
+            assert!((u - (0.5 + 0.01 * x - 0.02 * y)).abs() < 1e-12);
+            assert!((v - 0.03 * y).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn large_steps_stay_stable() {
+        let noise = NoiseConfig { zeta: 5.0, ..NoiseConfig::default() };
+        let mut w = field(noise);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(9);
+        for _ in 0..200 {
+            w.update(2.0, &mut rng);
+        }
+        assert!(w.interior_nodes().all(|(_, _, u, v)| u.abs() < 50.0 && v.abs() < 50.0));
+    }
+}
