@@ -19,6 +19,8 @@ enum Command {
     Run(cmd::run::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
+    /// Wind statistics at a point over a time window (mean, std, direction spread).
+    WindStats(cmd::wind_stats::Args),
     /// Train an ANFIS model on a CSV data set with hybrid (or backprop) learning.
     Train(cmd::train::Args),
     /// Evaluate a trained ANFIS model on the rows of a CSV file.
@@ -34,6 +36,7 @@ fn main() -> std::process::ExitCode {
         None => cmd::run::default_episode(),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
+        Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),
         Some(Command::Predict(args)) => cmd::predict::run(args),
         Some(Command::Bench(target)) => cmd::bench(target),

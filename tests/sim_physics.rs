@@ -19,7 +19,8 @@ fn closed_form(p: &Preset, downwind: f64) -> (f64, f64) {
     let age = downwind / u;
     let r2 = p.plume.r0_sq + p.plume.growth * age;
     let s2 = p.plume.sigma * p.plume.sigma * age;
-    let c = p.source.release_rate * p.plume.q / (2.0 * std::f64::consts::PI * u * r2.sqrt() * (r2 + s2).sqrt());
+    let c = p.source.release_rate * p.plume.q
+        / (2.0 * std::f64::consts::PI * u * r2.sqrt() * (r2 + s2).sqrt());
     (c, r2 + s2)
 }
 
@@ -39,16 +40,35 @@ fn steady_plume_matches_closed_form() {
         let pts = transect(&p, &spec, 11).expect("valid transect");
         let total: f64 = pts.iter().map(|q| q.mean).sum();
         let mean_y: f64 = pts.iter().map(|q| q.mean * q.y).sum::<f64>() / total;
-        let var: f64 = pts.iter().map(|q| q.mean * (q.y - mean_y).powi(2)).sum::<f64>() / total;
+        let var: f64 = pts
+            .iter()
+            .map(|q| q.mean * (q.y - mean_y).powi(2))
+            .sum::<f64>()
+            / total;
         // Centreline: average the three samples nearest y = 0 to damp sampling noise.
-        let centre: Vec<f64> = pts.iter().filter(|q| q.y.abs() <= 0.26).map(|q| q.mean).collect();
+        let centre: Vec<f64> = pts
+            .iter()
+            .filter(|q| q.y.abs() <= 0.26)
+            .map(|q| q.mean)
+            .collect();
         let c_centre = centre.iter().sum::<f64>() / centre.len() as f64;
         let c_err = (c_centre - c_expected).abs() / c_expected;
         let v_err = (var - var_expected).abs() / var_expected;
-        eprintln!("X = {downwind} m: C {c_centre:.4} vs {c_expected:.4} ({c_err:.3}); var {var:.3} vs {var_expected:.3} ({v_err:.3})");
-        assert!(c_err < 0.10, "centreline concentration at {downwind} m: {c_centre} vs closed form {c_expected}");
-        assert!(v_err < 0.10, "cross-wind variance at {downwind} m: {var} vs closed form {var_expected}");
-        assert!(mean_y.abs() < 0.3, "profile centred on the source line, got {mean_y}");
+        eprintln!(
+            "X = {downwind} m: C {c_centre:.4} vs {c_expected:.4} ({c_err:.3}); var {var:.3} vs {var_expected:.3} ({v_err:.3})"
+        );
+        assert!(
+            c_err < 0.10,
+            "centreline concentration at {downwind} m: {c_centre} vs closed form {c_expected}"
+        );
+        assert!(
+            v_err < 0.10,
+            "cross-wind variance at {downwind} m: {var} vs closed form {var_expected}"
+        );
+        assert!(
+            mean_y.abs() < 0.3,
+            "profile centred on the source line, got {mean_y}"
+        );
     }
 }
 
@@ -65,15 +85,35 @@ fn picture_conserves_puff_mass() {
     p.noise.zeta = 5.0;
     let w = world_after(&p, 120.0, 5);
     let plume = w.plume();
-    assert!(plume.len() > 500, "a developed plume, got {} puffs", plume.len());
+    assert!(
+        plume.len() > 500,
+        "a developed plume, got {} puffs",
+        plume.len()
+    );
     // The picture extends past the area so no puff's 3 r window is cut.
-    let grid = PictureGrid { x_min: -5.0, x_max: 105.0, y_min: -55.0, y_max: 55.0, nx: 220, ny: 137 };
+    let grid = PictureGrid {
+        x_min: -5.0,
+        x_max: 105.0,
+        y_min: -55.0,
+        y_max: 55.0,
+        nx: 220,
+        ny: 137,
+    };
     let mut pic = Picture::new(grid);
     w.picture(&mut pic, Weighting::Mass);
     let expected = p.plume.q * plume.len() as f64;
-    assert!((pic.integral() - expected).abs() / expected < 1e-9, "mass {} vs {}", pic.integral(), expected);
+    assert!(
+        (pic.integral() - expected).abs() / expected < 1e-9,
+        "mass {} vs {}",
+        pic.integral(),
+        expected
+    );
     w.picture(&mut pic, Weighting::Concentration);
-    let expected: f64 = plume.r2s.iter().map(|r2| p.plume.q / (std::f64::consts::TAU.sqrt() * r2.sqrt())).sum();
+    let expected: f64 = plume
+        .r2s
+        .iter()
+        .map(|r2| p.plume.q / (std::f64::consts::TAU.sqrt() * r2.sqrt()))
+        .sum();
     assert!((pic.integral() - expected).abs() / expected < 1e-9);
 }
 
@@ -83,7 +123,14 @@ fn picture_matches_point_concentration_where_smooth() {
     // larger than the cell: check on a coarse plume far downwind with a fine picture.
     let p = steady(1.0);
     let w = world_after(&p, 150.0, 2);
-    let grid = PictureGrid { x_min: 69.0, x_max: 71.0, y_min: -2.0, y_max: 2.0, nx: 40, ny: 80 };
+    let grid = PictureGrid {
+        x_min: 69.0,
+        x_max: 71.0,
+        y_min: -2.0,
+        y_max: 2.0,
+        nx: 40,
+        ny: 80,
+    };
     let mut pic = Picture::new(grid);
     w.picture(&mut pic, Weighting::Concentration);
     let (mut num, mut den) = (0.0, 0.0);
@@ -120,6 +167,12 @@ fn interior_wind_tracks_u0() {
         }
     }
     let (mu, mv) = (su / n, sv / n);
-    assert!((mu - 1.0).abs() < 0.1 && (mv - 0.1).abs() < 0.1, "time-mean interior wind ({mu}, {mv})");
-    assert!(spread > 0.05, "the boundary noise reaches the interior (max deviation {spread})");
+    assert!(
+        (mu - 1.0).abs() < 0.1 && (mv - 0.1).abs() < 0.1,
+        "time-mean interior wind ({mu}, {mv})"
+    );
+    assert!(
+        spread > 0.05,
+        "the boundary noise reaches the interior (max deviation {spread})"
+    );
 }

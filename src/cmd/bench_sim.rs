@@ -26,17 +26,36 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset)?;
-    anyhow::ensure!(args.seconds > 0.0 && args.seconds.is_finite(), "--seconds must be > 0");
-    anyhow::ensure!(args.warmup >= 0.0 && args.warmup.is_finite(), "--warmup must be >= 0");
-    let s = measure(&preset, args.seed, args.warmup, args.seconds).map_err(|e| field_errors("bench sim", e))?;
+    anyhow::ensure!(
+        args.seconds > 0.0 && args.seconds.is_finite(),
+        "--seconds must be > 0"
+    );
+    anyhow::ensure!(
+        args.warmup >= 0.0 && args.warmup.is_finite(),
+        "--warmup must be >= 0"
+    );
+    let s = measure(&preset, args.seed, args.warmup, args.seconds)
+        .map_err(|e| field_errors("bench sim", e))?;
     if args.json {
         println!("{}", serde_json::to_string(&s)?);
     } else {
         println!("preset           {}", args.preset.display());
-        println!("simulated        {:.0} s at dt = {} s (after {:.0} s warm-up)", s.sim_seconds, s.dt, args.warmup);
-        println!("wall per sim s   {:.6} s  ({:.0}x real time, {:.1} us per step)", s.wall_per_sim_s, s.realtime_factor, s.step_us);
-        println!("live puffs       mean {:.0}, max {}", s.mean_live_puffs, s.max_live_puffs);
-        println!("picture 200x120  {:.3} ms with {} puffs", s.picture_ms, s.picture_puffs);
+        println!(
+            "simulated        {:.0} s at dt = {} s (after {:.0} s warm-up)",
+            s.sim_seconds, s.dt, args.warmup
+        );
+        println!(
+            "wall per sim s   {:.6} s  ({:.0}x real time, {:.1} us per step)",
+            s.wall_per_sim_s, s.realtime_factor, s.step_us
+        );
+        println!(
+            "live puffs       mean {:.0}, max {}",
+            s.mean_live_puffs, s.max_live_puffs
+        );
+        println!(
+            "picture 200x120  {:.3} ms with {} puffs",
+            s.picture_ms, s.picture_puffs
+        );
     }
     Ok(())
 }

@@ -14,7 +14,10 @@ pub fn load_preset(path: &Path) -> anyhow::Result<Preset> {
 
 /// Turns field errors into one error; `context` says whose fields they are.
 pub fn field_errors(context: &str, errs: Vec<FieldError>) -> anyhow::Error {
-    let lines: Vec<String> = errs.iter().map(|e| format!("{context}: `{}`: {}", e.path, e.message)).collect();
+    let lines: Vec<String> = errs
+        .iter()
+        .map(|e| format!("{context}: `{}`: {}", e.path, e.message))
+        .collect();
     anyhow::anyhow!(lines.join("\n"))
 }
 

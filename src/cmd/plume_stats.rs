@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use anfis_osl::experiment::transect::{TransectSpec, transect};
+use anfis_osl::experiment::transect::{TransectSpec, summarize, transect};
 
 use super::common::{field_errors, load_preset};
 
@@ -13,7 +13,7 @@ pub struct Args {
     #[arg(long, default_value = super::common::DEFAULT_PRESET)]
     pub preset: PathBuf,
     /// Downwind position of the transect (m).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub x: f64,
     /// Start of the averaging window, time since the world started (s).
     #[arg(long = "from")]
@@ -25,11 +25,15 @@ pub struct Args {
     #[arg(long, default_value_t = 0.5)]
     pub dy: f64,
     /// Lowest y sampled (m) [default: the area's y_min].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub y_min: Option<f64>,
     /// Highest y sampled (m) [default: the area's y_max].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub y_max: Option<f64>,
+    /// Also print the profile's centre, rms width, peak and centreline fraction above the
+    /// threshold to stderr.
+    #[arg(long)]
+    pub summary: bool,
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
@@ -38,12 +42,30 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset)?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
-    let y_range = Some((args.y_min.unwrap_or(preset.area.y_min), args.y_max.unwrap_or(preset.area.y_max)));
-    let spec = TransectSpec { x: args.x, from_s: args.from_s, to_s: args.to_s, dy: args.dy, y_range };
+    let y_range = Some((
+        args.y_min.unwrap_or(preset.area.y_min),
+        args.y_max.unwrap_or(preset.area.y_max),
+    ));
+    let spec = TransectSpec {
+        x: args.x,
+        from_s: args.from_s,
+        to_s: args.to_s,
+        dy: args.dy,
+        y_range,
+    };
     let points = transect(&preset, &spec, seed).map_err(|e| field_errors("plume-stats", e))?;
+    if args.summary {
+        match summarize(&points) {
+            Some(s) => eprintln!(
+                "x = {} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}",
+                args.x, s.centre_y, s.rms_width, s.peak_mean, s.frac_above_at_centre
+            ),
+            None => eprintln!("x = {} m: no odor reached the transect", args.x),
+        }
+    }
     let mut out = std::io::stdout().lock();
     writeln!(out, "y,mean_concentration,frac_above_threshold")?;
-    for p in points {
+    for p in &points {
         writeln!(out, "{},{},{}", p.y, p.mean, p.frac_above)?;
     }
     Ok(())

@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::experiment::{NavigatorKind, build_navigator, io::write_atomic, run_episode, write_trace};
+use anfis_osl::experiment::{
+    NavigatorKind, build_navigator, io::write_atomic, run_episode, write_trace,
+};
 
 use super::common::{default_preset_path, field_errors, load_preset};
 
@@ -38,13 +40,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.json {
         println!("{}", serde_json::to_string(&result)?);
     } else {
-        let first = result.first_detection_s.map_or("never".to_string(), |t| format!("{t:.1} s"));
+        let first = result
+            .first_detection_s
+            .map_or("never".to_string(), |t| format!("{t:.1} s"));
         println!(
             "{} on {} (seed {}): {} after {:.1} s; first detection {}; path {:.1} m; final position ({:.1}, {:.1}) m",
             result.navigator,
             args.preset.display(),
             seed,
-            if result.success { "found the source" } else { "did not find the source" },
+            if result.success {
+                "found the source"
+            } else {
+                "did not find the source"
+            },
             result.time_s,
             first,
             result.path_length_m,
@@ -58,6 +66,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// What `anfis-osl` with no subcommand does until the dashboard lands: one zigzag episode on the
 /// default preset.
 pub fn default_episode() -> anyhow::Result<()> {
-    eprintln!("(the interactive dashboard is not built yet; running one headless episode on {})", super::common::DEFAULT_PRESET);
-    run(Args { preset: default_preset_path(), navigator: NavigatorKind::Zigzag, seed: None, json: false, trace: None })
+    eprintln!(
+        "(the interactive dashboard is not built yet; running one headless episode on {})",
+        super::common::DEFAULT_PRESET
+    );
+    run(Args {
+        preset: default_preset_path(),
+        navigator: NavigatorKind::Zigzag,
+        seed: None,
+        json: false,
+        trace: None,
+    })
 }

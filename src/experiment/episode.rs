@@ -77,7 +77,11 @@ pub fn run_episode(
     }
     if keep_trace {
         let r = world.sense();
-        trace.push(TraceRow::new(&r, 0.0, trace.last().map_or(Phase::Zigzag, |t: &TraceRow| t.phase)));
+        trace.push(TraceRow::new(
+            &r,
+            0.0,
+            trace.last().map_or(Phase::Zigzag, |t: &TraceRow| t.phase),
+        ));
     }
     let robot = world.robot();
     Ok(EpisodeResult {

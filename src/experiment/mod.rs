@@ -9,8 +9,9 @@ pub mod preset;
 pub mod speed;
 pub mod trace;
 pub mod transect;
+pub mod wind_stats;
 
 pub use episode::{EpisodeResult, Outcome, run_episode};
-pub use trace::{TRACE_HEADER, TraceRow, write_trace};
 pub use navigators::{NavigatorKind, build_navigator};
 pub use preset::{EpisodeConfig, Preset, PresetError};
+pub use trace::{TRACE_HEADER, TraceRow, write_trace};

@@ -31,16 +31,25 @@ impl fmt::Display for NavigatorKind {
 impl FromStr for NavigatorKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| {
-            let names: Vec<_> = Self::ALL.iter().map(|k| k.name()).collect();
-            format!("unknown navigator `{s}` (choose from: {})", names.join(", "))
-        })
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<_> = Self::ALL.iter().map(|k| k.name()).collect();
+                format!(
+                    "unknown navigator `{s}` (choose from: {})",
+                    names.join(", ")
+                )
+            })
     }
 }
 
 /// A fresh navigator of `kind` with the preset's parameters.
 pub fn build_navigator(kind: NavigatorKind, preset: &Preset) -> Box<dyn Navigator> {
-    let ctx = NavContext { area: preset.area.clone(), dt: preset.episode.dt };
+    let ctx = NavContext {
+        area: preset.area.clone(),
+        dt: preset.episode.dt,
+    };
     match kind {
         NavigatorKind::Zigzag => Box::new(Zigzag::new(preset.zigzag.clone(), ctx)),
     }

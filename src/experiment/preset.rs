@@ -31,7 +31,13 @@ pub struct EpisodeConfig {
 
 impl Default for EpisodeConfig {
     fn default() -> Self {
-        Self { dt: 0.1, time_limit_s: 300.0, success_radius_m: 2.0, warmup_s: 60.0, seed: 1 }
+        Self {
+            dt: 0.1,
+            time_limit_s: 300.0,
+            success_radius_m: 2.0,
+            warmup_s: 60.0,
+            seed: 1,
+        }
     }
 }
 
@@ -55,10 +61,15 @@ pub struct Preset {
 /// Why a preset could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum PresetError {
-    #[error("{file}: cannot read the preset: {source}")]
-    Io { file: String, source: std::io::Error },
+    #[error("{file}: cannot read the preset: {error}")]
+    Io { file: String, error: std::io::Error },
     #[error("{file}:{line}:{col}: {what}")]
-    Parse { file: String, line: usize, col: usize, what: String },
+    Parse {
+        file: String,
+        line: usize,
+        col: usize,
+        what: String,
+    },
     #[error("{}", .0.join("\n"))]
     Invalid(Vec<String>),
 }
@@ -67,7 +78,10 @@ impl Preset {
     /// Reads and checks a preset file.
     pub fn load(path: &Path) -> Result<Self, PresetError> {
         let file = path.display().to_string();
-        let src = std::fs::read_to_string(path).map_err(|source| PresetError::Io { file: file.clone(), source })?;
+        let src = std::fs::read_to_string(path).map_err(|error| PresetError::Io {
+            file: file.clone(),
+            error,
+        })?;
         Self::parse(&src, &file)
     }
 
@@ -94,17 +108,32 @@ impl Preset {
             .world_config()
             .validate()
             .into_iter()
-            .map(|f| if f.path == "dt" { FieldError::new("episode.dt", f.message) } else { f })
+            .map(|f| {
+                if f.path == "dt" {
+                    FieldError::new("episode.dt", f.message)
+                } else {
+                    f
+                }
+            })
             .collect();
         let ep = &self.episode;
         if !(ep.time_limit_s.is_finite() && ep.time_limit_s > 0.0) {
-            e.push(FieldError::new("episode.time_limit_s", format!("must be > 0 s, got {}", ep.time_limit_s)));
+            e.push(FieldError::new(
+                "episode.time_limit_s",
+                format!("must be > 0 s, got {}", ep.time_limit_s),
+            ));
         }
         if !(ep.success_radius_m.is_finite() && ep.success_radius_m > 0.0) {
-            e.push(FieldError::new("episode.success_radius_m", format!("must be > 0 m, got {}", ep.success_radius_m)));
+            e.push(FieldError::new(
+                "episode.success_radius_m",
+                format!("must be > 0 m, got {}", ep.success_radius_m),
+            ));
         }
         if !(ep.warmup_s.is_finite() && ep.warmup_s >= 0.0) {
-            e.push(FieldError::new("episode.warmup_s", format!("must be >= 0 s, got {}", ep.warmup_s)));
+            e.push(FieldError::new(
+                "episode.warmup_s",
+                format!("must be >= 0 s, got {}", ep.warmup_s),
+            ));
         }
         for (field, msg) in self.zigzag.validate() {
             e.push(FieldError::new(format!("zigzag.{field}"), msg));
@@ -128,7 +157,9 @@ impl Preset {
 
     /// The preset as RON text (every field written out).
     pub fn to_ron(&self) -> String {
-        let cfg = ron::ser::PrettyConfig::new().depth_limit(2).struct_names(false);
+        let cfg = ron::ser::PrettyConfig::new()
+            .depth_limit(2)
+            .struct_names(false);
         ron::ser::to_string_pretty(self, cfg).unwrap_or_default()
     }
 }
@@ -137,10 +168,20 @@ fn parse_ron(src: &str, file: &str) -> Result<Preset, PresetError> {
     let mut de = ron::Deserializer::from_str(src).map_err(|e| spanned(file, e, ""))?;
     let mut track = serde_path_to_error::Track::new();
     let value = Preset::deserialize(serde_path_to_error::Deserializer::new(&mut de, &mut track));
+    // Segments serde could not name (a syntax error between fields) show as `?`: drop them.
     let path = track.path().to_string();
-    let field = if path.is_empty() || path == "." { String::new() } else { format!("field `{path}`: ") };
+    let path: Vec<&str> = path
+        .split('.')
+        .filter(|s| !s.is_empty() && *s != "?")
+        .collect();
+    let field = if path.is_empty() {
+        String::new()
+    } else {
+        format!("in `{}`: ", path.join("."))
+    };
     let value = value.map_err(|e| spanned(file, de.span_error(e), &field))?;
-    de.end().map_err(|e| spanned(file, de.span_error(e), "after the preset: "))?;
+    de.end()
+        .map_err(|e| spanned(file, de.span_error(e), "after the preset: "))?;
     Ok(value)
 }
 

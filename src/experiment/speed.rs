@@ -26,7 +26,12 @@ pub struct SimSpeed {
 
 /// Warms the world up for `warmup_s`, then times `sim_seconds` of control steps (robot
 /// driving straight) and the picture.
-pub fn measure(preset: &Preset, seed: u64, warmup_s: f64, sim_seconds: f64) -> Result<SimSpeed, Vec<FieldError>> {
+pub fn measure(
+    preset: &Preset,
+    seed: u64,
+    warmup_s: f64,
+    sim_seconds: f64,
+) -> Result<SimSpeed, Vec<FieldError>> {
     let mut world = World::new(preset.world_config(), seed)?;
     world.warm_up(warmup_s);
     let dt = preset.episode.dt;
@@ -41,7 +46,14 @@ pub fn measure(preset: &Preset, seed: u64, warmup_s: f64, sim_seconds: f64) -> R
     }
     let wall = start.elapsed().as_secs_f64();
     let a = &preset.area;
-    let grid = PictureGrid { x_min: a.x_min, x_max: a.x_max, y_min: a.y_min, y_max: a.y_max, nx: 200, ny: 120 };
+    let grid = PictureGrid {
+        x_min: a.x_min,
+        x_max: a.x_max,
+        y_min: a.y_min,
+        y_max: a.y_max,
+        nx: 200,
+        ny: 120,
+    };
     let mut pic = Picture::new(grid);
     let reps = 50;
     let start = Instant::now();

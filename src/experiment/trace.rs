@@ -22,7 +22,17 @@ pub struct TraceRow {
 
 impl TraceRow {
     pub fn new(r: &Readings, psi_c: f64, phase: Phase) -> Self {
-        Self { t: r.t, x: r.x, y: r.y, psi: r.psi, rho: r.rho, u_x: r.u_x, u_y: r.u_y, phase, psi_c }
+        Self {
+            t: r.t,
+            x: r.x,
+            y: r.y,
+            psi: r.psi,
+            rho: r.rho,
+            u_x: r.u_x,
+            u_y: r.u_y,
+            phase,
+            psi_c,
+        }
     }
 }
 

@@ -28,21 +28,40 @@ pub struct TransectPoint {
 }
 
 /// Runs the preset's world (no robot influence) and samples the transect every control step.
-pub fn transect(preset: &Preset, spec: &TransectSpec, seed: u64) -> Result<Vec<TransectPoint>, Vec<FieldError>> {
+pub fn transect(
+    preset: &Preset,
+    spec: &TransectSpec,
+    seed: u64,
+) -> Result<Vec<TransectPoint>, Vec<FieldError>> {
     let mut errs = Vec::new();
     let a = &preset.area;
     if !(spec.x >= a.x_min && spec.x <= a.x_max) {
-        errs.push(FieldError::new("x", format!("{} lies outside the area [{}, {}]", spec.x, a.x_min, a.x_max)));
+        errs.push(FieldError::new(
+            "x",
+            format!(
+                "{} lies outside the area [{}, {}]",
+                spec.x, a.x_min, a.x_max
+            ),
+        ));
     }
     if !(spec.from_s >= 0.0 && spec.to_s > spec.from_s && spec.to_s.is_finite()) {
-        errs.push(FieldError::new("to", format!("need 0 <= from < to, got {} .. {}", spec.from_s, spec.to_s)));
+        errs.push(FieldError::new(
+            "to",
+            format!("need 0 <= from < to, got {} .. {}", spec.from_s, spec.to_s),
+        ));
     }
     if !(spec.dy > 0.0 && spec.dy.is_finite()) {
-        errs.push(FieldError::new("dy", format!("must be > 0 m, got {}", spec.dy)));
+        errs.push(FieldError::new(
+            "dy",
+            format!("must be > 0 m, got {}", spec.dy),
+        ));
     }
     let (y0, y1) = spec.y_range.unwrap_or((a.y_min, a.y_max));
     if !(y0.is_finite() && y1.is_finite() && y1 >= y0) {
-        errs.push(FieldError::new("y_range", format!("need y_min <= y_max, got {y0} .. {y1}")));
+        errs.push(FieldError::new(
+            "y_range",
+            format!("need y_min <= y_max, got {y0} .. {y1}"),
+        ));
     }
     if !errs.is_empty() {
         return Err(errs);
@@ -73,6 +92,47 @@ pub fn transect(preset: &Preset, spec: &TransectSpec, seed: u64) -> Result<Vec<T
     Ok(ys
         .iter()
         .enumerate()
-        .map(|(k, &y)| TransectPoint { y, mean: sum[k] / s, frac_above: above[k] as f64 / s })
+        .map(|(k, &y)| TransectPoint {
+            y,
+            mean: sum[k] / s,
+            frac_above: above[k] as f64 / s,
+        })
         .collect())
+}
+
+/// A transect in four numbers.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TransectSummary {
+    /// Concentration-weighted centre of the profile (m).
+    pub centre_y: f64,
+    /// Concentration-weighted rms distance from the centre: the plume's width (m).
+    pub rms_width: f64,
+    /// Largest time-mean concentration on the transect.
+    pub peak_mean: f64,
+    /// Fraction of time above the threshold at the sample nearest the centre.
+    pub frac_above_at_centre: f64,
+}
+
+/// Summarises a transect; `None` when it saw no odor at all.
+pub fn summarize(points: &[TransectPoint]) -> Option<TransectSummary> {
+    let total: f64 = points.iter().map(|p| p.mean).sum();
+    if total <= 0.0 {
+        return None;
+    }
+    let centre_y = points.iter().map(|p| p.mean * p.y).sum::<f64>() / total;
+    let var = points
+        .iter()
+        .map(|p| p.mean * (p.y - centre_y).powi(2))
+        .sum::<f64>()
+        / total;
+    let peak_mean = points.iter().map(|p| p.mean).fold(0.0, f64::max);
+    let nearest = points
+        .iter()
+        .min_by(|a, b| (a.y - centre_y).abs().total_cmp(&(b.y - centre_y).abs()))?;
+    Some(TransectSummary {
+        centre_y,
+        rms_width: var.sqrt(),
+        peak_mean,
+        frac_above_at_centre: nearest.frac_above,
+    })
 }

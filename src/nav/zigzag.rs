@@ -23,7 +23,11 @@ pub struct ZigzagParams {
 
 impl Default for ZigzagParams {
     fn default() -> Self {
-        Self { theta_deg: 60.0, leg_time_s: 120.0, margin_m: 3.0 }
+        Self {
+            theta_deg: 60.0,
+            leg_time_s: 120.0,
+            margin_m: 3.0,
+        }
     }
 }
 
@@ -32,10 +36,16 @@ impl ZigzagParams {
     pub fn validate(&self) -> Vec<(&'static str, String)> {
         let mut e = Vec::new();
         if !(self.theta_deg.is_finite() && self.theta_deg > 0.0 && self.theta_deg <= 90.0) {
-            e.push(("theta_deg", format!("must be in (0, 90] deg, got {}", self.theta_deg)));
+            e.push((
+                "theta_deg",
+                format!("must be in (0, 90] deg, got {}", self.theta_deg),
+            ));
         }
         if !(self.leg_time_s.is_finite() && self.leg_time_s > 0.0) {
-            e.push(("leg_time_s", format!("must be > 0 s, got {}", self.leg_time_s)));
+            e.push((
+                "leg_time_s",
+                format!("must be > 0 s, got {}", self.leg_time_s),
+            ));
         }
         if !(self.margin_m.is_finite() && self.margin_m >= 0.0) {
             e.push(("margin_m", format!("must be >= 0 m, got {}", self.margin_m)));
@@ -57,7 +67,13 @@ pub struct Zigzag {
 
 impl Zigzag {
     pub fn new(params: ZigzagParams, ctx: NavContext) -> Self {
-        Self { params, ctx, side: 0.0, upwind: true, leg_elapsed_s: 0.0 }
+        Self {
+            params,
+            ctx,
+            side: 0.0,
+            upwind: true,
+            leg_elapsed_s: 0.0,
+        }
     }
 
     fn target(&self, phi: f64, side: f64, upwind: bool) -> f64 {
@@ -77,7 +93,10 @@ impl Zigzag {
         let a = &self.ctx.area;
         if self.side == 0.0 {
             // First leg: the side whose heading points more toward the area's centre.
-            let to_c = ((a.x_min + a.x_max) / 2.0 - r.x, (a.y_min + a.y_max) / 2.0 - r.y);
+            let to_c = (
+                (a.x_min + a.x_max) / 2.0 - r.x,
+                (a.y_min + a.y_max) / 2.0 - r.y,
+            );
             let score = |h: f64| h.cos() * to_c.0 + h.sin() * to_c.1;
             let plus = score(self.target(r.phi, 1.0, true));
             let minus = score(self.target(r.phi, -1.0, true));
@@ -112,7 +131,10 @@ impl Navigator for Zigzag {
 
     fn decide(&mut self, r: &Readings) -> Decision {
         let h = self.heading(r);
-        Decision { psi_c: command_toward(r.psi, h), phase: Phase::Zigzag }
+        Decision {
+            psi_c: command_toward(r.psi, h),
+            phase: Phase::Zigzag,
+        }
     }
 }
 
@@ -122,18 +144,35 @@ mod tests {
     use crate::sim::Area;
 
     fn readings(x: f64, y: f64, phi: f64) -> Readings {
-        Readings { x, y, phi, u: 1.0, u_x: phi.cos(), u_y: phi.sin(), ..Readings::default() }
+        Readings {
+            x,
+            y,
+            phi,
+            u: 1.0,
+            u_x: phi.cos(),
+            u_y: phi.sin(),
+            ..Readings::default()
+        }
     }
 
     fn zigzag() -> Zigzag {
-        Zigzag::new(ZigzagParams::default(), NavContext { area: Area::default(), dt: 0.1 })
+        Zigzag::new(
+            ZigzagParams::default(),
+            NavContext {
+                area: Area::default(),
+                dt: 0.1,
+            },
+        )
     }
 
     #[test]
     fn first_leg_from_default_start_goes_toward_positive_y() {
         let mut z = zigzag();
         let h = z.heading(&readings(60.0, -40.0, 0.0));
-        assert!(h.sin() > 0.5 && h.cos() < 0.0, "upwind and toward +y, got {h}");
+        assert!(
+            h.sin() > 0.5 && h.cos() < 0.0,
+            "upwind and toward +y, got {h}"
+        );
     }
 
     #[test]
@@ -155,6 +194,9 @@ mod tests {
     fn sweeps_downwind_at_the_upwind_border() {
         let mut z = zigzag();
         let h = z.heading(&readings(1.0, 0.0, 0.0));
-        assert!(h.cos() > 0.0, "x_min is upwind in +x wind, so it turns downwind, got {h}");
+        assert!(
+            h.cos() > 0.0,
+            "x_min is upwind in +x wind, so it turns downwind, got {h}"
+        );
     }
 }

@@ -15,7 +15,10 @@ pub struct FieldError {
 
 impl FieldError {
     pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { path: path.into(), message: message.into() }
+        Self {
+            path: path.into(),
+            message: message.into(),
+        }
     }
 }
 
@@ -31,7 +34,12 @@ pub struct Area {
 
 impl Default for Area {
     fn default() -> Self {
-        Self { x_min: 0.0, x_max: 100.0, y_min: -50.0, y_max: 50.0 }
+        Self {
+            x_min: 0.0,
+            x_max: 100.0,
+            y_min: -50.0,
+            y_max: 50.0,
+        }
     }
 }
 
@@ -60,7 +68,11 @@ pub struct SourceConfig {
 
 impl Default for SourceConfig {
     fn default() -> Self {
-        Self { x: 20.0, y: 0.0, release_rate: 10.0 }
+        Self {
+            x: 20.0,
+            y: 0.0,
+            release_rate: 10.0,
+        }
     }
 }
 
@@ -79,7 +91,12 @@ pub struct WindConfig {
 
 impl Default for WindConfig {
     fn default() -> Self {
-        Self { u0: (1.0, 0.0), nodes: (21, 21), k_x: 10.0, k_y: 10.0 }
+        Self {
+            u0: (1.0, 0.0),
+            nodes: (21, 21),
+            k_x: 10.0,
+            k_y: 10.0,
+        }
     }
 }
 
@@ -103,7 +120,12 @@ pub struct NoiseConfig {
 
 impl Default for NoiseConfig {
     fn default() -> Self {
-        Self { zeta: 3.0, gain: 0.5, damping: 0.1, bandwidth: 0.2 }
+        Self {
+            zeta: 3.0,
+            gain: 0.5,
+            damping: 0.1,
+            bandwidth: 0.2,
+        }
     }
 }
 
@@ -137,7 +159,13 @@ pub struct PlumeConfig {
 
 impl Default for PlumeConfig {
     fn default() -> Self {
-        Self { r0_sq: 0.001, growth: 0.001, sigma: 0.5, q: 1.0, max_puffs: 20_000 }
+        Self {
+            r0_sq: 0.001,
+            growth: 0.001,
+            sigma: 0.5,
+            q: 1.0,
+            max_puffs: 20_000,
+        }
     }
 }
 
@@ -157,7 +185,12 @@ pub struct RobotConfig {
 
 impl Default for RobotConfig {
     fn default() -> Self {
-        Self { start: (60.0, -40.0), heading: std::f64::consts::FRAC_PI_2, speed: 1.0, max_turn_rate: None }
+        Self {
+            start: (60.0, -40.0),
+            heading: std::f64::consts::FRAC_PI_2,
+            speed: 1.0,
+            max_turn_rate: None,
+        }
     }
 }
 
@@ -196,15 +229,21 @@ fn check(errs: &mut Vec<FieldError>, ok: bool, path: &str, msg: impl FnOnce() ->
 }
 
 fn positive(errs: &mut Vec<FieldError>, path: &str, v: f64) {
-    check(errs, v.is_finite() && v > 0.0, path, || format!("must be a finite number > 0, got {v}"));
+    check(errs, v.is_finite() && v > 0.0, path, || {
+        format!("must be a finite number > 0, got {v}")
+    });
 }
 
 fn non_negative(errs: &mut Vec<FieldError>, path: &str, v: f64) {
-    check(errs, v.is_finite() && v >= 0.0, path, || format!("must be a finite number >= 0, got {v}"));
+    check(errs, v.is_finite() && v >= 0.0, path, || {
+        format!("must be a finite number >= 0, got {v}")
+    });
 }
 
 fn finite(errs: &mut Vec<FieldError>, path: &str, v: f64) {
-    check(errs, v.is_finite(), path, || format!("must be a finite number, got {v}"));
+    check(errs, v.is_finite(), path, || {
+        format!("must be a finite number, got {v}")
+    });
 }
 
 impl WorldConfig {
@@ -212,20 +251,34 @@ impl WorldConfig {
     pub fn validate(&self) -> Vec<FieldError> {
         let mut e = Vec::new();
         let a = &self.area;
-        for (p, v) in [("area.x_min", a.x_min), ("area.x_max", a.x_max), ("area.y_min", a.y_min), ("area.y_max", a.y_max)] {
+        for (p, v) in [
+            ("area.x_min", a.x_min),
+            ("area.x_max", a.x_max),
+            ("area.y_min", a.y_min),
+            ("area.y_max", a.y_max),
+        ] {
             finite(&mut e, p, v);
         }
-        check(&mut e, a.x_max > a.x_min, "area.x_max", || format!("must exceed area.x_min ({})", a.x_min));
-        check(&mut e, a.y_max > a.y_min, "area.y_max", || format!("must exceed area.y_min ({})", a.y_min));
+        check(&mut e, a.x_max > a.x_min, "area.x_max", || {
+            format!("must exceed area.x_min ({})", a.x_min)
+        });
+        check(&mut e, a.y_max > a.y_min, "area.y_max", || {
+            format!("must exceed area.y_min ({})", a.y_min)
+        });
         let s = &self.source;
-        check(&mut e, a.contains(s.x, s.y), "source", || format!("({}, {}) lies outside the area", s.x, s.y));
+        check(&mut e, a.contains(s.x, s.y), "source", || {
+            format!("({}, {}) lies outside the area", s.x, s.y)
+        });
         non_negative(&mut e, "source.release_rate", s.release_rate);
         let w = &self.wind;
         finite(&mut e, "wind.u0", w.u0.0);
         finite(&mut e, "wind.u0", w.u0.1);
-        check(&mut e, w.nodes.0 >= 2 && w.nodes.1 >= 2 && w.nodes.0 <= 1000 && w.nodes.1 <= 1000, "wind.nodes", || {
-            format!("needs 2 to 1000 nodes per axis, got {:?}", w.nodes)
-        });
+        check(
+            &mut e,
+            w.nodes.0 >= 2 && w.nodes.1 >= 2 && w.nodes.0 <= 1000 && w.nodes.1 <= 1000,
+            "wind.nodes",
+            || format!("needs 2 to 1000 nodes per axis, got {:?}", w.nodes),
+        );
         non_negative(&mut e, "wind.k_x", w.k_x);
         non_negative(&mut e, "wind.k_y", w.k_y);
         let n = &self.noise;
@@ -238,22 +291,31 @@ impl WorldConfig {
         non_negative(&mut e, "plume.growth", p.growth);
         non_negative(&mut e, "plume.sigma", p.sigma);
         positive(&mut e, "plume.q", p.q);
-        check(&mut e, p.max_puffs >= 1 && p.max_puffs <= 10_000_000, "plume.max_puffs", || {
-            format!("must be 1 to 10000000, got {}", p.max_puffs)
-        });
+        check(
+            &mut e,
+            p.max_puffs >= 1 && p.max_puffs <= 10_000_000,
+            "plume.max_puffs",
+            || format!("must be 1 to 10000000, got {}", p.max_puffs),
+        );
         let r = &self.robot;
-        check(&mut e, a.contains(r.start.0, r.start.1), "robot.start", || {
-            format!("({}, {}) lies outside the area", r.start.0, r.start.1)
-        });
+        check(
+            &mut e,
+            a.contains(r.start.0, r.start.1),
+            "robot.start",
+            || format!("({}, {}) lies outside the area", r.start.0, r.start.1),
+        );
         finite(&mut e, "robot.heading", r.heading);
         positive(&mut e, "robot.speed", r.speed);
         if let Some(rate) = r.max_turn_rate {
             positive(&mut e, "robot.max_turn_rate", rate);
         }
         non_negative(&mut e, "sensor.threshold", self.sensor.threshold);
-        check(&mut e, self.dt.is_finite() && self.dt > 0.0 && self.dt <= 10.0, "dt", || {
-            format!("must be in (0, 10] s, got {}", self.dt)
-        });
+        check(
+            &mut e,
+            self.dt.is_finite() && self.dt > 0.0 && self.dt <= 10.0,
+            "dt",
+            || format!("must be in (0, 10] s, got {}", self.dt),
+        );
         e
     }
 }

@@ -64,7 +64,12 @@ mod tests {
 
     #[test]
     fn stationary_std_matches_closed_form() {
-        let cfg = NoiseConfig { zeta: 1.0, gain: 0.3, damping: 0.071, bandwidth: 0.71 };
+        let cfg = NoiseConfig {
+            zeta: 1.0,
+            gain: 0.3,
+            damping: 0.071,
+            bandwidth: 0.71,
+        };
         let mut noise = ColouredNoise::new(&cfg, 64);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
         let dt = 0.01;
@@ -85,12 +90,18 @@ mod tests {
         let mean = sum / n;
         let std = (sum2 / n - mean * mean).sqrt();
         let expected = cfg.corner_std();
-        assert!((std - expected).abs() / expected < 0.08, "std {std} vs closed form {expected}");
+        assert!(
+            (std - expected).abs() / expected < 0.08,
+            "std {std} vs closed form {expected}"
+        );
     }
 
     #[test]
     fn zero_zeta_is_silent() {
-        let cfg = NoiseConfig { zeta: 0.0, ..NoiseConfig::default() };
+        let cfg = NoiseConfig {
+            zeta: 0.0,
+            ..NoiseConfig::default()
+        };
         let mut noise = ColouredNoise::new(&cfg, 8);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
         noise.update(0.1, &mut rng);

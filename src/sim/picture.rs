@@ -50,7 +50,10 @@ const WINDOW_R: f64 = 3.0;
 
 impl Picture {
     pub fn new(grid: PictureGrid) -> Self {
-        Self { grid, values: vec![0.0; grid.nx * grid.ny] }
+        Self {
+            grid,
+            values: vec![0.0; grid.nx * grid.ny],
+        }
     }
 
     pub fn at(&self, i: usize, j: usize) -> f64 {
@@ -81,8 +84,12 @@ impl Picture {
         for k in 0..plume.len() {
             let (px, py, r2) = (plume.xs[k], plume.ys[k], plume.r2s[k]);
             let r = r2.sqrt();
-            let Some(i0) = axis_weights(px, r, g.x_min, cw, g.nx, &mut wx) else { continue };
-            let Some(j0) = axis_weights(py, r, g.y_min, ch, g.ny, &mut wy) else { continue };
+            let Some(i0) = axis_weights(px, r, g.x_min, cw, g.nx, &mut wx) else {
+                continue;
+            };
+            let Some(j0) = axis_weights(py, r, g.y_min, ch, g.ny, &mut wy) else {
+                continue;
+            };
             let mass = match weighting {
                 Weighting::Mass => q,
                 Weighting::Concentration => q / (std::f64::consts::TAU.sqrt() * r),
@@ -101,7 +108,14 @@ impl Picture {
 /// Weights of the cells along one axis that the window [c - 3r, c + 3r] touches, normalised to
 /// sum to 1 over the whole window (parts falling outside the picture are dropped). Returns the
 /// first cell's index, or `None` when the window misses the picture.
-fn axis_weights(c: f64, r: f64, origin: f64, cell: f64, n: usize, out: &mut Vec<f64>) -> Option<usize> {
+fn axis_weights(
+    c: f64,
+    r: f64,
+    origin: f64,
+    cell: f64,
+    n: usize,
+    out: &mut Vec<f64>,
+) -> Option<usize> {
     out.clear();
     let lo = c - WINDOW_R * r;
     let hi = c + WINDOW_R * r;
@@ -112,7 +126,10 @@ fn axis_weights(c: f64, r: f64, origin: f64, cell: f64, n: usize, out: &mut Vec<
     }
     let first = first.max(0.0) as usize;
     let last = (last as usize).min(n - 1);
-    if first == last && lo >= origin + first as f64 * cell && hi <= origin + (first + 1) as f64 * cell {
+    if first == last
+        && lo >= origin + first as f64 * cell
+        && hi <= origin + (first + 1) as f64 * cell
+    {
         out.push(1.0);
         return Some(first);
     }
@@ -147,7 +164,10 @@ impl CdfTable {
                 0.5 * (1.0 + libm::erf(z / std::f64::consts::SQRT_2) / total)
             })
             .collect();
-        Self { values, per_unit: CDF_POINTS as f64 / (2.0 * WINDOW_R) }
+        Self {
+            values,
+            per_unit: CDF_POINTS as f64 / (2.0 * WINDOW_R),
+        }
     }
 
     /// CDF at z (in radii from the centre), 0 below -3 and 1 above 3.

@@ -77,17 +77,28 @@ mod tests {
     use std::f64::consts::FRAC_PI_2;
 
     fn robot(psi: f64) -> Robot {
-        Robot::new(&RobotConfig { start: (50.0, 0.0), heading: psi, ..RobotConfig::default() })
+        Robot::new(&RobotConfig {
+            start: (50.0, 0.0),
+            heading: psi,
+            ..RobotConfig::default()
+        })
     }
 
     #[test]
     fn positive_command_turns_clockwise() {
         let mut r = robot(FRAC_PI_2); // facing +y (north)
         r.step(FRAC_PI_2, 1.0, &Area::default());
-        assert!(r.psi.abs() < 1e-12, "clockwise from north is east, got {}", r.psi);
+        assert!(
+            r.psi.abs() < 1e-12,
+            "clockwise from north is east, got {}",
+            r.psi
+        );
         assert!((r.x - 51.0).abs() < 1e-12 && r.y.abs() < 1e-12);
         r.step(-FRAC_PI_2, 1.0, &Area::default());
-        assert!((r.psi - FRAC_PI_2).abs() < 1e-12, "anticlockwise from east is north");
+        assert!(
+            (r.psi - FRAC_PI_2).abs() < 1e-12,
+            "anticlockwise from east is north"
+        );
     }
 
     #[test]

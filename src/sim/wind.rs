@@ -48,7 +48,11 @@ impl WindField {
         let speed = (cfg.u0.0.hypot(cfg.u0.1) + 5.0 * noise.corner_std()).max(1e-9);
         let k_min = cfg.k_x.min(cfg.k_y);
         let adv_rate = speed / dx.min(dy);
-        let centred_rate = if k_min > 0.0 { speed * speed / k_min } else { 0.0 };
+        let centred_rate = if k_min > 0.0 {
+            speed * speed / k_min
+        } else {
+            0.0
+        };
         let substeps_per_s = diff_rate.max(adv_rate).max(centred_rate) / 0.8;
         Self {
             nx,
@@ -105,7 +109,10 @@ impl WindField {
     fn euler_interior(&mut self, h: f64) {
         let (nx, ny) = (self.nx, self.ny);
         let (ax, ay) = (0.5 / self.dx, 0.5 / self.dy);
-        let (kx, ky) = (0.5 * self.k_x / (self.dx * self.dx), 0.5 * self.k_y / (self.dy * self.dy));
+        let (kx, ky) = (
+            0.5 * self.k_x / (self.dx * self.dx),
+            0.5 * self.k_y / (self.dy * self.dy),
+        );
         let (u, v) = (&self.u, &self.v);
         for j in 1..ny - 1 {
             for i in 1..nx - 1 {
@@ -153,7 +160,12 @@ impl WindField {
         (1..self.ny - 1).flat_map(move |j| {
             (1..self.nx - 1).map(move |i| {
                 let c = j * self.nx + i;
-                (self.x0 + i as f64 * self.dx, self.y0 + j as f64 * self.dy, self.u[c], self.v[c])
+                (
+                    self.x0 + i as f64 * self.dx,
+                    self.y0 + j as f64 * self.dy,
+                    self.u[c],
+                    self.v[c],
+                )
             })
         })
     }
@@ -177,25 +189,41 @@ mod tests {
     use rand_xoshiro::Xoshiro256PlusPlus;
 
     fn field(noise: NoiseConfig) -> WindField {
-        WindField::new(&Area::default(), &WindConfig { u0: (1.0, 0.2), ..WindConfig::default() }, &noise)
+        WindField::new(
+            &Area::default(),
+            &WindConfig {
+                u0: (1.0, 0.2),
+                ..WindConfig::default()
+            },
+            &noise,
+        )
     }
 
     #[test]
     fn steady_without_noise() {
-        let mut w = field(NoiseConfig { zeta: 0.0, ..NoiseConfig::default() });
+        let mut w = field(NoiseConfig {
+            zeta: 0.0,
+            ..NoiseConfig::default()
+        });
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
         for _ in 0..500 {
             w.update(0.1, &mut rng);
         }
         for (x, y) in [(0.0, -50.0), (37.3, 12.9), (100.0, 50.0), (-3.0, 70.0)] {
             let (u, v) = w.at(x, y);
-            assert!((u - 1.0).abs() < 1e-12 && (v - 0.2).abs() < 1e-12, "({x},{y}) -> ({u},{v})");
+            assert!(
+                (u - 1.0).abs() < 1e-12 && (v - 0.2).abs() < 1e-12,
+                "({x},{y}) -> ({u},{v})"
+            );
         }
     }
 
     #[test]
     fn bilinear_reproduces_a_linear_field() {
-        let mut w = field(NoiseConfig { zeta: 0.0, ..NoiseConfig::default() });
+        let mut w = field(NoiseConfig {
+            zeta: 0.0,
+            ..NoiseConfig::default()
+        });
         let (nx, ny) = (w.nx, w.ny);
         for j in 0..ny {
             for i in 0..nx {
@@ -213,12 +241,18 @@ mod tests {
 
     #[test]
     fn large_steps_stay_stable() {
-        let noise = NoiseConfig { zeta: 5.0, ..NoiseConfig::default() };
+        let noise = NoiseConfig {
+            zeta: 5.0,
+            ..NoiseConfig::default()
+        };
         let mut w = field(noise);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(9);
         for _ in 0..200 {
             w.update(2.0, &mut rng);
         }
-        assert!(w.interior_nodes().all(|(_, _, u, v)| u.abs() < 50.0 && v.abs() < 50.0));
+        assert!(
+            w.interior_nodes()
+                .all(|(_, _, u, v)| u.abs() < 50.0 && v.abs() < 50.0)
+        );
     }
 }

@@ -75,7 +75,8 @@ impl World {
     pub fn advance_environment(&mut self) {
         let dt = self.cfg.dt;
         self.wind.update(dt, &mut self.wind_rng);
-        self.plume.update(dt, &self.wind, &self.cfg.area, &mut self.plume_rng);
+        self.plume
+            .update(dt, &self.wind, &self.cfg.area, &mut self.plume_rng);
     }
 
     /// One control step: the wind and the plume advance by dt, then the robot turns by `psi_c`

@@ -1,0 +1,155 @@
+//! Presets: every shipped one loads and steps; bad ones give located errors; seeds decide all.
+
+use std::path::Path;
+
+use anfis_osl::experiment::{NavigatorKind, Preset, build_navigator, run_episode};
+use anfis_osl::sim::World;
+
+fn shipped() -> Vec<std::path::PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("presets"))
+        .expect("presets folder")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_shipped_preset_loads_and_steps() {
+    let presets = shipped();
+    for name in [
+        "default",
+        "paper-fig8",
+        "paper-test1",
+        "paper-test2",
+        "paper-test3",
+        "paper-test4",
+        "paper-test5",
+    ] {
+        assert!(
+            presets
+                .iter()
+                .any(|p| p.file_stem().is_some_and(|s| s == name)),
+            "{name}.ron is shipped"
+        );
+    }
+    for path in presets {
+        let p = Preset::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let mut w = World::new(p.world_config(), 1).expect("valid world");
+        for _ in 0..200 {
+            w.step(0.1);
+            let r = w.sense();
+            assert!(
+                r.rho.is_finite() && r.u.is_finite() && r.x.is_finite(),
+                "{}: {r:?}",
+                path.display()
+            );
+        }
+        assert!(!w.plume().is_empty(), "{}: puffs released", path.display());
+    }
+}
+
+#[test]
+fn shipped_presets_name_every_field() {
+    // A preset written out in full must parse back to the shipped file's values, and the
+    // shipped file must mention every top-level section.
+    for path in shipped() {
+        let text = std::fs::read_to_string(&path).expect("readable");
+        for section in [
+            "area:", "source:", "wind:", "noise:", "plume:", "robot:", "sensor:", "episode:",
+            "zigzag:",
+        ] {
+            assert!(text.contains(section), "{} names {section}", path.display());
+        }
+        let p = Preset::load(&path).expect("loads");
+        let again = Preset::parse(&p.to_ron(), "round-trip").expect("round trip parses");
+        assert_eq!(p, again);
+    }
+}
+
+fn error_of(src: &str) -> String {
+    match Preset::parse(src, "bad.ron") {
+        Ok(_) => panic!("accepted a bad preset: {src}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_presets_give_located_errors() {
+    let e = error_of("(\n  wind: (k_x: 10.0 k_y: 3.0),\n)");
+    assert!(e.starts_with("bad.ron:2:"), "syntax error located: {e}");
+
+    let e = error_of("(\n  wind: (\n    kx: 10.0,\n  ),\n)");
+    assert!(
+        e.starts_with("bad.ron:3:") && e.contains("kx"),
+        "unknown field named: {e}"
+    );
+
+    let e = error_of("(\n  noise: (zeta: \"three\"),\n)");
+    assert!(
+        e.starts_with("bad.ron:2:") && e.contains("noise.zeta"),
+        "type error names the field: {e}"
+    );
+
+    let e = error_of("(\n  wind: (\n    k_x: -1.0,\n  ),\n)");
+    assert!(
+        e.contains("bad.ron:3:5: field `wind.k_x`") && e.contains(">= 0"),
+        "range error located: {e}"
+    );
+
+    let e = error_of("(plume: (sigma: NaN))");
+    assert!(
+        e.contains("bad.ron:1:10: field `plume.sigma`") && e.contains("finite"),
+        "NaN refused: {e}"
+    );
+
+    let e = error_of("(robot: (start: (150.0, 0.0)))");
+    assert!(
+        e.contains("field `robot.start`") && e.contains("outside the area"),
+        "{e}"
+    );
+
+    let e = error_of("(episode: (dt: 0.0), zigzag: (theta_deg: 120.0))");
+    assert!(
+        e.contains("episode.dt") && e.contains("zigzag.theta_deg"),
+        "all errors listed: {e}"
+    );
+
+    let e = error_of("(area: (x_max: -10.0))");
+    assert!(
+        e.contains("field `area.x_max`") && e.contains("bad.ron:1:"),
+        "{e}"
+    );
+
+    let e = Preset::load(Path::new("no/such/preset.ron"))
+        .expect_err("missing file")
+        .to_string();
+    assert!(e.contains("no/such/preset.ron"), "{e}");
+}
+
+#[test]
+fn same_seed_same_trace_other_seed_other_trace() {
+    let p = Preset::default();
+    let run = |seed| {
+        let mut nav = build_navigator(NavigatorKind::Zigzag, &p);
+        run_episode(&p, nav.as_mut(), seed, true).expect("runs")
+    };
+    let (a, b, c) = (run(4), run(4), run(5));
+    assert!(a.trace.len() > 100);
+    assert_eq!(a, b, "same seed, identical result and trace");
+    assert_ne!(a.trace, c.trace, "another seed, another trace");
+}
+
+#[test]
+fn plume_does_not_depend_on_the_robot() {
+    let p = Preset::default();
+    let mut w1 = World::new(p.world_config(), 9).expect("valid");
+    let mut w2 = World::new(p.world_config(), 9).expect("valid");
+    for k in 0..500 {
+        w1.step(0.0);
+        w2.step(if k % 7 == 0 { 1.0 } else { -0.3 });
+    }
+    assert_eq!(w1.plume().xs, w2.plume().xs);
+    assert_eq!(w1.wind().at(33.0, 7.0), w2.wind().at(33.0, 7.0));
+}
