@@ -132,8 +132,8 @@ fn bad_presets_give_located_errors() {
 fn same_seed_same_trace_other_seed_other_trace() {
     let p = Preset::default();
     let run = |seed| {
-        let mut nav = build_navigator(NavigatorKind::Zigzag, &p);
-        run_episode(&p, nav.as_mut(), seed, true).expect("runs")
+        let nav = build_navigator(NavigatorKind::Zigzag, &p);
+        run_episode(&p, nav, seed, true).expect("runs")
     };
     let (a, b, c) = (run(4), run(4), run(5));
     assert!(a.trace.len() > 100);

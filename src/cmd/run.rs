@@ -30,8 +30,8 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset)?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
-    let mut nav = build_navigator(args.navigator, &preset);
-    let result = run_episode(&preset, nav.as_mut(), seed, args.trace.is_some())
+    let nav = build_navigator(args.navigator, &preset);
+    let result = run_episode(&preset, nav, seed, args.trace.is_some())
         .map_err(|e| field_errors(&args.preset.display().to_string(), e))?;
     if let Some(path) = &args.trace {
         write_atomic(path, |w| write_trace(w, &result.trace))

@@ -1,12 +1,13 @@
 //! One search episode: warm the plume up, then sense, decide and step until the robot reaches
-//! the source or the time runs out.
+//! the source or the time runs out. [`Episode`] steps one control step at a time (the
+//! dashboard drives it); [`run_episode`] runs one to the end.
 
 use serde::Serialize;
 
 use super::preset::Preset;
 use super::trace::TraceRow;
-use crate::nav::{Navigator, Phase};
-use crate::sim::{FieldError, World};
+use crate::nav::{Decision, Navigator, Phase};
+use crate::sim::{FieldError, Readings, World};
 
 /// How an episode ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -35,66 +36,142 @@ pub struct EpisodeResult {
     pub final_y: f64,
     /// Control steps taken.
     pub steps: usize,
-    /// One row per control step, when asked for.
+    /// One row per control step and the final state, when asked for.
     #[serde(skip)]
     pub trace: Vec<TraceRow>,
 }
 
-/// Runs `nav` in the preset's world with `seed`. With `keep_trace`, every step is recorded.
+/// An episode in progress: the world, the navigator and what has happened so far.
+pub struct Episode {
+    world: World,
+    nav: Box<dyn Navigator>,
+    seed: u64,
+    success_radius_m: f64,
+    max_steps: usize,
+    keep_trace: bool,
+    trace: Vec<TraceRow>,
+    first_detection_s: Option<f64>,
+    path_length_m: f64,
+    steps: usize,
+    last: Option<(Readings, Decision)>,
+    outcome: Option<Outcome>,
+}
+
+impl Episode {
+    /// Builds the world for `seed`, warms it up, and places the robot at its start.
+    pub fn new(
+        preset: &Preset,
+        nav: Box<dyn Navigator>,
+        seed: u64,
+        keep_trace: bool,
+    ) -> Result<Self, Vec<FieldError>> {
+        let mut world = World::new(preset.world_config(), seed)?;
+        world.warm_up(preset.episode.warmup_s);
+        let ep = &preset.episode;
+        let mut e = Self {
+            world,
+            nav,
+            seed,
+            success_radius_m: ep.success_radius_m,
+            max_steps: (ep.time_limit_s / ep.dt).round() as usize,
+            keep_trace,
+            trace: Vec::new(),
+            first_detection_s: None,
+            path_length_m: 0.0,
+            steps: 0,
+            last: None,
+            outcome: None,
+        };
+        e.check_end();
+        Ok(e)
+    }
+
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+    pub fn navigator(&self) -> &dyn Navigator {
+        self.nav.as_ref()
+    }
+    /// The readings and the decision of the latest step.
+    pub fn last(&self) -> Option<&(Readings, Decision)> {
+        self.last.as_ref()
+    }
+    pub fn trace(&self) -> &[TraceRow] {
+        &self.trace
+    }
+    /// `Some` once the episode has ended.
+    pub fn outcome(&self) -> Option<Outcome> {
+        self.outcome
+    }
+    pub fn first_detection_s(&self) -> Option<f64> {
+        self.first_detection_s
+    }
+    pub fn path_length_m(&self) -> f64 {
+        self.path_length_m
+    }
+
+    fn check_end(&mut self) {
+        if self.world.distance_to_source() <= self.success_radius_m {
+            self.outcome = Some(Outcome::Found);
+        } else if self.steps >= self.max_steps {
+            self.outcome = Some(Outcome::TimeLimit);
+        }
+    }
+
+    /// One control step: sense, decide, move. Does nothing once the episode has ended;
+    /// returns the outcome when it has.
+    pub fn step(&mut self) -> Option<Outcome> {
+        if self.outcome.is_some() {
+            return self.outcome;
+        }
+        let r = self.world.sense();
+        if r.detected && self.first_detection_s.is_none() {
+            self.first_detection_s = Some(r.t);
+        }
+        let d = self.nav.decide(&r);
+        if self.keep_trace {
+            self.trace.push(TraceRow::new(&r, d.psi_c, d.phase));
+        }
+        self.path_length_m += self.world.step(d.psi_c);
+        self.steps += 1;
+        self.last = Some((r, d));
+        self.check_end();
+        self.outcome
+    }
+
+    /// Runs to the end and returns the result.
+    pub fn finish(mut self) -> EpisodeResult {
+        while self.step().is_none() {}
+        if self.keep_trace {
+            let phase = self.last.map_or(Phase::Zigzag, |(_, d)| d.phase);
+            self.trace
+                .push(TraceRow::new(&self.world.sense(), 0.0, phase));
+        }
+        let outcome = self.outcome.unwrap_or(Outcome::TimeLimit);
+        let robot = self.world.robot();
+        EpisodeResult {
+            navigator: self.nav.name().to_string(),
+            seed: self.seed,
+            success: outcome == Outcome::Found,
+            outcome,
+            time_s: self.world.time_s(),
+            first_detection_s: self.first_detection_s,
+            path_length_m: self.path_length_m,
+            final_x: robot.x,
+            final_y: robot.y,
+            steps: self.steps,
+            trace: self.trace,
+        }
+    }
+}
+
+/// Runs `nav` in the preset's world with `seed` to the end. With `keep_trace`, every step is
+/// recorded.
 pub fn run_episode(
     preset: &Preset,
-    nav: &mut dyn Navigator,
+    nav: Box<dyn Navigator>,
     seed: u64,
     keep_trace: bool,
 ) -> Result<EpisodeResult, Vec<FieldError>> {
-    let mut world = World::new(preset.world_config(), seed)?;
-    world.warm_up(preset.episode.warmup_s);
-    let ep = &preset.episode;
-    let max_steps = (ep.time_limit_s / ep.dt).round() as usize;
-    let mut trace = Vec::new();
-    let mut first_detection_s = None;
-    let mut path = 0.0;
-    let mut outcome = Outcome::TimeLimit;
-    let mut steps = 0;
-    while steps < max_steps {
-        if world.distance_to_source() <= ep.success_radius_m {
-            outcome = Outcome::Found;
-            break;
-        }
-        let r = world.sense();
-        if r.detected && first_detection_s.is_none() {
-            first_detection_s = Some(r.t);
-        }
-        let d = nav.decide(&r);
-        if keep_trace {
-            trace.push(TraceRow::new(&r, d.psi_c, d.phase));
-        }
-        path += world.step(d.psi_c);
-        steps += 1;
-    }
-    if outcome == Outcome::TimeLimit && world.distance_to_source() <= ep.success_radius_m {
-        outcome = Outcome::Found;
-    }
-    if keep_trace {
-        let r = world.sense();
-        trace.push(TraceRow::new(
-            &r,
-            0.0,
-            trace.last().map_or(Phase::Zigzag, |t: &TraceRow| t.phase),
-        ));
-    }
-    let robot = world.robot();
-    Ok(EpisodeResult {
-        navigator: nav.name().to_string(),
-        seed,
-        success: outcome == Outcome::Found,
-        outcome,
-        time_s: world.time_s(),
-        first_detection_s,
-        path_length_m: path,
-        final_x: robot.x,
-        final_y: robot.y,
-        steps,
-        trace,
-    })
+    Ok(Episode::new(preset, nav, seed, keep_trace)?.finish())
 }

@@ -11,7 +11,7 @@ pub mod trace;
 pub mod transect;
 pub mod wind_stats;
 
-pub use episode::{EpisodeResult, Outcome, run_episode};
+pub use episode::{Episode, EpisodeResult, Outcome, run_episode};
 pub use navigators::{NavigatorKind, build_navigator};
 pub use preset::{EpisodeConfig, Preset, PresetError};
 pub use trace::{TRACE_HEADER, TraceRow, write_trace};

@@ -58,11 +58,33 @@ pub struct NavContext {
     pub dt: f64,
 }
 
+/// A grid of values over the area, for drawing a navigator's internal state (the Bayesian
+/// source probability map). Cell (i, j) spans x_min + i w .. x_min + (i+1) w (likewise y);
+/// `values` is row-major by y, row 0 at y_min.
+#[derive(Debug, Clone, Copy)]
+pub struct MapView<'a> {
+    pub x_min: f64,
+    pub x_max: f64,
+    pub y_min: f64,
+    pub y_max: f64,
+    pub nx: usize,
+    pub ny: usize,
+    pub values: &'a [f64],
+}
+
 /// A navigation strategy. Called once per control step with the current readings.
 pub trait Navigator: Send {
     /// Short name as given on the command line (`zigzag`, `moth`, ...).
     fn name(&self) -> &'static str;
     fn decide(&mut self, readings: &Readings) -> Decision;
+    /// Internal state worth drawing, if any (the Bayesian map).
+    fn map(&self) -> Option<MapView<'_>> {
+        None
+    }
+    /// Where the navigator believes the source is, if it has an estimate (m).
+    fn estimate(&self) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 /// The heading command that turns heading `psi` toward `target` (rad, positive clockwise).
