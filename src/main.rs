@@ -17,6 +17,8 @@ struct Cli {
 enum Command {
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
+    /// Run many episodes in parallel and summarise them as in the paper's Table III.
+    Eval(cmd::eval::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
     /// Wind statistics at a point over a time window (mean, std, direction spread).
@@ -35,6 +37,7 @@ fn main() -> std::process::ExitCode {
     let result = match cli.command {
         None => cmd::run::default_episode(),
         Some(Command::Run(args)) => cmd::run::run(args),
+        Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),

@@ -51,9 +51,12 @@ fn run_json_and_trace() {
     }
     let csv = std::fs::read_to_string(&trace).expect("trace written");
     let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("t,x,y,psi,rho,u_x,u_y,phase,psi_c"));
+    assert_eq!(
+        lines.next(),
+        Some("t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y")
+    );
     let first: Vec<&str> = lines.next().expect("a row").split(',').collect();
-    assert_eq!(first.len(), 9);
+    assert_eq!(first.len(), 11);
     assert_eq!(first[1].parse::<f64>().expect("x"), 60.0);
     assert_eq!(first[7], "zigzag");
     let steps = v["steps"].as_u64().expect("steps") as usize;

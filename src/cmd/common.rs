@@ -24,3 +24,18 @@ pub fn field_errors(context: &str, errs: Vec<FieldError>) -> anyhow::Error {
 pub fn default_preset_path() -> PathBuf {
     PathBuf::from(DEFAULT_PRESET)
 }
+
+/// Parses `X,Y` (m).
+pub fn parse_point(s: &str) -> Result<(f64, f64), String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("expected X,Y, got `{s}`"))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{t}` is not a finite number"))
+    };
+    Ok((num(x)?, num(y)?))
+}

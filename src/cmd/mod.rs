@@ -3,6 +3,7 @@
 pub mod bench_anfis;
 pub mod bench_sim;
 pub mod common;
+pub mod eval;
 pub mod plume_stats;
 pub mod predict;
 pub mod run;

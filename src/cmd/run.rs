@@ -13,7 +13,7 @@ pub struct Args {
     /// Scenario preset (RON).
     #[arg(long, default_value = super::common::DEFAULT_PRESET)]
     pub preset: PathBuf,
-    /// Navigator: zigzag.
+    /// Navigator: zigzag, moth or bayes.
     #[arg(long, default_value = "zigzag")]
     pub navigator: NavigatorKind,
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
@@ -22,7 +22,7 @@ pub struct Args {
     /// Print the outcome as one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Write every control step to this CSV file (t, x, y, psi, rho, u_x, u_y, phase, psi_c).
+    /// Write every control step to this CSV file (t, x, y, psi, rho, u_x, u_y, phase, psi_c, est_x, est_y).
     #[arg(long, value_name = "FILE.csv")]
     pub trace: Option<PathBuf>,
 }

@@ -17,6 +17,9 @@ pub enum Outcome {
     Found,
     /// The time limit passed first.
     TimeLimit,
+    /// The navigator declared a source position farther than the success radius from the
+    /// source. (A declaration within it counts as `Found`: a vision system would confirm it.)
+    WrongDeclaration,
 }
 
 /// The result of one episode.
@@ -130,11 +133,24 @@ impl Episode {
         }
         let d = self.nav.decide(&r);
         if self.keep_trace {
-            self.trace.push(TraceRow::new(&r, d.psi_c, d.phase));
+            self.trace
+                .push(TraceRow::new(&r, d.psi_c, d.phase, self.nav.estimate()));
+        }
+        self.last = Some((r, d));
+        if d.phase == Phase::Declared
+            && let Some((x, y)) = self.nav.estimate()
+        {
+            let src = &self.world.config().source;
+            let hit = (x - src.x).hypot(y - src.y) <= self.success_radius_m;
+            self.outcome = Some(if hit {
+                Outcome::Found
+            } else {
+                Outcome::WrongDeclaration
+            });
+            return self.outcome;
         }
         self.path_length_m += self.world.step(d.psi_c);
         self.steps += 1;
-        self.last = Some((r, d));
         self.check_end();
         self.outcome
     }
@@ -144,8 +160,12 @@ impl Episode {
         while self.step().is_none() {}
         if self.keep_trace {
             let phase = self.last.map_or(Phase::Zigzag, |(_, d)| d.phase);
-            self.trace
-                .push(TraceRow::new(&self.world.sense(), 0.0, phase));
+            self.trace.push(TraceRow::new(
+                &self.world.sense(),
+                0.0,
+                phase,
+                self.nav.estimate(),
+            ));
         }
         let outcome = self.outcome.unwrap_or(Outcome::TimeLimit);
         let robot = self.world.robot();

@@ -1,6 +1,7 @@
 //! Experiments on top of the simulator and the navigators: presets, single episodes with their
 //! traces, plume statistics and speed measurements.
 
+pub mod batch;
 pub mod episode;
 pub mod io;
 pub mod locate;

@@ -4,20 +4,28 @@ use std::fmt;
 use std::str::FromStr;
 
 use super::preset::Preset;
-use crate::nav::{NavContext, Navigator, Zigzag};
+use crate::nav::{Bayes, Moth, NavContext, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum NavigatorKind {
     Zigzag,
+    Moth,
+    Bayes,
 }
 
 impl NavigatorKind {
-    pub const ALL: [NavigatorKind; 1] = [NavigatorKind::Zigzag];
+    pub const ALL: [NavigatorKind; 3] = [
+        NavigatorKind::Zigzag,
+        NavigatorKind::Moth,
+        NavigatorKind::Bayes,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             NavigatorKind::Zigzag => "zigzag",
+            NavigatorKind::Moth => "moth",
+            NavigatorKind::Bayes => "bayes",
         }
     }
 }
@@ -52,5 +60,9 @@ pub fn build_navigator(kind: NavigatorKind, preset: &Preset) -> Box<dyn Navigato
     };
     match kind {
         NavigatorKind::Zigzag => Box::new(Zigzag::new(preset.zigzag.clone(), ctx)),
+        NavigatorKind::Moth => Box::new(Moth::new(preset.moth.clone(), preset.zigzag.clone(), ctx)),
+        NavigatorKind::Bayes => {
+            Box::new(Bayes::new(preset.bayes.clone(), preset.zigzag.clone(), ctx))
+        }
     }
 }

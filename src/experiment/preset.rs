@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::locate::locate;
-use crate::nav::ZigzagParams;
+use crate::nav::{BayesParams, MothParams, ZigzagParams};
 use crate::sim::{
     Area, FieldError, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig,
     WindConfig, WorldConfig,
@@ -56,6 +56,8 @@ pub struct Preset {
     pub sensor: SensorConfig,
     pub episode: EpisodeConfig,
     pub zigzag: ZigzagParams,
+    pub moth: MothParams,
+    pub bayes: BayesParams,
 }
 
 /// Why a preset could not be used.
@@ -137,6 +139,12 @@ impl Preset {
         }
         for (field, msg) in self.zigzag.validate() {
             e.push(FieldError::new(format!("zigzag.{field}"), msg));
+        }
+        for (field, msg) in self.moth.validate() {
+            e.push(FieldError::new(format!("moth.{field}"), msg));
+        }
+        for (field, msg) in self.bayes.validate() {
+            e.push(FieldError::new(format!("bayes.{field}"), msg));
         }
         e
     }

@@ -1,13 +1,18 @@
 //! Navigators: from the robot's sensor readings (and their own memory) to a heading command
-//! and the phase they are in. The instructors (zigzag plume finding here; moth and Bayesian
-//! later) and the ANFIS navigator all implement [`Navigator`].
+//! and the phase they are in. The zigzag plume finder, the two instructors (moth-inspired and
+//! Bayesian) and the ANFIS navigator all implement [`Navigator`].
 
+pub mod bayes;
+pub mod bayes_map;
+pub mod moth;
 pub mod zigzag;
 
 use serde::{Deserialize, Serialize};
 
 use crate::sim::{Area, Readings};
 
+pub use bayes::{Bayes, BayesParams};
+pub use moth::{Moth, MothParams};
 pub use zigzag::{Zigzag, ZigzagParams};
 
 /// What a navigator is doing, for traces and drawing.

@@ -1,0 +1,163 @@
+//! `anfis-osl eval`: many episodes in parallel, summarised as in the paper's Table III.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use anfis_osl::experiment::NavigatorKind;
+use anfis_osl::experiment::batch::{BatchSpec, EpisodeRecord, Summary, summarize};
+use anfis_osl::experiment::io::write_atomic;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::common::{field_errors, load_preset, parse_point};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scenario preset (RON); repeat for several.
+    #[arg(long = "preset", required = true)]
+    pub presets: Vec<PathBuf>,
+    /// Navigator (zigzag, moth, bayes); repeat for several.
+    #[arg(long = "navigator", required = true)]
+    pub navigators: Vec<NavigatorKind>,
+    /// Episodes per (preset, navigator, start): seeds first-seed .. first-seed + N - 1.
+    #[arg(long, default_value_t = 50)]
+    pub seeds: u64,
+    /// The first seed.
+    #[arg(long, default_value_t = 1)]
+    pub first_seed: u64,
+    /// Start position X,Y (m) instead of the preset's; repeat for several (the paper's Fig. 9).
+    #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
+    pub starts: Vec<(f64, f64)>,
+    /// Worker threads [default: one per core]. Results do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print the summary as a JSON array instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write one row per episode to this CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    anyhow::ensure!(args.seeds >= 1, "--seeds must be at least 1");
+    let mut presets = Vec::new();
+    for path in &args.presets {
+        let name = path.file_stem().map_or_else(
+            || path.display().to_string(),
+            |s| s.to_string_lossy().into_owned(),
+        );
+        presets.push((name, load_preset(path)?));
+    }
+    let spec = BatchSpec {
+        presets,
+        navigators: args.navigators.clone(),
+        starts: args.starts.iter().map(|&s| Some(s)).collect(),
+        seeds: (args.first_seed..args.first_seed + args.seeds).collect(),
+    };
+    let bar =
+        ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());
+    bar.set_style(ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} episodes, {elapsed} elapsed, eta {eta}",
+    )?);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()?;
+    let records = pool
+        .install(|| spec.run(&|| bar.inc(1)))
+        .map_err(|(name, e)| field_errors(&name, e))?;
+    bar.finish_and_clear();
+    if let Some(path) = &args.csv {
+        write_atomic(path, |w| write_csv(w, &records))
+            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
+    }
+    let summary = summarize(&records);
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else {
+        print_table(&summary, !args.starts.is_empty());
+    }
+    Ok(())
+}
+
+fn write_csv<W: Write>(w: &mut W, records: &[EpisodeRecord]) -> std::io::Result<()> {
+    writeln!(
+        w,
+        "preset,navigator,start_x,start_y,seed,success,outcome,time_s,first_detection_s,path_length_m,final_x,final_y"
+    )?;
+    for r in records {
+        let e = &r.result;
+        let outcome = serde_json::to_value(e.outcome)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        let first = e
+            .first_detection_s
+            .map_or(String::new(), |t| format!("{t:.1}"));
+        writeln!(
+            w,
+            "{},{},{},{},{},{},{},{:.1},{},{:.3},{:.3},{:.3}",
+            r.preset,
+            r.navigator,
+            r.start_x,
+            r.start_y,
+            e.seed,
+            e.success,
+            outcome,
+            e.time_s,
+            first,
+            e.path_length_m,
+            e.final_x,
+            e.final_y
+        )?;
+    }
+    Ok(())
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or("-".to_string(), |t| format!("{t:.1}"))
+}
+
+fn print_table(rows: &[Summary], with_start: bool) {
+    let start_col = if with_start {
+        format!("{:>14}", "start (m)")
+    } else {
+        String::new()
+    };
+    println!(
+        "{:<14} {:<9}{} {:>9} {:>8} {:>15} {:>8} {:>8} {:>8} {:>6}",
+        "preset",
+        "navigator",
+        start_col,
+        "episodes",
+        "success",
+        "95% interval",
+        "mean s",
+        "median s",
+        "std s",
+        "wrong"
+    );
+    for r in rows {
+        let start = if with_start {
+            format!("{:>14}", format!("({}, {})", r.start_x, r.start_y))
+        } else {
+            String::new()
+        };
+        println!(
+            "{:<14} {:<9}{} {:>9} {:>7.0}% {:>15} {:>8} {:>8} {:>8} {:>6}",
+            r.preset,
+            r.navigator,
+            start,
+            r.episodes,
+            100.0 * r.success_rate,
+            format!(
+                "{:.0}-{:.0}%",
+                100.0 * r.success_ci_low,
+                100.0 * r.success_ci_high
+            ),
+            opt(r.mean_time_s),
+            opt(r.median_time_s),
+            opt(r.std_time_s),
+            r.wrong_declarations
+        );
+    }
+}

@@ -1,0 +1,420 @@
+//! Bayesian source-likelihood mapping (Pang & Farrell 2006): a probability map over grid
+//! cells, updated every control step from detections and non-detections through a back-traced
+//! wind history, and a planner that heads for the most probable cell.
+//!
+//! For each past release time t_i in the wind history, the release point that would put a
+//! puff at the robot now is X_i = p_robot - sum of U dt from t_i to now, spread with variance
+//! sigma_i^2 = sigma0^2 + spread d_i per axis, d_i = the back-traced travel |sum U dt| (m).
+//! Release times are sampled every `release_every_m` of back-traced travel up to `history_m`,
+//! so the same parameters serve slow and fast winds (at 0.1 m/s, 60 m of travel is 600 s). q_ij = cell area x N(c_j; X_i, sigma_i^2),
+//! alpha_j = 1 - prod_i (1 - q_ij). Detection: P_j *= mu alpha_j + eps; non-detection:
+//! P_j *= 1 - mu alpha_j; then normalise. The map and its update live in `bayes_map`.
+
+use std::collections::VecDeque;
+
+use serde::{Deserialize, Serialize};
+
+use super::bayes_map::SourceMap;
+use super::zigzag::{Zigzag, ZigzagParams};
+use super::{Decision, MapView, NavContext, Navigator, Phase, command_toward};
+use crate::sim::Readings;
+
+/// Bayesian-inference parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BayesParams {
+    /// Side of a map cell (m).
+    pub cell_m: f64,
+    /// Back-traced travel covered by the wind history (m).
+    pub history_m: f64,
+    /// The wind history is also cut at this age (s).
+    pub max_history_s: f64,
+    /// Spacing of the release points along the back-traced travel (m).
+    pub release_every_m: f64,
+    /// Spread of a back-traced release point: sigma^2 = sigma0_m^2 + spread_m x travel (m).
+    pub sigma0_m: f64,
+    pub spread_m: f64,
+    /// The map is updated this often, with "detected" meaning a detection at any control step
+    /// since the last update: consecutive steps see the same puffs, so they are not independent
+    /// evidence (s).
+    pub update_every_s: f64,
+    /// A source within this distance of the robot would be detected: each update without a
+    /// detection multiplies those cells by 1 - mu, so the planner does not park on a cell it
+    /// cannot otherwise rule out (m).
+    pub clear_radius_m: f64,
+    /// The planner keeps its target cell while that cell's probability stays at least this
+    /// fraction of the best cell's (1 = always the best cell).
+    pub keep_target: f64,
+    /// Probability of detecting a puff that reaches the robot (mu).
+    pub mu: f64,
+    /// Detection probability not explained by the model (eps).
+    pub eps: f64,
+    /// Declare when this much probability lies within `declare_radius_m` of the robot; 0 or
+    /// above 1 disables declaring.
+    pub declare_mass: f64,
+    pub declare_radius_m: f64,
+}
+
+impl Default for BayesParams {
+    fn default() -> Self {
+        Self {
+            cell_m: 1.0,
+            history_m: 60.0,
+            max_history_s: 900.0,
+            release_every_m: 1.0,
+            sigma0_m: 2.0,
+            spread_m: 0.5,
+            update_every_s: 1.0,
+            clear_radius_m: 3.0,
+            keep_target: 0.5,
+            mu: 0.95,
+            eps: 0.05,
+            declare_mass: 0.0,
+            declare_radius_m: 2.0,
+        }
+    }
+}
+
+impl BayesParams {
+    /// Range errors as (field, message).
+    pub fn validate(&self) -> Vec<(&'static str, String)> {
+        let mut e = Vec::new();
+        let mut need = |ok: bool, field: &'static str, what: &str, v: f64| {
+            if !ok {
+                e.push((field, format!("must be {what}, got {v}")));
+            }
+        };
+        need(
+            self.cell_m.is_finite() && self.cell_m >= 0.1,
+            "cell_m",
+            ">= 0.1 m",
+            self.cell_m,
+        );
+        need(
+            self.history_m.is_finite() && self.history_m > 0.0 && self.history_m <= 1000.0,
+            "history_m",
+            "in (0, 1000] m",
+            self.history_m,
+        );
+        need(
+            self.max_history_s.is_finite()
+                && self.max_history_s > 0.0
+                && self.max_history_s <= 3600.0,
+            "max_history_s",
+            "in (0, 3600] s",
+            self.max_history_s,
+        );
+        need(
+            self.release_every_m.is_finite() && self.release_every_m >= 0.1,
+            "release_every_m",
+            ">= 0.1 m",
+            self.release_every_m,
+        );
+        need(
+            self.sigma0_m.is_finite() && self.sigma0_m > 0.0,
+            "sigma0_m",
+            "> 0 m",
+            self.sigma0_m,
+        );
+        need(
+            self.spread_m.is_finite() && self.spread_m >= 0.0,
+            "spread_m",
+            ">= 0 m",
+            self.spread_m,
+        );
+        need(
+            self.update_every_s.is_finite() && self.update_every_s > 0.0,
+            "update_every_s",
+            "> 0 s",
+            self.update_every_s,
+        );
+        need(
+            self.clear_radius_m.is_finite() && self.clear_radius_m >= 0.0,
+            "clear_radius_m",
+            ">= 0 m",
+            self.clear_radius_m,
+        );
+        need(
+            self.keep_target > 0.0 && self.keep_target <= 1.0,
+            "keep_target",
+            "in (0, 1]",
+            self.keep_target,
+        );
+        need(self.mu > 0.0 && self.mu <= 1.0, "mu", "in (0, 1]", self.mu);
+        need(
+            self.eps > 0.0 && self.eps < 1.0,
+            "eps",
+            "in (0, 1)",
+            self.eps,
+        );
+        need(
+            self.declare_mass.is_finite() && self.declare_mass >= 0.0,
+            "declare_mass",
+            ">= 0",
+            self.declare_mass,
+        );
+        need(
+            self.declare_radius_m.is_finite() && self.declare_radius_m > 0.0,
+            "declare_radius_m",
+            "> 0 m",
+            self.declare_radius_m,
+        );
+        e
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Bayes {
+    p: BayesParams,
+    ctx: NavContext,
+    zigzag: Zigzag,
+    map: SourceMap,
+    /// Measured wind (u_x, u_y) of each control step, newest last (m/s).
+    wind: VecDeque<(f64, f64)>,
+    releases: Vec<(f64, f64, f64)>,
+    detected_once: bool,
+    /// The cell the planner heads for; kept while it stays nearly as probable as the best, so
+    /// the robot does not flip between two distant near-equal cells.
+    target: Option<usize>,
+    /// Detected at any step since the last map update; steps since then.
+    detected_since_update: bool,
+    steps_since_update: usize,
+    declared: Option<(f64, f64)>,
+}
+
+impl Bayes {
+    pub fn new(p: BayesParams, zigzag: ZigzagParams, ctx: NavContext) -> Self {
+        let a = &ctx.area;
+        let map = SourceMap::uniform(a.x_min, a.x_max, a.y_min, a.y_max, p.cell_m);
+        Self {
+            zigzag: Zigzag::new(zigzag, ctx.clone()),
+            map,
+            p,
+            ctx,
+            wind: VecDeque::new(),
+            releases: Vec::new(),
+            detected_once: false,
+            target: None,
+            detected_since_update: false,
+            steps_since_update: 0,
+            declared: None,
+        }
+    }
+
+    pub fn source_map(&self) -> &SourceMap {
+        &self.map
+    }
+
+    /// Back-traces the release points for the current position from the wind history: one
+    /// every `release_every_m` of travel, up to `history_m`.
+    fn back_trace(&mut self, r: &Readings) {
+        self.releases.clear();
+        let dt = self.ctx.dt;
+        let (mut x, mut y) = (r.x, r.y);
+        let (mut travel, mut next) = (0.0, self.p.release_every_m);
+        for &(u, v) in self.wind.iter().rev() {
+            x -= u * dt;
+            y -= v * dt;
+            travel += u.hypot(v) * dt;
+            if travel >= next - 1e-9 {
+                let s2 = self.p.sigma0_m * self.p.sigma0_m + self.p.spread_m * travel;
+                self.releases.push((x, y, s2));
+                next += self.p.release_every_m;
+                if next > self.p.history_m {
+                    break;
+                }
+            }
+        }
+    }
+}
+
+impl Navigator for Bayes {
+    fn name(&self) -> &'static str {
+        "bayes"
+    }
+
+    fn decide(&mut self, r: &Readings) -> Decision {
+        if let Some(t) = self.declared {
+            return Decision {
+                psi_c: command_toward(r.psi, (t.1 - r.y).atan2(t.0 - r.x)),
+                phase: Phase::Declared,
+            };
+        }
+        let cap = (self.p.max_history_s / self.ctx.dt).round() as usize;
+        self.wind.push_back((r.u_x, r.u_y));
+        while self.wind.len() > cap.max(1) {
+            self.wind.pop_front();
+        }
+        self.detected_since_update |= r.detected;
+        self.steps_since_update += 1;
+        let every = (self.p.update_every_s / self.ctx.dt).round().max(1.0) as usize;
+        if self.steps_since_update >= every {
+            self.back_trace(r);
+            let p = &self.p;
+            self.map.update(
+                self.detected_since_update,
+                (r.x, r.y),
+                &self.releases,
+                p.mu,
+                p.eps,
+                p.clear_radius_m,
+            );
+            self.detected_since_update = false;
+            self.steps_since_update = 0;
+        }
+        self.detected_once |= r.detected;
+        if !self.detected_once {
+            let h = self.zigzag.heading(r);
+            return Decision {
+                psi_c: command_toward(r.psi, h),
+                phase: Phase::Zigzag,
+            };
+        }
+        let best = self.map.argmax();
+        let keep = self.target.filter(|&t| {
+            let (cx, cy) = self.map.centre(t);
+            self.map.p[t] >= self.p.keep_target * self.map.p[best]
+                && (cx - r.x).hypot(cy - r.y) > self.p.cell_m
+        });
+        let target = keep.unwrap_or(best);
+        self.target = Some(target);
+        let (tx, ty) = self.map.centre(target);
+        if self.p.declare_mass > 0.0
+            && self.p.declare_mass <= 1.0
+            && (tx - r.x).hypot(ty - r.y) <= self.p.declare_radius_m
+            && self.map.mass_near(tx, ty, self.p.declare_radius_m) >= self.p.declare_mass
+        {
+            self.declared = Some((tx, ty));
+            return Decision {
+                psi_c: command_toward(r.psi, (ty - r.y).atan2(tx - r.x)),
+                phase: Phase::Declared,
+            };
+        }
+        let h = (ty - r.y).atan2(tx - r.x);
+        Decision {
+            psi_c: command_toward(r.psi, h),
+            phase: Phase::Bayes,
+        }
+    }
+
+    fn map(&self) -> Option<MapView<'_>> {
+        let m = &self.map;
+        Some(MapView {
+            x_min: m.x_min,
+            x_max: m.x_min + m.nx as f64 * m.cell_m,
+            y_min: m.y_min,
+            y_max: m.y_min + m.ny as f64 * m.cell_m,
+            nx: m.nx,
+            ny: m.ny,
+            values: &m.p,
+        })
+    }
+
+    fn estimate(&self) -> Option<(f64, f64)> {
+        if let Some(d) = self.declared {
+            return Some(d);
+        }
+        self.detected_once
+            .then(|| self.map.centre(self.map.argmax()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Area;
+    use crate::sim::angle::wrap;
+
+    fn ctx() -> NavContext {
+        NavContext {
+            area: Area::default(),
+            dt: 0.1,
+        }
+    }
+
+    fn reading(x: f64, y: f64, detected: bool) -> Readings {
+        Readings {
+            x,
+            y,
+            psi: 0.0,
+            phi: 0.0,
+            u: 1.0,
+            u_x: 1.0,
+            u_y: 0.0,
+            detected,
+            rho: 0.0,
+            t: 0.0,
+        }
+    }
+
+    fn mass(map: &SourceMap, pred: impl Fn(f64, f64) -> bool) -> f64 {
+        (0..map.p.len())
+            .filter(|&k| pred(map.centre(k).0, map.centre(k).1))
+            .map(|k| map.p[k])
+            .sum()
+    }
+
+    #[test]
+    fn detections_move_mass_upwind_of_the_robot() {
+        let mut b = Bayes::new(BayesParams::default(), ZigzagParams::default(), ctx());
+        let band = |x: f64, y: f64| x > 15.0 && x < 48.0 && y.abs() < 4.0;
+        let before = mass(b.source_map(), band);
+        for _ in 0..200 {
+            b.decide(&reading(50.0, 0.0, false));
+        }
+        // 10 s of detections: 10 map updates.
+        for _ in 0..100 {
+            b.decide(&reading(50.0, 0.0, true));
+        }
+        let after = mass(b.source_map(), band);
+        let downwind = mass(b.source_map(), |x, _| x > 52.0);
+        eprintln!("upwind band {before} -> {after}");
+        assert!(
+            after > 10.0 * before,
+            "the upwind band gains: {before} -> {after}"
+        );
+        assert!(
+            downwind < after / 100.0,
+            "downwind cells explain nothing: {downwind}"
+        );
+        let (ex, ey) = b.estimate().expect("an estimate after detecting");
+        assert!(
+            ex < 50.0 && ey.abs() < 4.0,
+            "estimate upwind on the wind line: ({ex}, {ey})"
+        );
+    }
+
+    #[test]
+    fn planner_heads_to_the_most_probable_cell() {
+        let mut b = Bayes::new(BayesParams::default(), ZigzagParams::default(), ctx());
+        b.detected_once = true;
+        let peak = 70 * b.map.nx + 20; // centre (20.5, 20.5)
+        b.map.p.iter_mut().for_each(|v| *v = 1e-6);
+        b.map.p[peak] = 1.0;
+        let r = reading(60.0, -20.0, false);
+        let d = b.decide(&r);
+        assert_eq!(d.phase, Phase::Bayes);
+        let h = wrap(r.psi - d.psi_c);
+        let want = (20.5f64 + 20.0).atan2(20.5 - 60.0);
+        assert!(
+            wrap(h - want).abs() < 1e-9,
+            "heading {h} toward the peak {want}"
+        );
+    }
+
+    #[test]
+    fn back_trace_follows_the_wind_history() {
+        let mut b = Bayes::new(BayesParams::default(), ZigzagParams::default(), ctx());
+        for _ in 0..50 {
+            b.wind.push_back((1.0, 0.0));
+        }
+        b.back_trace(&reading(40.0, 5.0, false));
+        // 50 steps of 0.1 m of travel: releases at 1, 2, 3, 4, 5 m upwind.
+        assert_eq!(b.releases.len(), 5);
+        for (k, &(x, y, s2)) in b.releases.iter().enumerate() {
+            let d = (k + 1) as f64;
+            assert!((x - (40.0 - d)).abs() < 1e-9 && y == 5.0);
+            assert!((s2 - (4.0 + 0.5 * d)).abs() < 1e-9);
+        }
+    }
+}
