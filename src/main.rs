@@ -19,6 +19,8 @@ enum Command {
     Run(cmd::run::Args),
     /// Run many episodes in parallel and summarise them as in the paper's Table III.
     Eval(cmd::eval::Args),
+    /// Generate ANFIS training data (u_x, u_y, rho, x, y, psi, psi_c) from instructor searches.
+    Generate(cmd::generate::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
     /// Wind statistics at a point over a time window (mean, std, direction spread).
@@ -38,6 +40,7 @@ fn main() -> std::process::ExitCode {
         None => cmd::run::default_episode(),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
+        Some(Command::Generate(args)) => cmd::generate::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),

@@ -3,6 +3,7 @@
 
 pub mod batch;
 pub mod episode;
+pub mod generate;
 pub mod io;
 pub mod locate;
 pub mod navigators;

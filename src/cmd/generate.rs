@@ -1,0 +1,88 @@
+//! `anfis-osl generate`: ANFIS training data from the instructors' searches.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use anfis_osl::experiment::NavigatorKind;
+use anfis_osl::experiment::generate::{COLUMNS, GenerateSpec, column_ranges};
+use anfis_osl::experiment::io::write_atomic;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::common::{field_errors, load_preset, parse_point};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Instructor (moth or bayes); repeat both to generate a fused set in one file.
+    #[arg(long = "instructor", required = true)]
+    pub instructors: Vec<NavigatorKind>,
+    /// Scenario preset (RON); repeat for several.
+    #[arg(long = "preset", required = true)]
+    pub presets: Vec<PathBuf>,
+    /// Searches per (instructor, preset, start), seeds seed .. seed + N - 1.
+    #[arg(long, default_value_t = 50)]
+    pub episodes: u64,
+    /// The first seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Start position X,Y (m) instead of the preset's; repeat for several.
+    #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
+    pub starts: Vec<(f64, f64)>,
+    /// Keep every N-th control step after the first detection.
+    #[arg(long, default_value_t = 1)]
+    pub every: usize,
+    /// Keep the rows of failed searches too (default: successful searches only).
+    #[arg(long)]
+    pub include_failures: bool,
+    /// Worker threads [default: one per core]. The data do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Output CSV: header u_x,u_y,rho,x,y,psi,psi_c, one row per recorded step.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: PathBuf,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    anyhow::ensure!(args.episodes >= 1, "--episodes must be at least 1");
+    anyhow::ensure!(args.every >= 1, "--every must be at least 1");
+    let mut presets = Vec::new();
+    for path in &args.presets {
+        let name = path.file_stem().map_or_else(|| path.display().to_string(), |s| s.to_string_lossy().into_owned());
+        presets.push((name, load_preset(path)?));
+    }
+    let spec = GenerateSpec {
+        instructors: args.instructors.clone(),
+        presets,
+        starts: args.starts.clone(),
+        seeds: (args.seed..args.seed + args.episodes).collect(),
+        every: args.every,
+        include_failures: args.include_failures,
+    };
+    let bar = ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());
+    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} searches, {elapsed} elapsed, eta {eta}")?);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads.unwrap_or(0)).build()?;
+    let data = pool.install(|| spec.run(&|| bar.inc(1))).map_err(|(name, e)| field_errors(&name, e))?;
+    bar.finish_and_clear();
+    anyhow::ensure!(!data.rows.is_empty(), "no rows: no search detected the plume{}", if args.include_failures { "" } else { " and succeeded" });
+    write_atomic(&args.out, |w| {
+        writeln!(w, "{}", COLUMNS.join(","))?;
+        for row in &data.rows {
+            let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
+            writeln!(w, "{}", cells.join(","))?;
+        }
+        Ok(())
+    })
+    .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
+    println!(
+        "{}: {} rows x {} columns from {} of {} searches ({} successful)",
+        args.out.display(),
+        data.rows.len(),
+        COLUMNS.len(),
+        data.used,
+        data.episodes,
+        data.successes
+    );
+    for (name, (lo, hi)) in COLUMNS.iter().zip(column_ranges(&data.rows)) {
+        println!("  {name:<6} [{lo:.2}, {hi:.2}]");
+    }
+    Ok(())
+}

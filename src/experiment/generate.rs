@@ -1,0 +1,115 @@
+//! Training data for ANFIS from the instructors (the paper's section II.B): run an instructor in
+//! many simulated searches and record, for every control step after the first detection, the
+//! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c.
+//!
+//! psi_c is the instructor's command as issued, wrapped into [-pi, pi] (positive = clockwise).
+//! A command near +pi and one near -pi both mean "turn around"; a regression averages them to
+//! about 0 ("straight on"), so such rows teach the wrong thing. They are rare (a U-turn is one
+//! step), and the ANFIS navigator wraps its output into [-pi, pi] as the paper's Table II
+//! ranges ([-pi, 3.03]) show the paper's data did too.
+
+use rayon::prelude::*;
+
+use super::episode::Episode;
+use super::navigators::{NavigatorKind, build_navigator};
+use super::preset::Preset;
+use crate::sim::FieldError;
+
+/// Column names, in order: the six ANFIS inputs, then the output.
+pub const COLUMNS: [&str; 7] = ["u_x", "u_y", "rho", "x", "y", "psi", "psi_c"];
+
+/// What to run: every instructor x preset x start x seed.
+#[derive(Debug, Clone)]
+pub struct GenerateSpec {
+    pub instructors: Vec<NavigatorKind>,
+    pub presets: Vec<(String, Preset)>,
+    /// Start positions (m); empty keeps each preset's.
+    pub starts: Vec<(f64, f64)>,
+    pub seeds: Vec<u64>,
+    /// Record every `every`-th control step after the first detection.
+    pub every: usize,
+    /// Keep the rows of failed searches too (by default only successful searches teach).
+    pub include_failures: bool,
+}
+
+/// The generated rows and what they came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Generated {
+    pub rows: Vec<[f64; 7]>,
+    pub episodes: usize,
+    pub successes: usize,
+    /// Episodes whose rows were kept.
+    pub used: usize,
+}
+
+impl GenerateSpec {
+    pub fn episodes(&self) -> usize {
+        self.instructors.len() * self.presets.len() * self.starts.len().max(1) * self.seeds.len()
+    }
+
+    /// Runs every search in parallel; rows come out in a fixed order (instructor, preset,
+    /// start, seed), whatever the thread count. `tick` is called once per finished search.
+    pub fn run(&self, tick: &(dyn Fn() + Sync)) -> Result<Generated, (String, Vec<FieldError>)> {
+        let starts: Vec<Option<(f64, f64)>> =
+            if self.starts.is_empty() { vec![None] } else { self.starts.iter().map(|&s| Some(s)).collect() };
+        let mut jobs = Vec::new();
+        for &kind in &self.instructors {
+            for (name, preset) in &self.presets {
+                for start in &starts {
+                    let mut p = preset.clone();
+                    if let Some(s) = start {
+                        p.robot.start = *s;
+                    }
+                    let errs = p.validate();
+                    if !errs.is_empty() {
+                        return Err((name.clone(), errs));
+                    }
+                    for &seed in &self.seeds {
+                        jobs.push((name.as_str(), p.clone(), kind, seed));
+                    }
+                }
+            }
+        }
+        let every = self.every.max(1);
+        let per_episode: Vec<(bool, Vec<[f64; 7]>)> = jobs
+            .par_iter()
+            .map(|(name, p, kind, seed)| {
+                let ep = Episode::new(p, build_navigator(*kind, p), *seed, true).map_err(|e| (name.to_string(), e))?;
+                let r = ep.finish();
+                tick();
+                let Some(first) = r.first_detection_s else { return Ok((r.success, Vec::new())) };
+                // The last trace row is the final state, with no command issued.
+                let steps = &r.trace[..r.trace.len().saturating_sub(1)];
+                let rows = steps
+                    .iter()
+                    .filter(|t| t.t >= first - 1e-9)
+                    .step_by(every)
+                    .map(|t| [t.u_x, t.u_y, t.rho, t.x, t.y, t.psi, t.psi_c])
+                    .collect();
+                Ok((r.success, rows))
+            })
+            .collect::<Result<_, _>>()?;
+        let successes = per_episode.iter().filter(|(s, _)| *s).count();
+        let mut rows = Vec::new();
+        let mut used = 0;
+        for (success, r) in per_episode {
+            if success || self.include_failures {
+                used += 1;
+                rows.extend(r);
+            }
+        }
+        Ok(Generated { rows, episodes: self.episodes(), successes, used })
+    }
+}
+
+/// (min, max) of every column: the paper's Table II "discourse of universe".
+pub fn column_ranges(rows: &[[f64; 7]]) -> [(f64, f64); 7] {
+    let mut r = [(f64::INFINITY, f64::NEG_INFINITY); 7];
+    for row in rows {
+        for (c, &v) in row.iter().enumerate() {
+            r[c].0 = r[c].0.min(v);
+            r[c].1 = r[c].1.max(v);
+        }
+    }
+    r
+}
