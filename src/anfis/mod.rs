@@ -1,1 +1,28 @@
-//! The ANFIS engine: membership functions, model, hybrid learning, file formats.
+//! The ANFIS engine: membership functions, the first-order Sugeno model, hybrid learning
+//! in MATLAB's order, CSV data and RON model files. No simulator, navigator or UI code.
+//!
+//! Typical use: [`read_csv`] -> [`Dataset::into_train_data`] -> [`TrainParams::check`]
+//! -> [`ValidParams::fit`] (callback per epoch) -> [`save_model`]; later [`load_model`]
+//! -> [`Model::eval`].
+
+pub mod data;
+pub mod error;
+pub mod file;
+pub mod grad;
+pub mod lsq;
+pub mod mf;
+pub mod model;
+pub mod step;
+pub mod synth;
+pub mod train;
+
+pub use data::{Dataset, TrainData, parse_csv, read_csv};
+pub use error::{AnfisError, Result};
+pub use file::{load_model, save_model};
+pub use mf::{Mf, MfKind};
+pub use model::{InputVar, Model, TrainingMeta};
+pub use step::{StepChange, StepSize};
+pub use train::{
+    Control, EpochReport, Method, PhaseTimes, StopReason, TrainOutcome, TrainParams, ValidParams,
+    channel_callback,
+};

@@ -1,9 +1,115 @@
-//! Placeholder until the ANFIS engine lands (issue 4).
+//! `anfis-osl bench anfis`: seconds per hybrid epoch on a deterministic synthetic set
+//! (16823 x 6 by default) and where the time goes.
 
-/// Arguments (to be defined with the ANFIS engine).
+use anfis_osl::anfis::{Control, MfKind, TrainParams, grad, lsq, synth};
+use std::time::Instant;
+
+/// Arguments of `bench anfis`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Rows of the synthetic data set.
+    #[arg(long, default_value_t = synth::FUSED_ROWS)]
+    rows: usize,
+    /// Inputs (columns besides the output).
+    #[arg(long, default_value_t = 6)]
+    inputs: usize,
+    /// MFs per input.
+    #[arg(long, default_value_t = 2)]
+    mfs: usize,
+    /// Hybrid epochs to time.
+    #[arg(long, default_value_t = 20)]
+    epochs: usize,
+    /// Seed of the synthetic data.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet: the ANFIS engine has not landed")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        args.rows > 0 && args.inputs > 0,
+        "--rows and --inputs must be > 0"
+    );
+    let data = synth::fused_like(args.rows, args.inputs, args.seed);
+    let params = TrainParams {
+        mfs: vec![args.mfs],
+        mf_kind: MfKind::Gauss,
+        epochs: args.epochs,
+        ..TrainParams::default()
+    }
+    .check()?;
+    let model = params.initial_model(&data)?;
+    // Forward pass alone (grades, firing, outputs, error), best of 5.
+    let mut forward = f64::INFINITY;
+    for _ in 0..5 {
+        let t = Instant::now();
+        std::hint::black_box(grad::sse(&model, &data.x, &data.y));
+        forward = forward.min(t.elapsed().as_secs_f64());
+    }
+    let t = Instant::now();
+    let out = params.fit_from(model.clone(), &data, None, |_| Control::Continue)?;
+    let total = t.elapsed().as_secs_f64();
+    let e = out.history.len() as f64;
+    let per = total / e;
+    let tm = out.times;
+    let (_, how) = lsq::least_squares(&model, &data.x, &data.y)?;
+    let threads = rayon::current_num_threads();
+    if args.json {
+        let v = serde_json::json!({
+            "rows": args.rows, "inputs": args.inputs, "mfs": args.mfs,
+            "rules": model.n_rules(), "consequents": model.consequents().len(),
+            "epochs": out.history.len(), "threads": threads,
+            "seconds": total, "seconds_per_epoch": per,
+            "forward_seconds": forward,
+            "form_seconds_per_epoch": tm.form / e,
+            "solve_seconds_per_epoch": tm.solve / e,
+            "gradient_seconds_per_epoch": tm.gradient / e,
+            "solve_method": format!("{how:?}"),
+            "rmse_train_first": out.history[0].rmse_train,
+            "rmse_train_best": out.history.iter().map(|r| r.rmse_train).fold(f64::INFINITY, f64::min),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!(
+            "{} x {} data, {} MFs per input, {} rules, {} consequents, {} threads",
+            args.rows,
+            args.inputs,
+            args.mfs,
+            model.n_rules(),
+            model.consequents().len(),
+            threads
+        );
+        println!(
+            "{} hybrid epochs in {total:.3} s: {:.2} ms per epoch",
+            out.history.len(),
+            per * 1e3
+        );
+        println!(
+            "  form A^T A, A^T y (incl. forward) {:8.2} ms",
+            tm.form / e * 1e3
+        );
+        println!(
+            "  solve ({how:?})                 {:8.2} ms",
+            tm.solve / e * 1e3
+        );
+        println!(
+            "  forward + error + gradient        {:8.2} ms",
+            tm.gradient / e * 1e3
+        );
+        println!(
+            "  (forward pass alone               {:8.2} ms)",
+            forward * 1e3
+        );
+        println!(
+            "  training RMSE {:.6} -> {:.6}",
+            out.history[0].rmse_train,
+            out.history
+                .iter()
+                .map(|r| r.rmse_train)
+                .fold(f64::INFINITY, f64::min)
+        );
+    }
+    Ok(())
 }

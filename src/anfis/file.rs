@@ -1,0 +1,296 @@
+//! RON model files: versioned, validated field by field on load, written atomically
+//! (temporary file in the same directory, then rename).
+
+use super::error::{AnfisError, Result};
+use super::mf::{Mf, MfKind};
+use super::model::{InputVar, Model, TrainingMeta};
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The `format` tag of a model file.
+pub const FORMAT: &str = "anfis-osl-model";
+/// The current (and only) model file version.
+pub const VERSION: u32 = 1;
+
+#[derive(Debug, Serialize, Deserialize)]
+struct ModelFile {
+    format: String,
+    version: u32,
+    name: String,
+    inputs: Vec<InputFile>,
+    output: OutputFile,
+    /// Per rule, the 1-based MF index of every input (MATLAB genfis grid order).
+    rules: Vec<Vec<usize>>,
+    /// Per rule, `[a_1 .. a_n, const]`.
+    consequents: Vec<Vec<f64>>,
+    training: Option<TrainingMeta>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct InputFile {
+    name: String,
+    range: (f64, f64),
+    mfs: Vec<MfFile>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct MfFile {
+    label: String,
+    /// MATLAB name: "gaussmf" or "gbellmf".
+    kind: String,
+    /// MATLAB order: gaussmf [sigma, c], gbellmf [a, b, c].
+    params: Vec<f64>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct OutputFile {
+    name: String,
+    range: (f64, f64),
+}
+
+/// Model as RON text.
+pub fn to_ron(model: &Model) -> Result<String> {
+    let n1 = model.n_inputs() + 1;
+    let file = ModelFile {
+        format: FORMAT.into(),
+        version: VERSION,
+        name: model.name.clone(),
+        inputs: model
+            .inputs
+            .iter()
+            .map(|v| InputFile {
+                name: v.name.clone(),
+                range: (v.range[0], v.range[1]),
+                mfs: v
+                    .mfs
+                    .iter()
+                    .zip(&v.labels)
+                    .map(|(mf, label)| MfFile {
+                        label: label.clone(),
+                        kind: mf.kind().matlab_name().into(),
+                        params: mf.params(),
+                    })
+                    .collect(),
+            })
+            .collect(),
+        output: OutputFile {
+            name: model.output_name.clone(),
+            range: (model.output_range[0], model.output_range[1]),
+        },
+        rules: (0..model.n_rules())
+            .map(|r| model.rule(r).iter().map(|a| a + 1).collect())
+            .collect(),
+        consequents: model
+            .consequents()
+            .chunks_exact(n1)
+            .map(<[f64]>::to_vec)
+            .collect(),
+        training: model.training.clone(),
+    };
+    let cfg = ron::ser::PrettyConfig::new().depth_limit(3);
+    ron::ser::to_string_pretty(&file, cfg)
+        .map_err(|e| AnfisError::Numerical(format!("cannot serialise the model: {e}")))
+}
+
+/// Parse and validate RON text; `path` only names the source in errors.
+pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
+    let bad = |field: &str, message: String| AnfisError::ModelFile {
+        path: PathBuf::from(path),
+        field: field.to_string(),
+        message,
+    };
+    let file: ModelFile = ron::from_str(text).map_err(|e| {
+        bad(
+            &format!("line {}, column {}", e.span.start.line, e.span.start.col),
+            e.code.to_string(),
+        )
+    })?;
+    if file.format != FORMAT {
+        return Err(bad(
+            "format",
+            format!("'{}', expected '{FORMAT}'", file.format),
+        ));
+    }
+    if file.version != VERSION {
+        return Err(bad(
+            "version",
+            format!(
+                "{} is not supported (this build reads {VERSION})",
+                file.version
+            ),
+        ));
+    }
+    let mut inputs = Vec::new();
+    for (i, v) in file.inputs.iter().enumerate() {
+        let mut mfs = Vec::new();
+        for (a, mf) in v.mfs.iter().enumerate() {
+            let field = format!("inputs[{i}].mfs[{a}]");
+            let kind = MfKind::from_matlab_name(&mf.kind).ok_or_else(|| {
+                bad(
+                    &format!("{field}.kind"),
+                    format!("'{}', expected gaussmf or gbellmf", mf.kind),
+                )
+            })?;
+            let m = Mf::from_params(kind, &mf.params).ok_or_else(|| {
+                bad(
+                    &format!("{field}.params"),
+                    format!(
+                        "{} values, {} needs {}",
+                        mf.params.len(),
+                        mf.kind,
+                        kind.n_params()
+                    ),
+                )
+            })?;
+            mfs.push(m);
+        }
+        inputs.push(InputVar {
+            name: v.name.clone(),
+            range: [v.range.0, v.range.1],
+            labels: v.mfs.iter().map(|m| m.label.clone()).collect(),
+            mfs,
+        });
+    }
+    let n = inputs.len();
+    let mut model = Model {
+        name: file.name,
+        inputs,
+        output_name: file.output.name,
+        output_range: [file.output.range.0, file.output.range.1],
+        consequents: Vec::new(),
+        training: file.training,
+    };
+    if n == 0 {
+        return Err(bad("inputs", "no inputs".into()));
+    }
+    let r = model.n_rules();
+    if file.rules.len() != r {
+        return Err(bad(
+            "rules",
+            format!(
+                "{} rules, the grid of {:?} MFs has {r}",
+                file.rules.len(),
+                model.mf_counts()
+            ),
+        ));
+    }
+    for (j, rule) in file.rules.iter().enumerate() {
+        let want: Vec<usize> = model.rule(j).iter().map(|a| a + 1).collect();
+        if *rule != want {
+            return Err(bad(
+                &format!("rules[{j}]"),
+                format!("{rule:?}, expected {want:?} (grid order, last input fastest)"),
+            ));
+        }
+    }
+    if file.consequents.len() != r {
+        return Err(bad(
+            "consequents",
+            format!("{} rows, one per rule ({r}) needed", file.consequents.len()),
+        ));
+    }
+    for (j, c) in file.consequents.iter().enumerate() {
+        if c.len() != n + 1 {
+            return Err(bad(
+                &format!("consequents[{j}]"),
+                format!(
+                    "{} values, {} needed ([a_1 .. a_{n}, const])",
+                    c.len(),
+                    n + 1
+                ),
+            ));
+        }
+        model.consequents.extend_from_slice(c);
+    }
+    if let Some(t) = &model.training {
+        validate_meta(t).map_err(|(f, m)| bad(&format!("training.{f}"), m))?;
+    }
+    model.validate().map_err(|e| match e {
+        AnfisError::InvalidModel { field, message } => bad(&field, message),
+        other => other,
+    })?;
+    Ok(model)
+}
+
+fn validate_meta(t: &TrainingMeta) -> std::result::Result<(), (&'static str, String)> {
+    if t.method != "hybrid" && t.method != "backprop" {
+        return Err((
+            "method",
+            format!("'{}', expected hybrid or backprop", t.method),
+        ));
+    }
+    if t.rmse_train.len() != t.epochs_run {
+        return Err((
+            "rmse_train",
+            format!("{} values for {} epochs", t.rmse_train.len(), t.epochs_run),
+        ));
+    }
+    if !t.rmse_check.is_empty() && t.rmse_check.len() != t.epochs_run {
+        return Err((
+            "rmse_check",
+            format!("{} values for {} epochs", t.rmse_check.len(), t.epochs_run),
+        ));
+    }
+    if t.rmse_train
+        .iter()
+        .chain(&t.rmse_check)
+        .any(|v| !v.is_finite() || *v < 0.0)
+    {
+        return Err(("rmse_train", "RMSE values must be finite and >= 0".into()));
+    }
+    if t.best_epoch > t.epochs_run {
+        return Err(("best_epoch", format!("{} > epochs_run", t.best_epoch)));
+    }
+    for (f, v) in [
+        ("initial_step", t.initial_step),
+        ("final_step", t.final_step),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err((f, format!("{v} must be finite and > 0")));
+        }
+    }
+    Ok(())
+}
+
+/// Load and validate a model file.
+pub fn load_model(path: &Path) -> Result<Model> {
+    let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    from_ron(&text, path)
+}
+
+/// Save a model as RON, atomically.
+pub fn save_model(model: &Model, path: &Path) -> Result<()> {
+    model.validate()?;
+    write_atomic(path, to_ron(model)?.as_bytes())
+}
+
+/// Write `bytes` to a temporary file beside `path`, sync it, then rename over `path`.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let io = |source| AnfisError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "model".into());
+    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.map_err(io)
+}

@@ -1,0 +1,221 @@
+//! Premise (and, for backprop, consequent) gradients of E = sum of squared errors,
+//! computed together with E itself in one pass over the rows.
+//!
+//! dE/dw_j = -2 e (f_j - yhat) / S (e = y - yhat, S = sum of firing strengths), and
+//! dE/dmu_{i,a} = sum over rules j using MF a of input i of dE/dw_j * prod_{i' != i} mu.
+//! Rows are processed in fixed chunks summed in chunk order (thread-count independent).
+
+// Index loops mirror the formulas (j rules, k inputs) more clearly than zips here.
+#![allow(clippy::needless_range_loop)]
+
+use super::lsq::{self, CHUNK_ROWS};
+use super::model::{Model, fires, rule_output};
+use rayon::prelude::*;
+
+/// Below this grade, w_j / mu is not trusted and the product of the other grades is
+/// formed explicitly.
+const MU_DIVIDE_MIN: f64 = 1e-150;
+
+/// Sum of squared errors and gradients for one pass.
+#[derive(Debug, Clone)]
+pub struct Pass {
+    /// Sum of squared errors (output units squared).
+    pub sse: f64,
+    /// dE/d(premise parameter), inputs in order, MFs in order, MATLAB parameter order.
+    pub premise: Vec<f64>,
+    /// dE/d(consequent), same layout as `Model::consequents`; empty unless requested.
+    pub consequent: Vec<f64>,
+}
+
+/// E and its gradients at the model's current parameters on (x, y).
+pub fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass {
+    let n = model.n_inputs();
+    let rows = y.len();
+    let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
+    let parts: Vec<Pass> = chunks
+        .par_iter()
+        .map(|&ci| {
+            let lo = ci * CHUNK_ROWS;
+            let hi = (lo + CHUNK_ROWS).min(rows);
+            chunk_pass(model, &x[lo * n..hi * n], &y[lo..hi], with_consequents)
+        })
+        .collect();
+    let mut total = Pass {
+        sse: 0.0,
+        premise: vec![0.0; model.n_premise_params()],
+        consequent: if with_consequents {
+            vec![0.0; model.consequents().len()]
+        } else {
+            Vec::new()
+        },
+    };
+    for p in &parts {
+        total.sse += p.sse;
+        add(&mut total.premise, &p.premise);
+        add(&mut total.consequent, &p.consequent);
+    }
+    total
+}
+
+/// Sum of squared errors only (e.g. on checking data), chunked like `pass`.
+pub fn sse(model: &Model, x: &[f64], y: &[f64]) -> f64 {
+    let n = model.n_inputs();
+    let rows = y.len();
+    let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
+    let parts: Vec<f64> = chunks
+        .par_iter()
+        .map(|&ci| {
+            let lo = ci * CHUNK_ROWS;
+            let hi = (lo + CHUNK_ROWS).min(rows);
+            lsq::clear_upper_simd_state();
+            let mut s = model.scratch();
+            let mut acc = 0.0;
+            for (xr, &yr) in x[lo * n..hi * n].chunks_exact(n).zip(&y[lo..hi]) {
+                let total = model.fire(xr, &mut s);
+                let e = yr - model.output_from(xr, &s.w, total);
+                acc += e * e;
+            }
+            acc
+        })
+        .collect();
+    parts.iter().sum()
+}
+
+fn add(acc: &mut [f64], v: &[f64]) {
+    acc.iter_mut().zip(v).for_each(|(a, b)| *a += b);
+}
+
+fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass {
+    lsq::clear_upper_simd_state();
+    let n = model.n_inputs();
+    let n1 = n + 1;
+    let r = model.n_rules();
+    let counts = model.mf_counts();
+    let n_mu: usize = counts.iter().sum();
+    let mut s = model.scratch();
+    let mut dmu = vec![0.0; n_mu * 3]; // dmu/dparam, 3 slots per MF
+    let mut gw = vec![0.0; r]; // dE/dw_j
+    let mut bucket = vec![0.0; n_mu]; // sum of dE/dw_j * w_j per MF
+    let mut out = Pass {
+        sse: 0.0,
+        premise: vec![0.0; model.n_premise_params()],
+        consequent: if with_consequents {
+            vec![0.0; r * n1]
+        } else {
+            Vec::new()
+        },
+    };
+    let c = model.consequents();
+    for (xr, &yr) in x.chunks_exact(n).zip(y) {
+        // Grades and their parameter derivatives.
+        let mut off = 0;
+        for (v, &xi) in model.inputs.iter().zip(xr) {
+            for (a, mf) in v.mfs.iter().enumerate() {
+                let mut d = [0.0; 3];
+                s.mu[off + a] = mf.eval_grad(xi, &mut d);
+                dmu[(off + a) * 3..(off + a) * 3 + 3].copy_from_slice(&d);
+            }
+            off += v.mfs.len();
+        }
+        let total = super::model::kron_expand(&model.inputs, &s.mu, &mut s.w);
+        if !fires(total) {
+            // No rule fires: the output is the range midpoint and nothing can be learned.
+            let e = yr - 0.5 * (model.output_range[0] + model.output_range[1]);
+            out.sse += e * e;
+            continue;
+        }
+        let mut yhat = 0.0;
+        for (j, cj) in c.chunks_exact(n1).enumerate() {
+            gw[j] = rule_output(cj, xr); // f_j for now
+            yhat += s.w[j] * gw[j];
+        }
+        yhat /= total;
+        let e = yr - yhat;
+        out.sse += e * e;
+        let k = -2.0 * e / total;
+        for g in gw.iter_mut() {
+            *g = k * (*g - yhat);
+        }
+        if with_consequents {
+            for (j, gc) in out.consequent.chunks_exact_mut(n1).enumerate() {
+                let t = -2.0 * e * s.w[j] / total;
+                for kk in 0..n {
+                    gc[kk] += t * xr[kk];
+                }
+                gc[n] += t;
+            }
+        }
+        // Bucket sums of dE/dw_j * w_j over every axis but input i (Kronecker layout).
+        bucket.iter_mut().for_each(|b| *b = 0.0);
+        let mut inner = r;
+        let mut off = 0;
+        for &m in &counts {
+            inner /= m;
+            let outer = r / (inner * m);
+            for o in 0..outer {
+                for a in 0..m {
+                    let base = (o * m + a) * inner;
+                    let mut acc = 0.0;
+                    for t in base..base + inner {
+                        acc += gw[t] * s.w[t];
+                    }
+                    bucket[off + a] += acc;
+                }
+            }
+            off += m;
+        }
+        let mut off = 0;
+        let mut poff = 0;
+        for (i, v) in model.inputs.iter().enumerate() {
+            for (a, mf) in v.mfs.iter().enumerate() {
+                let mu = s.mu[off + a];
+                let de_dmu = if mu > MU_DIVIDE_MIN {
+                    bucket[off + a] / mu
+                } else {
+                    others_product_sum(model, &counts, &s.mu, &gw, i, a)
+                };
+                let np = mf.kind().n_params();
+                for q in 0..np {
+                    out.premise[poff + q] += de_dmu * dmu[(off + a) * 3 + q];
+                }
+                poff += np;
+            }
+            off += v.mfs.len();
+        }
+    }
+    out
+}
+
+/// sum over rules j with MF a on input i of gw_j * prod_{i' != i} mu_{i', j_i'}.
+fn others_product_sum(
+    model: &Model,
+    counts: &[usize],
+    mu: &[f64],
+    gw: &[f64],
+    i: usize,
+    a: usize,
+) -> f64 {
+    let offs: Vec<usize> = counts
+        .iter()
+        .scan(0, |acc, &m| {
+            let o = *acc;
+            *acc += m;
+            Some(o)
+        })
+        .collect();
+    let mut acc = 0.0;
+    for (j, g) in gw.iter().enumerate() {
+        let t = model.rule(j);
+        if t[i] != a {
+            continue;
+        }
+        let mut prod = *g;
+        for (ii, &ti) in t.iter().enumerate() {
+            if ii != i {
+                prod *= mu[offs[ii] + ti];
+            }
+        }
+        acc += prod;
+    }
+    acc
+}

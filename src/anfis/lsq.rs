@@ -1,0 +1,422 @@
+//! Least squares for the consequents: forms A^T A and A^T y from their Kronecker
+//! structure (never the 16823 x 448 matrix A), solves by Cholesky with a tiny ridge and
+//! falls back to column-pivoted QR on A itself.
+//!
+//! A[row, j(n+1)+k] = wbar_j x_k (x_{n+1} = 1), so
+//! (A^T A)[(j,k),(l,m)] = sum_rows wbar_j wbar_l x_k x_m. The product wbar_j wbar_l only
+//! depends, input by input, on the unordered pair of MF indices of rules j and l, so it
+//! takes Q = prod_i m_i(m_i+1)/2 distinct values per row (729 for 6 inputs x 2 MFs,
+//! against 2080 distinct rule pairs). With V (rows x Q) those products and Z (rows x
+//! (n+1)(n+2)/2) the distinct x_k x_m, A^T A is a scatter of G = V^T Z: 0.34 G
+//! multiply-adds on the fused set instead of 1.7 G for one triangle of A^T A.
+//! Inputs are centred and scaled internally (x' = (x - mid) / half-range) for
+//! conditioning; the solution is mapped back, so the model's meaning is unchanged.
+//! Rows are processed in fixed chunks and the chunk sums added in chunk order, so the
+//! result does not depend on the number of threads.
+
+// Index loops mirror the formulas (j rules, k inputs) more clearly than zips here.
+#![allow(clippy::needless_range_loop)]
+
+use super::error::{AnfisError, Result};
+use super::model::{Model, fires};
+use faer::linalg::matmul::matmul;
+use faer::prelude::*;
+use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
+use rayon::prelude::*;
+
+/// Rows per work unit; fixed (not derived from the thread count) for determinism.
+pub const CHUNK_ROWS: usize = 512;
+
+/// Relative ridge added to the diagonal of A^T A: lambda = RIDGE * trace / size.
+pub const RIDGE: f64 = 1e-10;
+
+/// Internal affine scaling of the inputs, x' = (x - centre) / half.
+#[derive(Debug, Clone)]
+pub struct Scaling {
+    pub centre: Vec<f64>,
+    pub half: Vec<f64>,
+}
+
+impl Scaling {
+    /// From the model's input ranges (the training data's ranges).
+    pub fn from_model(model: &Model) -> Scaling {
+        let centre = model.inputs.iter().map(|v| 0.5 * (v.range[0] + v.range[1]));
+        let half = model.inputs.iter().map(|v| {
+            let h = 0.5 * (v.range[1] - v.range[0]);
+            if h > 0.0 { h } else { 1.0 }
+        });
+        Scaling {
+            centre: centre.collect(),
+            half: half.collect(),
+        }
+    }
+
+    /// No scaling (x' = x).
+    pub fn identity(n: usize) -> Scaling {
+        Scaling {
+            centre: vec![0.0; n],
+            half: vec![1.0; n],
+        }
+    }
+
+    /// Map consequents solved in scaled coordinates back to input units.
+    pub fn unscale(&self, theta: &mut [f64]) {
+        let n = self.centre.len();
+        for c in theta.chunks_exact_mut(n + 1) {
+            let mut shift = 0.0;
+            for k in 0..n {
+                c[k] /= self.half[k];
+                shift += c[k] * self.centre[k];
+            }
+            c[n] -= shift;
+        }
+    }
+}
+
+/// The normal equations in scaled coordinates: `ata` (full, symmetric) and `aty`.
+pub struct NormalEq {
+    pub ata: Mat<f64>,
+    pub aty: Vec<f64>,
+    pub scaling: Scaling,
+}
+
+/// Index tables of the Kronecker structure for one model.
+struct Layout {
+    n: usize,
+    /// Per input: pair index of (a, b), m x m, symmetric.
+    pair: Vec<Vec<usize>>,
+    /// Per input: number of unordered pairs m(m+1)/2.
+    npairs: Vec<usize>,
+    /// Distinct wbar_j wbar_l patterns.
+    q: usize,
+    /// Distinct x_k x_m products, (n+1)(n+2)/2.
+    nz: usize,
+}
+
+impl Layout {
+    fn new(model: &Model) -> Layout {
+        let mut pair = Vec::new();
+        let mut npairs = Vec::new();
+        for v in &model.inputs {
+            let m = v.mfs.len();
+            let mut t = vec![0; m * m];
+            let mut idx = 0;
+            for a in 0..m {
+                for b in a..m {
+                    t[a * m + b] = idx;
+                    t[b * m + a] = idx;
+                    idx += 1;
+                }
+            }
+            pair.push(t);
+            npairs.push(idx);
+        }
+        let n = model.n_inputs();
+        Layout {
+            n,
+            q: npairs.iter().product(),
+            pair,
+            npairs,
+            nz: (n + 1) * (n + 2) / 2,
+        }
+    }
+}
+
+/// Form the normal equations for the model's current premises on `x` (row-major,
+/// n_inputs columns) and `y`.
+pub fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
+    let lay = Layout::new(model);
+    let scaling = Scaling::from_model(model);
+    let n = lay.n;
+    let n1 = n + 1;
+    let r = model.n_rules();
+    let p = r * n1;
+    let rows = y.len();
+    let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
+    // Per-thread work buffers (fully overwritten per chunk, so results do not depend on
+    // which thread ran which chunk).
+    let partials: Vec<(Mat<f64>, Vec<f64>)> = chunks
+        .par_iter()
+        .map_init(
+            || ChunkBuf::new(&lay, r),
+            |buf, &ci| {
+                let lo = ci * CHUNK_ROWS;
+                let hi = (lo + CHUNK_ROWS).min(rows);
+                chunk_sums(model, &lay, &scaling, &x[lo * n..hi * n], &y[lo..hi], buf)
+            },
+        )
+        .collect();
+    let mut g = Mat::<f64>::zeros(lay.q, lay.nz);
+    let mut aty = vec![0.0; p];
+    for (gc, ac) in &partials {
+        g += gc;
+        aty.iter_mut().zip(ac).for_each(|(s, v)| *s += v);
+    }
+    // Scatter G into the full A^T A.
+    let tuples: Vec<Vec<usize>> = (0..r).map(|j| model.rule(j)).collect();
+    let mut zidx = vec![0; n1 * n1];
+    let mut idx = 0;
+    for k in 0..n1 {
+        for m in k..n1 {
+            zidx[k * n1 + m] = idx;
+            zidx[m * n1 + k] = idx;
+            idx += 1;
+        }
+    }
+    let mut ata = Mat::<f64>::zeros(p, p);
+    for j in 0..r {
+        for l in 0..r {
+            let mut pat = 0;
+            // First input fastest, as `kron_pairs` lays V out.
+            for i in (0..n).rev() {
+                let m = model.inputs[i].mfs.len();
+                pat = pat * lay.npairs[i] + lay.pair[i][tuples[j][i] * m + tuples[l][i]];
+            }
+            for k in 0..n1 {
+                for m in 0..n1 {
+                    ata[(j * n1 + k, l * n1 + m)] = g[(pat, zidx[k * n1 + m])];
+                }
+            }
+        }
+    }
+    NormalEq { ata, aty, scaling }
+}
+
+/// Reusable buffers of one worker, column-major with one column per row of the chunk:
+/// V^T, Z^T, (wbar y)^T and the scaled inputs [x'; 1].
+struct ChunkBuf {
+    vt: Vec<f64>,
+    zt: Vec<f64>,
+    wyt: Vec<f64>,
+    xt: Vec<f64>,
+}
+
+impl ChunkBuf {
+    fn new(lay: &Layout, rules: usize) -> ChunkBuf {
+        ChunkBuf {
+            vt: vec![0.0; lay.q * CHUNK_ROWS],
+            zt: vec![0.0; lay.nz * CHUNK_ROWS],
+            wyt: vec![0.0; rules * CHUNK_ROWS],
+            xt: vec![0.0; (lay.n + 1) * CHUNK_ROWS],
+        }
+    }
+}
+
+/// G = V^T Z and A^T y for one chunk of rows (at most CHUNK_ROWS).
+fn chunk_sums(
+    model: &Model,
+    lay: &Layout,
+    scaling: &Scaling,
+    x: &[f64],
+    y: &[f64],
+    buf: &mut ChunkBuf,
+) -> (Mat<f64>, Vec<f64>) {
+    clear_upper_simd_state();
+    let n = lay.n;
+    let n1 = n + 1;
+    let rows = y.len();
+    let mut s = model.scratch();
+    // Column-major q x rows and nz x rows: column r holds row r of V and of Z.
+    let r = model.n_rules();
+    let vt = &mut buf.vt[..lay.q * rows];
+    let zt = &mut buf.zt[..lay.nz * rows];
+    let wyt = &mut buf.wyt[..r * rows];
+    let xt = &mut buf.xt[..n1 * rows];
+    let mut pp = vec![0.0; lay.npairs.iter().sum()];
+    for (row, (xr, &yr)) in x.chunks_exact(n).zip(y).enumerate() {
+        let total = model.fire(xr, &mut s);
+        if !fires(total) {
+            // No rule fires: a zero row of A.
+            vt[row * lay.q..(row + 1) * lay.q].fill(0.0);
+            zt[row * lay.nz..(row + 1) * lay.nz].fill(0.0);
+            wyt[row * r..(row + 1) * r].fill(0.0);
+            continue;
+        }
+        let xs = &mut xt[row * n1..(row + 1) * n1];
+        for k in 0..n {
+            xs[k] = (xr[k] - scaling.centre[k]) / scaling.half[k];
+        }
+        xs[n] = 1.0;
+        let zc = &mut zt[row * lay.nz..(row + 1) * lay.nz];
+        let mut idx = 0;
+        for k in 0..n1 {
+            for m in k..n1 {
+                zc[idx] = xs[k] * xs[m];
+                idx += 1;
+            }
+        }
+        // Pair products per input, then their Kronecker product scaled by 1/total^2.
+        let mut off = 0;
+        let mut poff = 0;
+        for v in &model.inputs {
+            let m = v.mfs.len();
+            let g = &s.mu[off..off + m];
+            for a in 0..m {
+                for b in a..m {
+                    pp[poff] = g[a] * g[b];
+                    poff += 1;
+                }
+            }
+            off += m;
+        }
+        let vc = &mut vt[row * lay.q..(row + 1) * lay.q];
+        kron_pairs(&lay.npairs, &pp, vc, 1.0 / (total * total));
+        let inv = yr / total;
+        for (t, wj) in wyt[row * r..(row + 1) * r].iter_mut().zip(&s.w) {
+            *t = wj * inv;
+        }
+    }
+    // A^T y as an r x (n+1) row-major block: (wbar y)^T [x'; 1]^T.
+    let mut aty = vec![0.0; r * n1];
+    matmul(
+        MatMut::from_row_major_slice_mut(&mut aty, r, n1),
+        Accum::Replace,
+        MatRef::from_column_major_slice(wyt, r, rows),
+        MatRef::from_column_major_slice(xt, n1, rows).transpose(),
+        1.0,
+        Par::Seq,
+    );
+    let mut g = Mat::<f64>::zeros(lay.q, lay.nz);
+    matmul(
+        g.as_mut(),
+        Accum::Replace,
+        MatRef::from_column_major_slice(vt, lay.q, rows),
+        MatRef::from_column_major_slice(zt, lay.nz, rows).transpose(),
+        1.0,
+        Par::Seq,
+    );
+    clear_upper_simd_state();
+    (g, aty)
+}
+
+/// Clear the upper halves of the AVX registers after faer's AVX-512 kernels: left dirty,
+/// every later SSE instruction in this thread (glibc's exp included) runs several times
+/// slower (measured: the forward pass went from 5.6 ms to 35 ms).
+#[inline]
+pub(crate) fn clear_upper_simd_state() {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked above); vzeroupper only clears the
+            // upper register halves, which hold no live values between Rust statements.
+            unsafe { vzeroupper() }
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn vzeroupper() {
+    std::arch::x86_64::_mm256_zeroupper();
+}
+
+/// out = scale * pp_n (x) ... (x) pp_1, i.e. the first input's pair index fastest, so
+/// that the inner loops run over contiguous blocks (vectorisable).
+fn kron_pairs(npairs: &[usize], pp: &[f64], out: &mut [f64], scale: f64) {
+    out[0] = scale;
+    let mut len = 1;
+    let mut off = 0;
+    for &q in npairs {
+        let g = &pp[off..off + q];
+        let (head, tail) = out.split_at_mut(len);
+        for a in 1..q {
+            for (t, h) in tail[(a - 1) * len..a * len].iter_mut().zip(head.iter()) {
+                *t = h * g[a];
+            }
+        }
+        head.iter_mut().for_each(|h| *h *= g[0]);
+        len *= q;
+        off += q;
+    }
+}
+
+/// How the consequents were solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolveMethod {
+    Cholesky,
+    QrFallback,
+}
+
+/// Solve (A^T A + lambda I) theta = A^T y by Cholesky; `None` if it fails or is not finite.
+pub fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
+    let p = ne.aty.len();
+    let mut m = ne.ata.clone();
+    let trace: f64 = (0..p).map(|i| m[(i, i)]).sum();
+    let lambda = RIDGE * (trace / p as f64).max(f64::MIN_POSITIVE);
+    for i in 0..p {
+        m[(i, i)] += lambda;
+    }
+    let llt = m.llt(Side::Lower);
+    clear_upper_simd_state();
+    let llt = llt.ok()?;
+    let rhs = Mat::<f64>::from_fn(p, 1, |i, _| ne.aty[i]);
+    let sol = llt.solve(&rhs);
+    clear_upper_simd_state();
+    let theta: Vec<f64> = (0..p).map(|i| sol[(i, 0)]).collect();
+    theta.iter().all(|v| v.is_finite()).then_some(theta)
+}
+
+/// The design matrix A (rows x n_rules(n+1)) in the given scaling; used by the QR
+/// fallback and by tests (it is large: avoid on big data).
+pub fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
+    let n = model.n_inputs();
+    let n1 = n + 1;
+    let rows = x.len() / n;
+    let mut a = Mat::<f64>::zeros(rows, model.n_rules() * n1);
+    let mut s = model.scratch();
+    for (row, xr) in x.chunks_exact(n).enumerate() {
+        let total = model.fire(xr, &mut s);
+        if !fires(total) {
+            continue;
+        }
+        for (j, wj) in s.w.iter().enumerate() {
+            let wb = wj / total;
+            for k in 0..n {
+                a[(row, j * n1 + k)] = wb * (xr[k] - scaling.centre[k]) / scaling.half[k];
+            }
+            a[(row, j * n1 + n)] = wb;
+        }
+    }
+    a
+}
+
+/// Least-squares consequents (input units) for the model's premises on (x, y).
+pub fn least_squares(model: &Model, x: &[f64], y: &[f64]) -> Result<(Vec<f64>, SolveMethod)> {
+    solve(model, x, y, &normal_equations(model, x, y))
+}
+
+/// Solve formed normal equations: Cholesky with a tiny ridge, column-pivoted QR of A if
+/// that fails; the result is in input units and finite.
+pub fn solve(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+    ne: &NormalEq,
+) -> Result<(Vec<f64>, SolveMethod)> {
+    let (mut theta, how) = match solve_cholesky(ne) {
+        Some(t) => (t, SolveMethod::Cholesky),
+        None => (solve_qr(model, x, y, &ne.scaling)?, SolveMethod::QrFallback),
+    };
+    ne.scaling.unscale(&mut theta);
+    if theta.iter().any(|v| !v.is_finite()) {
+        return Err(AnfisError::Numerical(
+            "least-squares consequents are not finite".into(),
+        ));
+    }
+    Ok((theta, how))
+}
+
+fn solve_qr(model: &Model, x: &[f64], y: &[f64], scaling: &Scaling) -> Result<Vec<f64>> {
+    let a = design_matrix(model, x, scaling);
+    let rhs = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
+    let sol = a.col_piv_qr().solve_lstsq(&rhs);
+    clear_upper_simd_state();
+    let theta: Vec<f64> = (0..a.ncols()).map(|i| sol[(i, 0)]).collect();
+    if theta.iter().all(|v| v.is_finite()) {
+        Ok(theta)
+    } else {
+        Err(AnfisError::Numerical(
+            "least squares failed (Cholesky and QR): the system is singular".into(),
+        ))
+    }
+}

@@ -1,0 +1,387 @@
+//! The first-order Sugeno model: inputs with their MFs, the full grid of rules in
+//! MATLAB genfis order, linear consequents; grid-partition initialisation and
+//! single-row / batch evaluation (product AND, normalised firing strengths).
+
+use super::error::{AnfisError, Result, invalid_model};
+use super::mf::{Mf, MfKind};
+use serde::{Deserialize, Serialize};
+
+/// One input variable: name, range of the training data (input units) and its MFs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputVar {
+    pub name: String,
+    /// [min, max] of the training data for this input.
+    pub range: [f64; 2],
+    pub mfs: Vec<Mf>,
+    /// One label per MF (MATLAB's default `in1mf1`, ... when not given).
+    pub labels: Vec<String>,
+}
+
+/// How a model was trained (stored in the model file).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainingMeta {
+    /// "hybrid" or "backprop".
+    pub method: String,
+    /// Epochs whose RMSE was computed.
+    pub epochs_run: usize,
+    /// 1-based epoch whose parameters this model holds.
+    pub best_epoch: usize,
+    pub initial_step: f64,
+    /// Step size after the last epoch's step-size update.
+    pub final_step: f64,
+    /// Training RMSE per epoch (output units).
+    pub rmse_train: Vec<f64>,
+    /// Checking RMSE per epoch; empty without checking data.
+    pub rmse_check: Vec<f64>,
+    /// Why training stopped: "epochs", "error_goal" or "cancelled".
+    pub stop_reason: String,
+}
+
+/// A first-order Sugeno ANFIS with every rule of the grid partition.
+///
+/// Rule r corresponds to the MF tuple of MATLAB's genfis grid order: the last input
+/// varies fastest (rule 0 = (0,..,0), rule 1 = (0,..,0,1), ...; 0-based here,
+/// 1-based in the file). Consequents of rule r are `[a_1 .. a_n, const]` (output units
+/// per input unit, and output units), so f_r(x) = a . x + const.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub name: String,
+    pub inputs: Vec<InputVar>,
+    pub output_name: String,
+    /// [min, max] of the training outputs; the midpoint is the output when no rule fires.
+    pub output_range: [f64; 2],
+    /// n_rules x (n_inputs + 1), row-major.
+    pub(crate) consequents: Vec<f64>,
+    pub training: Option<TrainingMeta>,
+}
+
+/// Per-row work buffers for evaluation (reused to avoid allocation per row).
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    /// Grades of every MF, input by input.
+    pub mu: Vec<f64>,
+    /// Firing strengths (unnormalised), one per rule.
+    pub w: Vec<f64>,
+}
+
+impl Model {
+    /// Grid-partition initialisation (MATLAB genfis): for input i with m MFs, centres
+    /// linspace(min_i, max_i, m); gaussmf sigma = (max-min)/(2(m-1)sqrt(2 ln 2)) so that
+    /// neighbours cross at 0.5; gbellmf a = (max-min)/(2(m-1)), b = 2. With m = 1 the
+    /// single MF is centred at the midpoint with 0.5 grade at both ends of the range
+    /// (our choice; its firing strength normalises to 1 anyway). Consequents start at 0.
+    pub fn grid(
+        names: &[String],
+        ranges: &[[f64; 2]],
+        mfs: &[usize],
+        kind: MfKind,
+        output_name: &str,
+        output_range: [f64; 2],
+    ) -> Result<Model> {
+        if names.len() != ranges.len() || names.len() != mfs.len() || names.is_empty() {
+            return Err(invalid_model(
+                "inputs",
+                format!(
+                    "{} names, {} ranges and {} MF counts given; need the same non-zero number",
+                    names.len(),
+                    ranges.len(),
+                    mfs.len()
+                ),
+            ));
+        }
+        let mut inputs = Vec::with_capacity(names.len());
+        for (i, ((name, &[lo, hi]), &m)) in names.iter().zip(ranges).zip(mfs).enumerate() {
+            if m == 0 {
+                return Err(invalid_model(format!("inputs[{i}]"), "needs at least 1 MF"));
+            }
+            if !(lo.is_finite() && hi.is_finite()) || lo > hi {
+                return Err(invalid_model(
+                    format!("inputs[{i}].range"),
+                    format!("[{lo}, {hi}] is not a finite range"),
+                ));
+            }
+            if hi == lo {
+                return Err(AnfisError::DegenerateInput {
+                    column: i + 1,
+                    name: name.clone(),
+                    value: lo,
+                });
+            }
+            let span = hi - lo;
+            let gap = if m > 1 { span / (m - 1) as f64 } else { span };
+            let sigma = gap / (2.0 * (2.0 * std::f64::consts::LN_2).sqrt());
+            let mut list = Vec::with_capacity(m);
+            for a in 0..m {
+                let c = if m > 1 {
+                    lo + span * a as f64 / (m - 1) as f64
+                } else {
+                    0.5 * (lo + hi)
+                };
+                list.push(match kind {
+                    MfKind::Gauss => Mf::Gauss { sigma, c },
+                    MfKind::GBell => Mf::GBell {
+                        a: gap / 2.0,
+                        b: 2.0,
+                        c,
+                    },
+                });
+            }
+            inputs.push(InputVar {
+                name: name.clone(),
+                range: [lo, hi],
+                labels: (1..=m).map(|a| format!("in{}mf{a}", i + 1)).collect(),
+                mfs: list,
+            });
+        }
+        let n_rules: usize = mfs.iter().product();
+        Ok(Model {
+            name: "anfis".to_string(),
+            inputs,
+            output_name: output_name.to_string(),
+            output_range,
+            consequents: vec![0.0; n_rules * (names.len() + 1)],
+            training: None,
+        })
+    }
+
+    pub fn n_inputs(&self) -> usize {
+        self.inputs.len()
+    }
+
+    /// Number of MFs of each input.
+    pub fn mf_counts(&self) -> Vec<usize> {
+        self.inputs.iter().map(|v| v.mfs.len()).collect()
+    }
+
+    /// Product of the MF counts.
+    pub fn n_rules(&self) -> usize {
+        self.inputs.iter().map(|v| v.mfs.len()).product()
+    }
+
+    /// Number of premise parameters (all MF parameters).
+    pub fn n_premise_params(&self) -> usize {
+        self.inputs
+            .iter()
+            .flat_map(|v| v.mfs.iter())
+            .map(|mf| mf.kind().n_params())
+            .sum()
+    }
+
+    /// 0-based MF index of every input for rule `r` (last input fastest).
+    pub fn rule(&self, mut r: usize) -> Vec<usize> {
+        let mut t = vec![0; self.n_inputs()];
+        for (i, v) in self.inputs.iter().enumerate().rev() {
+            t[i] = r % v.mfs.len();
+            r /= v.mfs.len();
+        }
+        t
+    }
+
+    /// All consequents, n_rules x (n_inputs + 1), row-major: `[a_1 .. a_n, const]` per rule.
+    pub fn consequents(&self) -> &[f64] {
+        &self.consequents
+    }
+
+    /// Replace the consequents (length must be n_rules * (n_inputs + 1), all finite).
+    pub fn set_consequents(&mut self, c: Vec<f64>) -> Result<()> {
+        let want = self.n_rules() * (self.n_inputs() + 1);
+        if c.len() != want {
+            return Err(invalid_model(
+                "consequents",
+                format!("{} values given, {want} needed", c.len()),
+            ));
+        }
+        if let Some(k) = c.iter().position(|v| !v.is_finite()) {
+            return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
+        }
+        self.consequents = c;
+        Ok(())
+    }
+
+    /// Check every shape and value: at least one input, one MF per input, labels per MF,
+    /// finite parameters, positive widths, finite ranges, consequent count.
+    pub fn validate(&self) -> Result<()> {
+        if self.inputs.is_empty() {
+            return Err(invalid_model("inputs", "no inputs"));
+        }
+        let mut kind = None;
+        for (i, v) in self.inputs.iter().enumerate() {
+            if v.mfs.is_empty() {
+                return Err(invalid_model(format!("inputs[{i}].mfs"), "no MFs"));
+            }
+            if v.labels.len() != v.mfs.len() {
+                return Err(invalid_model(
+                    format!("inputs[{i}].labels"),
+                    format!("{} labels for {} MFs", v.labels.len(), v.mfs.len()),
+                ));
+            }
+            if !v.range.iter().all(|x| x.is_finite()) || v.range[0] > v.range[1] {
+                return Err(invalid_model(
+                    format!("inputs[{i}].range"),
+                    "must be finite with min <= max",
+                ));
+            }
+            for (a, mf) in v.mfs.iter().enumerate() {
+                if *kind.get_or_insert(mf.kind()) != mf.kind() {
+                    return Err(invalid_model(
+                        format!("inputs[{i}].mfs[{a}]"),
+                        "all MFs must be of one type",
+                    ));
+                }
+                if let Some(k) = mf.params().iter().position(|p| !p.is_finite()) {
+                    return Err(invalid_model(
+                        format!("inputs[{i}].mfs[{a}].params[{k}]"),
+                        "not finite",
+                    ));
+                }
+                if mf.width() <= 0.0 {
+                    return Err(invalid_model(
+                        format!("inputs[{i}].mfs[{a}].params[0]"),
+                        format!("width {} must be positive", mf.width()),
+                    ));
+                }
+            }
+        }
+        if !self.output_range.iter().all(|x| x.is_finite()) {
+            return Err(invalid_model("output.range", "not finite"));
+        }
+        let want = self.n_rules() * (self.n_inputs() + 1);
+        if self.consequents.len() != want {
+            return Err(invalid_model(
+                "consequents",
+                format!("{} values, {want} needed", self.consequents.len()),
+            ));
+        }
+        if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
+            return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn scratch(&self) -> Scratch {
+        Scratch {
+            mu: vec![0.0; self.inputs.iter().map(|v| v.mfs.len()).sum()],
+            w: vec![0.0; self.n_rules()],
+        }
+    }
+
+    /// Grades of all MFs at `x` into `s.mu`, then firing strengths into `s.w` by a
+    /// Kronecker product (last input fastest = rule order). Returns the total firing.
+    #[inline]
+    pub(crate) fn fire(&self, x: &[f64], s: &mut Scratch) -> f64 {
+        let mut off = 0;
+        for (v, &xi) in self.inputs.iter().zip(x) {
+            for (slot, mf) in s.mu[off..off + v.mfs.len()].iter_mut().zip(&v.mfs) {
+                *slot = mf.eval(xi);
+            }
+            off += v.mfs.len();
+        }
+        kron_expand(&self.inputs, &s.mu, &mut s.w)
+    }
+
+    /// Output for a row whose firing strengths are in `w` with total `total`.
+    #[inline]
+    pub(crate) fn output_from(&self, x: &[f64], w: &[f64], total: f64) -> f64 {
+        if !fires(total) {
+            return 0.5 * (self.output_range[0] + self.output_range[1]);
+        }
+        let n1 = self.n_inputs() + 1;
+        let mut acc = 0.0;
+        for (wj, cj) in w.iter().zip(self.consequents.chunks_exact(n1)) {
+            acc += wj * rule_output(cj, x);
+        }
+        acc / total
+    }
+
+    /// Normalised firing strengths at one row (all zero if no rule fires).
+    pub fn firing_strengths(&self, x: &[f64]) -> Result<Vec<f64>> {
+        self.check_len(x.len())?;
+        let mut s = self.scratch();
+        let total = self.fire(x, &mut s);
+        if total > 0.0 {
+            s.w.iter_mut().for_each(|w| *w /= total);
+        } else {
+            s.w.iter_mut().for_each(|w| *w = 0.0);
+        }
+        Ok(s.w)
+    }
+
+    /// Output for one input row (input units in, output units out). When no rule fires
+    /// (all grades underflow) the output is the midpoint of the output range, as
+    /// MATLAB's evalfis does.
+    pub fn eval(&self, x: &[f64]) -> Result<f64> {
+        self.check_len(x.len())?;
+        let mut s = self.scratch();
+        let total = self.fire(x, &mut s);
+        Ok(self.output_from(x, &s.w, total))
+    }
+
+    /// Outputs for many rows, `x` row-major with n_inputs columns.
+    pub fn eval_batch(&self, x: &[f64]) -> Result<Vec<f64>> {
+        let n = self.n_inputs();
+        if !x.len().is_multiple_of(n) {
+            return Err(AnfisError::InvalidData(format!(
+                "{} values is not a whole number of rows of {n} inputs",
+                x.len()
+            )));
+        }
+        let mut s = self.scratch();
+        Ok(x.chunks_exact(n)
+            .map(|row| {
+                let total = self.fire(row, &mut s);
+                self.output_from(row, &s.w, total)
+            })
+            .collect())
+    }
+
+    fn check_len(&self, len: usize) -> Result<()> {
+        if len != self.n_inputs() {
+            return Err(AnfisError::InvalidData(format!(
+                "row has {len} inputs, the model takes {}",
+                self.n_inputs()
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Whether a row's total firing strength allows normalisation (false for 0 and NaN).
+#[inline]
+pub(crate) fn fires(total: f64) -> bool {
+    total > 0.0
+}
+
+/// f(x) = a . x + const for one rule's consequents `c = [a_1 .. a_n, const]`.
+#[inline]
+pub(crate) fn rule_output(c: &[f64], x: &[f64]) -> f64 {
+    let n = x.len();
+    let mut f = c[n];
+    for k in 0..n {
+        f += c[k] * x[k];
+    }
+    f
+}
+
+/// w = mu_1 (x) mu_2 (x) ... (x) mu_n (Kronecker product, last input fastest), computed
+/// in place in `w`; returns the sum of `w`. Built from the last input backwards so that
+/// the inner loops run over contiguous blocks (vectorisable).
+#[inline]
+pub(crate) fn kron_expand(inputs: &[InputVar], mu: &[f64], w: &mut [f64]) -> f64 {
+    w[0] = 1.0;
+    let mut len = 1;
+    let mut off = mu.len();
+    for v in inputs.iter().rev() {
+        let m = v.mfs.len();
+        off -= m;
+        let g = &mu[off..off + m];
+        let (head, tail) = w.split_at_mut(len);
+        for a in 1..m {
+            for (t, h) in tail[(a - 1) * len..a * len].iter_mut().zip(head.iter()) {
+                *t = h * g[a];
+            }
+        }
+        head.iter_mut().for_each(|h| *h *= g[0]);
+        len *= m;
+    }
+    w[..len].iter().sum()
+}

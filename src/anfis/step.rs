@@ -1,0 +1,58 @@
+//! MATLAB's step-size rules for the normalised gradient step (method.md §5 step 6).
+
+/// Step size k and the bookkeeping of its rules.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepSize {
+    /// Current step size (length of the parameter step, parameter units).
+    pub k: f64,
+    pub decrease: f64,
+    pub increase: f64,
+    /// 0-based epoch index of the last decrease (0 before any).
+    pub last_decrease: usize,
+    /// 0-based epoch index of the last increase (0 before any).
+    pub last_increase: usize,
+}
+
+/// What `StepSize::update` did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepChange {
+    Decreased,
+    Increased,
+    Unchanged,
+}
+
+impl StepSize {
+    pub fn new(k: f64, decrease: f64, increase: f64) -> StepSize {
+        StepSize {
+            k,
+            decrease,
+            increase,
+            last_decrease: 0,
+            last_increase: 0,
+        }
+    }
+
+    /// Apply the rules after epoch i = errors.len() - 1, `errors` being the training
+    /// RMSE of every epoch so far. Decrease first: at least 4 epochs since the last
+    /// decrease and E[i] < E[i-1] > E[i-2] < E[i-3] > E[i-4] -> k *= decrease; else at
+    /// least 4 epochs since the last increase and E[i] < E[i-1] < ... < E[i-4] ->
+    /// k *= increase.
+    pub fn update(&mut self, errors: &[f64]) -> StepChange {
+        if errors.len() < 5 {
+            return StepChange::Unchanged;
+        }
+        let i = errors.len() - 1;
+        let e = |b: usize| errors[i - b];
+        if i - self.last_decrease >= 4 && e(0) < e(1) && e(1) > e(2) && e(2) < e(3) && e(3) > e(4) {
+            self.k *= self.decrease;
+            self.last_decrease = i;
+            return StepChange::Decreased;
+        }
+        if i - self.last_increase >= 4 && e(0) < e(1) && e(1) < e(2) && e(2) < e(3) && e(3) < e(4) {
+            self.k *= self.increase;
+            self.last_increase = i;
+            return StepChange::Increased;
+        }
+        StepChange::Unchanged
+    }
+}
