@@ -88,7 +88,7 @@ pub fn to_ron(model: &Model) -> Result<String> {
             .collect(),
         training: model.training.clone(),
     };
-    let cfg = ron::ser::PrettyConfig::new().depth_limit(3);
+    let cfg = ron::ser::PrettyConfig::new().compact_arrays(true);
     ron::ser::to_string_pretty(&file, cfg)
         .map_err(|e| AnfisError::Numerical(format!("cannot serialise the model: {e}")))
 }

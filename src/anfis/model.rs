@@ -167,6 +167,52 @@ impl Model {
             .sum()
     }
 
+    /// All premise parameters: inputs in order, MFs in order, MATLAB parameter order
+    /// (the layout of `grad::Pass::premise`).
+    pub fn premise_params(&self) -> Vec<f64> {
+        self.inputs
+            .iter()
+            .flat_map(|v| v.mfs.iter())
+            .flat_map(|mf| mf.params())
+            .collect()
+    }
+
+    /// Replace all premise parameters (layout of `premise_params`); widths must be > 0.
+    pub fn set_premise_params(&mut self, p: &[f64]) -> Result<()> {
+        if p.len() != self.n_premise_params() {
+            return Err(invalid_model(
+                "premise parameters",
+                format!(
+                    "{} values given, {} needed",
+                    p.len(),
+                    self.n_premise_params()
+                ),
+            ));
+        }
+        let mut off = 0;
+        for (i, v) in self.inputs.iter_mut().enumerate() {
+            for (a, mf) in v.mfs.iter_mut().enumerate() {
+                let np = mf.kind().n_params();
+                let new = Mf::from_params(mf.kind(), &p[off..off + np]);
+                match new {
+                    Some(m)
+                        if m.width() > 0.0 && p[off..off + np].iter().all(|x| x.is_finite()) =>
+                    {
+                        *mf = m
+                    }
+                    _ => {
+                        return Err(invalid_model(
+                            format!("inputs[{i}].mfs[{a}].params"),
+                            "non-finite value or non-positive width",
+                        ));
+                    }
+                }
+                off += np;
+            }
+        }
+        Ok(())
+    }
+
     /// 0-based MF index of every input for rule `r` (last input fastest).
     pub fn rule(&self, mut r: usize) -> Vec<usize> {
         let mut t = vec![0; self.n_inputs()];

@@ -1,9 +1,197 @@
-//! Placeholder until the ANFIS engine lands (issue 4).
+//! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
-/// Arguments (to be defined with the ANFIS engine).
+use anfis_osl::anfis::{
+    self, Control, EpochReport, Method, MfKind, TrainParams, file::write_atomic, read_csv,
+};
+use anyhow::Context;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// MF family on the command line.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum MfArg {
+    Gauss,
+    Gbell,
+}
+
+/// Learning method on the command line.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum MethodArg {
+    Hybrid,
+    Backprop,
+}
+
+/// Arguments of `train`. Defaults are MATLAB's anfis options except `--mfs 2 --mf gauss`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Training data: numeric CSV, last column the output, optional header row.
+    #[arg(long)]
+    data: PathBuf,
+    /// Checking data (same columns); the best-checking model can be saved with --out-check.
+    #[arg(long)]
+    checking: Option<PathBuf>,
+    /// MFs per input: one number for all inputs, or a comma list, one per input.
+    #[arg(long, default_value = "2", value_delimiter = ',')]
+    mfs: Vec<usize>,
+    /// Membership function type.
+    #[arg(long, value_enum, default_value = "gauss")]
+    mf: MfArg,
+    /// Maximum number of epochs.
+    #[arg(long, default_value_t = 10)]
+    epochs: usize,
+    /// Initial step size.
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+    step: f64,
+    /// Step-size decrease rate.
+    #[arg(long, default_value_t = 0.9, allow_negative_numbers = true)]
+    step_dec: f64,
+    /// Step-size increase rate.
+    #[arg(long, default_value_t = 1.1, allow_negative_numbers = true)]
+    step_inc: f64,
+    /// Stop when the training RMSE is at or below this.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    error_goal: f64,
+    /// Learning method.
+    #[arg(long, value_enum, default_value = "hybrid")]
+    method: MethodArg,
+    /// Where to save the model of the lowest training RMSE (RON).
+    #[arg(long)]
+    out: PathBuf,
+    /// Where to save the model of the lowest checking RMSE (needs --checking).
+    #[arg(long)]
+    out_check: Option<PathBuf>,
+    /// Write the learning curve as CSV: epoch,rmse_train,rmse_check,step.
+    #[arg(long)]
+    log: Option<PathBuf>,
+    /// Print a JSON summary on stdout.
+    #[arg(long)]
+    json: bool,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet: the ANFIS engine has not landed")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        args.out_check.is_none() || args.checking.is_some(),
+        "--out-check needs --checking data"
+    );
+    let train = read_csv(&args.data)?.into_train_data()?;
+    let check = match &args.checking {
+        Some(p) => {
+            let c = read_csv(p)?.into_train_data()?;
+            anyhow::ensure!(
+                c.n_inputs() == train.n_inputs(),
+                "{}: {} columns, the training data has {}",
+                p.display(),
+                c.n_inputs() + 1,
+                train.n_inputs() + 1
+            );
+            Some(c)
+        }
+        None => None,
+    };
+    let params = TrainParams {
+        mfs: args.mfs.clone(),
+        mf_kind: match args.mf {
+            MfArg::Gauss => MfKind::Gauss,
+            MfArg::Gbell => MfKind::GBell,
+        },
+        epochs: args.epochs,
+        error_goal: args.error_goal,
+        initial_step: args.step,
+        step_decrease: args.step_dec,
+        step_increase: args.step_inc,
+        method: match args.method {
+            MethodArg::Hybrid => Method::Hybrid,
+            MethodArg::Backprop => Method::Backprop,
+        },
+    }
+    .check()?;
+    let bar = progress_bar(args.epochs as u64);
+    let started = Instant::now();
+    let outcome = params
+        .fit(&train, check.as_ref(), |r: &EpochReport| {
+            bar.set_position(r.epoch as u64);
+            bar.set_message(match r.rmse_check {
+                Some(c) => format!("rmse {:.6}  check {c:.6}  step {:.4}", r.rmse_train, r.step),
+                None => format!("rmse {:.6}  step {:.4}", r.rmse_train, r.step),
+            });
+            Control::Continue
+        })
+        .with_context(|| format!("training on {}", args.data.display()))?;
+    let seconds = started.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+    anfis::save_model(&outcome.model, &args.out)?;
+    if let (Some(path), Some(m)) = (&args.out_check, &outcome.best_check) {
+        anfis::save_model(m, path)?;
+    }
+    if let Some(path) = &args.log {
+        let mut s = String::from("epoch,rmse_train,rmse_check,step\n");
+        for r in &outcome.history {
+            let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
+            s.push_str(&format!(
+                "{},{},{},{}\n",
+                r.epoch, r.rmse_train, chk, r.step
+            ));
+        }
+        write_atomic(path, s.as_bytes())?;
+    }
+    let epochs_run = outcome.history.len();
+    let first = outcome.history[0].rmse_train;
+    let best = outcome
+        .history
+        .iter()
+        .map(|r| r.rmse_train)
+        .fold(f64::INFINITY, f64::min);
+    let best_check = outcome
+        .history
+        .iter()
+        .filter_map(|r| r.rmse_check)
+        .reduce(f64::min);
+    let meta = outcome.model.training.as_ref();
+    if args.json {
+        let v = serde_json::json!({
+            "epochs_run": epochs_run,
+            "rmse_train_first": first,
+            "rmse_train_best": best,
+            "rmse_check_best": best_check,
+            "best_epoch": meta.map(|m| m.best_epoch),
+            "final_step": outcome.final_step,
+            "stop_reason": outcome.stop.name(),
+            "seconds": seconds,
+            "seconds_per_epoch": seconds / epochs_run as f64,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!(
+            "{} rows, {} inputs, {} rules; {epochs_run} epochs in {seconds:.3} s ({}), stop: {}",
+            train.rows(),
+            train.n_inputs(),
+            outcome.model.n_rules(),
+            params.params().method.name(),
+            outcome.stop.name()
+        );
+        println!(
+            "training RMSE {first:.6} -> best {best:.6} (epoch {}), final step {:.6}",
+            meta.map(|m| m.best_epoch).unwrap_or(0),
+            outcome.final_step
+        );
+        if let Some(c) = best_check {
+            println!("checking RMSE best {c:.6}");
+        }
+        println!("model saved to {}", args.out.display());
+    }
+    Ok(())
+}
+
+fn progress_bar(len: u64) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("epoch {pos}/{len} {bar:30} {msg} [{elapsed}]")
+    {
+        bar.set_style(style);
+    }
+    bar
 }

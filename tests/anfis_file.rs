@@ -1,0 +1,124 @@
+//! RON model files (exact round trip, validation naming the field, atomic save) and CSV
+//! data files (located errors).
+
+use anfis_osl::anfis::file::{from_ron, to_ron};
+use anfis_osl::anfis::{
+    Control, MfKind, Model, TrainData, TrainParams, load_model, read_csv, save_model,
+};
+use proptest::prelude::*;
+use std::path::Path;
+
+fn trained(kind: MfKind) -> Model {
+    let x: Vec<f64> = (0..60)
+        .flat_map(|i| [i as f64 * 0.1, (i as f64 * 0.37).sin()])
+        .collect();
+    let y: Vec<f64> = x.chunks_exact(2).map(|r| r[0] * r[1] + 0.1).collect();
+    let data = TrainData::new(x, y, 2).unwrap();
+    let p = TrainParams {
+        mfs: vec![2, 3],
+        mf_kind: kind,
+        epochs: 5,
+        ..Default::default()
+    };
+    p.check()
+        .unwrap()
+        .fit(&data, None, |_| Control::Continue)
+        .unwrap()
+        .model
+}
+
+#[test]
+fn save_load_round_trip_is_exact() {
+    let dir = tempfile::tempdir().unwrap();
+    for kind in [MfKind::Gauss, MfKind::GBell] {
+        let m = trained(kind);
+        let path = dir.path().join("m.ron");
+        save_model(&m, &path).unwrap();
+        let back = load_model(&path).unwrap();
+        assert_eq!(back, m);
+        assert!(back.training.as_ref().unwrap().rmse_train.len() == 5);
+    }
+    // Only the model file is left: the temporary file was renamed.
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, ["m.ron"]);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    #[test]
+    fn round_trip_of_arbitrary_values(v in proptest::collection::vec(-1e300f64..1e300, 12), w in 1e-300f64..1e300) {
+        let mut m = trained(MfKind::Gauss);
+        m.set_consequents(v.iter().cycle().take(m.consequents().len()).copied().collect()).unwrap();
+        let mut p = m.premise_params();
+        p[0] = w;
+        p[1] = v[0];
+        m.set_premise_params(&p).unwrap();
+        let back = from_ron(&to_ron(&m).unwrap(), Path::new("x.ron")).unwrap();
+        prop_assert_eq!(back, m);
+    }
+}
+
+fn load_err(text: &str) -> String {
+    from_ron(text, Path::new("bad.ron"))
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn loading_names_the_bad_field() {
+    let good = to_ron(&trained(MfKind::Gauss)).unwrap();
+    let e = load_err(&good.replacen("params: [", "params: [-", 1));
+    assert!(
+        e.contains("bad.ron") && e.contains("inputs[0].mfs[0].params[0]") && e.contains("positive"),
+        "{e}"
+    );
+    let e = load_err(&good.replacen("\"gaussmf\"", "\"trimf\"", 1));
+    assert!(e.contains("inputs[0].mfs[0].kind"), "{e}");
+    let e = load_err(&good.replacen("version: 1", "version: 7", 1));
+    assert!(e.contains("version"), "{e}");
+    let e = load_err(&good.replacen("rules: [[1, 1], ", "rules: [", 1));
+    assert!(e.contains("rules") && e.contains("5 rules"), "{e}");
+    let e = load_err(&good.replacen("rules: [[1, 1]", "rules: [[1, 2]", 1));
+    assert!(e.contains("rules[0]"), "{e}");
+    let e = load_err(&good.replacen("consequents: [[", "consequents: [[1.0, ", 1));
+    assert!(
+        e.contains("consequents[0]") && e.contains("4 values"),
+        "{e}"
+    );
+    let e = load_err(&good.replacen("params: [", "params: [1.0, ", 1));
+    assert!(
+        e.contains("inputs[0].mfs[0].params") && e.contains("3 values"),
+        "{e}"
+    );
+    let e = load_err(&good.replacen("epochs_run: 5", "epochs_run: 4", 1));
+    assert!(e.contains("training.rmse_train"), "{e}");
+    let e = load_err(&good[..good.len() / 2]);
+    assert!(e.contains("bad.ron") && e.contains("line"), "{e}");
+    let e = load_model(Path::new("/nonexistent/m.ron"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("/nonexistent/m.ron"), "{e}");
+}
+
+#[test]
+fn csv_files_give_located_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("d.csv");
+    std::fs::write(&path, "ux,uy,out\n1,2,3\n4,5,6\n").unwrap();
+    let d = read_csv(&path).unwrap().into_train_data().unwrap();
+    assert_eq!(d.input_names, ["ux", "uy"]);
+    assert_eq!(d.output_name, "out");
+    assert_eq!(d.x, [1.0, 2.0, 4.0, 5.0]);
+    std::fs::write(&path, "1,2,3\n4,5,6\n7,8,x\n").unwrap();
+    let e = read_csv(&path).unwrap_err().to_string();
+    assert!(e.contains("d.csv") && e.contains("line 3, column 3"), "{e}");
+    assert!(
+        read_csv(&dir.path().join("missing.csv"))
+            .unwrap_err()
+            .to_string()
+            .contains("missing.csv")
+    );
+}

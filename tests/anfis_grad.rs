@@ -1,0 +1,97 @@
+//! Premise and consequent gradients of E = sum of squared errors against central
+//! finite differences, on random models (proptest).
+
+use anfis_osl::anfis::{MfKind, Model, grad};
+use proptest::prelude::*;
+
+/// A random model: n inputs in [1, 3], 1-3 MFs each, perturbed premises and random
+/// consequents, plus random rows inside the ranges.
+fn random_case(kind: MfKind) -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>)> {
+    (1usize..=3)
+        .prop_flat_map(move |n| {
+            (
+                proptest::collection::vec(1usize..=3, n),
+                proptest::collection::vec(-0.2f64..0.2, 64),
+                proptest::collection::vec(-1.0f64..1.0, 27 * 4),
+                proptest::collection::vec(0.0f64..1.0, 12 * n),
+                proptest::collection::vec(-1.0f64..1.0, 12),
+            )
+        })
+        .prop_map(move |(mfs, jitter, cons, x01, y)| {
+            let n = mfs.len();
+            let names: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
+            let ranges: Vec<[f64; 2]> = (0..n).map(|i| [-1.0 - i as f64, 2.0 + i as f64]).collect();
+            let mut m = Model::grid(&names, &ranges, &mfs, kind, "y", [-1.0, 1.0]).unwrap();
+            let p: Vec<f64> = m
+                .premise_params()
+                .iter()
+                .zip(jitter.iter().cycle())
+                .map(|(p, j)| p * (1.0 + j))
+                .collect();
+            m.set_premise_params(&p).unwrap();
+            let nc = m.consequents().len();
+            m.set_consequents(cons[..nc].to_vec()).unwrap();
+            let x: Vec<f64> = x01
+                .chunks_exact(n)
+                .flat_map(|row| {
+                    row.iter()
+                        .zip(&ranges)
+                        .map(|(u, r)| r[0] + u * (r[1] - r[0]))
+                })
+                .collect();
+            (m, x, y)
+        })
+}
+
+fn check_premise_gradient(m: &Model, x: &[f64], y: &[f64]) -> Result<(), TestCaseError> {
+    let g = grad::pass(m, x, y, true);
+    let p0 = m.premise_params();
+    for k in 0..p0.len() {
+        let h = 1e-6 * p0[k].abs().max(1.0);
+        let e = |d: f64| {
+            let mut mm = m.clone();
+            let mut p = p0.clone();
+            p[k] += d;
+            mm.set_premise_params(&p).unwrap();
+            grad::sse(&mm, x, y)
+        };
+        let fd = (e(h) - e(-h)) / (2.0 * h);
+        let tol = 1e-5 * (1.0 + fd.abs());
+        prop_assert!(
+            (g.premise[k] - fd).abs() < tol,
+            "param {k}: {} vs fd {fd}",
+            g.premise[k]
+        );
+    }
+    let c0 = m.consequents().to_vec();
+    for k in 0..c0.len() {
+        let e = |d: f64| {
+            let mut mm = m.clone();
+            let mut c = c0.clone();
+            c[k] += d;
+            mm.set_consequents(c).unwrap();
+            grad::sse(&mm, x, y)
+        };
+        let fd = (e(1e-6) - e(-1e-6)) / 2e-6;
+        prop_assert!((g.consequent[k] - fd).abs() < 1e-5 * (1.0 + fd.abs()));
+    }
+    // The error itself is the sum of squared errors of the outputs.
+    let pred = m.eval_batch(x).unwrap();
+    let sse: f64 = pred.iter().zip(y).map(|(p, y)| (y - p).powi(2)).sum();
+    prop_assert!((g.sse - sse).abs() <= 1e-12 * (1.0 + sse));
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn gauss_gradient_matches_finite_differences((m, x, y) in random_case(MfKind::Gauss)) {
+        check_premise_gradient(&m, &x, &y)?;
+    }
+
+    #[test]
+    fn gbell_gradient_matches_finite_differences((m, x, y) in random_case(MfKind::GBell)) {
+        check_premise_gradient(&m, &x, &y)?;
+    }
+}

@@ -1,0 +1,130 @@
+//! Least squares for the consequents: the structured normal equations equal A^T A and
+//! A^T y of the explicit design matrix, the solution satisfies the normal equations,
+//! and a known solution is reconstructed (proptest).
+
+use anfis_osl::anfis::lsq::{self, Scaling};
+use anfis_osl::anfis::{MfKind, Model};
+use faer::Mat;
+use proptest::prelude::*;
+
+fn model(mfs: &[usize], kind: MfKind) -> (Model, Vec<[f64; 2]>) {
+    let n = mfs.len();
+    let names: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
+    let ranges: Vec<[f64; 2]> = (0..n)
+        .map(|i| [-2.0 * i as f64, 3.0 + 10.0 * i as f64])
+        .collect();
+    (
+        Model::grid(&names, &ranges, mfs, kind, "y", [0.0, 1.0]).unwrap(),
+        ranges,
+    )
+}
+
+fn rows(ranges: &[[f64; 2]], u: &[f64]) -> Vec<f64> {
+    u.chunks_exact(ranges.len())
+        .flat_map(|row| {
+            row.iter()
+                .zip(ranges)
+                .map(|(u, r)| r[0] + u * (r[1] - r[0]))
+        })
+        .collect()
+}
+
+fn case() -> impl Strategy<Value = (Vec<usize>, Vec<f64>, Vec<f64>, bool)> {
+    proptest::collection::vec(1usize..=3, 1..=3).prop_flat_map(|mfs| {
+        let n = mfs.len();
+        let p: usize = mfs.iter().product::<usize>() * (n + 1);
+        (
+            Just(mfs),
+            proptest::collection::vec(0.0f64..1.0, 120 * n),
+            proptest::collection::vec(-2.0f64..2.0, p),
+            any::<bool>(),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn structured_normal_equations_equal_explicit((mfs, u, theta, bell) in case()) {
+        let kind = if bell { MfKind::GBell } else { MfKind::Gauss };
+        let (m, ranges) = model(&mfs, kind);
+        let x = rows(&ranges, &u);
+        let y: Vec<f64> = theta.iter().cycle().take(x.len() / mfs.len()).copied().collect();
+        let ne = lsq::normal_equations(&m, &x, &y);
+        let a = lsq::design_matrix(&m, &x, &Scaling::from_model(&m));
+        let ata = a.transpose() * &a;
+        let ym = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
+        let aty = a.transpose() * &ym;
+        let scale = (0..ata.nrows()).map(|i| ata[(i, i)]).fold(0.0f64, f64::max);
+        for i in 0..ata.nrows() {
+            prop_assert!((ne.aty[i] - aty[(i, 0)]).abs() < 1e-11 * (1.0 + aty[(i, 0)].abs()));
+            for j in 0..ata.ncols() {
+                prop_assert!((ne.ata[(i, j)] - ata[(i, j)]).abs() < 1e-12 * scale, "({i},{j})");
+            }
+        }
+    }
+
+    #[test]
+    fn least_squares_reconstructs_a_known_solution((mfs, u, theta, bell) in case()) {
+        let kind = if bell { MfKind::GBell } else { MfKind::Gauss };
+        let (mut m, ranges) = model(&mfs, kind);
+        let x = rows(&ranges, &u);
+        m.set_consequents(theta.clone()).unwrap();
+        let y = m.eval_batch(&x).unwrap();
+        let (got, _) = lsq::least_squares(&m, &x, &y).unwrap();
+        let mut fitted = m.clone();
+        fitted.set_consequents(got).unwrap();
+        // The fit reproduces the outputs (the consequents themselves are only unique when
+        // A has full column rank, which random grids need not give).
+        let pred = fitted.eval_batch(&x).unwrap();
+        for (p, t) in pred.iter().zip(&y) {
+            prop_assert!((p - t).abs() < 1e-6, "{p} vs {t}");
+        }
+    }
+}
+
+#[test]
+fn solution_satisfies_the_normal_equations() {
+    let (m, ranges) = model(&[2, 3], MfKind::Gauss);
+    let u: Vec<f64> = (0..400)
+        .map(|i| ((i * 7919) % 1000) as f64 / 1000.0)
+        .collect();
+    let x = rows(&ranges, &u);
+    let y: Vec<f64> = x
+        .chunks_exact(2)
+        .map(|r| (r[0] * 0.7).sin() + 0.01 * r[1] * r[1])
+        .collect();
+    let (theta, how) = lsq::least_squares(&m, &x, &y).unwrap();
+    assert_eq!(how, lsq::SolveMethod::Cholesky);
+    // In input units: A^T (A theta - y) = 0 relative to |A^T| |y|.
+    let a = lsq::design_matrix(&m, &x, &Scaling::identity(2));
+    let th = Mat::<f64>::from_fn(theta.len(), 1, |i, _| theta[i]);
+    let ym = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
+    let resid = &a * &th - &ym;
+    let g = a.transpose() * &resid;
+    let aty = a.transpose() * &ym;
+    let scale = (0..aty.nrows())
+        .map(|i| aty[(i, 0)].abs())
+        .fold(0.0f64, f64::max);
+    for i in 0..g.nrows() {
+        assert!(g[(i, 0)].abs() < 1e-8 * scale, "row {i}: {}", g[(i, 0)]);
+    }
+    // And it beats any perturbation.
+    let sse = |t: &[f64]| {
+        let mut mm = m.clone();
+        mm.set_consequents(t.to_vec()).unwrap();
+        mm.eval_batch(&x)
+            .unwrap()
+            .iter()
+            .zip(&y)
+            .map(|(p, y)| (p - y).powi(2))
+            .sum::<f64>()
+    };
+    let best = sse(&theta);
+    for k in 0..theta.len() {
+        let mut t = theta.clone();
+        t[k] += 1e-3;
+        assert!(sse(&t) > best);
+    }
+}

@@ -1,0 +1,226 @@
+//! Training loop: MATLAB's order and bookkeeping (best models, error goal, cancel),
+//! backprop, determinism across thread counts, and parameter checks.
+
+use anfis_osl::anfis::{
+    AnfisError, Control, Method, MfKind, StopReason, TrainData, TrainParams, channel_callback, grad,
+};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+fn data(rows: usize, phase: f64) -> TrainData {
+    let x: Vec<f64> = (0..rows)
+        .flat_map(|i| {
+            let t = i as f64 + phase;
+            [
+                (t * 0.618).fract() * 4.0 - 2.0,
+                (t * 0.414).fract() * 2.0,
+                (t * 0.273).fract(),
+            ]
+        })
+        .collect();
+    let y: Vec<f64> = x
+        .chunks_exact(3)
+        .map(|r| (r[0] * r[1]).sin() + 0.3 * r[2] * r[0])
+        .collect();
+    TrainData::new(x, y, 3).unwrap()
+}
+
+fn params(epochs: usize) -> TrainParams {
+    TrainParams {
+        mfs: vec![2],
+        epochs,
+        initial_step: 0.05,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn returns_the_best_training_model_and_reports_every_epoch() {
+    let d = data(300, 0.0);
+    let mut seen = Vec::new();
+    let out = params(30)
+        .check()
+        .unwrap()
+        .fit(&d, None, |r| {
+            seen.push((r.epoch, r.rmse_train, r.step));
+            Control::Continue
+        })
+        .unwrap();
+    assert_eq!(seen.len(), 30);
+    assert_eq!(out.stop, StopReason::Epochs);
+    let meta = out.model.training.clone().unwrap();
+    let (bi, best) = meta
+        .rmse_train
+        .iter()
+        .enumerate()
+        .fold(
+            (0, f64::INFINITY),
+            |a, (i, &v)| if v < a.1 { (i, v) } else { a },
+        );
+    assert_eq!(meta.best_epoch, bi + 1);
+    let sse = grad::sse(&out.model, &d.x, &d.y);
+    approx::assert_relative_eq!((sse / 300.0).sqrt(), best, max_relative = 1e-12);
+    assert!(meta.rmse_train[29] < meta.rmse_train[0]);
+    assert_eq!(meta.epochs_run, 30);
+    assert_eq!(seen[0].2, 0.05);
+}
+
+#[test]
+fn error_goal_and_cancel_stop_between_epochs() {
+    let d = data(200, 0.0);
+    let p = params(50).check().unwrap();
+    let first = p.fit(&d, None, |_| Control::Continue).unwrap().history[3].rmse_train;
+    let goal = TrainParams {
+        error_goal: first,
+        ..params(50)
+    }
+    .check()
+    .unwrap();
+    let out = goal.fit(&d, None, |_| Control::Continue).unwrap();
+    assert_eq!(out.stop, StopReason::ErrorGoal);
+    assert!(out.history.len() <= 4);
+    let mut n = 0;
+    let out = p
+        .fit(&d, None, |_| {
+            n += 1;
+            if n == 3 {
+                Control::Cancel
+            } else {
+                Control::Continue
+            }
+        })
+        .unwrap();
+    assert_eq!((out.stop, out.history.len()), (StopReason::Cancelled, 3));
+    // Through a channel and a cancel flag, as a dashboard would.
+    let (tx, rx) = std::sync::mpsc::channel();
+    let cancel = Arc::new(AtomicBool::new(true));
+    let out = p.fit(&d, None, channel_callback(tx, cancel)).unwrap();
+    assert_eq!(out.history.len(), 1);
+    assert_eq!(rx.try_iter().count(), 1);
+}
+
+#[test]
+fn keeps_the_best_checking_model_separately() {
+    let (d, c) = (data(200, 0.0), data(80, 0.5));
+    let out = params(25)
+        .check()
+        .unwrap()
+        .fit(&d, Some(&c), |_| Control::Continue)
+        .unwrap();
+    let chk = out.best_check.unwrap();
+    let meta = chk.training.clone().unwrap();
+    let best = meta
+        .rmse_check
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let rmse = (grad::sse(&chk, &c.x, &c.y) / 80.0).sqrt();
+    approx::assert_relative_eq!(rmse, best, max_relative = 1e-12);
+    assert_eq!(meta.rmse_check[meta.best_epoch - 1], best);
+}
+
+#[test]
+fn backprop_learns_and_stays_finite() {
+    let d = data(200, 0.0);
+    let p = TrainParams {
+        method: Method::Backprop,
+        mf_kind: MfKind::GBell,
+        initial_step: 0.1,
+        ..params(40)
+    };
+    let out = p
+        .check()
+        .unwrap()
+        .fit(&d, None, |_| Control::Continue)
+        .unwrap();
+    let h = &out.history;
+    assert!(h.iter().all(|r| r.rmse_train.is_finite()));
+    assert!(h[39].rmse_train < h[0].rmse_train);
+    assert_eq!(out.model.training.unwrap().method, "backprop");
+}
+
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    // Enough rows for several chunks.
+    let d = data(3000, 0.0);
+    let p = params(6).check().unwrap();
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| p.fit(&d, None, |_| Control::Continue).unwrap())
+    };
+    let (a, b) = (run(1), run(2));
+    assert_eq!(a.model, b.model);
+    let bits = |o: &anfis_osl::anfis::TrainOutcome| {
+        o.history
+            .iter()
+            .map(|r| r.rmse_train.to_bits())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits(&a), bits(&b));
+}
+
+#[test]
+fn bad_parameters_name_the_field() {
+    for (p, field) in [
+        (
+            TrainParams {
+                epochs: 0,
+                ..params(1)
+            },
+            "epochs",
+        ),
+        (
+            TrainParams {
+                initial_step: f64::NAN,
+                ..params(1)
+            },
+            "initial_step",
+        ),
+        (
+            TrainParams {
+                step_decrease: 1.5,
+                ..params(1)
+            },
+            "step_decrease",
+        ),
+        (
+            TrainParams {
+                step_increase: 0.5,
+                ..params(1)
+            },
+            "step_increase",
+        ),
+        (
+            TrainParams {
+                error_goal: -1.0,
+                ..params(1)
+            },
+            "error_goal",
+        ),
+        (
+            TrainParams {
+                mfs: vec![0],
+                ..params(1)
+            },
+            "mfs",
+        ),
+    ] {
+        let e = p.check().unwrap_err();
+        assert!(
+            matches!(&e, AnfisError::InvalidParam { field: f, .. } if f == field),
+            "{e}"
+        );
+    }
+    let e = TrainParams {
+        mfs: vec![2, 2],
+        ..params(1)
+    }
+    .check()
+    .unwrap()
+    .fit(&data(10, 0.0), None, |_| Control::Continue)
+    .unwrap_err();
+    assert!(e.to_string().contains("mfs"), "{e}");
+}
