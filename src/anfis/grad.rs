@@ -9,7 +9,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::lsq::{self, CHUNK_ROWS};
-use super::model::{Model, fires, rule_output};
+use super::model::{Model, fires};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
 use rayon::prelude::*;
 
 /// Below this grade, w_j / mu is not trusted and the product of the other grades is
@@ -32,13 +34,19 @@ pub fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass
     let n = model.n_inputs();
     let rows = y.len();
     let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
+    // Per-thread buffers for [x; 1] and the rule outputs F (overwritten per chunk).
+    let cap = (n + 1).max(model.n_rules()) * CHUNK_ROWS;
     let parts: Vec<Pass> = chunks
         .par_iter()
-        .map(|&ci| {
-            let lo = ci * CHUNK_ROWS;
-            let hi = (lo + CHUNK_ROWS).min(rows);
-            chunk_pass(model, &x[lo * n..hi * n], &y[lo..hi], with_consequents)
-        })
+        .map_init(
+            || (vec![0.0; cap], vec![0.0; cap]),
+            |(xt, ft), &ci| {
+                let lo = ci * CHUNK_ROWS;
+                let hi = (lo + CHUNK_ROWS).min(rows);
+                let (xs, ys) = (&x[lo * n..hi * n], &y[lo..hi]);
+                chunk_pass(model, xs, ys, with_consequents, xt, ft)
+            },
+        )
         .collect();
     let mut total = Pass {
         sse: 0.0,
@@ -85,8 +93,14 @@ fn add(acc: &mut [f64], v: &[f64]) {
     acc.iter_mut().zip(v).for_each(|(a, b)| *a += b);
 }
 
-fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass {
-    lsq::clear_upper_simd_state();
+fn chunk_pass(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+    with_consequents: bool,
+    xt: &mut [f64],
+    ft: &mut [f64],
+) -> Pass {
     let n = model.n_inputs();
     let n1 = n + 1;
     let r = model.n_rules();
@@ -94,8 +108,8 @@ fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pa
     let n_mu: usize = counts.iter().sum();
     let mut s = model.scratch();
     let mut dmu = vec![0.0; n_mu * 3]; // dmu/dparam, 3 slots per MF
-    let mut gw = vec![0.0; r]; // dE/dw_j
-    let mut bucket = vec![0.0; n_mu]; // sum of dE/dw_j * w_j per MF
+    let mut gw = vec![0.0; r]; // dE/dw_j * w_j
+    let mut bucket = vec![0.0; n_mu]; // sum of gw_j per MF
     let mut out = Pass {
         sse: 0.0,
         premise: vec![0.0; model.n_premise_params()],
@@ -105,8 +119,24 @@ fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pa
             Vec::new()
         },
     };
-    let c = model.consequents();
-    for (xr, &yr) in x.chunks_exact(n).zip(y) {
+    // Rule outputs of every row at once: F (r x rows) = C (r x (n+1)) [x; 1] (gemm).
+    let rows = y.len();
+    let xt = &mut xt[..n1 * rows];
+    for (col, xr) in xt.chunks_exact_mut(n1).zip(x.chunks_exact(n)) {
+        col[..n].copy_from_slice(xr);
+        col[n] = 1.0;
+    }
+    let ft = &mut ft[..r * rows];
+    matmul(
+        MatMut::from_column_major_slice_mut(ft, r, rows),
+        Accum::Replace,
+        MatRef::from_row_major_slice(model.consequents(), r, n1),
+        MatRef::from_column_major_slice(xt, n1, rows),
+        1.0,
+        Par::Seq,
+    );
+    lsq::clear_upper_simd_state();
+    for (row, (xr, &yr)) in x.chunks_exact(n).zip(y).enumerate() {
         // Grades and their parameter derivatives.
         let mut off = 0;
         for (v, &xi) in model.inputs.iter().zip(xr) {
@@ -124,17 +154,14 @@ fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pa
             out.sse += e * e;
             continue;
         }
-        let mut yhat = 0.0;
-        for (j, cj) in c.chunks_exact(n1).enumerate() {
-            gw[j] = rule_output(cj, xr); // f_j for now
-            yhat += s.w[j] * gw[j];
-        }
-        yhat /= total;
+        let f = &ft[row * r..(row + 1) * r];
+        let yhat = s.w.iter().zip(f).map(|(w, f)| w * f).sum::<f64>() / total;
         let e = yr - yhat;
         out.sse += e * e;
+        // gw_j = dE/dw_j * w_j = -2 e (f_j - yhat) w_j / S.
         let k = -2.0 * e / total;
-        for g in gw.iter_mut() {
-            *g = k * (*g - yhat);
+        for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
+            *g = k * (f - yhat) * w;
         }
         if with_consequents {
             for (j, gc) in out.consequent.chunks_exact_mut(n1).enumerate() {
@@ -157,7 +184,7 @@ fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pa
                     let base = (o * m + a) * inner;
                     let mut acc = 0.0;
                     for t in base..base + inner {
-                        acc += gw[t] * s.w[t];
+                        acc += gw[t];
                     }
                     bucket[off + a] += acc;
                 }
@@ -172,7 +199,7 @@ fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pa
                 let de_dmu = if mu > MU_DIVIDE_MIN {
                     bucket[off + a] / mu
                 } else {
-                    others_product_sum(model, &counts, &s.mu, &gw, i, a)
+                    others_product_sum(model, &counts, &s.mu, f, (k, yhat), i, a)
                 };
                 let np = mf.kind().n_params();
                 for q in 0..np {
@@ -186,12 +213,14 @@ fn chunk_pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pa
     out
 }
 
-/// sum over rules j with MF a on input i of gw_j * prod_{i' != i} mu_{i', j_i'}.
+/// sum over rules j with MF a on input i of dE/dw_j * prod_{i' != i} mu_{i', j_i'},
+/// with dE/dw_j = k (f_j - yhat); the slow path for grades too small to divide by.
 fn others_product_sum(
     model: &Model,
     counts: &[usize],
     mu: &[f64],
-    gw: &[f64],
+    f: &[f64],
+    (k, yhat): (f64, f64),
     i: usize,
     a: usize,
 ) -> f64 {
@@ -204,12 +233,12 @@ fn others_product_sum(
         })
         .collect();
     let mut acc = 0.0;
-    for (j, g) in gw.iter().enumerate() {
+    for (j, fj) in f.iter().enumerate() {
         let t = model.rule(j);
         if t[i] != a {
             continue;
         }
-        let mut prod = *g;
+        let mut prod = k * (fj - yhat);
         for (ii, &ti) in t.iter().enumerate() {
             if ii != i {
                 prod *= mu[offs[ii] + ti];
