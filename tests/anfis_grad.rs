@@ -95,3 +95,29 @@ proptest! {
         check_premise_gradient(&m, &x, &y)?;
     }
 }
+
+#[test]
+fn underflowed_grades_give_finite_gradients() {
+    use anfis_osl::anfis::Mf;
+    // Input 1's first MF is exactly 0 at x1 = 9 (exp(-4050) underflows): the division
+    // shortcut would give 0/0 there.
+    let names = vec!["a".to_string(), "b".to_string()];
+    let mut m = Model::grid(
+        &names,
+        &[[0.0, 10.0], [0.0, 1.0]],
+        &[2, 2],
+        MfKind::Gauss,
+        "y",
+        [0.0, 1.0],
+    )
+    .unwrap();
+    m.inputs[0].mfs[0] = Mf::Gauss { sigma: 0.1, c: 0.0 };
+    m.set_consequents((0..12).map(|k| k as f64 * 0.1 - 0.5).collect())
+        .unwrap();
+    assert_eq!(m.inputs[0].mfs[0].eval(9.0), 0.0);
+    let x = vec![9.0, 0.3, 0.05, 0.7, 5.0, 0.5];
+    let y = vec![0.2, -0.1, 0.4];
+    let g = grad::pass(&m, &x, &y, true);
+    assert!(g.premise.iter().chain(&g.consequent).all(|v| v.is_finite()));
+    check_premise_gradient(&m, &x, &y).unwrap();
+}

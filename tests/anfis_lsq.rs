@@ -29,6 +29,13 @@ fn rows(ranges: &[[f64; 2]], u: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// `n` uniform numbers in [0, 1) from a fixed seed.
+fn uniform(n: usize, seed: u64) -> Vec<f64> {
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    (0..n).map(|_| rng.random::<f64>()).collect()
+}
+
 fn case() -> impl Strategy<Value = (Vec<usize>, Vec<f64>, Vec<f64>, bool)> {
     proptest::collection::vec(1usize..=3, 1..=3).prop_flat_map(|mfs| {
         let n = mfs.len();
@@ -87,9 +94,7 @@ proptest! {
 #[test]
 fn solution_satisfies_the_normal_equations() {
     let (m, ranges) = model(&[2, 3], MfKind::Gauss);
-    let u: Vec<f64> = (0..400)
-        .map(|i| ((i * 7919) % 1000) as f64 / 1000.0)
-        .collect();
+    let u = uniform(400, 400);
     let x = rows(&ranges, &u);
     let y: Vec<f64> = x
         .chunks_exact(2)
@@ -126,5 +131,37 @@ fn solution_satisfies_the_normal_equations() {
         let mut t = theta.clone();
         t[k] += 1e-3;
         assert!(sse(&t) > best);
+    }
+}
+
+#[test]
+fn qr_fallback_gives_the_least_squares_fit() {
+    let (m, ranges) = model(&[2, 2], MfKind::Gauss);
+    // Independent inputs, then strongly dependent ones (x2 a sawtooth of x1): near
+    // rank deficiency, where the ridge decides the answer and both paths must agree.
+    let dependent: Vec<f64> = (0..300)
+        .map(|i| ((i * 7919) % 1000) as f64 / 1000.0)
+        .collect();
+    for u in [uniform(300, 300), dependent] {
+        qr_matches_cholesky(&m, &rows(&ranges, &u));
+    }
+}
+
+fn qr_matches_cholesky(m: &Model, x: &[f64]) {
+    let (m, x) = (m.clone(), x.to_vec());
+    let y: Vec<f64> = x
+        .chunks_exact(2)
+        .map(|r| (r[0] * 0.9).cos() * r[1])
+        .collect();
+    let (chol, how) = lsq::least_squares(&m, &x, &y).unwrap();
+    assert_eq!(how, lsq::SolveMethod::Cholesky);
+    // Break the normal equations so that Cholesky must fail.
+    let mut ne = lsq::normal_equations(&m, &x, &y);
+    ne.ata = -&ne.ata;
+    assert!(lsq::solve_cholesky(&ne).is_none());
+    let (qr, how) = lsq::solve(&m, &x, &y, &ne).unwrap();
+    assert_eq!(how, lsq::SolveMethod::QrFallback);
+    for (a, b) in chol.iter().zip(&qr) {
+        assert!((a - b).abs() < 1e-4 * (1.0 + a.abs()), "{a} vs {b}");
     }
 }

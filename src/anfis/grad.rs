@@ -8,8 +8,10 @@
 // Index loops mirror the formulas (j rules, k inputs) more clearly than zips here.
 #![allow(clippy::needless_range_loop)]
 
-use super::lsq::{self, CHUNK_ROWS};
-use super::model::{Model, fires};
+use super::eval::{fires, kron_expand};
+use super::lsq::CHUNK_ROWS;
+use super::model::Model;
+use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use rayon::prelude::*;
@@ -75,7 +77,7 @@ pub fn sse(model: &Model, x: &[f64], y: &[f64]) -> f64 {
         .map(|&ci| {
             let lo = ci * CHUNK_ROWS;
             let hi = (lo + CHUNK_ROWS).min(rows);
-            lsq::clear_upper_simd_state();
+            clear_upper_simd_state();
             let mut s = model.scratch();
             let mut acc = 0.0;
             for (xr, &yr) in x[lo * n..hi * n].chunks_exact(n).zip(&y[lo..hi]) {
@@ -135,7 +137,7 @@ fn chunk_pass(
         1.0,
         Par::Seq,
     );
-    lsq::clear_upper_simd_state();
+    clear_upper_simd_state();
     for (row, (xr, &yr)) in x.chunks_exact(n).zip(y).enumerate() {
         // Grades and their parameter derivatives.
         let mut off = 0;
@@ -147,7 +149,7 @@ fn chunk_pass(
             }
             off += v.mfs.len();
         }
-        let total = super::model::kron_expand(&model.inputs, &s.mu, &mut s.w);
+        let total = kron_expand(&model.inputs, &s.mu, &mut s.w);
         if !fires(total) {
             // No rule fires: the output is the range midpoint and nothing can be learned.
             let e = yr - 0.5 * (model.output_range[0] + model.output_range[1]);

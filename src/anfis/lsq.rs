@@ -1,6 +1,6 @@
 //! Least squares for the consequents: forms A^T A and A^T y from their Kronecker
 //! structure (never the 16823 x 448 matrix A), solves by Cholesky with a tiny ridge and
-//! falls back to column-pivoted QR on A itself.
+//! is solved in `solve.rs` (Cholesky with a tiny ridge, QR fallback).
 //!
 //! A[row, j(n+1)+k] = wbar_j x_k (x_{n+1} = 1), so
 //! (A^T A)[(j,k),(l,m)] = sum_rows wbar_j wbar_l x_k x_m. The product wbar_j wbar_l only
@@ -17,12 +17,14 @@
 // Index loops mirror the formulas (j rules, k inputs) more clearly than zips here.
 #![allow(clippy::needless_range_loop)]
 
-use super::error::{AnfisError, Result};
-use super::model::{Model, fires};
+use super::eval::fires;
+use super::model::Model;
+use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
-use faer::prelude::*;
-use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
+use faer::{Accum, Mat, MatMut, MatRef, Par};
 use rayon::prelude::*;
+
+pub use super::solve::{SolveMethod, design_matrix, least_squares, solve, solve_cholesky};
 
 /// Rows per work unit; fixed (not derived from the thread count) for determinism.
 pub const CHUNK_ROWS: usize = 512;
@@ -289,27 +291,6 @@ fn chunk_sums(
     (g, aty)
 }
 
-/// Clear the upper halves of the AVX registers after faer's AVX-512 kernels: left dirty,
-/// every later SSE instruction in this thread (glibc's exp included) runs several times
-/// slower (measured: the forward pass went from 5.6 ms to 35 ms).
-#[inline]
-pub(crate) fn clear_upper_simd_state() {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU supports AVX (checked above); vzeroupper only clears the
-            // upper register halves, which hold no live values between Rust statements.
-            unsafe { vzeroupper() }
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-unsafe fn vzeroupper() {
-    std::arch::x86_64::_mm256_zeroupper();
-}
-
 /// out = scale * pp_n (x) ... (x) pp_1, i.e. the first input's pair index fastest, so
 /// that the inner loops run over contiguous blocks (vectorisable).
 fn kron_pairs(npairs: &[usize], pp: &[f64], out: &mut [f64], scale: f64) {
@@ -327,96 +308,5 @@ fn kron_pairs(npairs: &[usize], pp: &[f64], out: &mut [f64], scale: f64) {
         head.iter_mut().for_each(|h| *h *= g[0]);
         len *= q;
         off += q;
-    }
-}
-
-/// How the consequents were solved.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SolveMethod {
-    Cholesky,
-    QrFallback,
-}
-
-/// Solve (A^T A + lambda I) theta = A^T y by Cholesky; `None` if it fails or is not finite.
-pub fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
-    let p = ne.aty.len();
-    let mut m = ne.ata.clone();
-    let trace: f64 = (0..p).map(|i| m[(i, i)]).sum();
-    let lambda = RIDGE * (trace / p as f64).max(f64::MIN_POSITIVE);
-    for i in 0..p {
-        m[(i, i)] += lambda;
-    }
-    let llt = m.llt(Side::Lower);
-    clear_upper_simd_state();
-    let llt = llt.ok()?;
-    let rhs = Mat::<f64>::from_fn(p, 1, |i, _| ne.aty[i]);
-    let sol = llt.solve(&rhs);
-    clear_upper_simd_state();
-    let theta: Vec<f64> = (0..p).map(|i| sol[(i, 0)]).collect();
-    theta.iter().all(|v| v.is_finite()).then_some(theta)
-}
-
-/// The design matrix A (rows x n_rules(n+1)) in the given scaling; used by the QR
-/// fallback and by tests (it is large: avoid on big data).
-pub fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
-    let n = model.n_inputs();
-    let n1 = n + 1;
-    let rows = x.len() / n;
-    let mut a = Mat::<f64>::zeros(rows, model.n_rules() * n1);
-    let mut s = model.scratch();
-    for (row, xr) in x.chunks_exact(n).enumerate() {
-        let total = model.fire(xr, &mut s);
-        if !fires(total) {
-            continue;
-        }
-        for (j, wj) in s.w.iter().enumerate() {
-            let wb = wj / total;
-            for k in 0..n {
-                a[(row, j * n1 + k)] = wb * (xr[k] - scaling.centre[k]) / scaling.half[k];
-            }
-            a[(row, j * n1 + n)] = wb;
-        }
-    }
-    a
-}
-
-/// Least-squares consequents (input units) for the model's premises on (x, y).
-pub fn least_squares(model: &Model, x: &[f64], y: &[f64]) -> Result<(Vec<f64>, SolveMethod)> {
-    solve(model, x, y, &normal_equations(model, x, y))
-}
-
-/// Solve formed normal equations: Cholesky with a tiny ridge, column-pivoted QR of A if
-/// that fails; the result is in input units and finite.
-pub fn solve(
-    model: &Model,
-    x: &[f64],
-    y: &[f64],
-    ne: &NormalEq,
-) -> Result<(Vec<f64>, SolveMethod)> {
-    let (mut theta, how) = match solve_cholesky(ne) {
-        Some(t) => (t, SolveMethod::Cholesky),
-        None => (solve_qr(model, x, y, &ne.scaling)?, SolveMethod::QrFallback),
-    };
-    ne.scaling.unscale(&mut theta);
-    if theta.iter().any(|v| !v.is_finite()) {
-        return Err(AnfisError::Numerical(
-            "least-squares consequents are not finite".into(),
-        ));
-    }
-    Ok((theta, how))
-}
-
-fn solve_qr(model: &Model, x: &[f64], y: &[f64], scaling: &Scaling) -> Result<Vec<f64>> {
-    let a = design_matrix(model, x, scaling);
-    let rhs = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
-    let sol = a.col_piv_qr().solve_lstsq(&rhs);
-    clear_upper_simd_state();
-    let theta: Vec<f64> = (0..a.ncols()).map(|i| sol[(i, 0)]).collect();
-    if theta.iter().all(|v| v.is_finite()) {
-        Ok(theta)
-    } else {
-        Err(AnfisError::Numerical(
-            "least squares failed (Cholesky and QR): the system is singular".into(),
-        ))
     }
 }

@@ -7,11 +7,14 @@
 
 pub mod data;
 pub mod error;
+pub mod eval;
 pub mod file;
 pub mod grad;
 pub mod lsq;
 pub mod mf;
 pub mod model;
+mod simd;
+pub mod solve;
 pub mod step;
 pub mod synth;
 pub mod train;

@@ -1,0 +1,118 @@
+//! Solving the least-squares problem for the consequents: Cholesky of the normal
+//! equations with a tiny ridge, column-pivoted QR of the explicit design matrix as the
+//! fallback; results mapped back to input units and checked finite.
+
+use super::error::{AnfisError, Result};
+use super::eval::fires;
+use super::lsq::{NormalEq, RIDGE, Scaling, normal_equations};
+use super::model::Model;
+use super::simd::clear_upper_simd_state;
+use faer::prelude::*;
+use faer::{Mat, Side};
+
+/// How the consequents were solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolveMethod {
+    Cholesky,
+    QrFallback,
+}
+
+/// Solve (A^T A + lambda I) theta = A^T y by Cholesky; `None` if it fails or is not finite.
+pub fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
+    let p = ne.aty.len();
+    let mut m = ne.ata.clone();
+    let trace: f64 = (0..p).map(|i| m[(i, i)]).sum();
+    let lambda = RIDGE * (trace / p as f64).max(f64::MIN_POSITIVE);
+    for i in 0..p {
+        m[(i, i)] += lambda;
+    }
+    let llt = m.llt(Side::Lower);
+    clear_upper_simd_state();
+    let llt = llt.ok()?;
+    let rhs = Mat::<f64>::from_fn(p, 1, |i, _| ne.aty[i]);
+    let sol = llt.solve(&rhs);
+    clear_upper_simd_state();
+    let theta: Vec<f64> = (0..p).map(|i| sol[(i, 0)]).collect();
+    theta.iter().all(|v| v.is_finite()).then_some(theta)
+}
+
+/// The design matrix A (rows x n_rules(n+1)) in the given scaling; used by the QR
+/// fallback and by tests (it is large: avoid on big data).
+pub fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
+    let n = model.n_inputs();
+    let n1 = n + 1;
+    let rows = x.len() / n;
+    let mut a = Mat::<f64>::zeros(rows, model.n_rules() * n1);
+    let mut s = model.scratch();
+    for (row, xr) in x.chunks_exact(n).enumerate() {
+        let total = model.fire(xr, &mut s);
+        if !fires(total) {
+            continue;
+        }
+        for (j, wj) in s.w.iter().enumerate() {
+            let wb = wj / total;
+            for k in 0..n {
+                a[(row, j * n1 + k)] = wb * (xr[k] - scaling.centre[k]) / scaling.half[k];
+            }
+            a[(row, j * n1 + n)] = wb;
+        }
+    }
+    a
+}
+
+/// Least-squares consequents (input units) for the model's premises on (x, y).
+pub fn least_squares(model: &Model, x: &[f64], y: &[f64]) -> Result<(Vec<f64>, SolveMethod)> {
+    solve(model, x, y, &normal_equations(model, x, y))
+}
+
+/// Solve formed normal equations: Cholesky with a tiny ridge, column-pivoted QR of A if
+/// that fails; the result is in input units and finite.
+pub fn solve(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+    ne: &NormalEq,
+) -> Result<(Vec<f64>, SolveMethod)> {
+    let (mut theta, how) = match solve_cholesky(ne) {
+        Some(t) => (t, SolveMethod::Cholesky),
+        None => (solve_qr(model, x, y, &ne.scaling)?, SolveMethod::QrFallback),
+    };
+    ne.scaling.unscale(&mut theta);
+    if theta.iter().any(|v| !v.is_finite()) {
+        return Err(AnfisError::Numerical(
+            "least-squares consequents are not finite".into(),
+        ));
+    }
+    Ok((theta, how))
+}
+
+/// Column-pivoted QR of [A; sqrt(lambda) I] against [y; 0]: the same ridge problem as
+/// the Cholesky path, without squaring the condition number.
+fn solve_qr(model: &Model, x: &[f64], y: &[f64], scaling: &Scaling) -> Result<Vec<f64>> {
+    let a = design_matrix(model, x, scaling);
+    let (rows, p) = (a.nrows(), a.ncols());
+    let trace: f64 = (0..p)
+        .map(|j| (0..rows).map(|i| a[(i, j)] * a[(i, j)]).sum::<f64>())
+        .sum();
+    let root = (RIDGE * (trace / p as f64).max(f64::MIN_POSITIVE)).sqrt();
+    let aug = Mat::<f64>::from_fn(rows + p, p, |i, j| {
+        if i < rows {
+            a[(i, j)]
+        } else if i - rows == j {
+            root
+        } else {
+            0.0
+        }
+    });
+    let rhs = Mat::<f64>::from_fn(rows + p, 1, |i, _| if i < rows { y[i] } else { 0.0 });
+    let sol = aug.col_piv_qr().solve_lstsq(&rhs);
+    clear_upper_simd_state();
+    let theta: Vec<f64> = (0..p).map(|i| sol[(i, 0)]).collect();
+    if theta.iter().all(|v| v.is_finite()) {
+        Ok(theta)
+    } else {
+        Err(AnfisError::Numerical(
+            "least squares failed (Cholesky and QR): the system is singular".into(),
+        ))
+    }
+}
