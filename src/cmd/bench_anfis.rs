@@ -25,6 +25,10 @@ pub struct Args {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+    /// Also write the synthetic data set to this CSV file (header ux,uy,rho,x,y,psi,psi_c),
+    /// e.g. to time `anfis-osl train` on it.
+    #[arg(long)]
+    write_csv: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -33,6 +37,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--rows and --inputs must be > 0"
     );
     let data = synth::fused_like(args.rows, args.inputs, args.seed);
+    if let Some(path) = &args.write_csv {
+        let mut s = data.input_names.join(",");
+        s.push(',');
+        s.push_str(&data.output_name);
+        s.push('\n');
+        for (row, y) in data.x.chunks_exact(args.inputs).zip(&data.y) {
+            for v in row {
+                s.push_str(&format!("{v},"));
+            }
+            s.push_str(&format!("{y}\n"));
+        }
+        anfis_osl::anfis::file::write_atomic(path, s.as_bytes())?;
+    }
     let params = TrainParams {
         mfs: vec![args.mfs],
         mf_kind: MfKind::Gauss,
