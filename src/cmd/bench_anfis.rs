@@ -65,6 +65,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         std::hint::black_box(grad::sse(&model, &data.x, &data.y));
         forward = forward.min(t.elapsed().as_secs_f64());
     }
+    let gemm = gemm_only(&model, args.rows);
     let t = Instant::now();
     let out = params.fit_from(model.clone(), &data, None, |_| Control::Continue)?;
     let total = t.elapsed().as_secs_f64();
@@ -80,6 +81,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "epochs": out.history.len(), "threads": threads,
             "seconds": total, "seconds_per_epoch": per,
             "forward_seconds": forward,
+            "gemm_only_seconds": gemm,
             "form_seconds_per_epoch": tm.form / e,
             "solve_seconds_per_epoch": tm.solve / e,
             "gradient_seconds_per_epoch": tm.gradient / e,
@@ -120,6 +122,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             forward * 1e3
         );
         println!(
+            "  (G = V^T Z gemms alone, 1 thread  {:8.2} ms)",
+            gemm * 1e3
+        );
+        println!(
             "  training RMSE {:.6} -> {:.6}",
             out.history[0].rmse_train,
             out.history
@@ -129,4 +135,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// Seconds for the gemms of forming A^T A alone (G = V^T Z per chunk of rows, the same
+/// shapes as `lsq::normal_equations`), on one thread, best of 3.
+fn gemm_only(model: &anfis_osl::anfis::Model, rows: usize) -> f64 {
+    use faer::{Accum, Mat, Par, linalg::matmul::matmul};
+    let q: usize = model.mf_counts().iter().map(|m| m * (m + 1) / 2).product();
+    let nz = (model.n_inputs() + 1) * (model.n_inputs() + 2) / 2;
+    let chunk = lsq::CHUNK_ROWS;
+    let vt = Mat::<f64>::from_fn(q, chunk, |i, j| ((i * 31 + j * 17) % 97) as f64 * 1e-2);
+    let zt = Mat::<f64>::from_fn(nz, chunk, |i, j| ((i * 13 + j * 7) % 89) as f64 * 1e-2);
+    let mut g = Mat::<f64>::zeros(q, nz);
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        let t = Instant::now();
+        for c in 0..rows.div_ceil(chunk) {
+            let cols = chunk.min(rows - c * chunk);
+            let (v, z) = (vt.subcols(0, cols), zt.subcols(0, cols));
+            matmul(g.as_mut(), Accum::Replace, v, z.transpose(), 1.0, Par::Seq);
+        }
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    std::hint::black_box(&g);
+    best
 }
