@@ -29,6 +29,9 @@ pub use super::solve::{SolveMethod, design_matrix, least_squares, solve, solve_c
 /// Rows per work unit; fixed (not derived from the thread count) for determinism.
 pub const CHUNK_ROWS: usize = 512;
 
+/// Row segments of the normal-equation pass (summed in order; at most this many threads).
+pub const SEGMENTS: usize = 8;
+
 /// Relative ridge added to the diagonal of A^T A: lambda = RIDGE * trace / size.
 pub const RIDGE: f64 = 1e-10;
 
@@ -134,19 +137,38 @@ pub fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
     let r = model.n_rules();
     let p = r * n1;
     let rows = y.len();
-    let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
-    // Per-thread work buffers (fully overwritten per chunk, so results do not depend on
-    // which thread ran which chunk).
-    let partials: Vec<(Mat<f64>, Vec<f64>)> = chunks
+    // Fixed row segments, each summed sequentially chunk by chunk, then the segment sums
+    // added in segment order: the result does not depend on the thread count, and memory
+    // stays at one G per segment even when G is large.
+    let chunk = chunk_rows(lay.q);
+    let segments: Vec<(usize, usize)> = (0..SEGMENTS)
+        .map(|s| (s * rows / SEGMENTS, (s + 1) * rows / SEGMENTS))
+        .filter(|(lo, hi)| hi > lo)
+        .collect();
+    let partials: Vec<(Mat<f64>, Vec<f64>)> = segments
         .par_iter()
-        .map_init(
-            || ChunkBuf::new(&lay, r),
-            |buf, &ci| {
-                let lo = ci * CHUNK_ROWS;
-                let hi = (lo + CHUNK_ROWS).min(rows);
-                chunk_sums(model, &lay, &scaling, &x[lo * n..hi * n], &y[lo..hi], buf)
-            },
-        )
+        .map(|&(lo, hi)| {
+            let mut buf = ChunkBuf::new(&lay, r, chunk);
+            let mut g = Mat::<f64>::zeros(lay.q, lay.nz);
+            let mut aty = vec![0.0; p];
+            let mut a = lo;
+            while a < hi {
+                let b = (a + chunk).min(hi);
+                let (xs, ys) = (&x[a * n..b * n], &y[a..b]);
+                chunk_sums(
+                    model,
+                    &lay,
+                    &scaling,
+                    xs,
+                    ys,
+                    &mut buf,
+                    g.as_mut(),
+                    &mut aty,
+                );
+                a = b;
+            }
+            (g, aty)
+        })
         .collect();
     let mut g = Mat::<f64>::zeros(lay.q, lay.nz);
     let mut aty = vec![0.0; p];
@@ -194,17 +216,24 @@ struct ChunkBuf {
 }
 
 impl ChunkBuf {
-    fn new(lay: &Layout, rules: usize) -> ChunkBuf {
+    fn new(lay: &Layout, rules: usize, rows: usize) -> ChunkBuf {
         ChunkBuf {
-            vt: vec![0.0; lay.q * CHUNK_ROWS],
-            zt: vec![0.0; lay.nz * CHUNK_ROWS],
-            wyt: vec![0.0; rules * CHUNK_ROWS],
-            xt: vec![0.0; (lay.n + 1) * CHUNK_ROWS],
+            vt: vec![0.0; lay.q * rows],
+            zt: vec![0.0; lay.nz * rows],
+            wyt: vec![0.0; rules * rows],
+            xt: vec![0.0; (lay.n + 1) * rows],
         }
     }
 }
 
-/// G = V^T Z and A^T y for one chunk of rows (at most CHUNK_ROWS).
+/// Rows per chunk when forming: CHUNK_ROWS, fewer when V is wide (keeps the V buffer
+/// near 4 MB); depends on the model only, never on the thread count.
+fn chunk_rows(q: usize) -> usize {
+    ((1 << 19) / q.max(1)).clamp(8, CHUNK_ROWS)
+}
+
+/// Add V^T Z to `g` and A^T y to `aty` for one chunk of rows.
+#[allow(clippy::too_many_arguments)]
 fn chunk_sums(
     model: &Model,
     lay: &Layout,
@@ -212,7 +241,9 @@ fn chunk_sums(
     x: &[f64],
     y: &[f64],
     buf: &mut ChunkBuf,
-) -> (Mat<f64>, Vec<f64>) {
+    g: MatMut<'_, f64>,
+    aty: &mut [f64],
+) {
     clear_upper_simd_state();
     let n = lay.n;
     let n1 = n + 1;
@@ -269,26 +300,23 @@ fn chunk_sums(
         }
     }
     // A^T y as an r x (n+1) row-major block: (wbar y)^T [x'; 1]^T.
-    let mut aty = vec![0.0; r * n1];
     matmul(
-        MatMut::from_row_major_slice_mut(&mut aty, r, n1),
-        Accum::Replace,
+        MatMut::from_row_major_slice_mut(aty, r, n1),
+        Accum::Add,
         MatRef::from_column_major_slice(wyt, r, rows),
         MatRef::from_column_major_slice(xt, n1, rows).transpose(),
         1.0,
         Par::Seq,
     );
-    let mut g = Mat::<f64>::zeros(lay.q, lay.nz);
     matmul(
-        g.as_mut(),
-        Accum::Replace,
+        g,
+        Accum::Add,
         MatRef::from_column_major_slice(vt, lay.q, rows),
         MatRef::from_column_major_slice(zt, lay.nz, rows).transpose(),
         1.0,
         Par::Seq,
     );
     clear_upper_simd_state();
-    (g, aty)
 }
 
 /// out = scale * pp_n (x) ... (x) pp_1, i.e. the first input's pair index fastest, so

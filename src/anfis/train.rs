@@ -15,6 +15,11 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::Sender;
 use std::time::Instant;
 
+/// Largest number of consequent parameters trained (A^T A is this squared, in f64,
+/// with copies for the ridge and the Cholesky factor: 3 MFs on 6 inputs, 5103
+/// consequents, peaked at 1.0 GB).
+pub const MAX_CONSEQUENTS: usize = 6000;
+
 /// Learning method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
@@ -229,6 +234,18 @@ impl ValidParams {
     ) -> Result<TrainOutcome> {
         let p = &self.0;
         model.validate()?;
+        let n_cons = model.consequents().len();
+        if n_cons > MAX_CONSEQUENTS {
+            return Err(invalid_param(
+                "mfs",
+                format!(
+                    "{} rules x {} = {n_cons} consequents; at most {MAX_CONSEQUENTS} are supported \
+                     (the normal equations grow with the square)",
+                    model.n_rules(),
+                    model.n_inputs() + 1
+                ),
+            ));
+        }
         for (what, d) in std::iter::once(("training", train)).chain(check.map(|c| ("checking", c)))
         {
             if d.n_inputs() != model.n_inputs() || d.rows() == 0 {
