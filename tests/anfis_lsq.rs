@@ -86,7 +86,8 @@ proptest! {
         // A has full column rank, which random grids need not give).
         let pred = fitted.eval_batch(&x).unwrap();
         for (p, t) in pred.iter().zip(&y) {
-            prop_assert!((p - t).abs() < 1e-6, "{p} vs {t}");
+            // Tolerance: the 1e-10 relative ridge biases nearly rank-deficient fits slightly.
+            prop_assert!((p - t).abs() < 1e-5 * (1.0 + t.abs()), "{p} vs {t}");
         }
     }
 }
