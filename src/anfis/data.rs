@@ -191,7 +191,8 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
         }
     }
     if values.is_empty() {
-        return Err(err(0, None, "no data rows".into()));
+        let last = text.lines().count().max(1) as u64;
+        return Err(err(last, None, "no data rows in the file".into()));
     }
     let names = names.unwrap_or_else(|| {
         let mut v: Vec<String> = (1..cols).map(|i| format!("x{i}")).collect();
