@@ -174,9 +174,10 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
             }
         }
         if rec.len() != cols {
+            // The column is the first missing or the first extra field.
             return Err(err(
                 line,
-                None,
+                Some(rec.len().min(cols) + 1),
                 format!("{} fields, expected {cols} like the first row", rec.len()),
             ));
         }
@@ -229,7 +230,9 @@ mod tests {
     #[test]
     fn located_errors() {
         let e = p("1,2,3\n4,5\n").unwrap_err().to_string();
-        assert!(e.contains("line 2") && e.contains("2 fields"), "{e}");
+        assert!(e.contains("line 2, column 3") && e.contains("2 fields"), "{e}");
+        let e = p("1,2\n3,4,5\n").unwrap_err().to_string();
+        assert!(e.contains("line 2, column 3") && e.contains("3 fields"), "{e}");
         let e = p("a,b\n1,2\n3,zz\n").unwrap_err().to_string();
         assert!(e.contains("line 3, column 2") && e.contains("zz"), "{e}");
         let e = p("1,2\n3,NaN\n").unwrap_err().to_string();
