@@ -223,4 +223,13 @@ fn bad_parameters_name_the_field() {
     .fit(&data(10, 0.0), None, |_| Control::Continue)
     .unwrap_err();
     assert!(e.to_string().contains("mfs"), "{e}");
+    // Inconsistent or non-finite data built by hand is refused, not a panic.
+    let mut bad = data(10, 0.0);
+    bad.x.pop();
+    let p1 = params(1).check().unwrap();
+    assert!(p1.fit(&bad, None, |_| Control::Continue).is_err());
+    let mut bad = data(10, 0.0);
+    bad.y[3] = f64::INFINITY;
+    let e = p1.fit(&bad, None, |_| Control::Continue).unwrap_err();
+    assert!(e.to_string().contains("row 4"), "{e}");
 }

@@ -67,26 +67,44 @@ impl Dataset {
 impl TrainData {
     /// Build from inputs (row-major) and outputs; names default to x1..xn and y.
     pub fn new(x: Vec<f64>, y: Vec<f64>, n_inputs: usize) -> Result<TrainData> {
-        if n_inputs == 0 || x.len() != y.len() * n_inputs {
-            return Err(AnfisError::InvalidData(format!(
-                "{} input values and {} outputs do not make rows of {n_inputs} inputs",
-                x.len(),
-                y.len()
-            )));
-        }
-        if let Some(k) = x.iter().chain(&y).position(|v| !v.is_finite()) {
-            return Err(AnfisError::InvalidData(format!("value {k} is not finite")));
-        }
-        Ok(TrainData {
+        let d = TrainData {
             input_names: (1..=n_inputs).map(|i| format!("x{i}")).collect(),
             output_name: "y".into(),
             x,
             y,
-        })
+        };
+        d.validate()?;
+        Ok(d)
     }
 
     pub fn n_inputs(&self) -> usize {
         self.input_names.len()
+    }
+
+    /// Check shapes (x is rows x n_inputs) and that every value is finite.
+    pub fn validate(&self) -> Result<()> {
+        let n = self.n_inputs();
+        if n == 0 || self.x.len() != self.y.len() * n {
+            return Err(AnfisError::InvalidData(format!(
+                "{} input values and {} outputs do not make rows of {n} inputs",
+                self.x.len(),
+                self.y.len()
+            )));
+        }
+        if let Some(k) = self.x.iter().position(|v| !v.is_finite()) {
+            return Err(AnfisError::InvalidData(format!(
+                "row {}, input {} is not finite",
+                k / n + 1,
+                k % n + 1
+            )));
+        }
+        if let Some(k) = self.y.iter().position(|v| !v.is_finite()) {
+            return Err(AnfisError::InvalidData(format!(
+                "row {}, output is not finite",
+                k + 1
+            )));
+        }
+        Ok(())
     }
 
     pub fn rows(&self) -> usize {
@@ -230,9 +248,15 @@ mod tests {
     #[test]
     fn located_errors() {
         let e = p("1,2,3\n4,5\n").unwrap_err().to_string();
-        assert!(e.contains("line 2, column 3") && e.contains("2 fields"), "{e}");
+        assert!(
+            e.contains("line 2, column 3") && e.contains("2 fields"),
+            "{e}"
+        );
         let e = p("1,2\n3,4,5\n").unwrap_err().to_string();
-        assert!(e.contains("line 2, column 3") && e.contains("3 fields"), "{e}");
+        assert!(
+            e.contains("line 2, column 3") && e.contains("3 fields"),
+            "{e}"
+        );
         let e = p("a,b\n1,2\n3,zz\n").unwrap_err().to_string();
         assert!(e.contains("line 3, column 2") && e.contains("zz"), "{e}");
         let e = p("1,2\n3,NaN\n").unwrap_err().to_string();

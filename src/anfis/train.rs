@@ -189,6 +189,7 @@ impl ValidParams {
 
     /// Grid-partition initial model for `train` (MF counts from the parameters).
     pub fn initial_model(&self, train: &TrainData) -> Result<Model> {
+        train.validate()?;
         let n = train.n_inputs();
         let mfs = match self.0.mfs.len() {
             1 => vec![self.0.mfs[0]; n],
@@ -248,6 +249,7 @@ impl ValidParams {
         }
         for (what, d) in std::iter::once(("training", train)).chain(check.map(|c| ("checking", c)))
         {
+            d.validate()?;
             if d.n_inputs() != model.n_inputs() || d.rows() == 0 {
                 return Err(AnfisError::InvalidData(format!(
                     "{what} data has {} inputs and {} rows; the model takes {} inputs",
