@@ -126,6 +126,11 @@ impl Mf {
                 let dx = x - c;
                 let t = (dx / a).powi(2);
                 let u = t.powf(b);
+                if !u.is_finite() {
+                    // b < 0 at the centre (or overflow): grade 0 and flat.
+                    d[..3].fill(0.0);
+                    return 0.0;
+                }
                 let mu = 1.0 / (1.0 + u);
                 let m2u = mu * mu * u;
                 d[0] = 2.0 * b * m2u / a;
