@@ -123,6 +123,9 @@ fn forward_pass_matches_hand_computation() {
     assert_abs_diff_eq!(batch[0], want, epsilon = 1e-14);
     assert_abs_diff_eq!(batch[1], m.eval(&[0.0, 0.0]).unwrap(), epsilon = 0.0);
     assert!(m.eval(&[1.0]).is_err());
+    let mut ev = anfis_osl::anfis::Evaluator::new(&m);
+    assert_eq!(ev.eval(&[x1, x2]).unwrap(), m.eval(&[x1, x2]).unwrap());
+    assert!(ev.eval(&[x1, x2, 0.0]).is_err());
 }
 
 #[test]

@@ -93,6 +93,29 @@ impl Model {
     }
 }
 
+/// Evaluates one model row after row without allocating (for a control loop).
+#[derive(Debug, Clone)]
+pub struct Evaluator<'m> {
+    model: &'m Model,
+    scratch: Scratch,
+}
+
+impl<'m> Evaluator<'m> {
+    pub fn new(model: &'m Model) -> Evaluator<'m> {
+        Evaluator {
+            model,
+            scratch: model.scratch(),
+        }
+    }
+
+    /// Same as `Model::eval`, reusing the work buffers.
+    pub fn eval(&mut self, x: &[f64]) -> Result<f64> {
+        self.model.check_len(x.len())?;
+        let total = self.model.fire(x, &mut self.scratch);
+        Ok(self.model.output_from(x, &self.scratch.w, total))
+    }
+}
+
 /// Whether a row's total firing strength allows normalisation (false for 0 and NaN).
 #[inline]
 pub(crate) fn fires(total: f64) -> bool {

@@ -21,6 +21,7 @@ pub mod train;
 
 pub use data::{Dataset, TrainData, parse_csv, read_csv};
 pub use error::{AnfisError, Result};
+pub use eval::Evaluator;
 pub use file::{load_model, save_model};
 pub use mf::{Mf, MfKind};
 pub use model::{InputVar, Model, TrainingMeta};
