@@ -46,7 +46,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
     let mut presets = Vec::new();
     for path in &args.presets {
-        let name = path.file_stem().map_or_else(|| path.display().to_string(), |s| s.to_string_lossy().into_owned());
+        let name = path.file_stem().map_or_else(
+            || path.display().to_string(),
+            |s| s.to_string_lossy().into_owned(),
+        );
         presets.push((name, load_preset(path)?));
     }
     let spec = GenerateSpec {
@@ -57,12 +60,27 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         every: args.every,
         include_failures: args.include_failures,
     };
-    let bar = ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());
-    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} searches, {elapsed} elapsed, eta {eta}")?);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads.unwrap_or(0)).build()?;
-    let data = pool.install(|| spec.run(&|| bar.inc(1))).map_err(|(name, e)| field_errors(&name, e))?;
+    let bar =
+        ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());
+    bar.set_style(ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} searches, {elapsed} elapsed, eta {eta}",
+    )?);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()?;
+    let data = pool
+        .install(|| spec.run(&|| bar.inc(1)))
+        .map_err(|(name, e)| field_errors(&name, e))?;
     bar.finish_and_clear();
-    anyhow::ensure!(!data.rows.is_empty(), "no rows: no search detected the plume{}", if args.include_failures { "" } else { " and succeeded" });
+    anyhow::ensure!(
+        !data.rows.is_empty(),
+        "no rows: no search detected the plume{}",
+        if args.include_failures {
+            ""
+        } else {
+            " and succeeded"
+        }
+    );
     write_atomic(&args.out, |w| {
         writeln!(w, "{}", COLUMNS.join(","))?;
         for row in &data.rows {

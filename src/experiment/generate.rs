@@ -50,8 +50,11 @@ impl GenerateSpec {
     /// Runs every search in parallel; rows come out in a fixed order (instructor, preset,
     /// start, seed), whatever the thread count. `tick` is called once per finished search.
     pub fn run(&self, tick: &(dyn Fn() + Sync)) -> Result<Generated, (String, Vec<FieldError>)> {
-        let starts: Vec<Option<(f64, f64)>> =
-            if self.starts.is_empty() { vec![None] } else { self.starts.iter().map(|&s| Some(s)).collect() };
+        let starts: Vec<Option<(f64, f64)>> = if self.starts.is_empty() {
+            vec![None]
+        } else {
+            self.starts.iter().map(|&s| Some(s)).collect()
+        };
         let mut jobs = Vec::new();
         for &kind in &self.instructors {
             for (name, preset) in &self.presets {
@@ -74,10 +77,13 @@ impl GenerateSpec {
         let per_episode: Vec<(bool, Vec<[f64; 7]>)> = jobs
             .par_iter()
             .map(|(name, p, kind, seed)| {
-                let ep = Episode::new(p, build_navigator(*kind, p), *seed, true).map_err(|e| (name.to_string(), e))?;
+                let ep = Episode::new(p, build_navigator(*kind, p), *seed, true)
+                    .map_err(|e| (name.to_string(), e))?;
                 let r = ep.finish();
                 tick();
-                let Some(first) = r.first_detection_s else { return Ok((r.success, Vec::new())) };
+                let Some(first) = r.first_detection_s else {
+                    return Ok((r.success, Vec::new()));
+                };
                 // The last trace row is the final state, with no command issued.
                 let steps = &r.trace[..r.trace.len().saturating_sub(1)];
                 let rows = steps
@@ -98,7 +104,12 @@ impl GenerateSpec {
                 rows.extend(r);
             }
         }
-        Ok(Generated { rows, episodes: self.episodes(), successes, used })
+        Ok(Generated {
+            rows,
+            episodes: self.episodes(),
+            successes,
+            used,
+        })
     }
 }
 
