@@ -20,14 +20,26 @@ fn bench(c: &mut Criterion) {
     for (file, seed) in [("paper-test2.ron", 2), ("paper-test1.ron", 9)] {
         let p = preset(file);
         for kind in [NavigatorKind::Moth, NavigatorKind::Bayes] {
-            let r = run_episode(&p, build_navigator(kind, &p), seed, false)
-                .unwrap_or_else(|e| panic!("{e:?}"));
+            let r = run_episode(
+                &p,
+                build_navigator(kind, &p, None).expect("instructor"),
+                seed,
+                false,
+            )
+            .unwrap_or_else(|e| panic!("{e:?}"));
             eprintln!(
                 "{file} {kind} seed {seed}: {:.1} s simulated, success {}",
                 r.time_s, r.success
             );
             g.bench_function(format!("{kind} {file} seed {seed}"), |b| {
-                b.iter(|| run_episode(&p, build_navigator(kind, &p), seed, false))
+                b.iter(|| {
+                    run_episode(
+                        &p,
+                        build_navigator(kind, &p, None).expect("instructor"),
+                        seed,
+                        false,
+                    )
+                })
             });
         }
     }

@@ -132,7 +132,7 @@ fn bad_presets_give_located_errors() {
 fn same_seed_same_trace_other_seed_other_trace() {
     let p = Preset::default();
     let run = |seed| {
-        let nav = build_navigator(NavigatorKind::Zigzag, &p);
+        let nav = build_navigator(NavigatorKind::Zigzag, &p, None).expect("zigzag");
         run_episode(&p, nav, seed, true).expect("runs")
     };
     let (a, b, c) = (run(4), run(4), run(5));

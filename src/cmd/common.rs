@@ -39,3 +39,13 @@ pub fn parse_point(s: &str) -> Result<(f64, f64), String> {
     };
     Ok((num(x)?, num(y)?))
 }
+
+/// Loads `--model` if given, shared so every command reports a bad model the same way.
+pub fn load_model_arg(
+    path: Option<&Path>,
+) -> anyhow::Result<Option<std::sync::Arc<anfis_osl::anfis::Model>>> {
+    match path {
+        None => Ok(None),
+        Some(p) => Ok(Some(std::sync::Arc::new(anfis_osl::anfis::load_model(p)?))),
+    }
+}

@@ -15,9 +15,12 @@ pub struct Args {
     /// Scenario preset (RON); repeat for several.
     #[arg(long = "preset", required = true)]
     pub presets: Vec<PathBuf>,
-    /// Navigator (zigzag, moth, bayes); repeat for several.
+    /// Navigator (zigzag, moth, bayes, anfis); repeat for several.
     #[arg(long = "navigator", required = true)]
     pub navigators: Vec<NavigatorKind>,
+    /// Trained ANFIS model (RON) for --navigator anfis.
+    #[arg(long, value_name = "MODEL.ron")]
+    pub model: Option<PathBuf>,
     /// Episodes per (preset, navigator, start): seeds first-seed .. first-seed + N - 1.
     #[arg(long, default_value_t = 50)]
     pub seeds: u64,
@@ -53,6 +56,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         navigators: args.navigators.clone(),
         starts: args.starts.iter().map(|&s| Some(s)).collect(),
         seeds: (args.first_seed..args.first_seed + args.seeds).collect(),
+        model: super::common::load_model_arg(args.model.as_deref())?,
     };
     let bar =
         ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());

@@ -13,9 +13,12 @@ pub struct Args {
     /// Scenario preset (RON).
     #[arg(long, default_value = super::common::DEFAULT_PRESET)]
     pub preset: PathBuf,
-    /// Navigator: zigzag, moth or bayes.
+    /// Navigator: zigzag, moth, bayes or anfis (anfis needs --model).
     #[arg(long, default_value = "zigzag")]
     pub navigator: NavigatorKind,
+    /// Trained ANFIS model (RON) for --navigator anfis.
+    #[arg(long, value_name = "MODEL.ron")]
+    pub model: Option<PathBuf>,
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
@@ -30,7 +33,9 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset)?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
-    let nav = build_navigator(args.navigator, &preset);
+    let model = super::common::load_model_arg(args.model.as_deref())?;
+    let nav =
+        build_navigator(args.navigator, &preset, model.as_ref()).map_err(anyhow::Error::msg)?;
     let result = run_episode(&preset, nav, seed, args.trace.is_some())
         .map_err(|e| field_errors(&args.preset.display().to_string(), e))?;
     if let Some(path) = &args.trace {
@@ -73,6 +78,7 @@ pub fn default_episode() -> anyhow::Result<()> {
     run(Args {
         preset: default_preset_path(),
         navigator: NavigatorKind::Zigzag,
+        model: None,
         seed: None,
         json: false,
         trace: None,

@@ -5,9 +5,12 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use std::sync::Arc;
+
 use super::episode::{EpisodeResult, run_episode};
 use super::navigators::{NavigatorKind, build_navigator};
 use super::preset::Preset;
+use crate::anfis::Model;
 use crate::sim::FieldError;
 
 /// What to run: every combination of the lists.
@@ -19,6 +22,8 @@ pub struct BatchSpec {
     /// Start positions (m); `None` keeps the preset's.
     pub starts: Vec<Option<(f64, f64)>>,
     pub seeds: Vec<u64>,
+    /// The trained model for `NavigatorKind::Anfis`.
+    pub model: Option<Arc<Model>>,
 }
 
 /// One episode of a batch.
@@ -84,9 +89,16 @@ impl BatchSpec {
                 return Err((j.name.to_string(), errs));
             }
         }
+        for &kind in &self.navigators {
+            if let Some((name, p)) = self.presets.first() {
+                build_navigator(kind, p, self.model.as_ref())
+                    .map_err(|e| (name.clone(), vec![FieldError::new("navigator", e)]))?;
+            }
+        }
         jobs.par_iter()
             .map(|j| {
-                let nav = build_navigator(j.kind, &j.preset);
+                let nav = build_navigator(j.kind, &j.preset, self.model.as_ref())
+                    .map_err(|e| (j.name.to_string(), vec![FieldError::new("navigator", e)]))?;
                 let result = run_episode(&j.preset, nav, j.seed, false)
                     .map_err(|e| (j.name.to_string(), e))?;
                 tick();

@@ -77,8 +77,9 @@ impl GenerateSpec {
         let per_episode: Vec<(bool, Vec<[f64; 7]>)> = jobs
             .par_iter()
             .map(|(name, p, kind, seed)| {
-                let ep = Episode::new(p, build_navigator(*kind, p), *seed, true)
-                    .map_err(|e| (name.to_string(), e))?;
+                let nav = build_navigator(*kind, p, None)
+                    .map_err(|e| (name.to_string(), vec![FieldError::new("instructor", e)]))?;
+                let ep = Episode::new(p, nav, *seed, true).map_err(|e| (name.to_string(), e))?;
                 let r = ep.finish();
                 tick();
                 let Some(first) = r.first_detection_s else {

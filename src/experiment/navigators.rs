@@ -2,9 +2,11 @@
 
 use std::fmt;
 use std::str::FromStr;
+use std::sync::Arc;
 
 use super::preset::Preset;
-use crate::nav::{Bayes, Moth, NavContext, Navigator, Zigzag};
+use crate::anfis::Model;
+use crate::nav::{AnfisNav, Bayes, Moth, NavContext, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -12,13 +14,16 @@ pub enum NavigatorKind {
     Zigzag,
     Moth,
     Bayes,
+    /// Needs a trained model (six inputs u_x, u_y, rho, x, y, psi).
+    Anfis,
 }
 
 impl NavigatorKind {
-    pub const ALL: [NavigatorKind; 3] = [
+    pub const ALL: [NavigatorKind; 4] = [
         NavigatorKind::Zigzag,
         NavigatorKind::Moth,
         NavigatorKind::Bayes,
+        NavigatorKind::Anfis,
     ];
 
     pub fn name(self) -> &'static str {
@@ -26,6 +31,7 @@ impl NavigatorKind {
             NavigatorKind::Zigzag => "zigzag",
             NavigatorKind::Moth => "moth",
             NavigatorKind::Bayes => "bayes",
+            NavigatorKind::Anfis => "anfis",
         }
     }
 }
@@ -52,17 +58,26 @@ impl FromStr for NavigatorKind {
     }
 }
 
-/// A fresh navigator of `kind` with the preset's parameters.
-pub fn build_navigator(kind: NavigatorKind, preset: &Preset) -> Box<dyn Navigator> {
+/// A fresh navigator of `kind` with the preset's parameters; `model` drives the ANFIS
+/// navigator (an error names what is missing or wrong).
+pub fn build_navigator(
+    kind: NavigatorKind,
+    preset: &Preset,
+    model: Option<&Arc<Model>>,
+) -> Result<Box<dyn Navigator>, String> {
     let ctx = NavContext {
         area: preset.area.clone(),
         dt: preset.episode.dt,
     };
-    match kind {
-        NavigatorKind::Zigzag => Box::new(Zigzag::new(preset.zigzag.clone(), ctx)),
-        NavigatorKind::Moth => Box::new(Moth::new(preset.moth.clone(), preset.zigzag.clone(), ctx)),
-        NavigatorKind::Bayes => {
-            Box::new(Bayes::new(preset.bayes.clone(), preset.zigzag.clone(), ctx))
+    let zz = preset.zigzag.clone();
+    Ok(match kind {
+        NavigatorKind::Zigzag => Box::new(Zigzag::new(zz, ctx)),
+        NavigatorKind::Moth => Box::new(Moth::new(preset.moth.clone(), zz, ctx)),
+        NavigatorKind::Bayes => Box::new(Bayes::new(preset.bayes.clone(), zz, ctx)),
+        NavigatorKind::Anfis => {
+            let model =
+                model.ok_or("the anfis navigator needs a trained model (--model FILE.ron)")?;
+            Box::new(AnfisNav::new(Arc::clone(model), zz, ctx)?)
         }
-    }
+    })
 }

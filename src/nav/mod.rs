@@ -2,6 +2,7 @@
 //! and the phase they are in. The zigzag plume finder, the two instructors (moth-inspired and
 //! Bayesian) and the ANFIS navigator all implement [`Navigator`].
 
+pub mod anfis;
 pub mod bayes;
 pub mod bayes_map;
 pub mod moth;
@@ -11,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::sim::{Area, Readings};
 
+pub use anfis::AnfisNav;
 pub use bayes::{Bayes, BayesParams};
 pub use moth::{Moth, MothParams};
 pub use zigzag::{Zigzag, ZigzagParams};
