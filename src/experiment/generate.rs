@@ -2,7 +2,8 @@
 //! many simulated searches and record, for every control step after the first detection, the
 //! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c.
 //!
-//! psi_c is the instructor's command as issued, wrapped into [-pi, pi] (positive = clockwise).
+//! psi is written in [0, 2 pi), the convention of the ANFIS navigator's input (see
+//! `nav::anfis::anfis_heading`). psi_c is the instructor's command as issued, wrapped into [-pi, pi] (positive = clockwise).
 //! A command near +pi and one near -pi both mean "turn around"; a regression averages them to
 //! about 0 ("straight on"), so such rows teach the wrong thing. They are rare (a U-turn is one
 //! step), and the ANFIS navigator wraps its output into [-pi, pi] as the paper's Table II
@@ -13,6 +14,7 @@ use rayon::prelude::*;
 use super::episode::Episode;
 use super::navigators::{NavigatorKind, build_navigator};
 use super::preset::Preset;
+use crate::nav::anfis::anfis_heading;
 use crate::sim::FieldError;
 
 /// Column names, in order: the six ANFIS inputs, then the output.
@@ -91,7 +93,7 @@ impl GenerateSpec {
                     .iter()
                     .filter(|t| t.t >= first - 1e-9)
                     .step_by(every)
-                    .map(|t| [t.u_x, t.u_y, t.rho, t.x, t.y, t.psi, t.psi_c])
+                    .map(|t| [t.u_x, t.u_y, t.rho, t.x, t.y, anfis_heading(t.psi), t.psi_c])
                     .collect();
                 Ok((r.success, rows))
             })

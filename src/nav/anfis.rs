@@ -1,6 +1,7 @@
 //! The ANFIS navigator (the paper's section II.D): zigzag until the first detection, then the
 //! heading command a trained model gives for the six sensor inputs
-//! (u_x, u_y, rho, x, y, psi), wrapped into [-pi, pi]. Phase `anfis`.
+//! (u_x, u_y, rho, x, y, psi with psi in [0, 2 pi): see [`anfis_heading`]), wrapped into
+//! [-pi, pi]. Phase `anfis`.
 
 use std::sync::Arc;
 
@@ -9,6 +10,17 @@ use super::{Decision, NavContext, Navigator, Phase, command_toward};
 use crate::anfis::Model;
 use crate::sim::Readings;
 use crate::sim::angle::wrap;
+
+/// The heading as the model sees it: psi in [0, 2 pi) (rad, counter-clockwise from +x).
+///
+/// The compass's [-pi, pi] puts its cut at pi, which is upwind in the paper's tests (wind along
+/// +x): the heading the robot holds most of the time after the first detection. A grid of MFs
+/// over [-pi, pi] sees headings just either side of upwind at opposite ends of the input's range
+/// and cannot learn that they ask for the same small correction; over [0, 2 pi) the cut lies
+/// at 0, downwind, where a searching robot rarely points.
+pub fn anfis_heading(psi: f64) -> f64 {
+    psi.rem_euclid(std::f64::consts::TAU)
+}
 
 /// The inputs the model must take, in order.
 pub const INPUTS: [&str; 6] = ["u_x", "u_y", "rho", "x", "y", "psi"];
@@ -75,7 +87,7 @@ impl Navigator for AnfisNav {
                 phase: Phase::Zigzag,
             };
         }
-        let x = [r.u_x, r.u_y, r.rho, r.x, r.y, r.psi];
+        let x = [r.u_x, r.u_y, r.rho, r.x, r.y, anfis_heading(r.psi)];
         // A model that cannot evaluate this row (it never can after check_model) goes straight.
         let psi_c = self.model.eval(&x).map(wrap).unwrap_or(0.0);
         Decision {

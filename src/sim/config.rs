@@ -200,11 +200,18 @@ impl Default for RobotConfig {
 pub struct SensorConfig {
     /// Concentration above which the robot counts a detection (concentration units).
     pub threshold: f64,
+    /// The sensor saturates here: readings are min(C, max_reading). Puff cores near the
+    /// source reach hundreds of units; a real sensor's range ends long before, and a bounded
+    /// reading keeps rho a useful ANFIS input (concentration units).
+    pub max_reading: f64,
 }
 
 impl Default for SensorConfig {
     fn default() -> Self {
-        Self { threshold: 0.1 }
+        Self {
+            threshold: 0.1,
+            max_reading: 10.0,
+        }
     }
 }
 
@@ -310,6 +317,18 @@ impl WorldConfig {
             positive(&mut e, "robot.max_turn_rate", rate);
         }
         non_negative(&mut e, "sensor.threshold", self.sensor.threshold);
+        let s = &self.sensor;
+        check(
+            &mut e,
+            s.max_reading.is_finite() && s.max_reading > s.threshold,
+            "sensor.max_reading",
+            || {
+                format!(
+                    "must be a finite number above sensor.threshold ({}), got {}",
+                    s.threshold, s.max_reading
+                )
+            },
+        );
         check(
             &mut e,
             self.dt.is_finite() && self.dt > 0.0 && self.dt <= 10.0,

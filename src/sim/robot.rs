@@ -54,7 +54,8 @@ impl Robot {
 pub struct Readings {
     /// Simulated time (s).
     pub t: f64,
-    /// Concentration at the robot (concentration units).
+    /// Concentration at the robot, saturating at the sensor's `max_reading` (concentration
+    /// units).
     pub rho: f64,
     /// Wind speed (m/s) and direction the air moves toward (rad, counter-clockwise from +x);
     /// upwind is phi + pi.

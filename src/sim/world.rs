@@ -91,7 +91,10 @@ impl World {
     /// What the robot's sensors read now.
     pub fn sense(&self) -> Readings {
         let r = &self.robot;
-        let rho = self.plume.concentration_at(r.x, r.y);
+        let rho = self
+            .plume
+            .concentration_at(r.x, r.y)
+            .min(self.cfg.sensor.max_reading);
         let (u_x, u_y) = self.wind.at(r.x, r.y);
         Readings {
             t: self.time_s(),
