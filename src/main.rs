@@ -21,6 +21,8 @@ enum Command {
     Eval(cmd::eval::Args),
     /// Generate ANFIS training data (u_x, u_y, rho, x, y, psi, psi_c) from instructor searches.
     Generate(cmd::generate::Args),
+    /// Concatenate data sets with the same columns (the paper's fused set).
+    Fuse(cmd::fuse::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
     /// Wind statistics at a point over a time window (mean, std, direction spread).
@@ -47,6 +49,7 @@ fn main() -> std::process::ExitCode {
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Generate(args)) => cmd::generate::run(args),
+        Some(Command::Fuse(args)) => cmd::fuse::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),

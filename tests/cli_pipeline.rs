@@ -1,0 +1,195 @@
+//! The paper's pipeline from the command line: generate -> train -> run/eval the ANFIS navigator.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_anfis-osl"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+fn ok(out: Output) -> String {
+    assert!(
+        out.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8")
+}
+
+fn generate(out: &Path, threads: &str) -> String {
+    ok(bin()
+        .args([
+            "generate",
+            "--instructor",
+            "moth",
+            "--instructor",
+            "bayes",
+            "--preset",
+            "presets/paper-test2.ron",
+        ])
+        .args([
+            "--episodes",
+            "3",
+            "--every",
+            "5",
+            "--threads",
+            threads,
+            "--out",
+        ])
+        .arg(out)
+        .output()
+        .expect("runs"))
+}
+
+#[test]
+fn generate_train_and_drive() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (a, b) = (dir.path().join("a.csv"), dir.path().join("b.csv"));
+    let summary = generate(&a, "1");
+    generate(&b, "2");
+    let text = std::fs::read_to_string(&a).expect("data");
+    assert_eq!(
+        text,
+        std::fs::read_to_string(&b).expect("data"),
+        "independent of the thread count"
+    );
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("u_x,u_y,rho,x,y,psi,psi_c"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+    assert!(rows.len() > 50, "{} rows", rows.len());
+    for r in &rows {
+        assert_eq!(r.len(), 7);
+        assert!(
+            (0.0..std::f64::consts::TAU).contains(&r[5]),
+            "psi in [0, 2 pi): {}",
+            r[5]
+        );
+        assert!(
+            r[6].abs() <= std::f64::consts::PI + 1e-12,
+            "psi_c wrapped: {}",
+            r[6]
+        );
+        assert!(
+            (0.0..=10.0).contains(&r[2]),
+            "rho within the sensor's range: {}",
+            r[2]
+        );
+    }
+    assert!(
+        summary.contains(&format!("{} rows", rows.len())) && summary.contains("psi_c"),
+        "{summary}"
+    );
+
+    let fused = dir.path().join("f.csv");
+    let out = ok(bin()
+        .arg("fuse")
+        .arg(&a)
+        .arg(&b)
+        .arg("--out")
+        .arg(&fused)
+        .output()
+        .expect("runs"));
+    assert!(out.contains(&format!("{} rows", 2 * rows.len())), "{out}");
+    let f = std::fs::read_to_string(&fused).expect("fused");
+    assert_eq!(f.lines().count(), 1 + 2 * rows.len());
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "a,b\n1,2\n").expect("write");
+    let out = bin()
+        .arg("fuse")
+        .arg(&a)
+        .arg(&bad)
+        .arg("--out")
+        .arg(dir.path().join("g.csv"))
+        .output()
+        .expect("runs");
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("differ"));
+
+    let model = dir.path().join("m.ron");
+    ok(bin()
+        .args(["train", "--data"])
+        .arg(&a)
+        .args(["--epochs", "5", "--out"])
+        .arg(&model)
+        .output()
+        .expect("runs"));
+    let out = ok(bin()
+        .args([
+            "run",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--navigator",
+            "anfis",
+            "--seed",
+            "2",
+            "--json",
+            "--model",
+        ])
+        .arg(&model)
+        .output()
+        .expect("runs"));
+    let v: serde_json::Value = serde_json::from_str(out.trim()).expect("JSON");
+    assert_eq!(v["navigator"], "anfis");
+    let out = ok(bin()
+        .args([
+            "eval",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--navigator",
+            "anfis",
+            "--seeds",
+            "2",
+            "--json",
+            "--model",
+        ])
+        .arg(&model)
+        .output()
+        .expect("runs"));
+    assert!(out.contains("\"navigator\": \"anfis\""), "{out}");
+}
+
+#[test]
+fn anfis_navigator_refuses_missing_or_wrong_models() {
+    let out = bin()
+        .args(["run", "--navigator", "anfis"])
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("needs a trained model"));
+
+    let dir = tempfile::tempdir().expect("tempdir");
+    let data = dir.path().join("two.csv");
+    let rows: String = (0..20)
+        .map(|k| format!("{},{},{}\n", k, k * k % 7, k % 3))
+        .collect();
+    std::fs::write(&data, format!("a,b,out\n{rows}")).expect("write");
+    let model = dir.path().join("two.ron");
+    ok(bin()
+        .args(["train", "--data"])
+        .arg(&data)
+        .args(["--epochs", "2", "--out"])
+        .arg(&model)
+        .output()
+        .expect("runs"));
+    let out = bin()
+        .args(["run", "--navigator", "anfis", "--model"])
+        .arg(&model)
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("2 inputs") && err.contains("u_x, u_y, rho, x, y, psi"),
+        "{err}"
+    );
+
+    let out = bin()
+        .args(["run", "--navigator", "anfis", "--model", "no/such.ron"])
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such.ron"));
+}
