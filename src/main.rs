@@ -31,6 +31,10 @@ enum Command {
     Train(cmd::train::Args),
     /// Evaluate a trained ANFIS model on the rows of a CSV file.
     Predict(cmd::predict::Args),
+    /// Write a model as a MATLAB .fis file (readfis, Octave's fuzzy-logic-toolkit).
+    Export(cmd::fis::ExportArgs),
+    /// Read a MATLAB .fis file (first-order Sugeno) into a model.
+    Import(cmd::fis::ImportArgs),
     /// Measure the speed of the simulator or the ANFIS engine.
     #[command(subcommand)]
     Bench(cmd::BenchTarget),
@@ -54,6 +58,8 @@ fn main() -> std::process::ExitCode {
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),
         Some(Command::Predict(args)) => cmd::predict::run(args),
+        Some(Command::Export(args)) => cmd::fis::export(args),
+        Some(Command::Import(args)) => cmd::fis::import(args),
         Some(Command::Bench(target)) => cmd::bench(target),
     };
     match result {

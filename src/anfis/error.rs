@@ -29,6 +29,15 @@ pub enum AnfisError {
         field: String,
         message: String,
     },
+    /// A MATLAB .fis file is malformed or holds what a first-order Sugeno ANFIS cannot
+    /// represent; `section` is `[System]`, `[Input2]`, ...; `line` is 1-based.
+    #[error("{}: line {line} ({section}): {message}", path.display())]
+    Fis {
+        path: PathBuf,
+        section: String,
+        line: usize,
+        message: String,
+    },
     /// A model (built in memory or loaded) is inconsistent; `field` names the part.
     #[error("invalid model: {field}: {message}")]
     InvalidModel { field: String, message: String },

@@ -4,6 +4,7 @@ pub mod bench_anfis;
 pub mod bench_sim;
 pub mod common;
 pub mod eval;
+pub mod fis;
 pub mod fuse;
 pub mod generate;
 pub mod plume_stats;

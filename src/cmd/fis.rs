@@ -1,0 +1,81 @@
+//! `anfis-osl export` and `anfis-osl import`: MATLAB .fis files.
+
+use std::path::PathBuf;
+
+use anfis_osl::anfis::{load_model, read_fis, save_model, to_fis};
+use anfis_osl::experiment::io::write_atomic;
+use anfis_osl::nav::anfis::INPUTS;
+
+/// The paper's Table I fuzzy-set labels for the six OSL inputs.
+const OSL_LABELS: [[&str; 2]; 6] = [
+    ["Slow", "Fast"],
+    ["Slow", "Fast"],
+    ["Low", "High"],
+    ["Small", "Large"],
+    ["Small", "Large"],
+    ["Little", "Big"],
+];
+
+#[derive(clap::Args)]
+pub struct ExportArgs {
+    /// Model to export (RON).
+    #[arg(long, value_name = "MODEL.ron")]
+    pub model: PathBuf,
+    /// The .fis file to write.
+    #[arg(long, value_name = "OUT.fis")]
+    pub fis: PathBuf,
+}
+
+#[derive(clap::Args)]
+pub struct ImportArgs {
+    /// MATLAB .fis file (first-order Sugeno, gaussmf or gbellmf inputs, linear outputs).
+    #[arg(long, value_name = "IN.fis")]
+    pub fis: PathBuf,
+    /// The model to write (RON).
+    #[arg(long, value_name = "MODEL.ron")]
+    pub out: PathBuf,
+}
+
+pub fn export(args: ExportArgs) -> anyhow::Result<()> {
+    let mut model = load_model(&args.model)?;
+    if let Some(stem) = args.model.file_stem() {
+        model.name = stem.to_string_lossy().into_owned();
+    }
+    // A model of the six OSL inputs with 2 MFs each and MATLAB's default labels gets the
+    // paper's fuzzy-set names (Table I).
+    let osl = model.inputs.len() == 6
+        && model
+            .inputs
+            .iter()
+            .zip(INPUTS)
+            .all(|(v, n)| v.name == n && v.mfs.len() == 2);
+    if osl {
+        for (i, (v, labels)) in model.inputs.iter_mut().zip(OSL_LABELS).enumerate() {
+            if v.labels == [format!("in{}mf1", i + 1), format!("in{}mf2", i + 1)] {
+                v.labels = labels.iter().map(|s| s.to_string()).collect();
+            }
+        }
+    }
+    let text = to_fis(&model);
+    write_atomic(&args.fis, |w| std::io::Write::write_all(w, text.as_bytes()))
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.fis.display()))?;
+    println!(
+        "{}: {} inputs, {} rules",
+        args.fis.display(),
+        model.n_inputs(),
+        model.n_rules()
+    );
+    Ok(())
+}
+
+pub fn import(args: ImportArgs) -> anyhow::Result<()> {
+    let model = read_fis(&args.fis)?;
+    save_model(&model, &args.out)?;
+    println!(
+        "{}: {} inputs, {} rules",
+        args.out.display(),
+        model.n_inputs(),
+        model.n_rules()
+    );
+    Ok(())
+}

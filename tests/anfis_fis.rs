@@ -1,0 +1,155 @@
+//! MATLAB .fis export and import: exact round trip, hand-computed values, located errors.
+
+use std::path::Path;
+
+use anfis_osl::anfis::{load_model, parse_fis, to_fis};
+use approx::assert_relative_eq;
+
+/// Two inputs, two gaussmf each, four linear rules, written by hand.
+const HAND: &str = "[System]
+Name='hand'
+Type='sugeno'
+Version=2.0
+NumInputs=2
+NumOutputs=1
+NumRules=4
+AndMethod='prod'
+OrMethod='probor'
+ImpMethod='prod'
+AggMethod='sum'
+DefuzzMethod='wtaver'
+
+[Input1]
+Name='a'
+Range=[0 2]
+NumMFs=2
+MF1='lo':'gaussmf',[1 0]
+MF2='hi':'gaussmf',[1 2]
+
+[Input2]
+Name='b'
+Range=[0 1]
+NumMFs=2
+MF1='lo':'gaussmf',[0.5 0]
+MF2='hi':'gaussmf',[0.5 1]
+
+[Output1]
+Name='out'
+Range=[-1 5]
+NumMFs=4
+MF1='r1':'linear',[1 0 0]
+MF2='r2':'linear',[0 1 0]
+MF3='r3':'linear',[0 0 2]
+MF4='r4':'linear',[1 1 1]
+
+[Rules]
+1 1, 1 (1) : 1
+1 2, 2 (1) : 1
+2 1, 3 (1) : 1
+2 2, 4 (1) : 1
+";
+
+#[test]
+fn hand_written_fis_evaluates_to_hand_computed_values() {
+    let m = parse_fis(HAND, Path::new("hand.fis")).expect("valid");
+    assert_eq!(m.inputs[0].labels, ["lo", "hi"]);
+    let (a, b) = (0.5f64, 0.25f64);
+    let g = |x: f64, s: f64, c: f64| (-(x - c).powi(2) / (2.0 * s * s)).exp();
+    let w = [
+        g(a, 1.0, 0.0) * g(b, 0.5, 0.0),
+        g(a, 1.0, 0.0) * g(b, 0.5, 1.0),
+        g(a, 1.0, 2.0) * g(b, 0.5, 0.0),
+        g(a, 1.0, 2.0) * g(b, 0.5, 1.0),
+    ];
+    let f = [a, b, 2.0, a + b + 1.0];
+    let expected = w.iter().zip(f).map(|(w, f)| w * f).sum::<f64>() / w.iter().sum::<f64>();
+    assert_relative_eq!(
+        m.eval(&[a, b]).expect("eval"),
+        expected,
+        max_relative = 1e-14
+    );
+    // Rules listed out of order land on the same grid cells.
+    let shuffled = HAND.replace(
+        "1 1, 1 (1) : 1\n1 2, 2 (1) : 1",
+        "1 2, 2 (1) : 1\n1 1, 1 (1) : 1",
+    );
+    let m2 = parse_fis(&shuffled, Path::new("s.fis")).expect("valid");
+    assert_eq!(
+        m2.eval(&[a, b]).expect("eval"),
+        m.eval(&[a, b]).expect("eval")
+    );
+}
+
+#[test]
+fn export_import_round_trip_is_exact() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis.ron");
+    let m = load_model(&path).expect("shipped model");
+    let back = parse_fis(&to_fis(&m), Path::new("fu.fis")).expect("re-import");
+    assert_eq!(
+        back.inputs, m.inputs,
+        "names, ranges, MF parameters and labels, bit for bit"
+    );
+    assert_eq!(back.consequents(), m.consequents());
+    assert_eq!(back.output_range, m.output_range);
+    for x in [
+        [1.0, 0.1, 2.0, 40.0, -3.0, 3.0],
+        [0.3, -0.2, 0.0, 25.0, 5.0, 1.0],
+    ] {
+        assert_eq!(back.eval(&x).expect("eval"), m.eval(&x).expect("eval"));
+    }
+    // And for a hand-written file: parse -> write -> parse gives the same model.
+    let h = parse_fis(HAND, Path::new("hand.fis")).expect("valid");
+    assert_eq!(
+        parse_fis(&to_fis(&h), Path::new("again.fis"))
+            .expect("valid")
+            .inputs,
+        h.inputs
+    );
+}
+
+fn error_of(text: &str) -> String {
+    match parse_fis(text, Path::new("bad.fis")) {
+        Ok(_) => panic!("accepted a bad .fis"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn refuses_what_it_cannot_represent_with_located_errors() {
+    let e = error_of(&HAND.replace("Type='sugeno'", "Type='mamdani'"));
+    assert!(
+        e.starts_with("bad.fis: line 3 ([System])") && e.contains("Sugeno"),
+        "{e}"
+    );
+    let e = error_of(&HAND.replace("MF2='hi':'gaussmf',[1 2]", "MF2='hi':'trimf',[1 2 3]"));
+    assert!(
+        e.contains("line 19 ([Input1])") && e.contains("trimf"),
+        "{e}"
+    );
+    let e = error_of(&HAND.replace("2 2, 4 (1) : 1", "2 2, 4 (1) : 2"));
+    assert!(e.contains("line 41 ([Rules])") && e.contains("OR"), "{e}");
+    let e = error_of(&HAND.replace("2 2, 4 (1) : 1\n", ""));
+    assert!(e.contains("[Rules]") && e.contains("3 rule lines"), "{e}");
+    let e = error_of(&HAND.replace("NumRules=4", "NumRules=5"));
+    assert!(
+        e.contains("line 7 ([System])") && e.contains("4 rules"),
+        "{e}"
+    );
+    let e = error_of(&HAND.replace("MF4='r4':'linear',[1 1 1]", "MF4='r4':'constant',[1]"));
+    assert!(e.contains("([Output1])") && e.contains("linear"), "{e}");
+    let e = error_of(&HAND.replace("MF3='r3':'linear',[0 0 2]", "MF3='r3':'linear',[0 2]"));
+    assert!(e.contains("line 34") && e.contains("3 parameters"), "{e}");
+    let e = error_of(&HAND.replace("2 1, 3 (1) : 1", "1 1, 3 (1) : 1"));
+    assert!(e.contains("line 40") && e.contains("earlier rule"), "{e}");
+    let e = error_of(&HAND.replace("2 1, 3 (1) : 1", "0 1, 3 (1) : 1"));
+    assert!(
+        e.contains("line 40") && e.contains("no 0 or negated"),
+        "{e}"
+    );
+    let e = error_of(&HAND.replace("MF1='lo':'gaussmf',[1 0]", "MF1='lo':'gaussmf',[0 0]"));
+    assert!(e.contains("line 18") && e.contains("positive width"), "{e}");
+    let e = error_of(&HAND.replace("[Input2]", "[InputTwo]"));
+    assert!(e.contains("[Input2] is missing"), "{e}");
+    let e = error_of(&HAND.replace("Range=[0 1]", "Range=[0 x]"));
+    assert!(e.contains("line 23") && e.contains("`x`"), "{e}");
+}
