@@ -28,19 +28,22 @@ fn octave_evalfis_matches_predict() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // Inputs spread over the data's ranges: u_x, u_y, rho, x, y, psi.
+    // Rows spread inside every input's range (Octave's evalfis refuses values outside it).
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis.ron");
+    let model = anfis_osl::anfis::load_model(&path).expect("shipped model");
     let rows: Vec<String> = (0..25)
         .map(|k| {
-            let t = k as f64 / 24.0;
-            format!(
-                "{},{},{},{},{},{}",
-                0.2 + 1.5 * t,
-                -0.3 + 0.6 * t,
-                10.0 * t * t,
-                20.0 + 30.0 * t,
-                -20.0 + 25.0 * t,
-                6.2 * t
-            )
+            let cells: Vec<String> = model
+                .inputs
+                .iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    // A different sweep per input, so the rows are not all on one diagonal.
+                    let t = ((k * (i + 3)) % 25) as f64 / 24.0;
+                    (v.range[0] + (v.range[1] - v.range[0]) * (0.02 + 0.96 * t)).to_string()
+                })
+                .collect();
+            cells.join(",")
         })
         .collect();
     let data = dir.path().join("x.csv");
