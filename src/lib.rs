@@ -5,9 +5,11 @@
 //! - [`nav`], the navigators (instructors and the ANFIS navigator);
 //! - [`experiment`], episodes, batches and data generation.
 //!
-//! The terminal dashboard sits on top in the binary.
+//! - [`tui`], the terminal dashboard, on top of everything (the only module that imports
+//!   ratatui, crossterm and tokio).
 
 pub mod anfis;
 pub mod experiment;
 pub mod nav;
 pub mod sim;
+pub mod tui;

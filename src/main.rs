@@ -15,6 +15,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The interactive terminal dashboard (also what no subcommand opens).
+    Tui(cmd::tui::Args),
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
@@ -33,7 +35,8 @@ enum Command {
 fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => cmd::run::default_episode(),
+        None => cmd::tui::default_dashboard(),
+        Some(Command::Tui(args)) => cmd::tui::run(args),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),

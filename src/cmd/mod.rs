@@ -7,6 +7,7 @@ pub mod plume_stats;
 pub mod predict;
 pub mod run;
 pub mod train;
+pub mod tui;
 pub mod wind_stats;
 
 use clap::Subcommand;

@@ -6,7 +6,7 @@ use anfis_osl::experiment::{
     NavigatorKind, build_navigator, io::write_atomic, run_episode, write_trace,
 };
 
-use super::common::{default_preset_path, field_errors, load_preset};
+use super::common::{field_errors, load_preset};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -61,20 +61,4 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     Ok(())
-}
-
-/// What `anfis-osl` with no subcommand does until the dashboard lands: one zigzag episode on the
-/// default preset.
-pub fn default_episode() -> anyhow::Result<()> {
-    eprintln!(
-        "(the interactive dashboard is not built yet; running one headless episode on {})",
-        super::common::DEFAULT_PRESET
-    );
-    run(Args {
-        preset: default_preset_path(),
-        navigator: NavigatorKind::Zigzag,
-        seed: None,
-        json: false,
-        trace: None,
-    })
 }

@@ -1,0 +1,402 @@
+//! The dashboard's state and its plain state-transition functions: no terminal, no clock, no
+//! threads of its own, so every transition is tested directly (`tests/tui_app.rs`).
+
+use std::path::{Path, PathBuf};
+
+use crate::experiment::{Episode, NavigatorKind, Outcome, Preset, build_navigator};
+
+use super::clock::Clock;
+use super::form::Form;
+use super::keymap::{Action, Keymap};
+use super::model::{self, Model};
+use super::prompt::{Prompt, Purpose};
+use super::train::{EpochInfo, Job, JobMsg};
+
+/// What has the keyboard.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mode {
+    Normal,
+    Help,
+    Form(Form),
+    Prompt(Prompt),
+}
+
+/// How the latest training run stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TrainStatus {
+    Running,
+    Done,
+    Cancelled,
+    Failed(String),
+}
+
+/// The training panel's state: the curves so far and how the run stands.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Training {
+    pub history: Vec<EpochInfo>,
+    pub status: TrainStatus,
+    /// Wall seconds since the start, updated by the loop while running.
+    pub elapsed_s: f64,
+}
+
+impl Training {
+    /// Seconds left, from the mean time per epoch so far.
+    pub fn estimate_s(&self) -> Option<f64> {
+        let last = self.history.last()?;
+        if self.status != TrainStatus::Running || last.epoch == 0 {
+            return None;
+        }
+        let per = last.seconds / last.epoch as f64;
+        Some(per * last.epochs.saturating_sub(last.epoch) as f64)
+    }
+}
+
+/// How an episode ended, for the status panel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LastResult {
+    pub outcome: Outcome,
+    pub time_s: f64,
+    pub seed: u64,
+}
+
+pub struct App {
+    pub preset: Preset,
+    pub preset_path: PathBuf,
+    pub keymap: Keymap,
+    pub seed: u64,
+    /// The navigator of the running episode.
+    pub nav: NavigatorKind,
+    /// The navigator the next reset uses.
+    pub next_nav: NavigatorKind,
+    pub episode: Episode,
+    pub paused: bool,
+    pub clock: Clock,
+    pub show_map: bool,
+    /// Start the next episode (next seed) when one ends.
+    pub auto_next: bool,
+    pub mode: Mode,
+    pub episodes: usize,
+    pub successes: usize,
+    pub last_result: Option<LastResult>,
+    /// One line of news for the user (errors included).
+    pub message: Option<String>,
+    pub model: Option<Model>,
+    pub model_path: Option<PathBuf>,
+    pub training: Option<Training>,
+    pub job: Option<Job<Model>>,
+    /// The best model of the running job so far (saved on SIGHUP).
+    pub snapshot: Option<Model>,
+    pub quit: bool,
+    recorded: bool,
+}
+
+fn new_episode(preset: &Preset, nav: NavigatorKind, seed: u64) -> Result<Episode, String> {
+    Episode::new(preset, build_navigator(nav, preset), seed, true).map_err(|errs| {
+        let lines: Vec<String> = errs
+            .iter()
+            .map(|e| format!("{}: {}", e.path, e.message))
+            .collect();
+        lines.join("; ")
+    })
+}
+
+impl App {
+    /// The dashboard on `preset`, paused or running, with the preset's seed.
+    pub fn new(preset: Preset, preset_path: &Path, keymap: Keymap) -> Result<App, String> {
+        let seed = preset.episode.seed;
+        let nav = NavigatorKind::ALL[0];
+        let episode = new_episode(&preset, nav, seed)
+            .map_err(|e| format!("{}: {e}", preset_path.display()))?;
+        Ok(App {
+            preset,
+            preset_path: preset_path.to_path_buf(),
+            keymap,
+            seed,
+            nav,
+            next_nav: nav,
+            episode,
+            paused: false,
+            clock: Clock::default(),
+            show_map: true,
+            auto_next: true,
+            mode: Mode::Normal,
+            episodes: 0,
+            successes: 0,
+            last_result: None,
+            message: None,
+            model: None,
+            model_path: None,
+            training: None,
+            job: None,
+            snapshot: None,
+            quit: false,
+            recorded: false,
+        })
+    }
+
+    /// Whether the simulation should be advancing by the clock.
+    pub fn running(&self) -> bool {
+        !self.paused && !self.quit
+    }
+
+    /// Restarts the episode with the current seed and the chosen navigator.
+    pub fn reset(&mut self) {
+        match new_episode(&self.preset, self.next_nav, self.seed) {
+            Ok(e) => {
+                self.episode = e;
+                self.nav = self.next_nav;
+                self.recorded = false;
+                self.clock.clear();
+            }
+            Err(e) => self.message = Some(format!("cannot start the episode: {e}")),
+        }
+    }
+
+    /// Advances up to `steps` control steps; returns how many were taken. An episode that ends
+    /// is counted, and with `auto_next` the next seed starts at once.
+    pub fn advance(&mut self, steps: usize) -> usize {
+        let mut taken = 0;
+        while taken < steps {
+            if self.episode.outcome().is_none() {
+                self.episode.step();
+                taken += 1;
+            }
+            if self.episode.outcome().is_some() {
+                self.record_end();
+                if self.auto_next {
+                    self.seed = self.seed.wrapping_add(1);
+                    self.reset();
+                } else {
+                    self.paused = true;
+                    break;
+                }
+            }
+        }
+        taken
+    }
+
+    fn record_end(&mut self) {
+        if self.recorded {
+            return;
+        }
+        if let Some(outcome) = self.episode.outcome() {
+            self.recorded = true;
+            self.episodes += 1;
+            if outcome == Outcome::Found {
+                self.successes += 1;
+            }
+            self.last_result = Some(LastResult {
+                outcome,
+                time_s: self.episode.world().time_s(),
+                seed: self.seed,
+            });
+        }
+    }
+
+    /// Applies one keymap action.
+    pub fn apply(&mut self, action: Action) {
+        match action {
+            Action::Quit => self.quit = true,
+            Action::Help => {
+                self.mode = if self.mode == Mode::Help {
+                    Mode::Normal
+                } else {
+                    Mode::Help
+                }
+            }
+            Action::Pause => {
+                self.paused = !self.paused;
+                self.clock.clear();
+            }
+            Action::Step => {
+                self.paused = true;
+                self.advance(1);
+            }
+            Action::SpeedDown => self.clock.slower(),
+            Action::SpeedUp => self.clock.faster(),
+            Action::Reset => self.reset(),
+            Action::NewSeed => {
+                self.seed = self.seed.wrapping_add(1);
+                self.reset();
+            }
+            Action::NextNavigator => self.next_nav = next_kind(self.next_nav),
+            Action::SwitchNavigator => {
+                self.next_nav = next_kind(self.nav);
+                self.reset();
+            }
+            Action::ToggleMap => self.show_map = !self.show_map,
+            Action::ToggleAuto => self.auto_next = !self.auto_next,
+            Action::Train => self.start_training(),
+            Action::CancelTrain => match &self.job {
+                Some(job) => {
+                    job.cancel();
+                    self.message = Some("cancelling the training...".into());
+                }
+                None => self.message = Some("no training is running".into()),
+            },
+            Action::SaveModel => {
+                if self.model.is_some() {
+                    self.open_prompt(Purpose::SaveModel);
+                } else {
+                    self.message = Some("no model to save".into());
+                }
+            }
+            Action::LoadModel => self.open_prompt(Purpose::LoadModel),
+            Action::EditPreset => {
+                self.mode = Mode::Form(Form::from_preset(&self.preset, self.seed))
+            }
+            Action::SavePreset => self.open_prompt(Purpose::SavePreset),
+        }
+    }
+
+    fn open_prompt(&mut self, purpose: Purpose) {
+        let default = match purpose {
+            Purpose::SaveModel | Purpose::LoadModel => self
+                .model_path
+                .clone()
+                .unwrap_or_else(|| PathBuf::from("models/fu-anfis.ron")),
+            Purpose::SavePreset => PathBuf::from("presets/custom.ron"),
+        };
+        self.mode = Mode::Prompt(Prompt::new(purpose, &default));
+    }
+
+    /// Carries out a submitted prompt. Errors stay in the prompt; success closes it.
+    pub fn finish_prompt(&mut self, purpose: Purpose, path: PathBuf) {
+        let result = match purpose {
+            Purpose::SavePreset => save_preset(&self.preset, &path),
+            Purpose::SaveModel => match &self.model {
+                Some(m) => model::save(m, &path),
+                None => Err("no model to save".into()),
+            },
+            Purpose::LoadModel => model::load(&path).map(|m| {
+                self.model = Some(m);
+            }),
+        };
+        match result {
+            Ok(()) => {
+                self.message = Some(format!("{}: {}", path.display(), done_word(purpose)));
+                if purpose != Purpose::SavePreset {
+                    self.model_path = Some(path);
+                }
+                self.mode = Mode::Normal;
+            }
+            Err(e) => {
+                if let Mode::Prompt(p) = &mut self.mode {
+                    p.error = Some(e);
+                    p.confirm = false;
+                }
+            }
+        }
+    }
+
+    /// Applies the form: a valid preset replaces the current one and restarts the episode.
+    pub fn finish_form(&mut self) {
+        let Mode::Form(form) = &mut self.mode else {
+            return;
+        };
+        match form.apply(&self.preset) {
+            Ok((preset, seed)) => {
+                self.preset = preset;
+                self.seed = seed;
+                self.mode = Mode::Normal;
+                self.reset();
+                self.message = Some("preset applied".into());
+            }
+            Err(errors) => form.errors = errors,
+        }
+    }
+
+    fn start_training(&mut self) {
+        if self.job.is_some() {
+            self.message = Some("training is already running (x cancels it)".into());
+            return;
+        }
+        match model::start_training(&self.preset) {
+            Ok(job) => self.begin_job(job),
+            Err(e) => self.message = Some(e),
+        }
+    }
+
+    /// Takes over a started training job.
+    pub fn begin_job(&mut self, job: Job<Model>) {
+        self.job = Some(job);
+        self.snapshot = None;
+        self.training = Some(Training {
+            history: Vec::new(),
+            status: TrainStatus::Running,
+            elapsed_s: 0.0,
+        });
+        self.message = Some("training started".into());
+    }
+
+    /// One message from the training job.
+    pub fn on_job_msg(&mut self, msg: JobMsg<Model>) {
+        let Some(t) = &mut self.training else {
+            return;
+        };
+        match msg {
+            JobMsg::Epoch(info, snapshot) => {
+                t.elapsed_s = t.elapsed_s.max(info.seconds);
+                t.history.push(info);
+                if snapshot.is_some() {
+                    self.snapshot = snapshot;
+                }
+            }
+            JobMsg::Finished(result) => {
+                let cancelled = self.job.as_ref().is_some_and(|j| j.is_cancelled());
+                self.job = None;
+                self.snapshot = None;
+                match result {
+                    Ok(m) => {
+                        t.status = if cancelled {
+                            TrainStatus::Cancelled
+                        } else {
+                            TrainStatus::Done
+                        };
+                        self.model = Some(m);
+                        self.model_path = None;
+                        self.message =
+                            Some("training ended: the ANFIS navigator uses the new model".into());
+                    }
+                    Err(e) => {
+                        self.message = Some(format!("training failed: {e}"));
+                        t.status = TrainStatus::Failed(e);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Saves the running job's best model so far (on SIGHUP). `None` when there is none.
+    pub fn autosave(&self, path: &Path) -> Option<Result<(), String>> {
+        self.snapshot.as_ref().map(|m| model::save(m, path))
+    }
+}
+
+/// The navigator after `k` in [`NavigatorKind::ALL`], wrapping.
+pub fn next_kind(k: NavigatorKind) -> NavigatorKind {
+    let all = NavigatorKind::ALL;
+    let i = all.iter().position(|&n| n == k).unwrap_or(0);
+    all[(i + 1) % all.len()]
+}
+
+fn done_word(p: Purpose) -> &'static str {
+    match p {
+        Purpose::SaveModel => "model saved",
+        Purpose::LoadModel => "model loaded",
+        Purpose::SavePreset => "preset saved",
+    }
+}
+
+/// Writes the preset atomically, creating its folder.
+pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), String> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let text = preset.to_ron();
+    crate::experiment::io::write_atomic(path, |w| {
+        use std::io::Write;
+        w.write_all(text.as_bytes())
+    })
+    .map_err(|e| format!("{}: cannot write: {e}", path.display()))
+}

@@ -1,0 +1,286 @@
+//! The plume field: the concentration picture (splatted puffs) on a log scale in braille,
+//! half-block or block characters, wind arrows on a coarse grid, the Bayesian map as a
+//! background overlay, the path coloured by phase, the source, the robot and axes in metres.
+
+use crate::sim::{Picture, PictureGrid, Weighting};
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::widgets::{Block, Borders, Widget};
+
+use super::dots::braille_bit;
+use crate::tui::app::App;
+use crate::tui::theme::{LEVELS, Marker, Theme};
+
+/// Wind arrows across and down the field.
+const ARROWS_X: usize = 8;
+const ARROWS_Y: usize = 6;
+/// Columns kept for the y labels.
+const Y_LABEL_W: u16 = 5;
+
+/// The reusable picture buffer (one splat per frame, no allocation once sized).
+#[derive(Default)]
+pub struct FieldScratch {
+    picture: Option<Picture>,
+}
+
+/// Intensity level 0..=LEVELS of a concentration: half-decade steps, level 5 starting at the
+/// detection threshold (so levels 5 and 6 are what the sensor detects).
+fn level(v: f64, bounds: &[f64; LEVELS]) -> usize {
+    bounds.iter().take_while(|&&b| v >= b).count()
+}
+
+fn level_bounds(threshold: f64) -> [f64; LEVELS] {
+    let t = threshold.max(1e-12);
+    let s = 10f64.sqrt();
+    [t / 100.0, t / (10.0 * s), t / 10.0, t / s, t, t * s]
+}
+
+/// Dots of a braille cell lit from `level`: an ordered dither, so faint plume is sparse.
+const DITHER: [[usize; 2]; 4] = [[1, 4], [5, 2], [3, 6], [6, 3]];
+
+fn arrow(u: f64, v: f64) -> char {
+    const ARROWS: [char; 8] = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
+    let a = v.atan2(u);
+    let k = (a / std::f64::consts::FRAC_PI_4).round() as i64;
+    ARROWS[k.rem_euclid(8) as usize]
+}
+
+fn shade(level: usize) -> char {
+    match level {
+        0 => ' ',
+        1 | 2 => '░',
+        3 | 4 => '▒',
+        5 => '▓',
+        _ => '█',
+    }
+}
+
+/// Draws the field panel into `area`.
+pub fn render(
+    app: &App,
+    theme: &Theme,
+    marker: Marker,
+    scratch: &mut FieldScratch,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let title = format!(" plume · {} · seed {} ", app.nav, app.seed);
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .title(title)
+        .title_style(theme.title);
+    let inner = block.inner(area);
+    block.render(area, buf);
+    if inner.width <= Y_LABEL_W + 2 || inner.height < 3 {
+        return;
+    }
+    let plot = Rect {
+        x: inner.x + Y_LABEL_W,
+        y: inner.y,
+        width: inner.width - Y_LABEL_W,
+        height: inner.height - 1,
+    };
+    let world = app.episode.world();
+    let a = &world.config().area;
+    let (sx, sy) = match marker {
+        Marker::Braille => (2, 4),
+        Marker::HalfBlock => (1, 2),
+        Marker::Block => (1, 1),
+    };
+    let grid = PictureGrid {
+        x_min: a.x_min,
+        x_max: a.x_max,
+        y_min: a.y_min,
+        y_max: a.y_max,
+        nx: plot.width as usize * sx,
+        ny: plot.height as usize * sy,
+    };
+    let pic = match &mut scratch.picture {
+        Some(p) if p.grid == grid => p,
+        slot => slot.insert(Picture::new(grid)),
+    };
+    world.picture(pic, Weighting::Concentration);
+    let bounds = level_bounds(world.config().sensor.threshold);
+    // Level of sub-pixel (px, py), py = 0 at the top of the plot.
+    let lv = |px: usize, py: usize| -> usize {
+        let j = grid.ny - 1 - py;
+        level(pic.values[j * grid.nx + px], &bounds)
+    };
+
+    // Map overlay: the background of each cell by the map's value relative to its maximum.
+    let map = if app.show_map {
+        app.episode.navigator().map()
+    } else {
+        None
+    };
+    let map_max = map.map_or(0.0, |m| m.values.iter().copied().fold(0.0, f64::max));
+    let to_world = |cx: u16, cy: u16| -> (f64, f64) {
+        let x = a.x_min + (cx as f64 + 0.5) / plot.width as f64 * a.width();
+        let y = a.y_max - (cy as f64 + 0.5) / plot.height as f64 * a.height();
+        (x, y)
+    };
+
+    for cy in 0..plot.height {
+        for cx in 0..plot.width {
+            let (px, py) = (cx as usize * sx, cy as usize * sy);
+            let Some(cell) = buf.cell_mut((plot.x + cx, plot.y + cy)) else {
+                continue;
+            };
+            match marker {
+                Marker::Braille => {
+                    let (mut bits, mut top) = (0u8, 0);
+                    for (dy, row) in DITHER.iter().enumerate() {
+                        for (dx, &need) in row.iter().enumerate() {
+                            let l = lv(px + dx, py + dy);
+                            top = top.max(l);
+                            if l >= need {
+                                bits |= braille_bit(dx, dy);
+                            }
+                        }
+                    }
+                    if bits != 0 {
+                        let ch = char::from_u32(0x2800 + bits as u32).unwrap_or(' ');
+                        cell.set_char(ch).set_fg(theme.plume[top]);
+                    }
+                }
+                Marker::HalfBlock => {
+                    let (t, b) = (lv(px, py), lv(px, py + 1));
+                    if t + b > 0 {
+                        if theme.color {
+                            cell.set_char('▀')
+                                .set_fg(theme.plume[t])
+                                .set_bg(theme.plume[b]);
+                        } else {
+                            cell.set_char(shade(t.max(b)));
+                        }
+                    }
+                }
+                Marker::Block => {
+                    let l = lv(px, py);
+                    if l > 0 {
+                        cell.set_char(shade(l)).set_fg(theme.plume[l]);
+                    }
+                }
+            }
+            if let Some(m) = map.filter(|_| map_max > 0.0) {
+                let (x, y) = to_world(cx, cy);
+                let i = ((x - m.x_min) / (m.x_max - m.x_min) * m.nx as f64) as usize;
+                let j = ((y - m.y_min) / (m.y_max - m.y_min) * m.ny as f64) as usize;
+                if let Some(&v) = m
+                    .values
+                    .get(j.min(m.ny.saturating_sub(1)) * m.nx + i.min(m.nx.saturating_sub(1)))
+                {
+                    let r = v / map_max;
+                    let k = if r > 0.6 {
+                        3
+                    } else if r > 0.25 {
+                        2
+                    } else if r > 0.05 {
+                        1
+                    } else {
+                        0
+                    };
+                    if k > 0 {
+                        if theme.color {
+                            cell.set_bg(theme.map[k]);
+                        } else if k == 3 && cell.symbol() == " " {
+                            cell.set_char('+');
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    // Wind arrows where the plume leaves room.
+    for j in 0..ARROWS_Y {
+        for i in 0..ARROWS_X {
+            let cx = ((i as f64 + 0.5) / ARROWS_X as f64 * plot.width as f64) as u16;
+            let cy = ((j as f64 + 0.5) / ARROWS_Y as f64 * plot.height as f64) as u16;
+            let (x, y) = to_world(cx, cy);
+            let (u, v) = world.wind().at(x, y);
+            if let Some(cell) = buf.cell_mut((plot.x + cx, plot.y + cy))
+                && cell.symbol() == " "
+            {
+                cell.set_char(arrow(u, v)).set_style(theme.wind);
+            }
+        }
+    }
+
+    let to_cell = |x: f64, y: f64| -> Option<(u16, u16)> {
+        if !(x.is_finite() && y.is_finite()) {
+            return None;
+        }
+        let fx = (x - a.x_min) / a.width();
+        let fy = (a.y_max - y) / a.height();
+        if !(0.0..=1.0).contains(&fx) || !(0.0..=1.0).contains(&fy) {
+            return None;
+        }
+        let cx = ((fx * plot.width as f64) as u16).min(plot.width - 1);
+        let cy = ((fy * plot.height as f64) as u16).min(plot.height - 1);
+        Some((plot.x + cx, plot.y + cy))
+    };
+    let mut put = |x: f64, y: f64, ch: char, style: Style| {
+        if let Some(pos) = to_cell(x, y)
+            && let Some(cell) = buf.cell_mut(pos)
+        {
+            cell.set_char(ch).set_style(style);
+        }
+    };
+    for row in app.episode.trace() {
+        put(
+            row.x,
+            row.y,
+            theme.phase_char(row.phase),
+            theme.phase(row.phase),
+        );
+    }
+    if let Some((ex, ey)) = app.episode.navigator().estimate() {
+        put(ex, ey, '×', theme.estimate);
+    }
+    let src = &world.config().source;
+    put(src.x, src.y, '◎', theme.source);
+    let r = world.robot();
+    put(r.x, r.y, '●', theme.robot);
+
+    axes(
+        theme,
+        inner,
+        plot,
+        (a.x_min, a.x_max),
+        (a.y_min, a.y_max),
+        buf,
+    );
+}
+
+fn axes(theme: &Theme, inner: Rect, plot: Rect, xr: (f64, f64), yr: (f64, f64), buf: &mut Buffer) {
+    let rows = [0, plot.height / 2, plot.height - 1];
+    for (k, &row) in rows.iter().enumerate() {
+        let v = yr.1 - (yr.1 - yr.0) * [0.0, 0.5, 1.0][k];
+        let label = format!("{v:>4.0}");
+        buf.set_stringn(
+            inner.x,
+            plot.y + row,
+            &label,
+            Y_LABEL_W as usize - 1,
+            theme.axis,
+        );
+    }
+    let y = plot.y + plot.height;
+    let ticks = if plot.width >= 40 { 5 } else { 3 };
+    for k in 0..ticks {
+        let f = k as f64 / (ticks - 1) as f64;
+        let v = xr.0 + (xr.1 - xr.0) * f;
+        let label = if k == ticks - 1 {
+            format!("{v:.0} m")
+        } else {
+            format!("{v:.0}")
+        };
+        let col = (f * (plot.width - 1) as f64) as u16;
+        let x = (plot.x + col).saturating_sub(if k == 0 { 0 } else { label.len() as u16 / 2 });
+        let x = x.min((plot.x + plot.width).saturating_sub(label.len() as u16));
+        buf.set_stringn(x, y, &label, label.len(), theme.axis);
+    }
+    buf.set_stringn(inner.x, y, "m", 1, theme.axis);
+}

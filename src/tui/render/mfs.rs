@@ -1,0 +1,112 @@
+//! The membership-function panel: for each ANFIS input its MF curves over the input's range,
+//! the current value marked with its grades, and the strongest rules firing now.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
+
+use super::dots::Dots;
+use crate::tui::model::MfView;
+use crate::tui::theme::Theme;
+
+pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .title(" membership functions ")
+        .title_style(theme.title);
+    let inner = block.inner(area);
+    block.render(area, buf);
+    let Some(view) = view.filter(|v| !v.inputs.is_empty()) else {
+        Paragraph::new(note.to_string())
+            .style(theme.dim)
+            .wrap(Wrap { trim: true })
+            .render(inner, buf);
+        return;
+    };
+    let n = view.inputs.len() as u16;
+    let rule_rows = view.rules.len().min(3) as u16;
+    let avail = inner.height.saturating_sub(rule_rows);
+    // Each input: one label line and `curve_h` rows of curves (at least 1).
+    let curve_h = (avail / n.max(1)).saturating_sub(1).clamp(1, 4);
+    let styles = [theme.train, theme.check, theme.good, theme.bad];
+    let mut y = inner.y;
+    let label_w = 9u16.min(inner.width);
+    for input in &view.inputs {
+        if y + 1 > inner.y + avail {
+            break;
+        }
+        let [lo, hi] = input.range;
+        let grades: Vec<String> = match input.value {
+            Some(x) => input
+                .mfs
+                .iter()
+                .map(|m| format!("{:.2}", m.grade(x)))
+                .collect(),
+            None => Vec::new(),
+        };
+        let head = match input.value {
+            Some(x) => format!("{} = {x:.2}  mu {}", input.name, grades.join(" ")),
+            None => input.name.clone(),
+        };
+        buf.set_stringn(inner.x, y, &head, inner.width as usize, theme.label);
+        y += 1;
+        let h = curve_h.min((inner.y + avail).saturating_sub(y));
+        if h == 0 {
+            continue;
+        }
+        let w = inner.width.saturating_sub(label_w);
+        let mut dots = Dots::new(w as usize, h as usize);
+        for (k, mf) in input.mfs.iter().enumerate() {
+            dots.plot(
+                |t| Some(mf.grade(lo + t * (hi - lo))),
+                styles[k % styles.len()],
+            );
+        }
+        let plot = Rect {
+            x: inner.x + label_w,
+            y,
+            width: w,
+            height: h,
+        };
+        dots.write(plot, buf);
+        buf.set_stringn(
+            inner.x,
+            y,
+            format!("{lo:.3}"),
+            label_w as usize - 1,
+            theme.dim,
+        );
+        buf.set_stringn(
+            inner.x,
+            y + h - 1,
+            format!("{hi:.3}"),
+            label_w as usize - 1,
+            theme.dim,
+        );
+        if let Some(x) = input.value.filter(|_| hi > lo && w > 0) {
+            let f = ((x - lo) / (hi - lo)).clamp(0.0, 1.0);
+            let col = plot.x + (f * (w - 1) as f64).round() as u16;
+            for r in 0..h {
+                if let Some(c) = buf.cell_mut((col, y + r))
+                    && c.symbol() == " "
+                {
+                    c.set_char('│').set_style(theme.value);
+                }
+            }
+        }
+        y += h;
+    }
+    for (label, w) in view.rules.iter().take(rule_rows as usize) {
+        if y >= inner.y + inner.height {
+            break;
+        }
+        buf.set_stringn(
+            inner.x,
+            y,
+            format!("{w:.2} {label}"),
+            inner.width as usize,
+            theme.value,
+        );
+        y += 1;
+    }
+}

@@ -1,0 +1,147 @@
+//! The dashboard's loop: one task owns the terminal and selects over the crossterm event
+//! stream, the fixed-step simulation clock, the training channel, the frame deadline (about
+//! 30 fps) and SIGTERM/SIGHUP. It draws only when something changed and drains every pending
+//! training message before drawing. Paused and idle, nothing wakes it but events.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use crossterm::event::{Event, EventStream, KeyEventKind};
+use futures_util::StreamExt;
+use ratatui::Terminal;
+use ratatui::backend::Backend;
+use tokio::signal::unix::{SignalKind, signal};
+use tokio::time::sleep_until;
+
+use super::app::App;
+use super::input::handle_key;
+use super::keymap::Key;
+use super::model::Model;
+use super::render::Ui;
+use super::train::{Job, JobMsg};
+
+/// Frame period: the screen is redrawn at most this often.
+pub const FRAME: Duration = Duration::from_millis(33);
+/// Wall time the simulation may use per frame; the rest is for drawing and keys.
+pub const SIM_BUDGET: Duration = Duration::from_millis(15);
+
+async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
+    match job {
+        Some(j) => j.recv().await,
+        None => std::future::pending().await,
+    }
+}
+
+/// Steps the simulation for `wall` seconds of wall time at the clock's speed, within the
+/// per-frame budget. Returns whether anything moved.
+pub fn advance_by_clock(app: &mut App, wall: f64) -> bool {
+    let dt = app.preset.episode.dt;
+    let owed = app.clock.owed_steps(wall, dt, 100_000);
+    let start = Instant::now();
+    let mut left = owed;
+    let mut moved = false;
+    while left > 0 && app.running() {
+        let n = app.advance(left.min(16));
+        moved |= n > 0;
+        left = left.saturating_sub(n.max(1));
+        if start.elapsed() >= SIM_BUDGET {
+            app.clock.clear();
+            break;
+        }
+    }
+    moved
+}
+
+/// Runs until the user quits, the input ends or a signal arrives.
+pub async fn run<B: Backend>(
+    terminal: &mut Terminal<B>,
+    app: &mut App,
+    ui: &mut Ui,
+    autosave: &Path,
+) -> anyhow::Result<()>
+where
+    B::Error: Send + Sync + 'static,
+{
+    let mut events = EventStream::new();
+    let mut sigterm = signal(SignalKind::terminate())?;
+    let mut sighup = signal(SignalKind::hangup())?;
+    let mut dirty = true;
+    let mut next_frame = Instant::now();
+    let mut last_sim = Instant::now();
+    let mut next_tick = Instant::now() + FRAME;
+    let mut next_second = Instant::now() + Duration::from_secs(1);
+    let mut train_started: Option<Instant> = None;
+    loop {
+        while let Some(msg) = app.job.as_mut().and_then(|j| j.try_recv()) {
+            app.on_job_msg(msg);
+            dirty = true;
+        }
+        if app.quit {
+            break;
+        }
+        let now = Instant::now();
+        if dirty && now >= next_frame {
+            terminal.draw(|f| ui.draw(f, app))?;
+            dirty = false;
+            next_frame = now + FRAME;
+        }
+        let running = app.running();
+        if !running {
+            last_sim = now;
+        }
+        let training = app.job.is_some();
+        if training {
+            train_started.get_or_insert(now);
+        } else {
+            train_started = None;
+        }
+        tokio::select! {
+            ev = events.next() => match ev {
+                Some(Ok(Event::Key(k))) if k.kind != KeyEventKind::Release => {
+                    handle_key(app, Key::from_event(&k));
+                    dirty = true;
+                }
+                Some(Ok(Event::Resize(..))) => {
+                    terminal.autoresize()?;
+                    dirty = true;
+                }
+                Some(Ok(_)) => {}
+                Some(Err(e)) => return Err(e.into()),
+                None => break,
+            },
+            msg = next_job_msg(&mut app.job) => {
+                match msg {
+                    Some(m) => app.on_job_msg(m),
+                    None => app.job = None,
+                }
+                dirty = true;
+            }
+            _ = sleep_until(next_tick.into()), if running => {
+                let now = Instant::now();
+                let wall = now.duration_since(last_sim).as_secs_f64();
+                last_sim = now;
+                next_tick = (next_tick + FRAME).max(now);
+                dirty |= advance_by_clock(app, wall);
+            }
+            _ = sleep_until(next_frame.into()), if dirty => {}
+            _ = sleep_until(next_second.into()), if training => {
+                next_second = Instant::now() + Duration::from_secs(1);
+                if let (Some(t), Some(s)) = (&mut app.training, train_started) {
+                    t.elapsed_s = t.elapsed_s.max(s.elapsed().as_secs_f64());
+                }
+                dirty = true;
+            }
+            _ = sigterm.recv() => break,
+            _ = sighup.recv() => {
+                if let Some(Err(e)) = app.autosave(autosave) {
+                    eprintln!("{}: autosave failed: {e}", autosave.display());
+                }
+                break;
+            }
+        }
+    }
+    if let Some(job) = &app.job {
+        job.cancel();
+    }
+    Ok(())
+}

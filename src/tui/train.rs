@@ -1,0 +1,184 @@
+//! Background jobs (after gitui's asyncjob): work runs on its own thread, reports progress
+//! through a channel the dashboard's loop selects over, and stops between steps when its cancel
+//! flag is set. Generic over what the job produces, so it is tested without the ANFIS engine.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use tokio::sync::mpsc;
+
+/// One epoch's report.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpochInfo {
+    /// 1-based epoch number.
+    pub epoch: usize,
+    /// Epochs asked for.
+    pub epochs: usize,
+    pub rmse_train: f64,
+    pub rmse_check: Option<f64>,
+    /// Step size after this epoch.
+    pub step: f64,
+    /// Wall seconds since the job started.
+    pub seconds: f64,
+}
+
+/// What a job says.
+#[derive(Debug)]
+pub enum JobMsg<M> {
+    /// An epoch ended; `snapshot` is the best model so far, when the job offers one (kept for
+    /// the autosave on SIGHUP).
+    Epoch(EpochInfo, Option<M>),
+    /// The job ended: its result (a cancelled job ends with the best model so far, or an error).
+    Finished(Result<M, String>),
+}
+
+/// The job's side: report epochs, notice cancellation.
+pub struct Progress<M> {
+    tx: mpsc::UnboundedSender<JobMsg<M>>,
+    cancel: Arc<AtomicBool>,
+}
+
+impl<M> Progress<M> {
+    /// Sends one epoch's report; returns false when the job should stop.
+    pub fn report(&self, info: EpochInfo, snapshot: Option<M>) -> bool {
+        let _ = self.tx.send(JobMsg::Epoch(info, snapshot));
+        !self.cancelled()
+    }
+    pub fn cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+    /// The cancel flag itself, for engines that take one.
+    pub fn cancel_flag(&self) -> Arc<AtomicBool> {
+        Arc::clone(&self.cancel)
+    }
+}
+
+/// The dashboard's side of a running job.
+pub struct Job<M> {
+    rx: mpsc::UnboundedReceiver<JobMsg<M>>,
+    cancel: Arc<AtomicBool>,
+    finished: bool,
+}
+
+impl<M: Send + 'static> Job<M> {
+    /// Starts `work` on a new thread named `name`.
+    pub fn spawn(
+        name: &str,
+        work: impl FnOnce(&Progress<M>) -> Result<M, String> + Send + 'static,
+    ) -> std::io::Result<Job<M>> {
+        let (tx, rx) = mpsc::unbounded_channel();
+        let cancel = Arc::new(AtomicBool::new(false));
+        let progress = Progress {
+            tx,
+            cancel: Arc::clone(&cancel),
+        };
+        std::thread::Builder::new()
+            .name(name.to_string())
+            .spawn(move || {
+                let result = work(&progress);
+                let _ = progress.tx.send(JobMsg::Finished(result));
+            })?;
+        Ok(Job {
+            rx,
+            cancel,
+            finished: false,
+        })
+    }
+}
+
+impl<M> Job<M> {
+    /// Asks the job to stop after its current step.
+    pub fn cancel(&self) {
+        self.cancel.store(true, Ordering::Relaxed);
+    }
+    pub fn is_cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+
+    /// A pending message, without waiting.
+    pub fn try_recv(&mut self) -> Option<JobMsg<M>> {
+        let msg = self.rx.try_recv().ok();
+        self.note(&msg);
+        msg
+    }
+
+    /// Waits for the next message; `None` once the job has finished and everything was read.
+    pub async fn recv(&mut self) -> Option<JobMsg<M>> {
+        if self.finished {
+            return None;
+        }
+        let msg = self.rx.recv().await;
+        if msg.is_none() {
+            self.finished = true;
+        }
+        self.note(&msg);
+        msg
+    }
+
+    fn note(&mut self, msg: &Option<JobMsg<M>>) {
+        if matches!(msg, Some(JobMsg::Finished(_))) {
+            self.finished = true;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info(epoch: usize) -> EpochInfo {
+        EpochInfo {
+            epoch,
+            epochs: 1000,
+            rmse_train: 1.0 / epoch as f64,
+            rmse_check: None,
+            step: 0.01,
+            seconds: 0.0,
+        }
+    }
+
+    #[test]
+    fn a_job_reports_and_finishes() {
+        let mut job = Job::spawn("test-job", |p: &Progress<u32>| {
+            for e in 1..=3 {
+                p.report(info(e), None);
+            }
+            Ok(7)
+        })
+        .unwrap();
+        let mut epochs = 0;
+        loop {
+            match job.rx.blocking_recv() {
+                Some(JobMsg::Epoch(..)) => epochs += 1,
+                Some(JobMsg::Finished(r)) => {
+                    assert_eq!(r, Ok(7));
+                    break;
+                }
+                None => panic!("channel closed early"),
+            }
+        }
+        assert_eq!(epochs, 3);
+    }
+
+    #[test]
+    fn a_job_stops_when_cancelled() {
+        let job = Job::spawn("test-job", |p: &Progress<usize>| {
+            let mut e = 0;
+            while p.report(info(e + 1), None) {
+                e += 1;
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            Ok(e)
+        })
+        .unwrap();
+        job.cancel();
+        let mut job = job;
+        let result = loop {
+            if let Some(JobMsg::Finished(r)) = job.rx.blocking_recv() {
+                break r;
+            }
+        };
+        assert!(result.is_ok());
+        assert!(job.is_cancelled());
+    }
+}
