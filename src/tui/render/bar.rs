@@ -30,7 +30,7 @@ pub fn spans<'a>(app: &App, theme: &Theme) -> Vec<Span<'a>> {
     let mut out = Vec::new();
     for (k, label) in items {
         out.push(Span::styled(format!(" {k} "), theme.key));
-        out.push(Span::styled(format!(" {label} "), theme.label));
+        out.push(Span::styled(format!("{label} "), theme.label));
     }
     out
 }

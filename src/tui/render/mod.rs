@@ -62,7 +62,7 @@ impl Ui {
         let side_w = (area.width * 7 / 20).clamp(32, 60);
         let [field_area, side] =
             Layout::horizontal([Constraint::Min(10), Constraint::Length(side_w)]).areas(main);
-        let status_h = 16.min(side.height / 2).max(8);
+        let status_h = 16.min(side.height.saturating_sub(6)).max(8);
         let [status_area, rest] =
             Layout::vertical([Constraint::Length(status_h), Constraint::Min(0)]).areas(side);
         let [mfs_area, train_area] =

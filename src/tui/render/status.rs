@@ -11,7 +11,8 @@ use crate::tui::app::App;
 use crate::tui::theme::Theme;
 
 fn deg(rad: f64) -> String {
-    format!("{:.0}°", rad.to_degrees())
+    // (+ 0.0 turns -0 into 0)
+    format!("{:.0}°", rad.to_degrees().round() + 0.0)
 }
 
 /// The panel's lines (also what the tests read).

@@ -1,0 +1,177 @@
+//! End to end: the real binary in a tmux pane (160 x 48), driven by send-keys and read with
+//! capture-pane. Checks the plume, the path, the source, the help overlay, the key-to-screen
+//! latency while running, and that `q` leaves the terminal restored. Skipped, with a message,
+//! only when tmux is missing (CI installs it).
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn tmux(args: &[&str]) -> Option<String> {
+    let out = Command::new("tmux").args(args).output().ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// A tmux session killed on drop, whatever the test did.
+struct Session(String);
+
+impl Session {
+    fn start(name: &str, cmd: &str) -> Session {
+        let s = Session(format!("{name}-{}", std::process::id()));
+        let dir = env!("CARGO_MANIFEST_DIR");
+        tmux(&[
+            "new-session",
+            "-d",
+            "-s",
+            &s.0,
+            "-x",
+            "160",
+            "-y",
+            "48",
+            "-c",
+            dir,
+            cmd,
+        ])
+        .expect("tmux new-session");
+        // Keep the pane after the command exits, so its last screen can be read.
+        tmux(&["set-option", "-t", &s.0, "remain-on-exit", "on"]);
+        s
+    }
+    fn screen(&self) -> String {
+        tmux(&["capture-pane", "-p", "-t", &self.0]).unwrap_or_default()
+    }
+    /// The screen and the history above it (the shell's lines after the dashboard left).
+    fn screen_all(&self) -> String {
+        tmux(&["capture-pane", "-p", "-S", "-100", "-t", &self.0]).unwrap_or_default()
+    }
+    fn wait_for_all(&self, secs: f64, pred: impl Fn(&str) -> bool) -> Result<String, String> {
+        let end = Instant::now() + Duration::from_secs_f64(secs);
+        loop {
+            let s = self.screen_all();
+            if pred(&s) || Instant::now() > end {
+                return if pred(&s) { Ok(s) } else { Err(s) };
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+    fn keys(&self, keys: &str) {
+        tmux(&["send-keys", "-t", &self.0, "-l", keys]).expect("send-keys");
+    }
+    fn key_named(&self, key: &str) {
+        tmux(&["send-keys", "-t", &self.0, key]).expect("send-keys");
+    }
+    /// Polls the screen until `pred` holds, up to `secs`.
+    fn wait_for(&self, secs: f64, pred: impl Fn(&str) -> bool) -> Result<String, String> {
+        let end = Instant::now() + Duration::from_secs_f64(secs);
+        loop {
+            let s = self.screen();
+            if pred(&s) {
+                return Ok(s);
+            }
+            if Instant::now() > end {
+                return Err(s);
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+    fn alternate_on(&self) -> bool {
+        tmux(&["display-message", "-p", "-t", &self.0, "#{alternate_on}"])
+            .is_some_and(|s| s.trim() == "1")
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        let _ = tmux(&["kill-session", "-t", &self.0]);
+    }
+}
+
+fn have_tmux() -> bool {
+    if Command::new("tmux").arg("-V").output().is_ok() {
+        return true;
+    }
+    eprintln!("SKIPPED: tmux is not installed (CI installs it in .ci/run)");
+    false
+}
+
+fn braille_count(s: &str) -> usize {
+    s.chars()
+        .filter(|c| ('\u{2801}'..='\u{28ff}').contains(c))
+        .count()
+}
+
+#[test]
+fn dashboard_in_tmux() {
+    if !have_tmux() {
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_anfis-osl");
+    let s = Session::start(
+        "anfis-osl-e2e",
+        &format!("sh -c '{bin} tui --preset presets/default.ron; echo EXITED:$?'"),
+    );
+    let screen = s
+        .wait_for(20.0, |t| {
+            t.contains("sensor & status") && braille_count(t) > 50 && t.matches('•').count() > 3
+        })
+        .unwrap_or_else(|t| panic!("no plume and path on the screen:\n{t}"));
+    assert!(screen.contains('◎'), "source symbol:\n{screen}");
+    assert!(screen.contains('●'), "robot symbol:\n{screen}");
+    assert!(screen.contains("100 m"), "x axis in metres:\n{screen}");
+    assert!(
+        s.alternate_on(),
+        "the dashboard runs on the alternate screen"
+    );
+
+    // Key to screen while the simulation runs: the help overlay appears.
+    let t0 = Instant::now();
+    s.keys("?");
+    let help = s
+        .wait_for(5.0, |t| t.contains("help: keys"))
+        .unwrap_or_else(|t| panic!("no help overlay:\n{t}"));
+    let latency = t0.elapsed();
+    assert!(help.contains("Pause or run the simulation"), "{help}");
+    eprintln!("key to screen (help overlay, tmux polling included): {latency:?}");
+    s.keys("?");
+    s.wait_for(5.0, |t| !t.contains("help: keys"))
+        .unwrap_or_else(|t| panic!("help did not close:\n{t}"));
+
+    // The form opens and closes.
+    s.keys("e");
+    s.wait_for(5.0, |t| t.contains("U0 east"))
+        .unwrap_or_else(|t| panic!("no form:\n{t}"));
+    s.key_named("Escape");
+    s.wait_for(5.0, |t| !t.contains("U0 east"))
+        .unwrap_or_else(|t| panic!("form did not close:\n{t}"));
+
+    s.keys("q");
+    let end = s
+        .wait_for_all(10.0, |t| t.contains("EXITED:0"))
+        .unwrap_or_else(|t| panic!("q did not exit cleanly:\n{t}"));
+    assert!(
+        !end.contains("sensor & status"),
+        "dashboard left on screen:\n{end}"
+    );
+    assert!(!s.alternate_on(), "alternate screen still on after q");
+}
+
+#[test]
+fn sigterm_restores_the_terminal() {
+    if !have_tmux() {
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_anfis-osl");
+    let s = Session::start(
+        "anfis-osl-term",
+        &format!(
+            "sh -c '{bin} tui --paused & pid=$!; sleep 2; kill -TERM $pid; wait $pid; echo EXITED:$?'"
+        ),
+    );
+    let end = s
+        .wait_for_all(20.0, |t| t.contains("EXITED:"))
+        .unwrap_or_else(|t| panic!("no exit after SIGTERM:\n{t}"));
+    assert!(end.contains("EXITED:0"), "{end}");
+    assert!(!end.contains("sensor & status"), "{end}");
+    assert!(!s.alternate_on());
+}

@@ -1,0 +1,92 @@
+//! Drawing tests with ratatui's TestBackend: insta snapshots at 80 x 24 and 160 x 48 (fixed
+//! seed, fixed number of steps, so the screens are deterministic), and a sweep over tiny sizes
+//! that must never panic.
+
+use std::path::Path;
+
+use anfis_osl::experiment::Preset;
+use anfis_osl::tui::app::App;
+use anfis_osl::tui::input::handle_key;
+use anfis_osl::tui::keymap::{Key, Keymap};
+use anfis_osl::tui::{Marker, Theme, Ui};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+fn app(steps: usize) -> App {
+    let mut p = Preset::load(Path::new("presets/default.ron")).expect("default preset");
+    p.episode.warmup_s = 60.0;
+    let mut a = App::new(p, Path::new("presets/default.ron"), Keymap::default()).expect("app");
+    a.advance(steps);
+    a.paused = true;
+    a
+}
+
+fn screen(app: &App, w: u16, h: u16, marker: Marker, color: bool) -> String {
+    let mut term = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
+    let mut ui = Ui::new(Theme::new(color), marker);
+    term.draw(|f| ui.draw(f, app)).expect("draw");
+    // (TestBackend's own text form cannot show a zero-width screen.)
+    if w == 0 {
+        return String::new();
+    }
+    term.backend().to_string()
+}
+
+#[test]
+fn snapshot_80x24_braille() {
+    insta::assert_snapshot!(screen(&app(300), 80, 24, Marker::Braille, true));
+}
+
+#[test]
+fn snapshot_160x48_braille() {
+    insta::assert_snapshot!(screen(&app(300), 160, 48, Marker::Braille, true));
+}
+
+#[test]
+fn snapshot_160x48_halfblock_no_color() {
+    insta::assert_snapshot!(screen(&app(300), 160, 48, Marker::HalfBlock, false));
+}
+
+#[test]
+fn snapshot_80x24_block_help() {
+    let mut a = app(100);
+    handle_key(&mut a, Key::ch('?'));
+    insta::assert_snapshot!(screen(&a, 80, 24, Marker::Block, true));
+}
+
+#[test]
+fn snapshot_160x48_form() {
+    let mut a = app(100);
+    handle_key(&mut a, Key::ch('e'));
+    insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+}
+
+#[test]
+fn tiny_sizes_never_panic() {
+    let a = app(20);
+    let mut help = app(5);
+    handle_key(&mut help, Key::ch('?'));
+    let mut form = app(5);
+    handle_key(&mut form, Key::ch('e'));
+    for marker in [Marker::Braille, Marker::HalfBlock, Marker::Block] {
+        for w in 0..=20 {
+            for h in 0..=10 {
+                for app in [&a, &help, &form] {
+                    let _ = screen(app, w, h, marker, true);
+                }
+            }
+        }
+        // Around the smallest size the panels are drawn at.
+        for (w, h) in [(59, 15), (60, 16), (61, 17), (60, 40), (300, 16), (60, 100)] {
+            for app in [&a, &help, &form] {
+                let _ = screen(app, w, h, marker, false);
+            }
+        }
+    }
+}
+
+#[test]
+fn too_small_says_so() {
+    let s = screen(&app(1), 40, 10, Marker::Braille, true);
+    assert!(s.contains("too small"), "{s}");
+}
