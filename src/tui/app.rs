@@ -1,14 +1,16 @@
-//! The dashboard's state and its plain state-transition functions: no terminal, no clock, no
-//! threads of its own, so every transition is tested directly (`tests/tui_app.rs`).
+//! The dashboard's state and its plain state-transition functions: no terminal and no clock,
+//! so every transition is tested directly (`tests/tui_app.rs`). (The one thread it starts
+//! builds the next episode ahead of time, see `prefetch.rs`; results do not depend on it.)
 
 use std::path::{Path, PathBuf};
 
-use crate::experiment::{Episode, NavigatorKind, Outcome, Preset, build_navigator};
+use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
 
 use super::clock::Clock;
 use super::form::Form;
 use super::keymap::{Action, Keymap};
 use super::model::{self, Model};
+use super::prefetch::{self, Prefetch};
 use super::prompt::{Prompt, Purpose};
 use super::train::{EpochInfo, Job, JobMsg};
 
@@ -88,16 +90,8 @@ pub struct App {
     pub snapshot: Option<Model>,
     pub quit: bool,
     recorded: bool,
-}
-
-fn new_episode(preset: &Preset, nav: NavigatorKind, seed: u64) -> Result<Episode, String> {
-    Episode::new(preset, build_navigator(nav, preset), seed, true).map_err(|errs| {
-        let lines: Vec<String> = errs
-            .iter()
-            .map(|e| format!("{}: {}", e.path, e.message))
-            .collect();
-        lines.join("; ")
-    })
+    /// The next seed's episode, being built.
+    prefetch: Option<Prefetch>,
 }
 
 impl App {
@@ -105,7 +99,7 @@ impl App {
     pub fn new(preset: Preset, preset_path: &Path, keymap: Keymap) -> Result<App, String> {
         let seed = preset.episode.seed;
         let nav = NavigatorKind::ALL[0];
-        let episode = new_episode(&preset, nav, seed)
+        let episode = prefetch::build(&preset, nav, seed)
             .map_err(|e| format!("{}: {e}", preset_path.display()))?;
         Ok(App {
             preset,
@@ -131,6 +125,7 @@ impl App {
             snapshot: None,
             quit: false,
             recorded: false,
+            prefetch: None,
         })
     }
 
@@ -141,10 +136,15 @@ impl App {
 
     /// Restarts the episode with the current seed and the chosen navigator.
     pub fn reset(&mut self) {
-        match new_episode(&self.preset, self.next_nav, self.seed) {
+        let (nav, seed) = (self.next_nav, self.seed);
+        let ready = self
+            .prefetch
+            .take()
+            .and_then(|p| p.take(&self.preset, nav, seed));
+        match ready.unwrap_or_else(|| prefetch::build(&self.preset, nav, seed)) {
             Ok(e) => {
                 self.episode = e;
-                self.nav = self.next_nav;
+                self.nav = nav;
                 self.recorded = false;
                 self.clock.clear();
             }
@@ -152,10 +152,20 @@ impl App {
         }
     }
 
+    /// Starts building the next seed's episode in the background, unless that is under way.
+    fn prefetch_next(&mut self) {
+        if self.prefetch.is_none() {
+            self.prefetch = Prefetch::start(&self.preset, self.next_nav, self.seed.wrapping_add(1));
+        }
+    }
+
     /// Advances up to `steps` control steps; returns how many were taken. An episode that ends
     /// is counted, and with `auto_next` the next seed starts at once.
     pub fn advance(&mut self, steps: usize) -> usize {
         let mut taken = 0;
+        if steps > 0 {
+            self.prefetch_next();
+        }
         while taken < steps {
             if self.episode.outcome().is_none() {
                 self.episode.step();

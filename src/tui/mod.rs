@@ -5,6 +5,7 @@
 //! - [`app`]: the state and its plain transitions; [`input`]: keys to transitions;
 //! - [`keymap`]: actions, default keys, the RON override file; [`theme`]: colours, markers;
 //! - [`clock`]: speed levels and the step accumulator; [`form`], [`prompt`]: editing state;
+//! - [`prefetch`]: the next episode warmed up on a worker thread;
 //! - [`train`]: background jobs; [`model`]: the seam to the ANFIS engine;
 //! - [`render`]: one file per panel; [`run`]: the event loop; [`terminal`]: set-up, restore.
 
@@ -14,6 +15,7 @@ pub mod form;
 pub mod input;
 pub mod keymap;
 pub mod model;
+pub mod prefetch;
 pub mod prompt;
 pub mod render;
 pub mod run;

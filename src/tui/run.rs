@@ -23,7 +23,10 @@ use super::train::{Job, JobMsg};
 /// Frame period: the screen is redrawn at most this often.
 pub const FRAME: Duration = Duration::from_millis(33);
 /// Wall time the simulation may use per frame; the rest is for drawing and keys.
-pub const SIM_BUDGET: Duration = Duration::from_millis(15);
+pub const SIM_BUDGET: Duration = Duration::from_millis(12);
+/// At "max" the simulation runs in slices this long, 1 ms apart, so keys and frames get in
+/// between.
+pub const MAX_SLICE: Duration = Duration::from_millis(4);
 
 async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
     match job {
@@ -32,9 +35,9 @@ async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
     }
 }
 
-/// Steps the simulation for `wall` seconds of wall time at the clock's speed, within the
-/// per-frame budget. Returns whether anything moved.
-pub fn advance_by_clock(app: &mut App, wall: f64) -> bool {
+/// Steps the simulation for `wall` seconds of wall time at the clock's speed, within
+/// `budget` of wall time. Returns whether anything moved.
+pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     let dt = app.preset.episode.dt;
     let owed = app.clock.owed_steps(wall, dt, 100_000);
     let start = Instant::now();
@@ -44,7 +47,7 @@ pub fn advance_by_clock(app: &mut App, wall: f64) -> bool {
         let n = app.advance(left.min(16));
         moved |= n > 0;
         left = left.saturating_sub(n.max(1));
-        if start.elapsed() >= SIM_BUDGET {
+        if start.elapsed() >= budget {
             app.clock.clear();
             break;
         }
@@ -66,6 +69,8 @@ where
     let mut sigterm = signal(SignalKind::terminate())?;
     let mut sighup = signal(SignalKind::hangup())?;
     let mut dirty = true;
+    // A key press is drawn at once, past the frame cap: keys are rare, latency matters.
+    let mut urgent = false;
     let mut next_frame = Instant::now();
     let mut last_sim = Instant::now();
     let mut next_tick = Instant::now() + FRAME;
@@ -80,9 +85,10 @@ where
             break;
         }
         let now = Instant::now();
-        if dirty && now >= next_frame {
+        if dirty && (urgent || now >= next_frame) {
             terminal.draw(|f| ui.draw(f, app))?;
             dirty = false;
+            urgent = false;
             next_frame = now + FRAME;
         }
         let running = app.running();
@@ -100,6 +106,7 @@ where
                 Some(Ok(Event::Key(k))) if k.kind != KeyEventKind::Release => {
                     handle_key(app, Key::from_event(&k));
                     dirty = true;
+                    urgent = true;
                 }
                 Some(Ok(Event::Resize(..))) => {
                     terminal.autoresize()?;
@@ -120,8 +127,14 @@ where
                 let now = Instant::now();
                 let wall = now.duration_since(last_sim).as_secs_f64();
                 last_sim = now;
-                next_tick = (next_tick + FRAME).max(now);
-                dirty |= advance_by_clock(app, wall);
+                let max = app.clock.factor().is_none();
+                let (budget, period) = if max {
+                    (MAX_SLICE, Duration::from_millis(1))
+                } else {
+                    (SIM_BUDGET, FRAME)
+                };
+                dirty |= advance_by_clock(app, wall, budget);
+                next_tick = (next_tick + period).max(Instant::now());
             }
             _ = sleep_until(next_frame.into()), if dirty => {}
             _ = sleep_until(next_second.into()), if training => {

@@ -1,0 +1,61 @@
+//! The next episode, warmed up ahead of time: an episode's world needs a warm-up (150 s of
+//! plume at dt = 0.1 s, tens of milliseconds) before the robot starts, which would stall the
+//! screen at every reset. While one episode runs, the next seed's is built on a worker thread;
+//! a reset that asks for exactly that episode takes it, any other builds its own. The result
+//! is the same either way: the world depends only on the preset and the seed.
+
+use std::sync::mpsc;
+
+use crate::experiment::{Episode, NavigatorKind, Preset, build_navigator};
+
+/// Builds an episode now; errors name the fields.
+pub fn build(preset: &Preset, nav: NavigatorKind, seed: u64) -> Result<Episode, String> {
+    Episode::new(preset, build_navigator(nav, preset), seed, true).map_err(|errs| {
+        let lines: Vec<String> = errs
+            .iter()
+            .map(|e| format!("{}: {}", e.path, e.message))
+            .collect();
+        lines.join("; ")
+    })
+}
+
+/// One episode being built in the background.
+pub struct Prefetch {
+    preset: Preset,
+    nav: NavigatorKind,
+    seed: u64,
+    rx: mpsc::Receiver<Result<Episode, String>>,
+}
+
+impl Prefetch {
+    /// Starts building; `None` if no thread could be started (the reset then builds it).
+    pub fn start(preset: &Preset, nav: NavigatorKind, seed: u64) -> Option<Prefetch> {
+        let (tx, rx) = mpsc::channel();
+        let p = preset.clone();
+        std::thread::Builder::new()
+            .name("episode-prefetch".into())
+            .spawn(move || {
+                let _ = tx.send(build(&p, nav, seed));
+            })
+            .ok()?;
+        Some(Prefetch {
+            preset: preset.clone(),
+            nav,
+            seed,
+            rx,
+        })
+    }
+
+    /// The episode if it is the one asked for (waiting for it to finish), else `None`.
+    pub fn take(
+        self,
+        preset: &Preset,
+        nav: NavigatorKind,
+        seed: u64,
+    ) -> Option<Result<Episode, String>> {
+        if self.seed != seed || self.nav != nav || &self.preset != preset {
+            return None;
+        }
+        self.rx.recv().ok()
+    }
+}
