@@ -19,6 +19,8 @@ enum Command {
     Tui(cmd::tui::Args),
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
+    /// Run many episodes in parallel and summarise them as in the paper's Table III.
+    Eval(cmd::eval::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
     /// Wind statistics at a point over a time window (mean, std, direction spread).
@@ -38,6 +40,7 @@ fn main() -> std::process::ExitCode {
         None => cmd::tui::default_dashboard(),
         Some(Command::Tui(args)) => cmd::tui::run(args),
         Some(Command::Run(args)) => cmd::run::run(args),
+        Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),
