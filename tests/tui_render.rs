@@ -90,3 +90,51 @@ fn too_small_says_so() {
     let s = screen(&app(1), 40, 10, Marker::Braille, true);
     assert!(s.contains("too small"), "{s}");
 }
+
+/// An app running the Bayesian navigator (when this build has one), `steps` steps in.
+fn bayes_app(steps: usize) -> Option<App> {
+    let kind = anfis_osl::experiment::NavigatorKind::ALL
+        .into_iter()
+        .find(|k| k.name() == "bayes")?;
+    let mut a = app(0);
+    a.next_nav = kind;
+    a.reset();
+    a.advance(steps);
+    a.paused = true;
+    Some(a)
+}
+
+#[test]
+fn snapshot_160x48_bayes() {
+    let Some(a) = bayes_app(400) else {
+        eprintln!("SKIPPED: no bayes navigator in this build");
+        return;
+    };
+    insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+}
+
+#[test]
+fn the_bayes_map_overlay_toggles() {
+    let Some(mut a) = bayes_app(400) else {
+        eprintln!("SKIPPED: no bayes navigator in this build");
+        return;
+    };
+    assert!(a.episode.navigator().map().is_some(), "bayes exposes a map");
+    let theme = Theme::new(true);
+    let overlay_cells = |a: &App| {
+        let mut term = Terminal::new(TestBackend::new(160, 48)).unwrap();
+        let mut ui = Ui::new(Theme::new(true), Marker::Braille);
+        term.draw(|f| ui.draw(f, a)).unwrap();
+        term.backend()
+            .buffer()
+            .content()
+            .iter()
+            .filter(|c| theme.map[1..].contains(&c.bg))
+            .count()
+    };
+    let on = overlay_cells(&a);
+    handle_key(&mut a, Key::ch('m'));
+    let off = overlay_cells(&a);
+    assert!(on > 0, "the map shows");
+    assert_eq!(off, 0, "m hides it");
+}

@@ -68,12 +68,14 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
         ),
         Some(Outcome::Found) => ("found the source".into(), theme.good),
         Some(Outcome::TimeLimit) => ("time limit".into(), theme.bad),
+        Some(Outcome::WrongDeclaration) => ("declared the wrong place".into(), theme.bad),
     };
     out.push(row("episode", state.0, state.1));
     if let Some(last) = app.last_result {
         let what = match last.outcome {
             Outcome::Found => "found",
             Outcome::TimeLimit => "time limit",
+            Outcome::WrongDeclaration => "wrong declaration",
         };
         out.push(row(
             "last",
