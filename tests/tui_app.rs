@@ -308,13 +308,67 @@ fn cancel_reaches_the_job() {
 }
 
 #[test]
-fn without_the_engine_training_says_so() {
-    let mut a = app();
-    if model::AVAILABLE {
-        return;
+fn training_on_a_data_set_then_save_and_load_the_model() {
+    let dir = tempfile::tempdir().unwrap();
+    // z = sin(x)/x * sin(y)/y on an 11 x 11 grid (Jang's sinc).
+    let mut csv = String::from("a,b,z\n");
+    let sinc = |v: f64| if v == 0.0 { 1.0 } else { v.sin() / v };
+    for i in 0..11 {
+        for j in 0..11 {
+            let (x, y) = (-10.0 + 2.0 * i as f64, -10.0 + 2.0 * j as f64);
+            csv.push_str(&format!("{x},{y},{}\n", sinc(x) * sinc(y)));
+        }
     }
+    let data = dir.path().join("sinc.csv");
+    std::fs::write(&data, csv).unwrap();
+    let mut a = app();
     press(&mut a, 't');
-    assert!(a.message.as_deref().unwrap_or("").contains(model::NOT_YET));
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("t opens the data-set prompt")
+    };
+    p.text = data.display().to_string();
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal);
+    assert!(a.job.is_some(), "{:?}", a.message);
+    drain(&mut a);
+    let t = a.training.as_ref().unwrap();
+    assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message);
+    assert_eq!(t.history.len(), model::EPOCHS);
+    assert!(t.history.iter().all(|e| e.rmse_check.is_some()));
+    let view = model::mf_view(a.model.as_ref().unwrap(), None);
+    assert_eq!(view.inputs.len(), 2);
+    assert_eq!(view.inputs[0].name, "a");
+
+    let saved = dir.path().join("models").join("m.ron");
+    press(&mut a, 'w');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("w opens the save prompt")
+    };
+    p.text = saved.display().to_string();
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message);
+    assert!(saved.exists());
+    a.model = None;
+    press(&mut a, 'l');
+    code(&mut a, KeyCode::Enter); // the prompt offers the path just saved
+    assert_eq!(a.mode, Mode::Normal);
+    assert!(a.model.is_some());
+}
+
+#[test]
+fn a_bad_data_set_fails_the_training_with_its_name() {
+    let mut a = app();
+    press(&mut a, 't');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("prompt expected")
+    };
+    p.text = "no/such/data.csv".into();
+    code(&mut a, KeyCode::Enter);
+    drain(&mut a);
+    match &a.training.as_ref().unwrap().status {
+        TrainStatus::Failed(e) => assert!(e.contains("no/such/data.csv"), "{e}"),
+        s => panic!("expected a failure, got {s:?}"),
+    }
     press(&mut a, 'w');
     assert_eq!(a.message.as_deref(), Some("no model to save"));
 }

@@ -145,6 +145,30 @@ fn dashboard_in_tmux() {
     s.wait_for(5.0, |t| !t.contains("U0 east"))
         .unwrap_or_else(|t| panic!("form did not close:\n{t}"));
 
+    // Background training on data generated now from the running navigator: the curve, the
+    // epoch counter and the MF panel appear, and the keys keep working meanwhile.
+    s.keys("t");
+    s.wait_for(5.0, |t| t.contains("train on a CSV data set"))
+        .unwrap_or_else(|t| panic!("no training prompt:\n{t}"));
+    s.key_named("Enter");
+    let trained = s
+        .wait_for(120.0, |t| t.contains("epoch 50/50") && t.contains(" done"))
+        .unwrap_or_else(|t| panic!("training did not finish:\n{t}"));
+    assert!(
+        trained.contains("train 0.") && trained.contains("check 0."),
+        "{trained}"
+    );
+    assert!(
+        trained.contains("u_x = ") && trained.contains("rule "),
+        "MF panel:\n{trained}"
+    );
+    let curve_rows = trained
+        .lines()
+        .skip_while(|l| !l.contains("training (rmse, log)"))
+        .filter(|l| braille_count(l.split('│').nth(3).unwrap_or("")) > 3)
+        .count();
+    assert!(curve_rows >= 2, "no RMSE curve:\n{trained}");
+
     s.keys("q");
     let end = s
         .wait_for_all(10.0, |t| t.contains("EXITED:0"))

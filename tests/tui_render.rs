@@ -138,3 +138,51 @@ fn the_bayes_map_overlay_toggles() {
     assert!(on > 0, "the map shows");
     assert_eq!(off, 0, "m hides it");
 }
+
+#[test]
+fn snapshot_160x48_model_and_training() {
+    use anfis_osl::anfis::{MfKind, Model};
+    use anfis_osl::tui::app::{TrainStatus, Training};
+    use anfis_osl::tui::train::EpochInfo;
+    let mut a = app(300);
+    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let ranges = [
+        [-0.5, 1.5],
+        [-1.0, 1.0],
+        [0.0, 20.0],
+        [0.0, 100.0],
+        [-50.0, 50.0],
+        [-3.2, 3.2],
+    ];
+    let m = Model::grid(
+        &names,
+        &ranges,
+        &[2; 6],
+        MfKind::Gauss,
+        "psi_c",
+        [-3.2, 3.2],
+    )
+    .expect("grid model");
+    a.model = Some(m);
+    let history = (1..=30)
+        .map(|e| EpochInfo {
+            epoch: e,
+            epochs: 50,
+            rmse_train: 0.5 * (-(e as f64) / 10.0).exp() + 0.05,
+            rmse_check: Some(0.6 * (-(e as f64) / 12.0).exp() + 0.08),
+            step: 0.01 * 1.1f64.powi(e as i32 / 4),
+            seconds: e as f64 * 0.1,
+        })
+        .collect();
+    a.training = Some(Training {
+        history,
+        status: TrainStatus::Running,
+        elapsed_s: 3.0,
+    });
+    insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+    let small = screen(&a, 80, 24, Marker::Braille, true);
+    assert!(small.contains("epoch 30/50"), "{small}");
+}

@@ -266,6 +266,7 @@ impl App {
                 .clone()
                 .unwrap_or_else(|| PathBuf::from("models/fu-anfis.ron")),
             Purpose::SavePreset => PathBuf::from("presets/custom.ron"),
+            Purpose::TrainData => PathBuf::new(),
         };
         self.mode = Mode::Prompt(Prompt::new(purpose, &default));
     }
@@ -281,11 +282,22 @@ impl App {
             Purpose::LoadModel => model::load(&path).map(|m| {
                 self.model = Some(m);
             }),
+            Purpose::TrainData => {
+                let data = (!path.as_os_str().is_empty()).then_some(path.as_path());
+                match model::start_training(data, &self.preset, self.nav, self.seed) {
+                    Ok(job) => {
+                        self.mode = Mode::Normal;
+                        self.begin_job(job);
+                        return;
+                    }
+                    Err(e) => Err(e),
+                }
+            }
         };
         match result {
             Ok(()) => {
                 self.message = Some(format!("{}: {}", path.display(), done_word(purpose)));
-                if purpose != Purpose::SavePreset {
+                if matches!(purpose, Purpose::SaveModel | Purpose::LoadModel) {
                     self.model_path = Some(path);
                 }
                 self.mode = Mode::Normal;
@@ -321,10 +333,7 @@ impl App {
             self.message = Some("training is already running (x cancels it)".into());
             return;
         }
-        match model::start_training(&self.preset) {
-            Ok(job) => self.begin_job(job),
-            Err(e) => self.message = Some(e),
-        }
+        self.open_prompt(Purpose::TrainData);
     }
 
     /// Takes over a started training job.
@@ -366,7 +375,7 @@ impl App {
                         self.model = Some(m);
                         self.model_path = None;
                         self.message =
-                            Some("training ended: the ANFIS navigator uses the new model".into());
+                            Some("training ended: the new model is loaded (w saves it)".into());
                     }
                     Err(e) => {
                         self.message = Some(format!("training failed: {e}"));
@@ -375,11 +384,6 @@ impl App {
                 }
             }
         }
-    }
-
-    /// Saves the running job's best model so far (on SIGHUP). `None` when there is none.
-    pub fn autosave(&self, path: &Path) -> Option<Result<(), String>> {
-        self.snapshot.as_ref().map(|m| model::save(m, path))
     }
 }
 
@@ -395,6 +399,7 @@ fn done_word(p: Purpose) -> &'static str {
         Purpose::SaveModel => "model saved",
         Purpose::LoadModel => "model loaded",
         Purpose::SavePreset => "preset saved",
+        Purpose::TrainData => "training started",
     }
 }
 

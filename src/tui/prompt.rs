@@ -10,6 +10,8 @@ pub enum Purpose {
     SaveModel,
     LoadModel,
     SavePreset,
+    /// A CSV data set to train on; empty = generate one now from the current instructor.
+    TrainData,
 }
 
 impl Purpose {
@@ -18,10 +20,13 @@ impl Purpose {
             Purpose::SaveModel => "save the model to",
             Purpose::LoadModel => "load a model from",
             Purpose::SavePreset => "save the preset to",
+            Purpose::TrainData => {
+                "train on a CSV data set (empty: generate one now from the navigator)"
+            }
         }
     }
     fn writes(self) -> bool {
-        !matches!(self, Purpose::LoadModel)
+        matches!(self, Purpose::SaveModel | Purpose::SavePreset)
     }
 }
 
@@ -68,7 +73,7 @@ impl Prompt {
 
     pub fn submit(&mut self) -> Submit {
         let path = PathBuf::from(self.text.trim());
-        if path.as_os_str().is_empty() {
+        if path.as_os_str().is_empty() && self.purpose != Purpose::TrainData {
             self.error = Some("type a file name".into());
             return Submit::Invalid;
         }

@@ -55,6 +55,38 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     moved
 }
 
+/// On SIGHUP: a training run in progress is cancelled and its best model so far saved to
+/// `path` (waiting up to 5 s for the current epoch to end).
+pub async fn save_on_hangup(app: &mut App, path: &Path) {
+    let model = match app.job.as_mut() {
+        Some(job) => {
+            job.cancel();
+            let deadline = tokio::time::sleep(Duration::from_secs(5));
+            tokio::pin!(deadline);
+            loop {
+                tokio::select! {
+                    msg = job.recv() => match msg {
+                        Some(JobMsg::Finished(Ok(m))) => break Some(m),
+                        Some(JobMsg::Finished(Err(_))) | None => break None,
+                        Some(JobMsg::Epoch(_, snapshot)) => {
+                            if snapshot.is_some() {
+                                app.snapshot = snapshot;
+                            }
+                        }
+                    },
+                    _ = &mut deadline => break app.snapshot.take(),
+                }
+            }
+        }
+        None => None,
+    };
+    if let Some(m) = model
+        && let Err(e) = super::model::save(&m, path)
+    {
+        eprintln!("{}: autosave failed: {e}", path.display());
+    }
+}
+
 /// Runs until the user quits, the input ends or a signal arrives.
 pub async fn run<B: Backend>(
     terminal: &mut Terminal<B>,
@@ -146,9 +178,7 @@ where
             }
             _ = sigterm.recv() => break,
             _ = sighup.recv() => {
-                if let Some(Err(e)) = app.autosave(autosave) {
-                    eprintln!("{}: autosave failed: {e}", autosave.display());
-                }
+                save_on_hangup(app, autosave).await;
                 break;
             }
         }

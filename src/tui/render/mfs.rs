@@ -30,7 +30,6 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
     let curve_h = (avail / n.max(1)).saturating_sub(1).clamp(1, 4);
     let styles = [theme.train, theme.check, theme.good, theme.bad];
     let mut y = inner.y;
-    let label_w = 9u16.min(inner.width);
     for input in &view.inputs {
         if y + 1 > inner.y + avail {
             break;
@@ -45,8 +44,12 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
             None => Vec::new(),
         };
         let head = match input.value {
-            Some(x) => format!("{} = {x:.2}  mu {}", input.name, grades.join(" ")),
-            None => input.name.clone(),
+            Some(x) => format!(
+                "{} = {x:.3} [{lo:.3}, {hi:.3}] mu {}",
+                input.name,
+                grades.join(" ")
+            ),
+            None => format!("{} [{lo:.3}, {hi:.3}]", input.name),
         };
         buf.set_stringn(inner.x, y, &head, inner.width as usize, theme.label);
         y += 1;
@@ -54,7 +57,7 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
         if h == 0 {
             continue;
         }
-        let w = inner.width.saturating_sub(label_w);
+        let w = inner.width;
         let mut dots = Dots::new(w as usize, h as usize);
         for (k, mf) in input.mfs.iter().enumerate() {
             dots.plot(
@@ -63,34 +66,21 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
             );
         }
         let plot = Rect {
-            x: inner.x + label_w,
+            x: inner.x,
             y,
             width: w,
             height: h,
         };
         dots.write(plot, buf);
-        buf.set_stringn(
-            inner.x,
-            y,
-            format!("{lo:.3}"),
-            label_w as usize - 1,
-            theme.dim,
-        );
-        buf.set_stringn(
-            inner.x,
-            y + h - 1,
-            format!("{hi:.3}"),
-            label_w as usize - 1,
-            theme.dim,
-        );
         if let Some(x) = input.value.filter(|_| hi > lo && w > 0) {
             let f = ((x - lo) / (hi - lo)).clamp(0.0, 1.0);
             let col = plot.x + (f * (w - 1) as f64).round() as u16;
             for r in 0..h {
-                if let Some(c) = buf.cell_mut((col, y + r))
-                    && c.symbol() == " "
-                {
-                    c.set_char('│').set_style(theme.value);
+                if let Some(c) = buf.cell_mut((col, y + r)) {
+                    if c.symbol() == " " {
+                        c.set_char('│');
+                    }
+                    c.set_style(theme.highlight);
                 }
             }
         }
