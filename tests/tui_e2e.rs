@@ -95,6 +95,9 @@ fn have_tmux() -> bool {
     false
 }
 
+/// Prints COOKED when the terminal is back in canonical (line) mode, i.e. raw mode is off.
+const COOKED: &str = "stty -a | tr \" ;\" \"\\n\\n\" | grep -qx icanon && echo COOKED";
+
 fn braille_count(s: &str) -> usize {
     s.chars()
         .filter(|c| ('\u{2801}'..='\u{28ff}').contains(c))
@@ -109,7 +112,7 @@ fn dashboard_in_tmux() {
     let bin = env!("CARGO_BIN_EXE_anfis-osl");
     let s = Session::start(
         "anfis-osl-e2e",
-        &format!("sh -c '{bin} tui --preset presets/default.ron; echo EXITED:$?'"),
+        &format!("sh -c '{bin} tui --preset presets/default.ron; echo EXITED:$?; {COOKED}'"),
     );
     let screen = s
         .wait_for(20.0, |t| {
@@ -171,7 +174,7 @@ fn dashboard_in_tmux() {
 
     s.keys("q");
     let end = s
-        .wait_for_all(10.0, |t| t.contains("EXITED:0"))
+        .wait_for_all(10.0, |t| t.contains("EXITED:0") && t.contains("COOKED"))
         .unwrap_or_else(|t| panic!("q did not exit cleanly:\n{t}"));
     assert!(
         !end.contains("sensor & status"),
@@ -196,6 +199,25 @@ fn sigterm_restores_the_terminal() {
         .wait_for_all(20.0, |t| t.contains("EXITED:"))
         .unwrap_or_else(|t| panic!("no exit after SIGTERM:\n{t}"));
     assert!(end.contains("EXITED:0"), "{end}");
+    assert!(!end.contains("sensor & status"), "{end}");
+    assert!(!s.alternate_on());
+}
+
+#[test]
+fn a_worker_panic_restores_the_terminal() {
+    if !have_tmux() {
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_anfis-osl");
+    let s = Session::start(
+        "anfis-osl-panic",
+        &format!("sh -c 'ANFIS_OSL_TUI_TEST_PANIC=worker {bin} tui; echo EXITED:$?; {COOKED}'"),
+    );
+    let end = s
+        .wait_for_all(20.0, |t| t.contains("EXITED:") && t.contains("COOKED"))
+        .unwrap_or_else(|t| panic!("no exit (or raw mode left on) after the panic:\n{t}"));
+    assert!(end.contains("EXITED:101"), "{end}");
+    assert!(end.contains("test panic in a worker thread"), "{end}");
     assert!(!end.contains("sensor & status"), "{end}");
     assert!(!s.alternate_on());
 }

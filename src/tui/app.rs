@@ -12,7 +12,8 @@ use super::keymap::{Action, Keymap};
 use super::model::{self, Model};
 use super::prefetch::{self, Prefetch};
 use super::prompt::{Prompt, Purpose};
-use super::train::{EpochInfo, Job, JobMsg};
+pub use super::train::{TrainStatus, Training};
+use super::train::{Job, JobMsg};
 
 /// What has the keyboard.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,36 +22,6 @@ pub enum Mode {
     Help,
     Form(Form),
     Prompt(Prompt),
-}
-
-/// How the latest training run stands.
-#[derive(Debug, Clone, PartialEq)]
-pub enum TrainStatus {
-    Running,
-    Done,
-    Cancelled,
-    Failed(String),
-}
-
-/// The training panel's state: the curves so far and how the run stands.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Training {
-    pub history: Vec<EpochInfo>,
-    pub status: TrainStatus,
-    /// Wall seconds since the start, updated by the loop while running.
-    pub elapsed_s: f64,
-}
-
-impl Training {
-    /// Seconds left, from the mean time per epoch so far.
-    pub fn estimate_s(&self) -> Option<f64> {
-        let last = self.history.last()?;
-        if self.status != TrainStatus::Running || last.epoch == 0 {
-            return None;
-        }
-        let per = last.seconds / last.epoch as f64;
-        Some(per * last.epochs.saturating_sub(last.epoch) as f64)
-    }
 }
 
 /// How an episode ended, for the status panel.

@@ -88,6 +88,13 @@ pub fn run(opts: Options) -> anyhow::Result<()> {
         .enable_all()
         .build()?;
     let mut guard = terminal::setup()?;
+    // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.
+    if std::env::var_os("ANFIS_OSL_TUI_TEST_PANIC").is_some_and(|v| v == "worker") {
+        std::thread::spawn(|| {
+            std::thread::sleep(std::time::Duration::from_secs(1));
+            panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
+        });
+    }
     let result = rt.block_on(run::run(
         &mut guard.terminal,
         &mut app,

@@ -1,6 +1,7 @@
 //! Background jobs (after gitui's asyncjob): work runs on its own thread, reports progress
 //! through a channel the dashboard's loop selects over, and stops between steps when its cancel
 //! flag is set. Generic over what the job produces, so it is tested without the ANFIS engine.
+//! Also the training panel's state ([`Training`]).
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -119,6 +120,36 @@ impl<M> Job<M> {
         if matches!(msg, Some(JobMsg::Finished(_))) {
             self.finished = true;
         }
+    }
+}
+
+/// How the latest training run stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TrainStatus {
+    Running,
+    Done,
+    Cancelled,
+    Failed(String),
+}
+
+/// The training panel's state: the curves so far and how the run stands.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Training {
+    pub history: Vec<EpochInfo>,
+    pub status: TrainStatus,
+    /// Wall seconds since the start, updated by the loop while running.
+    pub elapsed_s: f64,
+}
+
+impl Training {
+    /// Seconds left, from the mean time per epoch so far.
+    pub fn estimate_s(&self) -> Option<f64> {
+        let last = self.history.last()?;
+        if self.status != TrainStatus::Running || last.epoch == 0 {
+            return None;
+        }
+        let per = last.seconds / last.epoch as f64;
+        Some(per * last.epochs.saturating_sub(last.epoch) as f64)
     }
 }
 
