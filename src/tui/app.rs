@@ -12,8 +12,8 @@ use super::keymap::{Action, Keymap};
 use super::model::{self, Model};
 use super::prefetch::{self, Prefetch};
 use super::prompt::{Prompt, Purpose};
-pub use super::train::{TrainStatus, Training};
 use super::train::{Job, JobMsg};
+pub use super::train::{TrainStatus, Training};
 
 /// What has the keyboard.
 #[derive(Debug, Clone, PartialEq)]

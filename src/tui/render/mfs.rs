@@ -24,10 +24,23 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
         return;
     };
     let n = view.inputs.len() as u16;
-    let rule_rows = view.rules.len().min(3) as u16;
+    // Every input gets a line; with room, a label line and up to 4 rows of curves each,
+    // otherwise the label and the curves share one line. Rules get what is left (up to 3).
+    let two_line = inner.height >= 2 * n;
+    let curve_h = if two_line {
+        (inner.height.saturating_sub(3) / n)
+            .saturating_sub(1)
+            .clamp(1, 4)
+    } else {
+        1
+    };
+    let used = if two_line { n * (1 + curve_h) } else { n };
+    let rule_rows = inner
+        .height
+        .saturating_sub(used)
+        .min(3)
+        .min(view.rules.len() as u16);
     let avail = inner.height.saturating_sub(rule_rows);
-    // Each input: one label line and `curve_h` rows of curves (at least 1).
-    let curve_h = (avail / n.max(1)).saturating_sub(1).clamp(1, 4);
     let styles = [theme.train, theme.check, theme.good, theme.bad];
     let mut y = inner.y;
     for input in &view.inputs {
@@ -43,21 +56,32 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
                 .collect(),
             None => Vec::new(),
         };
-        let head = match input.value {
-            Some(x) => format!(
+        let head = match (input.value, two_line) {
+            (Some(x), true) => format!(
                 "{} = {x:.3} [{lo:.3}, {hi:.3}] mu {}",
                 input.name,
                 grades.join(" ")
             ),
-            None => format!("{} [{lo:.3}, {hi:.3}]", input.name),
+            (None, true) => format!("{} [{lo:.3}, {hi:.3}]", input.name),
+            (Some(x), false) => format!("{} {x:.2} {}", input.name, grades.join(" ")),
+            (None, false) => input.name.clone(),
         };
-        buf.set_stringn(inner.x, y, &head, inner.width as usize, theme.label);
-        y += 1;
-        let h = curve_h.min((inner.y + avail).saturating_sub(y));
+        let text_w = if two_line {
+            inner.width
+        } else {
+            (inner.width / 2).min(24)
+        };
+        buf.set_stringn(inner.x, y, &head, text_w as usize, theme.label);
+        let (x0, h) = if two_line {
+            y += 1;
+            (inner.x, curve_h.min((inner.y + avail).saturating_sub(y)))
+        } else {
+            (inner.x + text_w, 1)
+        };
         if h == 0 {
             continue;
         }
-        let w = inner.width;
+        let w = inner.width - (x0 - inner.x);
         let mut dots = Dots::new(w as usize, h as usize);
         for (k, mf) in input.mfs.iter().enumerate() {
             dots.plot(
@@ -66,7 +90,7 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
             );
         }
         let plot = Rect {
-            x: inner.x,
+            x: x0,
             y,
             width: w,
             height: h,
