@@ -356,6 +356,57 @@ fn training_on_a_data_set_then_save_and_load_the_model() {
 }
 
 #[test]
+fn the_anfis_navigator_needs_a_model_and_runs_with_one() {
+    let mut a = app();
+    // Without a model the cycle skips anfis.
+    let mut seen = Vec::new();
+    for _ in 0..NavigatorKind::ALL.len() * 2 {
+        press(&mut a, 'n');
+        seen.push(a.next_nav);
+    }
+    assert!(!seen.contains(&NavigatorKind::Anfis), "{seen:?}");
+    // A grid model over the six OSL inputs (untrained: consequents 0) drives the robot.
+    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let ranges = [
+        [-1.0, 1.0],
+        [-1.0, 1.0],
+        [0.0, 10.0],
+        [0.0, 100.0],
+        [-50.0, 50.0],
+        [-3.2, 3.2],
+    ];
+    let m = anfis_osl::anfis::Model::grid(
+        &names,
+        &ranges,
+        &[2; 6],
+        anfis_osl::anfis::MfKind::Gauss,
+        "psi_c",
+        [-3.2, 3.2],
+    )
+    .unwrap();
+    a.set_model(m);
+    assert_eq!(
+        a.next_nav,
+        NavigatorKind::Anfis,
+        "a new model is chosen to drive"
+    );
+    press(&mut a, 'r');
+    assert_eq!(a.nav, NavigatorKind::Anfis, "{:?}", a.message);
+    assert_eq!(a.episode.navigator().name(), "anfis");
+    a.advance(20);
+    assert_eq!(a.episode.trace().len(), 20);
+    // Training data cannot come from the anfis navigator itself.
+    press(&mut a, 't');
+    code(&mut a, KeyCode::Enter);
+    assert!(
+        matches!(&a.mode, Mode::Prompt(p) if p.error.as_deref().is_some_and(|e| e.contains("instructor")))
+    );
+}
+
+#[test]
 fn a_bad_data_set_fails_the_training_with_its_name() {
     let mut a = app();
     press(&mut a, 't');

@@ -171,6 +171,13 @@ fn dashboard_in_tmux() {
         .filter(|l| braille_count(l.split('│').nth(3).unwrap_or("")) > 3)
         .count();
     assert!(curve_rows >= 2, "no RMSE curve:\n{trained}");
+    // The new model drives the anfis navigator from the next reset.
+    assert!(trained.contains("(next: anfis)"), "{trained}");
+    s.keys("r");
+    s.wait_for(10.0, |t| {
+        t.contains("plume · anfis") && t.contains("nav      anfis")
+    })
+    .unwrap_or_else(|t| panic!("the anfis navigator did not start:\n{t}"));
 
     s.keys("q");
     let end = s

@@ -166,7 +166,7 @@ fn snapshot_160x48_model_and_training() {
         [-3.2, 3.2],
     )
     .expect("grid model");
-    a.model = Some(m);
+    a.set_model(m);
     let history = (1..=30)
         .map(|e| EpochInfo {
             epoch: e,

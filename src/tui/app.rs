@@ -3,6 +3,7 @@
 //! builds the next episode ahead of time, see `prefetch.rs`; results do not depend on it.)
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
 
@@ -53,7 +54,8 @@ pub struct App {
     pub last_result: Option<LastResult>,
     /// One line of news for the user (errors included).
     pub message: Option<String>,
-    pub model: Option<Model>,
+    /// The ANFIS model: shown in the MF panel, driving the anfis navigator.
+    pub model: Option<Arc<Model>>,
     pub model_path: Option<PathBuf>,
     pub training: Option<Training>,
     pub job: Option<Job<Model>>,
@@ -70,7 +72,7 @@ impl App {
     pub fn new(preset: Preset, preset_path: &Path, keymap: Keymap) -> Result<App, String> {
         let seed = preset.episode.seed;
         let nav = NavigatorKind::ALL[0];
-        let episode = prefetch::build(&preset, nav, seed)
+        let episode = prefetch::build(&preset, nav, None, seed)
             .map_err(|e| format!("{}: {e}", preset_path.display()))?;
         Ok(App {
             preset,
@@ -111,8 +113,9 @@ impl App {
         let ready = self
             .prefetch
             .take()
-            .and_then(|p| p.take(&self.preset, nav, seed));
-        match ready.unwrap_or_else(|| prefetch::build(&self.preset, nav, seed)) {
+            .and_then(|p| p.take(&self.preset, nav, self.model.as_ref(), seed));
+        match ready.unwrap_or_else(|| prefetch::build(&self.preset, nav, self.model.as_ref(), seed))
+        {
             Ok(e) => {
                 self.episode = e;
                 self.nav = nav;
@@ -123,10 +126,32 @@ impl App {
         }
     }
 
+    /// The navigator after `k` that can run now: the anfis navigator only with a model.
+    pub fn next_usable(&self, k: NavigatorKind) -> NavigatorKind {
+        let mut n = next_kind(k);
+        while n == NavigatorKind::Anfis && self.model.is_none() && n != k {
+            n = next_kind(n);
+        }
+        n
+    }
+
+    /// Takes a new model: the MF panel shows it and the anfis navigator uses it from the
+    /// next reset (chosen as the next navigator).
+    pub fn set_model(&mut self, m: Model) {
+        self.model = Some(Arc::new(m));
+        self.next_nav = NavigatorKind::Anfis;
+        self.prefetch = None;
+    }
+
     /// Starts building the next seed's episode in the background, unless that is under way.
     fn prefetch_next(&mut self) {
         if self.prefetch.is_none() {
-            self.prefetch = Prefetch::start(&self.preset, self.next_nav, self.seed.wrapping_add(1));
+            self.prefetch = Prefetch::start(
+                &self.preset,
+                self.next_nav,
+                self.model.as_ref(),
+                self.seed.wrapping_add(1),
+            );
         }
     }
 
@@ -200,9 +225,9 @@ impl App {
                 self.seed = self.seed.wrapping_add(1);
                 self.reset();
             }
-            Action::NextNavigator => self.next_nav = next_kind(self.next_nav),
+            Action::NextNavigator => self.next_nav = self.next_usable(self.next_nav),
             Action::SwitchNavigator => {
-                self.next_nav = next_kind(self.nav);
+                self.next_nav = self.next_usable(self.nav);
                 self.reset();
             }
             Action::ToggleMap => self.show_map = !self.show_map,
@@ -251,7 +276,7 @@ impl App {
                 None => Err("no model to save".into()),
             },
             Purpose::LoadModel => model::load(&path).map(|m| {
-                self.model = Some(m);
+                self.set_model(m);
             }),
             Purpose::TrainData => {
                 let data = (!path.as_os_str().is_empty()).then_some(path.as_path());
@@ -343,7 +368,7 @@ impl App {
                         } else {
                             TrainStatus::Done
                         };
-                        self.model = Some(m);
+                        self.set_model(m);
                         self.model_path = None;
                         self.message =
                             Some("training ended: the new model is loaded (w saves it)".into());

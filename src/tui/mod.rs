@@ -62,13 +62,13 @@ pub fn build_app(opts: &Options) -> anyhow::Result<App> {
     app.paused = opts.paused;
     match &opts.model {
         Some(p) => {
-            app.model = Some(model::load(p).map_err(anyhow::Error::msg)?);
+            app.set_model(model::load(p).map_err(anyhow::Error::msg)?);
             app.model_path = Some(p.clone());
         }
         None if model::AVAILABLE && Path::new(SHIPPED_MODEL).exists() => {
             match model::load(Path::new(SHIPPED_MODEL)) {
                 Ok(m) => {
-                    app.model = Some(m);
+                    app.set_model(m);
                     app.model_path = Some(PathBuf::from(SHIPPED_MODEL));
                 }
                 Err(e) => app.message = Some(e),

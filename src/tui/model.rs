@@ -224,6 +224,12 @@ pub fn start_training(
     nav: NavigatorKind,
     seed: u64,
 ) -> Result<Job<Model>, String> {
+    if data.is_none() && nav == NavigatorKind::Anfis {
+        return Err(
+            "the data is generated from an instructor: choose zigzag, moth or bayes (n, N) first"
+                .into(),
+        );
+    }
     let (data, preset) = (data.map(Path::to_path_buf), preset.clone());
     Job::spawn("anfis-train", move |p: &Progress<Model>| {
         let started = Instant::now();

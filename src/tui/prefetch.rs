@@ -4,13 +4,20 @@
 //! a reset that asks for exactly that episode takes it, any other builds its own. The result
 //! is the same either way: the world depends only on the preset and the seed.
 
-use std::sync::mpsc;
+use std::sync::{Arc, mpsc};
 
+use crate::anfis::Model;
 use crate::experiment::{Episode, NavigatorKind, Preset, build_navigator};
 
-/// Builds an episode now; errors name the fields.
-pub fn build(preset: &Preset, nav: NavigatorKind, seed: u64) -> Result<Episode, String> {
-    Episode::new(preset, build_navigator(nav, preset), seed, true).map_err(|errs| {
+/// Builds an episode now (`model` drives the anfis navigator); errors name the fields.
+pub fn build(
+    preset: &Preset,
+    nav: NavigatorKind,
+    model: Option<&Arc<Model>>,
+    seed: u64,
+) -> Result<Episode, String> {
+    let navigator = build_navigator(nav, preset, model)?;
+    Episode::new(preset, navigator, seed, true).map_err(|errs| {
         let lines: Vec<String> = errs
             .iter()
             .map(|e| format!("{}: {}", e.path, e.message))
@@ -23,24 +30,32 @@ pub fn build(preset: &Preset, nav: NavigatorKind, seed: u64) -> Result<Episode, 
 pub struct Prefetch {
     preset: Preset,
     nav: NavigatorKind,
+    model: Option<Arc<Model>>,
     seed: u64,
     rx: mpsc::Receiver<Result<Episode, String>>,
 }
 
 impl Prefetch {
     /// Starts building; `None` if no thread could be started (the reset then builds it).
-    pub fn start(preset: &Preset, nav: NavigatorKind, seed: u64) -> Option<Prefetch> {
+    pub fn start(
+        preset: &Preset,
+        nav: NavigatorKind,
+        model: Option<&Arc<Model>>,
+        seed: u64,
+    ) -> Option<Prefetch> {
         let (tx, rx) = mpsc::channel();
         let p = preset.clone();
+        let m = model.cloned();
         std::thread::Builder::new()
             .name("episode-prefetch".into())
             .spawn(move || {
-                let _ = tx.send(build(&p, nav, seed));
+                let _ = tx.send(build(&p, nav, m.as_ref(), seed));
             })
             .ok()?;
         Some(Prefetch {
             preset: preset.clone(),
             nav,
+            model: model.cloned(),
             seed,
             rx,
         })
@@ -51,9 +66,15 @@ impl Prefetch {
         self,
         preset: &Preset,
         nav: NavigatorKind,
+        model: Option<&Arc<Model>>,
         seed: u64,
     ) -> Option<Result<Episode, String>> {
-        if self.seed != seed || self.nav != nav || &self.preset != preset {
+        let same_model = match (&self.model, model) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        if self.seed != seed || self.nav != nav || !same_model || &self.preset != preset {
             return None;
         }
         self.rx.recv().ok()
