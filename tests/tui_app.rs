@@ -335,6 +335,11 @@ fn training_on_a_data_set_then_save_and_load_the_model() {
     assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message);
     assert_eq!(t.history.len(), model::EPOCHS);
     assert!(t.history.iter().all(|e| e.rmse_check.is_some()));
+    assert_ne!(
+        a.next_nav,
+        NavigatorKind::Anfis,
+        "a 2-input model cannot drive"
+    );
     let view = model::mf_view(a.model.as_ref().unwrap(), None);
     assert_eq!(view.inputs.len(), 2);
     assert_eq!(view.inputs[0].name, "a");

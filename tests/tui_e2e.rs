@@ -228,3 +228,106 @@ fn a_worker_panic_restores_the_terminal() {
     assert!(!end.contains("sensor & status"), "{end}");
     assert!(!s.alternate_on());
 }
+
+#[test]
+fn resize_redraws_and_sighup_saves_the_training_run() {
+    if !have_tmux() {
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_anfis-osl");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = dir.path().join("big.csv");
+    let out = Command::new(bin)
+        .args([
+            "bench",
+            "anfis",
+            "--rows",
+            "60000",
+            "--epochs",
+            "1",
+            "--write-csv",
+        ])
+        .arg(&csv)
+        .output()
+        .expect("bench anfis");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let preset = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/default.ron");
+    // Run in the temporary folder: the autosave goes to its models/.
+    let s = Session(format!("anfis-osl-hup-{}", std::process::id()));
+    tmux(&[
+        "new-session",
+        "-d",
+        "-s",
+        &s.0,
+        "-x",
+        "160",
+        "-y",
+        "48",
+        "-c",
+        dir.path().to_str().unwrap(),
+        // exec: the pane's process is the dashboard itself, to signal it by the pane's pid.
+        &format!("exec {bin} tui --preset {preset}"),
+    ])
+    .expect("tmux new-session");
+    tmux(&["set-option", "-t", &s.0, "remain-on-exit", "on"]);
+    s.wait_for(20.0, |t| t.contains("sensor & status"))
+        .unwrap_or_else(|t| panic!("no dashboard:\n{t}"));
+
+    tmux(&["resize-window", "-t", &s.0, "-x", "100", "-y", "30"]);
+    let small = s
+        .wait_for(5.0, |t| {
+            let lines: Vec<&str> = t.lines().collect();
+            lines.len() >= 30
+                && lines[29].contains("quit")
+                && lines[0].chars().count() <= 100
+                && lines[0].contains("sensor & status")
+        })
+        .unwrap_or_else(|t| panic!("no redraw at 100 x 30:\n{t}"));
+    assert!(small.contains("plume"), "{small}");
+    tmux(&["resize-window", "-t", &s.0, "-x", "40", "-y", "10"]);
+    s.wait_for(5.0, |t| t.contains("too small"))
+        .unwrap_or_else(|t| panic!("no too-small message:\n{t}"));
+    tmux(&["resize-window", "-t", &s.0, "-x", "160", "-y", "48"]);
+    s.wait_for(5.0, |t| t.contains("sensor & status"))
+        .unwrap_or_else(|t| panic!("no redraw at 160 x 48:\n{t}"));
+
+    s.keys("t");
+    s.wait_for(5.0, |t| t.contains("train on a CSV data set"))
+        .unwrap_or_else(|t| panic!("no training prompt:\n{t}"));
+    s.keys(csv.to_str().unwrap());
+    s.key_named("Enter");
+    s.wait_for(60.0, |t| t.contains("epoch 2/50"))
+        .unwrap_or_else(|t| panic!("training did not start:\n{t}"));
+    let pid = tmux(&["display-message", "-p", "-t", &s.0, "#{pane_pid}"]).unwrap_or_default();
+    Command::new("kill")
+        .args(["-HUP", pid.trim()])
+        .status()
+        .expect("kill");
+    let dead = || {
+        tmux(&[
+            "display-message",
+            "-p",
+            "-t",
+            &s.0,
+            "#{pane_dead} #{pane_dead_status}",
+        ])
+        .unwrap_or_default()
+    };
+    let end = Instant::now() + Duration::from_secs(30);
+    while !dead().starts_with('1') && Instant::now() < end {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert_eq!(
+        dead().trim(),
+        "1 0",
+        "the dashboard should exit with 0 after SIGHUP"
+    );
+    let saved = dir.path().join("models/autosave.ron");
+    assert!(saved.exists(), "no autosave at {}", saved.display());
+    anfis_osl::anfis::load_model(&saved).expect("the autosave loads");
+    assert!(!s.alternate_on());
+}

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
+use crate::experiment::{Episode, NavigatorKind, Outcome, Preset, build_navigator};
 
 use super::clock::Clock;
 use super::form::Form;
@@ -135,11 +135,14 @@ impl App {
         n
     }
 
-    /// Takes a new model: the MF panel shows it and the anfis navigator uses it from the
-    /// next reset (chosen as the next navigator).
+    /// Takes a new model: the MF panel shows it, and the anfis navigator, when it accepts the
+    /// model (six OSL inputs), is chosen for the next reset.
     pub fn set_model(&mut self, m: Model) {
-        self.model = Some(Arc::new(m));
-        self.next_nav = NavigatorKind::Anfis;
+        let m = Arc::new(m);
+        if build_navigator(NavigatorKind::Anfis, &self.preset, Some(&m)).is_ok() {
+            self.next_nav = NavigatorKind::Anfis;
+        }
+        self.model = Some(m);
         self.prefetch = None;
     }
 
