@@ -8,7 +8,8 @@ use ratatui::widgets::Widget;
 use crate::tui::app::{App, Mode};
 use crate::tui::theme::Theme;
 
-pub fn spans<'a>(app: &App, theme: &Theme) -> Vec<Span<'a>> {
+/// The bar's items that fit in `width` columns, whole.
+pub fn spans<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Span<'a>> {
     let items: Vec<(String, String)> = match &app.mode {
         Mode::Normal | Mode::Help => app
             .keymap
@@ -28,13 +29,19 @@ pub fn spans<'a>(app: &App, theme: &Theme) -> Vec<Span<'a>> {
         ],
     };
     let mut out = Vec::new();
+    let mut used = 0usize;
     for (k, label) in items {
-        out.push(Span::styled(format!(" {k} "), theme.key));
-        out.push(Span::styled(format!("{label} "), theme.label));
+        let (key, text) = (format!(" {k} "), format!("{label} "));
+        used += key.chars().count() + text.chars().count();
+        if used > width as usize {
+            break;
+        }
+        out.push(Span::styled(key, theme.key));
+        out.push(Span::styled(text, theme.label));
     }
     out
 }
 
 pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    Line::from(spans(app, theme)).render(area, buf);
+    Line::from(spans(app, theme, area.width)).render(area, buf);
 }

@@ -63,7 +63,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     out.push(row("speed", format!("{} {run}", app.clock.label()), v));
     let state = match ep.outcome() {
         None => (
-            format!("searching, {:.1} m to go", world.distance_to_source()),
+            format!("searching, {:.1} m off", world.distance_to_source()),
             v,
         ),
         Some(Outcome::Found) => ("found the source".into(), theme.good),
