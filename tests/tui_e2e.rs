@@ -331,3 +331,53 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     anfis_osl::anfis::load_model(&saved).expect("the autosave loads");
     assert!(!s.alternate_on());
 }
+
+/// The SGR colour codes on the pane's screen (capture-pane -e).
+fn colour_codes(s: &Session) -> Vec<String> {
+    let screen = tmux(&["capture-pane", "-e", "-p", "-t", &s.0]).unwrap_or_default();
+    let mut out = Vec::new();
+    for part in screen.split("\x1b[").skip(1) {
+        let Some(end) = part.find('m') else { continue };
+        for code in part[..end].split(';').collect::<Vec<_>>().windows(3) {
+            if (code[0] == "38" || code[0] == "48") && code[1] == "5" {
+                out.push(code[2].to_string());
+            }
+        }
+        let p = &part[..end];
+        if let Ok(n) = p.parse::<u32>()
+            && ((30..=37).contains(&n) || (40..=47).contains(&n) || (90..=107).contains(&n))
+        {
+            out.push(format!("sgr{n}"));
+        }
+    }
+    out
+}
+
+#[test]
+fn sixteen_colours_and_no_color() {
+    if !have_tmux() {
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_anfis-osl");
+    let s = Session::start("anfis-osl-colour", &format!("{bin} tui --marker block"));
+    let screen = s
+        .wait_for(20.0, |t| t.contains("sensor & status") && t.contains('▒'))
+        .unwrap_or_else(|t| panic!("no block plume:\n{t}"));
+    assert!(screen.contains('→') || screen.contains('↗') || screen.contains('↘'));
+    let codes = colour_codes(&s);
+    assert!(!codes.is_empty(), "the default theme has colours");
+    for c in &codes {
+        if let Ok(n) = c.parse::<u32>() {
+            assert!(n < 16, "colour {n} is outside the 16-colour palette");
+        }
+    }
+    drop(s);
+    let s = Session::start(
+        "anfis-osl-nocolour",
+        &format!("env NO_COLOR=1 {bin} tui --marker block"),
+    );
+    s.wait_for(20.0, |t| t.contains("sensor & status") && t.contains('▒'))
+        .unwrap_or_else(|t| panic!("no block plume:\n{t}"));
+    let codes = colour_codes(&s);
+    assert!(codes.is_empty(), "NO_COLOR still shows colours: {codes:?}");
+}
