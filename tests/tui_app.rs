@@ -428,3 +428,29 @@ fn a_bad_data_set_fails_the_training_with_its_name() {
     press(&mut a, 'w');
     assert_eq!(a.message.as_deref(), Some("no model to save"));
 }
+
+#[test]
+fn the_clock_turns_wall_time_into_steps() {
+    use anfis_osl::tui::run::{SIM_BUDGET, advance_by_clock};
+    let mut a = app();
+    while a.clock.label() != "x1" {
+        press(&mut a, '-');
+    }
+    assert!(advance_by_clock(&mut a, 1.0, SIM_BUDGET));
+    assert_eq!(a.episode.trace().len(), 10, "1 s at x1 with dt = 0.1 s");
+    press(&mut a, ' ');
+    assert!(
+        !advance_by_clock(&mut a, 1.0, SIM_BUDGET),
+        "paused: nothing moves"
+    );
+    press(&mut a, ' ');
+    while a.clock.label() != "max" {
+        press(&mut a, '+');
+    }
+    let before = a.episode.trace().len();
+    advance_by_clock(&mut a, 0.0, std::time::Duration::from_millis(5));
+    assert!(
+        a.episode.trace().len() > before,
+        "max steps as far as the budget allows"
+    );
+}

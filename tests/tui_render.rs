@@ -186,3 +186,23 @@ fn snapshot_160x48_model_and_training() {
     let small = screen(&a, 80, 24, Marker::Braille, true);
     assert!(small.contains("epoch 30/50"), "{small}");
 }
+
+#[test]
+fn the_bar_and_the_help_follow_the_keymap() {
+    let km = Keymap::with_overrides(r#"{ "quit": ["ctrl-q"], "help": ["h"] }"#, "k.ron").unwrap();
+    let mut p = Preset::load(Path::new("presets/default.ron")).unwrap();
+    p.episode.warmup_s = 5.0;
+    let mut a = App::new(p, Path::new("presets/default.ron"), km).unwrap();
+    let s = screen(&a, 160, 48, Marker::Braille, true);
+    let bar = s.lines().last().unwrap_or("");
+    assert!(
+        bar.contains("ctrl-q quit") && bar.contains(" h help"),
+        "{bar}"
+    );
+    handle_key(&mut a, Key::ch('h'));
+    let s = screen(&a, 160, 48, Marker::Braille, true);
+    assert!(
+        s.contains("help: keys") && s.contains("ctrl-q  Quit"),
+        "{s}"
+    );
+}
