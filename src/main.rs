@@ -23,6 +23,8 @@ enum Command {
     Eval(cmd::eval::Args),
     /// Generate ANFIS training data (u_x, u_y, rho, x, y, psi, psi_c) from instructor searches.
     Generate(cmd::generate::Args),
+    /// Concatenate data sets with the same columns (the paper's fused set).
+    Fuse(cmd::fuse::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
     /// Wind statistics at a point over a time window (mean, std, direction spread).
@@ -37,6 +39,12 @@ enum Command {
 }
 
 fn main() -> std::process::ExitCode {
+    // Die quietly on a closed pipe (`anfis-osl eval ... | head`) like other Unix tools,
+    // instead of panicking in println!.
+    // SAFETY: setting a signal's disposition to the default has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         None => cmd::tui::default_dashboard(),
@@ -44,6 +52,7 @@ fn main() -> std::process::ExitCode {
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Generate(args)) => cmd::generate::run(args),
+        Some(Command::Fuse(args)) => cmd::fuse::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),

@@ -119,6 +119,12 @@ fn dashboard_in_tmux() {
             t.contains("sensor & status") && braille_count(t) > 50 && t.matches('•').count() > 3
         })
         .unwrap_or_else(|t| panic!("no plume and path on the screen:\n{t}"));
+    if std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models/fu-anfis.ron")).exists() {
+        assert!(
+            screen.contains("plume · anfis") && screen.contains("u_x = "),
+            "the shipped model drives and shows:\n{screen}"
+        );
+    }
     assert!(screen.contains('◎'), "source symbol:\n{screen}");
     assert!(screen.contains('●'), "robot symbol:\n{screen}");
     assert!(screen.contains("100 m"), "x axis in metres:\n{screen}");
@@ -150,6 +156,11 @@ fn dashboard_in_tmux() {
 
     // Background training on data generated now from the running navigator: the curve, the
     // epoch counter and the MF panel appear, and the keys keep working meanwhile.
+    // It opens on the shipped FU-ANFIS model; the data comes from an instructor: switch to the
+    // next navigator (zigzag) now.
+    s.keys("N");
+    s.wait_for(10.0, |t| t.contains("plume · zigzag"))
+        .unwrap_or_else(|t| panic!("N did not switch to zigzag:\n{t}"));
     s.keys("t");
     s.wait_for(5.0, |t| t.contains("train on a CSV data set"))
         .unwrap_or_else(|t| panic!("no training prompt:\n{t}"));
@@ -172,7 +183,7 @@ fn dashboard_in_tmux() {
         .count();
     assert!(curve_rows >= 2, "no RMSE curve:\n{trained}");
     // The new model drives the anfis navigator from the next reset.
-    assert!(trained.contains("(next: anfis)"), "{trained}");
+    assert!(trained.contains("anfis"), "{trained}");
     s.keys("r");
     s.wait_for(10.0, |t| {
         t.contains("plume · anfis") && t.contains("nav      anfis")

@@ -76,6 +76,10 @@ pub fn build_app(opts: &Options) -> anyhow::Result<App> {
         }
         None => {}
     }
+    // With a model that can drive, the dashboard opens on the anfis navigator.
+    if app.next_nav != app.nav {
+        app.reset();
+    }
     Ok(app)
 }
 
