@@ -10,7 +10,7 @@ use crate::experiment::{Episode, NavigatorKind, Outcome, Preset, build_navigator
 use super::clock::Clock;
 use super::form::Form;
 use super::keymap::{Action, Keymap};
-use super::model::{self, Model};
+use super::model::Model;
 use super::prefetch::{self, Prefetch};
 use super::prompt::{Prompt, Purpose};
 use super::train::{Job, JobMsg};
@@ -258,58 +258,6 @@ impl App {
         }
     }
 
-    fn open_prompt(&mut self, purpose: Purpose) {
-        let default = match purpose {
-            Purpose::SaveModel | Purpose::LoadModel => self
-                .model_path
-                .clone()
-                .unwrap_or_else(|| PathBuf::from("models/fu-anfis.ron")),
-            Purpose::SavePreset => PathBuf::from("presets/custom.ron"),
-            Purpose::TrainData => PathBuf::new(),
-        };
-        self.mode = Mode::Prompt(Prompt::new(purpose, &default));
-    }
-
-    /// Carries out a submitted prompt. Errors stay in the prompt; success closes it.
-    pub fn finish_prompt(&mut self, purpose: Purpose, path: PathBuf) {
-        let result = match purpose {
-            Purpose::SavePreset => save_preset(&self.preset, &path),
-            Purpose::SaveModel => match &self.model {
-                Some(m) => model::save(m, &path),
-                None => Err("no model to save".into()),
-            },
-            Purpose::LoadModel => model::load(&path).map(|m| {
-                self.set_model(m);
-            }),
-            Purpose::TrainData => {
-                let data = (!path.as_os_str().is_empty()).then_some(path.as_path());
-                match model::start_training(data, &self.preset, self.nav, self.seed) {
-                    Ok(job) => {
-                        self.mode = Mode::Normal;
-                        self.begin_job(job);
-                        return;
-                    }
-                    Err(e) => Err(e),
-                }
-            }
-        };
-        match result {
-            Ok(()) => {
-                self.message = Some(format!("{}: {}", path.display(), done_word(purpose)));
-                if matches!(purpose, Purpose::SaveModel | Purpose::LoadModel) {
-                    self.model_path = Some(path);
-                }
-                self.mode = Mode::Normal;
-            }
-            Err(e) => {
-                if let Mode::Prompt(p) = &mut self.mode {
-                    p.error = Some(e);
-                    p.confirm = false;
-                }
-            }
-        }
-    }
-
     /// Applies the form: a valid preset replaces the current one and restarts the episode.
     pub fn finish_form(&mut self) {
         let Mode::Form(form) = &mut self.mode else {
@@ -391,26 +339,4 @@ pub fn next_kind(k: NavigatorKind) -> NavigatorKind {
     let all = NavigatorKind::ALL;
     let i = all.iter().position(|&n| n == k).unwrap_or(0);
     all[(i + 1) % all.len()]
-}
-
-fn done_word(p: Purpose) -> &'static str {
-    match p {
-        Purpose::SaveModel => "model saved",
-        Purpose::LoadModel => "model loaded",
-        Purpose::SavePreset => "preset saved",
-        Purpose::TrainData => "training started",
-    }
-}
-
-/// Writes the preset atomically, creating its folder.
-pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), String> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    let text = preset.to_ron();
-    crate::experiment::io::write_atomic(path, |w| {
-        use std::io::Write;
-        w.write_all(text.as_bytes())
-    })
-    .map_err(|e| format!("{}: cannot write: {e}", path.display()))
 }

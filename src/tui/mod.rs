@@ -5,12 +5,14 @@
 //! - [`app`]: the state and its plain transitions; [`input`]: keys to transitions;
 //! - [`keymap`]: actions, default keys, the RON override file; [`theme`]: colours, markers;
 //! - [`clock`]: speed levels and the step accumulator; [`form`], [`prompt`]: editing state;
+//! - [`files`]: what the file prompts do (models, presets, training data);
 //! - [`prefetch`]: the next episode warmed up on a worker thread;
 //! - [`train`]: background jobs; [`model`]: the seam to the ANFIS engine;
 //! - [`render`]: one file per panel; [`run`]: the event loop; [`terminal`]: set-up, restore.
 
 pub mod app;
 pub mod clock;
+pub mod files;
 pub mod form;
 pub mod input;
 pub mod keymap;
