@@ -454,3 +454,26 @@ fn the_clock_turns_wall_time_into_steps() {
         "max steps as far as the budget allows"
     );
 }
+
+#[test]
+fn the_mouse_wheel_sets_the_speed_and_a_click_pauses() {
+    use anfis_osl::tui::input::handle_mouse;
+    use crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+    let ev = |kind| MouseEvent {
+        kind,
+        column: 10,
+        row: 5,
+        modifiers: KeyModifiers::NONE,
+    };
+    let mut a = app();
+    let before = a.clock.label();
+    handle_mouse(&mut a, &ev(MouseEventKind::ScrollUp));
+    assert_ne!(a.clock.label(), before);
+    handle_mouse(&mut a, &ev(MouseEventKind::ScrollDown));
+    assert_eq!(a.clock.label(), before);
+    handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
+    assert!(a.paused);
+    press(&mut a, '?');
+    handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
+    assert!(a.paused, "the mouse does nothing over the help");
+}

@@ -28,6 +28,9 @@ pub struct Args {
     /// Open paused.
     #[arg(long)]
     pub paused: bool,
+    /// Use the mouse: wheel for speed, click to run or pause (off by default).
+    #[arg(long)]
+    pub mouse: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -38,6 +41,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         marker: args.marker,
         keymap: args.keys,
         paused: args.paused,
+        mouse: args.mouse,
     })
 }
 

@@ -1,7 +1,7 @@
 //! Key presses to state changes: in normal and help mode through the keymap, in the form and
 //! the file prompt as text editing. Plain functions on [`App`].
 
-use crossterm::event::KeyCode;
+use crossterm::event::{KeyCode, MouseEvent, MouseEventKind};
 
 use super::app::{App, Mode};
 use super::keymap::{Action, Key};
@@ -43,5 +43,19 @@ pub fn handle_key(app: &mut App, key: Key) {
             KeyCode::Char('c') if key.ctrl => app.mode = Mode::Normal,
             _ => {}
         },
+    }
+}
+
+/// Handles one mouse report (only with `--mouse`): the wheel changes the speed, a click runs
+/// or pauses; in a form, a prompt or the help, the mouse does nothing.
+pub fn handle_mouse(app: &mut App, ev: &MouseEvent) {
+    if app.mode != Mode::Normal {
+        return;
+    }
+    match ev.kind {
+        MouseEventKind::ScrollUp => app.apply(Action::SpeedUp),
+        MouseEventKind::ScrollDown => app.apply(Action::SpeedDown),
+        MouseEventKind::Down(_) => app.apply(Action::Pause),
+        _ => {}
     }
 }

@@ -45,6 +45,8 @@ pub struct Options {
     pub keymap: Option<PathBuf>,
     /// Start paused.
     pub paused: bool,
+    /// Mouse reports: wheel = speed, click = run/pause (off by default).
+    pub mouse: bool,
 }
 
 /// The shipped FU-ANFIS model, loaded when no `--model` is given and the file exists.
@@ -93,7 +95,7 @@ pub fn run(opts: Options) -> anyhow::Result<()> {
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
-    let mut guard = terminal::setup()?;
+    let mut guard = terminal::setup(opts.mouse)?;
     // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.
     if std::env::var_os("ANFIS_OSL_TUI_TEST_PANIC").is_some_and(|v| v == "worker") {
         std::thread::spawn(|| {

@@ -14,7 +14,7 @@ use tokio::signal::unix::{SignalKind, signal};
 use tokio::time::sleep_until;
 
 use super::app::App;
-use super::input::handle_key;
+use super::input::{handle_key, handle_mouse};
 use super::keymap::Key;
 use super::model::Model;
 use super::render::Ui;
@@ -137,6 +137,11 @@ where
             ev = events.next() => match ev {
                 Some(Ok(Event::Key(k))) if k.kind != KeyEventKind::Release => {
                     handle_key(app, Key::from_event(&k));
+                    dirty = true;
+                    urgent = true;
+                }
+                Some(Ok(Event::Mouse(m))) => {
+                    handle_mouse(app, &m);
                     dirty = true;
                     urgent = true;
                 }

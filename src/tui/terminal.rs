@@ -6,7 +6,7 @@ use std::io::{self, Stdout, Write};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use crossterm::cursor::{Hide, Show};
-use crossterm::event::DisableMouseCapture;
+use crossterm::event::{DisableMouseCapture, EnableMouseCapture};
 use crossterm::execute;
 use crossterm::terminal::{
     EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
@@ -28,13 +28,21 @@ impl Drop for Guard {
     }
 }
 
-/// Raw mode, alternate screen, hidden cursor; the panic hook is installed first.
-pub fn setup() -> io::Result<Guard> {
+/// Raw mode, alternate screen, hidden cursor (and mouse reports with `mouse`); the panic hook
+/// is installed first.
+pub fn setup(mouse: bool) -> io::Result<Guard> {
     install_panic_hook();
     enable_raw_mode()?;
     ACTIVE.store(true, Ordering::SeqCst);
     let mut out = io::stdout();
-    if let Err(e) = execute!(out, EnterAlternateScreen, Hide) {
+    let entered = execute!(out, EnterAlternateScreen, Hide).and_then(|()| {
+        if mouse {
+            execute!(out, EnableMouseCapture)
+        } else {
+            Ok(())
+        }
+    });
+    if let Err(e) = entered {
         restore();
         return Err(e);
     }
