@@ -69,15 +69,13 @@ pub fn build_app(opts: &Options) -> anyhow::Result<App> {
             app.set_model(model::load(p).map_err(anyhow::Error::msg)?);
             app.model_path = Some(p.clone());
         }
-        None if model::AVAILABLE && Path::new(SHIPPED_MODEL).exists() => {
-            match model::load(Path::new(SHIPPED_MODEL)) {
-                Ok(m) => {
-                    app.set_model(m);
-                    app.model_path = Some(PathBuf::from(SHIPPED_MODEL));
-                }
-                Err(e) => app.message = Some(e),
+        None if Path::new(SHIPPED_MODEL).exists() => match model::load(Path::new(SHIPPED_MODEL)) {
+            Ok(m) => {
+                app.set_model(m);
+                app.model_path = Some(PathBuf::from(SHIPPED_MODEL));
             }
-        }
+            Err(e) => app.message = Some(e),
+        },
         None => {}
     }
     // With a model that can drive, the dashboard opens on the anfis navigator.

@@ -12,12 +12,6 @@ use crate::sim::Readings;
 
 use super::train::{EpochInfo, Job, Progress};
 
-/// Said wherever the dashboard needs the engine and this build has none.
-pub const NOT_YET: &str = "the ANFIS engine is not in this build";
-
-/// Whether this build can load, save and train models.
-pub const AVAILABLE: bool = true;
-
 /// A trained ANFIS model.
 pub type Model = anfis::Model;
 

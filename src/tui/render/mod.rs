@@ -88,19 +88,11 @@ impl Ui {
 }
 
 fn mfs_note() -> String {
-    if model::AVAILABLE {
-        "no model loaded: l loads one, t trains one".into()
-    } else {
-        format!("no model: {}", model::NOT_YET)
-    }
+    "no model loaded: l loads one, t trains one".into()
 }
 
 fn train_note() -> String {
-    if model::AVAILABLE {
-        "no training yet: t starts one".into()
-    } else {
-        format!("no training: {}", model::NOT_YET)
-    }
+    "no training yet: t starts one".into()
 }
 
 /// A rectangle of at most `w` x `h` centred in `area`.
