@@ -324,7 +324,7 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
             "-p",
             "-t",
             &s.0,
-            "#{pane_dead} #{pane_dead_status}",
+            "#{pane_dead} #{pane_dead_status}#{?pane_dead_signal, signal #{pane_dead_signal},}",
         ])
         .unwrap_or_default()
     };
