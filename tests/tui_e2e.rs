@@ -332,12 +332,15 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     while !dead().starts_with('1') && Instant::now() < end {
         std::thread::sleep(Duration::from_millis(20));
     }
-    assert_eq!(
-        dead().trim(),
-        "1 0",
-        "the dashboard should exit with 0 after SIGHUP"
-    );
     let saved = dir.path().join("models/autosave.ron");
+    // (tmux does not always report the exit status of a pane whose server it started in the
+    // same instant; a death by signal it does report.)
+    let status = dead();
+    assert!(
+        matches!(status.trim(), "1 0" | "1"),
+        "the dashboard should exit with 0 after SIGHUP, got `{status}` (autosave there: {})",
+        saved.exists()
+    );
     assert!(saved.exists(), "no autosave at {}", saved.display());
     anfis_osl::anfis::load_model(&saved).expect("the autosave loads");
     assert!(!s.alternate_on());
