@@ -15,6 +15,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The interactive terminal dashboard (also what no subcommand opens).
+    Tui(cmd::tui::Args),
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
     /// Run many episodes in parallel and summarise them as in the paper's Table III.
@@ -49,7 +51,8 @@ fn main() -> std::process::ExitCode {
     }
     let cli = Cli::parse();
     let result = match cli.command {
-        None => cmd::run::default_episode(),
+        None => cmd::tui::default_dashboard(),
+        Some(Command::Tui(args)) => cmd::tui::run(args),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Generate(args)) => cmd::generate::run(args),

@@ -1,0 +1,82 @@
+//! The next episode, warmed up ahead of time: an episode's world needs a warm-up (150 s of
+//! plume at dt = 0.1 s, tens of milliseconds) before the robot starts, which would stall the
+//! screen at every reset. While one episode runs, the next seed's is built on a worker thread;
+//! a reset that asks for exactly that episode takes it, any other builds its own. The result
+//! is the same either way: the world depends only on the preset and the seed.
+
+use std::sync::{Arc, mpsc};
+
+use crate::anfis::Model;
+use crate::experiment::{Episode, NavigatorKind, Preset, build_navigator};
+
+/// Builds an episode now (`model` drives the anfis navigator); errors name the fields.
+pub fn build(
+    preset: &Preset,
+    nav: NavigatorKind,
+    model: Option<&Arc<Model>>,
+    seed: u64,
+) -> Result<Episode, String> {
+    let navigator = build_navigator(nav, preset, model)?;
+    Episode::new(preset, navigator, seed, true).map_err(|errs| {
+        let lines: Vec<String> = errs
+            .iter()
+            .map(|e| format!("{}: {}", e.path, e.message))
+            .collect();
+        lines.join("; ")
+    })
+}
+
+/// One episode being built in the background.
+pub struct Prefetch {
+    preset: Preset,
+    nav: NavigatorKind,
+    model: Option<Arc<Model>>,
+    seed: u64,
+    rx: mpsc::Receiver<Result<Episode, String>>,
+}
+
+impl Prefetch {
+    /// Starts building; `None` if no thread could be started (the reset then builds it).
+    pub fn start(
+        preset: &Preset,
+        nav: NavigatorKind,
+        model: Option<&Arc<Model>>,
+        seed: u64,
+    ) -> Option<Prefetch> {
+        let (tx, rx) = mpsc::channel();
+        let p = preset.clone();
+        let m = model.cloned();
+        std::thread::Builder::new()
+            .name("episode-prefetch".into())
+            .spawn(move || {
+                let _ = tx.send(build(&p, nav, m.as_ref(), seed));
+            })
+            .ok()?;
+        Some(Prefetch {
+            preset: preset.clone(),
+            nav,
+            model: model.cloned(),
+            seed,
+            rx,
+        })
+    }
+
+    /// The episode if it is the one asked for (waiting for it to finish), else `None`.
+    pub fn take(
+        self,
+        preset: &Preset,
+        nav: NavigatorKind,
+        model: Option<&Arc<Model>>,
+        seed: u64,
+    ) -> Option<Result<Episode, String>> {
+        let same_model = match (&self.model, model) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        if self.seed != seed || self.nav != nav || !same_model || &self.preset != preset {
+            return None;
+        }
+        self.rx.recv().ok()
+    }
+}

@@ -1,0 +1,208 @@
+//! Drawing tests with ratatui's TestBackend: insta snapshots at 80 x 24 and 160 x 48 (fixed
+//! seed, fixed number of steps, so the screens are deterministic), and a sweep over tiny sizes
+//! that must never panic.
+
+use std::path::Path;
+
+use anfis_osl::experiment::Preset;
+use anfis_osl::tui::app::App;
+use anfis_osl::tui::input::handle_key;
+use anfis_osl::tui::keymap::{Key, Keymap};
+use anfis_osl::tui::{Marker, Theme, Ui};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+fn app(steps: usize) -> App {
+    let mut p = Preset::load(Path::new("presets/default.ron")).expect("default preset");
+    p.episode.warmup_s = 60.0;
+    let mut a = App::new(p, Path::new("presets/default.ron"), Keymap::default()).expect("app");
+    a.advance(steps);
+    a.paused = true;
+    a
+}
+
+fn screen(app: &App, w: u16, h: u16, marker: Marker, color: bool) -> String {
+    let mut term = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
+    let mut ui = Ui::new(Theme::new(color), marker);
+    term.draw(|f| ui.draw(f, app)).expect("draw");
+    // (TestBackend's own text form cannot show a zero-width screen.)
+    if w == 0 {
+        return String::new();
+    }
+    term.backend().to_string()
+}
+
+#[test]
+fn snapshot_80x24_braille() {
+    insta::assert_snapshot!(screen(&app(300), 80, 24, Marker::Braille, true));
+}
+
+#[test]
+fn snapshot_160x48_braille() {
+    insta::assert_snapshot!(screen(&app(300), 160, 48, Marker::Braille, true));
+}
+
+#[test]
+fn snapshot_160x48_halfblock_no_color() {
+    insta::assert_snapshot!(screen(&app(300), 160, 48, Marker::HalfBlock, false));
+}
+
+#[test]
+fn snapshot_80x24_block_help() {
+    let mut a = app(100);
+    handle_key(&mut a, Key::ch('?'));
+    insta::assert_snapshot!(screen(&a, 80, 24, Marker::Block, true));
+}
+
+#[test]
+fn snapshot_160x48_form() {
+    let mut a = app(100);
+    handle_key(&mut a, Key::ch('e'));
+    insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+}
+
+#[test]
+fn tiny_sizes_never_panic() {
+    let a = app(20);
+    let mut help = app(5);
+    handle_key(&mut help, Key::ch('?'));
+    let mut form = app(5);
+    handle_key(&mut form, Key::ch('e'));
+    for marker in [Marker::Braille, Marker::HalfBlock, Marker::Block] {
+        for w in 0..=20 {
+            for h in 0..=10 {
+                for app in [&a, &help, &form] {
+                    let _ = screen(app, w, h, marker, true);
+                }
+            }
+        }
+        // Around the smallest size the panels are drawn at.
+        for (w, h) in [(59, 15), (60, 16), (61, 17), (60, 40), (300, 16), (60, 100)] {
+            for app in [&a, &help, &form] {
+                let _ = screen(app, w, h, marker, false);
+            }
+        }
+    }
+}
+
+#[test]
+fn too_small_says_so() {
+    let s = screen(&app(1), 40, 10, Marker::Braille, true);
+    assert!(s.contains("too small"), "{s}");
+}
+
+/// An app running the Bayesian navigator (when this build has one), `steps` steps in.
+fn bayes_app(steps: usize) -> Option<App> {
+    let kind = anfis_osl::experiment::NavigatorKind::ALL
+        .into_iter()
+        .find(|k| k.name() == "bayes")?;
+    let mut a = app(0);
+    a.next_nav = kind;
+    a.reset();
+    a.advance(steps);
+    a.paused = true;
+    Some(a)
+}
+
+#[test]
+fn snapshot_160x48_bayes() {
+    let Some(a) = bayes_app(400) else {
+        eprintln!("SKIPPED: no bayes navigator in this build");
+        return;
+    };
+    insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+}
+
+#[test]
+fn the_bayes_map_overlay_toggles() {
+    let Some(mut a) = bayes_app(400) else {
+        eprintln!("SKIPPED: no bayes navigator in this build");
+        return;
+    };
+    assert!(a.episode.navigator().map().is_some(), "bayes exposes a map");
+    let theme = Theme::new(true);
+    let overlay_cells = |a: &App| {
+        let mut term = Terminal::new(TestBackend::new(160, 48)).unwrap();
+        let mut ui = Ui::new(Theme::new(true), Marker::Braille);
+        term.draw(|f| ui.draw(f, a)).unwrap();
+        term.backend()
+            .buffer()
+            .content()
+            .iter()
+            .filter(|c| theme.map[1..].contains(&c.bg))
+            .count()
+    };
+    let on = overlay_cells(&a);
+    handle_key(&mut a, Key::ch('m'));
+    let off = overlay_cells(&a);
+    assert!(on > 0, "the map shows");
+    assert_eq!(off, 0, "m hides it");
+}
+
+#[test]
+fn snapshot_160x48_model_and_training() {
+    use anfis_osl::anfis::{MfKind, Model};
+    use anfis_osl::tui::app::{TrainStatus, Training};
+    use anfis_osl::tui::train::EpochInfo;
+    let mut a = app(300);
+    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let ranges = [
+        [-0.5, 1.5],
+        [-1.0, 1.0],
+        [0.0, 20.0],
+        [0.0, 100.0],
+        [-50.0, 50.0],
+        [-3.2, 3.2],
+    ];
+    let m = Model::grid(
+        &names,
+        &ranges,
+        &[2; 6],
+        MfKind::Gauss,
+        "psi_c",
+        [-3.2, 3.2],
+    )
+    .expect("grid model");
+    a.set_model(m);
+    let history = (1..=30)
+        .map(|e| EpochInfo {
+            epoch: e,
+            epochs: 50,
+            rmse_train: 0.5 * (-(e as f64) / 10.0).exp() + 0.05,
+            rmse_check: Some(0.6 * (-(e as f64) / 12.0).exp() + 0.08),
+            step: 0.01 * 1.1f64.powi(e as i32 / 4),
+            seconds: e as f64 * 0.1,
+        })
+        .collect();
+    a.training = Some(Training {
+        history,
+        status: TrainStatus::Running,
+        elapsed_s: 3.0,
+    });
+    insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+    let small = screen(&a, 80, 24, Marker::Braille, true);
+    assert!(small.contains("epoch 30/50"), "{small}");
+}
+
+#[test]
+fn the_bar_and_the_help_follow_the_keymap() {
+    let km = Keymap::with_overrides(r#"{ "quit": ["ctrl-q"], "help": ["h"] }"#, "k.ron").unwrap();
+    let mut p = Preset::load(Path::new("presets/default.ron")).unwrap();
+    p.episode.warmup_s = 5.0;
+    let mut a = App::new(p, Path::new("presets/default.ron"), km).unwrap();
+    let s = screen(&a, 160, 48, Marker::Braille, true);
+    let bar = s.lines().last().unwrap_or("");
+    assert!(
+        bar.contains("ctrl-q quit") && bar.contains(" h help"),
+        "{bar}"
+    );
+    handle_key(&mut a, Key::ch('h'));
+    let s = screen(&a, 160, 48, Marker::Braille, true);
+    assert!(
+        s.contains("help: keys") && s.contains("ctrl-q  Quit"),
+        "{s}"
+    );
+}
