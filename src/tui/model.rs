@@ -142,7 +142,8 @@ pub fn mf_view(model: &Model, readings: Option<&Readings>) -> MfView {
     MfView { inputs, rules }
 }
 
-/// Training data: a CSV data set (`data`), or rows generated now by `nav` on the preset.
+/// Training data: a CSV data set (`data`), or rows generated now on the preset by `nav` if it
+/// is an instructor (moth or bayes), else by the moth method.
 fn training_data(
     data: Option<&Path>,
     preset: &Preset,
@@ -154,6 +155,11 @@ fn training_data(
             .and_then(|d| d.into_train_data())
             .map_err(|e| describe(&e));
     }
+    // Only the instructors teach: with zigzag or ANFIS running, the moth method does.
+    let nav = match nav {
+        NavigatorKind::Moth | NavigatorKind::Bayes => nav,
+        NavigatorKind::Zigzag | NavigatorKind::Anfis => NavigatorKind::Moth,
+    };
     let spec = GenerateSpec {
         instructors: vec![nav],
         presets: vec![("dashboard".into(), preset.clone())],
