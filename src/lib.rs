@@ -3,11 +3,13 @@
 //! Layers, lowest first; a layer never imports a higher one:
 //! - [`sim`] and [`anfis`] side by side at the bottom, blind to each other;
 //! - [`nav`], the navigators (instructors and the ANFIS navigator);
-//! - [`experiment`], episodes, batches and data generation.
+//! - [`experiment`], episodes, batches and data generation;
+//! - [`plot`], figures of traces, training logs, models and eval summaries as SVG.
 //!
 //! The terminal dashboard sits on top in the binary.
 
 pub mod anfis;
 pub mod experiment;
 pub mod nav;
+pub mod plot;
 pub mod sim;

@@ -35,6 +35,9 @@ enum Command {
     Export(cmd::fis::ExportArgs),
     /// Read a MATLAB .fis file (first-order Sugeno) into a model.
     Import(cmd::fis::ImportArgs),
+    /// Draw SVG figures: trajectories, RMSE curves, membership functions, eval charts.
+    #[command(subcommand)]
+    Plot(cmd::plot::Args),
     /// Measure the speed of the simulator or the ANFIS engine.
     #[command(subcommand)]
     Bench(cmd::BenchTarget),
@@ -60,6 +63,7 @@ fn main() -> std::process::ExitCode {
         Some(Command::Predict(args)) => cmd::predict::run(args),
         Some(Command::Export(args)) => cmd::fis::export(args),
         Some(Command::Import(args)) => cmd::fis::import(args),
+        Some(Command::Plot(args)) => cmd::plot::run(args),
         Some(Command::Bench(target)) => cmd::bench(target),
     };
     match result {

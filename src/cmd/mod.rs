@@ -7,6 +7,7 @@ pub mod eval;
 pub mod fis;
 pub mod fuse;
 pub mod generate;
+pub mod plot;
 pub mod plume_stats;
 pub mod predict;
 pub mod run;

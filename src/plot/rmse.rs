@@ -1,0 +1,146 @@
+//! RMSE curves (the paper's Fig. 7): training (solid) and checking (dashed) RMSE per epoch from
+//! `anfis-osl train --log` files or from the training record stored in a model file, several
+//! series in one figure with a legend.
+
+use std::path::Path;
+
+use super::svg::{Frame, SERIES, Stroke, Svg, Swatch, legend, nice_ceil};
+use super::{Csv, PlotError, Result, err, read_text};
+
+/// One training run's RMSE per epoch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RmseSeries {
+    pub label: String,
+    /// (epoch, rmse) of the training data.
+    pub train: Vec<(f64, f64)>,
+    /// (epoch, rmse) of the checking data; empty without checking data.
+    pub check: Vec<(f64, f64)>,
+}
+
+/// Parses a training log (`epoch,rmse_train,rmse_check,step`; `rmse_check` may be empty).
+pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
+    let csv = Csv::parse(text, file)?;
+    let (ce, ct, cc) = (
+        csv.column("epoch")?,
+        csv.column("rmse_train")?,
+        csv.column("rmse_check")?,
+    );
+    let mut s = RmseSeries {
+        label: label.to_string(),
+        train: Vec::new(),
+        check: Vec::new(),
+    };
+    for (line, f) in &csv.rows {
+        let epoch = csv.number(*line, f, ce)?;
+        s.train.push((epoch, csv.number(*line, f, ct)?));
+        if !f[cc].is_empty() {
+            s.check.push((epoch, csv.number(*line, f, cc)?));
+        }
+    }
+    if s.train.is_empty() {
+        return err(format!("{file}: the log has no epochs"));
+    }
+    Ok(s)
+}
+
+/// Reads a training log file.
+pub fn read_log(path: &Path, label: &str) -> Result<RmseSeries> {
+    parse_log(&read_text(path)?, &path.display().to_string(), label)
+}
+
+/// The RMSE record stored in a model file (`training.rmse_train`, `training.rmse_check`).
+pub fn read_model_history(path: &Path, label: &str) -> Result<RmseSeries> {
+    let model = crate::anfis::load_model(path).map_err(|e| PlotError(format!("{e}")))?;
+    let Some(meta) = model.training else {
+        return err(format!(
+            "{}: the model has no training record (no `training` field)",
+            path.display()
+        ));
+    };
+    if meta.rmse_train.is_empty() {
+        return err(format!(
+            "{}: the model's training record has no epochs",
+            path.display()
+        ));
+    }
+    let numbered = |v: &[f64]| -> Vec<(f64, f64)> {
+        v.iter()
+            .enumerate()
+            .map(|(k, &r)| ((k + 1) as f64, r))
+            .collect()
+    };
+    Ok(RmseSeries {
+        label: label.to_string(),
+        train: numbered(&meta.rmse_train),
+        check: numbered(&meta.rmse_check),
+    })
+}
+
+/// Draws the curves; the RMSE axis starts at 0 unless `zoom`, which fits it to the data.
+pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: bool) -> String {
+    let all = || {
+        series
+            .iter()
+            .flat_map(|s| s.train.iter().chain(&s.check))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+    };
+    let e_max = all().map(|p| p.0).fold(1.0, f64::max);
+    let r_max = all().map(|p| p.1).fold(0.0, f64::max);
+    let r_min = all().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let (y0, y1) = if zoom && r_min.is_finite() && r_max > r_min {
+        let pad = 0.05 * (r_max - r_min);
+        (r_min - pad, r_max + pad)
+    } else {
+        (0.0, nice_ceil(r_max * 1.05))
+    };
+    let top = if title.is_some() { 34.0 } else { 16.0 };
+    let frame = Frame {
+        left: 70.0,
+        top,
+        width: 520.0,
+        height: 340.0,
+        x0: 0.0,
+        x1: nice_ceil(e_max),
+        y0,
+        y1,
+    };
+    let mut svg = Svg::new(70.0 + 520.0 + 220.0, top + 340.0 + 52.0);
+    if let Some(t) = title {
+        svg.text(
+            frame.left + frame.width / 2.0,
+            20.0,
+            14.0,
+            super::svg::Anchor::Middle,
+            t,
+        );
+    }
+    frame.y_grid(&mut svg);
+    let mut entries = Vec::new();
+    for (k, s) in series.iter().enumerate() {
+        let color = SERIES[k % SERIES.len()];
+        let solid = Stroke::solid(color, 1.6);
+        let dashed = Stroke {
+            dash: Some("6 4"),
+            ..solid
+        };
+        let pts = |v: &[(f64, f64)]| -> Vec<(f64, f64)> {
+            v.iter()
+                .map(|&(e, r)| frame.point(e, r.clamp(y0, y1)))
+                .collect()
+        };
+        svg.raw(&format!(
+            "<g class=\"series\" data-label=\"{}\">",
+            super::svg::escape(&s.label)
+        ));
+        svg.polyline(&pts(&s.train), solid);
+        entries.push((Swatch::Line(solid), format!("{} (training)", s.label)));
+        if !s.check.is_empty() {
+            svg.polyline(&pts(&s.check), dashed);
+            entries.push((Swatch::Line(dashed), format!("{} (checking)", s.label)));
+        }
+        svg.raw("</g>");
+    }
+    frame.axes(&mut svg, "epoch", y_label);
+    legend(&mut svg, frame.left + frame.width + 12.0, top, &entries);
+    svg.finish()
+}

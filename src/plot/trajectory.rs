@@ -1,0 +1,315 @@
+//! Trajectory figures (the paper's Figs. 4, 8, 9): the paths of one or more `--trace` files over
+//! the time-mean concentration picture of the preset's plume (log-scaled grey), each path drawn
+//! in segments coloured by the navigator's phase, with the source, the starts and a legend.
+
+use std::path::Path;
+
+use super::svg::{Anchor, Frame, Stroke, Svg, Swatch, legend};
+use super::{Csv, PlotError, Result, err, read_text};
+use crate::experiment::Preset;
+use crate::nav::Phase;
+use crate::sim::{Picture, PictureGrid, Weighting, World};
+
+/// One step of a trace: what the figure needs of a trace row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TracePoint {
+    pub t: f64,
+    pub x: f64,
+    pub y: f64,
+    pub phase: Phase,
+}
+
+/// A trace to draw and its legend label.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trace {
+    pub label: String,
+    pub points: Vec<TracePoint>,
+}
+
+/// The phase of a trace's `phase` column.
+pub fn phase_from_name(name: &str) -> Option<Phase> {
+    [
+        Phase::Zigzag,
+        Phase::Surge,
+        Phase::Cast,
+        Phase::Bayes,
+        Phase::Anfis,
+        Phase::Declared,
+    ]
+    .into_iter()
+    .find(|p| p.name() == name)
+}
+
+/// Colours as in the paper's figures.
+pub fn phase_color(p: Phase) -> &'static str {
+    match p {
+        Phase::Zigzag => "black",
+        Phase::Surge => "#e41a1c",
+        Phase::Cast => "#e6ab02",
+        Phase::Bayes => "#7b3294",
+        Phase::Anfis => "#00b7c7",
+        Phase::Declared => "#1a9850",
+    }
+}
+
+/// Parses trace CSV (`anfis-osl run --trace`); `file` names it in errors.
+pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
+    let csv = Csv::parse(text, file)?;
+    let (ct, cx, cy, cp) = (
+        csv.column("t")?,
+        csv.column("x")?,
+        csv.column("y")?,
+        csv.column("phase")?,
+    );
+    let mut points = Vec::with_capacity(csv.rows.len());
+    for (line, f) in &csv.rows {
+        let phase = phase_from_name(&f[cp]).ok_or_else(|| {
+            PlotError(format!(
+                "{file}:{line}: unknown phase `{}` (expected zigzag, surge, cast, bayes, anfis or declared)",
+                f[cp]
+            ))
+        })?;
+        points.push(TracePoint {
+            t: csv.number(*line, f, ct)?,
+            x: csv.number(*line, f, cx)?,
+            y: csv.number(*line, f, cy)?,
+            phase,
+        });
+    }
+    if points.is_empty() {
+        return err(format!("{file}: the trace has no rows"));
+    }
+    Ok(points)
+}
+
+/// Reads a trace file.
+pub fn read_trace(path: &Path) -> Result<Vec<TracePoint>> {
+    parse_trace(&read_text(path)?, &path.display().to_string())
+}
+
+/// The time-mean concentration picture of the preset's plume over an `nx` x `ny` grid of the
+/// search area: the world of `seed` is warmed up as for an episode, then sampled every
+/// `sample_s` seconds for `span_s` seconds (the robot's search time). The plume does not depend
+/// on the robot, so this is the plume the traces of that seed met.
+pub fn mean_picture(
+    preset: &Preset,
+    seed: u64,
+    span_s: f64,
+    sample_s: f64,
+    nx: usize,
+    ny: usize,
+) -> Result<Picture> {
+    let mut world = World::new(preset.world_config(), seed).map_err(|e| {
+        PlotError(
+            e.iter()
+                .map(|f| format!("preset: `{}`: {}", f.path, f.message))
+                .collect::<Vec<_>>()
+                .join("\n"),
+        )
+    })?;
+    world.warm_up(preset.episode.warmup_s);
+    let a = &preset.area;
+    let grid = PictureGrid {
+        x_min: a.x_min,
+        x_max: a.x_max,
+        y_min: a.y_min,
+        y_max: a.y_max,
+        nx: nx.max(1),
+        ny: ny.max(1),
+    };
+    let dt = preset.episode.dt;
+    let steps = (span_s.max(0.0) / dt).round() as usize;
+    let every = ((sample_s / dt).round() as usize).max(1);
+    let mut mean = Picture::new(grid);
+    let mut snap = Picture::new(grid);
+    let mut samples = 0usize;
+    for k in 0..=steps {
+        if k % every == 0 {
+            world.picture(&mut snap, Weighting::Concentration);
+            for (m, v) in mean.values.iter_mut().zip(&snap.values) {
+                *m += v;
+            }
+            samples += 1;
+        }
+        if k < steps {
+            world.advance_environment();
+        }
+    }
+    let n = samples.max(1) as f64;
+    mean.values.iter_mut().for_each(|v| *v /= n);
+    Ok(mean)
+}
+
+/// Grey levels of the background.
+const LEVELS: usize = 24;
+
+/// Points of a path closer than this to the last kept one are dropped (m).
+const MIN_STEP_M: f64 = 0.3;
+
+const DASHES: [Option<&str>; 4] = [None, Some("7 4"), Some("2 3"), Some("9 3 2 3")];
+
+/// Draws the figure: `picture` as background (usually [`mean_picture`]), then the traces.
+pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<&str>) -> String {
+    let a = &preset.area;
+    let scale = 520.0 / a.width().max(a.height());
+    let (left, top) = (62.0, if title.is_some() { 34.0 } else { 16.0 });
+    let frame = Frame {
+        left,
+        top,
+        width: a.width() * scale,
+        height: a.height() * scale,
+        x0: a.x_min,
+        x1: a.x_max,
+        y0: a.y_min,
+        y1: a.y_max,
+    };
+    let mut svg = Svg::new(left + frame.width + 220.0, top + frame.height + 52.0);
+    if let Some(t) = title {
+        svg.text(left + frame.width / 2.0, 20.0, 14.0, Anchor::Middle, t);
+    }
+    background(&mut svg, &frame, picture);
+
+    // Source: the success circle and a dot.
+    let (sx, sy) = frame.point(preset.source.x, preset.source.y);
+    let r = preset.episode.success_radius_m * scale;
+    svg.circle(sx, sy, r, "none", Some(Stroke::solid("#1a9850", 1.0)));
+    svg.circle(sx, sy, 3.5, "#1a9850", None);
+
+    let mut phases_seen: Vec<Phase> = Vec::new();
+    for (k, trace) in traces.iter().enumerate() {
+        let dash = DASHES[k % DASHES.len()];
+        svg.raw(&format!(
+            "<g class=\"trace\" data-label=\"{}\">",
+            super::svg::escape(&trace.label)
+        ));
+        for (phase, pts) in segments(&trace.points) {
+            if !phases_seen.contains(&phase) {
+                phases_seen.push(phase);
+            }
+            let px: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| frame.point(x, y)).collect();
+            svg.polyline(
+                &px,
+                Stroke {
+                    color: phase_color(phase),
+                    width: 1.6,
+                    dash,
+                },
+            );
+        }
+        svg.raw("</g>");
+        if let Some(p0) = trace.points.first() {
+            let (x, y) = frame.point(p0.x, p0.y);
+            svg.circle(x, y, 4.0, "white", Some(Stroke::solid("black", 1.2)));
+            if traces.len() > 1 {
+                svg.text(x + 6.0, y - 6.0, 11.0, Anchor::Start, &trace.label);
+            }
+        }
+    }
+    frame.axes(&mut svg, "x (m)", "y (m)");
+
+    let mut entries: Vec<(Swatch, String)> = phases_seen
+        .iter()
+        .map(|&p| {
+            (
+                Swatch::Line(Stroke::solid(phase_color(p), 2.0)),
+                p.name().to_string(),
+            )
+        })
+        .collect();
+    entries.push((Swatch::Dot("#1a9850"), "source".to_string()));
+    entries.push((Swatch::Ring("black"), "start".to_string()));
+    entries.push((
+        Swatch::Box("#8c8c8c"),
+        "mean concentration (log)".to_string(),
+    ));
+    if traces.len() > 1 {
+        for (k, t) in traces.iter().enumerate() {
+            let s = Stroke {
+                color: "#444444",
+                width: 1.6,
+                dash: DASHES[k % DASHES.len()],
+            };
+            entries.push((Swatch::Line(s), t.label.clone()));
+        }
+    }
+    legend(&mut svg, left + frame.width + 12.0, top, &entries);
+    svg.finish()
+}
+
+/// Splits a path into runs of one phase, each run starting where the previous one ended (so the
+/// drawn path is continuous), thinned to points at least [`MIN_STEP_M`] apart.
+pub fn segments(points: &[TracePoint]) -> Vec<(Phase, Vec<(f64, f64)>)> {
+    let mut out: Vec<(Phase, Vec<(f64, f64)>)> = Vec::new();
+    for (k, p) in points.iter().enumerate() {
+        let last_of_run = points.get(k + 1).is_none_or(|n| n.phase != p.phase);
+        match out.last_mut() {
+            Some((phase, pts)) if *phase == p.phase => {
+                let far = pts
+                    .last()
+                    .is_none_or(|&(x, y)| (p.x - x).hypot(p.y - y) >= MIN_STEP_M);
+                if far || last_of_run {
+                    pts.push((p.x, p.y));
+                }
+            }
+            prev => {
+                let mut pts = Vec::new();
+                if let Some((_, before)) = prev
+                    && let Some(&end) = before.last()
+                {
+                    pts.push(end);
+                }
+                pts.push((p.x, p.y));
+                out.push((p.phase, pts));
+            }
+        }
+    }
+    out
+}
+
+/// The picture as grey cells on a log scale from max / 1000 (white) to max (dark grey); each
+/// row's runs of equal level are one rectangle, so the SVG stays small.
+fn background(svg: &mut Svg, frame: &Frame, picture: &Picture) {
+    let g = picture.grid;
+    let max = picture.max();
+    if !(max > 0.0 && max.is_finite()) {
+        return;
+    }
+    let floor = max * 1e-3;
+    let span = (max / floor).ln();
+    let level = |v: f64| -> usize {
+        if v <= floor {
+            0
+        } else {
+            (((v / floor).ln() / span * LEVELS as f64).ceil() as usize).clamp(1, LEVELS)
+        }
+    };
+    svg.raw("<g class=\"plume\" shape-rendering=\"crispEdges\">");
+    let (cw, ch) = (g.cell_w(), g.cell_h());
+    for j in 0..g.ny {
+        let mut i = 0;
+        while i < g.nx {
+            let l = level(picture.at(i, j));
+            let mut end = i + 1;
+            while end < g.nx && level(picture.at(end, j)) == l {
+                end += 1;
+            }
+            if l > 0 {
+                let grey = 245 - (l * 190 / LEVELS) as u32;
+                let x0 = frame.px(g.x_min + i as f64 * cw);
+                let x1 = frame.px(g.x_min + end as f64 * cw);
+                let y_top = frame.py(g.y_min + (j + 1) as f64 * ch);
+                let y_bot = frame.py(g.y_min + j as f64 * ch);
+                svg.rect(
+                    x0,
+                    y_top,
+                    x1 - x0,
+                    y_bot - y_top,
+                    &format!("#{grey:02x}{grey:02x}{grey:02x}"),
+                    None,
+                );
+            }
+            i = end;
+        }
+    }
+    svg.raw("</g>");
+}

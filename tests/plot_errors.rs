@@ -1,0 +1,108 @@
+//! `anfis-osl plot`: bad inputs give errors that name the file and line; only .svg is written.
+
+use std::path::Path;
+use std::process::Command;
+
+use anfis_osl::plot::{Format, eval_chart, rmse, trajectory};
+
+fn msg<T: std::fmt::Debug>(r: anfis_osl::plot::Result<T>) -> String {
+    r.expect_err("expected an error").to_string()
+}
+
+#[test]
+fn malformed_trace_lines_are_located() {
+    let head = "t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y\n";
+    let ok = "0.0,1,2,0,0,1,0,zigzag,0,,\n";
+    let short = format!("{head}{ok}0.1,1,2\n");
+    assert!(
+        msg(trajectory::parse_trace(&short, "a.csv")).starts_with("a.csv:3: expected 11 fields")
+    );
+    let bad_num = format!("{head}{ok}0.1,x1,2,0,0,1,0,zigzag,0,,\n");
+    let m = msg(trajectory::parse_trace(&bad_num, "a.csv"));
+    assert!(m.starts_with("a.csv:3: `x` is not a finite number"), "{m}");
+    let bad_phase = format!("{head}{ok}0.1,1,2,0,0,1,0,wander,0,,\n");
+    let m = msg(trajectory::parse_trace(&bad_phase, "a.csv"));
+    assert!(m.starts_with("a.csv:3: unknown phase `wander`"), "{m}");
+    let m = msg(trajectory::parse_trace("a,b\n1,2\n", "a.csv"));
+    assert!(m.starts_with("a.csv:1: no `t` column"), "{m}");
+    assert!(msg(trajectory::parse_trace(head, "a.csv")).contains("no rows"));
+    let m = msg(trajectory::read_trace(Path::new("/nonexistent/t.csv")));
+    assert!(m.starts_with("/nonexistent/t.csv: cannot read"), "{m}");
+}
+
+#[test]
+fn malformed_logs_and_eval_json_are_located() {
+    let m = msg(rmse::parse_log(
+        "epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n2,nan,,0.01\n",
+        "l.csv",
+        "L",
+    ));
+    assert!(
+        m.starts_with("l.csv:3: `rmse_train` is not a finite number"),
+        "{m}"
+    );
+    let m = msg(eval_chart::parse_eval("[\n{\"preset\": 1}\n]", "e.json"));
+    assert!(m.starts_with("e.json:2:"), "{m}");
+    let m = msg(eval_chart::parse_eval("[]", "e.json"));
+    assert!(m.contains("empty"), "{m}");
+}
+
+#[test]
+fn only_svg_is_accepted() {
+    assert_eq!(
+        Format::from_path(Path::new("a/b.SVG")).unwrap(),
+        Format::Svg
+    );
+    assert!(msg(Format::from_path(Path::new("f.png"))).contains("PNG output is not implemented"));
+    assert!(msg(Format::from_path(Path::new("f.pdf"))).contains("unknown figure format `.pdf`"));
+    assert!(msg(Format::from_path(Path::new("f"))).contains("no extension"));
+}
+
+fn plot(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_anfis-osl"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .arg("plot")
+        .args(args)
+        .output()
+        .expect("run anfis-osl")
+}
+
+#[test]
+fn cli_writes_svg_and_refuses_other_formats() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("mfs.svg");
+    let o = plot(&[
+        "mfs",
+        "--model",
+        "models/fu-anfis.ron",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let doc = std::fs::read_to_string(&out).unwrap();
+    assert!(doc.ends_with("</svg>\n"));
+
+    let png = dir.path().join("mfs.png");
+    let o = plot(&[
+        "mfs",
+        "--model",
+        "models/fu-anfis.ron",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("PNG output is not implemented"));
+    assert!(!png.exists());
+
+    let missing = dir.path().join("none.csv");
+    let o = plot(&[
+        "rmse",
+        "--log",
+        missing.to_str().unwrap(),
+        "--out",
+        dir.path().join("r.svg").to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("none.csv: cannot read"), "{err}");
+}

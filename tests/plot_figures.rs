@@ -1,0 +1,211 @@
+//! `anfis_osl::plot`: each figure kind is well-formed SVG with the expected elements, and the
+//! same inputs give the same bytes.
+
+#[allow(dead_code)]
+mod plot_common;
+
+use anfis_osl::experiment::Preset;
+use anfis_osl::nav::Phase;
+use anfis_osl::plot::{eval_chart, mfs, rmse, trajectory};
+use anfis_osl::sim::{Picture, PictureGrid};
+use plot_common::{check_xml, count, texts};
+
+const TRACE: &str = "t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y
+0.0,60,-40,1.57,0,1,0,zigzag,0,,
+0.1,60,-39,1.57,0,1,0,zigzag,0,,
+0.2,60,-38,1.57,0.5,1,0,surge,0,,
+0.3,59,-38,3.14,0.5,1,0,surge,0,,
+0.4,58,-38,3.14,0,1,0,cast,0,,
+0.5,58,-37,1.57,0,1,0,cast,0,,
+0.6,57,-37,3.14,0.4,1,0,surge,0,,
+0.7,56,-37,3.14,0.4,1,0,declared,0,56,-37
+";
+
+fn small_preset() -> Preset {
+    let mut p = Preset::default();
+    p.episode.warmup_s = 5.0;
+    p
+}
+
+fn picture(p: &Preset) -> Picture {
+    let a = &p.area;
+    let grid = PictureGrid {
+        x_min: a.x_min,
+        x_max: a.x_max,
+        y_min: a.y_min,
+        y_max: a.y_max,
+        nx: 20,
+        ny: 20,
+    };
+    let mut pic = Picture::new(grid);
+    for (k, v) in pic.values.iter_mut().enumerate() {
+        *v = if k % 7 == 0 { (k % 13) as f64 } else { 0.0 };
+    }
+    pic
+}
+
+#[test]
+fn trace_parses_with_phases() {
+    let pts = trajectory::parse_trace(TRACE, "t.csv").unwrap();
+    assert_eq!(pts.len(), 8);
+    assert_eq!(pts[2].phase, Phase::Surge);
+    assert_eq!(pts[7].phase, Phase::Declared);
+    let segs = trajectory::segments(&pts);
+    let phases: Vec<Phase> = segs.iter().map(|s| s.0).collect();
+    assert_eq!(
+        phases,
+        [
+            Phase::Zigzag,
+            Phase::Surge,
+            Phase::Cast,
+            Phase::Surge,
+            Phase::Declared
+        ]
+    );
+    // Each run starts where the previous ended: the drawn path is continuous.
+    for w in segs.windows(2) {
+        assert_eq!(w[0].1.last(), w[1].1.first());
+    }
+}
+
+#[test]
+fn trajectory_figure_is_well_formed_with_legend() {
+    let p = small_preset();
+    let pts = trajectory::parse_trace(TRACE, "t.csv").unwrap();
+    let traces = vec![
+        trajectory::Trace {
+            label: "moth & co".into(),
+            points: pts.clone(),
+        },
+        trajectory::Trace {
+            label: "second".into(),
+            points: pts,
+        },
+    ];
+    let doc = trajectory::draw(&p, &picture(&p), &traces, Some("Fig <4>"));
+    let names = check_xml(&doc);
+    // Five phase runs per trace, one polyline each.
+    assert_eq!(count(&names, "polyline"), 10);
+    let t = texts(&doc);
+    for want in [
+        "zigzag",
+        "surge",
+        "cast",
+        "declared",
+        "source",
+        "start",
+        "x (m)",
+        "y (m)",
+        "second",
+        "moth &amp; co",
+        "Fig &lt;4&gt;",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no text `{want}` in {t:?}");
+    }
+    assert!(doc.contains("class=\"plume\""));
+    assert!(count(&names, "rect") > 2, "background cells drawn");
+    let again = trajectory::draw(&p, &picture(&p), &traces, Some("Fig <4>"));
+    assert_eq!(doc, again);
+}
+
+#[test]
+fn mean_picture_is_deterministic_and_nonzero() {
+    let p = small_preset();
+    let a = trajectory::mean_picture(&p, 3, 2.0, 0.5, 30, 30).unwrap();
+    let b = trajectory::mean_picture(&p, 3, 2.0, 0.5, 30, 30).unwrap();
+    assert_eq!(a, b);
+    assert!(a.max() > 0.0, "the plume shows after a warm-up");
+}
+
+#[test]
+fn rmse_figure_has_one_line_per_series() {
+    let log = "epoch,rmse_train,rmse_check,step\n1,0.9,1.0,0.01\n2,0.8,0.95,0.011\n3,0.7,,0.012\n";
+    let a = rmse::parse_log(log, "a.csv", "A").unwrap();
+    assert_eq!(a.train.len(), 3);
+    assert_eq!(a.check.len(), 2);
+    let no_check = "epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n2,0.4,,0.01\n";
+    let b = rmse::parse_log(no_check, "b.csv", "B").unwrap();
+    let doc = rmse::draw(&[a.clone(), b.clone()], None, "RMSE (rad)", false);
+    let names = check_xml(&doc);
+    assert_eq!(count(&names, "polyline"), 3);
+    let t = texts(&doc);
+    for want in [
+        "A (training)",
+        "A (checking)",
+        "B (training)",
+        "epoch",
+        "RMSE (rad)",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no text `{want}` in {t:?}");
+    }
+    assert_eq!(doc, rmse::draw(&[a, b], None, "RMSE (rad)", false));
+}
+
+#[test]
+fn rmse_from_a_shipped_model() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis.ron");
+    let s = rmse::read_model_history(&path, "FU").unwrap();
+    assert_eq!(s.train.len(), 500);
+    check_xml(&rmse::draw(&[s], Some("Fig. 7"), "RMSE (rad)", true));
+}
+
+#[test]
+fn mfs_figure_has_a_panel_per_input() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis.ron");
+    let model = anfis_osl::anfis::load_model(&path).unwrap();
+    let doc = mfs::draw(&model, Some("FU-ANFIS"));
+    let names = check_xml(&doc);
+    let n_mfs: usize = model.inputs.iter().map(|i| i.mfs.len()).sum();
+    assert_eq!(count(&names, "polyline"), n_mfs);
+    assert_eq!(doc.matches("class=\"input\"").count(), model.inputs.len());
+    let t = texts(&doc);
+    for input in &model.inputs {
+        assert!(t.contains(&input.name), "no axis label {}", input.name);
+        for l in &input.labels {
+            assert!(t.contains(l), "no MF label {l}");
+        }
+    }
+    assert_eq!(doc, mfs::draw(&model, Some("FU-ANFIS")));
+}
+
+const EVAL: &str = r#"[
+{"preset":"paper-test1","navigator":"moth","start_x":60.0,"start_y":-40.0,"episodes":20,"successes":19,"success_rate":0.95,"success_ci_low":0.76,"success_ci_high":0.99,"mean_time_s":64.0,"median_time_s":63.0,"std_time_s":6.0,"wrong_declarations":1},
+{"preset":"paper-test1","navigator":"bayes","start_x":60.0,"start_y":-40.0,"episodes":20,"successes":0,"success_rate":0.0,"success_ci_low":0.0,"success_ci_high":0.16,"mean_time_s":null,"median_time_s":null,"std_time_s":null,"wrong_declarations":0},
+{"preset":"paper-test2","navigator":"moth","start_x":60.0,"start_y":-40.0,"episodes":20,"successes":20,"success_rate":1.0,"success_ci_low":0.84,"success_ci_high":1.0,"mean_time_s":70.0,"median_time_s":66.0,"std_time_s":17.0,"wrong_declarations":0}
+]"#;
+
+#[test]
+fn eval_chart_has_bars_and_legend() {
+    let rows = eval_chart::parse_eval(EVAL, "e.json").unwrap();
+    assert_eq!(rows.len(), 3);
+    let doc = eval_chart::draw(&rows, Some("eval"));
+    let names = check_xml(&doc);
+    // Three success bars, two time bars (one navigator had no success), a legend of two
+    // navigators, plus the background.
+    let bars = doc
+        .split("class=\"bars\"")
+        .skip(1)
+        .map(|s| {
+            s.split("</g>")
+                .next()
+                .unwrap_or("")
+                .matches("<rect")
+                .count()
+        })
+        .collect::<Vec<_>>();
+    assert_eq!(bars, [3, 2]);
+    assert!(count(&names, "rect") >= 5);
+    let t = texts(&doc);
+    for want in [
+        "moth",
+        "bayes",
+        "paper-test1",
+        "paper-test2",
+        "success rate (%)",
+        "mean search time (s)",
+        "n/a",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no text `{want}` in {t:?}");
+    }
+    assert_eq!(doc, eval_chart::draw(&rows, Some("eval")));
+}
