@@ -87,9 +87,9 @@ pub fn draw(rows: &[EvalRow], title: Option<&str>) -> String {
     let group_w = (26.0 * navs.len() as f64 + 30.0).max(90.0);
     let bar_w = (group_w - 30.0) / navs.len().max(1) as f64;
     let plot_w = group_w * groups.len() as f64;
-    let top = if title.is_some() { 40.0 } else { 20.0 };
+    let top = if title.is_some() { 58.0 } else { 30.0 };
     let (left, ph, gap) = (70.0, 220.0, 80.0);
-    let mut svg = Svg::new(left + plot_w + 170.0, top + 2.0 * ph + gap + 60.0);
+    let mut svg = Svg::new(left + plot_w + 220.0, top + 2.0 * ph + gap + 36.0);
     if let Some(t) = title {
         svg.text(left + plot_w / 2.0, 24.0, 14.0, Anchor::Middle, t);
     }

@@ -323,13 +323,14 @@ pub fn tick_label(v: f64) -> String {
     s.to_string()
 }
 
-/// A rough upper bound that makes a nice axis: the smallest 1, 2, 2.5 or 5 x 10^k >= v.
+/// A rough upper bound that makes a nice axis: the smallest 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or
+/// 8 x 10^k >= v.
 pub fn nice_ceil(v: f64) -> f64 {
     if !(v.is_finite() && v > 0.0) {
         return 1.0;
     }
     let mag = 10f64.powf(v.log10().floor());
-    [1.0, 2.0, 2.5, 5.0, 10.0]
+    [1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0]
         .iter()
         .map(|m| m * mag)
         .find(|s| *s >= v * (1.0 - 1e-12))
