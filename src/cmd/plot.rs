@@ -38,13 +38,14 @@ pub struct TrajectoryArgs {
     /// Cells of the background picture along x and y.
     #[arg(long, default_value_t = 200)]
     pub grid: usize,
-    /// The background averages the plume every this many seconds over the traces' time span.
+    /// The background averages the plume every this many seconds over the traces' time span
+    /// (at most the preset's time limit).
     #[arg(long, default_value_t = 0.5)]
     pub sample_s: f64,
     /// Title above the figure.
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg).
+    /// Output figure (.svg only: PNG output is not implemented yet).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -69,7 +70,7 @@ pub struct RmseArgs {
     /// Title above the figure.
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg).
+    /// Output figure (.svg only: PNG output is not implemented yet).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -82,7 +83,7 @@ pub struct MfsArgs {
     /// Title above the figure [default: the model's name and file].
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg).
+    /// Output figure (.svg only: PNG output is not implemented yet).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -95,7 +96,7 @@ pub struct EvalArgs {
     /// Title above the figure.
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg).
+    /// Output figure (.svg only: PNG output is not implemented yet).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -163,7 +164,10 @@ fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
     let span = traces
         .iter()
         .flat_map(|t| t.points.iter().map(|p| p.t))
-        .fold(0.0, f64::max);
+        .fold(0.0, f64::max)
+        // A search never outlasts the time limit; a stray time in a trace must not make the
+        // background take hours.
+        .min(preset.episode.time_limit_s);
     let picture = trajectory::mean_picture(&preset, seed, span, a.sample_s, a.grid, a.grid)
         .map_err(|e| anyhow::anyhow!("{}: {e}", a.preset.display()))?;
     let doc = trajectory::draw(&preset, &picture, &traces, a.title.as_deref());
