@@ -4,7 +4,7 @@
 //! - [`sim`] and [`anfis`] side by side at the bottom, blind to each other;
 //! - [`nav`], the navigators (instructors and the ANFIS navigator);
 //! - [`experiment`], episodes, batches and data generation;
-//! - [`plot`], figures of traces, training logs, models and eval summaries as SVG.
+//! - [`plot`], figures of traces, training logs, models and eval summaries (SVG, PNG).
 //!
 //! The terminal dashboard sits on top in the binary.
 

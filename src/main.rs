@@ -35,7 +35,7 @@ enum Command {
     Export(cmd::fis::ExportArgs),
     /// Read a MATLAB .fis file (first-order Sugeno) into a model.
     Import(cmd::fis::ImportArgs),
-    /// Draw SVG figures (no PNG yet): trajectories, RMSE curves, membership functions, eval charts.
+    /// Draw figures as SVG or PNG: trajectories, RMSE curves, membership functions, eval charts.
     #[command(subcommand)]
     Plot(cmd::plot::Args),
     /// Measure the speed of the simulator or the ANFIS engine.

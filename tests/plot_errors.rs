@@ -1,4 +1,5 @@
-//! `anfis-osl plot`: bad inputs give errors that name the file and line; only .svg is written.
+//! `anfis-osl plot`: bad inputs give errors that name the file and line; only .svg and .png are
+//! written.
 
 use std::path::Path;
 use std::process::Command;
@@ -48,12 +49,12 @@ fn malformed_logs_and_eval_json_are_located() {
 }
 
 #[test]
-fn only_svg_is_accepted() {
+fn only_svg_and_png_are_accepted() {
     assert_eq!(
         Format::from_path(Path::new("a/b.SVG")).unwrap(),
         Format::Svg
     );
-    assert!(msg(Format::from_path(Path::new("f.png"))).contains("PNG output is not implemented"));
+    assert_eq!(Format::from_path(Path::new("f.png")).unwrap(), Format::Png);
     assert!(msg(Format::from_path(Path::new("f.pdf"))).contains("unknown figure format `.pdf`"));
     assert!(msg(Format::from_path(Path::new("f"))).contains("no extension"));
 }
@@ -68,7 +69,7 @@ fn plot(args: &[&str]) -> std::process::Output {
 }
 
 #[test]
-fn cli_writes_svg_and_refuses_other_formats() {
+fn cli_writes_svg_and_png_and_refuses_other_formats() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("mfs.svg");
     let o = plot(&[
@@ -90,9 +91,20 @@ fn cli_writes_svg_and_refuses_other_formats() {
         "--out",
         png.to_str().unwrap(),
     ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+
+    let gif = dir.path().join("mfs.gif");
+    let o = plot(&[
+        "mfs",
+        "--model",
+        "models/fu-anfis.ron",
+        "--out",
+        gif.to_str().unwrap(),
+    ]);
     assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("PNG output is not implemented"));
-    assert!(!png.exists());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown figure format `.gif`"));
+    assert!(!gif.exists());
 
     let missing = dir.path().join("none.csv");
     let o = plot(&[

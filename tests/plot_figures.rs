@@ -82,7 +82,7 @@ fn trajectory_figure_is_well_formed_with_legend() {
             points: pts,
         },
     ];
-    let doc = trajectory::draw(&p, &picture(&p), &traces, Some("Fig <4>"));
+    let doc = trajectory::draw(&p, &picture(&p), &traces, Some("Fig <4>")).finish();
     let names = check_xml(&doc);
     // Five phase runs per trace, one polyline each.
     assert_eq!(count(&names, "polyline"), 10);
@@ -104,7 +104,7 @@ fn trajectory_figure_is_well_formed_with_legend() {
     }
     assert!(doc.contains("class=\"plume\""));
     assert!(count(&names, "rect") > 2, "background cells drawn");
-    let again = trajectory::draw(&p, &picture(&p), &traces, Some("Fig <4>"));
+    let again = trajectory::draw(&p, &picture(&p), &traces, Some("Fig <4>")).finish();
     assert_eq!(doc, again);
 }
 
@@ -125,7 +125,7 @@ fn rmse_figure_has_one_line_per_series() {
     assert_eq!(a.check.len(), 2);
     let no_check = "epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n2,0.4,,0.01\n";
     let b = rmse::parse_log(no_check, "b.csv", "B").unwrap();
-    let doc = rmse::draw(&[a.clone(), b.clone()], None, "RMSE (rad)", false);
+    let doc = rmse::draw(&[a.clone(), b.clone()], None, "RMSE (rad)", false).finish();
     let names = check_xml(&doc);
     assert_eq!(count(&names, "polyline"), 3);
     let t = texts(&doc);
@@ -138,7 +138,7 @@ fn rmse_figure_has_one_line_per_series() {
     ] {
         assert!(t.iter().any(|s| s == want), "no text `{want}` in {t:?}");
     }
-    assert_eq!(doc, rmse::draw(&[a, b], None, "RMSE (rad)", false));
+    assert_eq!(doc, rmse::draw(&[a, b], None, "RMSE (rad)", false).finish());
 }
 
 #[test]
@@ -146,14 +146,14 @@ fn rmse_from_a_shipped_model() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis.ron");
     let s = rmse::read_model_history(&path, "FU").unwrap();
     assert_eq!(s.train.len(), 500);
-    check_xml(&rmse::draw(&[s], Some("Fig. 7"), "RMSE (rad)", true));
+    check_xml(&rmse::draw(&[s], Some("Fig. 7"), "RMSE (rad)", true).finish());
 }
 
 #[test]
 fn mfs_figure_has_a_panel_per_input() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis.ron");
     let model = anfis_osl::anfis::load_model(&path).unwrap();
-    let doc = mfs::draw(&model, Some("FU-ANFIS"));
+    let doc = mfs::draw(&model, Some("FU-ANFIS")).finish();
     let names = check_xml(&doc);
     let n_mfs: usize = model.inputs.iter().map(|i| i.mfs.len()).sum();
     assert_eq!(count(&names, "polyline"), n_mfs);
@@ -165,7 +165,7 @@ fn mfs_figure_has_a_panel_per_input() {
             assert!(t.contains(l), "no MF label {l}");
         }
     }
-    assert_eq!(doc, mfs::draw(&model, Some("FU-ANFIS")));
+    assert_eq!(doc, mfs::draw(&model, Some("FU-ANFIS")).finish());
 }
 
 const EVAL: &str = r#"[
@@ -178,7 +178,7 @@ const EVAL: &str = r#"[
 fn eval_chart_has_bars_and_legend() {
     let rows = eval_chart::parse_eval(EVAL, "e.json").unwrap();
     assert_eq!(rows.len(), 3);
-    let doc = eval_chart::draw(&rows, Some("eval"));
+    let doc = eval_chart::draw(&rows, Some("eval")).finish();
     let names = check_xml(&doc);
     // Three success bars, two time bars (one navigator had no success), a legend of two
     // navigators, plus the background.
@@ -207,5 +207,24 @@ fn eval_chart_has_bars_and_legend() {
     ] {
         assert!(t.iter().any(|s| s == want), "no text `{want}` in {t:?}");
     }
-    assert_eq!(doc, eval_chart::draw(&rows, Some("eval")));
+    assert_eq!(doc, eval_chart::draw(&rows, Some("eval")).finish());
+}
+
+#[test]
+fn png_is_a_deterministic_raster_of_the_drawing() {
+    let rows = eval_chart::parse_eval(EVAL, "e.json").unwrap();
+    let fig = eval_chart::draw(&rows, Some("eval"));
+    let png = anfis_osl::plot::encode(&fig, anfis_osl::plot::Format::Png).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    // IHDR: width and height at twice the SVG's pixel size.
+    let w = u32::from_be_bytes([png[16], png[17], png[18], png[19]]);
+    let h = u32::from_be_bytes([png[20], png[21], png[22], png[23]]);
+    assert_eq!(w, (fig.width() * 2.0).ceil() as u32);
+    assert_eq!(h, (fig.height() * 2.0).ceil() as u32);
+    let again = anfis_osl::plot::encode(
+        &eval_chart::draw(&rows, Some("eval")),
+        anfis_osl::plot::Format::Png,
+    )
+    .unwrap();
+    assert_eq!(png, again);
 }

@@ -7,8 +7,7 @@ use clap::Subcommand;
 
 use super::common::load_preset;
 
-/// Which figure to draw. Output is SVG (the format is taken from --out's extension; PNG is not
-/// implemented yet).
+/// Which figure to draw. The format is taken from --out's extension: .svg or .png.
 #[derive(Subcommand)]
 pub enum Args {
     /// Search paths from `run --trace` files over the mean plume, coloured by phase (Figs. 4, 8, 9).
@@ -45,7 +44,7 @@ pub struct TrajectoryArgs {
     /// Title above the figure.
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg only: PNG output is not implemented yet).
+    /// Output figure (.svg, or .png: a raster of the same drawing with a bitmap font).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -70,7 +69,7 @@ pub struct RmseArgs {
     /// Title above the figure.
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg only: PNG output is not implemented yet).
+    /// Output figure (.svg, or .png: a raster of the same drawing with a bitmap font).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -83,7 +82,7 @@ pub struct MfsArgs {
     /// Title above the figure [default: the model's name and file].
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg only: PNG output is not implemented yet).
+    /// Output figure (.svg, or .png: a raster of the same drawing with a bitmap font).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -96,7 +95,7 @@ pub struct EvalArgs {
     /// Title above the figure.
     #[arg(long)]
     pub title: Option<String>,
-    /// Output figure (.svg only: PNG output is not implemented yet).
+    /// Output figure (.svg, or .png: a raster of the same drawing with a bitmap font).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
 }
@@ -132,9 +131,9 @@ fn labels(given: &[String], paths: &[&Path]) -> anyhow::Result<Vec<String>> {
         .collect())
 }
 
-fn done(out: &Path, doc: &str) -> anyhow::Result<()> {
-    write_figure(out, doc)?;
-    println!("wrote {} ({} bytes)", out.display(), doc.len());
+fn done(out: &Path, fig: &anfis_osl::plot::svg::Svg) -> anyhow::Result<()> {
+    let n = write_figure(out, fig)?;
+    println!("wrote {} ({n} bytes)", out.display());
     Ok(())
 }
 

@@ -72,7 +72,7 @@ fn distinct<T: PartialEq + Clone>(rows: &[EvalRow], key: impl Fn(&EvalRow) -> T)
 type GroupKey = (String, Option<(i64, i64)>);
 
 /// Draws the two panels (success rate above, mean search time below).
-pub fn draw(rows: &[EvalRow], title: Option<&str>) -> String {
+pub fn draw(rows: &[EvalRow], title: Option<&str>) -> Svg {
     let starts_differ = distinct(rows, start_key).len() > 1;
     let group_of = |r: &EvalRow| -> GroupKey {
         (
@@ -187,7 +187,7 @@ pub fn draw(rows: &[EvalRow], title: Option<&str>) -> String {
         .collect();
     entries.push((Swatch::Line(whisker), "95% interval / +-1 std".to_string()));
     legend(&mut svg, left + plot_w + 12.0, top, &entries);
-    svg.finish()
+    svg
 }
 
 /// The start rounded to metres, for grouping (the JSON's start_x, start_y).

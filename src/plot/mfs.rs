@@ -11,7 +11,7 @@ const SAMPLES: usize = 161;
 const COLUMNS: usize = 3;
 
 /// Draws the model's MFs, one panel per input.
-pub fn draw(model: &Model, title: Option<&str>) -> String {
+pub fn draw(model: &Model, title: Option<&str>) -> Svg {
     let (pw, ph) = (230.0, 130.0);
     let (gap_x, gap_y) = (80.0, 84.0);
     let n = model.inputs.len().max(1);
@@ -83,5 +83,5 @@ pub fn draw(model: &Model, title: Option<&str>) -> String {
         svg.raw("</g>");
         frame.axes(&mut svg, &input.name, "grade");
     }
-    svg.finish()
+    svg
 }

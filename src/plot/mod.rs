@@ -1,4 +1,4 @@
-//! Figures as SVG, written by hand with no system font or display dependency: search
+//! Figures as SVG or PNG, drawn by hand with no system font or display dependency: search
 //! trajectories over the mean plume ([`trajectory`]), training RMSE curves ([`rmse`]), a model's
 //! membership functions ([`mfs`]) and a chart of `eval` summaries ([`eval_chart`]). Inputs are
 //! read here too (trace and log CSV, eval JSON), with errors that name the file and line.
@@ -6,6 +6,7 @@
 
 pub mod eval_chart;
 pub mod mfs;
+pub mod png;
 pub mod rmse;
 pub mod svg;
 pub mod trajectory;
@@ -27,26 +28,24 @@ pub(crate) fn err<T>(msg: impl Into<String>) -> Result<T> {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
     Svg,
+    Png,
 }
 
 impl Format {
-    /// The format of `path` from its extension: `.svg` only (PNG is not implemented).
+    /// The format of `path` from its extension: `.svg` or `.png`.
     pub fn from_path(path: &Path) -> Result<Format> {
         let ext = path
             .extension()
             .map(|e| e.to_string_lossy().to_ascii_lowercase());
         match ext.as_deref() {
             Some("svg") => Ok(Format::Svg),
-            Some("png") => err(format!(
-                "{}: PNG output is not implemented yet; write .svg (convert it with any SVG renderer)",
-                path.display()
-            )),
+            Some("png") => Ok(Format::Png),
             Some(other) => err(format!(
-                "{}: unknown figure format `.{other}`; use .svg",
+                "{}: unknown figure format `.{other}`; use .svg or .png",
                 path.display()
             )),
             None => err(format!(
-                "{}: no extension; name the figure FILE.svg",
+                "{}: no extension; name the figure FILE.svg or FILE.png",
                 path.display()
             )),
         }
@@ -125,9 +124,19 @@ impl Csv {
     }
 }
 
-/// Writes a finished figure to `path` atomically.
-pub fn write_figure(path: &Path, doc: &str) -> Result<()> {
-    Format::from_path(path)?;
-    crate::experiment::io::write_atomic(path, |w| std::io::Write::write_all(w, doc.as_bytes()))
-        .map_err(|e| PlotError(format!("{}: cannot write the figure: {e}", path.display())))
+/// The figure's bytes in `format`.
+pub fn encode(svg: &svg::Svg, format: Format) -> Result<Vec<u8>> {
+    match format {
+        Format::Svg => Ok(svg.finish().into_bytes()),
+        Format::Png => png::render(svg),
+    }
+}
+
+/// Writes a finished figure to `path` atomically, in the format its extension names; returns
+/// the number of bytes written.
+pub fn write_figure(path: &Path, svg: &svg::Svg) -> Result<usize> {
+    let bytes = encode(svg, Format::from_path(path)?)?;
+    crate::experiment::io::write_atomic(path, |w| std::io::Write::write_all(w, &bytes))
+        .map_err(|e| PlotError(format!("{}: cannot write the figure: {e}", path.display())))?;
+    Ok(bytes.len())
 }

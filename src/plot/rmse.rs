@@ -77,7 +77,7 @@ pub fn read_model_history(path: &Path, label: &str) -> Result<RmseSeries> {
 }
 
 /// Draws the curves; the RMSE axis starts at 0 unless `zoom`, which fits it to the data.
-pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: bool) -> String {
+pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: bool) -> Svg {
     let all = || {
         series
             .iter()
@@ -142,5 +142,5 @@ pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: boo
     }
     frame.axes(&mut svg, "epoch", y_label);
     legend(&mut svg, frame.left + frame.width + 12.0, top, &entries);
-    svg.finish()
+    svg
 }

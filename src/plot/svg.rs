@@ -2,6 +2,7 @@
 //! pixels, axes with "nice" ticks and labels, polylines, rectangles, markers, text and legends.
 //! Every number is written with a fixed number of decimals, so the same drawing gives the same
 //! bytes. Text uses `font-family="sans-serif"`: no font is embedded or required to write.
+//! Each drawing call is also kept as an [`Item`] so [`super::png`] can rasterise the same figure.
 
 use std::fmt::Write;
 
@@ -11,6 +12,47 @@ pub struct Svg {
     width: f64,
     height: f64,
     body: String,
+    items: Vec<Item>,
+}
+
+/// One drawing call, in pixel coordinates, for raster output.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Item {
+    Rect {
+        x: f64,
+        y: f64,
+        w: f64,
+        h: f64,
+        /// A colour or "none".
+        fill: String,
+        stroke: Option<String>,
+        opacity: f64,
+    },
+    Line {
+        from: (f64, f64),
+        to: (f64, f64),
+        stroke: Stroke,
+    },
+    Polyline {
+        points: Vec<(f64, f64)>,
+        stroke: Stroke,
+    },
+    Circle {
+        cx: f64,
+        cy: f64,
+        r: f64,
+        fill: String,
+        stroke: Option<Stroke>,
+    },
+    Text {
+        x: f64,
+        y: f64,
+        size: f64,
+        anchor: Anchor,
+        text: String,
+        /// Rotated by -90 degrees about (x, y).
+        vertical: bool,
+    },
 }
 
 /// Escapes text for XML character data and attribute values.
@@ -83,6 +125,7 @@ impl Svg {
             width,
             height,
             body: String::new(),
+            items: Vec::new(),
         };
         svg.rect(0.0, 0.0, width, height, "white", None);
         svg
@@ -96,6 +139,11 @@ impl Svg {
         self.height
     }
 
+    /// The drawing calls so far.
+    pub fn items(&self) -> &[Item] {
+        &self.items
+    }
+
     /// Raw markup appended as is (the caller escapes it).
     pub fn raw(&mut self, markup: &str) {
         self.body.push_str(markup);
@@ -103,6 +151,15 @@ impl Svg {
     }
 
     pub fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: &str, stroke: Option<&str>) {
+        self.items.push(Item::Rect {
+            x,
+            y,
+            w,
+            h,
+            fill: fill.to_string(),
+            stroke: stroke.map(str::to_string),
+            opacity: 1.0,
+        });
         let stroke = stroke.map_or(String::new(), |s| format!(" stroke=\"{s}\""));
         let _ = writeln!(
             self.body,
@@ -111,6 +168,11 @@ impl Svg {
     }
 
     pub fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64, stroke: Stroke) {
+        self.items.push(Item::Line {
+            from: (x1, y1),
+            to: (x2, y2),
+            stroke,
+        });
         let _ = writeln!(
             self.body,
             "<line x1=\"{x1:.1}\" y1=\"{y1:.1}\" x2=\"{x2:.1}\" y2=\"{y2:.1}\" {}/>",
@@ -123,6 +185,10 @@ impl Svg {
         if points.len() < 2 {
             return;
         }
+        self.items.push(Item::Polyline {
+            points: points.to_vec(),
+            stroke,
+        });
         let mut pts = String::with_capacity(points.len() * 12);
         for (k, (x, y)) in points.iter().enumerate() {
             if k > 0 {
@@ -134,6 +200,13 @@ impl Svg {
     }
 
     pub fn circle(&mut self, cx: f64, cy: f64, r: f64, fill: &str, stroke: Option<Stroke>) {
+        self.items.push(Item::Circle {
+            cx,
+            cy,
+            r,
+            fill: fill.to_string(),
+            stroke,
+        });
         let stroke = stroke.map_or(String::new(), |s| {
             format!(" stroke=\"{}\" stroke-width=\"{:.2}\"", s.color, s.width)
         });
@@ -145,6 +218,14 @@ impl Svg {
 
     /// Text at (x, y) (the baseline), `size` px.
     pub fn text(&mut self, x: f64, y: f64, size: f64, anchor: Anchor, text: &str) {
+        self.items.push(Item::Text {
+            x,
+            y,
+            size,
+            anchor,
+            text: text.to_string(),
+            vertical: false,
+        });
         let _ = writeln!(
             self.body,
             "<text x=\"{x:.1}\" y=\"{y:.1}\" font-family=\"sans-serif\" font-size=\"{size:.1}\" text-anchor=\"{}\">{}</text>",
@@ -155,6 +236,14 @@ impl Svg {
 
     /// Text rotated by -90 degrees about (x, y): a y-axis label.
     pub fn text_vertical(&mut self, x: f64, y: f64, size: f64, text: &str) {
+        self.items.push(Item::Text {
+            x,
+            y,
+            size,
+            anchor: Anchor::Middle,
+            text: text.to_string(),
+            vertical: true,
+        });
         let _ = writeln!(
             self.body,
             "<text x=\"{x:.1}\" y=\"{y:.1}\" font-family=\"sans-serif\" font-size=\"{size:.1}\" text-anchor=\"middle\" transform=\"rotate(-90 {x:.1} {y:.1})\">{}</text>",
@@ -249,6 +338,15 @@ impl Frame {
 impl Svg {
     /// A black rectangle outline.
     pub fn rect_outline(&mut self, x: f64, y: f64, w: f64, h: f64) {
+        self.items.push(Item::Rect {
+            x,
+            y,
+            w,
+            h,
+            fill: "none".to_string(),
+            stroke: Some("black".to_string()),
+            opacity: 1.0,
+        });
         let _ = writeln!(
             self.body,
             "<rect x=\"{x:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"{h:.1}\" fill=\"none\" stroke=\"black\" stroke-width=\"1.00\"/>"
@@ -282,6 +380,15 @@ pub fn legend(svg: &mut Svg, x: f64, y: f64, entries: &[(Swatch, String)]) -> f6
     svg.raw(&format!(
         "<g class=\"legend\"><rect x=\"{x:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"{h:.1}\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#888888\"/>"
     ));
+    svg.items.push(Item::Rect {
+        x,
+        y,
+        w,
+        h,
+        fill: "white".to_string(),
+        stroke: Some("#888888".to_string()),
+        opacity: 0.85,
+    });
     for (k, (swatch, text)) in entries.iter().enumerate() {
         let cy = y + 4.0 + row * (k as f64 + 0.5);
         match *swatch {

@@ -149,7 +149,7 @@ const MIN_STEP_M: f64 = 0.3;
 const DASHES: [Option<&str>; 4] = [None, Some("7 4"), Some("2 3"), Some("9 3 2 3")];
 
 /// Draws the figure: `picture` as background (usually [`mean_picture`]), then the traces.
-pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<&str>) -> String {
+pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<&str>) -> Svg {
     let a = &preset.area;
     let scale = 520.0 / a.width().max(a.height());
     let (left, top) = (62.0, if title.is_some() { 34.0 } else { 16.0 });
@@ -233,7 +233,7 @@ pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<
         }
     }
     legend(&mut svg, left + frame.width + 12.0, top, &entries);
-    svg.finish()
+    svg
 }
 
 /// Splits a path into runs of one phase, each run starting where the previous one ended (so the

@@ -1,0 +1,205 @@
+//! PNG output: the drawing calls an [`Svg`] recorded, rasterised with tiny-skia (pure Rust) at a
+//! fixed pixel density, text drawn with the embedded 8x8 bitmap font of `font8x8` (ASCII; no
+//! system font). The layout is the SVG's; the bitmap text is plainer than a sans-serif face.
+
+use font8x8::UnicodeFonts;
+use tiny_skia::{
+    FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Rect, StrokeDash, Transform,
+};
+
+use super::svg::{Anchor, Item, Stroke, Svg};
+use super::{PlotError, Result};
+
+/// Output pixels per SVG pixel.
+pub const SCALE: f32 = 2.0;
+
+/// Bitmap-font dots per text pixel of font size: 8 dots span 0.6 em, close to the advance of a
+/// sans-serif face, so the SVG's layout fits.
+const DOT_PER_EM: f64 = 0.6 / 8.0;
+
+/// Parses the colours the figures use: `#rrggbb`, black, white; `None` for "none".
+fn color(name: &str) -> Option<(u8, u8, u8)> {
+    match name {
+        "none" => None,
+        "black" => Some((0, 0, 0)),
+        "white" => Some((255, 255, 255)),
+        hex => {
+            let h = hex.strip_prefix('#').filter(|h| h.len() == 6)?;
+            let byte = |k: usize| u8::from_str_radix(h.get(k..k + 2)?, 16).ok();
+            Some((byte(0)?, byte(2)?, byte(4)?))
+        }
+    }
+}
+
+fn paint(rgb: (u8, u8, u8), opacity: f64, anti_alias: bool) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color_rgba8(
+        rgb.0,
+        rgb.1,
+        rgb.2,
+        (opacity.clamp(0.0, 1.0) * 255.0).round() as u8,
+    );
+    p.anti_alias = anti_alias;
+    p
+}
+
+fn skia_stroke(s: &Stroke) -> tiny_skia::Stroke {
+    let dash = s.dash.and_then(|d| {
+        let v: Vec<f32> = d
+            .split_whitespace()
+            .filter_map(|t| t.parse::<f32>().ok())
+            .collect();
+        StrokeDash::new(v, 0.0)
+    });
+    tiny_skia::Stroke {
+        width: s.width as f32,
+        line_cap: LineCap::Round,
+        line_join: LineJoin::Round,
+        dash,
+        ..tiny_skia::Stroke::default()
+    }
+}
+
+/// Rasterises the figure and encodes it as PNG.
+pub fn render(svg: &Svg) -> Result<Vec<u8>> {
+    let (w, h) = (
+        (svg.width() as f32 * SCALE).ceil() as u32,
+        (svg.height() as f32 * SCALE).ceil() as u32,
+    );
+    let mut pixmap = Pixmap::new(w, h)
+        .ok_or_else(|| PlotError(format!("cannot make a {w} x {h} pixel image")))?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    let t = Transform::from_scale(SCALE, SCALE);
+    for item in svg.items() {
+        match item {
+            Item::Rect {
+                x,
+                y,
+                w,
+                h,
+                fill,
+                stroke,
+                opacity,
+            } => {
+                let Some(r) = Rect::from_xywh(*x as f32, *y as f32, *w as f32, *h as f32) else {
+                    continue;
+                };
+                if let Some(rgb) = color(fill) {
+                    // Background cells tile exactly: no anti-aliasing, so no seams.
+                    pixmap.fill_rect(r, &paint(rgb, *opacity, false), t, None);
+                }
+                if let Some(rgb) = stroke.as_deref().and_then(color) {
+                    let path = PathBuilder::from_rect(r);
+                    let s = skia_stroke(&Stroke::solid("black", 1.0));
+                    pixmap.stroke_path(&path, &paint(rgb, 1.0, true), &s, t, None);
+                }
+            }
+            Item::Line { from, to, stroke } => {
+                polyline(&mut pixmap, &[*from, *to], stroke, t);
+            }
+            Item::Polyline { points, stroke } => polyline(&mut pixmap, points, stroke, t),
+            Item::Circle {
+                cx,
+                cy,
+                r,
+                fill,
+                stroke,
+            } => {
+                let Some(path) = PathBuilder::from_circle(*cx as f32, *cy as f32, *r as f32) else {
+                    continue;
+                };
+                if let Some(rgb) = color(fill) {
+                    pixmap.fill_path(&path, &paint(rgb, 1.0, true), FillRule::Winding, t, None);
+                }
+                if let Some(s) = stroke
+                    && let Some(rgb) = color(s.color)
+                {
+                    pixmap.stroke_path(&path, &paint(rgb, 1.0, true), &skia_stroke(s), t, None);
+                }
+            }
+            Item::Text {
+                x,
+                y,
+                size,
+                anchor,
+                text,
+                vertical,
+            } => draw_text(&mut pixmap, *x, *y, *size, *anchor, text, *vertical),
+        }
+    }
+    pixmap
+        .encode_png()
+        .map_err(|e| PlotError(format!("cannot encode the PNG: {e}")))
+}
+
+fn polyline(pixmap: &mut Pixmap, points: &[(f64, f64)], stroke: &Stroke, t: Transform) {
+    let Some(rgb) = color(stroke.color) else {
+        return;
+    };
+    let mut pb = PathBuilder::new();
+    for (k, &(x, y)) in points.iter().enumerate() {
+        if k == 0 {
+            pb.move_to(x as f32, y as f32);
+        } else {
+            pb.line_to(x as f32, y as f32);
+        }
+    }
+    if let Some(path) = pb.finish() {
+        pixmap.stroke_path(&path, &paint(rgb, 1.0, true), &skia_stroke(stroke), t, None);
+    }
+}
+
+/// Draws `text` with its baseline at (x, y) (SVG pixels), each lit font dot a small square.
+fn draw_text(
+    pixmap: &mut Pixmap,
+    x: f64,
+    y: f64,
+    size: f64,
+    anchor: Anchor,
+    text: &str,
+    vertical: bool,
+) {
+    let dot = size * DOT_PER_EM;
+    let n = text.chars().count() as f64;
+    let width = n * 8.0 * dot;
+    let u0 = match anchor {
+        Anchor::Start => 0.0,
+        Anchor::Middle => -width / 2.0,
+        Anchor::End => -width,
+    };
+    let mut pb = PathBuilder::new();
+    for (k, c) in text.chars().enumerate() {
+        let glyph = font8x8::BASIC_FONTS
+            .get(c)
+            .or_else(|| font8x8::LATIN_FONTS.get(c))
+            .unwrap_or([0; 8]);
+        for (row, bits) in glyph.iter().enumerate() {
+            for col in 0..8 {
+                if bits & (1 << col) == 0 {
+                    continue;
+                }
+                // (u, v): along the text and down from the baseline (rows 0-6 above it).
+                let u = u0 + (k as f64 * 8.0 + col as f64) * dot;
+                let v = (row as f64 - 7.0) * dot;
+                let (px, py) = if vertical {
+                    (x + v, y - u - dot)
+                } else {
+                    (x + u, y + v)
+                };
+                if let Some(r) = Rect::from_xywh(px as f32, py as f32, dot as f32, dot as f32) {
+                    pb.push_rect(r);
+                }
+            }
+        }
+    }
+    if let Some(path) = pb.finish() {
+        let t = Transform::from_scale(SCALE, SCALE);
+        pixmap.fill_path(
+            &path,
+            &paint((0, 0, 0), 1.0, true),
+            FillRule::Winding,
+            t,
+            None,
+        );
+    }
+}
