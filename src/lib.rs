@@ -3,7 +3,8 @@
 //! Layers, lowest first; a layer never imports a higher one:
 //! - [`sim`] and [`anfis`] side by side at the bottom, blind to each other;
 //! - [`nav`], the navigators (instructors and the ANFIS navigator);
-//! - [`experiment`], episodes, batches and data generation.
+//! - [`experiment`], episodes, batches and data generation;
+//! - [`plot`], figures of traces, training logs, models and eval summaries (SVG, PNG).
 //!
 //! - [`tui`], the terminal dashboard, on top of everything (the only module that imports
 //!   ratatui, crossterm and tokio).
@@ -11,5 +12,6 @@
 pub mod anfis;
 pub mod experiment;
 pub mod nav;
+pub mod plot;
 pub mod sim;
 pub mod tui;
