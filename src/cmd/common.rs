@@ -49,3 +49,41 @@ pub fn load_model_arg(
         Some(p) => Ok(Some(std::sync::Arc::new(anfis_osl::anfis::load_model(p)?))),
     }
 }
+
+/// Presets named by their file stems, for reports.
+pub fn load_named_presets(paths: &[PathBuf]) -> anyhow::Result<Vec<(String, Preset)>> {
+    paths
+        .iter()
+        .map(|path| {
+            let name = path.file_stem().map_or_else(
+                || path.display().to_string(),
+                |s| s.to_string_lossy().into_owned(),
+            );
+            Ok((name, load_preset(path)?))
+        })
+        .collect()
+}
+
+/// Runs `job` on a pool of `threads` workers (all cores when `None`) with a progress bar of
+/// `total` `unit`s on stderr; `job` gets the tick to call per finished unit.
+pub fn with_progress<T>(
+    total: usize,
+    unit: &str,
+    threads: Option<usize>,
+    job: impl FnOnce(&(dyn Fn() + Sync)) -> T + Send,
+) -> anyhow::Result<T>
+where
+    T: Send,
+{
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+    let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+    bar.set_style(ProgressStyle::with_template(&format!(
+        "{{bar:40}} {{pos}}/{{len}} {unit}, {{elapsed}} elapsed, eta {{eta}}"
+    ))?);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()?;
+    let out = pool.install(|| job(&|| bar.inc(1)));
+    bar.finish_and_clear();
+    Ok(out)
+}

@@ -6,9 +6,8 @@ use std::path::PathBuf;
 use anfis_osl::experiment::NavigatorKind;
 use anfis_osl::experiment::batch::{BatchSpec, EpisodeRecord, Summary, summarize};
 use anfis_osl::experiment::io::write_atomic;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::common::{field_errors, load_preset, parse_point};
+use super::common::{field_errors, load_named_presets, parse_point, with_progress};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -43,14 +42,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.seeds >= 1, "--seeds must be at least 1");
-    let mut presets = Vec::new();
-    for path in &args.presets {
-        let name = path.file_stem().map_or_else(
-            || path.display().to_string(),
-            |s| s.to_string_lossy().into_owned(),
-        );
-        presets.push((name, load_preset(path)?));
-    }
+    let presets = load_named_presets(&args.presets)?;
     let spec = BatchSpec {
         presets,
         navigators: args.navigators.clone(),
@@ -58,18 +50,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         seeds: (args.first_seed..args.first_seed + args.seeds).collect(),
         model: super::common::load_model_arg(args.model.as_deref())?,
     };
-    let bar =
-        ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());
-    bar.set_style(ProgressStyle::with_template(
-        "{bar:40} {pos}/{len} episodes, {elapsed} elapsed, eta {eta}",
-    )?);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.unwrap_or(0))
-        .build()?;
-    let records = pool
-        .install(|| spec.run(&|| bar.inc(1)))
-        .map_err(|(name, e)| field_errors(&name, e))?;
-    bar.finish_and_clear();
+    let records = with_progress(spec.episodes(), "episodes", args.threads, |tick| {
+        spec.run(tick)
+    })?
+    .map_err(|(name, e)| field_errors(&name, e))?;
     if let Some(path) = &args.csv {
         write_atomic(path, |w| write_csv(w, &records))
             .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;

@@ -6,9 +6,8 @@ use std::path::PathBuf;
 use anfis_osl::experiment::NavigatorKind;
 use anfis_osl::experiment::generate::{COLUMNS, GenerateSpec, column_ranges};
 use anfis_osl::experiment::io::write_atomic;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::common::{field_errors, load_preset, parse_point};
+use super::common::{field_errors, load_named_presets, parse_point, with_progress};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -44,14 +43,7 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.episodes >= 1, "--episodes must be at least 1");
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
-    let mut presets = Vec::new();
-    for path in &args.presets {
-        let name = path.file_stem().map_or_else(
-            || path.display().to_string(),
-            |s| s.to_string_lossy().into_owned(),
-        );
-        presets.push((name, load_preset(path)?));
-    }
+    let presets = load_named_presets(&args.presets)?;
     let spec = GenerateSpec {
         instructors: args.instructors.clone(),
         presets,
@@ -60,18 +52,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         every: args.every,
         include_failures: args.include_failures,
     };
-    let bar =
-        ProgressBar::with_draw_target(Some(spec.episodes() as u64), ProgressDrawTarget::stderr());
-    bar.set_style(ProgressStyle::with_template(
-        "{bar:40} {pos}/{len} searches, {elapsed} elapsed, eta {eta}",
-    )?);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.unwrap_or(0))
-        .build()?;
-    let data = pool
-        .install(|| spec.run(&|| bar.inc(1)))
-        .map_err(|(name, e)| field_errors(&name, e))?;
-    bar.finish_and_clear();
+    let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
+        spec.run(tick)
+    })?
+    .map_err(|(name, e)| field_errors(&name, e))?;
     anyhow::ensure!(
         !data.rows.is_empty(),
         "no rows: no search detected the plume{}",
