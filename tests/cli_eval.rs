@@ -1,21 +1,8 @@
 //! `anfis-osl eval` and `run` with the instructors, as a user runs them.
 
-use std::process::{Command, Output};
+mod cli_common;
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_anfis-osl"));
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
-}
-
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
+use cli_common::{bin, ok};
 
 #[test]
 fn eval_json_is_the_same_whatever_the_thread_count() {

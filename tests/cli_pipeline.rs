@@ -1,22 +1,10 @@
 //! The paper's pipeline from the command line: generate -> train -> run/eval the ANFIS navigator.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_anfis-osl"));
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
-}
+mod cli_common;
 
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
+use cli_common::{bin, ok};
 
 fn generate(out: &Path, threads: &str) -> String {
     ok(bin()

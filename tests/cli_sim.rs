@@ -1,22 +1,10 @@
 //! The headless commands, run as a user would: `run`, `plume-stats`, `bench sim`, `--help`.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_anfis-osl"));
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
-}
+mod cli_common;
 
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
+use cli_common::{bin, ok};
 
 #[test]
 fn run_json_and_trace() {

@@ -1,0 +1,22 @@
+//! Helpers for the tests that run the real binary: a command in the repository's root, and
+//! the stdout of a run that must succeed.
+
+use std::process::{Command, Output};
+
+/// `anfis-osl` with the repository's root as its working directory (the presets and models
+/// are found by relative path, as a user's would be).
+pub fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_anfis-osl"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+/// The stdout of a run, which must have succeeded (stderr is shown when it did not).
+pub fn ok(out: Output) -> String {
+    assert!(
+        out.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8")
+}
