@@ -24,3 +24,68 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
         assert!(y.is_finite());
     }
 }
+
+/// Issue 5's bar, over the seeds docs/results.md reports (1-50, disjoint from the training
+/// data's seeds 1001-1020): FU-ANFIS finds the source in at least 90% of the searches of
+/// Tests 1-4, with a mean search time no worse than the slower instructor's.
+#[test]
+fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
+    use anfis_osl::experiment::batch::{BatchSpec, summarize};
+    use anfis_osl::experiment::{NavigatorKind, Preset};
+    use std::sync::Arc;
+
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let model = load_model(&root.join("models/fu-anfis.ron")).unwrap_or_else(|e| panic!("{e}"));
+    let presets = (1..=4)
+        .map(|k| {
+            let name = format!("paper-test{k}");
+            let p = Preset::load(&root.join(format!("presets/{name}.ron")))
+                .unwrap_or_else(|e| panic!("{e}"));
+            (name, p)
+        })
+        .collect();
+    let spec = BatchSpec {
+        presets,
+        navigators: vec![
+            NavigatorKind::Anfis,
+            NavigatorKind::Moth,
+            NavigatorKind::Bayes,
+        ],
+        starts: Vec::new(),
+        seeds: (1..=50).collect(),
+        model: Some(Arc::new(model)),
+    };
+    let records = spec
+        .run(&|| {})
+        .unwrap_or_else(|(n, e)| panic!("{n}: {e:?}"));
+    let summary = summarize(&records);
+    for k in 1..=4 {
+        let preset = format!("paper-test{k}");
+        let get = |nav: &str| {
+            summary
+                .iter()
+                .find(|s| s.preset == preset && s.navigator == nav)
+                .unwrap_or_else(|| panic!("{preset} {nav} missing"))
+        };
+        let fu = get("anfis");
+        let slower = ["moth", "bayes"]
+            .iter()
+            .filter_map(|n| get(n).mean_time_s)
+            .fold(0.0f64, f64::max);
+        let fu_time = fu.mean_time_s.unwrap_or(f64::INFINITY);
+        println!(
+            "{preset}: FU-ANFIS {}/{} in {fu_time:.1} s; slower instructor {slower:.1} s",
+            fu.successes, fu.episodes
+        );
+        assert!(
+            fu.success_rate >= 0.9,
+            "{preset}: FU-ANFIS found the source in {}/{}",
+            fu.successes,
+            fu.episodes
+        );
+        assert!(
+            fu_time <= slower,
+            "{preset}: FU-ANFIS took {fu_time:.1} s, the slower instructor {slower:.1} s"
+        );
+    }
+}

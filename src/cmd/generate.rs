@@ -32,6 +32,11 @@ pub struct Args {
     /// Keep the rows of failed searches too (default: successful searches only).
     #[arg(long)]
     pub include_failures: bool,
+    /// Record psi_c as the instructor issued it (in [-pi, pi]) instead of saturated at the
+    /// command that already turns the robot at its full rate (+/-1 rad with the shipped
+    /// presets); see docs/reproduce.md.
+    #[arg(long)]
+    pub raw_command: bool,
     /// Worker threads [default: one per core]. The data do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -51,6 +56,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         seeds: (args.seed..args.seed + args.episodes).collect(),
         every: args.every,
         include_failures: args.include_failures,
+        raw_command: args.raw_command,
     };
     let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
         spec.run(tick)

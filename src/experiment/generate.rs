@@ -3,11 +3,16 @@
 //! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c.
 //!
 //! psi is written in [0, 2 pi), the convention of the ANFIS navigator's input (see
-//! `nav::anfis::anfis_heading`). psi_c is the instructor's command as issued, wrapped into [-pi, pi] (positive = clockwise).
-//! A command near +pi and one near -pi both mean "turn around"; a regression averages them to
-//! about 0 ("straight on"), so such rows teach the wrong thing. They are rare (a U-turn is one
-//! step), and the ANFIS navigator wraps its output into [-pi, pi] as the paper's Table II
-//! ranges ([-pi, 3.03]) show the paper's data did too.
+//! `nav::anfis::anfis_heading`). psi_c is the instructor's command (positive = clockwise),
+//! wrapped into [-pi, pi] and, by default, saturated where the robot's response saturates
+//! (`sim::Robot::command_saturation`: +/-1 rad with the shipped presets' 1 rad/s limit and
+//! 1 s heading time constant). A saturated row asks for exactly the turn the raw command gave,
+//! so the data describe the same searches; what changes is the regression. A turn towards a
+//! target behind the robot is a command near +pi or -pi, which side depending on a hair's
+//! difference in heading; raw, such rows are the largest errors any fit makes, they dominate
+//! the least-squares fit, and their average is about 0 ("straight on"). Saturated, they weigh
+//! no more than any full-rate turn. `raw_command` keeps the commands as issued (the paper's
+//! Table II range [-pi, 3.03]).
 
 use rayon::prelude::*;
 
@@ -15,7 +20,7 @@ use super::episode::Episode;
 use super::navigators::{NavigatorKind, build_navigator};
 use super::preset::Preset;
 use crate::nav::anfis::anfis_heading;
-use crate::sim::FieldError;
+use crate::sim::{FieldError, Robot};
 
 /// Column names, in order: the six ANFIS inputs, then the output.
 pub const COLUMNS: [&str; 7] = ["u_x", "u_y", "rho", "x", "y", "psi", "psi_c"];
@@ -32,6 +37,8 @@ pub struct GenerateSpec {
     pub every: usize,
     /// Keep the rows of failed searches too (by default only successful searches teach).
     pub include_failures: bool,
+    /// Record psi_c as issued instead of saturated at the robot's full-rate command.
+    pub raw_command: bool,
 }
 
 /// The generated rows and what they came from.
@@ -76,6 +83,7 @@ impl GenerateSpec {
             }
         }
         let every = self.every.max(1);
+        let raw = self.raw_command;
         let per_episode: Vec<(bool, Vec<[f64; 7]>)> = jobs
             .par_iter()
             .map(|(name, p, kind, seed)| {
@@ -89,11 +97,26 @@ impl GenerateSpec {
                 };
                 // The last trace row is the final state, with no command issued.
                 let steps = &r.trace[..r.trace.len().saturating_sub(1)];
+                let lim = if raw {
+                    std::f64::consts::PI
+                } else {
+                    Robot::new(&p.robot).command_saturation(p.episode.dt)
+                };
                 let rows = steps
                     .iter()
                     .filter(|t| t.t >= first - 1e-9)
                     .step_by(every)
-                    .map(|t| [t.u_x, t.u_y, t.rho, t.x, t.y, anfis_heading(t.psi), t.psi_c])
+                    .map(|t| {
+                        [
+                            t.u_x,
+                            t.u_y,
+                            t.rho,
+                            t.x,
+                            t.y,
+                            anfis_heading(t.psi),
+                            t.psi_c.clamp(-lim, lim),
+                        ]
+                    })
                     .collect();
                 Ok((r.success, rows))
             })

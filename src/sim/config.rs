@@ -181,6 +181,10 @@ pub struct RobotConfig {
     pub speed: f64,
     /// Largest turn per second (rad/s); `None` turns instantly to any commanded heading.
     pub max_turn_rate: Option<f64>,
+    /// Time constant of the heading controller (s): each step the robot turns `dt / tau` of
+    /// the commanded turn (all of it when `dt >= tau`), then the turn-rate limit applies.
+    /// `None` turns by the whole command at once.
+    pub turn_time_constant_s: Option<f64>,
 }
 
 impl Default for RobotConfig {
@@ -190,6 +194,7 @@ impl Default for RobotConfig {
             heading: std::f64::consts::FRAC_PI_2,
             speed: 1.0,
             max_turn_rate: None,
+            turn_time_constant_s: None,
         }
     }
 }
@@ -315,6 +320,9 @@ impl WorldConfig {
         positive(&mut e, "robot.speed", r.speed);
         if let Some(rate) = r.max_turn_rate {
             positive(&mut e, "robot.max_turn_rate", rate);
+        }
+        if let Some(tau) = r.turn_time_constant_s {
+            positive(&mut e, "robot.turn_time_constant_s", tau);
         }
         non_negative(&mut e, "sensor.threshold", self.sensor.threshold);
         let s = &self.sensor;

@@ -167,6 +167,7 @@ fn training_data(
         seeds: (seed..seed + GENERATED_SEEDS).collect(),
         every: 1,
         include_failures: false,
+        raw_command: false,
     };
     let got = spec.run(&|| {}).map_err(|(name, errs)| {
         let lines: Vec<String> = errs
