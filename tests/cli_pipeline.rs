@@ -181,3 +181,97 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("no/such.ron"));
 }
+
+/// `generate --driver`: the model drives (rows follow the ANFIS navigator's own path, step for
+/// step), the instructor only labels (its commands, saturated, not the model's).
+#[test]
+fn dagger_rows_follow_the_driver_and_carry_the_instructors_commands() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let data = dir.path().join("d.csv");
+    let trace = dir.path().join("t.csv");
+    let model = "models/fu-anfis-bc.ron";
+    let p = "presets/paper-test2.ron";
+    ok(bin()
+        .args(["generate", "--instructor", "moth", "--preset", p])
+        .args(["--episodes", "1", "--seed", "3", "--include-failures"])
+        .args(["--driver", model, "--out"])
+        .arg(&data)
+        .output()
+        .expect("runs"));
+    ok(bin()
+        .args([
+            "run",
+            "--preset",
+            p,
+            "--navigator",
+            "anfis",
+            "--model",
+            model,
+        ])
+        .args(["--seed", "3", "--trace"])
+        .arg(&trace)
+        .output()
+        .expect("runs"));
+    let parse = |path: &Path| -> Vec<Vec<String>> {
+        std::fs::read_to_string(path)
+            .expect("file")
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(str::to_string).collect())
+            .collect()
+    };
+    let num = |s: &str| -> f64 { s.parse().expect("number") };
+    let rows = parse(&data);
+    // Trace columns: t, x, y, psi, rho, u_x, u_y, phase, psi_c, est_x, est_y; the last row is
+    // the end state, with no decision.
+    let mut steps = parse(&trace);
+    steps.pop();
+    let steps: Vec<&Vec<String>> = steps.iter().filter(|r| r[7] == "anfis").collect();
+    assert!(rows.len() > 50, "{} rows", rows.len());
+    // Every row is one of the driven steps, in order (a step is missing only where the
+    // instructor had declared and had nothing to teach).
+    let mut k = 0;
+    let mut differ = 0;
+    for r in &rows {
+        let (x, y, psi, c) = (num(&r[3]), num(&r[4]), num(&r[5]), num(&r[6]));
+        while k < steps.len()
+            && ((num(&steps[k][1]) - x).abs() > 1e-9 || (num(&steps[k][2]) - y).abs() > 1e-9)
+        {
+            k += 1;
+        }
+        assert!(
+            k < steps.len(),
+            "row at ({x}, {y}) is not on the driven path"
+        );
+        let s = steps[k];
+        let h = num(&s[3]).rem_euclid(std::f64::consts::TAU);
+        assert!((h - psi).abs() < 1e-9, "heading {h} vs {psi}");
+        assert!(c.abs() <= 1.0 + 1e-12, "label saturated at 1 rad: {c}");
+        if (num(&s[8]) - c).abs() > 1e-6 {
+            differ += 1;
+        }
+        k += 1;
+    }
+    assert!(
+        rows.len() * 9 >= steps.len() * 8,
+        "{} of {} steps labelled",
+        rows.len(),
+        steps.len()
+    );
+    assert!(
+        differ * 2 > rows.len(),
+        "labels are the instructor's, not the driver's ({differ} differ)"
+    );
+
+    let out = bin()
+        .args(["generate", "--instructor", "moth", "--preset", p])
+        .args(["--episodes", "1", "--driver", "no-such-model.ron", "--out"])
+        .arg(dir.path().join("e.csv"))
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("no-such-model.ron"),
+        "{err}"
+    );
+}

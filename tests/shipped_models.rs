@@ -7,7 +7,7 @@ use anfis_osl::nav::anfis::check_model;
 
 #[test]
 fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
-    for name in ["mo-anfis", "ba-anfis", "fu-anfis"] {
+    for name in ["mo-anfis", "ba-anfis", "fu-anfis-bc", "fu-anfis"] {
         let path = Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("models")
             .join(format!("{name}.ron"));
@@ -26,16 +26,24 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
 }
 
 /// Issue 5's bar, over the seeds docs/results.md reports (1-50, disjoint from the training
-/// data's seeds 1001-1020): FU-ANFIS finds the source in at least 90% of the searches of
-/// Tests 1-4, with a mean search time no worse than the slower instructor's.
+/// data's seeds 1001-1020 and 2001-2020): FU-ANFIS, both the paper's recipe and the DAgger
+/// round, finds the source in at least 90% of the searches of Tests 1-4, with a mean search
+/// time no worse than the slower instructor's.
 #[test]
 fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
+    for name in ["fu-anfis-bc", "fu-anfis"] {
+        meets_the_bar(name);
+    }
+}
+
+fn meets_the_bar(name: &str) {
     use anfis_osl::experiment::batch::{BatchSpec, summarize};
     use anfis_osl::experiment::{NavigatorKind, Preset};
     use std::sync::Arc;
 
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let model = load_model(&root.join("models/fu-anfis.ron")).unwrap_or_else(|e| panic!("{e}"));
+    let model =
+        load_model(&root.join(format!("models/{name}.ron"))).unwrap_or_else(|e| panic!("{e}"));
     let presets = (1..=4)
         .map(|k| {
             let name = format!("paper-test{k}");
@@ -74,18 +82,18 @@ fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
             .fold(0.0f64, f64::max);
         let fu_time = fu.mean_time_s.unwrap_or(f64::INFINITY);
         println!(
-            "{preset}: FU-ANFIS {}/{} in {fu_time:.1} s; slower instructor {slower:.1} s",
+            "{name}, {preset}: {}/{} in {fu_time:.1} s; slower instructor {slower:.1} s",
             fu.successes, fu.episodes
         );
         assert!(
             fu.success_rate >= 0.9,
-            "{preset}: FU-ANFIS found the source in {}/{}",
+            "{name}, {preset}: found the source in {}/{}",
             fu.successes,
             fu.episodes
         );
         assert!(
             fu_time <= slower,
-            "{preset}: FU-ANFIS took {fu_time:.1} s, the slower instructor {slower:.1} s"
+            "{name}, {preset}: took {fu_time:.1} s, the slower instructor {slower:.1} s"
         );
     }
 }

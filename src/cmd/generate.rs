@@ -37,6 +37,12 @@ pub struct Args {
     /// presets); see docs/reproduce.md.
     #[arg(long)]
     pub raw_command: bool,
+    /// Drive every search with this trained ANFIS model (the ANFIS navigator) while the
+    /// instructor only labels the states it visits with its own commands (DAgger's data
+    /// step; docs/navigators.md). Searches are kept by the model's success, so pass
+    /// --include-failures to learn from the searches it lost.
+    #[arg(long, value_name = "MODEL.ron")]
+    pub driver: Option<PathBuf>,
     /// Worker threads [default: one per core]. The data do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -57,6 +63,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         every: args.every,
         include_failures: args.include_failures,
         raw_command: args.raw_command,
+        driver: super::common::load_model_arg(args.driver.as_deref())?,
     };
     let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
         spec.run(tick)

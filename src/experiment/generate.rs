@@ -14,11 +14,15 @@
 //! no more than any full-rate turn. `raw_command` keeps the commands as issued (the paper's
 //! Table II range [-pi, 3.03]).
 
+use std::sync::Arc;
+
 use rayon::prelude::*;
 
 use super::episode::Episode;
 use super::navigators::{NavigatorKind, build_navigator};
 use super::preset::Preset;
+use crate::anfis::Model;
+use crate::nav::Shadowed;
 use crate::nav::anfis::anfis_heading;
 use crate::sim::{FieldError, Robot};
 
@@ -39,6 +43,9 @@ pub struct GenerateSpec {
     pub include_failures: bool,
     /// Record psi_c as issued instead of saturated at the robot's full-rate command.
     pub raw_command: bool,
+    /// Drive the searches with this ANFIS model while the instructor only labels the states
+    /// the model visits (`nav::shadow`, DAgger); `None`: the instructor drives.
+    pub driver: Option<Arc<Model>>,
 }
 
 /// The generated rows and what they came from.
@@ -87,10 +94,24 @@ impl GenerateSpec {
         let per_episode: Vec<(bool, Vec<[f64; 7]>)> = jobs
             .par_iter()
             .map(|(name, p, kind, seed)| {
-                let nav = build_navigator(*kind, p, None)
+                let teacher = build_navigator(*kind, p, None)
                     .map_err(|e| (name.to_string(), vec![FieldError::new("instructor", e)]))?;
+                let (nav, labels) = match &self.driver {
+                    Some(model) => {
+                        let driver = build_navigator(NavigatorKind::Anfis, p, Some(model))
+                            .map_err(|e| (name.to_string(), vec![FieldError::new("driver", e)]))?;
+                        let (nav, labels) = Shadowed::new(driver, teacher);
+                        (Box::new(nav) as Box<_>, Some(labels))
+                    }
+                    None => (teacher, None),
+                };
                 let ep = Episode::new(p, nav, *seed, true).map_err(|e| (name.to_string(), e))?;
                 let r = ep.finish();
+                // One label per decision, as the trace has one row per decision (plus the end).
+                let labels: Option<Vec<Option<f64>>> = labels.map(|l| match l.lock() {
+                    Ok(v) => v.clone(),
+                    Err(p) => p.into_inner().clone(),
+                });
                 tick();
                 let Some(first) = r.first_detection_s else {
                     return Ok((r.success, Vec::new()));
@@ -104,18 +125,16 @@ impl GenerateSpec {
                 };
                 let rows = steps
                     .iter()
-                    .filter(|t| t.t >= first - 1e-9)
+                    .enumerate()
+                    .filter(|(_, t)| t.t >= first - 1e-9)
                     .step_by(every)
-                    .map(|t| {
-                        [
-                            t.u_x,
-                            t.u_y,
-                            t.rho,
-                            t.x,
-                            t.y,
-                            anfis_heading(t.psi),
-                            t.psi_c.clamp(-lim, lim),
-                        ]
+                    .filter_map(|(i, t)| {
+                        let c = match &labels {
+                            Some(l) => l.get(i).copied().flatten()?,
+                            None => t.psi_c,
+                        };
+                        let h = anfis_heading(t.psi);
+                        Some([t.u_x, t.u_y, t.rho, t.x, t.y, h, c.clamp(-lim, lim)])
                     })
                     .collect();
                 Ok((r.success, rows))

@@ -6,6 +6,7 @@ pub mod anfis;
 pub mod bayes;
 pub mod bayes_map;
 pub mod moth;
+pub mod shadow;
 pub mod zigzag;
 
 use serde::{Deserialize, Serialize};
@@ -15,6 +16,7 @@ use crate::sim::{Area, Readings};
 pub use anfis::AnfisNav;
 pub use bayes::{Bayes, BayesParams};
 pub use moth::{Moth, MothParams};
+pub use shadow::Shadowed;
 pub use zigzag::{Zigzag, ZigzagParams};
 
 /// What a navigator is doing, for traces and drawing.

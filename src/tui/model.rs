@@ -168,6 +168,7 @@ fn training_data(
         every: 1,
         include_failures: false,
         raw_command: false,
+        driver: None,
     };
     let got = spec.run(&|| {}).map_err(|(name, errs)| {
         let lines: Vec<String> = errs
