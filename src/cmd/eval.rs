@@ -111,8 +111,15 @@ fn print_table(rows: &[Summary], with_start: bool) {
     } else {
         String::new()
     };
+    // The preset column fits the longest name (at least 14 wide, as before).
+    let w = rows
+        .iter()
+        .map(|r| r.preset.len())
+        .max()
+        .unwrap_or(0)
+        .max(14);
     println!(
-        "{:<14} {:<9}{} {:>9} {:>8} {:>15} {:>8} {:>8} {:>8} {:>6}",
+        "{:<w$} {:<9}{} {:>9} {:>8} {:>15} {:>8} {:>8} {:>8} {:>6}",
         "preset",
         "navigator",
         start_col,
@@ -131,7 +138,7 @@ fn print_table(rows: &[Summary], with_start: bool) {
             String::new()
         };
         println!(
-            "{:<14} {:<9}{} {:>9} {:>7.0}% {:>15} {:>8} {:>8} {:>8} {:>6}",
+            "{:<w$} {:<9}{} {:>9} {:>7.0}% {:>15} {:>8} {:>8} {:>8} {:>6}",
             r.preset,
             r.navigator,
             start,
