@@ -274,4 +274,45 @@ fn dagger_rows_follow_the_driver_and_carry_the_instructors_commands() {
         !out.status.success() && err.contains("no-such-model.ron"),
         "{err}"
     );
+    // Driven data do not depend on the thread count either.
+    let driven = |threads: &str| {
+        let out = dir.path().join(format!("t{threads}.csv"));
+        ok(bin()
+            .args(["generate", "--instructor", "bayes", "--preset", p])
+            .args(["--episodes", "3", "--include-failures", "--driver", model])
+            .args(["--threads", threads, "--out"])
+            .arg(&out)
+            .output()
+            .expect("runs"));
+        std::fs::read_to_string(out).expect("data")
+    };
+    assert_eq!(driven("1"), driven("2"));
+
+    // A model with other inputs than the six cannot drive; the error names the file.
+    let csv = dir.path().join("two.csv");
+    let rows: String = (0..40)
+        .map(|i| format!("{},{},{}\n", i, i % 7, i % 3))
+        .collect();
+    std::fs::write(&csv, format!("a,b,y\n{rows}")).expect("write");
+    let two = dir.path().join("two.ron");
+    ok(bin()
+        .args(["train", "--epochs", "2", "--data"])
+        .arg(&csv)
+        .arg("--out")
+        .arg(&two)
+        .output()
+        .expect("runs"));
+    let out = bin()
+        .args(["generate", "--instructor", "moth", "--preset", p])
+        .args(["--episodes", "1", "--driver"])
+        .arg(&two)
+        .arg("--out")
+        .arg(dir.path().join("e.csv"))
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("two.ron") && err.contains("needs 6"),
+        "{err}"
+    );
 }

@@ -55,6 +55,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.episodes >= 1, "--episodes must be at least 1");
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
     let presets = load_named_presets(&args.presets)?;
+    let driver = super::common::load_model_arg(args.driver.as_deref())?;
+    if let (Some(m), Some(path)) = (&driver, &args.driver) {
+        anfis_osl::nav::anfis::check_model(m)
+            .map_err(|e| anyhow::anyhow!("{}: cannot drive: {e}", path.display()))?;
+    }
     let spec = GenerateSpec {
         instructors: args.instructors.clone(),
         presets,
@@ -63,7 +68,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         every: args.every,
         include_failures: args.include_failures,
         raw_command: args.raw_command,
-        driver: super::common::load_model_arg(args.driver.as_deref())?,
+        driver,
     };
     let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
         spec.run(tick)
