@@ -34,7 +34,7 @@ pub struct Args {
     pub include_failures: bool,
     /// Record psi_c as the instructor issued it (in [-pi, pi]) instead of saturated at the
     /// command that already turns the robot at its full rate (+/-1 rad with the shipped
-    /// presets); see docs/reproduce.md.
+    /// presets); see docs/navigators.md.
     #[arg(long)]
     pub raw_command: bool,
     /// Drive every search with this trained ANFIS model (the ANFIS navigator) while the
