@@ -31,20 +31,12 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
 /// time no worse than the slower instructor's.
 #[test]
 fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
-    for name in ["fu-anfis-bc", "fu-anfis"] {
-        meets_the_bar(name);
-    }
-}
-
-fn meets_the_bar(name: &str) {
-    use anfis_osl::experiment::batch::{BatchSpec, summarize};
+    use anfis_osl::experiment::batch::{BatchSpec, Summary, summarize};
     use anfis_osl::experiment::{NavigatorKind, Preset};
     use std::sync::Arc;
 
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let model =
-        load_model(&root.join(format!("models/{name}.ron"))).unwrap_or_else(|e| panic!("{e}"));
-    let presets = (1..=4)
+    let presets: Vec<(String, Preset)> = (1..=4)
         .map(|k| {
             let name = format!("paper-test{k}");
             let p = Preset::load(&root.join(format!("presets/{name}.ron")))
@@ -52,48 +44,53 @@ fn meets_the_bar(name: &str) {
             (name, p)
         })
         .collect();
-    let spec = BatchSpec {
-        presets,
-        navigators: vec![
-            NavigatorKind::Anfis,
-            NavigatorKind::Moth,
-            NavigatorKind::Bayes,
-        ],
-        starts: Vec::new(),
-        seeds: (1..=50).collect(),
-        model: Some(Arc::new(model)),
-    };
-    let records = spec
-        .run(&|| {})
-        .unwrap_or_else(|(n, e)| panic!("{n}: {e:?}"));
-    let summary = summarize(&records);
-    for k in 1..=4 {
-        let preset = format!("paper-test{k}");
-        let get = |nav: &str| {
-            summary
-                .iter()
-                .find(|s| s.preset == preset && s.navigator == nav)
-                .unwrap_or_else(|| panic!("{preset} {nav} missing"))
+    let run = |navigators: Vec<NavigatorKind>, model: Option<Arc<anfis_osl::anfis::Model>>| {
+        let spec = BatchSpec {
+            presets: presets.clone(),
+            navigators,
+            starts: Vec::new(),
+            seeds: (1..=50).collect(),
+            model,
         };
-        let fu = get("anfis");
-        let slower = ["moth", "bayes"]
+        let records = spec
+            .run(&|| {})
+            .unwrap_or_else(|(n, e)| panic!("{n}: {e:?}"));
+        summarize(&records)
+    };
+    let find = |summary: &[Summary], preset: &str, nav: &str| -> Summary {
+        summary
             .iter()
-            .filter_map(|n| get(n).mean_time_s)
-            .fold(0.0f64, f64::max);
-        let fu_time = fu.mean_time_s.unwrap_or(f64::INFINITY);
-        println!(
-            "{name}, {preset}: {}/{} in {fu_time:.1} s; slower instructor {slower:.1} s",
-            fu.successes, fu.episodes
-        );
-        assert!(
-            fu.success_rate >= 0.9,
-            "{name}, {preset}: found the source in {}/{}",
-            fu.successes,
-            fu.episodes
-        );
-        assert!(
-            fu_time <= slower,
-            "{name}, {preset}: took {fu_time:.1} s, the slower instructor {slower:.1} s"
-        );
+            .find(|s| s.preset == preset && s.navigator == nav)
+            .cloned()
+            .unwrap_or_else(|| panic!("{preset} {nav} missing"))
+    };
+    // The instructors once, then each model over the same seeds.
+    let instructors = run(vec![NavigatorKind::Moth, NavigatorKind::Bayes], None);
+    for name in ["fu-anfis-bc", "fu-anfis"] {
+        let model =
+            load_model(&root.join(format!("models/{name}.ron"))).unwrap_or_else(|e| panic!("{e}"));
+        let summary = run(vec![NavigatorKind::Anfis], Some(Arc::new(model)));
+        for (preset, _) in &presets {
+            let fu = find(&summary, preset, "anfis");
+            let slower = ["moth", "bayes"]
+                .iter()
+                .filter_map(|n| find(&instructors, preset, n).mean_time_s)
+                .fold(0.0f64, f64::max);
+            let fu_time = fu.mean_time_s.unwrap_or(f64::INFINITY);
+            println!(
+                "{name}, {preset}: {}/{} in {fu_time:.1} s; slower instructor {slower:.1} s",
+                fu.successes, fu.episodes
+            );
+            assert!(
+                fu.success_rate >= 0.9,
+                "{name}, {preset}: found the source in {}/{}",
+                fu.successes,
+                fu.episodes
+            );
+            assert!(
+                fu_time <= slower,
+                "{name}, {preset}: took {fu_time:.1} s, the slower instructor {slower:.1} s"
+            );
+        }
     }
 }
