@@ -1,6 +1,8 @@
 //! anfis-osl: odor source localization research in one crate.
 //!
 //! Layers, lowest first; a layer never imports a higher one:
+//! - [`base`], the foundation every layer may use (field errors, checked parameters, atomic
+//!   file writes);
 //! - [`sim`] and [`anfis`] side by side at the bottom, blind to each other;
 //! - [`nav`], the navigators (instructors and the ANFIS navigator);
 //! - [`experiment`], episodes, batches and data generation;
@@ -10,6 +12,7 @@
 //!   ratatui, crossterm and tokio).
 
 pub mod anfis;
+pub mod base;
 pub mod experiment;
 pub mod nav;
 pub mod plot;

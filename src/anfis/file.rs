@@ -5,7 +5,6 @@ use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, TrainingMeta};
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The `format` tag of a model file.
@@ -265,32 +264,10 @@ pub fn load_model(path: &Path) -> Result<Model> {
 /// Save a model as RON, atomically.
 pub fn save_model(model: &Model, path: &Path) -> Result<()> {
     model.validate()?;
-    write_atomic(path, to_ron(model)?.as_bytes())
-}
-
-/// Write `bytes` to a temporary file beside `path`, sync it, then rename over `path`.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io = |source| AnfisError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "model".into());
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
+    crate::base::write_atomic_bytes(path, to_ron(model)?.as_bytes()).map_err(|source| {
+        AnfisError::Io {
+            path: path.to_path_buf(),
+            source,
+        }
+    })
 }

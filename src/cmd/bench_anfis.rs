@@ -48,7 +48,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             }
             s.push_str(&format!("{y}\n"));
         }
-        anfis_osl::anfis::file::write_atomic(path, s.as_bytes())?;
+        anfis_osl::base::write_atomic_bytes(path, s.as_bytes())
+            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
     }
     let params = TrainParams {
         mfs: vec![args.mfs],

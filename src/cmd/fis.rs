@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use anfis_osl::anfis::{load_model, read_fis, save_model, to_fis};
-use anfis_osl::experiment::io::write_atomic;
+use anfis_osl::base::write_atomic;
 use anfis_osl::nav::anfis::INPUTS;
 
 /// The paper's Table I fuzzy-set labels for the six OSL inputs.

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use anfis_osl::anfis::read_csv;
-use anfis_osl::experiment::io::write_atomic;
+use anfis_osl::base::write_atomic;
 
 #[derive(clap::Args)]
 pub struct Args {

@@ -3,9 +3,9 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::NavigatorKind;
 use anfis_osl::experiment::generate::{COLUMNS, GenerateSpec, column_ranges};
-use anfis_osl::experiment::io::write_atomic;
 
 use super::common::{field_errors, load_named_presets, parse_point, with_progress};
 

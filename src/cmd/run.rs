@@ -2,9 +2,8 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::experiment::{
-    NavigatorKind, build_navigator, io::write_atomic, run_episode, write_trace,
-};
+use anfis_osl::base::write_atomic;
+use anfis_osl::experiment::{NavigatorKind, build_navigator, run_episode, write_trace};
 
 use super::common::{field_errors, load_preset};
 

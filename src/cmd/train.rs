@@ -1,8 +1,6 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
-use anfis_osl::anfis::{
-    self, Control, EpochReport, Method, MfKind, TrainParams, file::write_atomic, read_csv,
-};
+use anfis_osl::anfis::{self, Control, EpochReport, Method, MfKind, TrainParams, read_csv};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
@@ -134,7 +132,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 r.epoch, r.rmse_train, chk, r.step
             ));
         }
-        write_atomic(path, s.as_bytes())?;
+        anfis_osl::base::write_atomic_bytes(path, s.as_bytes())
+            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
     }
     let epochs_run = outcome.history.len();
     let first = outcome.history[0].rmse_train;

@@ -4,7 +4,6 @@
 pub mod batch;
 pub mod episode;
 pub mod generate;
-pub mod io;
 pub mod locate;
 pub mod navigators;
 pub mod preset;

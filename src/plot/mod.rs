@@ -136,7 +136,7 @@ pub fn encode(svg: &svg::Svg, format: Format) -> Result<Vec<u8>> {
 /// the number of bytes written.
 pub fn write_figure(path: &Path, svg: &svg::Svg) -> Result<usize> {
     let bytes = encode(svg, Format::from_path(path)?)?;
-    crate::experiment::io::write_atomic(path, |w| std::io::Write::write_all(w, &bytes))
+    crate::base::write_atomic(path, |w| std::io::Write::write_all(w, &bytes))
         .map_err(|e| PlotError(format!("{}: cannot write the figure: {e}", path.display())))?;
     Ok(bytes.len())
 }

@@ -77,7 +77,7 @@ pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), String> {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
     let text = preset.to_ron();
-    crate::experiment::io::write_atomic(path, |w| {
+    crate::base::write_atomic(path, |w| {
         use std::io::Write;
         w.write_all(text.as_bytes())
     })

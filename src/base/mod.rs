@@ -1,0 +1,10 @@
+//! The foundation under every layer, with no knowledge of odor, wind or fuzzy logic: the
+//! field-error vocabulary and checked parameters ([`check`]), and files written so that a
+//! reader never sees half of one ([`fs`]). Every other module may import this one; it imports
+//! nothing of the crate.
+
+pub mod check;
+pub mod fs;
+
+pub use check::{Checked, FieldError, FieldErrors, Validate};
+pub use fs::{write_atomic, write_atomic_bytes};
