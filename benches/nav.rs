@@ -4,10 +4,11 @@
 
 use std::path::Path;
 
+use anfis_osl::base::Checked;
 use anfis_osl::experiment::{NavigatorKind, Preset, build_navigator, run_episode};
 use criterion::{Criterion, criterion_group, criterion_main};
 
-fn preset(name: &str) -> Preset {
+fn preset(name: &str) -> Checked<Preset> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("presets")
         .join(name);
@@ -25,8 +26,7 @@ fn bench(c: &mut Criterion) {
                 build_navigator(kind, &p, None).expect("instructor"),
                 seed,
                 false,
-            )
-            .unwrap_or_else(|e| panic!("{e:?}"));
+            );
             eprintln!(
                 "{file} {kind} seed {seed}: {:.1} s simulated, success {}",
                 r.time_s, r.success

@@ -15,7 +15,7 @@ fn world(preset: &str, warmup_s: f64) -> World {
         .join("presets")
         .join(preset);
     let p = Preset::load(&path).unwrap_or_else(|e| panic!("{e}"));
-    let mut w = World::new(p.world_config(), 1).unwrap_or_else(|e| panic!("{e:?}"));
+    let mut w = World::new(p.world(), 1);
     w.warm_up(warmup_s);
     w
 }

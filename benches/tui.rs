@@ -6,25 +6,22 @@
 
 use std::path::Path;
 
-use anfis_osl::anfis::{MfKind, Model};
+use anfis_osl::anfis::{EpochReport, MfKind, Model};
+use anfis_osl::base::Validate;
 use anfis_osl::experiment::Preset;
-use anfis_osl::tui::app::{App, TrainStatus, Training};
-use anfis_osl::tui::input::handle_key;
-use anfis_osl::tui::keymap::{Key, Keymap};
-use anfis_osl::tui::train::EpochInfo;
-use anfis_osl::tui::{Marker, Theme, Ui};
+use anfis_osl::tui::{Headless, Marker};
 use criterion::{Criterion, criterion_group, criterion_main};
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
 
-fn app() -> App {
+fn dashboard(marker: Marker) -> Headless {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/paper-test1.ron");
-    let mut p = Preset::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let mut p = Preset::load(&path)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .into_inner();
     p.episode.warmup_s = 300.0;
-    let mut a = App::new(p, &path, Keymap::default()).unwrap_or_else(|e| panic!("{e}"));
-    a.advance(300);
-    a.paused = true;
-    a
+    let p = p.check().unwrap_or_else(|e| panic!("{e}"));
+    let mut d = Headless::new(p, 200, 60, marker, true).unwrap_or_else(|e| panic!("{e}"));
+    d.advance(300);
+    d
 }
 
 fn model() -> Model {
@@ -54,57 +51,42 @@ fn model() -> Model {
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("tui");
     g.sample_size(50);
-    let mut a = app();
-    eprintln!("frame bench: {} puffs", a.episode.world().plume().len());
     for (name, marker) in [
         ("braille", Marker::Braille),
         ("halfblock", Marker::HalfBlock),
         ("block", Marker::Block),
     ] {
-        let mut term = Terminal::new(TestBackend::new(200, 60)).unwrap_or_else(|e| panic!("{e}"));
-        let mut ui = Ui::new(Theme::new(true), marker);
+        let mut d = dashboard(marker);
+        eprintln!("frame bench: {} puffs", d.puffs());
         g.bench_function(format!("frame 200x60 paper-test1 {name}"), |b| {
-            b.iter(|| {
-                term.draw(|f| ui.draw(f, &a))
-                    .unwrap_or_else(|e| panic!("{e}"));
-            })
+            b.iter(|| d.draw().unwrap_or_else(|e| panic!("{e}")))
         });
     }
     // The same frame with a 6-input, 64-rule model in the MF panel and 50 epochs of curves.
-    let mut full = app();
+    let mut full = dashboard(Marker::Braille);
     full.set_model(model());
-    full.training = Some(Training {
-        history: (1..=50)
-            .map(|e| EpochInfo {
+    full.show_training(
+        (1..=50)
+            .map(|e| EpochReport {
                 epoch: e,
                 epochs: 50,
                 rmse_train: 0.5 / e as f64,
                 rmse_check: Some(0.6 / e as f64),
                 step: 0.01,
-                seconds: e as f64 * 0.03,
+                seconds: 0.03,
             })
             .collect(),
-        status: TrainStatus::Done,
-        elapsed_s: 1.5,
-    });
-    let mut term = Terminal::new(TestBackend::new(200, 60)).unwrap_or_else(|e| panic!("{e}"));
-    let mut ui = Ui::new(Theme::new(true), Marker::Braille);
+        true,
+    );
     g.bench_function(
         "frame 200x60 paper-test1 braille, model and training",
-        |b| {
-            b.iter(|| {
-                term.draw(|f| ui.draw(f, &full))
-                    .unwrap_or_else(|e| panic!("{e}"));
-            })
-        },
+        |b| b.iter(|| full.draw().unwrap_or_else(|e| panic!("{e}"))),
     );
-    let mut term = Terminal::new(TestBackend::new(200, 60)).unwrap_or_else(|e| panic!("{e}"));
-    let mut ui = Ui::new(Theme::new(true), Marker::Braille);
+    let mut d = dashboard(Marker::Braille);
     g.bench_function("key to frame 200x60 (help toggle)", |b| {
         b.iter(|| {
-            handle_key(&mut a, Key::ch('?'));
-            term.draw(|f| ui.draw(f, &a))
-                .unwrap_or_else(|e| panic!("{e}"));
+            d.press("?").unwrap_or_else(|e| panic!("{e}"));
+            d.draw().unwrap_or_else(|e| panic!("{e}"));
         })
     });
     g.finish();

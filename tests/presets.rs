@@ -2,8 +2,9 @@
 
 use std::path::Path;
 
+use anfis_osl::base::Validate;
 use anfis_osl::experiment::{NavigatorKind, Preset, build_navigator, run_episode};
-use anfis_osl::sim::World;
+use anfis_osl::sim::{Point2, World};
 
 fn shipped() -> Vec<std::path::PathBuf> {
     let mut v: Vec<_> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("presets"))
@@ -36,12 +37,12 @@ fn every_shipped_preset_loads_and_steps() {
     }
     for path in presets {
         let p = Preset::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let mut w = World::new(p.world_config(), 1).expect("valid world");
+        let mut w = World::new(p.world(), 1);
         for _ in 0..200 {
             w.step(0.1);
             let r = w.sense();
             assert!(
-                r.rho.is_finite() && r.u.is_finite() && r.x.is_finite(),
+                r.rho.is_finite() && r.wind_speed().is_finite() && r.position.x.is_finite(),
                 "{}: {r:?}",
                 path.display()
             );
@@ -130,10 +131,12 @@ fn bad_presets_give_located_errors() {
 
 #[test]
 fn same_seed_same_trace_other_seed_other_trace() {
-    let p = Preset::default();
+    let p = Preset::default()
+        .check()
+        .expect("the default preset is valid");
     let run = |seed| {
         let nav = build_navigator(NavigatorKind::Zigzag, &p, None).expect("zigzag");
-        run_episode(&p, nav, seed, true).expect("runs")
+        run_episode(&p, nav, seed, true)
     };
     let (a, b, c) = (run(4), run(4), run(5));
     assert!(a.trace.len() > 100);
@@ -143,13 +146,17 @@ fn same_seed_same_trace_other_seed_other_trace() {
 
 #[test]
 fn plume_does_not_depend_on_the_robot() {
-    let p = Preset::default();
-    let mut w1 = World::new(p.world_config(), 9).expect("valid");
-    let mut w2 = World::new(p.world_config(), 9).expect("valid");
+    let p = Preset::default()
+        .check()
+        .expect("the default preset is valid");
+    let mut w1 = World::new(p.world(), 9);
+    let mut w2 = World::new(p.world(), 9);
     for k in 0..500 {
         w1.step(0.0);
         w2.step(if k % 7 == 0 { 1.0 } else { -0.3 });
     }
-    assert_eq!(w1.plume().xs, w2.plume().xs);
-    assert_eq!(w1.wind().at(33.0, 7.0), w2.wind().at(33.0, 7.0));
+    let puffs = |w: &World| w.plume().puffs().collect::<Vec<_>>();
+    assert_eq!(puffs(&w1), puffs(&w2));
+    let at = Point2::new(33.0, 7.0);
+    assert_eq!(w1.wind().at(&at), w2.wind().at(&at));
 }

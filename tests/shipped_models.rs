@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use anfis_osl::anfis::load_model;
-use anfis_osl::nav::anfis::check_model;
+use anfis_osl::nav::InputRow;
 
 #[test]
 fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
@@ -12,7 +12,9 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
             .join("models")
             .join(format!("{name}.ron"));
         let m = load_model(&path).unwrap_or_else(|e| panic!("{e}"));
-        check_model(&m).unwrap_or_else(|e| panic!("{name}: {e}"));
+        InputRow::PAPER
+            .check_model(&m)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(m.n_rules(), 64, "{name}");
         assert_eq!(m.mf_counts(), vec![2; 6], "{name}");
         let t = m.training.as_ref().expect("training metadata");
@@ -31,12 +33,13 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
 /// time no worse than the slower instructor's.
 #[test]
 fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
-    use anfis_osl::experiment::batch::{BatchSpec, Summary, summarize};
-    use anfis_osl::experiment::{NavigatorKind, Preset};
+    use anfis_osl::base::Checked;
+    use anfis_osl::experiment::batch::{Summary, summarize};
+    use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
     use std::sync::Arc;
 
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let presets: Vec<(String, Preset)> = (1..=4)
+    let presets: Vec<(String, Checked<Preset>)> = (1..=4)
         .map(|k| {
             let name = format!("paper-test{k}");
             let p = Preset::load(&root.join(format!("presets/{name}.ron")))
@@ -45,16 +48,16 @@ fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
         })
         .collect();
     let run = |navigators: Vec<NavigatorKind>, model: Option<Arc<anfis_osl::anfis::Model>>| {
-        let spec = BatchSpec {
+        let sweep = Sweep {
             presets: presets.clone(),
-            navigators,
+            navigators: navigators
+                .iter()
+                .map(|k| k.factory(model.clone()))
+                .collect(),
             starts: Vec::new(),
             seeds: (1..=50).collect(),
-            model,
         };
-        let records = spec
-            .run(&|| {})
-            .unwrap_or_else(|(n, e)| panic!("{n}: {e:?}"));
+        let records = sweep.run(&|| {}).unwrap_or_else(|e| panic!("{e}"));
         summarize(&records)
     };
     let find = |summary: &[Summary], preset: &str, nav: &str| -> Summary {

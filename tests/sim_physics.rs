@@ -1,21 +1,36 @@
 //! The simulator against closed forms and conservation laws (method.md section 3).
 
+use anfis_osl::base::{Checked, Validate};
 use anfis_osl::experiment::Preset;
 use anfis_osl::experiment::transect::{TransectSpec, transect};
-use anfis_osl::sim::{Picture, PictureGrid, Weighting, World};
+use anfis_osl::sim::{Picture, PictureGrid, Point2, Vector2, Weighting, World};
+
+/// The world these checks were written for: U0 = (1, 0), zeta 3, gain 0.5, sigma 0.5.
+fn base() -> Preset {
+    let mut p = Preset::default();
+    p.wind.u0 = Vector2::new(1.0, 0.0);
+    p.noise.zeta = 3.0;
+    p.noise.gain = 0.5;
+    p.plume.sigma = 0.5;
+    p
+}
+
+fn checked(p: Preset) -> Checked<Preset> {
+    p.check().expect("valid preset")
+}
 
 /// A steady wind along +x with no boundary noise.
-fn steady(u: f64) -> Preset {
-    let mut p = Preset::default();
-    p.wind.u0 = (u, 0.0);
+fn steady(u: f64) -> Checked<Preset> {
+    let mut p = base();
+    p.wind.u0 = Vector2::new(u, 0.0);
     p.noise.zeta = 0.0;
-    p
+    checked(p)
 }
 
 /// C(X, 0) = n Q / (2 pi U r sqrt(r^2 + s^2)) and variance r^2 + s^2, with
 /// r^2 = r0^2 + gamma X / U and s^2 = sigma^2 X / U.
 fn closed_form(p: &Preset, downwind: f64) -> (f64, f64) {
-    let u = p.wind.u0.0;
+    let u = p.wind.u0.x;
     let age = downwind / u;
     let r2 = p.plume.r0_sq + p.plume.growth * age;
     let s2 = p.plume.sigma * p.plume.sigma * age;
@@ -31,7 +46,7 @@ fn steady_plume_matches_closed_form() {
         let (c_expected, var_expected) = closed_form(&p, downwind);
         let half = 5.0 * var_expected.sqrt();
         let spec = TransectSpec {
-            x: p.source.x + downwind,
+            x: p.source.position.x + downwind,
             from_s: 100.0,
             to_s: 1300.0,
             dy: 0.25,
@@ -72,17 +87,18 @@ fn steady_plume_matches_closed_form() {
     }
 }
 
-fn world_after(p: &Preset, seconds: f64, seed: u64) -> World {
-    let mut w = World::new(p.world_config(), seed).expect("valid preset");
+fn world_after(p: &Checked<Preset>, seconds: f64, seed: u64) -> World {
+    let mut w = World::new(p.world(), seed);
     w.warm_up(seconds);
     w
 }
 
 #[test]
 fn picture_conserves_puff_mass() {
-    let mut p = Preset::default();
-    p.wind.u0 = (0.4, 0.0);
+    let mut p = base();
+    p.wind.u0 = Vector2::new(0.4, 0.0);
     p.noise.zeta = 5.0;
+    let p = checked(p);
     let w = world_after(&p, 120.0, 5);
     let plume = w.plume();
     assert!(
@@ -110,9 +126,8 @@ fn picture_conserves_puff_mass() {
     );
     w.picture(&mut pic, Weighting::Concentration);
     let expected: f64 = plume
-        .r2s
-        .iter()
-        .map(|r2| p.plume.q / (std::f64::consts::TAU.sqrt() * r2.sqrt()))
+        .puffs()
+        .map(|puff| p.plume.q / (std::f64::consts::TAU.sqrt() * puff.r2.sqrt()))
         .sum();
     assert!((pic.integral() - expected).abs() / expected < 1e-9);
 }
@@ -138,7 +153,7 @@ fn picture_matches_point_concentration_where_smooth() {
         for i in 0..grid.nx {
             let x = grid.x_min + (i as f64 + 0.5) * grid.cell_w();
             let y = grid.y_min + (j as f64 + 0.5) * grid.cell_h();
-            let point = w.concentration_at(x, y);
+            let point = w.concentration_at(&Point2::new(x, y));
             num += (pic.at(i, j) - point).abs();
             den += point;
         }
@@ -149,20 +164,20 @@ fn picture_matches_point_concentration_where_smooth() {
 
 #[test]
 fn interior_wind_tracks_u0() {
-    let mut p = Preset::default();
-    p.wind.u0 = (1.0, 0.1);
+    let mut p = base();
+    p.wind.u0 = Vector2::new(1.0, 0.1);
     p.noise.zeta = 5.0;
-    let mut w = World::new(p.world_config(), 8).expect("valid preset");
+    let mut w = World::new(checked(p).world(), 8);
     let (mut su, mut sv, mut n) = (0.0, 0.0, 0.0);
     let mut spread: f64 = 0.0;
     for step in 0..30_000 {
         w.advance_environment();
         if step >= 1000 && step % 10 == 0 {
-            let (u, v) = w.wind().interior_mean();
-            su += u;
-            sv += v;
+            let m = w.wind().interior_mean();
+            su += m.x;
+            sv += m.y;
             n += 1.0;
-            let (pu, _) = w.wind().at(60.0, -40.0);
+            let pu = w.wind().at(&Point2::new(60.0, -40.0)).x;
             spread = spread.max((pu - 1.0).abs());
         }
     }

@@ -2,9 +2,9 @@
 
 use anfis_osl::nav::command_toward;
 use anfis_osl::sim::angle::wrap;
-use anfis_osl::sim::plume::Plume;
 use anfis_osl::sim::{
-    Area, Picture, PictureGrid, PlumeConfig, Robot, RobotConfig, SourceConfig, Weighting,
+    Area, Picture, PictureGrid, Plume, PlumeConfig, Point2, Puff, Robot, RobotConfig, SourceConfig,
+    Weighting,
 };
 use proptest::prelude::*;
 
@@ -13,10 +13,8 @@ proptest! {
     fn splat_keeps_every_puffs_mass(puffs in prop::collection::vec((1.0..99.0f64, -49.0..49.0f64, 1e-4..0.3f64), 1..200),
                                     nx in 1usize..300, ny in 1usize..200) {
         let mut plume = Plume::new(&PlumeConfig { q: 2.5, ..PlumeConfig::default() }, &SourceConfig::default());
-        for (x, y, r2) in &puffs {
-            plume.xs.push(*x);
-            plume.ys.push(*y);
-            plume.r2s.push(*r2);
+        for &(x, y, r2) in &puffs {
+            plume.add(Puff { position: Point2::new(x, y), r2 });
         }
         // Margin of 3 r_max = 1.7 m around the puffs: no window is cut.
         let grid = PictureGrid { x_min: -1.0, x_max: 101.0, y_min: -51.0, y_max: 51.0, nx, ny };
@@ -31,9 +29,7 @@ proptest! {
     fn splat_drops_only_what_falls_outside(x in -2.0..2.0f64, r2 in 0.01..0.3f64) {
         // A puff straddling the left edge keeps the part of its mass inside the picture.
         let mut plume = Plume::new(&PlumeConfig::default(), &SourceConfig::default());
-        plume.xs.push(x);
-        plume.ys.push(0.0);
-        plume.r2s.push(r2);
+        plume.add(Puff { position: Point2::new(x, 0.0), r2 });
         let grid = PictureGrid { x_min: 0.0, x_max: 10.0, y_min: -5.0, y_max: 5.0, nx: 37, ny: 23 };
         let mut pic = Picture::new(grid);
         pic.splat(&plume, Weighting::Mass);
@@ -53,7 +49,14 @@ proptest! {
 
     #[test]
     fn command_toward_reaches_the_target(psi in -3.0..3.0f64, target in -10.0..10.0f64) {
-        let mut robot = Robot::new(&RobotConfig { start: (50.0, 0.0), heading: psi, ..RobotConfig::default() });
+        // No turn-rate limit or time constant: the whole command turns the robot at once.
+        let mut robot = Robot::new(&RobotConfig {
+            start: Point2::new(50.0, 0.0),
+            heading: psi,
+            max_turn_rate: None,
+            turn_time_constant_s: None,
+            ..RobotConfig::default()
+        });
         let c = command_toward(robot.psi, target);
         prop_assert!(c.abs() <= std::f64::consts::PI);
         robot.step(c, 0.1, &Area::default());

@@ -56,6 +56,13 @@ impl FieldErrors {
         }
     }
 
+    /// Records "must be `what`, got `value`" for `path` unless `ok`: the usual range error.
+    pub fn need(&mut self, ok: bool, path: &str, what: &str, value: impl fmt::Display) {
+        if !ok {
+            self.push(path, format!("must be {what}, got {value}"));
+        }
+    }
+
     /// Validates `part` and records its errors under `prefix.` (a nested struct's fields).
     pub fn nested(&mut self, prefix: &str, part: &impl Validate) {
         let mut inner = FieldErrors::new();

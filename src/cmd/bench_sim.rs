@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anfis_osl::experiment::speed::measure;
 
-use super::common::{field_errors, load_preset};
+use super::common::load_preset;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -34,8 +34,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.warmup >= 0.0 && args.warmup.is_finite(),
         "--warmup must be >= 0"
     );
-    let s = measure(&preset, args.seed, args.warmup, args.seconds)
-        .map_err(|e| field_errors("bench sim", e))?;
+    let s = measure(&preset, args.seed, args.warmup, args.seconds);
     if args.json {
         println!("{}", serde_json::to_string(&s)?);
     } else {

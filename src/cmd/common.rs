@@ -2,23 +2,21 @@
 
 use std::path::{Path, PathBuf};
 
+use anfis_osl::base::{Checked, FieldErrors};
 use anfis_osl::experiment::Preset;
-use anfis_osl::sim::FieldError;
+use anfis_osl::sim::Point2;
 
 /// The preset used when none is named.
 pub const DEFAULT_PRESET: &str = "presets/default.ron";
 
-pub fn load_preset(path: &Path) -> anyhow::Result<Preset> {
+/// Reads and checks a preset file.
+pub fn load_preset(path: &Path) -> anyhow::Result<Checked<Preset>> {
     Ok(Preset::load(path)?)
 }
 
 /// Turns field errors into one error; `context` says whose fields they are.
-pub fn field_errors(context: &str, errs: Vec<FieldError>) -> anyhow::Error {
-    let lines: Vec<String> = errs
-        .iter()
-        .map(|e| format!("{context}: `{}`: {}", e.path, e.message))
-        .collect();
-    anyhow::anyhow!(lines.join("\n"))
+pub fn field_errors(context: &str, errs: FieldErrors) -> anyhow::Error {
+    anyhow::anyhow!(errs.with_context(context))
 }
 
 pub fn default_preset_path() -> PathBuf {
@@ -26,7 +24,7 @@ pub fn default_preset_path() -> PathBuf {
 }
 
 /// Parses `X,Y` (m).
-pub fn parse_point(s: &str) -> Result<(f64, f64), String> {
+pub fn parse_point(s: &str) -> Result<Point2<f64>, String> {
     let (x, y) = s
         .split_once(',')
         .ok_or_else(|| format!("expected X,Y, got `{s}`"))?;
@@ -37,7 +35,7 @@ pub fn parse_point(s: &str) -> Result<(f64, f64), String> {
             .filter(|v| v.is_finite())
             .ok_or_else(|| format!("`{t}` is not a finite number"))
     };
-    Ok((num(x)?, num(y)?))
+    Ok(Point2::new(num(x)?, num(y)?))
 }
 
 /// Loads `--model` if given, shared so every command reports a bad model the same way.
@@ -51,7 +49,7 @@ pub fn load_model_arg(
 }
 
 /// Presets named by their file stems, for reports.
-pub fn load_named_presets(paths: &[PathBuf]) -> anyhow::Result<Vec<(String, Preset)>> {
+pub fn load_named_presets(paths: &[PathBuf]) -> anyhow::Result<Vec<(String, Checked<Preset>)>> {
     paths
         .iter()
         .map(|path| {

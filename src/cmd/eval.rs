@@ -1,13 +1,13 @@
 //! `anfis-osl eval`: many episodes in parallel, summarised as in the paper's Table III.
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use anfis_osl::base::write_atomic;
-use anfis_osl::experiment::NavigatorKind;
-use anfis_osl::experiment::batch::{BatchSpec, EpisodeRecord, Summary, summarize};
+use anfis_osl::experiment::batch::{Summary, summarize, write_records_csv};
+use anfis_osl::experiment::{NavigatorKind, Sweep};
+use anfis_osl::sim::Point2;
 
-use super::common::{field_errors, load_named_presets, parse_point, with_progress};
+use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -28,7 +28,7 @@ pub struct Args {
     pub first_seed: u64,
     /// Start position X,Y (m) instead of the preset's; repeat for several (the paper's Fig. 9).
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
-    pub starts: Vec<(f64, f64)>,
+    pub starts: Vec<Point2<f64>>,
     /// Worker threads [default: one per core]. Results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -43,19 +43,22 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.seeds >= 1, "--seeds must be at least 1");
     let presets = load_named_presets(&args.presets)?;
-    let spec = BatchSpec {
+    let model = load_model_arg(args.model.as_deref())?;
+    let sweep = Sweep {
         presets,
-        navigators: args.navigators.clone(),
-        starts: args.starts.iter().map(|&s| Some(s)).collect(),
+        navigators: args
+            .navigators
+            .iter()
+            .map(|k| k.factory(model.clone()))
+            .collect(),
+        starts: args.starts.clone(),
         seeds: (args.first_seed..args.first_seed + args.seeds).collect(),
-        model: super::common::load_model_arg(args.model.as_deref())?,
     };
-    let records = with_progress(spec.episodes(), "episodes", args.threads, |tick| {
-        spec.run(tick)
-    })?
-    .map_err(|(name, e)| field_errors(&name, e))?;
+    let records = with_progress(sweep.len(), "episodes", args.threads, |tick| {
+        sweep.run(tick)
+    })??;
     if let Some(path) = &args.csv {
-        write_atomic(path, |w| write_csv(w, &records))
+        write_atomic(path, |w| write_records_csv(w, &records))
             .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
     }
     let summary = summarize(&records);
@@ -63,40 +66,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
         print_table(&summary, !args.starts.is_empty());
-    }
-    Ok(())
-}
-
-fn write_csv<W: Write>(w: &mut W, records: &[EpisodeRecord]) -> std::io::Result<()> {
-    writeln!(
-        w,
-        "preset,navigator,start_x,start_y,seed,success,outcome,time_s,first_detection_s,path_length_m,final_x,final_y"
-    )?;
-    for r in records {
-        let e = &r.result;
-        let outcome = serde_json::to_value(e.outcome)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
-        let first = e
-            .first_detection_s
-            .map_or(String::new(), |t| format!("{t:.1}"));
-        writeln!(
-            w,
-            "{},{},{},{},{},{},{},{:.1},{},{:.3},{:.3},{:.3}",
-            r.preset,
-            r.navigator,
-            r.start_x,
-            r.start_y,
-            e.seed,
-            e.success,
-            outcome,
-            e.time_s,
-            first,
-            e.path_length_m,
-            e.final_x,
-            e.final_y
-        )?;
     }
     Ok(())
 }

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anfis_osl::anfis::{load_model, read_fis, save_model, to_fis};
 use anfis_osl::base::write_atomic;
-use anfis_osl::nav::anfis::INPUTS;
+use anfis_osl::nav::InputRow;
 
 /// The paper's Table I fuzzy-set labels for the six OSL inputs.
 const OSL_LABELS: [[&str; 2]; 6] = [
@@ -47,7 +47,7 @@ pub fn export(args: ExportArgs) -> anyhow::Result<()> {
         && model
             .inputs
             .iter()
-            .zip(INPUTS)
+            .zip(InputRow::PAPER.names())
             .all(|(v, n)| v.name == n && v.mfs.len() == 2);
     if osl {
         for (i, (v, labels)) in model.inputs.iter_mut().zip(OSL_LABELS).enumerate() {

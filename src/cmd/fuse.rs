@@ -1,7 +1,6 @@
 //! `anfis-osl fuse`: concatenates data sets with the same columns (the paper's fused set is the
 //! moth set followed by the Bayesian set).
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use anfis_osl::anfis::read_csv;
@@ -36,15 +35,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let cols = first.cols;
     let mut rows = 0;
     write_atomic(&args.out, |w| {
-        writeln!(w, "{}", first.names.join(","))?;
+        let mut out = csv::Writer::from_writer(w);
+        out.write_record(&first.names)?;
         for (_, d) in &sets {
             for row in d.values.chunks_exact(cols) {
-                let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
-                writeln!(w, "{}", cells.join(","))?;
+                out.write_record(row.iter().map(|v| v.to_string()))?;
                 rows += 1;
             }
         }
-        Ok(())
+        out.flush()
     })
     .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
     println!(

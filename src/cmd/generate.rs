@@ -1,13 +1,14 @@
 //! `anfis-osl generate`: ANFIS training data from the instructors' searches.
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use anfis_osl::base::write_atomic;
-use anfis_osl::experiment::NavigatorKind;
-use anfis_osl::experiment::generate::{COLUMNS, GenerateSpec, column_ranges};
+use anfis_osl::experiment::generate::GenerateSpec;
+use anfis_osl::experiment::{NavigatorKind, Sweep};
+use anfis_osl::nav::InputRow;
+use anfis_osl::sim::Point2;
 
-use super::common::{field_errors, load_named_presets, parse_point, with_progress};
+use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -25,7 +26,7 @@ pub struct Args {
     pub seed: u64,
     /// Start position X,Y (m) instead of the preset's; repeat for several.
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
-    pub starts: Vec<(f64, f64)>,
+    pub starts: Vec<Point2<f64>>,
     /// Keep every N-th control step after the first detection.
     #[arg(long, default_value_t = 1)]
     pub every: usize,
@@ -55,16 +56,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.episodes >= 1, "--episodes must be at least 1");
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
     let presets = load_named_presets(&args.presets)?;
-    let driver = super::common::load_model_arg(args.driver.as_deref())?;
+    let driver = load_model_arg(args.driver.as_deref())?;
     if let (Some(m), Some(path)) = (&driver, &args.driver) {
-        anfis_osl::nav::anfis::check_model(m)
+        InputRow::PAPER
+            .check_model(m)
             .map_err(|e| anyhow::anyhow!("{}: cannot drive: {e}", path.display()))?;
     }
     let spec = GenerateSpec {
-        instructors: args.instructors.clone(),
-        presets,
-        starts: args.starts.clone(),
-        seeds: (args.seed..args.seed + args.episodes).collect(),
+        sweep: Sweep {
+            presets,
+            navigators: args.instructors.iter().map(|k| k.factory(None)).collect(),
+            starts: args.starts.clone(),
+            seeds: (args.seed..args.seed + args.episodes).collect(),
+        },
         every: args.every,
         include_failures: args.include_failures,
         raw_command: args.raw_command,
@@ -72,10 +76,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
         spec.run(tick)
-    })?
-    .map_err(|(name, e)| field_errors(&name, e))?;
+    })??;
     anyhow::ensure!(
-        !data.rows.is_empty(),
+        !data.is_empty(),
         "no rows: no search detected the plume{}",
         if args.include_failures {
             ""
@@ -83,25 +86,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             " and succeeded"
         }
     );
-    write_atomic(&args.out, |w| {
-        writeln!(w, "{}", COLUMNS.join(","))?;
-        for row in &data.rows {
-            let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
-            writeln!(w, "{}", cells.join(","))?;
-        }
-        Ok(())
-    })
-    .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
+    write_atomic(&args.out, |w| data.write_csv(w))
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
+    let columns = data.inputs.columns();
     println!(
         "{}: {} rows x {} columns from {} of {} searches ({} successful)",
         args.out.display(),
-        data.rows.len(),
-        COLUMNS.len(),
+        data.len(),
+        columns.len(),
         data.used,
         data.episodes,
         data.successes
     );
-    for (name, (lo, hi)) in COLUMNS.iter().zip(column_ranges(&data.rows)) {
+    for (name, (lo, hi)) in columns.iter().zip(data.column_ranges()) {
         println!("  {name:<6} [{lo:.2}, {hi:.2}]");
     }
     Ok(())

@@ -1,6 +1,5 @@
 //! `anfis-osl plume-stats`: a time-averaged cross-wind transect of a preset's plume, as CSV.
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use anfis_osl::experiment::transect::{TransectSpec, summarize, transect};
@@ -63,10 +62,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             None => eprintln!("x = {} m: no odor reached the transect", args.x),
         }
     }
-    let mut out = std::io::stdout().lock();
-    writeln!(out, "y,mean_concentration,frac_above_threshold")?;
+    let mut out = csv::Writer::from_writer(std::io::stdout().lock());
+    out.write_record(["y", "mean_concentration", "frac_above_threshold"])?;
     for p in &points {
-        writeln!(out, "{},{},{}", p.y, p.mean, p.frac_above)?;
+        out.write_record([
+            p.y.to_string(),
+            p.mean.to_string(),
+            p.frac_above.to_string(),
+        ])?;
     }
+    out.flush()?;
     Ok(())
 }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::{NavigatorKind, build_navigator, run_episode, write_trace};
 
-use super::common::{field_errors, load_preset};
+use super::common::load_preset;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -33,10 +33,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset)?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
     let model = super::common::load_model_arg(args.model.as_deref())?;
-    let nav =
-        build_navigator(args.navigator, &preset, model.as_ref()).map_err(anyhow::Error::msg)?;
-    let result = run_episode(&preset, nav, seed, args.trace.is_some())
-        .map_err(|e| field_errors(&args.preset.display().to_string(), e))?;
+    let nav = build_navigator(args.navigator, &preset, model.as_ref())?;
+    let result = run_episode(&preset, nav, seed, args.trace.is_some());
     if let Some(path) = &args.trace {
         write_atomic(path, |w| write_trace(w, &result.trace))
             .map_err(|e| anyhow::anyhow!("{}: cannot write the trace: {e}", path.display()))?;

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::tui::{self, Marker, theme::color_wanted};
+use anfis_osl::tui::{self, Marker, color_wanted};
 
 #[derive(clap::Args, Default)]
 pub struct Args {
@@ -34,7 +34,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    tui::run(tui::Options {
+    Ok(tui::run(tui::Options {
         preset: args.preset,
         model: args.model,
         color: color_wanted(args.no_color),
@@ -42,7 +42,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         keymap: args.keys,
         paused: args.paused,
         mouse: args.mouse,
-    })
+    })?)
 }
 
 /// What `anfis-osl` with no subcommand does: the dashboard on the default preset.

@@ -34,7 +34,8 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset)?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
-    let s = wind_stats(&preset, args.x, args.y, args.from_s, args.to_s, seed)
+    let at = anfis_osl::sim::Point2::new(args.x, args.y);
+    let s = wind_stats(&preset, &at, args.from_s, args.to_s, seed)
         .map_err(|e| field_errors("wind-stats", e))?;
     if args.json {
         println!("{}", serde_json::to_string(&s)?);

@@ -1,136 +1,142 @@
-//! Batches of episodes over presets x navigators x start positions x seeds, run in parallel
-//! (rayon) and summarised as in the paper's Table III. Each episode depends only on its own
-//! (preset, navigator, start, seed), so results do not depend on the thread count.
+//! Batches of episodes over a [`Sweep`] of presets x navigators x start positions x seeds,
+//! run in parallel (rayon) and summarised as in the paper's Table III. Each episode depends only
+//! on its own (preset, navigator, start, seed), so results do not depend on the thread count.
 
-use rayon::prelude::*;
+use std::io::Write;
+
+use nalgebra::Point2;
 use serde::Serialize;
 
-use std::sync::Arc;
+use super::episode::{EpisodeResult, Outcome, run_episode};
+use super::error::ExperimentError;
+use super::sweep::Sweep;
 
-use super::episode::{EpisodeResult, run_episode};
-use super::navigators::{NavigatorKind, build_navigator};
-use super::preset::Preset;
-use crate::anfis::Model;
-use crate::sim::FieldError;
-
-/// What to run: every combination of the lists.
-#[derive(Debug, Clone)]
-pub struct BatchSpec {
-    /// (name for reports, preset).
-    pub presets: Vec<(String, Preset)>,
-    pub navigators: Vec<NavigatorKind>,
-    /// Start positions (m); `None` keeps the preset's.
-    pub starts: Vec<Option<(f64, f64)>>,
-    pub seeds: Vec<u64>,
-    /// The trained model for `NavigatorKind::Anfis`.
-    pub model: Option<Arc<Model>>,
-}
-
-/// One episode of a batch.
+/// One episode of a batch (a row of `eval --csv`).
 #[derive(Debug, Clone, Serialize)]
 pub struct EpisodeRecord {
+    /// The preset's name.
     pub preset: String,
+    /// The navigator's name.
     pub navigator: String,
+    /// Start position, x (m).
     pub start_x: f64,
+    /// Start position, y (m).
     pub start_y: f64,
+    /// What happened.
     #[serde(flatten)]
     pub result: EpisodeResult,
 }
 
-struct Job<'a> {
-    name: &'a str,
-    preset: Preset,
-    kind: NavigatorKind,
-    seed: u64,
+impl EpisodeRecord {
+    /// The start position (m).
+    pub fn start(&self) -> Point2<f64> {
+        Point2::new(self.start_x, self.start_y)
+    }
 }
 
-impl BatchSpec {
-    fn jobs(&self) -> Vec<Job<'_>> {
-        let starts = if self.starts.is_empty() {
-            vec![None]
-        } else {
-            self.starts.clone()
-        };
-        let mut jobs = Vec::new();
-        for (name, preset) in &self.presets {
-            for &kind in &self.navigators {
-                for start in &starts {
-                    let mut p = preset.clone();
-                    if let Some(s) = start {
-                        p.robot.start = *s;
-                    }
-                    for &seed in &self.seeds {
-                        jobs.push(Job {
-                            name,
-                            preset: p.clone(),
-                            kind,
-                            seed,
-                        });
-                    }
-                }
-            }
-        }
-        jobs
-    }
-
-    pub fn episodes(&self) -> usize {
-        self.presets.len() * self.navigators.len() * self.starts.len().max(1) * self.seeds.len()
-    }
-
+impl Sweep {
     /// Runs every episode; `tick` is called once per finished episode (from worker threads).
-    pub fn run(
-        &self,
-        tick: &(dyn Fn() + Sync),
-    ) -> Result<Vec<EpisodeRecord>, (String, Vec<FieldError>)> {
-        let jobs = self.jobs();
-        for j in &jobs {
-            let errs = j.preset.validate();
-            if !errs.is_empty() {
-                return Err((j.name.to_string(), errs));
-            }
-        }
-        for &kind in &self.navigators {
-            if let Some((name, p)) = self.presets.first() {
-                build_navigator(kind, p, self.model.as_ref())
-                    .map_err(|e| (name.clone(), vec![FieldError::new("navigator", e)]))?;
-            }
-        }
-        jobs.par_iter()
-            .map(|j| {
-                let nav = build_navigator(j.kind, &j.preset, self.model.as_ref())
-                    .map_err(|e| (j.name.to_string(), vec![FieldError::new("navigator", e)]))?;
-                let result = run_episode(&j.preset, nav, j.seed, false)
-                    .map_err(|e| (j.name.to_string(), e))?;
-                tick();
-                Ok(EpisodeRecord {
-                    preset: j.name.to_string(),
-                    navigator: j.kind.name().to_string(),
-                    start_x: j.preset.robot.start.0,
-                    start_y: j.preset.robot.start.1,
-                    result,
-                })
+    /// Records come in the sweep's job order.
+    pub fn run(&self, tick: &(dyn Fn() + Sync)) -> Result<Vec<EpisodeRecord>, ExperimentError> {
+        let prepared = self.prepare()?;
+        prepared.par_map(|job| {
+            let nav =
+                job.navigator
+                    .build(job.preset)
+                    .map_err(|source| ExperimentError::Navigator {
+                        preset: job.preset_name.to_string(),
+                        navigator: job.navigator.name().to_string(),
+                        source,
+                    })?;
+            let mut result = run_episode(job.preset, nav, job.seed, false);
+            // The factory names the navigator in reports (a user's may wrap a built-in one).
+            result.navigator = job.navigator.name().to_string();
+            tick();
+            let start = job.preset.robot.start;
+            Ok(EpisodeRecord {
+                preset: job.preset_name.to_string(),
+                navigator: job.navigator.name().to_string(),
+                start_x: start.x,
+                start_y: start.y,
+                result,
             })
-            .collect()
+        })
     }
 }
 
-/// Table III-style statistics of one (preset, navigator, start) group.
+/// The columns of a batch's per-episode CSV (`eval --csv`).
+pub const RECORD_COLUMNS: [&str; 12] = [
+    "preset",
+    "navigator",
+    "start_x",
+    "start_y",
+    "seed",
+    "success",
+    "outcome",
+    "time_s",
+    "first_detection_s",
+    "path_length_m",
+    "final_x",
+    "final_y",
+];
+
+/// Writes one CSV row per episode (names quoted when they need it, so any preset name
+/// round-trips).
+pub fn write_records_csv<W: Write>(w: W, records: &[EpisodeRecord]) -> std::io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(RECORD_COLUMNS)?;
+    for r in records {
+        let e = &r.result;
+        let first = e
+            .first_detection_s
+            .map_or(String::new(), |t| format!("{t:.1}"));
+        out.write_record([
+            r.preset.clone(),
+            r.navigator.clone(),
+            r.start_x.to_string(),
+            r.start_y.to_string(),
+            e.seed.to_string(),
+            e.success.to_string(),
+            e.outcome.name().to_string(),
+            format!("{:.1}", e.time_s),
+            first,
+            format!("{:.3}", e.path_length_m),
+            format!("{:.3}", e.final_x),
+            format!("{:.3}", e.final_y),
+        ])?;
+    }
+    out.flush()
+}
+
+/// Table III-style statistics of one (preset, navigator, start) group (a row of
+/// `eval --json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
+    /// The preset's name.
     pub preset: String,
+    /// The navigator's name.
     pub navigator: String,
+    /// Start position, x (m).
     pub start_x: f64,
+    /// Start position, y (m).
     pub start_y: f64,
+    /// Episodes in the group.
     pub episodes: usize,
+    /// Episodes that found the source.
     pub successes: usize,
+    /// successes / episodes.
     pub success_rate: f64,
-    /// 95% Wilson score interval of the success rate.
+    /// 95% Wilson score interval of the success rate: lower end.
     pub success_ci_low: f64,
+    /// Upper end of the interval.
     pub success_ci_high: f64,
-    /// Search time over the successful episodes (s); `None` without successes.
+    /// Mean search time over the successful episodes (s); `None` without successes.
     pub mean_time_s: Option<f64>,
+    /// Median search time of the successful episodes (s).
     pub median_time_s: Option<f64>,
+    /// Sample standard deviation of those times (s).
     pub std_time_s: Option<f64>,
+    /// Declarations farther than the success radius from the source.
     pub wrong_declarations: usize,
 }
 
@@ -165,7 +171,7 @@ pub fn summarize(records: &[EpisodeRecord]) -> Vec<Summary> {
             let (lo, hi) = wilson(k, n);
             let wrong = group
                 .iter()
-                .filter(|r| r.result.outcome == super::episode::Outcome::WrongDeclaration)
+                .filter(|r| r.result.outcome == Outcome::WrongDeclaration)
                 .count();
             Summary {
                 preset,

@@ -2,12 +2,15 @@
 //! the source or the time runs out. [`Episode`] steps one control step at a time (the
 //! dashboard drives it); [`run_episode`] runs one to the end.
 
+use nalgebra::Point2;
 use serde::Serialize;
 
 use super::preset::Preset;
 use super::trace::TraceRow;
+use crate::base::Checked;
 use crate::nav::{Decision, Navigator, Phase};
-use crate::sim::{FieldError, Readings, World};
+use crate::sim::geom::distance;
+use crate::sim::{Readings, World};
 
 /// How an episode ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -22,12 +25,27 @@ pub enum Outcome {
     WrongDeclaration,
 }
 
-/// The result of one episode.
+impl Outcome {
+    /// The name in reports (`found`, `time_limit`, `wrong_declaration`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Found => "found",
+            Outcome::TimeLimit => "time_limit",
+            Outcome::WrongDeclaration => "wrong_declaration",
+        }
+    }
+}
+
+/// The result of one episode (its JSON form is what `run --json` prints).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EpisodeResult {
+    /// The navigator's name.
     pub navigator: String,
+    /// The seed of the wind and plume noise.
     pub seed: u64,
+    /// Whether the source was found.
     pub success: bool,
+    /// How the episode ended.
     pub outcome: Outcome,
     /// Search time: to success, or to the end (s).
     pub time_s: f64,
@@ -35,13 +53,22 @@ pub struct EpisodeResult {
     pub first_detection_s: Option<f64>,
     /// Distance travelled (m).
     pub path_length_m: f64,
+    /// Final position, x (m).
     pub final_x: f64,
+    /// Final position, y (m).
     pub final_y: f64,
     /// Control steps taken.
     pub steps: usize,
     /// One row per control step and the final state, when asked for.
     #[serde(skip)]
     pub trace: Vec<TraceRow>,
+}
+
+impl EpisodeResult {
+    /// Where the robot ended (m).
+    pub fn final_position(&self) -> Point2<f64> {
+        Point2::new(self.final_x, self.final_y)
+    }
 }
 
 /// An episode in progress: the world, the navigator and what has happened so far.
@@ -63,12 +90,12 @@ pub struct Episode {
 impl Episode {
     /// Builds the world for `seed`, warms it up, and places the robot at its start.
     pub fn new(
-        preset: &Preset,
+        preset: &Checked<Preset>,
         nav: Box<dyn Navigator>,
         seed: u64,
         keep_trace: bool,
-    ) -> Result<Self, Vec<FieldError>> {
-        let mut world = World::new(preset.world_config(), seed)?;
+    ) -> Self {
+        let mut world = World::new(preset.world(), seed);
         world.warm_up(preset.episode.warmup_s);
         let ep = &preset.episode;
         let mut e = Self {
@@ -86,12 +113,14 @@ impl Episode {
             outcome: None,
         };
         e.check_end();
-        Ok(e)
+        e
     }
 
+    /// The world.
     pub fn world(&self) -> &World {
         &self.world
     }
+    /// The navigator.
     pub fn navigator(&self) -> &dyn Navigator {
         self.nav.as_ref()
     }
@@ -99,6 +128,7 @@ impl Episode {
     pub fn last(&self) -> Option<&(Readings, Decision)> {
         self.last.as_ref()
     }
+    /// Every step so far, when the trace is kept.
     pub fn trace(&self) -> &[TraceRow] {
         &self.trace
     }
@@ -106,9 +136,11 @@ impl Episode {
     pub fn outcome(&self) -> Option<Outcome> {
         self.outcome
     }
+    /// Time of the first detection (s).
     pub fn first_detection_s(&self) -> Option<f64> {
         self.first_detection_s
     }
+    /// Distance travelled so far (m).
     pub fn path_length_m(&self) -> f64 {
         self.path_length_m
     }
@@ -133,15 +165,18 @@ impl Episode {
         }
         let d = self.nav.decide(&r);
         if self.keep_trace {
-            self.trace
-                .push(TraceRow::new(&r, d.psi_c, d.phase, self.nav.estimate()));
+            self.trace.push(TraceRow {
+                readings: r,
+                psi_c: d.psi_c,
+                phase: d.phase,
+                estimate: self.nav.estimate(),
+            });
         }
         self.last = Some((r, d));
         if d.phase == Phase::Declared
-            && let Some((x, y)) = self.nav.estimate()
+            && let Some(at) = self.nav.estimate()
         {
-            let src = &self.world.config().source;
-            let hit = (x - src.x).hypot(y - src.y) <= self.success_radius_m;
+            let hit = distance(&at, &self.world.config().source.position) <= self.success_radius_m;
             self.outcome = Some(if hit {
                 Outcome::Found
             } else {
@@ -160,15 +195,15 @@ impl Episode {
         while self.step().is_none() {}
         if self.keep_trace {
             let phase = self.last.map_or(Phase::Zigzag, |(_, d)| d.phase);
-            self.trace.push(TraceRow::new(
-                &self.world.sense(),
-                0.0,
+            self.trace.push(TraceRow {
+                readings: self.world.sense(),
+                psi_c: 0.0,
                 phase,
-                self.nav.estimate(),
-            ));
+                estimate: self.nav.estimate(),
+            });
         }
         let outcome = self.outcome.unwrap_or(Outcome::TimeLimit);
-        let robot = self.world.robot();
+        let at = self.world.robot().position;
         EpisodeResult {
             navigator: self.nav.name().to_string(),
             seed: self.seed,
@@ -177,8 +212,8 @@ impl Episode {
             time_s: self.world.time_s(),
             first_detection_s: self.first_detection_s,
             path_length_m: self.path_length_m,
-            final_x: robot.x,
-            final_y: robot.y,
+            final_x: at.x,
+            final_y: at.y,
             steps: self.steps,
             trace: self.trace,
         }
@@ -188,10 +223,10 @@ impl Episode {
 /// Runs `nav` in the preset's world with `seed` to the end. With `keep_trace`, every step is
 /// recorded.
 pub fn run_episode(
-    preset: &Preset,
+    preset: &Checked<Preset>,
     nav: Box<dyn Navigator>,
     seed: u64,
     keep_trace: bool,
-) -> Result<EpisodeResult, Vec<FieldError>> {
-    Ok(Episode::new(preset, nav, seed, keep_trace)?.finish())
+) -> EpisodeResult {
+    Episode::new(preset, nav, seed, keep_trace).finish()
 }

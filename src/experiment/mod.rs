@@ -1,18 +1,25 @@
 //! Experiments on top of the simulator and the navigators: presets, single episodes with their
-//! traces, plume statistics and speed measurements.
+//! traces, sweeps of presets x navigators x starts x seeds run as batches or as training-data
+//! generation, plume and wind statistics and speed measurements.
 
 pub mod batch;
 pub mod episode;
+mod error;
 pub mod generate;
-pub mod locate;
+mod locate;
 pub mod navigators;
 pub mod preset;
 pub mod speed;
+pub mod sweep;
 pub mod trace;
 pub mod transect;
 pub mod wind_stats;
 
 pub use episode::{Episode, EpisodeResult, Outcome, run_episode};
-pub use navigators::{NavigatorKind, build_navigator};
-pub use preset::{EpisodeConfig, Preset, PresetError};
-pub use trace::{TRACE_HEADER, TraceRow, write_trace};
+pub use error::ExperimentError;
+pub use navigators::{
+    BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
+};
+pub use preset::{EpisodeConfig, LocatedError, Preset, PresetError};
+pub use sweep::{Job, Prepared, Sweep};
+pub use trace::{TRACE_COLUMNS, TraceRow, write_trace};

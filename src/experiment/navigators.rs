@@ -1,4 +1,7 @@
-//! Navigators by name, built from a preset's parameters.
+//! Navigators by name, and navigator factories: what a batch or a data generator runs. The
+//! built-in navigators are [`NavigatorKind`]s (with a model for the ANFIS one); a library
+//! user's own navigator runs through the same batches by implementing [`NavigatorFactory`]
+//! (or wrapping a closure with [`navigator_fn`]).
 
 use std::fmt;
 use std::str::FromStr;
@@ -6,19 +9,29 @@ use std::sync::Arc;
 
 use super::preset::Preset;
 use crate::anfis::Model;
-use crate::nav::{AnfisNav, Bayes, Moth, NavContext, Navigator, Zigzag};
+use crate::base::Checked;
+use crate::nav::{AnfisNav, Bayes, Moth, NavError, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum NavigatorKind {
+    /// Zigzag plume finding only.
     Zigzag,
+    /// The moth-inspired instructor.
     Moth,
+    /// The Bayesian instructor.
     Bayes,
     /// Needs a trained model (six inputs u_x, u_y, rho, x, y, psi).
     Anfis,
 }
 
+/// A navigator name that is none of [`NavigatorKind::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, anfis)")]
+pub struct UnknownNavigator(pub String);
+
 impl NavigatorKind {
+    /// Every built-in navigator.
     pub const ALL: [NavigatorKind; 4] = [
         NavigatorKind::Zigzag,
         NavigatorKind::Moth,
@@ -26,6 +39,7 @@ impl NavigatorKind {
         NavigatorKind::Anfis,
     ];
 
+    /// The name on the command line and in reports.
     pub fn name(self) -> &'static str {
         match self {
             NavigatorKind::Zigzag => "zigzag",
@@ -33,6 +47,11 @@ impl NavigatorKind {
             NavigatorKind::Bayes => "bayes",
             NavigatorKind::Anfis => "anfis",
         }
+    }
+
+    /// A factory of this navigator; `model` drives the ANFIS navigator.
+    pub fn factory(self, model: Option<Arc<Model>>) -> Arc<dyn NavigatorFactory> {
+        Arc::new(BuiltIn { kind: self, model })
     }
 }
 
@@ -43,18 +62,12 @@ impl fmt::Display for NavigatorKind {
 }
 
 impl FromStr for NavigatorKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = UnknownNavigator;
+    fn from_str(s: &str) -> Result<Self, UnknownNavigator> {
         Self::ALL
             .into_iter()
             .find(|k| k.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<_> = Self::ALL.iter().map(|k| k.name()).collect();
-                format!(
-                    "unknown navigator `{s}` (choose from: {})",
-                    names.join(", ")
-                )
-            })
+            .ok_or_else(|| UnknownNavigator(s.to_string()))
     }
 }
 
@@ -62,22 +75,71 @@ impl FromStr for NavigatorKind {
 /// navigator (an error names what is missing or wrong).
 pub fn build_navigator(
     kind: NavigatorKind,
-    preset: &Preset,
+    preset: &Checked<Preset>,
     model: Option<&Arc<Model>>,
-) -> Result<Box<dyn Navigator>, String> {
-    let ctx = NavContext {
-        area: preset.area.clone(),
-        dt: preset.episode.dt,
-    };
-    let zz = preset.zigzag.clone();
+) -> Result<Box<dyn Navigator>, NavError> {
+    let (ctx, zz) = (preset.nav_context(), preset.zigzag_params());
     Ok(match kind {
         NavigatorKind::Zigzag => Box::new(Zigzag::new(zz, ctx)),
-        NavigatorKind::Moth => Box::new(Moth::new(preset.moth.clone(), zz, ctx)),
-        NavigatorKind::Bayes => Box::new(Bayes::new(preset.bayes.clone(), zz, ctx)),
+        NavigatorKind::Moth => Box::new(Moth::new(preset.moth_params(), zz, ctx)),
+        NavigatorKind::Bayes => Box::new(Bayes::new(preset.bayes_params(), zz, ctx)),
         NavigatorKind::Anfis => {
-            let model =
-                model.ok_or("the anfis navigator needs a trained model (--model FILE.ron)")?;
+            let model = model.ok_or(NavError::NoModel)?;
             Box::new(AnfisNav::new(Arc::clone(model), zz, ctx)?)
         }
     })
+}
+
+/// Makes a fresh navigator for each episode of a batch.
+pub trait NavigatorFactory: Send + Sync {
+    /// The name reports give the navigator.
+    fn name(&self) -> &str;
+    /// A navigator for one episode on `preset`.
+    fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError>;
+}
+
+/// A built-in navigator with its model.
+#[derive(Clone)]
+pub struct BuiltIn {
+    /// Which navigator.
+    pub kind: NavigatorKind,
+    /// The model of the ANFIS navigator.
+    pub model: Option<Arc<Model>>,
+}
+
+impl NavigatorFactory for BuiltIn {
+    fn name(&self) -> &str {
+        self.kind.name()
+    }
+    fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> {
+        build_navigator(self.kind, preset, self.model.as_ref())
+    }
+}
+
+/// A factory from a closure, named `name` in reports.
+pub fn navigator_fn<F>(name: impl Into<String>, build: F) -> Arc<dyn NavigatorFactory>
+where
+    F: Fn(&Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> + Send + Sync + 'static,
+{
+    Arc::new(FnFactory {
+        name: name.into(),
+        build,
+    })
+}
+
+struct FnFactory<F> {
+    name: String,
+    build: F,
+}
+
+impl<F> NavigatorFactory for FnFactory<F>
+where
+    F: Fn(&Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> + Send + Sync,
+{
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> {
+        (self.build)(preset)
+    }
 }

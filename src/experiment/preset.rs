@@ -1,16 +1,19 @@
 //! Scenario presets (`presets/*.ron`): the world, the navigators' parameters and the episode
-//! settings in one file, every field optional with a documented default. Loading reports
-//! malformed or out-of-range values as `file:line:col: field: what is wrong`.
+//! settings in one file, every field optional with a documented default (those of
+//! `presets/default.ron`). Loading reports malformed or out-of-range values as
+//! `file:line:col: field: what is wrong`, and gives a [`Checked`] preset.
 
 use std::path::Path;
 
+use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
 use super::locate::locate;
-use crate::nav::{BayesParams, MothParams, ZigzagParams};
+use crate::base::{Checked, FieldError, FieldErrors, Validate};
+use crate::nav::{BayesParams, MothParams, NavContext, ZigzagParams};
 use crate::sim::{
-    Area, FieldError, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig,
-    WindConfig, WorldConfig,
+    Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
+    WorldConfig,
 };
 
 /// Episode settings.
@@ -35,50 +38,150 @@ impl Default for EpisodeConfig {
             dt: 0.1,
             time_limit_s: 300.0,
             success_radius_m: 2.0,
-            warmup_s: 60.0,
+            warmup_s: 150.0,
             seed: 1,
         }
     }
 }
 
-/// A scenario preset.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+/// A scenario preset. The default is `presets/default.ron` (the paper's Fig. 8 setting).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Preset {
     /// Free text shown in listings.
     pub description: String,
+    /// The search area.
     pub area: Area,
+    /// The odor source.
     pub source: SourceConfig,
+    /// The wind field.
     pub wind: WindConfig,
+    /// The boundary noise.
     pub noise: NoiseConfig,
+    /// The puffs.
     pub plume: PlumeConfig,
+    /// The robot.
     pub robot: RobotConfig,
+    /// The chemical sensor.
     pub sensor: SensorConfig,
+    /// Time step, limit, success radius, warm-up and seed.
     pub episode: EpisodeConfig,
+    /// The zigzag plume finder (also the instructors' and the ANFIS navigator's first phase).
     pub zigzag: ZigzagParams,
+    /// The moth-inspired instructor.
     pub moth: MothParams,
+    /// The Bayesian instructor.
     pub bayes: BayesParams,
+}
+
+impl Default for Preset {
+    fn default() -> Self {
+        Self {
+            description: "Fig. 8 setting: U0 = (0.4, 0) m/s, zeta = 5".to_string(),
+            area: Area::default(),
+            source: SourceConfig::default(),
+            wind: WindConfig::default(),
+            noise: NoiseConfig::default(),
+            plume: PlumeConfig::default(),
+            robot: RobotConfig::default(),
+            sensor: SensorConfig::default(),
+            episode: EpisodeConfig::default(),
+            zigzag: ZigzagParams::default(),
+            moth: MothParams::default(),
+            bayes: BayesParams::default(),
+        }
+    }
+}
+
+/// A field error and where it stands in the preset's text (1-based line and column), if it
+/// is written there (a default value is not).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocatedError {
+    /// The field and what is wrong.
+    pub error: FieldError,
+    /// (line, column) of the field in the file.
+    pub at: Option<(usize, usize)>,
 }
 
 /// Why a preset could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum PresetError {
+    /// The file could not be read.
     #[error("{file}: cannot read the preset: {error}")]
-    Io { file: String, error: std::io::Error },
+    Io {
+        /// The file.
+        file: String,
+        /// Why.
+        error: std::io::Error,
+    },
+    /// The text is not a preset (RON syntax, unknown field, wrong type).
     #[error("{file}:{line}:{col}: {what}")]
     Parse {
+        /// The file.
         file: String,
+        /// 1-based line.
         line: usize,
+        /// 1-based column.
         col: usize,
+        /// What is wrong.
         what: String,
     },
-    #[error("{}", .0.join("\n"))]
-    Invalid(Vec<String>),
+    /// Values out of range, each located in the file where it is written.
+    #[error("{}", located_lines(.file, .errors))]
+    Invalid {
+        /// The file.
+        file: String,
+        /// Every range error.
+        errors: Vec<LocatedError>,
+    },
+}
+
+fn located_lines(file: &str, errors: &[LocatedError]) -> String {
+    errors
+        .iter()
+        .map(|e| match e.at {
+            Some((l, c)) => format!("{file}:{l}:{c}: field {}", e.error),
+            None => format!(
+                "{file}: field `{}` (default value): {}",
+                e.error.path, e.error.message
+            ),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+impl Validate for Preset {
+    fn validate(&self, e: &mut FieldErrors) {
+        for f in self.world_config().errors() {
+            // The world's control step is the episode's.
+            let path = if f.path == "dt" {
+                "episode.dt".to_string()
+            } else {
+                f.path
+            };
+            e.push(path, f.message);
+        }
+        let ep = &self.episode;
+        let t = ep.time_limit_s;
+        e.need(t.is_finite() && t > 0.0, "episode.time_limit_s", "> 0 s", t);
+        let r = ep.success_radius_m;
+        e.need(
+            r.is_finite() && r > 0.0,
+            "episode.success_radius_m",
+            "> 0 m",
+            r,
+        );
+        let w = ep.warmup_s;
+        e.need(w.is_finite() && w >= 0.0, "episode.warmup_s", ">= 0 s", w);
+        e.nested("zigzag", &self.zigzag);
+        e.nested("moth", &self.moth);
+        e.nested("bayes", &self.bayes);
+    }
 }
 
 impl Preset {
     /// Reads and checks a preset file.
-    pub fn load(path: &Path) -> Result<Self, PresetError> {
+    pub fn load(path: &Path) -> Result<Checked<Preset>, PresetError> {
         let file = path.display().to_string();
         let src = std::fs::read_to_string(path).map_err(|error| PresetError::Io {
             file: file.clone(),
@@ -88,65 +191,19 @@ impl Preset {
     }
 
     /// Parses and checks preset text; `file` names it in errors.
-    pub fn parse(src: &str, file: &str) -> Result<Self, PresetError> {
-        let preset = parse_ron(src, file)?;
-        let errors = preset.validate();
-        if errors.is_empty() {
-            return Ok(preset);
-        }
-        let lines = errors
-            .into_iter()
-            .map(|e| match locate(src, &e.path) {
-                Some((l, c)) => format!("{file}:{l}:{c}: field `{}`: {}", e.path, e.message),
-                None => format!("{file}: field `{}` (default value): {}", e.path, e.message),
+    pub fn parse(src: &str, file: &str) -> Result<Checked<Preset>, PresetError> {
+        parse_ron(src, file)?
+            .check()
+            .map_err(|errors| PresetError::Invalid {
+                file: file.to_string(),
+                errors: errors
+                    .into_iter()
+                    .map(|error| LocatedError {
+                        at: locate(src, &error.path),
+                        error,
+                    })
+                    .collect(),
             })
-            .collect();
-        Err(PresetError::Invalid(lines))
-    }
-
-    /// Every range error, each naming its dotted field.
-    pub fn validate(&self) -> Vec<FieldError> {
-        let mut e: Vec<FieldError> = self
-            .world_config()
-            .validate()
-            .into_iter()
-            .map(|f| {
-                if f.path == "dt" {
-                    FieldError::new("episode.dt", f.message)
-                } else {
-                    f
-                }
-            })
-            .collect();
-        let ep = &self.episode;
-        if !(ep.time_limit_s.is_finite() && ep.time_limit_s > 0.0) {
-            e.push(FieldError::new(
-                "episode.time_limit_s",
-                format!("must be > 0 s, got {}", ep.time_limit_s),
-            ));
-        }
-        if !(ep.success_radius_m.is_finite() && ep.success_radius_m > 0.0) {
-            e.push(FieldError::new(
-                "episode.success_radius_m",
-                format!("must be > 0 m, got {}", ep.success_radius_m),
-            ));
-        }
-        if !(ep.warmup_s.is_finite() && ep.warmup_s >= 0.0) {
-            e.push(FieldError::new(
-                "episode.warmup_s",
-                format!("must be >= 0 s, got {}", ep.warmup_s),
-            ));
-        }
-        for (field, msg) in self.zigzag.validate() {
-            e.push(FieldError::new(format!("zigzag.{field}"), msg));
-        }
-        for (field, msg) in self.moth.validate() {
-            e.push(FieldError::new(format!("moth.{field}"), msg));
-        }
-        for (field, msg) in self.bayes.validate() {
-            e.push(FieldError::new(format!("bayes.{field}"), msg));
-        }
-        e
     }
 
     /// The simulator's part of the preset.
@@ -169,6 +226,43 @@ impl Preset {
             .depth_limit(2)
             .struct_names(false);
         ron::ser::to_string_pretty(self, cfg).unwrap_or_default()
+    }
+}
+
+impl Checked<Preset> {
+    /// The simulator's part, checked with the whole.
+    pub fn world(&self) -> Checked<WorldConfig> {
+        Checked::assume_valid(self.world_config())
+    }
+
+    /// What every navigator knows before it starts: the area and the control step.
+    pub fn nav_context(&self) -> NavContext {
+        NavContext {
+            area: self.area.clone(),
+            dt: self.episode.dt,
+        }
+    }
+
+    /// The zigzag parameters, checked with the whole.
+    pub fn zigzag_params(&self) -> Checked<ZigzagParams> {
+        self.part(|p| &p.zigzag)
+    }
+
+    /// The moth parameters, checked with the whole.
+    pub fn moth_params(&self) -> Checked<MothParams> {
+        self.part(|p| &p.moth)
+    }
+
+    /// The Bayesian parameters, checked with the whole.
+    pub fn bayes_params(&self) -> Checked<BayesParams> {
+        self.part(|p| &p.bayes)
+    }
+
+    /// The same preset with the robot starting at `start` (m); refused outside the area.
+    pub fn with_start(&self, start: Point2<f64>) -> Result<Checked<Preset>, FieldErrors> {
+        let mut p = (**self).clone();
+        p.robot.start = start;
+        p.check()
     }
 }
 
@@ -199,5 +293,18 @@ fn spanned(file: &str, e: ron::error::SpannedError, prefix: &str) -> PresetError
         line: e.span.start.line,
         col: e.span.start.col,
         what: format!("{prefix}{}", e.code),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_is_presets_default_ron() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/default.ron");
+        let file = Preset::load(Path::new(path)).expect("presets/default.ron loads");
+        assert_eq!(*file, Preset::default());
+        assert!(Preset::default().check().is_ok());
     }
 }

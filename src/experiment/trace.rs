@@ -1,67 +1,53 @@
-//! Per-step trace rows and their CSV form (t, x, y, psi, rho, u_x, u_y, phase, psi_c, est_x,
-//! est_y).
+//! Per-step trace rows and their CSV form: one definition of the columns (`t, x, y, psi, rho,
+//! u_x, u_y, phase, psi_c, est_x, est_y`), written through the `csv` crate.
 
 use std::io::Write;
+
+use nalgebra::Point2;
 
 use crate::nav::Phase;
 use crate::sim::Readings;
 
+/// One control step: what the robot read, what the navigator decided, and its estimate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TraceRow {
-    /// Time (s), position (m), heading (rad), concentration, wind (m/s).
-    pub t: f64,
-    pub x: f64,
-    pub y: f64,
-    pub psi: f64,
-    pub rho: f64,
-    pub u_x: f64,
-    pub u_y: f64,
+    /// The readings of this step.
+    pub readings: Readings,
+    /// What the navigator was doing.
     pub phase: Phase,
     /// Heading command issued at this step (rad, positive clockwise).
     pub psi_c: f64,
     /// The navigator's source estimate after this step, if it has one (m).
-    pub estimate: Option<(f64, f64)>,
+    pub estimate: Option<Point2<f64>>,
 }
 
-impl TraceRow {
-    pub fn new(r: &Readings, psi_c: f64, phase: Phase, estimate: Option<(f64, f64)>) -> Self {
-        Self {
-            t: r.t,
-            x: r.x,
-            y: r.y,
-            psi: r.psi,
-            rho: r.rho,
-            u_x: r.u_x,
-            u_y: r.u_y,
-            phase,
-            psi_c,
-            estimate,
-        }
-    }
-}
+/// The trace's CSV columns, in order.
+pub const TRACE_COLUMNS: [&str; 11] = [
+    "t", "x", "y", "psi", "rho", "u_x", "u_y", "phase", "psi_c", "est_x", "est_y",
+];
 
-pub const TRACE_HEADER: &str = "t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y";
-
-/// Writes the trace as CSV to `w`.
-pub fn write_trace<W: Write>(mut w: W, rows: &[TraceRow]) -> std::io::Result<()> {
-    writeln!(w, "{TRACE_HEADER}")?;
-    for r in rows {
-        let (ex, ey) = r.estimate.map_or((String::new(), String::new()), |(x, y)| {
-            (x.to_string(), y.to_string())
+/// Writes the trace as CSV to `w` (time to 0.1 s, every other number in full).
+pub fn write_trace<W: Write>(w: W, rows: &[TraceRow]) -> std::io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(TRACE_COLUMNS)?;
+    for row in rows {
+        let r = &row.readings;
+        let (ex, ey) = row.estimate.map_or((String::new(), String::new()), |p| {
+            (p.x.to_string(), p.y.to_string())
         });
-        writeln!(
-            w,
-            "{:.1},{},{},{},{},{},{},{},{},{ex},{ey}",
-            r.t,
-            r.x,
-            r.y,
-            r.psi,
-            r.rho,
-            r.u_x,
-            r.u_y,
-            r.phase.name(),
-            r.psi_c
-        )?;
+        out.write_record([
+            format!("{:.1}", r.t),
+            r.position.x.to_string(),
+            r.position.y.to_string(),
+            r.psi.to_string(),
+            r.rho.to_string(),
+            r.wind.x.to_string(),
+            r.wind.y.to_string(),
+            row.phase.name().to_string(),
+            row.psi_c.to_string(),
+            ex,
+            ey,
+        ])?;
     }
-    w.flush()
+    out.flush()
 }

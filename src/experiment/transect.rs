@@ -1,8 +1,11 @@
 //! Plume statistics: a cross-wind transect at x = X, time-averaged, giving at each y the mean
 //! concentration and the fraction of time above the detection threshold.
 
+use nalgebra::Point2;
+
 use super::preset::Preset;
-use crate::sim::{FieldError, World};
+use crate::base::{Checked, FieldErrors};
+use crate::sim::World;
 
 /// Where and when to sample.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,7 +24,9 @@ pub struct TransectSpec {
 /// One sample point's statistics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TransectPoint {
+    /// Cross-wind position (m).
     pub y: f64,
+    /// Time-mean concentration (concentration units).
     pub mean: f64,
     /// Fraction of the sampled steps with concentration above the preset's threshold.
     pub frac_above: f64,
@@ -29,44 +34,32 @@ pub struct TransectPoint {
 
 /// Runs the preset's world (no robot influence) and samples the transect every control step.
 pub fn transect(
-    preset: &Preset,
+    preset: &Checked<Preset>,
     spec: &TransectSpec,
     seed: u64,
-) -> Result<Vec<TransectPoint>, Vec<FieldError>> {
-    let mut errs = Vec::new();
+) -> Result<Vec<TransectPoint>, FieldErrors> {
+    let mut e = FieldErrors::new();
     let a = &preset.area;
-    if !(spec.x >= a.x_min && spec.x <= a.x_max) {
-        errs.push(FieldError::new(
-            "x",
-            format!(
-                "{} lies outside the area [{}, {}]",
-                spec.x, a.x_min, a.x_max
-            ),
-        ));
-    }
-    if !(spec.from_s >= 0.0 && spec.to_s > spec.from_s && spec.to_s.is_finite()) {
-        errs.push(FieldError::new(
-            "to",
-            format!("need 0 <= from < to, got {} .. {}", spec.from_s, spec.to_s),
-        ));
-    }
-    if !(spec.dy > 0.0 && spec.dy.is_finite()) {
-        errs.push(FieldError::new(
-            "dy",
-            format!("must be > 0 m, got {}", spec.dy),
-        ));
-    }
+    e.require(spec.x >= a.x_min && spec.x <= a.x_max, "x", || {
+        format!(
+            "{} lies outside the area [{}, {}]",
+            spec.x, a.x_min, a.x_max
+        )
+    });
+    e.require(
+        spec.from_s >= 0.0 && spec.to_s > spec.from_s && spec.to_s.is_finite(),
+        "to",
+        || format!("need 0 <= from < to, got {} .. {}", spec.from_s, spec.to_s),
+    );
+    e.need(spec.dy > 0.0 && spec.dy.is_finite(), "dy", "> 0 m", spec.dy);
     let (y0, y1) = spec.y_range.unwrap_or((a.y_min, a.y_max));
-    if !(y0.is_finite() && y1.is_finite() && y1 >= y0) {
-        errs.push(FieldError::new(
-            "y_range",
-            format!("need y_min <= y_max, got {y0} .. {y1}"),
-        ));
-    }
-    if !errs.is_empty() {
-        return Err(errs);
-    }
-    let mut world = World::new(preset.world_config(), seed)?;
+    e.require(
+        y0.is_finite() && y1.is_finite() && y1 >= y0,
+        "y_range",
+        || format!("need y_min <= y_max, got {y0} .. {y1}"),
+    );
+    e.into_result(())?;
+    let mut world = World::new(preset.world(), seed);
     let dt = preset.episode.dt;
     let threshold = preset.sensor.threshold;
     let n = ((y1 - y0) / spec.dy + 1e-9).floor() as usize + 1;
@@ -82,7 +75,7 @@ pub fn transect(
     for _ in start..end {
         world.advance_environment();
         for (k, &y) in ys.iter().enumerate() {
-            let c = world.concentration_at(spec.x, y);
+            let c = world.concentration_at(&Point2::new(spec.x, y));
             sum[k] += c;
             above[k] += usize::from(c > threshold);
         }

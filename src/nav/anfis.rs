@@ -1,80 +1,58 @@
 //! The ANFIS navigator (the paper's section II.D): zigzag until the first detection, then the
-//! heading command a trained model gives for the six sensor inputs
-//! (u_x, u_y, rho, x, y, psi with psi in [0, 2 pi): see [`anfis_heading`]), wrapped into
-//! [-pi, pi]. Phase `anfis`.
+//! heading command a trained model gives for its input row ([`InputRow`]: the paper's six
+//! inputs u_x, u_y, rho, x, y, psi with psi in [0, 2 pi)), wrapped into [-pi, pi]. Phase
+//! `anfis`.
 
 use std::sync::Arc;
 
+use super::inputs::InputRow;
 use super::zigzag::{Zigzag, ZigzagParams};
-use super::{Decision, NavContext, Navigator, Phase, command_toward};
+use super::{Decision, NavContext, NavError, Navigator, Phase, command_toward};
 use crate::anfis::Model;
+use crate::base::Checked;
 use crate::sim::Readings;
 use crate::sim::angle::wrap;
 
-/// The heading as the model sees it: psi in [0, 2 pi) (rad, counter-clockwise from +x).
-///
-/// The compass's [-pi, pi] puts its cut at pi, which is upwind in the paper's tests (wind along
-/// +x): the heading the robot holds most of the time after the first detection. A grid of MFs
-/// over [-pi, pi] sees headings just either side of upwind at opposite ends of the input's range
-/// and cannot learn that they ask for the same small correction; over [0, 2 pi) the cut lies
-/// at 0, downwind, where a searching robot rarely points.
-pub fn anfis_heading(psi: f64) -> f64 {
-    psi.rem_euclid(std::f64::consts::TAU)
-}
-
-/// The inputs the model must take, in order.
-pub const INPUTS: [&str; 6] = ["u_x", "u_y", "rho", "x", "y", "psi"];
-
-/// Checks that a model takes the six OSL inputs. Models trained on a CSV without a header
-/// carry MATLAB-style names (x1 .. x6) and are accepted by position.
-pub fn check_model(model: &Model) -> Result<(), String> {
-    let names: Vec<&str> = model.inputs.iter().map(|i| i.name.as_str()).collect();
-    if names.len() != INPUTS.len() {
-        return Err(format!(
-            "the model has {} inputs ({}); the ANFIS navigator needs 6: {}",
-            names.len(),
-            names.join(", "),
-            INPUTS.join(", ")
-        ));
-    }
-    let generic = names
-        .iter()
-        .enumerate()
-        .all(|(k, n)| *n == format!("x{}", k + 1));
-    if !generic && names != INPUTS {
-        return Err(format!(
-            "the model's inputs are {}; the ANFIS navigator needs {}, in that order",
-            names.join(", "),
-            INPUTS.join(", ")
-        ));
-    }
-    Ok(())
-}
-
+/// Drives the robot by a trained ANFIS model.
 pub struct AnfisNav {
     model: Arc<Model>,
+    inputs: InputRow,
+    row: Vec<f64>,
     zigzag: Zigzag,
     detected_once: bool,
 }
 
 impl AnfisNav {
-    /// Refuses a model that does not take the six OSL inputs.
-    pub fn new(model: Arc<Model>, zigzag: ZigzagParams, ctx: NavContext) -> Result<Self, String> {
-        check_model(&model)?;
+    /// Refuses a model that does not take the paper's six inputs ([`InputRow::PAPER`]).
+    pub fn new(
+        model: Arc<Model>,
+        zigzag: Checked<ZigzagParams>,
+        ctx: NavContext,
+    ) -> Result<Self, NavError> {
+        let inputs = InputRow::PAPER;
+        inputs.check_model(&model)?;
         Ok(Self {
             model,
+            row: vec![0.0; inputs.len()],
+            inputs,
             zigzag: Zigzag::new(zigzag, ctx),
             detected_once: false,
         })
     }
 
+    /// The model driving.
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// The inputs the model is given.
+    pub fn inputs(&self) -> InputRow {
+        self.inputs
     }
 }
 
 impl Navigator for AnfisNav {
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         "anfis"
     }
 
@@ -87,9 +65,9 @@ impl Navigator for AnfisNav {
                 phase: Phase::Zigzag,
             };
         }
-        let x = [r.u_x, r.u_y, r.rho, r.x, r.y, anfis_heading(r.psi)];
+        self.inputs.fill(r, &mut self.row);
         // A model that cannot evaluate this row (it never can after check_model) goes straight.
-        let psi_c = self.model.eval(&x).map(wrap).unwrap_or(0.0);
+        let psi_c = self.model.eval(&self.row).map(wrap).unwrap_or(0.0);
         Decision {
             psi_c: if psi_c.is_finite() { psi_c } else { 0.0 },
             phase: Phase::Anfis,
@@ -101,7 +79,7 @@ impl Navigator for AnfisNav {
 mod tests {
     use super::*;
     use crate::anfis::MfKind;
-    use crate::sim::Area;
+    use crate::base::Validate;
 
     fn model(names: &[&str]) -> Model {
         let n = names.len();
@@ -127,31 +105,36 @@ mod tests {
     }
 
     fn ctx() -> NavContext {
-        NavContext {
-            area: Area::default(),
-            dt: 0.1,
-        }
+        NavContext::default()
     }
+
+    fn zz() -> Checked<ZigzagParams> {
+        ZigzagParams::default().check().unwrap()
+    }
+
+    const INPUTS: [&str; 6] = ["u_x", "u_y", "rho", "x", "y", "psi"];
 
     #[test]
     fn refuses_models_with_the_wrong_inputs() {
-        let e = AnfisNav::new(Arc::new(model(&["a", "b"])), ZigzagParams::default(), ctx())
+        let e = AnfisNav::new(Arc::new(model(&["a", "b"])), zz(), ctx())
             .err()
             .expect("refused");
+        let e = e.to_string();
         assert!(e.contains("2 inputs") && e.contains("u_x"), "{e}");
         let e = AnfisNav::new(
             Arc::new(model(&["u_y", "u_x", "rho", "x", "y", "psi"])),
-            ZigzagParams::default(),
+            zz(),
             ctx(),
         )
         .err()
         .expect("refused");
+        let e = e.to_string();
         assert!(e.contains("in that order"), "{e}");
-        assert!(AnfisNav::new(Arc::new(model(&INPUTS)), ZigzagParams::default(), ctx()).is_ok());
+        assert!(AnfisNav::new(Arc::new(model(&INPUTS)), zz(), ctx()).is_ok());
         assert!(
             AnfisNav::new(
                 Arc::new(model(&["x1", "x2", "x3", "x4", "x5", "x6"])),
-                ZigzagParams::default(),
+                zz(),
                 ctx()
             )
             .is_ok()
@@ -166,14 +149,8 @@ mod tests {
             .flat_map(|_| [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.0])
             .collect();
         m.set_consequents(c).expect("consequents");
-        let mut nav = AnfisNav::new(Arc::new(m), ZigzagParams::default(), ctx()).expect("valid");
-        let mut r = Readings {
-            x: 60.0,
-            y: -40.0,
-            u: 1.0,
-            u_x: 1.0,
-            ..Readings::default()
-        };
+        let mut nav = AnfisNav::new(Arc::new(m), zz(), ctx()).expect("valid");
+        let mut r = Readings::at(0.0, 60.0, -40.0, 0.0, 1.0, 0.0);
         assert_eq!(nav.decide(&r).phase, Phase::Zigzag);
         r.detected = true;
         let d = nav.decide(&r);

@@ -12,12 +12,15 @@
 
 use std::collections::VecDeque;
 
+use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::bayes_map::SourceMap;
 use super::zigzag::{Zigzag, ZigzagParams};
-use super::{Decision, MapView, NavContext, Navigator, Phase, command_toward};
-use crate::sim::Readings;
+use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point, command_toward};
+use crate::base::{Checked, FieldErrors, Validate};
+use crate::sim::geom::{distance, length};
+use crate::sim::{PictureGrid, Readings};
 
 /// Bayesian-inference parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -75,103 +78,70 @@ impl Default for BayesParams {
     }
 }
 
-impl BayesParams {
-    /// Range errors as (field, message).
-    pub fn validate(&self) -> Vec<(&'static str, String)> {
-        let mut e = Vec::new();
-        let mut need = |ok: bool, field: &'static str, what: &str, v: f64| {
-            if !ok {
-                e.push((field, format!("must be {what}, got {v}")));
-            }
-        };
-        need(
-            self.cell_m.is_finite() && self.cell_m >= 0.1,
+impl Validate for BayesParams {
+    fn validate(&self, e: &mut FieldErrors) {
+        let fin = |v: f64| v.is_finite();
+        e.need(
+            fin(self.cell_m) && self.cell_m >= 0.1,
             "cell_m",
             ">= 0.1 m",
             self.cell_m,
         );
-        need(
-            self.history_m.is_finite() && self.history_m > 0.0 && self.history_m <= 1000.0,
+        let h = self.history_m;
+        e.need(
+            fin(h) && h > 0.0 && h <= 1000.0,
             "history_m",
             "in (0, 1000] m",
-            self.history_m,
+            h,
         );
-        need(
-            self.max_history_s.is_finite()
-                && self.max_history_s > 0.0
-                && self.max_history_s <= 3600.0,
+        let hs = self.max_history_s;
+        e.need(
+            fin(hs) && hs > 0.0 && hs <= 3600.0,
             "max_history_s",
             "in (0, 3600] s",
-            self.max_history_s,
+            hs,
         );
-        need(
-            self.release_every_m.is_finite() && self.release_every_m >= 0.1,
-            "release_every_m",
-            ">= 0.1 m",
-            self.release_every_m,
-        );
-        need(
-            self.sigma0_m.is_finite() && self.sigma0_m > 0.0,
+        let r = self.release_every_m;
+        e.need(fin(r) && r >= 0.1, "release_every_m", ">= 0.1 m", r);
+        e.need(
+            fin(self.sigma0_m) && self.sigma0_m > 0.0,
             "sigma0_m",
             "> 0 m",
             self.sigma0_m,
         );
-        need(
-            self.spread_m.is_finite() && self.spread_m >= 0.0,
-            "spread_m",
-            ">= 0 m",
-            self.spread_m,
-        );
-        need(
-            self.update_every_s.is_finite() && self.update_every_s > 0.0,
-            "update_every_s",
-            "> 0 s",
-            self.update_every_s,
-        );
-        need(
-            self.clear_radius_m.is_finite() && self.clear_radius_m >= 0.0,
-            "clear_radius_m",
-            ">= 0 m",
-            self.clear_radius_m,
-        );
-        need(
-            self.keep_target > 0.0 && self.keep_target <= 1.0,
-            "keep_target",
-            "in (0, 1]",
-            self.keep_target,
-        );
-        need(self.mu > 0.0 && self.mu <= 1.0, "mu", "in (0, 1]", self.mu);
-        need(
+        let sp = self.spread_m;
+        e.need(fin(sp) && sp >= 0.0, "spread_m", ">= 0 m", sp);
+        let u = self.update_every_s;
+        e.need(fin(u) && u > 0.0, "update_every_s", "> 0 s", u);
+        let c = self.clear_radius_m;
+        e.need(fin(c) && c >= 0.0, "clear_radius_m", ">= 0 m", c);
+        let k = self.keep_target;
+        e.need(k > 0.0 && k <= 1.0, "keep_target", "in (0, 1]", k);
+        e.need(self.mu > 0.0 && self.mu <= 1.0, "mu", "in (0, 1]", self.mu);
+        e.need(
             self.eps > 0.0 && self.eps < 1.0,
             "eps",
             "in (0, 1)",
             self.eps,
         );
-        need(
-            self.declare_mass.is_finite() && self.declare_mass >= 0.0,
-            "declare_mass",
-            ">= 0",
-            self.declare_mass,
-        );
-        need(
-            self.declare_radius_m.is_finite() && self.declare_radius_m > 0.0,
-            "declare_radius_m",
-            "> 0 m",
-            self.declare_radius_m,
-        );
-        e
+        let dm = self.declare_mass;
+        e.need(fin(dm) && dm >= 0.0, "declare_mass", ">= 0", dm);
+        let dr = self.declare_radius_m;
+        e.need(fin(dr) && dr > 0.0, "declare_radius_m", "> 0 m", dr);
     }
 }
 
+/// The Bayesian source-likelihood instructor.
 #[derive(Debug, Clone)]
 pub struct Bayes {
     p: BayesParams,
     ctx: NavContext,
     zigzag: Zigzag,
     map: SourceMap,
-    /// Measured wind (u_x, u_y) of each control step, newest last (m/s).
-    wind: VecDeque<(f64, f64)>,
-    releases: Vec<(f64, f64, f64)>,
+    /// Measured wind of each control step, newest last (m/s).
+    wind: VecDeque<Vector2<f64>>,
+    /// Back-traced release points (m) and their variances (m^2).
+    releases: Vec<(Point2<f64>, f64)>,
     detected_once: bool,
     /// The cell the planner heads for; kept while it stays nearly as probable as the best, so
     /// the robot does not flip between two distant near-equal cells.
@@ -179,13 +149,14 @@ pub struct Bayes {
     /// Detected at any step since the last map update; steps since then.
     detected_since_update: bool,
     steps_since_update: usize,
-    declared: Option<(f64, f64)>,
+    declared: Option<Point2<f64>>,
 }
 
 impl Bayes {
-    pub fn new(p: BayesParams, zigzag: ZigzagParams, ctx: NavContext) -> Self {
-        let a = &ctx.area;
-        let map = SourceMap::uniform(a.x_min, a.x_max, a.y_min, a.y_max, p.cell_m);
+    /// A uniform map over the area; zigzag until the first detection.
+    pub fn new(p: Checked<BayesParams>, zigzag: Checked<ZigzagParams>, ctx: NavContext) -> Self {
+        let p = p.into_inner();
+        let map = SourceMap::uniform(&ctx.area, p.cell_m);
         Self {
             zigzag: Zigzag::new(zigzag, ctx.clone()),
             map,
@@ -201,6 +172,7 @@ impl Bayes {
         }
     }
 
+    /// The source probability map.
     pub fn source_map(&self) -> &SourceMap {
         &self.map
     }
@@ -210,15 +182,14 @@ impl Bayes {
     fn back_trace(&mut self, r: &Readings) {
         self.releases.clear();
         let dt = self.ctx.dt;
-        let (mut x, mut y) = (r.x, r.y);
+        let mut at = r.position;
         let (mut travel, mut next) = (0.0, self.p.release_every_m);
-        for &(u, v) in self.wind.iter().rev() {
-            x -= u * dt;
-            y -= v * dt;
-            travel += u.hypot(v) * dt;
+        for w in self.wind.iter().rev() {
+            at -= w * dt;
+            travel += length(w) * dt;
             if travel >= next - 1e-9 {
                 let s2 = self.p.sigma0_m * self.p.sigma0_m + self.p.spread_m * travel;
-                self.releases.push((x, y, s2));
+                self.releases.push((at, s2));
                 next += self.p.release_every_m;
                 if next > self.p.history_m {
                     break;
@@ -229,19 +200,19 @@ impl Bayes {
 }
 
 impl Navigator for Bayes {
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         "bayes"
     }
 
     fn decide(&mut self, r: &Readings) -> Decision {
         if let Some(t) = self.declared {
             return Decision {
-                psi_c: command_toward(r.psi, (t.1 - r.y).atan2(t.0 - r.x)),
+                psi_c: command_to_point(r, &t),
                 phase: Phase::Declared,
             };
         }
         let cap = (self.p.max_history_s / self.ctx.dt).round() as usize;
-        self.wind.push_back((r.u_x, r.u_y));
+        self.wind.push_back(r.wind);
         while self.wind.len() > cap.max(1) {
             self.wind.pop_front();
         }
@@ -253,7 +224,7 @@ impl Navigator for Bayes {
             let p = &self.p;
             self.map.update(
                 self.detected_since_update,
-                (r.x, r.y),
+                &r.position,
                 &self.releases,
                 p.mu,
                 p.eps,
@@ -272,27 +243,25 @@ impl Navigator for Bayes {
         }
         let best = self.map.argmax();
         let keep = self.target.filter(|&t| {
-            let (cx, cy) = self.map.centre(t);
             self.map.p[t] >= self.p.keep_target * self.map.p[best]
-                && (cx - r.x).hypot(cy - r.y) > self.p.cell_m
+                && distance(&self.map.centre(t), &r.position) > self.p.cell_m
         });
         let target = keep.unwrap_or(best);
         self.target = Some(target);
-        let (tx, ty) = self.map.centre(target);
+        let to = self.map.centre(target);
         if self.p.declare_mass > 0.0
             && self.p.declare_mass <= 1.0
-            && (tx - r.x).hypot(ty - r.y) <= self.p.declare_radius_m
-            && self.map.mass_near(tx, ty, self.p.declare_radius_m) >= self.p.declare_mass
+            && distance(&to, &r.position) <= self.p.declare_radius_m
+            && self.map.mass_near(&to, self.p.declare_radius_m) >= self.p.declare_mass
         {
-            self.declared = Some((tx, ty));
+            self.declared = Some(to);
             return Decision {
-                psi_c: command_toward(r.psi, (ty - r.y).atan2(tx - r.x)),
+                psi_c: command_to_point(r, &to),
                 phase: Phase::Declared,
             };
         }
-        let h = (ty - r.y).atan2(tx - r.x);
         Decision {
-            psi_c: command_toward(r.psi, h),
+            psi_c: command_to_point(r, &to),
             phase: Phase::Bayes,
         }
     }
@@ -300,17 +269,19 @@ impl Navigator for Bayes {
     fn map(&self) -> Option<MapView<'_>> {
         let m = &self.map;
         Some(MapView {
-            x_min: m.x_min,
-            x_max: m.x_min + m.nx as f64 * m.cell_m,
-            y_min: m.y_min,
-            y_max: m.y_min + m.ny as f64 * m.cell_m,
-            nx: m.nx,
-            ny: m.ny,
+            grid: PictureGrid {
+                x_min: m.x_min,
+                x_max: m.x_min + m.nx as f64 * m.cell_m,
+                y_min: m.y_min,
+                y_max: m.y_min + m.ny as f64 * m.cell_m,
+                nx: m.nx,
+                ny: m.ny,
+            },
             values: &m.p,
         })
     }
 
-    fn estimate(&self) -> Option<(f64, f64)> {
+    fn estimate(&self) -> Option<Point2<f64>> {
         if let Some(d) = self.declared {
             return Some(d);
         }
@@ -322,41 +293,30 @@ impl Navigator for Bayes {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Area;
     use crate::sim::angle::wrap;
-
-    fn ctx() -> NavContext {
-        NavContext {
-            area: Area::default(),
-            dt: 0.1,
-        }
-    }
 
     fn reading(x: f64, y: f64, detected: bool) -> Readings {
         Readings {
-            x,
-            y,
-            psi: 0.0,
-            phi: 0.0,
-            u: 1.0,
-            u_x: 1.0,
-            u_y: 0.0,
             detected,
-            rho: 0.0,
-            t: 0.0,
+            ..Readings::at(0.0, x, y, 0.0, 1.0, 0.0)
         }
     }
 
+    fn bayes() -> Bayes {
+        Bayes::new(
+            BayesParams::default().check().unwrap(),
+            ZigzagParams::default().check().unwrap(),
+            NavContext::default(),
+        )
+    }
+
     fn mass(map: &SourceMap, pred: impl Fn(f64, f64) -> bool) -> f64 {
-        (0..map.p.len())
-            .filter(|&k| pred(map.centre(k).0, map.centre(k).1))
-            .map(|k| map.p[k])
-            .sum()
+        map.mass_where(|c| pred(c.x, c.y))
     }
 
     #[test]
     fn detections_move_mass_upwind_of_the_robot() {
-        let mut b = Bayes::new(BayesParams::default(), ZigzagParams::default(), ctx());
+        let mut b = bayes();
         let band = |x: f64, y: f64| x > 15.0 && x < 48.0 && y.abs() < 4.0;
         let before = mass(b.source_map(), band);
         for _ in 0..200 {
@@ -377,7 +337,8 @@ mod tests {
             downwind < after / 100.0,
             "downwind cells explain nothing: {downwind}"
         );
-        let (ex, ey) = b.estimate().expect("an estimate after detecting");
+        let est = b.estimate().expect("an estimate after detecting");
+        let (ex, ey) = (est.x, est.y);
         assert!(
             ex < 50.0 && ey.abs() < 4.0,
             "estimate upwind on the wind line: ({ex}, {ey})"
@@ -386,7 +347,7 @@ mod tests {
 
     #[test]
     fn planner_heads_to_the_most_probable_cell() {
-        let mut b = Bayes::new(BayesParams::default(), ZigzagParams::default(), ctx());
+        let mut b = bayes();
         b.detected_once = true;
         let peak = 70 * b.map.nx + 20; // centre (20.5, 20.5)
         b.map.p.iter_mut().for_each(|v| *v = 1e-6);
@@ -404,14 +365,15 @@ mod tests {
 
     #[test]
     fn back_trace_follows_the_wind_history() {
-        let mut b = Bayes::new(BayesParams::default(), ZigzagParams::default(), ctx());
+        let mut b = bayes();
         for _ in 0..50 {
-            b.wind.push_back((1.0, 0.0));
+            b.wind.push_back(Vector2::new(1.0, 0.0));
         }
         b.back_trace(&reading(40.0, 5.0, false));
         // 50 steps of 0.1 m of travel: releases at 1, 2, 3, 4, 5 m upwind.
         assert_eq!(b.releases.len(), 5);
-        for (k, &(x, y, s2)) in b.releases.iter().enumerate() {
+        for (k, &(at, s2)) in b.releases.iter().enumerate() {
+            let (x, y) = (at.x, at.y);
             let d = (k + 1) as f64;
             assert!((x - (40.0 - d)).abs() < 1e-9 && y == 5.0);
             assert!((s2 - (4.0 + 0.5 * d)).abs() < 1e-9);

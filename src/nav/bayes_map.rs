@@ -4,13 +4,23 @@
 
 use std::f64::consts::PI;
 
+use nalgebra::Point2;
+
+use crate::sim::Area;
+use crate::sim::geom::distance;
+
 /// The source probability map.
 #[derive(Debug, Clone)]
 pub struct SourceMap {
+    /// West edge of the first cell (m).
     pub x_min: f64,
+    /// South edge of the first row (m).
     pub y_min: f64,
+    /// Side of a cell (m).
     pub cell_m: f64,
+    /// Cells along x.
     pub nx: usize,
+    /// Cells along y.
     pub ny: usize,
     /// Probabilities, row-major by y, summing to 1.
     pub p: Vec<f64>,
@@ -22,13 +32,14 @@ pub struct SourceMap {
 }
 
 impl SourceMap {
-    pub fn uniform(x_min: f64, x_max: f64, y_min: f64, y_max: f64, cell_m: f64) -> Self {
-        let nx = ((x_max - x_min) / cell_m).ceil().max(1.0) as usize;
-        let ny = ((y_max - y_min) / cell_m).ceil().max(1.0) as usize;
+    /// A uniform prior over `area` in cells of `cell_m` (m).
+    pub fn uniform(area: &Area, cell_m: f64) -> Self {
+        let nx = (area.width() / cell_m).ceil().max(1.0) as usize;
+        let ny = (area.height() / cell_m).ceil().max(1.0) as usize;
         let n = nx * ny;
         Self {
-            x_min,
-            y_min,
+            x_min: area.x_min,
+            y_min: area.y_min,
             cell_m,
             nx,
             ny,
@@ -41,9 +52,9 @@ impl SourceMap {
     }
 
     /// Centre of cell `k` (m).
-    pub fn centre(&self, k: usize) -> (f64, f64) {
+    pub fn centre(&self, k: usize) -> Point2<f64> {
         let (i, j) = (k % self.nx, k / self.nx);
-        (
+        Point2::new(
             self.x_min + (i as f64 + 0.5) * self.cell_m,
             self.y_min + (j as f64 + 0.5) * self.cell_m,
         )
@@ -60,18 +71,21 @@ impl SourceMap {
         best
     }
 
-    /// Probability within `radius` (m) of a point.
-    pub fn mass_near(&self, x: f64, y: f64, radius: f64) -> f64 {
+    /// Probability of the cells whose centres satisfy `pred`.
+    pub fn mass_where(&self, pred: impl Fn(&Point2<f64>) -> bool) -> f64 {
         (0..self.p.len())
-            .filter(|&k| {
-                let c = self.centre(k);
-                (c.0 - x).hypot(c.1 - y) <= radius
-            })
+            .filter(|&k| pred(&self.centre(k)))
             .map(|k| self.p[k])
             .sum()
     }
 
-    fn clear_near(&mut self, (x, y): (f64, f64), radius: f64, factor: f64) {
+    /// Probability within `radius` (m) of a point.
+    pub fn mass_near(&self, at: &Point2<f64>, radius: f64) -> f64 {
+        self.mass_where(|c| distance(c, at) <= radius)
+    }
+
+    fn clear_near(&mut self, at: &Point2<f64>, radius: f64, factor: f64) {
+        let (x, y) = (at.x, at.y);
         let c = self.cell_m;
         let i0 = (((x - radius - self.x_min) / c).floor().max(0.0) as usize).min(self.nx - 1);
         let i1 = (((x + radius - self.x_min) / c).floor().max(0.0) as usize).min(self.nx - 1);
@@ -80,16 +94,16 @@ impl SourceMap {
         for j in j0..=j1 {
             for i in i0..=i1 {
                 let k = j * self.nx + i;
-                let (cx, cy) = self.centre(k);
-                if (cx - x).hypot(cy - y) <= radius {
+                if distance(&self.centre(k), at) <= radius {
                     self.p[k] *= factor;
                 }
             }
         }
     }
 
-    /// Adds ln(1 - q) for one back-traced release N((cx, cy), s2 I) to the touched cells.
-    fn add_release(&mut self, cx: f64, cy: f64, s2: f64) {
+    /// Adds ln(1 - q) for one back-traced release N(c, s2 I) to the touched cells.
+    fn add_release(&mut self, c: &Point2<f64>, s2: f64) {
+        let (cx, cy) = (c.x, c.y);
         let s = s2.sqrt();
         let c = self.cell_m;
         let Some(i0) = gauss_1d(cx, s, self.x_min, c, self.nx, &mut self.wx) else {
@@ -112,20 +126,20 @@ impl SourceMap {
         }
     }
 
-    /// The Bayes update for one observation at `robot`; `releases` are (x, y, variance) of
-    /// back-traced release points; without a detection, cells within `clear_radius` of the
-    /// robot are also multiplied by 1 - mu.
+    /// The Bayes update for one observation at `robot`; `releases` are back-traced release
+    /// points (m) with their variances (m^2); without a detection, cells within `clear_radius`
+    /// (m) of the robot are also multiplied by 1 - mu.
     pub fn update(
         &mut self,
         detected: bool,
-        robot: (f64, f64),
-        releases: &[(f64, f64, f64)],
+        robot: &Point2<f64>,
+        releases: &[(Point2<f64>, f64)],
         mu: f64,
         eps: f64,
         clear_radius: f64,
     ) {
-        for &(x, y, s2) in releases {
-            self.add_release(x, y, s2);
+        for (at, s2) in releases {
+            self.add_release(at, *s2);
         }
         if !detected && clear_radius > 0.0 {
             self.clear_near(robot, clear_radius, 1.0 - mu);
@@ -180,30 +194,39 @@ fn gauss_1d(c: f64, s: f64, origin: f64, cell: f64, n: usize, out: &mut Vec<f64>
 mod tests {
     use super::*;
 
+    fn map() -> SourceMap {
+        SourceMap::uniform(&Area::default(), 1.0)
+    }
+
     fn mass(map: &SourceMap, pred: impl Fn(f64, f64) -> bool) -> f64 {
-        (0..map.p.len())
-            .filter(|&k| pred(map.centre(k).0, map.centre(k).1))
-            .map(|k| map.p[k])
-            .sum()
+        map.mass_where(|c| pred(c.x, c.y))
     }
 
     #[test]
     fn non_detection_clears_the_robots_neighbourhood() {
-        let mut map = SourceMap::uniform(0.0, 100.0, -50.0, 50.0, 1.0);
+        let mut map = map();
         let near = |m: &SourceMap| mass(m, |x, y| (x - 30.0).hypot(y) < 2.0);
         let before = near(&map);
-        map.update(false, (30.0, 0.0), &[], 0.95, 0.05, 3.0);
+        map.update(false, &Point2::new(30.0, 0.0), &[], 0.95, 0.05, 3.0);
         assert!(near(&map) < 0.1 * before);
         assert!((map.p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
     }
 
     #[test]
     fn a_detection_favours_the_back_traced_cells() {
-        let mut map = SourceMap::uniform(0.0, 100.0, -50.0, 50.0, 1.0);
-        let before = map.mass_near(40.0, 0.0, 2.0);
-        map.update(true, (50.0, 0.0), &[(40.0, 0.0, 4.0)], 0.95, 0.05, 3.0);
+        let mut map = map();
+        let before = map.mass_near(&Point2::new(40.0, 0.0), 2.0);
+        map.update(
+            true,
+            &Point2::new(50.0, 0.0),
+            &[(Point2::new(40.0, 0.0), 4.0)],
+            0.95,
+            0.05,
+            3.0,
+        );
         let k = map.argmax();
-        let (x, y) = map.centre(k);
+        let c = map.centre(k);
+        let (x, y) = (c.x, c.y);
         assert!(
             (x - 40.0).abs() <= 0.5 && y.abs() <= 0.5,
             "peak at the release point, got ({x}, {y})"
@@ -211,7 +234,7 @@ mod tests {
         assert!((map.p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         // The peak cell's alpha is 1 / (2 pi 4) = 0.04: its factor (0.95 alpha + 0.05) is 1.76
         // times that of an untouched cell (0.05).
-        let after = map.mass_near(40.0, 0.0, 2.0);
+        let after = map.mass_near(&Point2::new(40.0, 0.0), 2.0);
         assert!(
             after > 1.4 * before && after < 1.8 * before,
             "{before} -> {after}"

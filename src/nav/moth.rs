@@ -5,11 +5,14 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
+use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
 use super::zigzag::{Zigzag, ZigzagParams};
-use super::{Decision, NavContext, Navigator, Phase, command_toward};
+use super::{Decision, NavContext, Navigator, Phase, command_to_point, command_toward};
+use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::Readings;
+use crate::sim::geom::{bearing, direction};
 
 /// Moth-inspired parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -46,58 +49,42 @@ impl Default for MothParams {
     }
 }
 
-impl MothParams {
-    /// Range errors as (field, message).
-    pub fn validate(&self) -> Vec<(&'static str, String)> {
-        let mut e = Vec::new();
-        let mut need = |ok: bool, field: &'static str, what: &str, v: f64| {
-            if !ok {
-                e.push((field, format!("must be {what}, got {v}")));
-            }
-        };
-        need(
-            self.lambda_s.is_finite() && self.lambda_s > 0.0,
+impl Validate for MothParams {
+    fn validate(&self, e: &mut FieldErrors) {
+        let finite_above = |v: f64, lo: f64| v.is_finite() && v > lo;
+        e.need(
+            finite_above(self.lambda_s, 0.0),
             "lambda_s",
             "> 0 s",
             self.lambda_s,
         );
-        need(
-            (0.0..90.0).contains(&self.surge_offset_deg),
+        let o = self.surge_offset_deg;
+        e.need(
+            (0.0..90.0).contains(&o),
             "surge_offset_deg",
             "in [0, 90) deg",
-            self.surge_offset_deg,
+            o,
         );
-        need(
-            (45.0..=135.0).contains(&self.cast_angle_deg),
+        let c = self.cast_angle_deg;
+        e.need(
+            (45.0..=135.0).contains(&c),
             "cast_angle_deg",
             "in [45, 135] deg",
-            self.cast_angle_deg,
+            c,
         );
-        need(
-            self.cast_width_m.is_finite() && self.cast_width_m > 0.0,
-            "cast_width_m",
-            "> 0 m",
-            self.cast_width_m,
-        );
-        need(
-            self.cast_growth.is_finite() && self.cast_growth >= 1.0,
-            "cast_growth",
-            ">= 1",
-            self.cast_growth,
-        );
-        need(
-            self.cast_max_width_m.is_finite() && self.cast_max_width_m >= self.cast_width_m,
+        let w = self.cast_width_m;
+        e.need(finite_above(w, 0.0), "cast_width_m", "> 0 m", w);
+        let g = self.cast_growth;
+        e.need(g.is_finite() && g >= 1.0, "cast_growth", ">= 1", g);
+        let m = self.cast_max_width_m;
+        e.need(
+            m.is_finite() && m >= w,
             "cast_max_width_m",
             ">= cast_width_m",
-            self.cast_max_width_m,
+            m,
         );
-        need(
-            self.declare_spread_m.is_finite() && self.declare_spread_m >= 0.0,
-            "declare_spread_m",
-            ">= 0 m",
-            self.declare_spread_m,
-        );
-        e
+        let d = self.declare_spread_m;
+        e.need(d.is_finite() && d >= 0.0, "declare_spread_m", ">= 0 m", d);
     }
 }
 
@@ -109,13 +96,14 @@ enum Mode {
     Declared,
 }
 
+/// The moth-inspired instructor.
 #[derive(Debug, Clone)]
 pub struct Moth {
     p: MothParams,
     zigzag: Zigzag,
     mode: Mode,
-    /// Time and place of the latest detection (s, m).
-    last_detection: Option<(f64, f64, f64)>,
+    /// Time (s) and place (m) of the latest detection.
+    last_detection: Option<(f64, Point2<f64>)>,
     was_detecting: bool,
     /// +1 / -1: side of the surge offset, flipped at each new detection.
     surge_side: f64,
@@ -123,14 +111,15 @@ pub struct Moth {
     cast_side: f64,
     cast_leg: u32,
     /// The last detection point of every surge so far (m).
-    surge_ends: Vec<(f64, f64)>,
-    declared: Option<(f64, f64)>,
+    surge_ends: Vec<Point2<f64>>,
+    declared: Option<Point2<f64>>,
 }
 
 impl Moth {
-    pub fn new(p: MothParams, zigzag: ZigzagParams, ctx: NavContext) -> Self {
+    /// A moth that has not detected anything yet.
+    pub fn new(p: Checked<MothParams>, zigzag: Checked<ZigzagParams>, ctx: NavContext) -> Self {
         Self {
-            p,
+            p: p.into_inner(),
             zigzag: Zigzag::new(zigzag, ctx),
             mode: Mode::Finding,
             last_detection: None,
@@ -145,19 +134,18 @@ impl Moth {
 
     /// Crosswind offset of the robot from the last detection point, positive to the left of
     /// upwind (m).
-    fn crosswind_offset(r: &Readings, from: (f64, f64)) -> f64 {
-        let up = r.phi + PI;
-        let left = (up + FRAC_PI_2).sin_cos();
-        (r.x - from.0) * left.1 + (r.y - from.1) * left.0
+    fn crosswind_offset(r: &Readings, from: &Point2<f64>) -> f64 {
+        let left = direction(r.wind_direction() + PI + FRAC_PI_2);
+        (r.position - from).dot(&left)
     }
 
     fn start_cast(&mut self, r: &Readings) {
         self.mode = Mode::Cast;
         self.cast_leg = 0;
-        if let Some((_, x, y)) = self.last_detection {
-            self.surge_ends.push((x, y));
+        if let Some((_, at)) = self.last_detection {
+            self.surge_ends.push(at);
             // First leg back across the point where the plume was last seen.
-            let off = Self::crosswind_offset(r, (x, y));
+            let off = Self::crosswind_offset(r, &at);
             self.cast_side = if off > 0.0 { -1.0 } else { 1.0 };
         }
         self.try_declare(r);
@@ -169,8 +157,8 @@ impl Moth {
         if self.p.declare_spread_m <= 0.0 || self.surge_ends.len() < 3 {
             return;
         }
-        let (uy, ux) = (r.phi + PI).sin_cos();
-        let along = |p: &(f64, f64)| p.0 * ux + p.1 * uy;
+        let up = direction(r.wind_direction() + PI);
+        let along = |p: &Point2<f64>| p.coords.dot(&up);
         let mut ends = self.surge_ends.clone();
         ends.sort_by(|a, b| along(b).total_cmp(&along(a)));
         if along(&ends[0]) - along(&ends[2]) <= self.p.declare_spread_m {
@@ -180,7 +168,7 @@ impl Moth {
     }
 
     fn cast_heading(&mut self, r: &Readings) -> f64 {
-        let Some((_, x, y)) = self.last_detection else {
+        let Some((_, at)) = self.last_detection else {
             return self.zigzag.heading(r);
         };
         let width = self.p.cast_width_m * self.p.cast_growth.powi(self.cast_leg as i32);
@@ -188,25 +176,24 @@ impl Moth {
             self.mode = Mode::Finding;
             return self.zigzag.heading(r);
         }
-        let off = Self::crosswind_offset(r, (x, y));
+        let off = Self::crosswind_offset(r, &at);
         if off * self.cast_side >= width {
             self.cast_side = -self.cast_side;
             self.cast_leg += 1;
         }
-        r.phi + PI + self.cast_side * self.p.cast_angle_deg.to_radians()
+        r.wind_direction() + PI + self.cast_side * self.p.cast_angle_deg.to_radians()
     }
 }
 
 impl Navigator for Moth {
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         "moth"
     }
 
     fn decide(&mut self, r: &Readings) -> Decision {
         if let Some(target) = self.declared {
-            let h = (target.1 - r.y).atan2(target.0 - r.x);
             return Decision {
-                psi_c: command_toward(r.psi, h),
+                psi_c: command_to_point(r, &target),
                 phase: Phase::Declared,
             };
         }
@@ -214,12 +201,10 @@ impl Navigator for Moth {
             if !self.was_detecting {
                 self.surge_side = -self.surge_side;
             }
-            self.last_detection = Some((r.t, r.x, r.y));
+            self.last_detection = Some((r.t, r.position));
             self.mode = Mode::Surge;
         } else if self.mode == Mode::Surge {
-            let since = self
-                .last_detection
-                .map_or(f64::INFINITY, |(t, _, _)| r.t - t);
+            let since = self.last_detection.map_or(f64::INFINITY, |(t, _)| r.t - t);
             if since > self.p.lambda_s {
                 self.start_cast(r);
             }
@@ -228,7 +213,7 @@ impl Navigator for Moth {
         let (heading, phase) = match self.mode {
             Mode::Finding => (self.zigzag.heading(r), Phase::Zigzag),
             Mode::Surge => (
-                r.phi + PI + self.surge_side * self.p.surge_offset_deg.to_radians(),
+                r.wind_direction() + PI + self.surge_side * self.p.surge_offset_deg.to_radians(),
                 Phase::Surge,
             ),
             Mode::Cast => {
@@ -243,8 +228,8 @@ impl Navigator for Moth {
                 )
             }
             Mode::Declared => {
-                let t = self.declared.unwrap_or((r.x, r.y));
-                ((t.1 - r.y).atan2(t.0 - r.x), Phase::Declared)
+                let t = self.declared.unwrap_or(r.position);
+                (bearing(&r.position, &t), Phase::Declared)
             }
         };
         Decision {
@@ -253,7 +238,7 @@ impl Navigator for Moth {
         }
     }
 
-    fn estimate(&self) -> Option<(f64, f64)> {
+    fn estimate(&self) -> Option<Point2<f64>> {
         self.declared
     }
 }
@@ -261,33 +246,22 @@ impl Navigator for Moth {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Area;
     use crate::sim::angle::wrap;
 
     /// Wind blowing toward +x (upwind is pi), robot facing upwind.
     fn reading(t: f64, x: f64, y: f64, detected: bool) -> Readings {
         Readings {
-            t,
-            x,
-            y,
-            psi: PI,
-            phi: 0.0,
-            u: 1.0,
-            u_x: 1.0,
-            u_y: 0.0,
             detected,
             rho: if detected { 1.0 } else { 0.0 },
+            ..Readings::at(t, x, y, PI, 1.0, 0.0)
         }
     }
 
     fn moth() -> Moth {
         Moth::new(
-            MothParams::default(),
-            ZigzagParams::default(),
-            NavContext {
-                area: Area::default(),
-                dt: 0.1,
-            },
+            MothParams::default().check().unwrap(),
+            ZigzagParams::default().check().unwrap(),
+            NavContext::default(),
         )
     }
 
@@ -383,7 +357,11 @@ mod tests {
             m.decide(&reading(t, x - 2.5, 0.5, false));
             t += 1.0;
         }
-        assert_eq!(m.estimate(), Some((22.0, 0.5)), "the most upwind surge end");
+        assert_eq!(
+            m.estimate(),
+            Some(Point2::new(22.0, 0.5)),
+            "the most upwind surge end"
+        );
         assert_eq!(
             m.decide(&reading(t, 20.0, 0.0, false)).phase,
             Phase::Declared

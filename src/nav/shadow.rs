@@ -6,6 +6,8 @@
 
 use std::sync::{Arc, Mutex};
 
+use nalgebra::Point2;
+
 use super::{Decision, Navigator, Phase};
 use crate::sim::Readings;
 
@@ -13,6 +15,7 @@ use crate::sim::Readings;
 /// declared a source (its commands then say nothing about searching).
 pub type Labels = Arc<Mutex<Vec<Option<f64>>>>;
 
+/// A driver steering and a teacher labelling.
 pub struct Shadowed {
     driver: Box<dyn Navigator>,
     teacher: Box<dyn Navigator>,
@@ -33,7 +36,7 @@ impl Shadowed {
 }
 
 impl Navigator for Shadowed {
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         self.driver.name()
     }
 
@@ -53,7 +56,7 @@ impl Navigator for Shadowed {
     }
 
     // The driver's estimate only: a teacher's declaration does not end the driver's search.
-    fn estimate(&self) -> Option<(f64, f64)> {
+    fn estimate(&self) -> Option<Point2<f64>> {
         self.driver.estimate()
     }
 }
@@ -64,7 +67,7 @@ mod tests {
 
     struct Fixed(f64, Phase, &'static str);
     impl Navigator for Fixed {
-        fn name(&self) -> &'static str {
+        fn name(&self) -> &str {
             self.2
         }
         fn decide(&mut self, _: &Readings) -> Decision {

@@ -7,7 +7,9 @@ use std::f64::consts::PI;
 use serde::{Deserialize, Serialize};
 
 use super::{Decision, NavContext, Navigator, Phase, command_toward};
+use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::Readings;
+use crate::sim::geom::{bearing, direction};
 
 /// Zigzag parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -31,29 +33,21 @@ impl Default for ZigzagParams {
     }
 }
 
-impl ZigzagParams {
-    /// Range errors as (field, message).
-    pub fn validate(&self) -> Vec<(&'static str, String)> {
-        let mut e = Vec::new();
-        if !(self.theta_deg.is_finite() && self.theta_deg > 0.0 && self.theta_deg <= 90.0) {
-            e.push((
-                "theta_deg",
-                format!("must be in (0, 90] deg, got {}", self.theta_deg),
-            ));
-        }
-        if !(self.leg_time_s.is_finite() && self.leg_time_s > 0.0) {
-            e.push((
-                "leg_time_s",
-                format!("must be > 0 s, got {}", self.leg_time_s),
-            ));
-        }
-        if !(self.margin_m.is_finite() && self.margin_m >= 0.0) {
-            e.push(("margin_m", format!("must be >= 0 m, got {}", self.margin_m)));
-        }
-        e
+impl Validate for ZigzagParams {
+    fn validate(&self, e: &mut FieldErrors) {
+        let (t, l, m) = (self.theta_deg, self.leg_time_s, self.margin_m);
+        e.need(
+            t.is_finite() && t > 0.0 && t <= 90.0,
+            "theta_deg",
+            "in (0, 90] deg",
+            t,
+        );
+        e.need(l.is_finite() && l > 0.0, "leg_time_s", "> 0 s", l);
+        e.need(m.is_finite() && m >= 0.0, "margin_m", ">= 0 m", m);
     }
 }
 
+/// The zigzag plume finder.
 #[derive(Debug, Clone)]
 pub struct Zigzag {
     params: ZigzagParams,
@@ -66,9 +60,10 @@ pub struct Zigzag {
 }
 
 impl Zigzag {
-    pub fn new(params: ZigzagParams, ctx: NavContext) -> Self {
+    /// A finder that has not started its first leg.
+    pub fn new(params: Checked<ZigzagParams>, ctx: NavContext) -> Self {
         Self {
-            params,
+            params: params.into_inner(),
             ctx,
             side: 0.0,
             upwind: true,
@@ -84,22 +79,20 @@ impl Zigzag {
     fn open(&self, r: &Readings, heading: f64) -> bool {
         let m = self.params.margin_m;
         let a = &self.ctx.area;
-        let (x, y) = (r.x + m * heading.cos(), r.y + m * heading.sin());
-        x >= a.x_min + m && x <= a.x_max - m && y >= a.y_min + m && y <= a.y_max - m
+        let p = r.position + direction(heading) * m;
+        p.x >= a.x_min + m && p.x <= a.x_max - m && p.y >= a.y_min + m && p.y <= a.y_max - m
     }
 
     /// The heading this step, updating the leg state.
     pub fn heading(&mut self, r: &Readings) -> f64 {
-        let a = &self.ctx.area;
+        let centre = self.ctx.area.centre();
+        let phi = r.wind_direction();
         if self.side == 0.0 {
             // First leg: the side whose heading points more toward the area's centre.
-            let to_c = (
-                (a.x_min + a.x_max) / 2.0 - r.x,
-                (a.y_min + a.y_max) / 2.0 - r.y,
-            );
-            let score = |h: f64| h.cos() * to_c.0 + h.sin() * to_c.1;
-            let plus = score(self.target(r.phi, 1.0, true));
-            let minus = score(self.target(r.phi, -1.0, true));
+            let to_c = centre - r.position;
+            let score = |h: f64| direction(h).dot(&to_c);
+            let plus = score(self.target(phi, 1.0, true));
+            let minus = score(self.target(phi, -1.0, true));
             self.side = if plus >= minus { 1.0 } else { -1.0 };
         }
         self.leg_elapsed_s += self.ctx.dt;
@@ -109,7 +102,7 @@ impl Zigzag {
         }
         let (s, u) = (self.side, self.upwind);
         for (side, upwind) in [(s, u), (-s, u), (s, !u), (-s, !u)] {
-            let h = self.target(r.phi, side, upwind);
+            let h = self.target(phi, side, upwind);
             if self.open(r, h) {
                 if side != s {
                     self.leg_elapsed_s = 0.0;
@@ -120,12 +113,12 @@ impl Zigzag {
             }
         }
         // Boxed in (a corner inside the margin): head for the centre.
-        ((a.y_min + a.y_max) / 2.0 - r.y).atan2((a.x_min + a.x_max) / 2.0 - r.x)
+        bearing(&r.position, &centre)
     }
 }
 
 impl Navigator for Zigzag {
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         "zigzag"
     }
 
@@ -141,27 +134,15 @@ impl Navigator for Zigzag {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Area;
 
     fn readings(x: f64, y: f64, phi: f64) -> Readings {
-        Readings {
-            x,
-            y,
-            phi,
-            u: 1.0,
-            u_x: phi.cos(),
-            u_y: phi.sin(),
-            ..Readings::default()
-        }
+        Readings::at(0.0, x, y, 0.0, phi.cos(), phi.sin())
     }
 
     fn zigzag() -> Zigzag {
         Zigzag::new(
-            ZigzagParams::default(),
-            NavContext {
-                area: Area::default(),
-                dt: 0.1,
-            },
+            ZigzagParams::default().check().unwrap(),
+            NavContext::default(),
         )
     }
 

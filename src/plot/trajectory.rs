@@ -6,6 +6,7 @@ use std::path::Path;
 
 use super::svg::{Anchor, Frame, Stroke, Svg, Swatch, legend};
 use super::{Csv, PlotError, Result, err, read_text};
+use crate::base::Validate;
 use crate::experiment::Preset;
 use crate::nav::Phase;
 use crate::sim::{Picture, PictureGrid, Weighting, World};
@@ -99,24 +100,13 @@ pub fn mean_picture(
     nx: usize,
     ny: usize,
 ) -> Result<Picture> {
-    let mut world = World::new(preset.world_config(), seed).map_err(|e| {
-        PlotError(
-            e.iter()
-                .map(|f| format!("preset: `{}`: {}", f.path, f.message))
-                .collect::<Vec<_>>()
-                .join("\n"),
-        )
-    })?;
+    let checked = preset
+        .clone()
+        .check()
+        .map_err(|e| PlotError(e.with_context("preset")))?;
+    let mut world = World::new(checked.world(), seed);
     world.warm_up(preset.episode.warmup_s);
-    let a = &preset.area;
-    let grid = PictureGrid {
-        x_min: a.x_min,
-        x_max: a.x_max,
-        y_min: a.y_min,
-        y_max: a.y_max,
-        nx: nx.max(1),
-        ny: ny.max(1),
-    };
+    let grid = PictureGrid::covering(&preset.area, nx.max(1), ny.max(1));
     let dt = preset.episode.dt;
     let steps = (span_s.max(0.0) / dt).round() as usize;
     let every = ((sample_s / dt).round() as usize).max(1);
@@ -170,7 +160,7 @@ pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<
     background(&mut svg, &frame, picture);
 
     // Source: the success circle and a dot.
-    let (sx, sy) = frame.point(preset.source.x, preset.source.y);
+    let (sx, sy) = frame.point(preset.source.position.x, preset.source.position.y);
     let r = preset.episode.success_radius_m * scale;
     svg.circle(sx, sy, r, "none", Some(Stroke::solid("#1a9850", 1.0)));
     svg.circle(sx, sy, 3.5, "#1a9850", None);

@@ -1,34 +1,27 @@
 //! The world's parameters (area, source, wind, noise, plume, robot, sensor) with their
-//! documented defaults, and their range checks.
+//! documented defaults, and their range checks ([`Validate`]).
 //!
 //! Every struct deserialises with every field optional (missing fields take the defaults
-//! below) and unknown fields refused, so a preset file can name only what it changes.
+//! below, which are those of `presets/default.ron`, the paper's Fig. 8 setting) and unknown
+//! fields refused, so a preset file can name only what it changes.
 
+use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
-/// A value outside its allowed range: `path` is the dotted field name (`wind.k_x`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct FieldError {
-    pub path: String,
-    pub message: String,
-}
-
-impl FieldError {
-    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
-        Self {
-            path: path.into(),
-            message: message.into(),
-        }
-    }
-}
+use super::geom::{point_tuple, vector_tuple};
+use crate::base::{FieldErrors, Validate};
 
 /// The rectangular search area (m).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Area {
+    /// West edge (m).
     pub x_min: f64,
+    /// East edge (m).
     pub x_max: f64,
+    /// South edge (m).
     pub y_min: f64,
+    /// North edge (m).
     pub y_max: f64,
 }
 
@@ -44,29 +37,54 @@ impl Default for Area {
 }
 
 impl Area {
-    pub fn contains(&self, x: f64, y: f64) -> bool {
-        x >= self.x_min && x <= self.x_max && y >= self.y_min && y <= self.y_max
+    /// Whether `p` lies inside the area or on its border.
+    pub fn contains(&self, p: &Point2<f64>) -> bool {
+        p.x >= self.x_min && p.x <= self.x_max && p.y >= self.y_min && p.y <= self.y_max
     }
+    /// East-west extent (m).
     pub fn width(&self) -> f64 {
         self.x_max - self.x_min
     }
+    /// North-south extent (m).
     pub fn height(&self) -> f64 {
         self.y_max - self.y_min
     }
+    /// The centre (m).
+    pub fn centre(&self) -> Point2<f64> {
+        Point2::new(
+            (self.x_min + self.x_max) / 2.0,
+            (self.y_min + self.y_max) / 2.0,
+        )
+    }
+    /// The nearest point of the area to `p` (m).
+    pub fn clamp(&self, p: &Point2<f64>) -> Point2<f64> {
+        Point2::new(
+            p.x.clamp(self.x_min, self.x_max),
+            p.y.clamp(self.y_min, self.y_max),
+        )
+    }
 }
 
-/// The odor source.
+/// The odor source. In files: `source: (x: 20.0, y: 0.0, release_rate: 10.0)`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(from = "SourceFile", into = "SourceFile")]
 pub struct SourceConfig {
     /// Position (m).
-    pub x: f64,
-    pub y: f64,
+    pub position: Point2<f64>,
     /// Mean puff release rate (puffs/s), a Poisson process.
     pub release_rate: f64,
 }
 
-impl Default for SourceConfig {
+/// The source as preset files write it.
+#[derive(Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct SourceFile {
+    x: f64,
+    y: f64,
+    release_rate: f64,
+}
+
+impl Default for SourceFile {
     fn default() -> Self {
         Self {
             x: 20.0,
@@ -76,23 +94,50 @@ impl Default for SourceConfig {
     }
 }
 
+impl From<SourceFile> for SourceConfig {
+    fn from(f: SourceFile) -> Self {
+        Self {
+            position: Point2::new(f.x, f.y),
+            release_rate: f.release_rate,
+        }
+    }
+}
+
+impl From<SourceConfig> for SourceFile {
+    fn from(s: SourceConfig) -> Self {
+        Self {
+            x: s.position.x,
+            y: s.position.y,
+            release_rate: s.release_rate,
+        }
+    }
+}
+
+impl Default for SourceConfig {
+    fn default() -> Self {
+        SourceFile::default().into()
+    }
+}
+
 /// The gridded wind field (Farrell 2002 section 3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct WindConfig {
     /// Mean wind U0 = (u, v) (m/s), also the value every node starts at.
-    pub u0: (f64, f64),
+    #[serde(with = "vector_tuple")]
+    pub u0: Vector2<f64>,
     /// Interior grid nodes along x and y; they span the area edge to edge.
     pub nodes: (usize, usize),
-    /// Diffusivities Kx, Ky (m^2/s) of the advection-diffusion update (Farrell: 1-30).
+    /// Diffusivity Kx (m^2/s) of the advection-diffusion update (Farrell: 1-30).
     pub k_x: f64,
+    /// Diffusivity Ky (m^2/s).
     pub k_y: f64,
 }
 
 impl Default for WindConfig {
     fn default() -> Self {
         Self {
-            u0: (1.0, 0.0),
+            u0: Vector2::new(0.4, 0.0),
             nodes: (21, 21),
             k_x: 10.0,
             k_y: 10.0,
@@ -121,8 +166,8 @@ pub struct NoiseConfig {
 impl Default for NoiseConfig {
     fn default() -> Self {
         Self {
-            zeta: 3.0,
-            gain: 0.5,
+            zeta: 5.0,
+            gain: 0.24,
             damping: 0.1,
             bandwidth: 0.2,
         }
@@ -162,7 +207,7 @@ impl Default for PlumeConfig {
         Self {
             r0_sq: 0.001,
             growth: 0.001,
-            sigma: 0.5,
+            sigma: 0.3162,
             q: 1.0,
             max_puffs: 20_000,
         }
@@ -174,7 +219,8 @@ impl Default for PlumeConfig {
 #[serde(default, deny_unknown_fields)]
 pub struct RobotConfig {
     /// Start position (m).
-    pub start: (f64, f64),
+    #[serde(with = "point_tuple")]
+    pub start: Point2<f64>,
     /// Start heading (rad, counter-clockwise from +x).
     pub heading: f64,
     /// Speed (m/s).
@@ -190,11 +236,11 @@ pub struct RobotConfig {
 impl Default for RobotConfig {
     fn default() -> Self {
         Self {
-            start: (60.0, -40.0),
+            start: Point2::new(60.0, -40.0),
             heading: std::f64::consts::FRAC_PI_2,
             speed: 1.0,
-            max_turn_rate: None,
-            turn_time_constant_s: None,
+            max_turn_rate: Some(1.0),
+            turn_time_constant_s: Some(1.0),
         }
     }
 }
@@ -220,48 +266,57 @@ impl Default for SensorConfig {
     }
 }
 
-/// Everything the world needs, plus the fixed control step.
-#[derive(Debug, Clone, PartialEq, Default)]
+/// Everything the world needs, plus the fixed control step. The default is the world of
+/// `presets/default.ron`.
+#[derive(Debug, Clone, PartialEq)]
 pub struct WorldConfig {
+    /// The search area.
     pub area: Area,
+    /// The odor source.
     pub source: SourceConfig,
+    /// The wind field.
     pub wind: WindConfig,
+    /// The boundary noise.
     pub noise: NoiseConfig,
+    /// The puffs.
     pub plume: PlumeConfig,
+    /// The robot.
     pub robot: RobotConfig,
+    /// The chemical sensor.
     pub sensor: SensorConfig,
     /// Control step (s).
     pub dt: f64,
 }
 
-fn check(errs: &mut Vec<FieldError>, ok: bool, path: &str, msg: impl FnOnce() -> String) {
-    if !ok {
-        errs.push(FieldError::new(path, msg()));
+impl Default for WorldConfig {
+    fn default() -> Self {
+        Self {
+            area: Area::default(),
+            source: SourceConfig::default(),
+            wind: WindConfig::default(),
+            noise: NoiseConfig::default(),
+            plume: PlumeConfig::default(),
+            robot: RobotConfig::default(),
+            sensor: SensorConfig::default(),
+            dt: 0.1,
+        }
     }
 }
 
-fn positive(errs: &mut Vec<FieldError>, path: &str, v: f64) {
-    check(errs, v.is_finite() && v > 0.0, path, || {
-        format!("must be a finite number > 0, got {v}")
-    });
+fn positive(e: &mut FieldErrors, path: &str, v: f64) {
+    e.need(v.is_finite() && v > 0.0, path, "a finite number > 0", v);
 }
 
-fn non_negative(errs: &mut Vec<FieldError>, path: &str, v: f64) {
-    check(errs, v.is_finite() && v >= 0.0, path, || {
-        format!("must be a finite number >= 0, got {v}")
-    });
+fn non_negative(e: &mut FieldErrors, path: &str, v: f64) {
+    e.need(v.is_finite() && v >= 0.0, path, "a finite number >= 0", v);
 }
 
-fn finite(errs: &mut Vec<FieldError>, path: &str, v: f64) {
-    check(errs, v.is_finite(), path, || {
-        format!("must be a finite number, got {v}")
-    });
+fn finite(e: &mut FieldErrors, path: &str, v: f64) {
+    e.need(v.is_finite(), path, "a finite number", v);
 }
 
-impl WorldConfig {
-    /// All range errors, each naming its field; empty when the configuration is usable.
-    pub fn validate(&self) -> Vec<FieldError> {
-        let mut e = Vec::new();
+impl Validate for WorldConfig {
+    fn validate(&self, e: &mut FieldErrors) {
         let a = &self.area;
         for (p, v) in [
             ("area.x_min", a.x_min),
@@ -269,65 +324,59 @@ impl WorldConfig {
             ("area.y_min", a.y_min),
             ("area.y_max", a.y_max),
         ] {
-            finite(&mut e, p, v);
+            finite(e, p, v);
         }
-        check(&mut e, a.x_max > a.x_min, "area.x_max", || {
+        e.require(a.x_max > a.x_min, "area.x_max", || {
             format!("must exceed area.x_min ({})", a.x_min)
         });
-        check(&mut e, a.y_max > a.y_min, "area.y_max", || {
+        e.require(a.y_max > a.y_min, "area.y_max", || {
             format!("must exceed area.y_min ({})", a.y_min)
         });
         let s = &self.source;
-        check(&mut e, a.contains(s.x, s.y), "source", || {
-            format!("({}, {}) lies outside the area", s.x, s.y)
+        e.require(a.contains(&s.position), "source", || {
+            format!("({}, {}) lies outside the area", s.position.x, s.position.y)
         });
-        non_negative(&mut e, "source.release_rate", s.release_rate);
+        non_negative(e, "source.release_rate", s.release_rate);
         let w = &self.wind;
-        finite(&mut e, "wind.u0", w.u0.0);
-        finite(&mut e, "wind.u0", w.u0.1);
-        check(
-            &mut e,
+        finite(e, "wind.u0", w.u0.x);
+        finite(e, "wind.u0", w.u0.y);
+        e.require(
             w.nodes.0 >= 2 && w.nodes.1 >= 2 && w.nodes.0 <= 1000 && w.nodes.1 <= 1000,
             "wind.nodes",
             || format!("needs 2 to 1000 nodes per axis, got {:?}", w.nodes),
         );
-        non_negative(&mut e, "wind.k_x", w.k_x);
-        non_negative(&mut e, "wind.k_y", w.k_y);
+        non_negative(e, "wind.k_x", w.k_x);
+        non_negative(e, "wind.k_y", w.k_y);
         let n = &self.noise;
-        non_negative(&mut e, "noise.zeta", n.zeta);
-        non_negative(&mut e, "noise.gain", n.gain);
-        positive(&mut e, "noise.damping", n.damping);
-        positive(&mut e, "noise.bandwidth", n.bandwidth);
+        non_negative(e, "noise.zeta", n.zeta);
+        non_negative(e, "noise.gain", n.gain);
+        positive(e, "noise.damping", n.damping);
+        positive(e, "noise.bandwidth", n.bandwidth);
         let p = &self.plume;
-        positive(&mut e, "plume.r0_sq", p.r0_sq);
-        non_negative(&mut e, "plume.growth", p.growth);
-        non_negative(&mut e, "plume.sigma", p.sigma);
-        positive(&mut e, "plume.q", p.q);
-        check(
-            &mut e,
+        positive(e, "plume.r0_sq", p.r0_sq);
+        non_negative(e, "plume.growth", p.growth);
+        non_negative(e, "plume.sigma", p.sigma);
+        positive(e, "plume.q", p.q);
+        e.require(
             p.max_puffs >= 1 && p.max_puffs <= 10_000_000,
             "plume.max_puffs",
             || format!("must be 1 to 10000000, got {}", p.max_puffs),
         );
         let r = &self.robot;
-        check(
-            &mut e,
-            a.contains(r.start.0, r.start.1),
-            "robot.start",
-            || format!("({}, {}) lies outside the area", r.start.0, r.start.1),
-        );
-        finite(&mut e, "robot.heading", r.heading);
-        positive(&mut e, "robot.speed", r.speed);
+        e.require(a.contains(&r.start), "robot.start", || {
+            format!("({}, {}) lies outside the area", r.start.x, r.start.y)
+        });
+        finite(e, "robot.heading", r.heading);
+        positive(e, "robot.speed", r.speed);
         if let Some(rate) = r.max_turn_rate {
-            positive(&mut e, "robot.max_turn_rate", rate);
+            positive(e, "robot.max_turn_rate", rate);
         }
         if let Some(tau) = r.turn_time_constant_s {
-            positive(&mut e, "robot.turn_time_constant_s", tau);
+            positive(e, "robot.turn_time_constant_s", tau);
         }
-        non_negative(&mut e, "sensor.threshold", self.sensor.threshold);
         let s = &self.sensor;
-        check(
-            &mut e,
+        non_negative(e, "sensor.threshold", s.threshold);
+        e.require(
             s.max_reading.is_finite() && s.max_reading > s.threshold,
             "sensor.max_reading",
             || {
@@ -337,12 +386,10 @@ impl WorldConfig {
                 )
             },
         );
-        check(
-            &mut e,
+        e.require(
             self.dt.is_finite() && self.dt > 0.0 && self.dt <= 10.0,
             "dt",
             || format!("must be in (0, 10] s, got {}", self.dt),
         );
-        e
     }
 }

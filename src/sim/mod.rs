@@ -3,21 +3,26 @@
 //! by it, the concentration they make, and a point robot with its sensors.
 //!
 //! Nothing here knows about navigators, experiments or the terminal.
-//! Frame: x east, y north (m); angles in rad, counter-clockwise from +x.
+//! Frame: x east, y north (m); angles in rad, counter-clockwise from +x. Positions are
+//! nalgebra [`Point2`], wind and velocities [`Vector2`] ([`geom`]).
 
 pub mod angle;
-pub mod config;
-pub mod noise;
-pub mod picture;
-pub mod plume;
-pub mod robot;
-pub mod wind;
-pub mod world;
+mod config;
+pub mod geom;
+mod noise;
+mod picture;
+mod plume;
+mod robot;
+mod wind;
+mod world;
 
 pub use config::{
-    Area, FieldError, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig,
-    WindConfig, WorldConfig,
+    Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
+    WorldConfig,
 };
+pub use nalgebra::{Point2, Vector2};
 pub use picture::{Picture, PictureGrid, Weighting};
+pub use plume::{Plume, Puff};
 pub use robot::{Readings, Robot};
+pub use wind::WindField;
 pub use world::World;

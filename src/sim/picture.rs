@@ -3,24 +3,45 @@
 //! puff's whole weight lands in the picture. Cost O(puffs x cells a puff touches), never
 //! O(cells x puffs): puffs (0.03-0.3 m) are far smaller than a terminal cell.
 
+use super::config::Area;
 use super::plume::Plume;
 
 /// A regular grid of cells over a rectangle (m). Cell (i, j) spans
-/// [x_min + i w, x_min + (i+1) w] x [y_min + j h, y_min + (j+1) h].
+/// [x_min + i w, x_min + (i+1) w] x [y_min + j h, y_min + (j+1) h]; values on it are stored
+/// row-major by y, row 0 at y_min.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PictureGrid {
+    /// West edge (m).
     pub x_min: f64,
+    /// East edge (m).
     pub x_max: f64,
+    /// South edge (m).
     pub y_min: f64,
+    /// North edge (m).
     pub y_max: f64,
+    /// Cells along x.
     pub nx: usize,
+    /// Cells along y.
     pub ny: usize,
 }
 
 impl PictureGrid {
+    /// `nx` x `ny` cells over the whole area.
+    pub fn covering(area: &Area, nx: usize, ny: usize) -> Self {
+        Self {
+            x_min: area.x_min,
+            x_max: area.x_max,
+            y_min: area.y_min,
+            y_max: area.y_max,
+            nx,
+            ny,
+        }
+    }
+    /// Cell width (m).
     pub fn cell_w(&self) -> f64 {
         (self.x_max - self.x_min) / self.nx as f64
     }
+    /// Cell height (m).
     pub fn cell_h(&self) -> f64 {
         (self.y_max - self.y_min) / self.ny as f64
     }
@@ -40,7 +61,9 @@ pub enum Weighting {
 /// Cell values, row-major by y (row 0 at y_min).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Picture {
+    /// The cells.
     pub grid: PictureGrid,
+    /// One value per cell, row-major by y.
     pub values: Vec<f64>,
 }
 
@@ -49,6 +72,7 @@ pub struct Picture {
 const WINDOW_R: f64 = 3.0;
 
 impl Picture {
+    /// A picture of zeros.
     pub fn new(grid: PictureGrid) -> Self {
         Self {
             grid,
@@ -56,10 +80,12 @@ impl Picture {
         }
     }
 
+    /// The value of cell (i, j).
     pub fn at(&self, i: usize, j: usize) -> f64 {
         self.values[j * self.grid.nx + i]
     }
 
+    /// The largest value (0 for an empty picture).
     pub fn max(&self) -> f64 {
         self.values.iter().copied().fold(0.0, f64::max)
     }

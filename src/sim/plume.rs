@@ -2,6 +2,7 @@
 //! advection by the local wind plus a dt-independent centre-relative random walk, growth of the
 //! squared radius, removal at the border, and the concentration they make at a point.
 
+use nalgebra::Point2;
 use rand::Rng;
 use rand_distr::{Distribution, Poisson, StandardNormal};
 
@@ -18,56 +19,90 @@ const CUTOFF_R2: f64 = 50.0;
 /// The live puffs, stored as columns for speed (m, m, m^2).
 #[derive(Debug, Clone)]
 pub struct Plume {
-    pub xs: Vec<f64>,
-    pub ys: Vec<f64>,
-    pub r2s: Vec<f64>,
+    pub(crate) xs: Vec<f64>,
+    pub(crate) ys: Vec<f64>,
+    pub(crate) r2s: Vec<f64>,
     cfg: PlumeConfig,
-    source: (f64, f64),
+    source: Point2<f64>,
     /// The release distribution, cached with the mean (puffs per step) it was built for.
     release: Option<(f64, Poisson<f64>)>,
     release_rate: f64,
 }
 
+/// One puff: its centre (m) and squared radius (m^2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Puff {
+    /// Centre (m).
+    pub position: Point2<f64>,
+    /// Squared radius r^2 (m^2).
+    pub r2: f64,
+}
+
 impl Plume {
+    /// No puffs yet; releases at `source`.
     pub fn new(cfg: &PlumeConfig, source: &SourceConfig) -> Self {
         Self {
             xs: Vec::new(),
             ys: Vec::new(),
             r2s: Vec::new(),
             cfg: cfg.clone(),
-            source: (source.x, source.y),
+            source: source.position,
             release: None,
             release_rate: source.release_rate,
         }
     }
 
+    /// Live puffs.
     pub fn len(&self) -> usize {
         self.xs.len()
     }
 
+    /// Whether no puff is alive.
     pub fn is_empty(&self) -> bool {
         self.xs.is_empty()
     }
 
+    /// The puffs' parameters.
     pub fn config(&self) -> &PlumeConfig {
         &self.cfg
     }
 
+    /// Adds a puff (for pictures and tests of a chosen configuration; the cap does not apply).
+    pub fn add(&mut self, puff: Puff) {
+        self.xs.push(puff.position.x);
+        self.ys.push(puff.position.y);
+        self.r2s.push(puff.r2);
+    }
+
+    /// Every live puff, oldest first.
+    pub fn puffs(&self) -> impl Iterator<Item = Puff> + '_ {
+        (0..self.xs.len()).map(|k| Puff {
+            position: Point2::new(self.xs[k], self.ys[k]),
+            r2: self.r2s[k],
+        })
+    }
+
     /// One step of `dt` (s): release, move, grow, remove those outside `area`.
-    pub fn update<R: Rng + ?Sized>(&mut self, dt: f64, wind: &WindField, area: &Area, rng: &mut R) {
+    pub(crate) fn update<R: Rng + ?Sized>(
+        &mut self,
+        dt: f64,
+        wind: &WindField,
+        area: &Area,
+        rng: &mut R,
+    ) {
         self.release_puffs(dt, rng);
         let spread = self.cfg.sigma * dt.sqrt();
         let grow = self.cfg.growth * dt;
         let mut keep = 0;
         for k in 0..self.xs.len() {
-            let (x, y) = (self.xs[k], self.ys[k]);
-            let (u, v) = wind.at(x, y);
+            let p = Point2::new(self.xs[k], self.ys[k]);
+            let w = wind.at(&p);
             let nx: f64 = StandardNormal.sample(rng);
             let ny: f64 = StandardNormal.sample(rng);
-            let (x, y) = (x + u * dt + spread * nx, y + v * dt + spread * ny);
-            if area.contains(x, y) {
-                self.xs[keep] = x;
-                self.ys[keep] = y;
+            let p = Point2::new(p.x + w.x * dt + spread * nx, p.y + w.y * dt + spread * ny);
+            if area.contains(&p) {
+                self.xs[keep] = p.x;
+                self.ys[keep] = p.y;
                 self.r2s[keep] = self.r2s[k] + grow;
                 keep += 1;
             }
@@ -92,15 +127,16 @@ impl Plume {
         let n = dist.sample(rng) as usize;
         let room = self.cfg.max_puffs.saturating_sub(self.xs.len());
         for _ in 0..n.min(room) {
-            self.xs.push(self.source.0);
-            self.ys.push(self.source.1);
+            self.xs.push(self.source.x);
+            self.ys.push(self.source.y);
             self.r2s.push(self.cfg.r0_sq);
         }
     }
 
-    /// Concentration at (x, y): sum of Q / ((2 pi)^(3/2) r^3) exp(-d^2 / (2 r^2)) over puffs
-    /// (the plane through the puff centres of 3-D Gaussian puffs).
-    pub fn concentration_at(&self, x: f64, y: f64) -> f64 {
+    /// Concentration at `p`: sum of Q / ((2 pi)^(3/2) r^3) exp(-d^2 / (2 r^2)) over puffs
+    /// (the plane through the puff centres of 3-D Gaussian puffs; concentration units).
+    pub fn concentration_at(&self, p: &Point2<f64>) -> f64 {
+        let (x, y) = (p.x, p.y);
         let mut c = 0.0;
         for k in 0..self.xs.len() {
             let (dx, dy, r2) = (x - self.xs[k], y - self.ys[k], self.r2s[k]);

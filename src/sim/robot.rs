@@ -5,14 +5,17 @@
 //! psi to the target direction, in [-pi, pi]; positive = clockwise, negative = anticlockwise.
 //! With psi counter-clockwise from +x, the target is psi - psi_c.
 
+use nalgebra::{Point2, Vector2};
+
 use super::angle::wrap;
 use super::config::{Area, RobotConfig};
+use super::geom::{angle_of, direction, length};
 
+/// The robot's state and its motion limits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Robot {
     /// Position (m).
-    pub x: f64,
-    pub y: f64,
+    pub position: Point2<f64>,
     /// Heading (rad, counter-clockwise from +x, in [-pi, pi]).
     pub psi: f64,
     /// Speed (m/s).
@@ -24,10 +27,10 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// The robot at its configured start.
     pub fn new(cfg: &RobotConfig) -> Self {
         Self {
-            x: cfg.start.0,
-            y: cfg.start.1,
+            position: cfg.start,
             psi: wrap(cfg.heading),
             speed: cfg.speed,
             max_turn_rate: cfg.max_turn_rate,
@@ -62,11 +65,9 @@ impl Robot {
             turn = turn.clamp(-rate * dt, rate * dt);
         }
         self.psi = wrap(self.psi - turn);
-        let (x0, y0) = (self.x, self.y);
-        let d = self.speed * dt;
-        self.x = (x0 + d * self.psi.cos()).clamp(area.x_min, area.x_max);
-        self.y = (y0 + d * self.psi.sin()).clamp(area.y_min, area.y_max);
-        (self.x - x0).hypot(self.y - y0)
+        let from = self.position;
+        self.position = area.clamp(&(from + direction(self.psi) * (self.speed * dt)));
+        length(&(self.position - from))
     }
 }
 
@@ -78,19 +79,41 @@ pub struct Readings {
     /// Concentration at the robot, saturating at the sensor's `max_reading` (concentration
     /// units).
     pub rho: f64,
-    /// Wind speed (m/s) and direction the air moves toward (rad, counter-clockwise from +x);
-    /// upwind is phi + pi.
-    pub u: f64,
-    pub phi: f64,
-    /// u cos(phi), u sin(phi) (m/s).
-    pub u_x: f64,
-    pub u_y: f64,
-    /// Position (m) and heading (rad).
-    pub x: f64,
-    pub y: f64,
+    /// Wind at the robot (m/s, inertial frame): (u_x, u_y), the way the air moves.
+    pub wind: Vector2<f64>,
+    /// Position (m).
+    pub position: Point2<f64>,
+    /// Heading (rad, counter-clockwise from +x, in [-pi, pi]).
     pub psi: f64,
     /// rho above the detection threshold.
     pub detected: bool,
+}
+
+impl Readings {
+    /// Wind speed u (m/s).
+    #[inline]
+    pub fn wind_speed(&self) -> f64 {
+        length(&self.wind)
+    }
+
+    /// Wind direction phi: where the air moves toward (rad, counter-clockwise from +x);
+    /// upwind is phi + pi.
+    #[inline]
+    pub fn wind_direction(&self) -> f64 {
+        angle_of(&self.wind)
+    }
+
+    /// Readings with wind `(u_x, u_y)` at `(x, y)`, heading `psi`, at time `t`; no odor.
+    /// A shorthand for tests and examples.
+    pub fn at(t: f64, x: f64, y: f64, psi: f64, u_x: f64, u_y: f64) -> Self {
+        Self {
+            t,
+            position: Point2::new(x, y),
+            psi,
+            wind: Vector2::new(u_x, u_y),
+            ..Self::default()
+        }
+    }
 }
 
 #[cfg(test)]
@@ -99,9 +122,12 @@ mod tests {
     use std::f64::consts::FRAC_PI_2;
 
     fn robot(psi: f64) -> Robot {
+        // No turn-rate limit or time constant unless a test sets them.
         Robot::new(&RobotConfig {
-            start: (50.0, 0.0),
+            start: Point2::new(50.0, 0.0),
             heading: psi,
+            max_turn_rate: None,
+            turn_time_constant_s: None,
             ..RobotConfig::default()
         })
     }
@@ -115,7 +141,7 @@ mod tests {
             "clockwise from north is east, got {}",
             r.psi
         );
-        assert!((r.x - 51.0).abs() < 1e-12 && r.y.abs() < 1e-12);
+        assert!((r.position.x - 51.0).abs() < 1e-12 && r.position.y.abs() < 1e-12);
         r.step(-FRAC_PI_2, 1.0, &Area::default());
         assert!(
             (r.psi - FRAC_PI_2).abs() < 1e-12,
@@ -187,6 +213,6 @@ mod tests {
         for _ in 0..100 {
             r.step(0.0, 1.0, &Area::default());
         }
-        assert_eq!(r.x, 100.0);
+        assert_eq!(r.position.x, 100.0);
     }
 }

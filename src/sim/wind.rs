@@ -4,11 +4,13 @@
 //! du/dt = -u du/dx - v du/dy + (Kx/2) d2u/dx2 + (Ky/2) d2u/dy2 (and likewise v) by explicit
 //! Euler with centred differences. Off-grid values are bilinear.
 
+use nalgebra::{Point2, Vector2};
 use rand::Rng;
 
 use super::config::{Area, NoiseConfig, WindConfig};
 use super::noise::ColouredNoise;
 
+/// The wind on its grid, with the boundary noise that drives it.
 #[derive(Debug, Clone)]
 pub struct WindField {
     /// Nodes per axis including the boundary ring: interior + 2.
@@ -20,7 +22,7 @@ pub struct WindField {
     /// Position of node (0, 0), the lower-left boundary corner (m).
     x0: f64,
     y0: f64,
-    u0: (f64, f64),
+    u0: Vector2<f64>,
     k_x: f64,
     k_y: f64,
     /// Row-major by y: index = j * nx + i.
@@ -34,6 +36,7 @@ pub struct WindField {
 }
 
 impl WindField {
+    /// The field at rest: U0 at every node, the noise filters at zero.
     pub fn new(area: &Area, cfg: &WindConfig, noise: &NoiseConfig) -> Self {
         let (ix, iy) = cfg.nodes;
         let dx = area.width() / (ix - 1) as f64;
@@ -45,7 +48,7 @@ impl WindField {
         // centred advection term, dt <= 2 (K/2) / |u|^2. |u| is bounded generously by the
         // mean plus five corner standard deviations; a safety factor of 0.8 on top.
         let diff_rate = cfg.k_x / (dx * dx) + cfg.k_y / (dy * dy);
-        let speed = (cfg.u0.0.hypot(cfg.u0.1) + 5.0 * noise.corner_std()).max(1e-9);
+        let speed = (cfg.u0.x.hypot(cfg.u0.y) + 5.0 * noise.corner_std()).max(1e-9);
         let k_min = cfg.k_x.min(cfg.k_y);
         let adv_rate = speed / dx.min(dy);
         let centred_rate = if k_min > 0.0 {
@@ -64,8 +67,8 @@ impl WindField {
             u0: cfg.u0,
             k_x: cfg.k_x,
             k_y: cfg.k_y,
-            u: vec![cfg.u0.0; cells],
-            v: vec![cfg.u0.1; cells],
+            u: vec![cfg.u0.x; cells],
+            v: vec![cfg.u0.y; cells],
             du: vec![0.0; cells],
             dv: vec![0.0; cells],
             noise: ColouredNoise::new(noise, 8),
@@ -74,7 +77,7 @@ impl WindField {
     }
 
     /// Advances the field by `dt` (s), in as many equal sub-steps as stability needs.
-    pub fn update<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
+    pub(crate) fn update<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
         let n = (dt * self.substeps_per_s).ceil().max(1.0) as usize;
         let h = dt / n as f64;
         for _ in 0..n {
@@ -89,8 +92,8 @@ impl WindField {
         let o = self.noise.output();
         let (nx, ny) = (self.nx, self.ny);
         let corners = |base: f64, c: &[f64]| [base + c[0], base + c[1], base + c[2], base + c[3]];
-        let cu = corners(self.u0.0, &o[0..4]);
-        let cv = corners(self.u0.1, &o[4..8]);
+        let cu = corners(self.u0.x, &o[0..4]);
+        let cv = corners(self.u0.y, &o[4..8]);
         // Corner order: (x_min, y_min), (x_max, y_min), (x_min, y_max), (x_max, y_max).
         for (field, c) in [(&mut self.u, cu), (&mut self.v, cv)] {
             for i in 0..nx {
@@ -138,7 +141,8 @@ impl WindField {
     /// Wind (u, v) at a point (m/s), bilinear between nodes; points beyond the boundary ring
     /// take the nearest ring value.
     #[inline]
-    pub fn at(&self, x: f64, y: f64) -> (f64, f64) {
+    pub fn at(&self, p: &Point2<f64>) -> Vector2<f64> {
+        let (x, y) = (p.x, p.y);
         let fx = ((x - self.x0) / self.dx).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
         let i = (fx as usize).min(self.nx - 2);
@@ -151,34 +155,30 @@ impl WindField {
             let top = f[c + n] + tx * (f[c + n + 1] - f[c + n]);
             bottom + ty * (top - bottom)
         };
-        (lerp2(&self.u), lerp2(&self.v))
+        Vector2::new(lerp2(&self.u), lerp2(&self.v))
     }
 
-    /// Interior node positions and values, for drawing and statistics:
-    /// (x, y, u, v) for every interior node (m, m/s).
-    pub fn interior_nodes(&self) -> impl Iterator<Item = (f64, f64, f64, f64)> + '_ {
+    /// Interior node positions (m) and their wind (m/s), for drawing and statistics.
+    pub fn interior_nodes(&self) -> impl Iterator<Item = (Point2<f64>, Vector2<f64>)> + '_ {
         (1..self.ny - 1).flat_map(move |j| {
             (1..self.nx - 1).map(move |i| {
                 let c = j * self.nx + i;
                 (
-                    self.x0 + i as f64 * self.dx,
-                    self.y0 + j as f64 * self.dy,
-                    self.u[c],
-                    self.v[c],
+                    Point2::new(self.x0 + i as f64 * self.dx, self.y0 + j as f64 * self.dy),
+                    Vector2::new(self.u[c], self.v[c]),
                 )
             })
         })
     }
 
-    /// Mean (u, v) over the interior nodes (m/s).
-    pub fn interior_mean(&self) -> (f64, f64) {
-        let (mut su, mut sv, mut n) = (0.0, 0.0, 0.0);
-        for (_, _, u, v) in self.interior_nodes() {
-            su += u;
-            sv += v;
+    /// Mean wind over the interior nodes (m/s).
+    pub fn interior_mean(&self) -> Vector2<f64> {
+        let (mut sum, mut n) = (Vector2::zeros(), 0.0);
+        for (_, w) in self.interior_nodes() {
+            sum += w;
             n += 1.0;
         }
-        (su / n, sv / n)
+        sum / n
     }
 }
 
@@ -192,7 +192,7 @@ mod tests {
         WindField::new(
             &Area::default(),
             &WindConfig {
-                u0: (1.0, 0.2),
+                u0: Vector2::new(1.0, 0.2),
                 ..WindConfig::default()
             },
             &noise,
@@ -210,7 +210,8 @@ mod tests {
             w.update(0.1, &mut rng);
         }
         for (x, y) in [(0.0, -50.0), (37.3, 12.9), (100.0, 50.0), (-3.0, 70.0)] {
-            let (u, v) = w.at(x, y);
+            let at = w.at(&Point2::new(x, y));
+            let (u, v) = (at.x, at.y);
             assert!(
                 (u - 1.0).abs() < 1e-12 && (v - 0.2).abs() < 1e-12,
                 "({x},{y}) -> ({u},{v})"
@@ -233,7 +234,8 @@ mod tests {
             }
         }
         for (x, y) in [(12.5, -7.25), (99.9, 49.0), (0.1, 0.0)] {
-            let (u, v) = w.at(x, y);
+            let at = w.at(&Point2::new(x, y));
+            let (u, v) = (at.x, at.y);
             assert!((u - (0.5 + 0.01 * x - 0.02 * y)).abs() < 1e-12);
             assert!((v - 0.03 * y).abs() < 1e-12);
         }
@@ -243,6 +245,7 @@ mod tests {
     fn large_steps_stay_stable() {
         let noise = NoiseConfig {
             zeta: 5.0,
+            gain: 0.5,
             ..NoiseConfig::default()
         };
         let mut w = field(noise);
@@ -252,7 +255,7 @@ mod tests {
         }
         assert!(
             w.interior_nodes()
-                .all(|(_, _, u, v)| u.abs() < 50.0 && v.abs() < 50.0)
+                .all(|(_, w)| w.x.abs() < 50.0 && w.y.abs() < 50.0)
         );
     }
 }

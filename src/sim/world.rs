@@ -2,15 +2,34 @@
 //! determined by a seed. The wind and the plume draw from their own random streams, so the
 //! same seed gives the same plume whatever the robot does.
 
+use nalgebra::Point2;
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use super::config::{FieldError, WorldConfig};
+use super::config::WorldConfig;
+use super::geom::distance;
 use super::picture::{Picture, Weighting};
 use super::plume::Plume;
 use super::robot::{Readings, Robot};
 use super::wind::WindField;
+use crate::base::Checked;
 
+/// The simulated world of one seed.
+///
+/// ```
+/// use anfis_osl::base::Validate;
+/// use anfis_osl::sim::{World, WorldConfig};
+///
+/// // The default configuration is presets/default.ron's world (U0 = (0.4, 0) m/s).
+/// let mut world = World::new(WorldConfig::default().check()?, 7);
+/// world.warm_up(60.0);
+/// assert!(world.plume().len() > 100, "ten puffs a second for a minute");
+/// world.step(0.0); // drive straight on for one control step
+/// let r = world.sense();
+/// assert!((r.t - 0.1).abs() < 1e-12);
+/// assert!(r.wind_speed() > 0.0);
+/// # Ok::<(), anfis_osl::base::FieldErrors>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct World {
     cfg: WorldConfig,
@@ -26,15 +45,12 @@ pub struct World {
 
 impl World {
     /// A world at rest (wind at U0 everywhere, no puffs, robot at its start).
-    pub fn new(cfg: WorldConfig, seed: u64) -> Result<Self, Vec<FieldError>> {
-        let errors = cfg.validate();
-        if !errors.is_empty() {
-            return Err(errors);
-        }
+    pub fn new(cfg: Checked<WorldConfig>, seed: u64) -> Self {
+        let cfg = cfg.into_inner();
         let wind_rng = Xoshiro256PlusPlus::seed_from_u64(seed);
         let mut plume_rng = wind_rng.clone();
         plume_rng.jump();
-        Ok(Self {
+        Self {
             wind: WindField::new(&cfg.area, &cfg.wind, &cfg.noise),
             plume: Plume::new(&cfg.plume, &cfg.source),
             robot: Robot::new(&cfg.robot),
@@ -42,9 +58,10 @@ impl World {
             cfg,
             wind_rng,
             plume_rng,
-        })
+        }
     }
 
+    /// The configuration it was built from.
     pub fn config(&self) -> &WorldConfig {
         &self.cfg
     }
@@ -52,12 +69,15 @@ impl World {
     pub fn time_s(&self) -> f64 {
         self.steps as f64 * self.cfg.dt
     }
+    /// The wind field.
     pub fn wind(&self) -> &WindField {
         &self.wind
     }
+    /// The live puffs.
     pub fn plume(&self) -> &Plume {
         &self.plume
     }
+    /// The robot.
     pub fn robot(&self) -> &Robot {
         &self.robot
     }
@@ -93,26 +113,21 @@ impl World {
         let r = &self.robot;
         let rho = self
             .plume
-            .concentration_at(r.x, r.y)
+            .concentration_at(&r.position)
             .min(self.cfg.sensor.max_reading);
-        let (u_x, u_y) = self.wind.at(r.x, r.y);
         Readings {
             t: self.time_s(),
             rho,
-            u: u_x.hypot(u_y),
-            phi: u_y.atan2(u_x),
-            u_x,
-            u_y,
-            x: r.x,
-            y: r.y,
+            wind: self.wind.at(&r.position),
+            position: r.position,
             psi: r.psi,
             detected: rho > self.cfg.sensor.threshold,
         }
     }
 
     /// Concentration at any point (concentration units).
-    pub fn concentration_at(&self, x: f64, y: f64) -> f64 {
-        self.plume.concentration_at(x, y)
+    pub fn concentration_at(&self, p: &Point2<f64>) -> f64 {
+        self.plume.concentration_at(p)
     }
 
     /// Fills `picture` with the current puffs.
@@ -122,6 +137,6 @@ impl World {
 
     /// Distance from the robot to the source (m).
     pub fn distance_to_source(&self) -> f64 {
-        (self.robot.x - self.cfg.source.x).hypot(self.robot.y - self.cfg.source.y)
+        distance(&self.robot.position, &self.cfg.source.position)
     }
 }

@@ -2,12 +2,14 @@
 //! so every transition is tested directly (`tests/tui_app.rs`). (The one thread it starts
 //! builds the next episode ahead of time, see `prefetch.rs`; results do not depend on it.)
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
+use crate::base::Checked;
 use crate::experiment::{Episode, NavigatorKind, Outcome, Preset, build_navigator};
 
 use super::clock::Clock;
+use super::error::TuiError;
 use super::form::Form;
 use super::keymap::{Action, Keymap};
 use super::model::Model;
@@ -34,8 +36,7 @@ pub struct LastResult {
 }
 
 pub struct App {
-    pub preset: Preset,
-    pub preset_path: PathBuf,
+    pub preset: Checked<Preset>,
     pub keymap: Keymap,
     pub seed: u64,
     /// The navigator of the running episode.
@@ -69,14 +70,12 @@ pub struct App {
 
 impl App {
     /// The dashboard on `preset`, paused or running, with the preset's seed.
-    pub fn new(preset: Preset, preset_path: &Path, keymap: Keymap) -> Result<App, String> {
+    pub fn new(preset: Checked<Preset>, keymap: Keymap) -> Result<App, TuiError> {
         let seed = preset.episode.seed;
         let nav = NavigatorKind::ALL[0];
-        let episode = prefetch::build(&preset, nav, None, seed)
-            .map_err(|e| format!("{}: {e}", preset_path.display()))?;
+        let episode = prefetch::build(&preset, nav, None, seed)?;
         Ok(App {
             preset,
-            preset_path: preset_path.to_path_buf(),
             keymap,
             seed,
             nav,
@@ -326,7 +325,7 @@ impl App {
                     }
                     Err(e) => {
                         self.message = Some(format!("training failed: {e}"));
-                        t.status = TrainStatus::Failed(e);
+                        t.status = TrainStatus::Failed(e.to_string());
                     }
                 }
             }

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use super::app::{App, Mode};
+use super::error::TuiError;
 use super::model;
 use super::prompt::{Prompt, Purpose};
 use crate::experiment::Preset;
@@ -27,7 +28,7 @@ impl App {
             Purpose::SavePreset => save_preset(&self.preset, &path),
             Purpose::SaveModel => match &self.model {
                 Some(m) => model::save(m, &path),
-                None => Err("no model to save".into()),
+                None => Err(TuiError::Refused("no model to save".into())),
             },
             Purpose::LoadModel => model::load(&path).map(|m| {
                 self.set_model(m);
@@ -54,7 +55,7 @@ impl App {
             }
             Err(e) => {
                 if let Mode::Prompt(p) = &mut self.mode {
-                    p.error = Some(e);
+                    p.error = Some(e.to_string());
                     p.confirm = false;
                 }
             }
@@ -72,14 +73,12 @@ fn done_word(p: Purpose) -> &'static str {
 }
 
 /// Writes the preset atomically, creating its folder.
-pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), String> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    let text = preset.to_ron();
-    crate::base::write_atomic(path, |w| {
-        use std::io::Write;
-        w.write_all(text.as_bytes())
+pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), TuiError> {
+    model::make_parent(path)?;
+    crate::base::write_atomic_bytes(path, preset.to_ron().as_bytes()).map_err(|source| {
+        TuiError::File {
+            path: path.to_path_buf(),
+            source,
+        }
     })
-    .map_err(|e| format!("{}: cannot write: {e}", path.display()))
 }

@@ -1,6 +1,9 @@
 //! The preset form: the preset's main parameters as editable text fields, parsed and checked
 //! as a whole when applied. Plain state; `render/form.rs` draws it.
 
+use nalgebra::{Point2, Vector2};
+
+use crate::base::{Checked, Validate};
 use crate::experiment::Preset;
 
 /// The fields, in order.
@@ -26,11 +29,11 @@ impl Form {
     /// The form filled from `preset`, with `seed` as the seed shown.
     pub fn from_preset(preset: &Preset, seed: u64) -> Self {
         let texts = vec![
-            preset.wind.u0.0.to_string(),
-            preset.wind.u0.1.to_string(),
+            preset.wind.u0.x.to_string(),
+            preset.wind.u0.y.to_string(),
             preset.noise.zeta.to_string(),
-            preset.robot.start.0.to_string(),
-            preset.robot.start.1.to_string(),
+            preset.robot.start.x.to_string(),
+            preset.robot.start.y.to_string(),
             preset.sensor.threshold.to_string(),
             seed.to_string(),
         ];
@@ -62,7 +65,7 @@ impl Form {
     }
 
     /// The preset with the form's values, or every problem found (each naming its field).
-    pub fn apply(&self, preset: &Preset) -> Result<(Preset, u64), Vec<String>> {
+    pub fn apply(&self, preset: &Preset) -> Result<(Checked<Preset>, u64), Vec<String>> {
         let mut errors = Vec::new();
         let mut num = |i: usize| -> f64 {
             match self.texts[i].trim().parse::<f64>() {
@@ -77,9 +80,9 @@ impl Form {
             }
         };
         let mut p = preset.clone();
-        p.wind.u0 = (num(0), num(1));
+        p.wind.u0 = Vector2::new(num(0), num(1));
         p.noise.zeta = num(2);
-        p.robot.start = (num(3), num(4));
+        p.robot.start = Point2::new(num(3), num(4));
         p.sensor.threshold = num(5);
         let seed = match self.texts[6].trim().parse::<u64>() {
             Ok(s) => s,
@@ -95,15 +98,9 @@ impl Form {
             return Err(errors);
         }
         p.episode.seed = seed;
-        let invalid: Vec<String> = p
-            .validate()
-            .into_iter()
-            .map(|e| format!("{}: {}", e.path, e.message))
-            .collect();
-        if invalid.is_empty() {
-            Ok((p, seed))
-        } else {
-            Err(invalid)
+        match p.check() {
+            Ok(p) => Ok((p, seed)),
+            Err(errors) => Err(errors.iter().map(|e| e.to_string()).collect()),
         }
     }
 }

@@ -196,7 +196,7 @@ impl Key {
         }
     }
 
-    /// Parses a key name (see the module doc).
+    /// Parses a key name (see the module doc); the error is the message.
     pub fn parse(s: &str) -> Result<Key, String> {
         let mut rest = s;
         let (mut ctrl, mut alt) = (false, false);
@@ -335,44 +335,50 @@ impl Keymap {
     }
 
     /// The defaults with an override text applied; `file` names it in errors.
-    pub fn with_overrides(src: &str, file: &str) -> Result<Keymap, String> {
+    pub fn with_overrides(src: &str, file: &str) -> Result<Keymap, KeymapError> {
+        let bad = |message: String| KeymapError {
+            file: file.to_string(),
+            message,
+        };
         let map: BTreeMap<String, Vec<String>> =
-            ron::from_str(src).map_err(|e| format!("{file}: {e}"))?;
+            ron::from_str(src).map_err(|e| bad(e.to_string()))?;
         let mut km = Keymap::default();
         for (name, keys) in map {
             let action = Action::from_name(&name).ok_or_else(|| {
                 let names: Vec<_> = Action::ALL.iter().map(|a| a.name()).collect();
-                format!(
-                    "{file}: unknown action `{name}` (actions: {})",
+                bad(format!(
+                    "unknown action `{name}` (actions: {})",
                     names.join(", ")
-                )
+                ))
             })?;
             let keys = keys
                 .iter()
-                .map(|k| Key::parse(k).map_err(|e| format!("{file}: action `{name}`: {e}")))
+                .map(|k| Key::parse(k).map_err(|e| bad(format!("action `{name}`: {e}"))))
                 .collect::<Result<Vec<_>, _>>()?;
             if let Some(slot) = km.bindings.iter_mut().find(|(a, _)| *a == action) {
                 slot.1 = keys;
             }
         }
-        km.check_conflicts(file)?;
+        km.check_conflicts().map_err(bad)?;
         Ok(km)
     }
 
     /// Reads an override file.
-    pub fn load(path: &Path) -> Result<Keymap, String> {
+    pub fn load(path: &Path) -> Result<Keymap, KeymapError> {
         let file = path.display().to_string();
-        let src = std::fs::read_to_string(path)
-            .map_err(|e| format!("{file}: cannot read the keymap: {e}"))?;
+        let src = std::fs::read_to_string(path).map_err(|e| KeymapError {
+            file: file.clone(),
+            message: format!("cannot read the keymap: {e}"),
+        })?;
         Self::with_overrides(&src, &file)
     }
 
-    fn check_conflicts(&self, file: &str) -> Result<(), String> {
+    fn check_conflicts(&self) -> Result<(), String> {
         for (i, (a, keys)) in self.bindings.iter().enumerate() {
             for (b, other) in &self.bindings[i + 1..] {
                 if let Some(k) = keys.iter().find(|k| other.contains(k)) {
                     return Err(format!(
-                        "{file}: key `{k}` is bound to both `{}` and `{}`",
+                        "key `{k}` is bound to both `{}` and `{}`",
                         a.name(),
                         b.name()
                     ));
@@ -383,6 +389,7 @@ impl Keymap {
     }
 
     /// The keymap as a Markdown table (docs/dashboard.md is checked against it).
+    #[cfg(test)]
     pub fn markdown_table(&self) -> String {
         let mut s = String::from("| keys | action | name in the keymap file |\n|---|---|---|\n");
         for (a, _) in &self.bindings {
@@ -396,4 +403,14 @@ impl Keymap {
         }
         s
     }
+}
+
+/// A keymap file that cannot be used: which file, and what is wrong.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file}: {message}")]
+pub struct KeymapError {
+    /// The file.
+    pub file: String,
+    /// What is wrong.
+    pub message: String,
 }

@@ -10,38 +10,50 @@
 //! - [`train`]: background jobs; [`model`]: the seam to the ANFIS engine;
 //! - [`render`]: one file per panel; [`run`]: the event loop; [`terminal`]: set-up, restore.
 
-pub mod app;
-pub mod clock;
-pub mod files;
-pub mod form;
-pub mod input;
-pub mod keymap;
-pub mod model;
-pub mod prefetch;
-pub mod prompt;
-pub mod render;
-pub mod run;
-pub mod terminal;
-pub mod theme;
-pub mod train;
+pub(crate) mod app;
+mod bench;
+pub(crate) mod clock;
+mod error;
+pub(crate) mod files;
+pub(crate) mod form;
+pub(crate) mod input;
+pub(crate) mod keymap;
+pub(crate) mod model;
+pub(crate) mod prefetch;
+pub(crate) mod prompt;
+pub(crate) mod render;
+pub(crate) mod run;
+pub(crate) mod terminal;
+#[cfg(test)]
+mod tests;
+pub(crate) mod theme;
+pub(crate) mod train;
 
 use std::path::{Path, PathBuf};
 
 use crate::experiment::Preset;
 
-pub use app::App;
-pub use keymap::Keymap;
-pub use render::Ui;
-pub use theme::{Marker, Theme};
+pub(crate) use app::App;
+pub use bench::Headless;
+pub use error::TuiError;
+pub(crate) use keymap::Keymap;
+pub use keymap::KeymapError;
+pub(crate) use render::Ui;
+pub(crate) use theme::Theme;
+pub use theme::{Marker, UnknownMarker, color_wanted};
 
 /// How the dashboard is opened.
 #[derive(Debug, Clone)]
 pub struct Options {
+    /// The preset file to open.
     pub preset: PathBuf,
     /// A model to load; `None` loads the shipped one if there is one.
     pub model: Option<PathBuf>,
+    /// Colours (false: the monochrome theme).
     pub color: bool,
+    /// How the plume is drawn.
     pub marker: Marker,
+    /// A keymap override file (RON).
     pub keymap: Option<PathBuf>,
     /// Start paused.
     pub paused: bool,
@@ -56,17 +68,17 @@ pub const AUTOSAVE: &str = "models/autosave.ron";
 
 /// Builds the app from the options: every file is read and checked before the terminal is
 /// touched, so bad input is reported on the normal screen.
-pub fn build_app(opts: &Options) -> anyhow::Result<App> {
+pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     let preset = Preset::load(&opts.preset)?;
     let keymap = match &opts.keymap {
-        Some(p) => Keymap::load(p).map_err(anyhow::Error::msg)?,
+        Some(p) => Keymap::load(p)?,
         None => Keymap::default(),
     };
-    let mut app = App::new(preset, &opts.preset, keymap).map_err(anyhow::Error::msg)?;
+    let mut app = App::new(preset, keymap)?;
     app.paused = opts.paused;
     match &opts.model {
         Some(p) => {
-            app.set_model(model::load(p).map_err(anyhow::Error::msg)?);
+            app.set_model(model::load(p)?);
             app.model_path = Some(p.clone());
         }
         None if Path::new(SHIPPED_MODEL).exists() => match model::load(Path::new(SHIPPED_MODEL)) {
@@ -74,7 +86,7 @@ pub fn build_app(opts: &Options) -> anyhow::Result<App> {
                 app.set_model(m);
                 app.model_path = Some(PathBuf::from(SHIPPED_MODEL));
             }
-            Err(e) => app.message = Some(e),
+            Err(e) => app.message = Some(e.to_string()),
         },
         None => {}
     }
@@ -87,7 +99,7 @@ pub fn build_app(opts: &Options) -> anyhow::Result<App> {
 
 /// Opens the dashboard and runs it until the user quits; the terminal is restored on every
 /// way out.
-pub fn run(opts: Options) -> anyhow::Result<()> {
+pub fn run(opts: Options) -> Result<(), TuiError> {
     let mut app = build_app(&opts)?;
     let mut ui = Ui::new(Theme::new(opts.color), opts.marker);
     let rt = tokio::runtime::Builder::new_current_thread()

@@ -3,14 +3,16 @@
 //! now from the current instructor, then hybrid learning on a worker thread).
 
 use std::path::Path;
-use std::time::Instant;
 
 use crate::anfis::{self, Control, Mf, MfKind, TrainData, TrainParams};
-use crate::experiment::generate::{COLUMNS, GenerateSpec};
-use crate::experiment::{NavigatorKind, Preset};
+use crate::base::Checked;
+use crate::experiment::generate::GenerateSpec;
+use crate::experiment::{NavigatorKind, Preset, Sweep};
+use crate::nav::{Input, InputRow};
 use crate::sim::Readings;
 
-use super::train::{EpochInfo, Job, Progress};
+use super::error::TuiError;
+use super::train::{Job, Progress};
 
 /// A trained ANFIS model.
 pub type Model = anfis::Model;
@@ -20,33 +22,15 @@ pub const EPOCHS: usize = 50;
 /// Searches generated for a training run when no data set is given.
 pub const GENERATED_SEEDS: u64 = 6;
 
-/// One membership function's shape, as the panel evaluates it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum MfShape {
-    /// MATLAB gaussmf [sigma c].
-    Gauss { sigma: f64, c: f64 },
-    /// MATLAB gbellmf [a b c].
-    Bell { a: f64, b: f64, c: f64 },
-}
-
-impl MfShape {
-    pub fn grade(&self, x: f64) -> f64 {
-        match *self {
-            MfShape::Gauss { sigma, c } => {
-                let z = (x - c) / sigma;
-                (-0.5 * z * z).exp()
-            }
-            MfShape::Bell { a, b, c } => 1.0 / (1.0 + ((x - c) / a).abs().powf(2.0 * b)),
-        }
-    }
-}
-
 /// One input as the panel shows it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputView {
+    /// The input's name in the model.
     pub name: String,
+    /// The input's range in the model (its training data's).
     pub range: [f64; 2],
-    pub mfs: Vec<MfShape>,
+    /// Its membership functions.
+    pub mfs: Vec<Mf>,
     /// The input's current value, when the robot is sensing.
     pub value: Option<f64>,
 }
@@ -54,63 +38,55 @@ pub struct InputView {
 /// What the membership-function panel draws.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MfView {
+    /// One per model input, in order.
     pub inputs: Vec<InputView>,
     /// The strongest rules now: label (each input's MF number) and normalised firing strength.
     pub rules: Vec<(String, f64)>,
 }
 
-/// The engine's error with its causes (an I/O error's Display names only the file).
-fn describe(e: &anfis::AnfisError) -> String {
-    let mut s = e.to_string();
-    let mut src = std::error::Error::source(e);
-    while let Some(c) = src {
-        s.push_str(&format!(": {c}"));
-        src = c.source();
-    }
-    s
-}
-
 /// Reads a model file.
-pub fn load(path: &Path) -> Result<Model, String> {
-    anfis::load_model(path).map_err(|e| {
-        let s = describe(&e);
-        if s.contains(&path.display().to_string()) {
-            s
-        } else {
-            format!("{}: {s}", path.display())
-        }
-    })
+pub fn load(path: &Path) -> Result<Model, TuiError> {
+    Ok(anfis::load_model(path)?)
 }
 
 /// Writes a model file atomically, creating its folder.
-pub fn save(model: &Model, path: &Path) -> Result<(), String> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    anfis::save_model(model, path).map_err(|e| describe(&e))
+pub fn save(model: &Model, path: &Path) -> Result<(), TuiError> {
+    make_parent(path)?;
+    Ok(anfis::save_model(model, path)?)
 }
 
-/// The robot's readings as the model's input row: the inputs named like the generated data's
-/// columns (u_x, u_y, rho, x, y, psi) take those readings; `None` for any other name.
-fn input_value(name: &str, r: &Readings) -> Option<f64> {
-    match name {
-        "u_x" => Some(r.u_x),
-        "u_y" => Some(r.u_y),
-        "rho" => Some(r.rho),
-        "x" => Some(r.x),
-        "y" => Some(r.y),
-        "psi" => Some(r.psi),
-        _ => None,
+/// Creates the folder `path` is to be written in.
+pub(super) fn make_parent(path: &Path) -> Result<(), TuiError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|source| TuiError::File {
+            path: dir.to_path_buf(),
+            source,
+        })?;
     }
+    Ok(())
+}
+
+/// The model's input values for these readings, as the navigator builds them: a model that
+/// drives (the paper's six inputs, or x1 .. x6 by position) gets the navigator's row; any
+/// other model gets the inputs whose names it shares with the row's, the rest unknown.
+pub fn input_values(model: &Model, r: &Readings) -> Vec<Option<f64>> {
+    let row = InputRow::PAPER;
+    if row.check_model(model).is_ok() {
+        return row.row(r).into_iter().map(Some).collect();
+    }
+    model
+        .inputs
+        .iter()
+        .map(|v| Input::from_name(&v.name).map(|i| i.value(r)))
+        .collect()
 }
 
 /// The panel's view of `model` at the current readings.
 pub fn mf_view(model: &Model, readings: Option<&Readings>) -> MfView {
-    let values: Vec<Option<f64>> = model
-        .inputs
-        .iter()
-        .map(|v| readings.and_then(|r| input_value(&v.name, r)))
-        .collect();
+    let values: Vec<Option<f64>> = match readings {
+        Some(r) => input_values(model, r),
+        None => vec![None; model.n_inputs()],
+    };
     let inputs = model
         .inputs
         .iter()
@@ -118,14 +94,7 @@ pub fn mf_view(model: &Model, readings: Option<&Readings>) -> MfView {
         .map(|(v, &value)| InputView {
             name: v.name.clone(),
             range: v.range,
-            mfs: v
-                .mfs
-                .iter()
-                .map(|m| match *m {
-                    Mf::Gauss { sigma, c } => MfShape::Gauss { sigma, c },
-                    Mf::GBell { a, b, c } => MfShape::Bell { a, b, c },
-                })
-                .collect(),
+            mfs: v.mfs.clone(),
             value,
         })
         .collect();
@@ -146,14 +115,12 @@ pub fn mf_view(model: &Model, readings: Option<&Readings>) -> MfView {
 /// is an instructor (moth or bayes), else by the moth method.
 fn training_data(
     data: Option<&Path>,
-    preset: &Preset,
+    preset: &Checked<Preset>,
     nav: NavigatorKind,
     seed: u64,
-) -> Result<TrainData, String> {
+) -> Result<TrainData, TuiError> {
     if let Some(path) = data {
-        return anfis::read_csv(path)
-            .and_then(|d| d.into_train_data())
-            .map_err(|e| describe(&e));
+        return Ok(anfis::read_csv(path)?.into_train_data()?);
     }
     // Only the instructors teach: with zigzag or ANFIS running, the moth method does.
     let nav = match nav {
@@ -161,43 +128,29 @@ fn training_data(
         NavigatorKind::Zigzag | NavigatorKind::Anfis => NavigatorKind::Moth,
     };
     let spec = GenerateSpec {
-        instructors: vec![nav],
-        presets: vec![("dashboard".into(), preset.clone())],
-        starts: Vec::new(),
-        seeds: (seed..seed + GENERATED_SEEDS).collect(),
+        sweep: Sweep {
+            presets: vec![("dashboard".into(), preset.clone())],
+            navigators: vec![nav.factory(None)],
+            starts: Vec::new(),
+            seeds: (seed..seed + GENERATED_SEEDS).collect(),
+        },
         every: 1,
         include_failures: false,
         raw_command: false,
         driver: None,
     };
-    let got = spec.run(&|| {}).map_err(|(name, errs)| {
-        let lines: Vec<String> = errs
-            .iter()
-            .map(|e| format!("{}: {}", e.path, e.message))
-            .collect();
-        format!("{name}: {}", lines.join("; "))
-    })?;
-    if got.rows.is_empty() {
-        return Err(format!(
+    let got = spec.run(&|| {})?;
+    if got.is_empty() {
+        return Err(TuiError::Refused(format!(
             "{nav} found the source in none of {} searches: no rows to learn from",
             got.episodes
-        ));
+        )));
     }
-    let n = COLUMNS.len() - 1;
-    let mut x = Vec::with_capacity(got.rows.len() * n);
-    let mut y = Vec::with_capacity(got.rows.len());
-    for r in &got.rows {
-        x.extend_from_slice(&r[..n]);
-        y.push(r[n]);
-    }
-    let mut d = TrainData::new(x, y, n).map_err(|e| describe(&e))?;
-    d.input_names = COLUMNS[..n].iter().map(|s| s.to_string()).collect();
-    d.output_name = COLUMNS[n].to_string();
-    Ok(d)
+    Ok(got.train_data()?)
 }
 
 /// Every `k`-th row (k = 4) goes to the checking set, the rest to training.
-fn split(d: &TrainData) -> Result<(TrainData, TrainData), String> {
+fn split(d: &TrainData) -> Result<(TrainData, TrainData), TuiError> {
     let n = d.n_inputs();
     let (mut tx, mut ty, mut cx, mut cy) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (i, (row, &y)) in d.x.chunks_exact(n).zip(&d.y).enumerate() {
@@ -209,8 +162,8 @@ fn split(d: &TrainData) -> Result<(TrainData, TrainData), String> {
             ty.push(y);
         }
     }
-    let named = |x, y| -> Result<TrainData, String> {
-        let mut t = TrainData::new(x, y, n).map_err(|e| describe(&e))?;
+    let named = |x, y| -> Result<TrainData, TuiError> {
+        let mut t = TrainData::new(x, y, n)?;
         t.input_names = d.input_names.clone();
         t.output_name = d.output_name.clone();
         Ok(t)
@@ -222,19 +175,18 @@ fn split(d: &TrainData) -> Result<(TrainData, TrainData), String> {
 /// `nav`'s searches on the preset (seeds `seed` ..). A quarter of the rows check.
 pub fn start_training(
     data: Option<&Path>,
-    preset: &Preset,
+    preset: &Checked<Preset>,
     nav: NavigatorKind,
     seed: u64,
-) -> Result<Job<Model>, String> {
+) -> Result<Job<Model>, TuiError> {
     if data.is_none() && nav == NavigatorKind::Anfis {
-        return Err(
+        return Err(TuiError::Refused(
             "the data is generated from an instructor: choose zigzag, moth or bayes (n, N) first"
                 .into(),
-        );
+        ));
     }
     let (data, preset) = (data.map(Path::to_path_buf), preset.clone());
     Job::spawn("anfis-train", move |p: &Progress<Model>| {
-        let started = Instant::now();
         let all = training_data(data.as_deref(), &preset, nav, seed)?;
         let (train, check) = split(&all)?;
         let params = TrainParams {
@@ -243,26 +195,15 @@ pub fn start_training(
             epochs: EPOCHS,
             ..TrainParams::default()
         }
-        .check()
-        .map_err(|e| describe(&e))?;
-        let outcome = params
-            .fit(&train, Some(&check), |r| {
-                let info = EpochInfo {
-                    epoch: r.epoch,
-                    epochs: r.epochs,
-                    rmse_train: r.rmse_train,
-                    rmse_check: r.rmse_check,
-                    step: r.step,
-                    seconds: started.elapsed().as_secs_f64(),
-                };
-                if p.report(info, None) {
-                    Control::Continue
-                } else {
-                    Control::Cancel
-                }
-            })
-            .map_err(|e| describe(&e))?;
+        .check()?;
+        let outcome = params.fit(&train, Some(&check), |r| {
+            if p.report(r.clone(), None) {
+                Control::Continue
+            } else {
+                Control::Cancel
+            }
+        })?;
         Ok(outcome.best_check.unwrap_or(outcome.model))
     })
-    .map_err(|e| format!("cannot start the training thread: {e}"))
+    .map_err(|e| TuiError::Refused(format!("cannot start the training thread: {e}")))
 }

@@ -6,39 +6,36 @@
 
 use std::sync::{Arc, mpsc};
 
+use super::error::TuiError;
 use crate::anfis::Model;
+use crate::base::Checked;
 use crate::experiment::{Episode, NavigatorKind, Preset, build_navigator};
 
-/// Builds an episode now (`model` drives the anfis navigator); errors name the fields.
+/// Builds an episode now (`model` drives the anfis navigator); an error says why the navigator
+/// cannot run.
 pub fn build(
-    preset: &Preset,
+    preset: &Checked<Preset>,
     nav: NavigatorKind,
     model: Option<&Arc<Model>>,
     seed: u64,
-) -> Result<Episode, String> {
+) -> Result<Episode, TuiError> {
     let navigator = build_navigator(nav, preset, model)?;
-    Episode::new(preset, navigator, seed, true).map_err(|errs| {
-        let lines: Vec<String> = errs
-            .iter()
-            .map(|e| format!("{}: {}", e.path, e.message))
-            .collect();
-        lines.join("; ")
-    })
+    Ok(Episode::new(preset, navigator, seed, true))
 }
 
 /// One episode being built in the background.
 pub struct Prefetch {
-    preset: Preset,
+    preset: Checked<Preset>,
     nav: NavigatorKind,
     model: Option<Arc<Model>>,
     seed: u64,
-    rx: mpsc::Receiver<Result<Episode, String>>,
+    rx: mpsc::Receiver<Result<Episode, TuiError>>,
 }
 
 impl Prefetch {
     /// Starts building; `None` if no thread could be started (the reset then builds it).
     pub fn start(
-        preset: &Preset,
+        preset: &Checked<Preset>,
         nav: NavigatorKind,
         model: Option<&Arc<Model>>,
         seed: u64,
@@ -64,11 +61,11 @@ impl Prefetch {
     /// The episode if it is the one asked for (waiting for it to finish), else `None`.
     pub fn take(
         self,
-        preset: &Preset,
+        preset: &Checked<Preset>,
         nav: NavigatorKind,
         model: Option<&Arc<Model>>,
         seed: u64,
-    ) -> Option<Result<Episode, String>> {
+    ) -> Option<Result<Episode, TuiError>> {
         let same_model = match (&self.model, model) {
             (None, None) => true,
             (Some(a), Some(b)) => Arc::ptr_eq(a, b),

@@ -14,6 +14,7 @@ use tokio::signal::unix::{SignalKind, signal};
 use tokio::time::sleep_until;
 
 use super::app::App;
+use super::error::TuiError;
 use super::input::{handle_key, handle_mouse};
 use super::keymap::Key;
 use super::model::Model;
@@ -93,9 +94,9 @@ pub async fn run<B: Backend>(
     app: &mut App,
     ui: &mut Ui,
     autosave: &Path,
-) -> anyhow::Result<()>
+) -> Result<(), TuiError>
 where
-    B::Error: Send + Sync + 'static,
+    B::Error: Send + Sync + 'static + Into<std::io::Error>,
 {
     let mut events = EventStream::new();
     let mut sigterm = signal(SignalKind::terminate())?;
@@ -118,7 +119,7 @@ where
         }
         let now = Instant::now();
         if dirty && (urgent || now >= next_frame) {
-            terminal.draw(|f| ui.draw(f, app))?;
+            terminal.draw(|f| ui.draw(f, app)).map_err(Into::into)?;
             dirty = false;
             urgent = false;
             next_frame = now + FRAME;
@@ -146,11 +147,11 @@ where
                     urgent = true;
                 }
                 Some(Ok(Event::Resize(..))) => {
-                    terminal.autoresize()?;
+                    terminal.autoresize().map_err(Into::into)?;
                     dirty = true;
                 }
                 Some(Ok(_)) => {}
-                Some(Err(e)) => return Err(e.into()),
+                Some(Err(e)) => return Err(TuiError::Terminal(e)),
                 None => break,
             },
             msg = next_job_msg(&mut app.job) => {

@@ -16,16 +16,19 @@ pub enum Marker {
     Block,
 }
 
+/// A marker name that is none of braille, halfblock, block.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown marker `{0}` (choose from: braille, halfblock, block)")]
+pub struct UnknownMarker(pub String);
+
 impl std::str::FromStr for Marker {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = UnknownMarker;
+    fn from_str(s: &str) -> Result<Self, UnknownMarker> {
         match s {
             "braille" => Ok(Marker::Braille),
             "halfblock" => Ok(Marker::HalfBlock),
             "block" => Ok(Marker::Block),
-            _ => Err(format!(
-                "unknown marker `{s}` (choose from: braille, halfblock, block)"
-            )),
+            _ => Err(UnknownMarker(s.to_string())),
         }
     }
 }

@@ -8,29 +8,17 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use tokio::sync::mpsc;
 
-/// One epoch's report.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EpochInfo {
-    /// 1-based epoch number.
-    pub epoch: usize,
-    /// Epochs asked for.
-    pub epochs: usize,
-    pub rmse_train: f64,
-    pub rmse_check: Option<f64>,
-    /// Step size after this epoch.
-    pub step: f64,
-    /// Wall seconds since the job started.
-    pub seconds: f64,
-}
+use super::error::TuiError;
+use crate::anfis::EpochReport;
 
 /// What a job says.
 #[derive(Debug)]
 pub enum JobMsg<M> {
-    /// An epoch ended; `snapshot` is the best model so far, when the job offers one (kept for
-    /// the autosave on SIGHUP).
-    Epoch(EpochInfo, Option<M>),
+    /// An epoch ended; `snapshot` is the model of that epoch, when the job offers one (drawn
+    /// live, and kept for the autosave on SIGHUP).
+    Epoch(EpochReport, Option<M>),
     /// The job ended: its result (a cancelled job ends with the best model so far, or an error).
-    Finished(Result<M, String>),
+    Finished(Result<M, TuiError>),
 }
 
 /// The job's side: report epochs, notice cancellation.
@@ -41,16 +29,12 @@ pub struct Progress<M> {
 
 impl<M> Progress<M> {
     /// Sends one epoch's report; returns false when the job should stop.
-    pub fn report(&self, info: EpochInfo, snapshot: Option<M>) -> bool {
+    pub fn report(&self, info: EpochReport, snapshot: Option<M>) -> bool {
         let _ = self.tx.send(JobMsg::Epoch(info, snapshot));
         !self.cancelled()
     }
     pub fn cancelled(&self) -> bool {
         self.cancel.load(Ordering::Relaxed)
-    }
-    /// The cancel flag itself, for engines that take one.
-    pub fn cancel_flag(&self) -> Arc<AtomicBool> {
-        Arc::clone(&self.cancel)
     }
 }
 
@@ -65,7 +49,7 @@ impl<M: Send + 'static> Job<M> {
     /// Starts `work` on a new thread named `name`.
     pub fn spawn(
         name: &str,
-        work: impl FnOnce(&Progress<M>) -> Result<M, String> + Send + 'static,
+        work: impl FnOnce(&Progress<M>) -> Result<M, TuiError> + Send + 'static,
     ) -> std::io::Result<Job<M>> {
         let (tx, rx) = mpsc::unbounded_channel();
         let cancel = Arc::new(AtomicBool::new(false));
@@ -135,20 +119,22 @@ pub enum TrainStatus {
 /// The training panel's state: the curves so far and how the run stands.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Training {
-    pub history: Vec<EpochInfo>,
+    /// Every epoch's report so far.
+    pub history: Vec<EpochReport>,
+    /// How the run stands.
     pub status: TrainStatus,
     /// Wall seconds since the start, updated by the loop while running.
     pub elapsed_s: f64,
 }
 
 impl Training {
-    /// Seconds left, from the mean time per epoch so far.
+    /// Seconds left, from the mean wall time per epoch so far.
     pub fn estimate_s(&self) -> Option<f64> {
         let last = self.history.last()?;
-        if self.status != TrainStatus::Running || last.epoch == 0 {
+        if self.status != TrainStatus::Running || self.history.is_empty() {
             return None;
         }
-        let per = last.seconds / last.epoch as f64;
+        let per = self.history.iter().map(|r| r.seconds).sum::<f64>() / self.history.len() as f64;
         Some(per * last.epochs.saturating_sub(last.epoch) as f64)
     }
 }
@@ -157,8 +143,8 @@ impl Training {
 mod tests {
     use super::*;
 
-    fn info(epoch: usize) -> EpochInfo {
-        EpochInfo {
+    fn info(epoch: usize) -> EpochReport {
+        EpochReport {
             epoch,
             epochs: 1000,
             rmse_train: 1.0 / epoch as f64,
@@ -182,7 +168,7 @@ mod tests {
             match job.rx.blocking_recv() {
                 Some(JobMsg::Epoch(..)) => epochs += 1,
                 Some(JobMsg::Finished(r)) => {
-                    assert_eq!(r, Ok(7));
+                    assert_eq!(r.ok(), Some(7));
                     break;
                 }
                 None => panic!("channel closed early"),

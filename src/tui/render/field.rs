@@ -2,7 +2,7 @@
 //! half-block or block characters, wind arrows on a coarse grid, the Bayesian map as a
 //! background overlay, the path coloured by phase, the source, the robot and axes in metres.
 
-use crate::sim::{Picture, PictureGrid, Weighting};
+use crate::sim::{Picture, PictureGrid, Point2, Weighting};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -88,14 +88,7 @@ pub fn render(
         Marker::HalfBlock => (1, 2),
         Marker::Block => (1, 1),
     };
-    let grid = PictureGrid {
-        x_min: a.x_min,
-        x_max: a.x_max,
-        y_min: a.y_min,
-        y_max: a.y_max,
-        nx: plot.width as usize * sx,
-        ny: plot.height as usize * sy,
-    };
+    let grid = PictureGrid::covering(a, plot.width as usize * sx, plot.height as usize * sy);
     let pic = match &mut scratch.picture {
         Some(p) if p.grid == grid => p,
         slot => slot.insert(Picture::new(grid)),
@@ -115,10 +108,10 @@ pub fn render(
         None
     };
     let map_max = map.map_or(0.0, |m| m.values.iter().copied().fold(0.0, f64::max));
-    let to_world = |cx: u16, cy: u16| -> (f64, f64) {
+    let to_world = |cx: u16, cy: u16| -> Point2<f64> {
         let x = a.x_min + (cx as f64 + 0.5) / plot.width as f64 * a.width();
         let y = a.y_max - (cy as f64 + 0.5) / plot.height as f64 * a.height();
-        (x, y)
+        Point2::new(x, y)
     };
 
     for cy in 0..plot.height {
@@ -164,12 +157,12 @@ pub fn render(
                 }
             }
             if let Some(m) = map.filter(|_| map_max > 0.0) {
-                let (x, y) = to_world(cx, cy);
-                let i = ((x - m.x_min) / (m.x_max - m.x_min) * m.nx as f64) as usize;
-                let j = ((y - m.y_min) / (m.y_max - m.y_min) * m.ny as f64) as usize;
+                let (p, g) = (to_world(cx, cy), &m.grid);
+                let i = ((p.x - g.x_min) / (g.x_max - g.x_min) * g.nx as f64) as usize;
+                let j = ((p.y - g.y_min) / (g.y_max - g.y_min) * g.ny as f64) as usize;
                 if let Some(&v) = m
                     .values
-                    .get(j.min(m.ny.saturating_sub(1)) * m.nx + i.min(m.nx.saturating_sub(1)))
+                    .get(j.min(g.ny.saturating_sub(1)) * g.nx + i.min(g.nx.saturating_sub(1)))
                 {
                     let r = v / map_max;
                     let k = if r > 0.6 {
@@ -198,22 +191,21 @@ pub fn render(
         for i in 0..ARROWS_X {
             let cx = ((i as f64 + 0.5) / ARROWS_X as f64 * plot.width as f64) as u16;
             let cy = ((j as f64 + 0.5) / ARROWS_Y as f64 * plot.height as f64) as u16;
-            let (x, y) = to_world(cx, cy);
-            let (u, v) = world.wind().at(x, y);
+            let w = world.wind().at(&to_world(cx, cy));
             if let Some(cell) = buf.cell_mut((plot.x + cx, plot.y + cy))
                 && cell.symbol() == " "
             {
-                cell.set_char(arrow(u, v)).set_style(theme.wind);
+                cell.set_char(arrow(w.x, w.y)).set_style(theme.wind);
             }
         }
     }
 
-    let to_cell = |x: f64, y: f64| -> Option<(u16, u16)> {
-        if !(x.is_finite() && y.is_finite()) {
+    let to_cell = |p: &Point2<f64>| -> Option<(u16, u16)> {
+        if !(p.x.is_finite() && p.y.is_finite()) {
             return None;
         }
-        let fx = (x - a.x_min) / a.width();
-        let fy = (a.y_max - y) / a.height();
+        let fx = (p.x - a.x_min) / a.width();
+        let fy = (a.y_max - p.y) / a.height();
         if !(0.0..=1.0).contains(&fx) || !(0.0..=1.0).contains(&fy) {
             return None;
         }
@@ -221,8 +213,8 @@ pub fn render(
         let cy = ((fy * plot.height as f64) as u16).min(plot.height - 1);
         Some((plot.x + cx, plot.y + cy))
     };
-    let mut put = |x: f64, y: f64, ch: char, style: Style| {
-        if let Some(pos) = to_cell(x, y)
+    let mut put = |p: &Point2<f64>, ch: char, style: Style| {
+        if let Some(pos) = to_cell(p)
             && let Some(cell) = buf.cell_mut(pos)
         {
             cell.set_char(ch).set_style(style);
@@ -230,19 +222,16 @@ pub fn render(
     };
     for row in app.episode.trace() {
         put(
-            row.x,
-            row.y,
+            &row.readings.position,
             theme.phase_char(row.phase),
             theme.phase(row.phase),
         );
     }
-    if let Some((ex, ey)) = app.episode.navigator().estimate() {
-        put(ex, ey, '×', theme.estimate);
+    if let Some(est) = app.episode.navigator().estimate() {
+        put(&est, '×', theme.estimate);
     }
-    let src = &world.config().source;
-    put(src.x, src.y, '◎', theme.source);
-    let r = world.robot();
-    put(r.x, r.y, '●', theme.robot);
+    put(&world.config().source.position, '◎', theme.source);
+    put(&world.robot().position, '●', theme.robot);
 
     axes(
         theme,

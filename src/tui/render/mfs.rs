@@ -52,7 +52,7 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
             Some(x) => input
                 .mfs
                 .iter()
-                .map(|m| format!("{:.2}", m.grade(x)))
+                .map(|m| format!("{:.2}", m.eval(x)))
                 .collect(),
             None => Vec::new(),
         };
@@ -85,7 +85,7 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
         let mut dots = Dots::new(w as usize, h as usize);
         for (k, mf) in input.mfs.iter().enumerate() {
             dots.plot(
-                |t| Some(mf.grade(lo + t * (hi - lo))),
+                |t| Some(mf.eval(lo + t * (hi - lo))),
                 styles[k % styles.len()],
             );
         }

@@ -37,8 +37,8 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
             let mut rho = row("rho", format!("{:.4}", r.rho), v);
             rho.spans.push(det);
             out.push(rho);
-            out.push(row("u", format!("{:.2} m/s", r.u), v));
-            out.push(row("phi", deg(r.phi), v));
+            out.push(row("u", format!("{:.2} m/s", r.wind_speed()), v));
+            out.push(row("phi", deg(r.wind_direction()), v));
             out.push(row("psi", deg(r.psi), v));
             out.push(row("psi_c", deg(d.psi_c), v));
             out.push(row(

@@ -4,18 +4,22 @@
 
 use std::path::Path;
 
-use anfis_osl::experiment::Preset;
-use anfis_osl::tui::app::App;
-use anfis_osl::tui::input::handle_key;
-use anfis_osl::tui::keymap::{Key, Keymap};
-use anfis_osl::tui::{Marker, Theme, Ui};
+use crate::base::Validate;
+use crate::experiment::Preset;
+use crate::tui::app::App;
+use crate::tui::input::handle_key;
+use crate::tui::keymap::{Key, Keymap};
+use crate::tui::{Marker, Theme, Ui};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
 fn app(steps: usize) -> App {
-    let mut p = Preset::load(Path::new("presets/default.ron")).expect("default preset");
+    let mut p = Preset::load(Path::new("presets/default.ron"))
+        .expect("default preset")
+        .into_inner();
     p.episode.warmup_s = 60.0;
-    let mut a = App::new(p, Path::new("presets/default.ron"), Keymap::default()).expect("app");
+    let p = p.check().expect("valid");
+    let mut a = App::new(p, Keymap::default()).expect("app");
     a.advance(steps);
     a.paused = true;
     a
@@ -93,7 +97,7 @@ fn too_small_says_so() {
 
 /// An app running the Bayesian navigator (when this build has one), `steps` steps in.
 fn bayes_app(steps: usize) -> Option<App> {
-    let kind = anfis_osl::experiment::NavigatorKind::ALL
+    let kind = crate::experiment::NavigatorKind::ALL
         .into_iter()
         .find(|k| k.name() == "bayes")?;
     let mut a = app(0);
@@ -141,9 +145,8 @@ fn the_bayes_map_overlay_toggles() {
 
 #[test]
 fn snapshot_160x48_model_and_training() {
-    use anfis_osl::anfis::{MfKind, Model};
-    use anfis_osl::tui::app::{TrainStatus, Training};
-    use anfis_osl::tui::train::EpochInfo;
+    use crate::anfis::{EpochReport, MfKind, Model};
+    use crate::tui::app::{TrainStatus, Training};
     let mut a = app(300);
     let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
         .iter()
@@ -168,13 +171,13 @@ fn snapshot_160x48_model_and_training() {
     .expect("grid model");
     a.set_model(m);
     let history = (1..=30)
-        .map(|e| EpochInfo {
+        .map(|e| EpochReport {
             epoch: e,
             epochs: 50,
             rmse_train: 0.5 * (-(e as f64) / 10.0).exp() + 0.05,
             rmse_check: Some(0.6 * (-(e as f64) / 12.0).exp() + 0.08),
             step: 0.01 * 1.1f64.powi(e as i32 / 4),
-            seconds: e as f64 * 0.1,
+            seconds: 0.1,
         })
         .collect();
     a.training = Some(Training {
@@ -190,9 +193,11 @@ fn snapshot_160x48_model_and_training() {
 #[test]
 fn the_bar_and_the_help_follow_the_keymap() {
     let km = Keymap::with_overrides(r#"{ "quit": ["ctrl-q"], "help": ["h"] }"#, "k.ron").unwrap();
-    let mut p = Preset::load(Path::new("presets/default.ron")).unwrap();
+    let mut p = Preset::load(Path::new("presets/default.ron"))
+        .unwrap()
+        .into_inner();
     p.episode.warmup_s = 5.0;
-    let mut a = App::new(p, Path::new("presets/default.ron"), km).unwrap();
+    let mut a = App::new(p.check().unwrap(), km).unwrap();
     let s = screen(&a, 160, 48, Marker::Braille, true);
     let bar = s.lines().last().unwrap_or("");
     assert!(

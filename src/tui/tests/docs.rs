@@ -1,9 +1,10 @@
 //! docs/dashboard.md's keymap table is the keymap's own: this test fails when they differ.
-//! `UPDATE_DOCS=1 cargo test --test tui_docs` rewrites the table from the keymap.
+//! `UPDATE_DOCS=1 cargo test --lib tui::tests::docs` rewrites the table from the keymap.
 
-use anfis_osl::tui::Keymap;
+use crate::tui::Keymap;
 
-const START: &str = "<!-- keymap:start (generated: UPDATE_DOCS=1 cargo test --test tui_docs) -->\n";
+const START: &str =
+    "<!-- keymap:start (generated: UPDATE_DOCS=1 cargo test --lib tui::tests::docs) -->\n";
 const END: &str = "<!-- keymap:end -->";
 
 #[test]

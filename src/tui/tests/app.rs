@@ -5,27 +5,27 @@
 
 use std::path::Path;
 
-use anfis_osl::experiment::{NavigatorKind, Preset};
-use anfis_osl::tui::app::{App, Mode, TrainStatus, next_kind};
-use anfis_osl::tui::input::handle_key;
-use anfis_osl::tui::keymap::{Action, Key, KeyCode, Keymap};
-use anfis_osl::tui::model::{self, Model};
-use anfis_osl::tui::train::{EpochInfo, Job, Progress};
+use crate::anfis::EpochReport;
+use crate::base::{Checked, Validate};
+use crate::experiment::{NavigatorKind, Preset};
+use crate::tui::TuiError;
+use crate::tui::app::{App, Mode, TrainStatus, next_kind};
+use crate::tui::input::handle_key;
+use crate::tui::keymap::{Action, Key, KeyCode, Keymap};
+use crate::tui::model::{self, Model};
+use crate::tui::train::{Job, Progress};
 
 /// The default preset with a short warm-up, so tests stay fast.
-fn preset() -> Preset {
-    let mut p = Preset::load(Path::new("presets/default.ron")).expect("default preset");
+fn preset() -> Checked<Preset> {
+    let mut p = Preset::load(Path::new("presets/default.ron"))
+        .expect("default preset")
+        .into_inner();
     p.episode.warmup_s = 20.0;
-    p
+    p.check().expect("valid")
 }
 
 fn app() -> App {
-    App::new(
-        preset(),
-        Path::new("presets/default.ron"),
-        Keymap::default(),
-    )
-    .expect("app")
+    App::new(preset(), Keymap::default()).expect("app")
 }
 
 fn press(app: &mut App, c: char) {
@@ -102,9 +102,9 @@ fn navigator_choice_cycles_over_all_kinds() {
 
 #[test]
 fn episodes_are_counted_and_the_next_seed_starts() {
-    let mut p = preset();
+    let mut p = preset().into_inner();
     p.episode.time_limit_s = 2.0;
-    let mut a = App::new(p, Path::new("x.ron"), Keymap::default()).unwrap();
+    let mut a = App::new(p.check().unwrap(), Keymap::default()).unwrap();
     a.advance(25);
     assert_eq!(a.episodes, 1);
     assert_eq!(a.successes, 0);
@@ -145,7 +145,7 @@ fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
     }
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.preset.wind.u0.0, 1.5);
+    assert_eq!(a.preset.wind.u0.x, 1.5);
     assert_eq!(a.episode.world().time_s(), 0.0, "applying resets");
 
     press(&mut a, 'e');
@@ -231,13 +231,21 @@ fn keymap_overrides_and_their_errors() {
     .unwrap();
     assert_eq!(km.action(Key::ctrl('q')), Some(Action::Quit));
     assert_eq!(km.action(Key::ch('q')), None);
-    let e = Keymap::with_overrides(r#"{ "jump": ["j"] }"#, "k.ron").unwrap_err();
+    let e = Keymap::with_overrides(r#"{ "jump": ["j"] }"#, "k.ron")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("k.ron") && e.contains("jump"), "{e}");
-    let e = Keymap::with_overrides(r#"{ "quit": ["r"] }"#, "k.ron").unwrap_err();
+    let e = Keymap::with_overrides(r#"{ "quit": ["r"] }"#, "k.ron")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("both"), "{e}");
-    let e = Keymap::with_overrides(r#"{ "quit": ["hyper-x"] }"#, "k.ron").unwrap_err();
+    let e = Keymap::with_overrides(r#"{ "quit": ["hyper-x"] }"#, "k.ron")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("hyper-x"), "{e}");
-    let e = Keymap::with_overrides("{ quit: ", "k.ron").unwrap_err();
+    let e = Keymap::with_overrides("{ quit: ", "k.ron")
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("k.ron"), "{e}");
     for (a, keys) in Keymap::default().bindings() {
         for k in keys {
@@ -246,14 +254,14 @@ fn keymap_overrides_and_their_errors() {
     }
 }
 
-fn epoch(e: usize) -> EpochInfo {
-    EpochInfo {
+fn epoch(e: usize) -> EpochReport {
+    EpochReport {
         epoch: e,
         epochs: 10,
         rmse_train: 1.0 / e as f64,
         rmse_check: Some(1.2 / e as f64),
         step: 0.01,
-        seconds: e as f64 * 0.1,
+        seconds: 0.1,
     }
 }
 
@@ -274,7 +282,7 @@ fn training_messages_fill_the_panel_state() {
         for e in 1..=3 {
             p.report(epoch(e), None);
         }
-        Err("stand-in job: no engine".to_string())
+        Err(TuiError::Refused("stand-in job: no engine".to_string()))
     })
     .unwrap();
     a.begin_job(job);
@@ -296,7 +304,7 @@ fn cancel_reaches_the_job() {
             e += 1;
             std::thread::sleep(std::time::Duration::from_millis(2));
         }
-        Err(format!("cancelled after {e}"))
+        Err(TuiError::Refused(format!("cancelled after {e}")))
     })
     .unwrap();
     a.begin_job(job);
@@ -383,11 +391,11 @@ fn the_anfis_navigator_needs_a_model_and_runs_with_one() {
         [-50.0, 50.0],
         [-3.2, 3.2],
     ];
-    let m = anfis_osl::anfis::Model::grid(
+    let m = crate::anfis::Model::grid(
         &names,
         &ranges,
         &[2; 6],
-        anfis_osl::anfis::MfKind::Gauss,
+        crate::anfis::MfKind::Gauss,
         "psi_c",
         [-3.2, 3.2],
     )
@@ -431,7 +439,7 @@ fn a_bad_data_set_fails_the_training_with_its_name() {
 
 #[test]
 fn the_clock_turns_wall_time_into_steps() {
-    use anfis_osl::tui::run::{SIM_BUDGET, advance_by_clock};
+    use crate::tui::run::{SIM_BUDGET, advance_by_clock};
     let mut a = app();
     while a.clock.label() != "x1" {
         press(&mut a, '-');
@@ -457,7 +465,7 @@ fn the_clock_turns_wall_time_into_steps() {
 
 #[test]
 fn the_mouse_wheel_sets_the_speed_and_a_click_pauses() {
-    use anfis_osl::tui::input::handle_mouse;
+    use crate::tui::input::handle_mouse;
     use crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
     let ev = |kind| MouseEvent {
         kind,

@@ -1,0 +1,51 @@
+//! Why an experiment could not run.
+
+use std::path::PathBuf;
+
+use super::preset::PresetError;
+use crate::base::FieldErrors;
+use crate::nav::NavError;
+
+/// An experiment (episode, batch, data generation, statistics) that cannot run.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    /// A preset file could not be read or is malformed.
+    #[error(transparent)]
+    Preset(#[from] PresetError),
+    /// Values out of range; `name` says whose (a preset, with its start; a request).
+    #[error("{}", .errors.with_context(.name))]
+    Invalid {
+        /// Whose values.
+        name: String,
+        /// Every range error.
+        errors: FieldErrors,
+    },
+    /// A navigator cannot be built for a preset.
+    #[error("{preset}: navigator {navigator}: {source}")]
+    Navigator {
+        /// The preset's name.
+        preset: String,
+        /// The navigator's name.
+        navigator: String,
+        /// Why.
+        source: NavError,
+    },
+    /// A file could not be written or read.
+    #[error("{}: {source}", .path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+impl ExperimentError {
+    /// Range errors of `name`.
+    pub fn invalid(name: impl Into<String>, errors: FieldErrors) -> Self {
+        ExperimentError::Invalid {
+            name: name.into(),
+            errors,
+        }
+    }
+}
