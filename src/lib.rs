@@ -15,6 +15,8 @@ pub mod anfis;
 pub mod base;
 pub mod experiment;
 pub mod nav;
+#[cfg(feature = "plot")]
 pub mod plot;
 pub mod sim;
+#[cfg(feature = "tui")]
 pub mod tui;

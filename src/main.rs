@@ -16,6 +16,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// The interactive terminal dashboard (also what no subcommand opens).
+    #[cfg(feature = "tui")]
     Tui(cmd::tui::Args),
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
@@ -38,6 +39,7 @@ enum Command {
     /// Read a MATLAB .fis file (first-order Sugeno) into a model.
     Import(cmd::fis::ImportArgs),
     /// Draw figures as SVG or PNG: trajectories, RMSE curves, membership functions, eval charts.
+    #[cfg(feature = "plot")]
     #[command(subcommand)]
     Plot(cmd::plot::Args),
     /// Measure the speed of the simulator or the ANFIS engine.
@@ -54,7 +56,15 @@ fn main() -> std::process::ExitCode {
     }
     let cli = Cli::parse();
     let result = match cli.command {
+        #[cfg(feature = "tui")]
         None => cmd::tui::default_dashboard(),
+        #[cfg(not(feature = "tui"))]
+        None => {
+            use clap::CommandFactory;
+            let _ = Cli::command().print_help();
+            return std::process::ExitCode::from(2);
+        }
+        #[cfg(feature = "tui")]
         Some(Command::Tui(args)) => cmd::tui::run(args),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
@@ -66,6 +76,7 @@ fn main() -> std::process::ExitCode {
         Some(Command::Predict(args)) => cmd::predict::run(args),
         Some(Command::Export(args)) => cmd::fis::export(args),
         Some(Command::Import(args)) => cmd::fis::import(args),
+        #[cfg(feature = "plot")]
         Some(Command::Plot(args)) => cmd::plot::run(args),
         Some(Command::Bench(target)) => cmd::bench(target),
     };

@@ -207,3 +207,83 @@ pub fn start_training(
     })
     .map_err(|e| TuiError::Refused(format!("cannot start the training thread: {e}")))
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::base::Validate;
+    use crate::nav::{AnfisNav, NavContext, Navigator, Phase, ZigzagParams};
+
+    /// A model of the six inputs whose command is psi itself: the navigator's command tells
+    /// which heading it fed the model.
+    fn heading_model() -> Model {
+        let names: Vec<String> = InputRow::PAPER
+            .names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let ranges = [
+            [-2.0, 2.0],
+            [-2.0, 2.0],
+            [0.0, 10.0],
+            [0.0, 100.0],
+            [-50.0, 50.0],
+            [0.0, std::f64::consts::TAU],
+        ];
+        let mut m = Model::grid(
+            &names,
+            &ranges,
+            &[2; 6],
+            MfKind::Gauss,
+            "psi_c",
+            [-4.0, 4.0],
+        )
+        .expect("grid model");
+        // Every rule outputs 0.1 psi: a command the navigator does not wrap.
+        let c: Vec<f64> = (0..m.n_rules())
+            .flat_map(|_| [0.0, 0.0, 0.0, 0.0, 0.0, 0.1, 0.0])
+            .collect();
+        m.set_consequents(c).expect("consequents");
+        m
+    }
+
+    #[test]
+    fn the_mf_view_and_the_navigator_build_the_same_row_for_negative_headings() {
+        let model = heading_model();
+        let zz = ZigzagParams::default().check().expect("valid");
+        let mut nav = AnfisNav::new(Arc::new(model.clone()), zz, NavContext::default())
+            .expect("the model takes the six inputs");
+        for psi in [-3.0, -2.0, -0.5, -1e-9, 0.0, 1.0, 3.1] {
+            let mut r = Readings::at(12.0, 40.0, -7.5, psi, 0.9, -0.2);
+            r.rho = 2.5;
+            r.detected = true;
+            let view = mf_view(&model, Some(&r));
+            let shown: Vec<f64> = view
+                .inputs
+                .iter()
+                .map(|i| i.value.expect("known"))
+                .collect();
+            assert_eq!(shown, InputRow::PAPER.row(&r), "psi {psi}");
+            let heading = shown[5];
+            assert!((0.0..std::f64::consts::TAU).contains(&heading), "psi {psi}");
+            // The navigator's command is what the model gives for the view's row.
+            let d = nav.decide(&r);
+            assert_eq!(d.phase, Phase::Anfis);
+            let expected = model.eval(&shown).expect("evaluates");
+            assert!(
+                (d.psi_c - expected).abs() < 1e-12,
+                "psi {psi}: {} vs {expected}",
+                d.psi_c
+            );
+            assert!((expected - 0.1 * heading).abs() < 1e-9, "psi {psi}");
+            // The rules the panel lists fire on that row.
+            let w = model.firing_strengths(&shown).expect("fires");
+            let best = (0..w.len())
+                .max_by(|&a, &b| w[a].total_cmp(&w[b]))
+                .expect("rules");
+            assert!(view.rules[0].0.starts_with(&format!("rule {} ", best + 1)));
+        }
+    }
+}
