@@ -6,7 +6,10 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use super::svg::{Anchor, Frame, SERIES, Stroke, Svg, Swatch, legend, nice_ceil};
+use super::axes::{Frame, nice_ceil};
+use super::item::{Anchor, Stroke};
+use super::legend::{SERIES, Swatch, legend};
+use super::svg::Svg;
 use super::{PlotError, Result, err, read_text};
 
 /// The fields of one `eval --json` summary that the chart uses.
@@ -129,55 +132,55 @@ pub fn draw(rows: &[EvalRow], title: Option<&str>) -> Svg {
     let whisker = Stroke::solid("black", 1.0);
     for (p, (frame, label)) in panels.iter().enumerate() {
         frame.y_grid(&mut svg);
-        svg.raw(&format!("<g class=\"bars\" data-panel=\"{p}\">"));
-        for (gi, g) in groups.iter().enumerate() {
-            let gx = left + gi as f64 * group_w + 15.0;
-            for (ni, n) in navs.iter().enumerate() {
-                let Some(r) = find(g, n) else { continue };
-                let x = gx + ni as f64 * bar_w;
-                let cx = x + bar_w / 2.0;
-                let color = SERIES[ni % SERIES.len()];
-                let (value, lo, hi, text) = if p == 0 {
-                    (
-                        100.0 * r.success_rate,
-                        100.0 * r.success_ci_low,
-                        100.0 * r.success_ci_high,
-                        format!("{:.0}", 100.0 * r.success_rate),
-                    )
-                } else {
-                    match r.mean_time_s {
-                        Some(m) => {
-                            let sd = r.std_time_s.unwrap_or(0.0);
-                            (m, (m - sd).max(0.0), m + sd, format!("{m:.0}"))
+        svg.group("bars", &[("data-panel", &p.to_string())], |svg| {
+            for (gi, g) in groups.iter().enumerate() {
+                let gx = left + gi as f64 * group_w + 15.0;
+                for (ni, n) in navs.iter().enumerate() {
+                    let Some(r) = find(g, n) else { continue };
+                    let x = gx + ni as f64 * bar_w;
+                    let cx = x + bar_w / 2.0;
+                    let color = SERIES[ni % SERIES.len()];
+                    let (value, lo, hi, text) = if p == 0 {
+                        (
+                            100.0 * r.success_rate,
+                            100.0 * r.success_ci_low,
+                            100.0 * r.success_ci_high,
+                            format!("{:.0}", 100.0 * r.success_rate),
+                        )
+                    } else {
+                        match r.mean_time_s {
+                            Some(m) => {
+                                let sd = r.std_time_s.unwrap_or(0.0);
+                                (m, (m - sd).max(0.0), m + sd, format!("{m:.0}"))
+                            }
+                            None => {
+                                svg.text(cx, frame.py(0.0) - 4.0, 9.0, Anchor::Middle, "n/a");
+                                continue;
+                            }
                         }
-                        None => {
-                            svg.text(cx, frame.py(0.0) - 4.0, 9.0, Anchor::Middle, "n/a");
-                            continue;
-                        }
-                    }
+                    };
+                    let y = frame.py(value.min(frame.y1));
+                    svg.rect(x + 1.0, y, bar_w - 2.0, frame.py(0.0) - y, color);
+                    let (ylo, yhi) = (frame.py(lo), frame.py(hi.min(frame.y1)));
+                    svg.line(cx, ylo, cx, yhi, whisker);
+                    svg.line(cx - 3.0, ylo, cx + 3.0, ylo, whisker);
+                    svg.line(cx - 3.0, yhi, cx + 3.0, yhi, whisker);
+                    svg.text(cx, yhi.min(y) - 3.0, 9.0, Anchor::Middle, &text);
+                }
+                let name = match &g.1 {
+                    Some((sx, sy)) => format!("{} ({sx},{sy})", g.0),
+                    None => g.0.clone(),
                 };
-                let y = frame.py(value.min(frame.y1));
-                svg.rect(x + 1.0, y, bar_w - 2.0, frame.py(0.0) - y, color, None);
-                let (ylo, yhi) = (frame.py(lo), frame.py(hi.min(frame.y1)));
-                svg.line(cx, ylo, cx, yhi, whisker);
-                svg.line(cx - 3.0, ylo, cx + 3.0, ylo, whisker);
-                svg.line(cx - 3.0, yhi, cx + 3.0, yhi, whisker);
-                svg.text(cx, yhi.min(y) - 3.0, 9.0, Anchor::Middle, &text);
+                let bottom = frame.top + frame.height;
+                svg.text(
+                    gx + (group_w - 30.0) / 2.0,
+                    bottom + 16.0,
+                    11.0,
+                    Anchor::Middle,
+                    &name,
+                );
             }
-            let name = match &g.1 {
-                Some((sx, sy)) => format!("{} ({sx},{sy})", g.0),
-                None => g.0.clone(),
-            };
-            let bottom = frame.top + frame.height;
-            svg.text(
-                gx + (group_w - 30.0) / 2.0,
-                bottom + 16.0,
-                11.0,
-                Anchor::Middle,
-                &name,
-            );
-        }
-        svg.raw("</g>");
+        });
         frame.y_axis(&mut svg, label);
     }
     let mut entries: Vec<(Swatch, String)> = navs

@@ -1,7 +1,10 @@
 //! Membership-function figures: one small panel per model input, each MF's grade drawn over
 //! the input's range (the training data's), labelled with the MF's name.
 
-use super::svg::{Anchor, Frame, SERIES, Stroke, Svg};
+use super::axes::Frame;
+use super::item::{Anchor, Stroke};
+use super::legend::SERIES;
+use super::svg::Svg;
 use crate::anfis::Model;
 
 /// Samples per curve.
@@ -46,41 +49,38 @@ pub fn draw(model: &Model, title: Option<&str>) -> Svg {
             y1: 1.0,
         };
         frame.y_grid(&mut svg);
-        svg.raw(&format!(
-            "<g class=\"input\" data-name=\"{}\">",
-            super::svg::escape(&input.name)
-        ));
-        for (m, mf) in input.mfs.iter().enumerate() {
-            let color = SERIES[m % SERIES.len()];
-            let mut peak = (lo, f64::NEG_INFINITY);
-            let pts: Vec<(f64, f64)> = (0..SAMPLES)
-                .map(|s| {
-                    let x = lo + (hi - lo) * s as f64 / (SAMPLES - 1) as f64;
-                    let g = mf.eval(x);
-                    let g = if g.is_finite() {
-                        g.clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    if g > peak.1 {
-                        peak = (x, g);
-                    }
-                    frame.point(x, g)
-                })
-                .collect();
-            svg.polyline(&pts, Stroke::solid(color, 1.6));
-            let label = input.labels.get(m).map_or("", String::as_str);
-            let (px, py) = frame.point(peak.0, peak.1);
-            let anchor = if px < frame.left + 30.0 {
-                Anchor::Start
-            } else if px > frame.left + pw - 30.0 {
-                Anchor::End
-            } else {
-                Anchor::Middle
-            };
-            svg.text(px, (py - 5.0).max(frame.top + 10.0), 10.0, anchor, label);
-        }
-        svg.raw("</g>");
+        svg.group("input", &[("data-name", &input.name)], |svg| {
+            for (m, mf) in input.mfs.iter().enumerate() {
+                let color = SERIES[m % SERIES.len()];
+                let mut peak = (lo, f64::NEG_INFINITY);
+                let pts: Vec<(f64, f64)> = (0..SAMPLES)
+                    .map(|s| {
+                        let x = lo + (hi - lo) * s as f64 / (SAMPLES - 1) as f64;
+                        let g = mf.eval(x);
+                        let g = if g.is_finite() {
+                            g.clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        };
+                        if g > peak.1 {
+                            peak = (x, g);
+                        }
+                        frame.point(x, g)
+                    })
+                    .collect();
+                svg.polyline(&pts, Stroke::solid(color, 1.6));
+                let label = input.labels.get(m).map_or("", String::as_str);
+                let (px, py) = frame.point(peak.0, peak.1);
+                let anchor = if px < frame.left + 30.0 {
+                    Anchor::Start
+                } else if px > frame.left + pw - 30.0 {
+                    Anchor::End
+                } else {
+                    Anchor::Middle
+                };
+                svg.text(px, (py - 5.0).max(frame.top + 10.0), 10.0, anchor, label);
+            }
+        });
         frame.axes(&mut svg, &input.name, "grade");
     }
     svg

@@ -6,10 +6,15 @@
 
 pub mod eval_chart;
 pub mod mfs;
-pub mod png;
 pub mod rmse;
 pub mod svg;
 pub mod trajectory;
+
+mod axes;
+mod item;
+mod legend;
+mod markup;
+mod png;
 
 use std::path::Path;
 

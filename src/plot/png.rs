@@ -1,4 +1,4 @@
-//! PNG output: the drawing calls an [`Svg`] recorded, rasterised with tiny-skia (pure Rust) at a
+//! The PNG writer: a figure's display list ([`super::item`]), rasterised with tiny-skia (pure Rust) at a
 //! fixed pixel density, text drawn with the embedded 8x8 bitmap font of `font8x8` (ASCII; no
 //! system font). The layout is the SVG's; the bitmap text is plainer than a sans-serif face.
 
@@ -7,11 +7,12 @@ use tiny_skia::{
     FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Rect, StrokeDash, Transform,
 };
 
-use super::svg::{Anchor, Item, Stroke, Svg};
+use super::item::{Anchor, Item, LEGEND_BORDER, LEGEND_OPACITY, Stroke};
+use super::svg::Svg;
 use super::{PlotError, Result};
 
 /// Output pixels per SVG pixel.
-pub const SCALE: f32 = 2.0;
+pub(crate) const SCALE: f32 = 2.0;
 
 /// Bitmap-font dots per text pixel of font size: 8 dots span 0.6 em, close to the advance of a
 /// sans-serif face, so the SVG's layout fits.
@@ -61,7 +62,7 @@ fn skia_stroke(s: &Stroke) -> tiny_skia::Stroke {
 }
 
 /// Rasterises the figure and encodes it as PNG.
-pub fn render(svg: &Svg) -> Result<Vec<u8>> {
+pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
     let (w, h) = (
         (svg.width() as f32 * SCALE).ceil() as u32,
         (svg.height() as f32 * SCALE).ceil() as u32,
@@ -69,35 +70,35 @@ pub fn render(svg: &Svg) -> Result<Vec<u8>> {
     let mut pixmap = Pixmap::new(w, h)
         .ok_or_else(|| PlotError(format!("cannot make a {w} x {h} pixel image")))?;
     pixmap.fill(tiny_skia::Color::WHITE);
-    let t = Transform::from_scale(SCALE, SCALE);
-    for item in svg.items() {
+    draw_items(
+        &mut pixmap,
+        svg.items(),
+        Transform::from_scale(SCALE, SCALE),
+    );
+    pixmap
+        .encode_png()
+        .map_err(|e| PlotError(format!("cannot encode the PNG: {e}")))
+}
+
+/// Draws the items in order; groups are drawn as their contents.
+fn draw_items(pixmap: &mut Pixmap, items: &[Item], t: Transform) {
+    for item in items {
         match item {
-            Item::Rect {
-                x,
-                y,
-                w,
-                h,
-                fill,
-                stroke,
-                opacity,
-            } => {
-                let Some(r) = Rect::from_xywh(*x as f32, *y as f32, *w as f32, *h as f32) else {
-                    continue;
-                };
-                if let Some(rgb) = color(fill) {
+            Item::Rect { x, y, w, h, fill } => {
+                if let (Some(r), Some(rgb)) = (rect(*x, *y, *w, *h), color(fill)) {
                     // Background cells tile exactly: no anti-aliasing, so no seams.
-                    pixmap.fill_rect(r, &paint(rgb, *opacity, false), t, None);
+                    pixmap.fill_rect(r, &paint(rgb, 1.0, false), t, None);
                 }
-                if let Some(rgb) = stroke.as_deref().and_then(color) {
-                    let path = PathBuilder::from_rect(r);
-                    let s = skia_stroke(&Stroke::solid("black", 1.0));
-                    pixmap.stroke_path(&path, &paint(rgb, 1.0, true), &s, t, None);
+            }
+            Item::Outline { x, y, w, h } => {
+                if let Some(r) = rect(*x, *y, *w, *h) {
+                    outline(pixmap, r, (0, 0, 0), t);
                 }
             }
             Item::Line { from, to, stroke } => {
-                polyline(&mut pixmap, &[*from, *to], stroke, t);
+                polyline(pixmap, &[*from, *to], stroke, t);
             }
-            Item::Polyline { points, stroke } => polyline(&mut pixmap, points, stroke, t),
+            Item::Polyline { points, stroke } => polyline(pixmap, points, stroke, t),
             Item::Circle {
                 cx,
                 cy,
@@ -124,12 +125,31 @@ pub fn render(svg: &Svg) -> Result<Vec<u8>> {
                 anchor,
                 text,
                 vertical,
-            } => draw_text(&mut pixmap, *x, *y, *size, *anchor, text, *vertical),
+            } => draw_text(pixmap, *x, *y, *size, *anchor, text, *vertical),
+            Item::Group { items, .. } => draw_items(pixmap, items, t),
+            Item::Legend { x, y, w, h, items } => {
+                if let Some(r) = rect(*x, *y, *w, *h) {
+                    pixmap.fill_rect(r, &paint((255, 255, 255), LEGEND_OPACITY, false), t, None);
+                    if let Some(rgb) = color(LEGEND_BORDER) {
+                        outline(pixmap, r, rgb, t);
+                    }
+                }
+                draw_items(pixmap, items, t);
+            }
         }
     }
-    pixmap
-        .encode_png()
-        .map_err(|e| PlotError(format!("cannot encode the PNG: {e}")))
+}
+
+/// A pixel rectangle; `None` when empty (nothing to draw).
+fn rect(x: f64, y: f64, w: f64, h: f64) -> Option<Rect> {
+    Rect::from_xywh(x as f32, y as f32, w as f32, h as f32)
+}
+
+/// A 1 px outline of `r` (rectangles' outlines are 1 px in the SVG: its default or written).
+fn outline(pixmap: &mut Pixmap, r: Rect, rgb: (u8, u8, u8), t: Transform) {
+    let path = PathBuilder::from_rect(r);
+    let s = skia_stroke(&Stroke::solid("black", 1.0));
+    pixmap.stroke_path(&path, &paint(rgb, 1.0, true), &s, t, None);
 }
 
 fn polyline(pixmap: &mut Pixmap, points: &[(f64, f64)], stroke: &Stroke, t: Transform) {

@@ -4,7 +4,10 @@
 
 use std::path::Path;
 
-use super::svg::{Frame, SERIES, Stroke, Svg, Swatch, legend, nice_ceil};
+use super::axes::{Frame, nice_ceil};
+use super::item::{Anchor, Stroke};
+use super::legend::{SERIES, Swatch, legend};
+use super::svg::Svg;
 use super::{Csv, PlotError, Result, err, read_text};
 
 /// One training run's RMSE per epoch.
@@ -110,7 +113,7 @@ pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: boo
             frame.left + frame.width / 2.0,
             20.0,
             14.0,
-            super::svg::Anchor::Middle,
+            Anchor::Middle,
             t,
         );
     }
@@ -128,17 +131,14 @@ pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: boo
                 .map(|&(e, r)| frame.point(e, r.clamp(y0, y1)))
                 .collect()
         };
-        svg.raw(&format!(
-            "<g class=\"series\" data-label=\"{}\">",
-            super::svg::escape(&s.label)
-        ));
-        svg.polyline(&pts(&s.train), solid);
-        entries.push((Swatch::Line(solid), format!("{} (training)", s.label)));
-        if !s.check.is_empty() {
-            svg.polyline(&pts(&s.check), dashed);
-            entries.push((Swatch::Line(dashed), format!("{} (checking)", s.label)));
-        }
-        svg.raw("</g>");
+        svg.group("series", &[("data-label", &s.label)], |svg| {
+            svg.polyline(&pts(&s.train), solid);
+            entries.push((Swatch::Line(solid), format!("{} (training)", s.label)));
+            if !s.check.is_empty() {
+                svg.polyline(&pts(&s.check), dashed);
+                entries.push((Swatch::Line(dashed), format!("{} (checking)", s.label)));
+            }
+        });
     }
     frame.axes(&mut svg, "epoch", y_label);
     legend(&mut svg, frame.left + frame.width + 12.0, top, &entries);

@@ -4,7 +4,10 @@
 
 use std::path::Path;
 
-use super::svg::{Anchor, Frame, Stroke, Svg, Swatch, legend};
+use super::axes::Frame;
+use super::item::{Anchor, Stroke};
+use super::legend::{Swatch, legend};
+use super::svg::Svg;
 use super::{Csv, PlotError, Result, err, read_text};
 use crate::experiment::Preset;
 use crate::nav::Phase;
@@ -178,25 +181,22 @@ pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<
     let mut phases_seen: Vec<Phase> = Vec::new();
     for (k, trace) in traces.iter().enumerate() {
         let dash = DASHES[k % DASHES.len()];
-        svg.raw(&format!(
-            "<g class=\"trace\" data-label=\"{}\">",
-            super::svg::escape(&trace.label)
-        ));
-        for (phase, pts) in segments(&trace.points) {
-            if !phases_seen.contains(&phase) {
-                phases_seen.push(phase);
+        svg.group("trace", &[("data-label", &trace.label)], |svg| {
+            for (phase, pts) in segments(&trace.points) {
+                if !phases_seen.contains(&phase) {
+                    phases_seen.push(phase);
+                }
+                let px: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| frame.point(x, y)).collect();
+                svg.polyline(
+                    &px,
+                    Stroke {
+                        color: phase_color(phase),
+                        width: 1.6,
+                        dash,
+                    },
+                );
             }
-            let px: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| frame.point(x, y)).collect();
-            svg.polyline(
-                &px,
-                Stroke {
-                    color: phase_color(phase),
-                    width: 1.6,
-                    dash,
-                },
-            );
-        }
-        svg.raw("</g>");
+        });
         if let Some(p0) = trace.points.first() {
             let (x, y) = frame.point(p0.x, p0.y);
             svg.circle(x, y, 4.0, "white", Some(Stroke::solid("black", 1.2)));
@@ -283,33 +283,33 @@ fn background(svg: &mut Svg, frame: &Frame, picture: &Picture) {
             (((v / floor).ln() / span * LEVELS as f64).ceil() as usize).clamp(1, LEVELS)
         }
     };
-    svg.raw("<g class=\"plume\" shape-rendering=\"crispEdges\">");
     let (cw, ch) = (g.cell_w(), g.cell_h());
-    for j in 0..g.ny {
-        let mut i = 0;
-        while i < g.nx {
-            let l = level(picture.at(i, j));
-            let mut end = i + 1;
-            while end < g.nx && level(picture.at(end, j)) == l {
-                end += 1;
+    // Crisp edges: anti-aliased cell borders would show as seams between the cells.
+    svg.group("plume", &[("shape-rendering", "crispEdges")], |svg| {
+        for j in 0..g.ny {
+            let mut i = 0;
+            while i < g.nx {
+                let l = level(picture.at(i, j));
+                let mut end = i + 1;
+                while end < g.nx && level(picture.at(end, j)) == l {
+                    end += 1;
+                }
+                if l > 0 {
+                    let grey = 245 - (l * 190 / LEVELS) as u32;
+                    let x0 = frame.px(g.x_min + i as f64 * cw);
+                    let x1 = frame.px(g.x_min + end as f64 * cw);
+                    let y_top = frame.py(g.y_min + (j + 1) as f64 * ch);
+                    let y_bot = frame.py(g.y_min + j as f64 * ch);
+                    svg.rect(
+                        x0,
+                        y_top,
+                        x1 - x0,
+                        y_bot - y_top,
+                        &format!("#{grey:02x}{grey:02x}{grey:02x}"),
+                    );
+                }
+                i = end;
             }
-            if l > 0 {
-                let grey = 245 - (l * 190 / LEVELS) as u32;
-                let x0 = frame.px(g.x_min + i as f64 * cw);
-                let x1 = frame.px(g.x_min + end as f64 * cw);
-                let y_top = frame.py(g.y_min + (j + 1) as f64 * ch);
-                let y_bot = frame.py(g.y_min + j as f64 * ch);
-                svg.rect(
-                    x0,
-                    y_top,
-                    x1 - x0,
-                    y_bot - y_top,
-                    &format!("#{grey:02x}{grey:02x}{grey:02x}"),
-                    None,
-                );
-            }
-            i = end;
         }
-    }
-    svg.raw("</g>");
+    });
 }
