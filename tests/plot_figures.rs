@@ -69,6 +69,29 @@ fn trace_parses_with_phases() {
 }
 
 #[test]
+fn quoted_trace_fields_parse() {
+    let quoted = TRACE
+        .lines()
+        .map(|l| {
+            l.split(',')
+                .map(|f| format!("\"{f}\""))
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_eq!(
+        trajectory::parse_trace(&quoted, "q.csv").unwrap(),
+        trajectory::parse_trace(TRACE, "t.csv").unwrap()
+    );
+    // A quoted comma is part of its field: `est_x` (unused here) stays one column.
+    let comma = "t,x,y,phase,est_x\n0.0,60,-40,zigzag,\"1,5\"\n0.1,\"60.5\",-39,\"surge\",\n";
+    let pts = trajectory::parse_trace(comma, "c.csv").unwrap();
+    assert_eq!(pts.len(), 2);
+    assert_eq!((pts[1].x, pts[1].phase), (60.5, Phase::Surge));
+}
+
+#[test]
 fn trajectory_figure_is_well_formed_with_legend() {
     let p = small_preset();
     let pts = trajectory::parse_trace(TRACE, "t.csv").unwrap();

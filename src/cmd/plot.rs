@@ -2,7 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-use anfis_osl::plot::{self, Format, eval_chart, mfs, rmse, trajectory, write_figure};
+use anfis_osl::plot::{Format, Svg, eval_chart, mfs, rmse, trajectory, write_figure};
+use anyhow::Context;
 use clap::Subcommand;
 
 use super::common::load_preset;
@@ -131,7 +132,7 @@ fn labels(given: &[String], paths: &[&Path]) -> anyhow::Result<Vec<String>> {
         .collect())
 }
 
-fn done(out: &Path, fig: &anfis_osl::plot::svg::Svg) -> anyhow::Result<()> {
+fn done(out: &Path, fig: &Svg) -> anyhow::Result<()> {
     let n = write_figure(out, fig)?;
     println!("wrote {} ({n} bytes)", out.display());
     Ok(())
@@ -155,7 +156,7 @@ fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
     let names = labels(&a.labels, &paths)?;
     let mut traces = Vec::new();
     for (path, label) in paths.iter().zip(names) {
-        traces.push(plot::trajectory::Trace {
+        traces.push(trajectory::Trace {
             label,
             points: trajectory::read_trace(path)?,
         });
@@ -168,7 +169,7 @@ fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
         // background take hours.
         .min(preset.episode.time_limit_s);
     let picture = trajectory::mean_picture(&preset, seed, span, a.sample_s, a.grid, a.grid)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", a.preset.display()))?;
+        .with_context(|| a.preset.display().to_string())?;
     let doc = trajectory::draw(&preset, &picture, &traces, a.title.as_deref());
     done(&a.out, &doc)
 }

@@ -7,10 +7,11 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::axes::{Frame, nice_ceil};
+use super::input::read_text;
 use super::item::{Anchor, Stroke};
 use super::legend::{SERIES, Swatch, legend};
 use super::svg::Svg;
-use super::{PlotError, Result, err, read_text};
+use super::{PlotError, Result};
 
 /// The fields of one `eval --json` summary that the chart uses.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -34,22 +35,30 @@ pub struct EvalRow {
 
 /// Parses the JSON array printed by `anfis-osl eval --json`; `file` names it in errors.
 pub fn parse_eval(text: &str, file: &str) -> Result<Vec<EvalRow>> {
-    let rows: Vec<EvalRow> = serde_json::from_str(text)
-        .map_err(|e| PlotError(format!("{file}:{}:{}: {e}", e.line(), e.column())))?;
+    let rows: Vec<EvalRow> = serde_json::from_str(text).map_err(|source| PlotError::Json {
+        file: file.to_string(),
+        line: source.line(),
+        column: source.column(),
+        source,
+    })?;
+    let invalid = |message: String| PlotError::Invalid {
+        file: file.to_string(),
+        message,
+    };
     if rows.is_empty() {
-        return err(format!("{file}: the eval summary is an empty array"));
+        return Err(invalid("the eval summary is an empty array".to_string()));
     }
     for (k, r) in rows.iter().enumerate() {
         let ok = [r.success_rate, r.success_ci_low, r.success_ci_high]
             .iter()
             .all(|v| v.is_finite() && (0.0..=1.0).contains(v));
         if !ok {
-            return err(format!(
-                "{file}: entry {} ({} / {}): success rates must lie in [0, 1]",
+            return Err(invalid(format!(
+                "entry {} ({} / {}): success rates must lie in [0, 1]",
                 k + 1,
                 r.preset,
                 r.navigator
-            ));
+            )));
         }
     }
     Ok(rows)

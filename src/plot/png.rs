@@ -67,8 +67,10 @@ pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
         (svg.width() as f32 * SCALE).ceil() as u32,
         (svg.height() as f32 * SCALE).ceil() as u32,
     );
-    let mut pixmap = Pixmap::new(w, h)
-        .ok_or_else(|| PlotError(format!("cannot make a {w} x {h} pixel image")))?;
+    let mut pixmap = Pixmap::new(w, h).ok_or(PlotError::Canvas {
+        width: w,
+        height: h,
+    })?;
     pixmap.fill(tiny_skia::Color::WHITE);
     draw_items(
         &mut pixmap,
@@ -77,7 +79,7 @@ pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
     );
     pixmap
         .encode_png()
-        .map_err(|e| PlotError(format!("cannot encode the PNG: {e}")))
+        .map_err(|e| PlotError::Encode(Box::new(e)))
 }
 
 /// Draws the items in order; groups are drawn as their contents.

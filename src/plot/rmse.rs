@@ -5,10 +5,11 @@
 use std::path::Path;
 
 use super::axes::{Frame, nice_ceil};
+use super::input::{Table, read_text};
 use super::item::{Anchor, Stroke};
 use super::legend::{SERIES, Swatch, legend};
 use super::svg::Svg;
-use super::{Csv, PlotError, Result, err, read_text};
+use super::{PlotError, Result};
 
 /// One training run's RMSE per epoch.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,28 +21,29 @@ pub struct RmseSeries {
     pub check: Vec<(f64, f64)>,
 }
 
-/// Parses a training log (`epoch,rmse_train,rmse_check,step`; `rmse_check` may be empty).
+/// Parses a training log (`epoch,rmse_train,rmse_check,step`; `rmse_check` may be empty);
+/// `file` names it in errors, `label` is the series' legend label.
 pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
-    let csv = Csv::parse(text, file)?;
+    let table = Table::parse(text, file)?;
     let (ce, ct, cc) = (
-        csv.column("epoch")?,
-        csv.column("rmse_train")?,
-        csv.column("rmse_check")?,
+        table.column("epoch")?,
+        table.column("rmse_train")?,
+        table.column("rmse_check")?,
     );
     let mut s = RmseSeries {
         label: label.to_string(),
         train: Vec::new(),
         check: Vec::new(),
     };
-    for (line, f) in &csv.rows {
-        let epoch = csv.number(*line, f, ce)?;
-        s.train.push((epoch, csv.number(*line, f, ct)?));
-        if !f[cc].is_empty() {
-            s.check.push((epoch, csv.number(*line, f, cc)?));
+    for row in table.rows() {
+        let epoch = row.number(ce)?;
+        s.train.push((epoch, row.number(ct)?));
+        if !row.text(cc).is_empty() {
+            s.check.push((epoch, row.number(cc)?));
         }
     }
     if s.train.is_empty() {
-        return err(format!("{file}: the log has no epochs"));
+        return Err(invalid(file, "the log has no epochs"));
     }
     Ok(s)
 }
@@ -53,18 +55,16 @@ pub fn read_log(path: &Path, label: &str) -> Result<RmseSeries> {
 
 /// The RMSE record stored in a model file (`training.rmse_train`, `training.rmse_check`).
 pub fn read_model_history(path: &Path, label: &str) -> Result<RmseSeries> {
-    let model = crate::anfis::load_model(path).map_err(|e| PlotError(format!("{e}")))?;
+    let model = crate::anfis::load_model(path)?;
+    let file = path.display().to_string();
     let Some(meta) = model.training else {
-        return err(format!(
-            "{}: the model has no training record (no `training` field)",
-            path.display()
+        return Err(invalid(
+            &file,
+            "the model has no training record (no `training` field)",
         ));
     };
     if meta.rmse_train.is_empty() {
-        return err(format!(
-            "{}: the model's training record has no epochs",
-            path.display()
-        ));
+        return Err(invalid(&file, "the model's training record has no epochs"));
     }
     let numbered = |v: &[f64]| -> Vec<(f64, f64)> {
         v.iter()
@@ -143,4 +143,11 @@ pub fn draw(series: &[RmseSeries], title: Option<&str>, y_label: &str, zoom: boo
     frame.axes(&mut svg, "epoch", y_label);
     legend(&mut svg, frame.left + frame.width + 12.0, top, &entries);
     svg
+}
+
+fn invalid(file: &str, message: &str) -> PlotError {
+    PlotError::Invalid {
+        file: file.to_string(),
+        message: message.to_string(),
+    }
 }

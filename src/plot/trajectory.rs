@@ -5,10 +5,12 @@
 use std::path::Path;
 
 use super::axes::Frame;
+use super::input::{Table, read_text};
 use super::item::{Anchor, Stroke};
 use super::legend::{Swatch, legend};
 use super::svg::Svg;
-use super::{Csv, PlotError, Result, err, read_text};
+use super::{PlotError, Result};
+use crate::base::FieldError;
 use crate::experiment::Preset;
 use crate::nav::Phase;
 use crate::sim::{Picture, PictureGrid, Weighting, World};
@@ -55,32 +57,36 @@ pub fn phase_color(p: Phase) -> &'static str {
     }
 }
 
-/// Parses trace CSV (`anfis-osl run --trace`); `file` names it in errors.
+/// Parses trace CSV (`anfis-osl run --trace`): the `t`, `x`, `y` and `phase` columns, in any
+/// order among others; `file` names it in errors.
 pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
-    let csv = Csv::parse(text, file)?;
+    let table = Table::parse(text, file)?;
     let (ct, cx, cy, cp) = (
-        csv.column("t")?,
-        csv.column("x")?,
-        csv.column("y")?,
-        csv.column("phase")?,
+        table.column("t")?,
+        table.column("x")?,
+        table.column("y")?,
+        table.column("phase")?,
     );
-    let mut points = Vec::with_capacity(csv.rows.len());
-    for (line, f) in &csv.rows {
-        let phase = phase_from_name(&f[cp]).ok_or_else(|| {
-            PlotError(format!(
-                "{file}:{line}: unknown phase `{}` (expected zigzag, surge, cast, bayes, anfis or declared)",
-                f[cp]
+    let mut points = Vec::with_capacity(table.rows().len());
+    for row in table.rows() {
+        let name = row.text(cp);
+        let phase = phase_from_name(name).ok_or_else(|| {
+            row.error(format!(
+                "unknown phase `{name}` (expected zigzag, surge, cast, bayes, anfis or declared)"
             ))
         })?;
         points.push(TracePoint {
-            t: csv.number(*line, f, ct)?,
-            x: csv.number(*line, f, cx)?,
-            y: csv.number(*line, f, cy)?,
+            t: row.number(ct)?,
+            x: row.number(cx)?,
+            y: row.number(cy)?,
             phase,
         });
     }
     if points.is_empty() {
-        return err(format!("{file}: the trace has no rows"));
+        return Err(PlotError::Invalid {
+            file: file.to_string(),
+            message: "the trace has no rows".to_string(),
+        });
     }
     Ok(points)
 }
@@ -102,13 +108,12 @@ pub fn mean_picture(
     nx: usize,
     ny: usize,
 ) -> Result<Picture> {
-    let mut world = World::new(preset.world_config(), seed).map_err(|e| {
-        PlotError(
-            e.iter()
-                .map(|f| format!("preset: `{}`: {}", f.path, f.message))
-                .collect::<Vec<_>>()
-                .join("\n"),
-        )
+    let mut world = World::new(preset.world_config(), seed).map_err(|e| PlotError::World {
+        errors: e
+            .into_iter()
+            .map(|f| FieldError::new(f.path, f.message))
+            .collect::<Vec<_>>()
+            .into(),
     })?;
     world.warm_up(preset.episode.warmup_s);
     let a = &preset.area;
