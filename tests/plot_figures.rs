@@ -45,30 +45,6 @@ fn picture(p: &Preset) -> Picture {
 }
 
 #[test]
-fn trace_parses_with_phases() {
-    let pts = trajectory::parse_trace(TRACE, "t.csv").unwrap();
-    assert_eq!(pts.len(), 8);
-    assert_eq!(pts[2].phase, Phase::Surge);
-    assert_eq!(pts[7].phase, Phase::Declared);
-    let segs = trajectory::segments(&pts);
-    let phases: Vec<Phase> = segs.iter().map(|s| s.0).collect();
-    assert_eq!(
-        phases,
-        [
-            Phase::Zigzag,
-            Phase::Surge,
-            Phase::Cast,
-            Phase::Surge,
-            Phase::Declared
-        ]
-    );
-    // Each run starts where the previous ended: the drawn path is continuous.
-    for w in segs.windows(2) {
-        assert_eq!(w[0].1.last(), w[1].1.first());
-    }
-}
-
-#[test]
 fn quoted_trace_fields_parse() {
     let quoted = TRACE
         .lines()

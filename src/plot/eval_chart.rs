@@ -16,19 +16,30 @@ use super::{PlotError, Result};
 /// The fields of one `eval --json` summary that the chart uses.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct EvalRow {
+    /// The preset's name (a group of bars).
     pub preset: String,
+    /// The navigator's name (a bar colour).
     pub navigator: String,
+    /// The robot's start x (m); rows with different starts are grouped apart.
     #[serde(default)]
     pub start_x: Option<f64>,
+    /// The robot's start y (m).
     #[serde(default)]
     pub start_y: Option<f64>,
+    /// Episodes run.
     pub episodes: usize,
+    /// Fraction of successful episodes, in [0, 1].
     pub success_rate: f64,
+    /// Lower end of the success rate's 95% (Wilson) interval.
     pub success_ci_low: f64,
+    /// Upper end of the success rate's 95% interval.
     pub success_ci_high: f64,
+    /// Mean search time over the successful episodes (s); `None` without successes.
     pub mean_time_s: Option<f64>,
+    /// Median search time over the successful episodes (s).
     #[serde(default)]
     pub median_time_s: Option<f64>,
+    /// Standard deviation of the search time over the successful episodes (s).
     #[serde(default)]
     pub std_time_s: Option<f64>,
 }

@@ -18,6 +18,7 @@ pub(crate) fn read_text(path: &Path) -> Result<String> {
 
 /// A CSV file with a header row: standard quoting (a quoted field may hold commas), fields
 /// trimmed, blank lines skipped, every row as long as the header.
+#[derive(Debug)]
 pub(crate) struct Table {
     file: String,
     header: StringRecord,
@@ -198,14 +199,12 @@ mod tests {
             ]
         );
         let m = Table::parse("a,b\n\n1,2\n\n\r\n3\n", "f.csv")
-            .err()
-            .expect("short row")
+            .expect_err("short row")
             .to_string();
         assert_eq!(m, "f.csv:6: expected 2 fields (a,b), got 1");
         let m = Table::parse("\n\na,b\n1,2\n", "f.csv")
             .and_then(|t| t.column("c"))
-            .err()
-            .expect("no column")
+            .expect_err("no column")
             .to_string();
         assert_eq!(m, "f.csv:3: no `c` column in the header `a,b`");
     }
@@ -219,10 +218,7 @@ mod tests {
     #[test]
     fn empty_files_are_refused() {
         for text in ["", "\n\n", "  \n"] {
-            let m = Table::parse(text, "e.csv")
-                .err()
-                .expect("empty")
-                .to_string();
+            let m = Table::parse(text, "e.csv").expect_err("empty").to_string();
             assert_eq!(m, "e.csv: empty file, expected a CSV header");
         }
     }

@@ -7,6 +7,8 @@
 //! Each figure module's `draw` returns an [`Svg`]: the figure's display list, from which
 //! [`encode`] writes SVG or PNG bytes and [`write_figure`] a file.
 
+#![warn(missing_docs)]
+
 pub mod eval_chart;
 pub mod mfs;
 pub mod rmse;

@@ -14,6 +14,7 @@ use super::{PlotError, Result};
 /// One training run's RMSE per epoch.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RmseSeries {
+    /// Legend label.
     pub label: String,
     /// (epoch, rmse) of the training data.
     pub train: Vec<(f64, f64)>,

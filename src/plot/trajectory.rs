@@ -18,21 +18,27 @@ use crate::sim::{Picture, PictureGrid, Weighting, World};
 /// One step of a trace: what the figure needs of a trace row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TracePoint {
+    /// Time since the episode's start (s).
     pub t: f64,
+    /// Robot position x (m).
     pub x: f64,
+    /// Robot position y (m).
     pub y: f64,
+    /// The navigator's phase at this step (the path's colour).
     pub phase: Phase,
 }
 
 /// A trace to draw and its legend label.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trace {
+    /// Legend label (and the start's label when several traces share a figure).
     pub label: String,
+    /// The steps in time order.
     pub points: Vec<TracePoint>,
 }
 
 /// The phase of a trace's `phase` column.
-pub fn phase_from_name(name: &str) -> Option<Phase> {
+pub(crate) fn phase_from_name(name: &str) -> Option<Phase> {
     [
         Phase::Zigzag,
         Phase::Surge,
@@ -46,7 +52,7 @@ pub fn phase_from_name(name: &str) -> Option<Phase> {
 }
 
 /// Colours as in the paper's figures.
-pub fn phase_color(p: Phase) -> &'static str {
+pub(crate) fn phase_color(p: Phase) -> &'static str {
     match p {
         Phase::Zigzag => "black",
         Phase::Surge => "#e41a1c",
@@ -243,7 +249,7 @@ pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<
 
 /// Splits a path into runs of one phase, each run starting where the previous one ended (so the
 /// drawn path is continuous), thinned to points at least [`MIN_STEP_M`] apart.
-pub fn segments(points: &[TracePoint]) -> Vec<(Phase, Vec<(f64, f64)>)> {
+pub(crate) fn segments(points: &[TracePoint]) -> Vec<(Phase, Vec<(f64, f64)>)> {
     let mut out: Vec<(Phase, Vec<(f64, f64)>)> = Vec::new();
     for (k, p) in points.iter().enumerate() {
         let last_of_run = points.get(k + 1).is_none_or(|n| n.phase != p.phase);
@@ -317,4 +323,44 @@ fn background(svg: &mut Svg, frame: &Frame, picture: &Picture) {
             }
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TRACE: &str = "t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y
+0.0,60,-40,1.57,0,1,0,zigzag,0,,
+0.1,60,-39,1.57,0,1,0,zigzag,0,,
+0.2,60,-38,1.57,0.5,1,0,surge,0,,
+0.3,59,-38,3.14,0.5,1,0,surge,0,,
+0.4,58,-38,3.14,0,1,0,cast,0,,
+0.5,58,-37,1.57,0,1,0,cast,0,,
+0.6,57,-37,3.14,0.4,1,0,surge,0,,
+0.7,56,-37,3.14,0.4,1,0,declared,0,56,-37
+";
+
+    #[test]
+    fn trace_parses_with_phases() {
+        let pts = parse_trace(TRACE, "t.csv").unwrap();
+        assert_eq!(pts.len(), 8);
+        assert_eq!(pts[2].phase, Phase::Surge);
+        assert_eq!(pts[7].phase, Phase::Declared);
+        let segs = segments(&pts);
+        let phases: Vec<Phase> = segs.iter().map(|s| s.0).collect();
+        assert_eq!(
+            phases,
+            [
+                Phase::Zigzag,
+                Phase::Surge,
+                Phase::Cast,
+                Phase::Surge,
+                Phase::Declared
+            ]
+        );
+        // Each run starts where the previous ended: the drawn path is continuous.
+        for w in segs.windows(2) {
+            assert_eq!(w[0].1.last(), w[1].1.first());
+        }
+    }
 }
