@@ -60,11 +60,13 @@ fn quoted_trace_fields_parse() {
         trajectory::parse_trace(&quoted, "q.csv").unwrap(),
         trajectory::parse_trace(TRACE, "t.csv").unwrap()
     );
-    // A quoted comma is part of its field: `est_x` (unused here) stays one column.
-    let comma = "t,x,y,phase,est_x\n0.0,60,-40,zigzag,\"1,5\"\n0.1,\"60.5\",-39,\"surge\",\n";
-    let pts = trajectory::parse_trace(comma, "c.csv").unwrap();
-    assert_eq!(pts.len(), 2);
-    assert_eq!((pts[1].x, pts[1].phase), (60.5, Phase::Surge));
+    // A quoted comma is part of its field: `est_x` (not drawn) stays one column of eleven.
+    let comma = TRACE.replace("declared,0,56,-37", "declared,0,\"56,1\",-37");
+    assert_ne!(comma, TRACE);
+    assert_eq!(
+        trajectory::parse_trace(&comma, "c.csv").unwrap(),
+        trajectory::parse_trace(TRACE, "t.csv").unwrap()
+    );
 }
 
 #[test]

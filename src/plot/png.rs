@@ -1,6 +1,7 @@
-//! The PNG writer: a figure's display list ([`super::item`]), rasterised with tiny-skia (pure Rust) at a
-//! fixed pixel density, text drawn with the embedded 8x8 bitmap font of `font8x8` (ASCII; no
-//! system font). The layout is the SVG's; the bitmap text is plainer than a sans-serif face.
+//! The PNG writer: a figure's display list ([`super::item`]) rasterised with tiny-skia (pure
+//! Rust) at a fixed pixel density, text drawn with the embedded 8x8 bitmap font of `font8x8`
+//! (ASCII; no system font). The layout is the SVG's, drawn from the same items; the bitmap
+//! text is plainer than a sans-serif face.
 
 use font8x8::UnicodeFonts;
 use tiny_skia::{
