@@ -5,7 +5,6 @@
 mod plot_common;
 
 use anfis_osl::experiment::Preset;
-use anfis_osl::nav::Phase;
 use anfis_osl::plot::{eval_chart, mfs, rmse, trajectory};
 use anfis_osl::sim::{Picture, PictureGrid};
 use plot_common::{check_xml, count, texts};
