@@ -5,7 +5,6 @@
 mod plot_common;
 
 use anfis_osl::experiment::Preset;
-use anfis_osl::nav::Phase;
 use anfis_osl::plot::{eval_chart, mfs, rmse, trajectory};
 use anfis_osl::sim::{Picture, PictureGrid};
 use plot_common::{check_xml, count, texts};
@@ -45,27 +44,28 @@ fn picture(p: &Preset) -> Picture {
 }
 
 #[test]
-fn trace_parses_with_phases() {
-    let pts = trajectory::parse_trace(TRACE, "t.csv").unwrap();
-    assert_eq!(pts.len(), 8);
-    assert_eq!(pts[2].phase, Phase::Surge);
-    assert_eq!(pts[7].phase, Phase::Declared);
-    let segs = trajectory::segments(&pts);
-    let phases: Vec<Phase> = segs.iter().map(|s| s.0).collect();
+fn quoted_trace_fields_parse() {
+    let quoted = TRACE
+        .lines()
+        .map(|l| {
+            l.split(',')
+                .map(|f| format!("\"{f}\""))
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
     assert_eq!(
-        phases,
-        [
-            Phase::Zigzag,
-            Phase::Surge,
-            Phase::Cast,
-            Phase::Surge,
-            Phase::Declared
-        ]
+        trajectory::parse_trace(&quoted, "q.csv").unwrap(),
+        trajectory::parse_trace(TRACE, "t.csv").unwrap()
     );
-    // Each run starts where the previous ended: the drawn path is continuous.
-    for w in segs.windows(2) {
-        assert_eq!(w[0].1.last(), w[1].1.first());
-    }
+    // A quoted comma is part of its field: `est_x` (not drawn) stays one column of eleven.
+    let comma = TRACE.replace("declared,0,56,-37", "declared,0,\"56,1\",-37");
+    assert_ne!(comma, TRACE);
+    assert_eq!(
+        trajectory::parse_trace(&comma, "c.csv").unwrap(),
+        trajectory::parse_trace(TRACE, "t.csv").unwrap()
+    );
 }
 
 #[test]

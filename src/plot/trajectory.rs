@@ -4,8 +4,12 @@
 
 use std::path::Path;
 
-use super::svg::{Anchor, Frame, Stroke, Svg, Swatch, legend};
-use super::{Csv, PlotError, Result, err, read_text};
+use super::axes::Frame;
+use super::input::{Table, read_text};
+use super::item::{Anchor, Stroke};
+use super::legend::{Swatch, legend};
+use super::svg::Svg;
+use super::{PlotError, Result};
 use crate::base::Validate;
 use crate::experiment::Preset;
 use crate::nav::Phase;
@@ -14,21 +18,27 @@ use crate::sim::{Picture, PictureGrid, Weighting, World};
 /// One step of a trace: what the figure needs of a trace row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TracePoint {
+    /// Time since the episode's start (s).
     pub t: f64,
+    /// Robot position x (m).
     pub x: f64,
+    /// Robot position y (m).
     pub y: f64,
+    /// The navigator's phase at this step (the path's colour).
     pub phase: Phase,
 }
 
 /// A trace to draw and its legend label.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trace {
+    /// Legend label (and the start's label when several traces share a figure).
     pub label: String,
+    /// The steps in time order.
     pub points: Vec<TracePoint>,
 }
 
 /// The phase of a trace's `phase` column.
-pub fn phase_from_name(name: &str) -> Option<Phase> {
+pub(crate) fn phase_from_name(name: &str) -> Option<Phase> {
     [
         Phase::Zigzag,
         Phase::Surge,
@@ -42,7 +52,7 @@ pub fn phase_from_name(name: &str) -> Option<Phase> {
 }
 
 /// Colours as in the paper's figures.
-pub fn phase_color(p: Phase) -> &'static str {
+pub(crate) fn phase_color(p: Phase) -> &'static str {
     match p {
         Phase::Zigzag => "black",
         Phase::Surge => "#e41a1c",
@@ -53,32 +63,36 @@ pub fn phase_color(p: Phase) -> &'static str {
     }
 }
 
-/// Parses trace CSV (`anfis-osl run --trace`); `file` names it in errors.
+/// Parses trace CSV (`anfis-osl run --trace`): the `t`, `x`, `y` and `phase` columns, in any
+/// order among others; `file` names it in errors.
 pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
-    let csv = Csv::parse(text, file)?;
+    let table = Table::parse(text, file)?;
     let (ct, cx, cy, cp) = (
-        csv.column("t")?,
-        csv.column("x")?,
-        csv.column("y")?,
-        csv.column("phase")?,
+        table.column("t")?,
+        table.column("x")?,
+        table.column("y")?,
+        table.column("phase")?,
     );
-    let mut points = Vec::with_capacity(csv.rows.len());
-    for (line, f) in &csv.rows {
-        let phase = phase_from_name(&f[cp]).ok_or_else(|| {
-            PlotError(format!(
-                "{file}:{line}: unknown phase `{}` (expected zigzag, surge, cast, bayes, anfis or declared)",
-                f[cp]
+    let mut points = Vec::with_capacity(table.rows().len());
+    for row in table.rows() {
+        let name = row.text(cp);
+        let phase = phase_from_name(name).ok_or_else(|| {
+            row.error(format!(
+                "unknown phase `{name}` (expected zigzag, surge, cast, bayes, anfis or declared)"
             ))
         })?;
         points.push(TracePoint {
-            t: csv.number(*line, f, ct)?,
-            x: csv.number(*line, f, cx)?,
-            y: csv.number(*line, f, cy)?,
+            t: row.number(ct)?,
+            x: row.number(cx)?,
+            y: row.number(cy)?,
             phase,
         });
     }
     if points.is_empty() {
-        return err(format!("{file}: the trace has no rows"));
+        return Err(PlotError::Invalid {
+            file: file.to_string(),
+            message: "the trace has no rows".to_string(),
+        });
     }
     Ok(points)
 }
@@ -103,7 +117,7 @@ pub fn mean_picture(
     let checked = preset
         .clone()
         .check()
-        .map_err(|e| PlotError(e.with_context("preset")))?;
+        .map_err(|errors| PlotError::World { errors })?;
     let mut world = World::new(checked.world(), seed);
     world.warm_up(preset.episode.warmup_s);
     let grid = PictureGrid::covering(&preset.area, nx.max(1), ny.max(1));
@@ -168,25 +182,22 @@ pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<
     let mut phases_seen: Vec<Phase> = Vec::new();
     for (k, trace) in traces.iter().enumerate() {
         let dash = DASHES[k % DASHES.len()];
-        svg.raw(&format!(
-            "<g class=\"trace\" data-label=\"{}\">",
-            super::svg::escape(&trace.label)
-        ));
-        for (phase, pts) in segments(&trace.points) {
-            if !phases_seen.contains(&phase) {
-                phases_seen.push(phase);
+        svg.group("trace", &[("data-label", &trace.label)], |svg| {
+            for (phase, pts) in segments(&trace.points) {
+                if !phases_seen.contains(&phase) {
+                    phases_seen.push(phase);
+                }
+                let px: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| frame.point(x, y)).collect();
+                svg.polyline(
+                    &px,
+                    Stroke {
+                        color: phase_color(phase),
+                        width: 1.6,
+                        dash,
+                    },
+                );
             }
-            let px: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| frame.point(x, y)).collect();
-            svg.polyline(
-                &px,
-                Stroke {
-                    color: phase_color(phase),
-                    width: 1.6,
-                    dash,
-                },
-            );
-        }
-        svg.raw("</g>");
+        });
         if let Some(p0) = trace.points.first() {
             let (x, y) = frame.point(p0.x, p0.y);
             svg.circle(x, y, 4.0, "white", Some(Stroke::solid("black", 1.2)));
@@ -228,7 +239,7 @@ pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<
 
 /// Splits a path into runs of one phase, each run starting where the previous one ended (so the
 /// drawn path is continuous), thinned to points at least [`MIN_STEP_M`] apart.
-pub fn segments(points: &[TracePoint]) -> Vec<(Phase, Vec<(f64, f64)>)> {
+pub(crate) fn segments(points: &[TracePoint]) -> Vec<(Phase, Vec<(f64, f64)>)> {
     let mut out: Vec<(Phase, Vec<(f64, f64)>)> = Vec::new();
     for (k, p) in points.iter().enumerate() {
         let last_of_run = points.get(k + 1).is_none_or(|n| n.phase != p.phase);
@@ -273,33 +284,73 @@ fn background(svg: &mut Svg, frame: &Frame, picture: &Picture) {
             (((v / floor).ln() / span * LEVELS as f64).ceil() as usize).clamp(1, LEVELS)
         }
     };
-    svg.raw("<g class=\"plume\" shape-rendering=\"crispEdges\">");
     let (cw, ch) = (g.cell_w(), g.cell_h());
-    for j in 0..g.ny {
-        let mut i = 0;
-        while i < g.nx {
-            let l = level(picture.at(i, j));
-            let mut end = i + 1;
-            while end < g.nx && level(picture.at(end, j)) == l {
-                end += 1;
+    // Crisp edges: anti-aliased cell borders would show as seams between the cells.
+    svg.group("plume", &[("shape-rendering", "crispEdges")], |svg| {
+        for j in 0..g.ny {
+            let mut i = 0;
+            while i < g.nx {
+                let l = level(picture.at(i, j));
+                let mut end = i + 1;
+                while end < g.nx && level(picture.at(end, j)) == l {
+                    end += 1;
+                }
+                if l > 0 {
+                    let grey = 245 - (l * 190 / LEVELS) as u32;
+                    let x0 = frame.px(g.x_min + i as f64 * cw);
+                    let x1 = frame.px(g.x_min + end as f64 * cw);
+                    let y_top = frame.py(g.y_min + (j + 1) as f64 * ch);
+                    let y_bot = frame.py(g.y_min + j as f64 * ch);
+                    svg.rect(
+                        x0,
+                        y_top,
+                        x1 - x0,
+                        y_bot - y_top,
+                        &format!("#{grey:02x}{grey:02x}{grey:02x}"),
+                    );
+                }
+                i = end;
             }
-            if l > 0 {
-                let grey = 245 - (l * 190 / LEVELS) as u32;
-                let x0 = frame.px(g.x_min + i as f64 * cw);
-                let x1 = frame.px(g.x_min + end as f64 * cw);
-                let y_top = frame.py(g.y_min + (j + 1) as f64 * ch);
-                let y_bot = frame.py(g.y_min + j as f64 * ch);
-                svg.rect(
-                    x0,
-                    y_top,
-                    x1 - x0,
-                    y_bot - y_top,
-                    &format!("#{grey:02x}{grey:02x}{grey:02x}"),
-                    None,
-                );
-            }
-            i = end;
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TRACE: &str = "t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y
+0.0,60,-40,1.57,0,1,0,zigzag,0,,
+0.1,60,-39,1.57,0,1,0,zigzag,0,,
+0.2,60,-38,1.57,0.5,1,0,surge,0,,
+0.3,59,-38,3.14,0.5,1,0,surge,0,,
+0.4,58,-38,3.14,0,1,0,cast,0,,
+0.5,58,-37,1.57,0,1,0,cast,0,,
+0.6,57,-37,3.14,0.4,1,0,surge,0,,
+0.7,56,-37,3.14,0.4,1,0,declared,0,56,-37
+";
+
+    #[test]
+    fn trace_parses_with_phases() {
+        let pts = parse_trace(TRACE, "t.csv").unwrap();
+        assert_eq!(pts.len(), 8);
+        assert_eq!(pts[2].phase, Phase::Surge);
+        assert_eq!(pts[7].phase, Phase::Declared);
+        let segs = segments(&pts);
+        let phases: Vec<Phase> = segs.iter().map(|s| s.0).collect();
+        assert_eq!(
+            phases,
+            [
+                Phase::Zigzag,
+                Phase::Surge,
+                Phase::Cast,
+                Phase::Surge,
+                Phase::Declared
+            ]
+        );
+        // Each run starts where the previous ended: the drawn path is continuous.
+        for w in segs.windows(2) {
+            assert_eq!(w[0].1.last(), w[1].1.first());
         }
     }
-    svg.raw("</g>");
 }
