@@ -11,6 +11,10 @@
 //! - [`tui`], the terminal dashboard, on top of everything (the only module that imports
 //!   ratatui, crossterm and tokio).
 
+// User input must never reach a panic: no unwrap or expect in the library or the binary
+// (tests may: a failed unwrap is a failed test).
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
 pub mod anfis;
 pub mod base;
 pub mod experiment;

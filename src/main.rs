@@ -1,5 +1,9 @@
 //! The `anfis-osl` command line: parses arguments and dispatches to `cmd/`.
 
+// User input must never reach a panic: no unwrap or expect in the library or the binary
+// (tests may: a failed unwrap is a failed test).
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
 mod cmd;
 
 use clap::{Parser, Subcommand};

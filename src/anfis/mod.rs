@@ -5,6 +5,8 @@
 //! -> [`ValidParams::fit`] (callback per epoch) -> [`save_model`]; later [`load_model`]
 //! -> [`Model::eval`].
 
+// Documented on the anfis branch being merged; until then, no missing_docs warnings here.
+#![allow(missing_docs)]
 pub mod data;
 pub mod error;
 pub mod eval;

@@ -12,8 +12,9 @@ use crate::sim::World;
 pub struct TransectSpec {
     /// Downwind position of the transect (m).
     pub x: f64,
-    /// Sampling starts and ends at these times after the world starts (s).
+    /// Sampling starts this long after the world starts (s).
     pub from_s: f64,
+    /// Sampling ends then (s).
     pub to_s: f64,
     /// Spacing of the sample points along y (m).
     pub dy: f64,

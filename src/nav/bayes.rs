@@ -34,8 +34,10 @@ pub struct BayesParams {
     pub max_history_s: f64,
     /// Spacing of the release points along the back-traced travel (m).
     pub release_every_m: f64,
-    /// Spread of a back-traced release point: sigma^2 = sigma0_m^2 + spread_m x travel (m).
+    /// Spread of a back-traced release point at the robot: sigma^2 = sigma0_m^2 + spread_m x
+    /// travel (m).
     pub sigma0_m: f64,
+    /// Growth of that variance per metre of back-traced travel (m).
     pub spread_m: f64,
     /// The map is updated this often, with "detected" meaning a detection at any control step
     /// since the last update: consecutive steps see the same puffs, so they are not independent
@@ -55,6 +57,7 @@ pub struct BayesParams {
     /// Declare when this much probability lies within `declare_radius_m` of the robot; 0 or
     /// above 1 disables declaring.
     pub declare_mass: f64,
+    /// The radius of that declaration test around the target cell (m).
     pub declare_radius_m: f64,
 }
 

@@ -2,13 +2,15 @@
 //! functions and background training. Only this module imports ratatui, crossterm and tokio;
 //! the engine below knows nothing of it.
 //!
-//! - [`app`]: the state and its plain transitions; [`input`]: keys to transitions;
-//! - [`keymap`]: actions, default keys, the RON override file; [`theme`]: colours, markers;
-//! - [`clock`]: speed levels and the step accumulator; [`form`], [`prompt`]: editing state;
-//! - [`files`]: what the file prompts do (models, presets, training data);
-//! - [`prefetch`]: the next episode warmed up on a worker thread;
-//! - [`train`]: background jobs; [`model`]: the seam to the ANFIS engine;
-//! - [`render`]: one file per panel; [`run`]: the event loop; [`terminal`]: set-up, restore.
+//! Its public surface is [`run`] with its [`Options`], and [`Headless`], the same dashboard
+//! drawn without a terminal (benchmarks, screenshots). Inside:
+//! - `app`: the state and its plain transitions; `input`: keys to transitions;
+//! - `keymap`: actions, default keys, the RON override file; `theme`: colours, markers;
+//! - `clock`: speed levels and the step accumulator; `form`, `prompt`: editing state;
+//! - `files`: what the file prompts do (models, presets, training data);
+//! - `prefetch`: the next episode warmed up on a worker thread;
+//! - `train`: background jobs; `model`: the seam to the ANFIS engine;
+//! - `render`: one file per panel; `run`: the event loop; `terminal`: set-up, restore.
 
 pub(crate) mod app;
 mod bench;

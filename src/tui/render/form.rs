@@ -11,7 +11,7 @@ use crate::tui::prompt::Prompt;
 use crate::tui::theme::Theme;
 
 pub fn render_form(form: &Form, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let mut lines: Vec<Line> = LABELS
+    let mut lines: Vec<Line<'_>> = LABELS
         .iter()
         .zip(&form.texts)
         .enumerate()

@@ -10,7 +10,7 @@ use crate::tui::keymap::Keymap;
 use crate::tui::theme::Theme;
 
 pub fn lines<'a>(keymap: &Keymap, theme: &Theme) -> Vec<Line<'a>> {
-    let mut out: Vec<Line> = keymap
+    let mut out: Vec<Line<'_>> = keymap
         .bindings()
         .iter()
         .map(|(a, _)| {

@@ -40,7 +40,7 @@ impl Ui {
         }
     }
 
-    pub fn draw(&mut self, frame: &mut Frame, app: &App) {
+    pub fn draw(&mut self, frame: &mut Frame<'_>, app: &App) {
         let area = frame.area();
         self.draw_buf(app, area, frame.buffer_mut());
     }
