@@ -154,3 +154,35 @@ fn run_instructors_report_their_phases() {
         );
     }
 }
+
+#[test]
+fn a_preset_name_with_a_comma_keeps_the_episode_csv_rectangular() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let preset = dir.path().join("wind 1,0 m_s.ron");
+    std::fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron"),
+        &preset,
+    )
+    .expect("copy the preset");
+    let csv = dir.path().join("episodes.csv");
+    ok(bin()
+        .args(["eval", "--navigator", "moth", "--seeds", "3", "--preset"])
+        .arg(&preset)
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .expect("runs"));
+    let mut reader = csv::Reader::from_path(&csv).expect("readable CSV");
+    let header = reader.headers().expect("header").clone();
+    assert_eq!(header.len(), 12, "{header:?}");
+    let rows: Vec<csv::StringRecord> = reader
+        .records()
+        .map(|r| r.expect("a well-formed row"))
+        .collect();
+    assert_eq!(rows.len(), 3);
+    for row in &rows {
+        assert_eq!(row.len(), header.len(), "rectangular: {row:?}");
+        assert_eq!(&row[0], "wind 1,0 m_s", "the name is one field");
+        assert_eq!(&row[1], "moth");
+    }
+}
