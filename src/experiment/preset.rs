@@ -191,6 +191,19 @@ impl Preset {
     }
 
     /// Parses and checks preset text; `file` names it in errors.
+    ///
+    /// ```
+    /// use anfis_osl::experiment::Preset;
+    ///
+    /// // Name only what differs from presets/default.ron:
+    /// let p = Preset::parse("(wind: (u0: (1.0, 0.0)), noise: (zeta: 3.0))", "t.ron")?;
+    /// assert_eq!(p.wind.u0.x, 1.0);
+    /// assert_eq!(p.robot.start.x, 60.0, "the default start");
+    /// // An out-of-range value is named with its line and column.
+    /// let e = Preset::parse("(\n  wind: (k_x: -1.0),\n)", "bad.ron").unwrap_err();
+    /// assert!(e.to_string().starts_with("bad.ron:2:10: field `wind.k_x`"), "{e}");
+    /// # Ok::<(), anfis_osl::experiment::PresetError>(())
+    /// ```
     pub fn parse(src: &str, file: &str) -> Result<Checked<Preset>, PresetError> {
         parse_ron(src, file)?
             .check()

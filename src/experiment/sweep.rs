@@ -15,6 +15,26 @@ use super::preset::Preset;
 use crate::base::Checked;
 
 /// What to run: every combination of the lists.
+///
+/// ```
+/// use anfis_osl::experiment::batch::summarize;
+/// use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
+///
+/// // The paper's Test 2 wind, a short warm-up; moth and Bayes, three seeds each.
+/// let test2 = Preset::parse("(wind: (u0: (1.0, 0.0)), episode: (warmup_s: 60.0))", "t2")?;
+/// let sweep = Sweep {
+///     presets: vec![("test2".into(), test2)],
+///     navigators: vec![NavigatorKind::Moth.factory(None), NavigatorKind::Bayes.factory(None)],
+///     starts: Vec::new(),
+///     seeds: vec![1, 2, 3],
+/// };
+/// let records = sweep.run(&|| {})?;
+/// assert_eq!(records.len(), 6);
+/// let table = summarize(&records);
+/// assert_eq!(table.len(), 2);
+/// assert!(table.iter().all(|row| row.episodes == 3));
+/// # Ok::<(), anfis_osl::experiment::ExperimentError>(())
+/// ```
 #[derive(Clone)]
 pub struct Sweep {
     /// (name for reports, preset).

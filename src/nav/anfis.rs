@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use super::inputs::InputRow;
 use super::zigzag::{Zigzag, ZigzagParams};
-use super::{Decision, NavContext, NavError, Navigator, Phase, command_toward};
+use super::{Decision, NavContext, NavError, Navigator, Phase};
 use crate::anfis::Model;
 use crate::base::Checked;
 use crate::sim::Readings;
@@ -59,11 +59,7 @@ impl Navigator for AnfisNav {
     fn decide(&mut self, r: &Readings) -> Decision {
         self.detected_once |= r.detected;
         if !self.detected_once {
-            let h = self.zigzag.heading(r);
-            return Decision {
-                psi_c: command_toward(r.psi, h),
-                phase: Phase::Zigzag,
-            };
+            return self.zigzag.decide(r);
         }
         self.inputs.fill(r, &mut self.row);
         // A model that cannot evaluate this row (it never can after check_model) goes straight.

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use super::bayes_map::SourceMap;
 use super::zigzag::{Zigzag, ZigzagParams};
-use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point, command_toward};
+use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point};
 use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::geom::{distance, length};
 use crate::sim::{PictureGrid, Readings};
@@ -238,11 +238,7 @@ impl Navigator for Bayes {
         }
         self.detected_once |= r.detected;
         if !self.detected_once {
-            let h = self.zigzag.heading(r);
-            return Decision {
-                psi_c: command_toward(r.psi, h),
-                phase: Phase::Zigzag,
-            };
+            return self.zigzag.decide(r);
         }
         let best = self.map.argmax();
         let keep = self.target.filter(|&t| {

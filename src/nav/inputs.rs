@@ -79,6 +79,20 @@ pub fn anfis_heading(psi: f64) -> f64 {
 }
 
 /// An ordered set of inputs: the row a model takes.
+///
+/// ```
+/// use anfis_osl::nav::InputRow;
+/// use anfis_osl::sim::Readings;
+///
+/// // At (60, -40) heading -90 deg (south) in a wind of (1, 0.2) m/s, smelling 0.5:
+/// let mut r = Readings::at(10.0, 60.0, -40.0, -std::f64::consts::FRAC_PI_2, 1.0, 0.2);
+/// r.rho = 0.5;
+/// let row = InputRow::PAPER.row(&r);
+/// assert_eq!(InputRow::PAPER.names(), ["u_x", "u_y", "rho", "x", "y", "psi"]);
+/// assert_eq!(&row[..5], &[1.0, 0.2, 0.5, 60.0, -40.0]);
+/// // The heading goes to the model in [0, 2 pi): south is 3 pi / 2, not -pi / 2.
+/// assert!((row[5] - 1.5 * std::f64::consts::PI).abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct InputRow {
     inputs: &'static [Input],

@@ -37,20 +37,6 @@ pub struct Trace {
     pub points: Vec<TracePoint>,
 }
 
-/// The phase of a trace's `phase` column.
-pub(crate) fn phase_from_name(name: &str) -> Option<Phase> {
-    [
-        Phase::Zigzag,
-        Phase::Surge,
-        Phase::Cast,
-        Phase::Bayes,
-        Phase::Anfis,
-        Phase::Declared,
-    ]
-    .into_iter()
-    .find(|p| p.name() == name)
-}
-
 /// Colours as in the paper's figures.
 pub(crate) fn phase_color(p: Phase) -> &'static str {
     match p {
@@ -76,7 +62,7 @@ pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
     let mut points = Vec::with_capacity(table.rows().len());
     for row in table.rows() {
         let name = row.text(cp);
-        let phase = phase_from_name(name).ok_or_else(|| {
+        let phase = Phase::from_name(name).ok_or_else(|| {
             row.error(format!(
                 "unknown phase `{name}` (expected zigzag, surge, cast, bayes, anfis or declared)"
             ))

@@ -36,17 +36,8 @@ pub fn render_form(form: &Form, theme: &Theme, area: Rect, buf: &mut Buffer) {
         "enter apply & reset · tab/up/down move · esc cancel",
         theme.dim,
     ));
-    let popup = centered(area, 60, lines.len() as u16 + 2);
-    Clear.render(popup, buf);
-    Paragraph::new(lines)
-        .wrap(Wrap { trim: false })
-        .block(
-            Block::default()
-                .borders(Borders::ALL)
-                .title(" preset ")
-                .title_style(theme.title),
-        )
-        .render(popup, buf);
+    let h = lines.len() as u16 + 2;
+    popup(lines, " preset ".into(), (60, h), theme, area, buf);
 }
 
 pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffer) {
@@ -61,15 +52,29 @@ pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffe
         lines.push(Line::styled(e.clone(), theme.bad));
     }
     lines.push(Line::styled("enter ok · esc cancel", theme.dim));
-    let popup = centered(area, 70, lines.len() as u16 + 4);
-    Clear.render(popup, buf);
+    let h = lines.len() as u16 + 4;
+    let title = format!(" {} ", prompt.purpose.title());
+    popup(lines, title, (70, h), theme, area, buf);
+}
+
+/// `lines` in a bordered box of at most `size` (w, h) cells, centred over `area`.
+fn popup(
+    lines: Vec<Line<'_>>,
+    title: String,
+    size: (u16, u16),
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let rect = centered(area, size.0, size.1);
+    Clear.render(rect, buf);
     Paragraph::new(lines)
         .wrap(Wrap { trim: false })
         .block(
             Block::default()
                 .borders(Borders::ALL)
-                .title(format!(" {} ", prompt.purpose.title()))
+                .title(title)
                 .title_style(theme.title),
         )
-        .render(popup, buf);
+        .render(rect, buf);
 }
