@@ -1,37 +1,24 @@
 //! Criterion benchmarks of the ANFIS engine on the synthetic fused-size set
-//! (16823 x 6, 2 gaussmf per input, 64 rules): one hybrid epoch and its phases.
+//! (16823 x 6, 2 gaussmf per input, 64 rules): one hybrid epoch and its phases, run by
+//! `anfis::bench::Phases` (the figures `anfis-osl bench anfis` reports).
 
-use anfis_osl::anfis::{Control, TrainParams, grad, lsq, synth};
+use anfis_osl::anfis::bench::{self, FUSED_ROWS, Phases};
 use criterion::{Criterion, criterion_group, criterion_main};
-use std::hint::black_box;
 
 fn epoch(c: &mut Criterion) {
-    let data = synth::fused_like(synth::FUSED_ROWS, 6, 1);
-    let params = TrainParams {
-        epochs: 1,
-        ..TrainParams::default()
-    }
-    .check()
-    .expect("valid parameters");
-    let model = params.initial_model(&data).expect("grid model");
+    let data = bench::fused_like(FUSED_ROWS, 6, 1);
+    let phases = Phases::new(data, 2).expect("a grid model of the synthetic data");
     let mut g = c.benchmark_group("anfis_16823x6_64rules");
     g.sample_size(10);
-    g.bench_function("hybrid_epoch", |b| {
-        b.iter(|| params.fit_from(model.clone(), &data, None, |_| Control::Continue))
-    });
+    g.bench_function("hybrid_epoch", |b| b.iter(|| phases.hybrid_epoch()));
     g.bench_function("form_normal_equations", |b| {
-        b.iter(|| lsq::normal_equations(black_box(&model), &data.x, &data.y))
+        b.iter(|| phases.form_normal_equations())
     });
-    let ne = lsq::normal_equations(&model, &data.x, &data.y);
-    g.bench_function("solve_cholesky", |b| {
-        b.iter(|| lsq::solve_cholesky(black_box(&ne)))
-    });
+    g.bench_function("solve_cholesky", |b| b.iter(|| phases.solve_cholesky()));
     g.bench_function("forward_error_gradient", |b| {
-        b.iter(|| grad::pass(black_box(&model), &data.x, &data.y, false))
+        b.iter(|| phases.forward_error_gradient())
     });
-    g.bench_function("forward_only", |b| {
-        b.iter(|| grad::sse(black_box(&model), &data.x, &data.y))
-    });
+    g.bench_function("forward_only", |b| b.iter(|| phases.forward_only()));
     g.finish();
 }
 

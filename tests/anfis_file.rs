@@ -22,7 +22,7 @@ fn trained(kind: MfKind) -> Model {
     };
     p.check()
         .unwrap()
-        .fit(&data, None, |_| Control::Continue)
+        .fit(&data, None, |_, _| Control::Continue)
         .unwrap()
         .model
 }

@@ -33,7 +33,7 @@ fn sinc_reaches_jang_rmse() {
     }
     .check()
     .unwrap();
-    let out = params.fit(&data, None, |_| Control::Continue).unwrap();
+    let out = params.fit(&data, None, |_, _| Control::Continue).unwrap();
     let best = out
         .history
         .iter()

@@ -1,8 +1,10 @@
-//! Training loop: MATLAB's order and bookkeeping (best models, error goal, cancel),
-//! backprop, determinism across thread counts, and parameter checks.
+//! Training loop: MATLAB's order and bookkeeping (error goal, cancel, the model given to
+//! the callback), backprop, determinism across thread counts, and parameter checks. The
+//! best-model checks, which recompute the error with the engine's internals, are unit
+//! tests (`src/anfis/tests/train.rs`).
 
 use anfis_osl::anfis::{
-    AnfisError, Control, Method, MfKind, StopReason, TrainData, TrainParams, channel_callback, grad,
+    AnfisError, Control, Method, MfKind, StopReason, TrainData, TrainParams, channel_callback,
 };
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -35,53 +37,22 @@ fn params(epochs: usize) -> TrainParams {
 }
 
 #[test]
-fn returns_the_best_training_model_and_reports_every_epoch() {
-    let d = data(300, 0.0);
-    let mut seen = Vec::new();
-    let out = params(30)
-        .check()
-        .unwrap()
-        .fit(&d, None, |r| {
-            seen.push((r.epoch, r.rmse_train, r.step));
-            Control::Continue
-        })
-        .unwrap();
-    assert_eq!(seen.len(), 30);
-    assert_eq!(out.stop, StopReason::Epochs);
-    let meta = out.model.training.clone().unwrap();
-    let (bi, best) = meta
-        .rmse_train
-        .iter()
-        .enumerate()
-        .fold(
-            (0, f64::INFINITY),
-            |a, (i, &v)| if v < a.1 { (i, v) } else { a },
-        );
-    assert_eq!(meta.best_epoch, bi + 1);
-    let sse = grad::sse(&out.model, &d.x, &d.y);
-    approx::assert_relative_eq!((sse / 300.0).sqrt(), best, max_relative = 1e-12);
-    assert!(meta.rmse_train[29] < meta.rmse_train[0]);
-    assert_eq!(meta.epochs_run, 30);
-    assert_eq!(seen[0].2, 0.05);
-}
-
-#[test]
 fn error_goal_and_cancel_stop_between_epochs() {
     let d = data(200, 0.0);
     let p = params(50).check().unwrap();
-    let first = p.fit(&d, None, |_| Control::Continue).unwrap().history[3].rmse_train;
+    let first = p.fit(&d, None, |_, _| Control::Continue).unwrap().history[3].rmse_train;
     let goal = TrainParams {
         error_goal: first,
         ..params(50)
     }
     .check()
     .unwrap();
-    let out = goal.fit(&d, None, |_| Control::Continue).unwrap();
+    let out = goal.fit(&d, None, |_, _| Control::Continue).unwrap();
     assert_eq!(out.stop, StopReason::ErrorGoal);
     assert!(out.history.len() <= 4);
     let mut n = 0;
     let out = p
-        .fit(&d, None, |_| {
+        .fit(&d, None, |_, _| {
             n += 1;
             if n == 3 {
                 Control::Cancel
@@ -100,26 +71,6 @@ fn error_goal_and_cancel_stop_between_epochs() {
 }
 
 #[test]
-fn keeps_the_best_checking_model_separately() {
-    let (d, c) = (data(200, 0.0), data(80, 0.5));
-    let out = params(25)
-        .check()
-        .unwrap()
-        .fit(&d, Some(&c), |_| Control::Continue)
-        .unwrap();
-    let chk = out.best_check.unwrap();
-    let meta = chk.training.clone().unwrap();
-    let best = meta
-        .rmse_check
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
-    let rmse = (grad::sse(&chk, &c.x, &c.y) / 80.0).sqrt();
-    approx::assert_relative_eq!(rmse, best, max_relative = 1e-12);
-    assert_eq!(meta.rmse_check[meta.best_epoch - 1], best);
-}
-
-#[test]
 fn backprop_learns_and_stays_finite() {
     let d = data(200, 0.0);
     let p = TrainParams {
@@ -131,7 +82,7 @@ fn backprop_learns_and_stays_finite() {
     let out = p
         .check()
         .unwrap()
-        .fit(&d, None, |_| Control::Continue)
+        .fit(&d, None, |_, _| Control::Continue)
         .unwrap();
     let h = &out.history;
     assert!(h.iter().all(|r| r.rmse_train.is_finite()));
@@ -149,7 +100,7 @@ fn results_do_not_depend_on_the_thread_count() {
             .num_threads(threads)
             .build()
             .unwrap()
-            .install(|| p.fit(&d, None, |_| Control::Continue).unwrap())
+            .install(|| p.fit(&d, None, |_, _| Control::Continue).unwrap())
     };
     let (a, b) = (run(1), run(2));
     assert_eq!(a.model, b.model);
@@ -220,16 +171,54 @@ fn bad_parameters_name_the_field() {
     }
     .check()
     .unwrap()
-    .fit(&data(10, 0.0), None, |_| Control::Continue)
+    .fit(&data(10, 0.0), None, |_, _| Control::Continue)
     .unwrap_err();
     assert!(e.to_string().contains("mfs"), "{e}");
     // Inconsistent or non-finite data built by hand is refused, not a panic.
     let mut bad = data(10, 0.0);
     bad.x.pop();
     let p1 = params(1).check().unwrap();
-    assert!(p1.fit(&bad, None, |_| Control::Continue).is_err());
+    assert!(p1.fit(&bad, None, |_, _| Control::Continue).is_err());
     let mut bad = data(10, 0.0);
     bad.y[3] = f64::INFINITY;
-    let e = p1.fit(&bad, None, |_| Control::Continue).unwrap_err();
+    let e = p1.fit(&bad, None, |_, _| Control::Continue).unwrap_err();
     assert!(e.to_string().contains("row 4"), "{e}");
+}
+
+#[test]
+fn the_callback_gets_the_model_each_report_measures() {
+    let (d, c) = (data(200, 0.0), data(80, 0.5));
+    let rmse = |m: &anfis_osl::anfis::Model, t: &TrainData| {
+        let p = m.eval_batch(&t.x).unwrap();
+        let sse: f64 = p.iter().zip(&t.y).map(|(p, y)| (y - p).powi(2)).sum();
+        (sse / t.rows() as f64).sqrt()
+    };
+    let mut models = Vec::new();
+    let out = params(12)
+        .check()
+        .unwrap()
+        .fit(&d, Some(&c), |r, m| {
+            approx::assert_relative_eq!(rmse(m, &d), r.rmse_train, max_relative = 1e-12);
+            approx::assert_relative_eq!(rmse(m, &c), r.rmse_check.unwrap(), max_relative = 1e-12);
+            assert!(m.training.is_none());
+            models.push(m.clone());
+            Control::Continue
+        })
+        .unwrap();
+    assert_eq!(models.len(), 12);
+    // The best models returned are the callback's models of their epochs.
+    for best in [out.model, out.best_check.unwrap()] {
+        let epoch = best.training.as_ref().unwrap().best_epoch;
+        let mut bare = best.clone();
+        bare.training = None;
+        assert_eq!(models[epoch - 1], bare);
+    }
+    // A dashboard gets both through the channel.
+    let (tx, rx) = std::sync::mpsc::channel();
+    let cancel = Arc::new(AtomicBool::new(false));
+    let p = params(3).check().unwrap();
+    p.fit(&d, None, channel_callback(tx, cancel)).unwrap();
+    let got: Vec<_> = rx.try_iter().collect();
+    assert_eq!(got.len(), 3);
+    assert!((rmse(&got[2].1, &d) - got[2].0.rmse_train).abs() < 1e-12);
 }

@@ -1,5 +1,6 @@
 //! Numeric CSV data: one row per sample, the last column the output, an optional header
-//! row. Every malformed value is reported with its file, line and column.
+//! row, read through the `csv` crate. Every malformed value is reported with its file,
+//! line and column. [`TrainData`] is what training takes.
 
 use super::error::{AnfisError, Result};
 use std::path::{Path, PathBuf};
@@ -11,6 +12,7 @@ pub struct Dataset {
     pub names: Vec<String>,
     /// Whether the file had a header row.
     pub had_header: bool,
+    /// Number of columns of every row.
     pub cols: usize,
     /// rows x cols, row-major.
     pub values: Vec<f64>,
@@ -19,7 +21,9 @@ pub struct Dataset {
 /// Training (or checking) data: inputs row-major and outputs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrainData {
+    /// One name per input column (the number of inputs).
     pub input_names: Vec<String>,
+    /// Name of the output column.
     pub output_name: String,
     /// rows x n_inputs, row-major (input units).
     pub x: Vec<f64>,
@@ -28,11 +32,16 @@ pub struct TrainData {
 }
 
 impl Dataset {
+    /// Number of data rows (the header not counted).
     pub fn rows(&self) -> usize {
         self.values.len().checked_div(self.cols).unwrap_or(0)
     }
 
     /// Row `r` (all columns).
+    ///
+    /// # Panics
+    ///
+    /// If `r >= self.rows()`, like slice indexing.
     pub fn row(&self, r: usize) -> &[f64] {
         &self.values[r * self.cols..(r + 1) * self.cols]
     }
@@ -77,6 +86,7 @@ impl TrainData {
         Ok(d)
     }
 
+    /// Number of inputs (columns of `x`).
     pub fn n_inputs(&self) -> usize {
         self.input_names.len()
     }
@@ -107,11 +117,12 @@ impl TrainData {
         Ok(())
     }
 
+    /// Number of rows (samples).
     pub fn rows(&self) -> usize {
         self.y.len()
     }
 
-    /// [min, max] of each input column.
+    /// [min, max] of each input column (input units).
     pub fn input_ranges(&self) -> Vec<[f64; 2]> {
         let n = self.n_inputs();
         let mut r = vec![[f64::INFINITY, f64::NEG_INFINITY]; n];

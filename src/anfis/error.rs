@@ -9,41 +9,64 @@ pub enum AnfisError {
     /// A file could not be read or written.
     #[error("{}", path.display())]
     Io {
+        /// The file.
         path: PathBuf,
+        /// What the operating system said.
         #[source]
         source: std::io::Error,
     },
     /// A CSV data file is malformed; `line` is 1-based, `column` 1-based when known.
     #[error("{}: line {line}{}: {message}", path.display(), column.map(|c| format!(", column {c}")).unwrap_or_default())]
     Csv {
+        /// The file (or the name given to parsed text).
         path: PathBuf,
+        /// 1-based line.
         line: u64,
+        /// 1-based column (field), when one field is at fault.
         column: Option<usize>,
+        /// What is wrong.
         message: String,
     },
     /// A model file is malformed or holds an invalid value; `field` is a path such as
     /// `inputs[2].mfs[0].params[0]`.
     #[error("{}: {field}: {message}", path.display())]
     ModelFile {
+        /// The file (or the name given to parsed text).
         path: PathBuf,
+        /// Path of the field at fault, or `line L, column C` for a syntax error.
         field: String,
+        /// What is wrong.
         message: String,
     },
     /// A MATLAB .fis file is malformed or holds what a first-order Sugeno ANFIS cannot
     /// represent; `section` is `[System]`, `[Input2]`, ...; `line` is 1-based.
     #[error("{}: line {line} ({section}): {message}", path.display())]
     Fis {
+        /// The file (or the name given to parsed text).
         path: PathBuf,
+        /// The section at fault, with its brackets.
         section: String,
+        /// 1-based line.
         line: usize,
+        /// What is wrong.
         message: String,
     },
     /// A model (built in memory or loaded) is inconsistent; `field` names the part.
     #[error("invalid model: {field}: {message}")]
-    InvalidModel { field: String, message: String },
+    InvalidModel {
+        /// The part of the model at fault (`inputs[1].mfs`, `consequents`, ...).
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A training parameter is out of range.
     #[error("invalid training parameter {field}: {message}")]
-    InvalidParam { field: String, message: String },
+    InvalidParam {
+        /// The field of [`TrainParams`](super::TrainParams) at fault.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// Data does not fit the model or the training request.
     #[error("invalid data: {0}")]
     InvalidData(String),
@@ -52,7 +75,9 @@ pub enum AnfisError {
     DegenerateInput {
         /// 1-based column number.
         column: usize,
+        /// The column's name.
         name: String,
+        /// Its only value.
         value: f64,
     },
     /// The numbers went bad (singular system, non-finite parameters).

@@ -1,8 +1,9 @@
 //! Evaluation of a model: MF grades, firing strengths by a Kronecker product (product
 //! AND, rule order of the grid), normalisation and the weighted rule outputs, for one row
-//! or a batch.
+//! or a batch; [`Evaluator`] for row-after-row use without allocation.
 
 use super::error::{AnfisError, Result};
+use super::kron::kron_into;
 use super::model::{InputVar, Model, Scratch};
 
 impl Model {
@@ -24,7 +25,7 @@ impl Model {
             }
             off += v.mfs.len();
         }
-        kron_expand(&self.inputs, &s.mu, &mut s.w)
+        firing_from_grades(&self.inputs, &s.mu, &mut s.w)
     }
 
     /// Output for a row whose firing strengths are in `w` with total `total`.
@@ -41,7 +42,8 @@ impl Model {
         acc / total
     }
 
-    /// Normalised firing strengths at one row (all zero if no rule fires).
+    /// Normalised firing strengths wbar_j at one row (input units), one per rule in grid
+    /// order; all zero if no rule fires.
     pub fn firing_strengths(&self, x: &[f64]) -> Result<Vec<f64>> {
         self.check_len(x.len())?;
         let mut s = self.scratch();
@@ -57,6 +59,24 @@ impl Model {
     /// Output for one input row (input units in, output units out). When no rule fires
     /// (all grades underflow) the output is the midpoint of the output range, as
     /// MATLAB's evalfis does.
+    ///
+    /// ```
+    /// use anfis_osl::anfis::{MfKind, Model};
+    ///
+    /// // Two inputs on [0, 1] with 2 gaussmf each: 4 rules, 3 consequents per rule.
+    /// let names = ["a".to_string(), "b".to_string()];
+    /// let mut m = Model::grid(&names, &[[0.0, 1.0]; 2], &[2, 2], MfKind::Gauss, "y", [0.0, 1.0])?;
+    /// // Every rule says y = 2 a - b + 0.5, so the model does too, wherever it is evaluated.
+    /// m.set_consequents([2.0, -1.0, 0.5].repeat(4))?;
+    /// let y = m.eval(&[0.25, 0.75])?;
+    /// assert!((y - 0.25).abs() < 1e-12);
+    /// // The normalised firing strengths sum to 1; the row nearest (0, 1) fires rule 2 most.
+    /// let w = m.firing_strengths(&[0.0, 1.0])?;
+    /// assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+    /// assert!(w[1] > 0.5);
+    /// assert!(m.eval(&[0.5]).is_err(), "a row of the wrong length is an error");
+    /// # Ok::<(), anfis_osl::anfis::AnfisError>(())
+    /// ```
     pub fn eval(&self, x: &[f64]) -> Result<f64> {
         self.check_len(x.len())?;
         let mut s = self.scratch();
@@ -64,7 +84,8 @@ impl Model {
         Ok(self.output_from(x, &s.w, total))
     }
 
-    /// Outputs for many rows, `x` row-major with n_inputs columns.
+    /// Outputs for many rows, `x` row-major with `n_inputs` columns (input units in,
+    /// output units out), one per row.
     pub fn eval_batch(&self, x: &[f64]) -> Result<Vec<f64>> {
         let n = self.n_inputs();
         if !x.len().is_multiple_of(n) {
@@ -101,6 +122,7 @@ pub struct Evaluator<'m> {
 }
 
 impl<'m> Evaluator<'m> {
+    /// An evaluator of `model` with its work buffers allocated once.
     pub fn new(model: &'m Model) -> Evaluator<'m> {
         Evaluator {
             model,
@@ -108,7 +130,7 @@ impl<'m> Evaluator<'m> {
         }
     }
 
-    /// Same as `Model::eval`, reusing the work buffers.
+    /// Same as [`Model::eval`], reusing the work buffers.
     pub fn eval(&mut self, x: &[f64]) -> Result<f64> {
         self.model.check_len(x.len())?;
         let total = self.model.fire(x, &mut self.scratch);
@@ -124,7 +146,7 @@ pub(crate) fn fires(total: f64) -> bool {
 
 /// f(x) = a . x + const for one rule's consequents `c = [a_1 .. a_n, const]`.
 #[inline]
-pub(crate) fn rule_output(c: &[f64], x: &[f64]) -> f64 {
+fn rule_output(c: &[f64], x: &[f64]) -> f64 {
     let n = x.len();
     let mut f = c[n];
     for k in 0..n {
@@ -133,26 +155,16 @@ pub(crate) fn rule_output(c: &[f64], x: &[f64]) -> f64 {
     f
 }
 
-/// w = mu_1 (x) mu_2 (x) ... (x) mu_n (Kronecker product, last input fastest), computed
-/// in place in `w`; returns the sum of `w`. Built from the last input backwards so that
-/// the inner loops run over contiguous blocks (vectorisable).
+/// Firing strengths w = mu_1 (x) mu_2 (x) ... (x) mu_n (last input fastest: the rule order)
+/// from the grades `mu` (input by input) into `w`; returns the sum of `w`.
 #[inline]
-pub(crate) fn kron_expand(inputs: &[InputVar], mu: &[f64], w: &mut [f64]) -> f64 {
-    w[0] = 1.0;
-    let mut len = 1;
-    let mut off = mu.len();
-    for v in inputs.iter().rev() {
+pub(crate) fn firing_from_grades(inputs: &[InputVar], mu: &[f64], w: &mut [f64]) -> f64 {
+    let mut end = mu.len();
+    let last_input_first = inputs.iter().rev().map(move |v| {
         let m = v.mfs.len();
-        off -= m;
-        let g = &mu[off..off + m];
-        let (head, tail) = w.split_at_mut(len);
-        for a in 1..m {
-            for (t, h) in tail[(a - 1) * len..a * len].iter_mut().zip(head.iter()) {
-                *t = h * g[a];
-            }
-        }
-        head.iter_mut().for_each(|h| *h *= g[0]);
-        len *= m;
-    }
+        end -= m;
+        &mu[end..end + m]
+    });
+    let len = kron_into(last_input_first, 1.0, w);
     w[..len].iter().sum()
 }

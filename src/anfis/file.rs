@@ -1,5 +1,6 @@
 //! RON model files: versioned, validated field by field on load, written atomically
-//! (temporary file in the same directory, then rename).
+//! (`base::write_atomic`). Numbers are written in their shortest round-trip form, so a
+//! save and load gives back the same bits.
 
 use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
@@ -48,7 +49,7 @@ struct OutputFile {
     range: (f64, f64),
 }
 
-/// Model as RON text.
+/// The model as the RON text of a model file (what [`save_model`] writes).
 pub fn to_ron(model: &Model) -> Result<String> {
     let n1 = model.n_inputs() + 1;
     let file = ModelFile {
@@ -92,7 +93,8 @@ pub fn to_ron(model: &Model) -> Result<String> {
         .map_err(|e| AnfisError::Numerical(format!("cannot serialise the model: {e}")))
 }
 
-/// Parse and validate RON text; `path` only names the source in errors.
+/// Parse and validate the RON text of a model file; `path` only names the source in
+/// errors ([`AnfisError::ModelFile`], naming the field).
 pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
     let bad = |field: &str, message: String| AnfisError::ModelFile {
         path: PathBuf::from(path),
@@ -252,7 +254,7 @@ fn validate_meta(t: &TrainingMeta) -> std::result::Result<(), (&'static str, Str
     Ok(())
 }
 
-/// Load and validate a model file.
+/// Load and validate a model file (`anfis-osl train` writes them).
 pub fn load_model(path: &Path) -> Result<Model> {
     let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
         path: path.to_path_buf(),
@@ -261,7 +263,23 @@ pub fn load_model(path: &Path) -> Result<Model> {
     from_ron(&text, path)
 }
 
-/// Save a model as RON, atomically.
+/// Save a valid model as RON, atomically: a reader never sees half a file, and a failed
+/// save leaves the old file as it was.
+///
+/// ```
+/// use anfis_osl::anfis::{self, MfKind, Model};
+///
+/// let names = ["x".to_string()];
+/// let mut m = Model::grid(&names, &[[-1.0, 1.0]], &[3], MfKind::GBell, "y", [0.0, 2.0])?;
+/// m.set_consequents(vec![0.5, 1.0, -0.25, 0.0, 1.0, 2.0])?;
+/// let dir = tempfile::tempdir()?;
+/// let path = dir.path().join("m.ron");
+/// anfis::save_model(&m, &path)?;
+/// let back = anfis::load_model(&path)?;
+/// assert_eq!(back, m, "save and load are exact");
+/// assert_eq!(back.eval(&[0.3])?, m.eval(&[0.3])?);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn save_model(model: &Model, path: &Path) -> Result<()> {
     model.validate()?;
     crate::base::write_atomic_bytes(path, to_ron(model)?.as_bytes()).map_err(|source| {

@@ -10,7 +10,8 @@ use super::model::Model;
 
 pub use super::fis_read::{parse_fis, read_fis};
 
-/// The model as .fis text.
+/// The model as MATLAB .fis text: `[System]`, one `[InputK]` per input, `[Output1]` with
+/// one linear MF per rule, `[Rules]` in grid order; [`parse_fis`] reads it back exactly.
 pub fn to_fis(model: &Model) -> String {
     let mut s = String::new();
     let n = model.n_inputs();

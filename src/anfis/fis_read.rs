@@ -7,7 +7,8 @@ use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model};
 
-/// Reads a .fis file into a model.
+/// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
+/// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
 pub fn read_fis(path: &Path) -> Result<Model> {
     let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
         path: path.to_path_buf(),
@@ -192,7 +193,7 @@ fn split_sections<'a>(text: &'a str, path: &Path) -> Result<Vec<Section<'a>>> {
     Ok(sections)
 }
 
-/// Parses .fis text; `path` names it in errors.
+/// Parses .fis text (see [`read_fis`]); `path` names it in errors.
 pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
     let p = Parser {
         path: path.to_path_buf(),

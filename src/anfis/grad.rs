@@ -3,13 +3,14 @@
 //!
 //! dE/dw_j = -2 e (f_j - yhat) / S (e = y - yhat, S = sum of firing strengths), and
 //! dE/dmu_{i,a} = sum over rules j using MF a of input i of dE/dw_j * prod_{i' != i} mu.
-//! Rows are processed in fixed chunks summed in chunk order (thread-count independent).
+//! Rows are processed in fixed chunks (`chunks.rs`) summed in chunk order, so the result
+//! does not depend on the number of threads.
 
 // Index loops mirror the formulas (j rules, k inputs) more clearly than zips here.
 #![allow(clippy::needless_range_loop)]
 
-use super::eval::{fires, kron_expand};
-use super::lsq::CHUNK_ROWS;
+use super::chunks::{CHUNK_ROWS, chunk, n_chunks};
+use super::eval::{fires, firing_from_grades};
 use super::model::Model;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
@@ -22,7 +23,7 @@ const MU_DIVIDE_MIN: f64 = 1e-150;
 
 /// Sum of squared errors and gradients for one pass.
 #[derive(Debug, Clone)]
-pub struct Pass {
+pub(crate) struct Pass {
     /// Sum of squared errors (output units squared).
     pub sse: f64,
     /// dE/d(premise parameter), inputs in order, MFs in order, MATLAB parameter order.
@@ -32,10 +33,10 @@ pub struct Pass {
 }
 
 /// E and its gradients at the model's current parameters on (x, y).
-pub fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass {
+pub(crate) fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass {
     let n = model.n_inputs();
     let rows = y.len();
-    let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
+    let chunks: Vec<usize> = (0..n_chunks(rows)).collect();
     // Per-thread buffers for [x; 1] and the rule outputs F (overwritten per chunk).
     let cap = (n + 1).max(model.n_rules()) * CHUNK_ROWS;
     let parts: Vec<Pass> = chunks
@@ -43,8 +44,7 @@ pub fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass
         .map_init(
             || (vec![0.0; cap], vec![0.0; cap]),
             |(xt, ft), &ci| {
-                let lo = ci * CHUNK_ROWS;
-                let hi = (lo + CHUNK_ROWS).min(rows);
+                let (lo, hi) = chunk(ci, rows);
                 let (xs, ys) = (&x[lo * n..hi * n], &y[lo..hi]);
                 chunk_pass(model, xs, ys, with_consequents, xt, ft)
             },
@@ -68,15 +68,14 @@ pub fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) -> Pass
 }
 
 /// Sum of squared errors only (e.g. on checking data), chunked like `pass`.
-pub fn sse(model: &Model, x: &[f64], y: &[f64]) -> f64 {
+pub(crate) fn sse(model: &Model, x: &[f64], y: &[f64]) -> f64 {
     let n = model.n_inputs();
     let rows = y.len();
-    let chunks: Vec<usize> = (0..rows.div_ceil(CHUNK_ROWS)).collect();
+    let chunks: Vec<usize> = (0..n_chunks(rows)).collect();
     let parts: Vec<f64> = chunks
         .par_iter()
         .map(|&ci| {
-            let lo = ci * CHUNK_ROWS;
-            let hi = (lo + CHUNK_ROWS).min(rows);
+            let (lo, hi) = chunk(ci, rows);
             clear_upper_simd_state();
             let mut s = model.scratch();
             let mut acc = 0.0;
@@ -149,7 +148,7 @@ fn chunk_pass(
             }
             off += v.mfs.len();
         }
-        let total = kron_expand(&model.inputs, &s.mu, &mut s.w);
+        let total = firing_from_grades(&model.inputs, &s.mu, &mut s.w);
         if !fires(total) {
             // No rule fires: the output is the range midpoint and nothing can be learned.
             let e = yr - 0.5 * (model.output_range[0] + model.output_range[1]);

@@ -1,6 +1,6 @@
-//! Least squares for the consequents: forms A^T A and A^T y from their Kronecker
-//! structure (never the 16823 x 448 matrix A), solves by Cholesky with a tiny ridge and
-//! is solved in `solve.rs` (Cholesky with a tiny ridge, QR fallback).
+//! The normal equations of the consequents' least squares: A^T A and A^T y formed from
+//! their Kronecker structure (never the 16823 x 448 matrix A), and the internal input
+//! scaling they are formed in. Solving them is `solve.rs`'s job.
 //!
 //! A[row, j(n+1)+k] = wbar_j x_k (x_{n+1} = 1), so
 //! (A^T A)[(j,k),(l,m)] = sum_rows wbar_j wbar_l x_k x_m. The product wbar_j wbar_l only
@@ -11,40 +11,33 @@
 //! multiply-adds on the fused set instead of 1.7 G for one triangle of A^T A.
 //! Inputs are centred and scaled internally (x' = (x - mid) / half-range) for
 //! conditioning; the solution is mapped back, so the model's meaning is unchanged.
-//! Rows are processed in fixed chunks and the chunk sums added in chunk order, so the
-//! result does not depend on the number of threads.
+//! Rows are processed in fixed segments and chunks (`chunks.rs`) whose sums are added in
+//! order, so the result does not depend on the number of threads.
 
 // Index loops mirror the formulas (j rules, k inputs) more clearly than zips here.
 #![allow(clippy::needless_range_loop)]
 
+use super::chunks::{CHUNK_ROWS, segments};
 use super::eval::fires;
+use super::kron::kron_into;
 use super::model::Model;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use rayon::prelude::*;
 
-pub use super::solve::{SolveMethod, design_matrix, least_squares, solve, solve_cholesky};
-
-/// Rows per work unit; fixed (not derived from the thread count) for determinism.
-pub const CHUNK_ROWS: usize = 512;
-
-/// Row segments of the normal-equation pass (summed in order; at most this many threads).
-pub const SEGMENTS: usize = 8;
-
-/// Relative ridge added to the diagonal of A^T A: lambda = RIDGE * trace / size.
-pub const RIDGE: f64 = 1e-10;
-
 /// Internal affine scaling of the inputs, x' = (x - centre) / half.
 #[derive(Debug, Clone)]
-pub struct Scaling {
+pub(crate) struct Scaling {
+    /// Per input: the midpoint of its range (input units).
     pub centre: Vec<f64>,
+    /// Per input: half its range (input units; 1 for a zero-width range).
     pub half: Vec<f64>,
 }
 
 impl Scaling {
     /// From the model's input ranges (the training data's ranges).
-    pub fn from_model(model: &Model) -> Scaling {
+    pub(crate) fn from_model(model: &Model) -> Scaling {
         let centre = model.inputs.iter().map(|v| 0.5 * (v.range[0] + v.range[1]));
         let half = model.inputs.iter().map(|v| {
             let h = 0.5 * (v.range[1] - v.range[0]);
@@ -57,7 +50,8 @@ impl Scaling {
     }
 
     /// No scaling (x' = x).
-    pub fn identity(n: usize) -> Scaling {
+    #[cfg(test)]
+    pub(crate) fn identity(n: usize) -> Scaling {
         Scaling {
             centre: vec![0.0; n],
             half: vec![1.0; n],
@@ -65,7 +59,7 @@ impl Scaling {
     }
 
     /// Map consequents solved in scaled coordinates back to input units.
-    pub fn unscale(&self, theta: &mut [f64]) {
+    pub(crate) fn unscale(&self, theta: &mut [f64]) {
         let n = self.centre.len();
         for c in theta.chunks_exact_mut(n + 1) {
             let mut shift = 0.0;
@@ -79,9 +73,12 @@ impl Scaling {
 }
 
 /// The normal equations in scaled coordinates: `ata` (full, symmetric) and `aty`.
-pub struct NormalEq {
+pub(crate) struct NormalEq {
+    /// A^T A, p x p with p = n_rules (n_inputs + 1), both triangles filled.
     pub ata: Mat<f64>,
+    /// A^T y, p values.
     pub aty: Vec<f64>,
+    /// The input scaling A was formed in.
     pub scaling: Scaling,
 }
 
@@ -129,7 +126,7 @@ impl Layout {
 
 /// Form the normal equations for the model's current premises on `x` (row-major,
 /// n_inputs columns) and `y`.
-pub fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
+pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
     let lay = Layout::new(model);
     let scaling = Scaling::from_model(model);
     let n = lay.n;
@@ -141,11 +138,7 @@ pub fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
     // added in segment order: the result does not depend on the thread count, and memory
     // stays at one G per segment even when G is large.
     let chunk = chunk_rows(lay.q);
-    let segments: Vec<(usize, usize)> = (0..SEGMENTS)
-        .map(|s| (s * rows / SEGMENTS, (s + 1) * rows / SEGMENTS))
-        .filter(|(lo, hi)| hi > lo)
-        .collect();
-    let partials: Vec<(Mat<f64>, Vec<f64>)> = segments
+    let partials: Vec<(Mat<f64>, Vec<f64>)> = segments(rows)
         .par_iter()
         .map(|&(lo, hi)| {
             let mut buf = ChunkBuf::new(&lay, r, chunk);
@@ -191,7 +184,7 @@ pub fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
     for j in 0..r {
         for l in 0..r {
             let mut pat = 0;
-            // First input fastest, as `kron_pairs` lays V out.
+            // First input fastest, as `chunk_sums` lays V out.
             for i in (0..n).rev() {
                 let m = model.inputs[i].mfs.len();
                 pat = pat * lay.npairs[i] + lay.pair[i][tuples[j][i] * m + tuples[l][i]];
@@ -292,8 +285,15 @@ fn chunk_sums(
             }
             off += m;
         }
+        // V's row: the Kronecker product of the pair products, first input fastest.
         let vc = &mut vt[row * lay.q..(row + 1) * lay.q];
-        kron_pairs(&lay.npairs, &pp, vc, 1.0 / (total * total));
+        let mut poff = 0;
+        let first_input_first = lay.npairs.iter().map(|&q| {
+            let g = &pp[poff..poff + q];
+            poff += q;
+            g
+        });
+        kron_into(first_input_first, 1.0 / (total * total), vc);
         let inv = yr / total;
         for (t, wj) in wyt[row * r..(row + 1) * r].iter_mut().zip(&s.w) {
             *t = wj * inv;
@@ -317,24 +317,4 @@ fn chunk_sums(
         Par::Seq,
     );
     clear_upper_simd_state();
-}
-
-/// out = scale * pp_n (x) ... (x) pp_1, i.e. the first input's pair index fastest, so
-/// that the inner loops run over contiguous blocks (vectorisable).
-fn kron_pairs(npairs: &[usize], pp: &[f64], out: &mut [f64], scale: f64) {
-    out[0] = scale;
-    let mut len = 1;
-    let mut off = 0;
-    for &q in npairs {
-        let g = &pp[off..off + q];
-        let (head, tail) = out.split_at_mut(len);
-        for a in 1..q {
-            for (t, h) in tail[(a - 1) * len..a * len].iter_mut().zip(head.iter()) {
-                *t = h * g[a];
-            }
-        }
-        head.iter_mut().for_each(|h| *h *= g[0]);
-        len *= q;
-        off += q;
-    }
 }

@@ -30,7 +30,7 @@ impl MfKind {
         }
     }
 
-    /// Number of parameters.
+    /// Number of parameters (gaussmf 2, gbellmf 3).
     pub fn n_params(self) -> usize {
         match self {
             MfKind::Gauss => 2,
@@ -44,9 +44,21 @@ impl MfKind {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Mf {
     /// gaussmf [sigma c]: width sigma > 0, centre c.
-    Gauss { sigma: f64, c: f64 },
+    Gauss {
+        /// Standard deviation (input units, > 0).
+        sigma: f64,
+        /// Centre (input units).
+        c: f64,
+    },
     /// gbellmf [a b c]: half width a > 0, slope b, centre c.
-    GBell { a: f64, b: f64, c: f64 },
+    GBell {
+        /// Half width at grade 0.5 (input units, > 0).
+        a: f64,
+        /// Slope exponent (dimensionless).
+        b: f64,
+        /// Centre (input units).
+        c: f64,
+    },
 }
 
 /// Smallest width the gradient step may leave: keeps widths positive (MATLAB is silent;
@@ -142,7 +154,7 @@ impl Mf {
     }
 
     /// Subtract `delta` (MATLAB order) from the parameters, keeping the width >= MIN_WIDTH.
-    pub fn step(&mut self, delta: &[f64]) {
+    pub(crate) fn step(&mut self, delta: &[f64]) {
         match self {
             Mf::Gauss { sigma, c } => {
                 *sigma = (*sigma - delta[0]).max(MIN_WIDTH);

@@ -1,35 +1,85 @@
 //! The ANFIS engine: membership functions, the first-order Sugeno model, hybrid learning
-//! in MATLAB's order, CSV data and RON model files. No simulator, navigator or UI code.
+//! in MATLAB's order, CSV data, RON model files, MATLAB .fis files and training logs. No
+//! simulator, navigator or UI code.
 //!
 //! Typical use: [`read_csv`] -> [`Dataset::into_train_data`] -> [`TrainParams::check`]
-//! -> [`ValidParams::fit`] (callback per epoch) -> [`save_model`]; later [`load_model`]
-//! -> [`Model::eval`].
+//! -> [`ValidParams::fit`] (a callback per epoch gets the [`EpochReport`] and that
+//! epoch's [`Model`]) -> [`save_model`]; later [`load_model`] -> [`Model::eval`] or an
+//! [`Evaluator`]. [`bench`](mod@bench) measures the engine's speed; [`log`] owns the
+//! training-log format; [`file`](mod@file) the RON text of model files.
+//!
+//! ```
+//! use anfis_osl::anfis::{self, Control, TrainData, TrainParams};
+//!
+//! // y = x1 x2 on a 12 x 12 grid over [0, 1]^2.
+//! let (mut x, mut y) = (Vec::new(), Vec::new());
+//! for i in 0..12 {
+//!     for j in 0..12 {
+//!         let (a, b) = (i as f64 / 11.0, j as f64 / 11.0);
+//!         x.extend([a, b]);
+//!         y.push(a * b);
+//!     }
+//! }
+//! let data = TrainData::new(x, y, 2)?;
+//! let params = TrainParams { mfs: vec![2], epochs: 20, initial_step: 0.05, ..TrainParams::default() };
+//! let mut curve = Vec::new();
+//! let outcome = params.check()?.fit(&data, None, |report, model| {
+//!     // `model` is the one whose RMSE `report` gives.
+//!     assert_eq!(model.n_rules(), 4);
+//!     curve.push(report.rmse_train);
+//!     Control::Continue
+//! })?;
+//! assert_eq!(curve.len(), 20);
+//! // Least squares alone (epoch 1) fits x1 x2 closely; the premise steps do far better,
+//! // and the model returned is the best-training one.
+//! let best = curve.iter().copied().fold(f64::INFINITY, f64::min);
+//! assert!(curve[0] < 1e-2 && best < curve[0] / 10.0, "{curve:?}");
+//! let model = outcome.model;
+//! let meta = model.training.as_ref().ok_or("no training record")?;
+//! assert_eq!(curve[meta.best_epoch - 1], best);
+//! assert!((model.eval(&[0.5, 0.5])? - 0.25).abs() < 1e-4);
+//!
+//! let dir = tempfile::tempdir()?;
+//! let path = dir.path().join("xy.ron");
+//! anfis::save_model(&model, &path)?;
+//! assert_eq!(anfis::load_model(&path)?, model);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
-pub mod data;
-pub mod error;
-pub mod eval;
+#![warn(missing_docs)]
+
+pub mod bench;
+mod chunks;
+mod data;
+mod error;
+mod eval;
 pub mod file;
-pub mod fis;
+mod fis;
 mod fis_read;
-pub mod grad;
-pub mod lsq;
-pub mod mf;
-pub mod model;
+mod grad;
+mod kron;
+pub mod log;
+mod lsq;
+mod mf;
+mod model;
+mod params;
+mod report;
 mod simd;
-pub mod solve;
-pub mod step;
-pub mod synth;
-pub mod train;
+mod solve;
+mod step;
+mod synth;
+mod train;
+
+#[cfg(test)]
+mod tests;
 
 pub use data::{Dataset, TrainData, parse_csv, read_csv};
 pub use error::{AnfisError, Result};
 pub use eval::Evaluator;
 pub use file::{load_model, save_model};
 pub use fis::{parse_fis, read_fis, to_fis};
-pub use mf::{Mf, MfKind};
+pub use mf::{MIN_WIDTH, Mf, MfKind};
 pub use model::{InputVar, Model, TrainingMeta};
+pub use params::{MAX_CONSEQUENTS, MAX_RULES, Method, TrainParams, ValidParams};
+pub use report::{Control, EpochReport, PhaseTimes, StopReason, TrainOutcome, channel_callback};
 pub use step::{StepChange, StepSize};
-pub use train::{
-    Control, EpochReport, Method, PhaseTimes, StopReason, TrainOutcome, TrainParams, ValidParams,
-    channel_callback,
-};

@@ -1,6 +1,6 @@
 //! The first-order Sugeno model: inputs with their MFs, the full grid of rules in
-//! MATLAB genfis order, linear consequents; grid-partition initialisation and
-//! single-row / batch evaluation (product AND, normalised firing strengths).
+//! MATLAB genfis order, linear consequents; grid-partition initialisation, parameter
+//! access and validation. Evaluation is in `eval.rs`.
 
 use super::error::{AnfisError, Result, invalid_model};
 use super::mf::{Mf, MfKind};
@@ -9,9 +9,11 @@ use serde::{Deserialize, Serialize};
 /// One input variable: name, range of the training data (input units) and its MFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputVar {
+    /// Name of the input (a CSV header, `x1`, ...).
     pub name: String,
-    /// [min, max] of the training data for this input.
+    /// [min, max] of the training data for this input (input units).
     pub range: [f64; 2],
+    /// Its membership functions, in order (all of one kind).
     pub mfs: Vec<Mf>,
     /// One label per MF (MATLAB's default `in1mf1`, ... when not given).
     pub labels: Vec<String>,
@@ -26,6 +28,7 @@ pub struct TrainingMeta {
     pub epochs_run: usize,
     /// 1-based epoch whose parameters this model holds.
     pub best_epoch: usize,
+    /// Step size of the first epoch (premise parameter units).
     pub initial_step: f64,
     /// Step size after the last epoch's step-size update.
     pub final_step: f64,
@@ -45,13 +48,17 @@ pub struct TrainingMeta {
 /// per input unit, and output units), so f_r(x) = a . x + const.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
+    /// Name of the system (written to .fis files).
     pub name: String,
+    /// The inputs in order, each with its MFs.
     pub inputs: Vec<InputVar>,
+    /// Name of the output.
     pub output_name: String,
     /// [min, max] of the training outputs; the midpoint is the output when no rule fires.
     pub output_range: [f64; 2],
     /// n_rules x (n_inputs + 1), row-major.
     pub(crate) consequents: Vec<f64>,
+    /// How the model was trained; `None` for a model not (yet) trained or imported.
     pub training: Option<TrainingMeta>,
 }
 
@@ -144,6 +151,7 @@ impl Model {
         })
     }
 
+    /// Number of inputs.
     pub fn n_inputs(&self) -> usize {
         self.inputs.len()
     }
@@ -153,7 +161,7 @@ impl Model {
         self.inputs.iter().map(|v| v.mfs.len()).collect()
     }
 
-    /// Product of the MF counts.
+    /// Number of rules: the product of the MF counts (the full grid).
     pub fn n_rules(&self) -> usize {
         self.inputs.iter().map(|v| v.mfs.len()).product()
     }
@@ -168,7 +176,7 @@ impl Model {
     }
 
     /// All premise parameters: inputs in order, MFs in order, MATLAB parameter order
-    /// (the layout of `grad::Pass::premise`).
+    /// (gaussmf `[sigma c]`, gbellmf `[a b c]`; input units, b dimensionless).
     pub fn premise_params(&self) -> Vec<f64> {
         self.inputs
             .iter()

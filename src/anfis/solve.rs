@@ -1,24 +1,40 @@
 //! Solving the least-squares problem for the consequents: Cholesky of the normal
-//! equations with a tiny ridge, column-pivoted QR of the explicit design matrix as the
-//! fallback; results mapped back to input units and checked finite.
+//! equations (formed by `lsq.rs`) with a tiny ridge, column-pivoted QR of the explicit
+//! design matrix as the fallback; results mapped back to input units and checked finite.
+//! [`least_squares`] forms and solves in one call.
 
 use super::error::{AnfisError, Result};
 use super::eval::fires;
-use super::lsq::{NormalEq, RIDGE, Scaling, normal_equations};
+use super::lsq::{NormalEq, Scaling, normal_equations};
 use super::model::Model;
 use super::simd::clear_upper_simd_state;
 use faer::prelude::*;
 use faer::{Mat, Side};
 
+/// Relative ridge added to the diagonal of A^T A: lambda = RIDGE * trace / size.
+pub(crate) const RIDGE: f64 = 1e-10;
+
 /// How the consequents were solved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SolveMethod {
+pub(crate) enum SolveMethod {
+    /// Cholesky of the ridged normal equations.
     Cholesky,
+    /// Column-pivoted QR of the ridged design matrix, after Cholesky failed.
     QrFallback,
 }
 
+impl SolveMethod {
+    /// The variant's name, as `bench anfis` prints it.
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            SolveMethod::Cholesky => "Cholesky",
+            SolveMethod::QrFallback => "QrFallback",
+        }
+    }
+}
+
 /// Solve (A^T A + lambda I) theta = A^T y by Cholesky; `None` if it fails or is not finite.
-pub fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
+pub(crate) fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
     let p = ne.aty.len();
     let mut m = ne.ata.clone();
     let trace: f64 = (0..p).map(|i| m[(i, i)]).sum();
@@ -38,7 +54,7 @@ pub fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
 
 /// The design matrix A (rows x n_rules(n+1)) in the given scaling; used by the QR
 /// fallback and by tests (it is large: avoid on big data).
-pub fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
+pub(crate) fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
     let n = model.n_inputs();
     let n1 = n + 1;
     let rows = x.len() / n;
@@ -61,13 +77,17 @@ pub fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
 }
 
 /// Least-squares consequents (input units) for the model's premises on (x, y).
-pub fn least_squares(model: &Model, x: &[f64], y: &[f64]) -> Result<(Vec<f64>, SolveMethod)> {
+pub(crate) fn least_squares(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+) -> Result<(Vec<f64>, SolveMethod)> {
     solve(model, x, y, &normal_equations(model, x, y))
 }
 
 /// Solve formed normal equations: Cholesky with a tiny ridge, column-pivoted QR of A if
 /// that fails; the result is in input units and finite.
-pub fn solve(
+pub(crate) fn solve(
     model: &Model,
     x: &[f64],
     y: &[f64],

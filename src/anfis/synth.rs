@@ -1,16 +1,16 @@
-//! Deterministic synthetic data sets for benchmarks: shaped like the paper's fused
-//! set (6 inputs u_x, u_y, rho, x, y, psi; output a heading command in rad).
+//! Deterministic synthetic data sets for benchmarks (`bench.rs`): shaped like the paper's
+//! fused set (6 inputs u_x, u_y, rho, x, y, psi; output a heading command in rad).
 
 use super::data::TrainData;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 /// Rows of the paper's fused training set (Table II).
-pub const FUSED_ROWS: usize = 16823;
+pub(crate) const FUSED_ROWS: usize = 16823;
 
 /// `rows` samples with `inputs` columns (the first six as in the paper, further ones
 /// uniform in [0, 1]), from `seed`. The output is a smooth nonlinear heading command.
-pub fn fused_like(rows: usize, inputs: usize, seed: u64) -> TrainData {
+pub(crate) fn fused_like(rows: usize, inputs: usize, seed: u64) -> TrainData {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     let ranges = [
         (0.0, 2.0),

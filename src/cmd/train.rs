@@ -1,6 +1,8 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
-use anfis_osl::anfis::{self, Control, EpochReport, Method, MfKind, TrainParams, read_csv};
+use anfis_osl::anfis::{
+    self, AnfisError, Control, EpochReport, Method, MfKind, Model, TrainParams, read_csv,
+};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
@@ -108,7 +110,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let bar = progress_bar(args.epochs as u64);
     let started = Instant::now();
     let outcome = params
-        .fit(&train, check.as_ref(), |r: &EpochReport| {
+        .fit(&train, check.as_ref(), |r: &EpochReport, _: &Model| {
             bar.set_position(r.epoch as u64);
             bar.set_message(match r.rmse_check {
                 Some(c) => format!("rmse {:.6}  check {c:.6}  step {:.4}", r.rmse_train, r.step),
@@ -124,16 +126,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         anfis::save_model(m, path)?;
     }
     if let Some(path) = &args.log {
-        let mut s = String::from("epoch,rmse_train,rmse_check,step\n");
-        for r in &outcome.history {
-            let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
-            s.push_str(&format!(
-                "{},{},{},{}\n",
-                r.epoch, r.rmse_train, chk, r.step
-            ));
-        }
-        anfis_osl::base::write_atomic_bytes(path, s.as_bytes())
-            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
+        anfis::log::save_log(path, &outcome.history).map_err(cannot_write)?;
     }
     let epochs_run = outcome.history.len();
     let first = outcome.history[0].rmse_train;
@@ -181,6 +174,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("model saved to {}", args.out.display());
     }
     Ok(())
+}
+
+/// An engine error of writing a file, worded as every command words it (`FILE: cannot
+/// write: CAUSE`).
+pub(crate) fn cannot_write(e: AnfisError) -> anyhow::Error {
+    match e {
+        AnfisError::Io { path, source } => {
+            anyhow::anyhow!("{}: cannot write: {source}", path.display())
+        }
+        other => other.into(),
+    }
 }
 
 fn progress_bar(len: u64) -> ProgressBar {

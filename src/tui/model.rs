@@ -246,7 +246,7 @@ pub fn start_training(
         .check()
         .map_err(|e| describe(&e))?;
         let outcome = params
-            .fit(&train, Some(&check), |r| {
+            .fit(&train, Some(&check), |r, _| {
                 let info = EpochInfo {
                     epoch: r.epoch,
                     epochs: r.epochs,

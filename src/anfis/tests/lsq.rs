@@ -2,8 +2,9 @@
 //! A^T y of the explicit design matrix, the solution satisfies the normal equations,
 //! and a known solution is reconstructed (proptest).
 
-use anfis_osl::anfis::lsq::{self, Scaling};
-use anfis_osl::anfis::{MfKind, Model};
+use crate::anfis::lsq::{self, Scaling};
+use crate::anfis::solve::{self, SolveMethod};
+use crate::anfis::{MfKind, Model};
 use faer::Mat;
 use proptest::prelude::*;
 
@@ -59,7 +60,7 @@ proptest! {
         let x = rows(&ranges, &u);
         let y: Vec<f64> = theta.iter().cycle().take(x.len() / mfs.len()).copied().collect();
         let ne = lsq::normal_equations(&m, &x, &y);
-        let a = lsq::design_matrix(&m, &x, &Scaling::from_model(&m));
+        let a = solve::design_matrix(&m, &x, &Scaling::from_model(&m));
         let ata = a.transpose() * &a;
         let ym = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
         let aty = a.transpose() * &ym;
@@ -79,7 +80,7 @@ proptest! {
         let x = rows(&ranges, &u);
         m.set_consequents(theta.clone()).unwrap();
         let y = m.eval_batch(&x).unwrap();
-        let (got, _) = lsq::least_squares(&m, &x, &y).unwrap();
+        let (got, _) = solve::least_squares(&m, &x, &y).unwrap();
         let mut fitted = m.clone();
         fitted.set_consequents(got).unwrap();
         // The fit reproduces the outputs (the consequents themselves are only unique when
@@ -101,10 +102,10 @@ fn solution_satisfies_the_normal_equations() {
         .chunks_exact(2)
         .map(|r| (r[0] * 0.7).sin() + 0.01 * r[1] * r[1])
         .collect();
-    let (theta, how) = lsq::least_squares(&m, &x, &y).unwrap();
-    assert_eq!(how, lsq::SolveMethod::Cholesky);
+    let (theta, how) = solve::least_squares(&m, &x, &y).unwrap();
+    assert_eq!(how, SolveMethod::Cholesky);
     // In input units: A^T (A theta - y) = 0 relative to |A^T| |y|.
-    let a = lsq::design_matrix(&m, &x, &Scaling::identity(2));
+    let a = solve::design_matrix(&m, &x, &Scaling::identity(2));
     let th = Mat::<f64>::from_fn(theta.len(), 1, |i, _| theta[i]);
     let ym = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
     let resid = &a * &th - &ym;
@@ -154,14 +155,14 @@ fn qr_matches_cholesky(m: &Model, x: &[f64]) {
         .chunks_exact(2)
         .map(|r| (r[0] * 0.9).cos() * r[1])
         .collect();
-    let (chol, how) = lsq::least_squares(&m, &x, &y).unwrap();
-    assert_eq!(how, lsq::SolveMethod::Cholesky);
+    let (chol, how) = solve::least_squares(&m, &x, &y).unwrap();
+    assert_eq!(how, SolveMethod::Cholesky);
     // Break the normal equations so that Cholesky must fail.
     let mut ne = lsq::normal_equations(&m, &x, &y);
     ne.ata = -&ne.ata;
-    assert!(lsq::solve_cholesky(&ne).is_none());
-    let (qr, how) = lsq::solve(&m, &x, &y, &ne).unwrap();
-    assert_eq!(how, lsq::SolveMethod::QrFallback);
+    assert!(solve::solve_cholesky(&ne).is_none());
+    let (qr, how) = solve::solve(&m, &x, &y, &ne).unwrap();
+    assert_eq!(how, SolveMethod::QrFallback);
     for (a, b) in chol.iter().zip(&qr) {
         assert!((a - b).abs() < 1e-4 * (1.0 + a.abs()), "{a} vs {b}");
     }

@@ -3,8 +3,9 @@
 //! normalised step, step-size rules re-implemented here. The RMSE curves, steps and the
 //! returned model must agree.
 
-use anfis_osl::anfis::lsq::{Scaling, design_matrix};
-use anfis_osl::anfis::{Control, Model, TrainData, TrainParams};
+use crate::anfis::lsq::Scaling;
+use crate::anfis::solve::design_matrix;
+use crate::anfis::{Control, Model, TrainData, TrainParams};
 use faer::Mat;
 use faer::prelude::*;
 
@@ -88,7 +89,7 @@ fn training_matches_the_naive_reference() {
     .check()
     .unwrap();
     let init = params.initial_model(&d).unwrap();
-    let out = params.fit(&d, None, |_| Control::Continue).unwrap();
+    let out = params.fit(&d, None, |_, _| Control::Continue).unwrap();
     let (errs, steps, best) = reference(init, &d, 30, 0.2);
     for (r, (e, k)) in out.history.iter().zip(errs.iter().zip(&steps)) {
         assert!(

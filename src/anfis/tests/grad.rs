@@ -1,7 +1,7 @@
 //! Premise and consequent gradients of E = sum of squared errors against central
 //! finite differences, on random models (proptest).
 
-use anfis_osl::anfis::{MfKind, Model, grad};
+use crate::anfis::{MfKind, Model, grad};
 use proptest::prelude::*;
 
 /// A random model: n inputs in [1, 3], 1-3 MFs each, perturbed premises and random
@@ -98,7 +98,7 @@ proptest! {
 
 #[test]
 fn underflowed_grades_give_finite_gradients() {
-    use anfis_osl::anfis::Mf;
+    use crate::anfis::Mf;
     // Input 1's first MF is exactly 0 at x1 = 9 (exp(-4050) underflows): the division
     // shortcut would give 0/0 there.
     let names = vec!["a".to_string(), "b".to_string()];

@@ -1,0 +1,144 @@
+//! The training log (`anfis-osl train --log`): the one definition of its columns
+//! ([`COLUMNS`]: `epoch,rmse_train,rmse_check,step`) and of its bytes, written and read
+//! through the `csv` crate. Numbers are in Rust's shortest round-trip form, `rmse_check`
+//! is empty without checking data, and a log is saved atomically.
+//!
+//! ```
+//! use anfis_osl::anfis::EpochReport;
+//! use anfis_osl::anfis::log::{LogRow, parse_log, write_log};
+//! use std::path::Path;
+//!
+//! let report = |epoch, rmse_train| EpochReport {
+//!     epoch, epochs: 2, rmse_train, rmse_check: None, step: 0.01, seconds: 0.5,
+//! };
+//! let mut bytes = Vec::new();
+//! write_log(&mut bytes, &[report(1, 0.25), report(2, 0.125)])?;
+//! let text = String::from_utf8(bytes)?;
+//! assert_eq!(text, "epoch,rmse_train,rmse_check,step\n1,0.25,,0.01\n2,0.125,,0.01\n");
+//! let rows = parse_log(&text, Path::new("log.csv"))?;
+//! assert_eq!(rows[1], LogRow { epoch: 2, rmse_train: 0.125, rmse_check: None, step: 0.01 });
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use super::error::{AnfisError, Result};
+use super::report::EpochReport;
+use std::path::{Path, PathBuf};
+
+/// The columns of a training log, in order.
+pub const COLUMNS: [&str; 4] = ["epoch", "rmse_train", "rmse_check", "step"];
+
+/// One epoch of a training log.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LogRow {
+    /// 1-based epoch.
+    pub epoch: usize,
+    /// Training RMSE (output units).
+    pub rmse_train: f64,
+    /// Checking RMSE (output units); `None` without checking data.
+    pub rmse_check: Option<f64>,
+    /// Step size used for the epoch's gradient step.
+    pub step: f64,
+}
+
+impl From<&EpochReport> for LogRow {
+    fn from(r: &EpochReport) -> LogRow {
+        LogRow {
+            epoch: r.epoch,
+            rmse_train: r.rmse_train,
+            rmse_check: r.rmse_check,
+            step: r.step,
+        }
+    }
+}
+
+/// Writes the log of `history` to `w`: the header, then one row per epoch.
+pub fn write_log<W: std::io::Write>(w: W, history: &[EpochReport]) -> std::io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(COLUMNS)?;
+    for r in history {
+        let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
+        out.write_record([
+            r.epoch.to_string(),
+            r.rmse_train.to_string(),
+            chk,
+            r.step.to_string(),
+        ])?;
+    }
+    out.flush()
+}
+
+/// Saves the log of `history` to `path` atomically.
+pub fn save_log(path: &Path, history: &[EpochReport]) -> Result<()> {
+    crate::base::write_atomic(path, |w| write_log(w, history)).map_err(|source| AnfisError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Reads a training log file.
+pub fn read_log(path: &Path) -> Result<Vec<LogRow>> {
+    let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    parse_log(&text, path)
+}
+
+/// Parses training-log text: the header must be [`COLUMNS`]; `path` only names the
+/// source in errors ([`AnfisError::Csv`], with line and column).
+pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
+    let err = |line: u64, column: Option<usize>, message: String| AnfisError::Csv {
+        path: PathBuf::from(path),
+        line,
+        column,
+        message,
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut rows = Vec::new();
+    for (k, rec) in reader.records().enumerate() {
+        let rec = rec.map_err(|e| {
+            let line = e.position().map_or(0, |p| p.line());
+            err(line, None, e.to_string())
+        })?;
+        let line = rec.position().map_or(k as u64 + 1, |p| p.line());
+        if k == 0 {
+            if rec.iter().ne(COLUMNS) {
+                let got: Vec<&str> = rec.iter().collect();
+                let message = format!("header {}, expected {}", got.join(","), COLUMNS.join(","));
+                return Err(err(line, None, message));
+            }
+            continue;
+        }
+        if rec.len() != COLUMNS.len() {
+            let message = format!("{} fields, expected {}", rec.len(), COLUMNS.len());
+            return Err(err(line, None, message));
+        }
+        let number = |c: usize| -> Result<f64> {
+            rec[c]
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| err(line, Some(c + 1), format!("'{}' is not a number", &rec[c])))
+        };
+        let epoch = rec[0]
+            .parse::<usize>()
+            .map_err(|_| err(line, Some(1), format!("'{}' is not an epoch", &rec[0])))?;
+        rows.push(LogRow {
+            epoch,
+            rmse_train: number(1)?,
+            rmse_check: if rec[2].is_empty() {
+                None
+            } else {
+                Some(number(2)?)
+            },
+            step: number(3)?,
+        });
+    }
+    if rows.is_empty() {
+        return Err(err(1, None, "no epochs in the log".into()));
+    }
+    Ok(rows)
+}

@@ -1,0 +1,139 @@
+//! Training parameters and their check, in the manner of linfa: [`TrainParams`] ->
+//! [`TrainParams::check`] -> [`ValidParams`], whose `fit` trains (`train.rs`).
+
+use super::data::TrainData;
+use super::error::{AnfisError, Result, invalid_param};
+use super::mf::MfKind;
+use super::model::Model;
+
+/// Largest number of consequent parameters trained (A^T A is this squared, in f64,
+/// with copies for the ridge and the Cholesky factor: 3 MFs on 6 inputs, 5103
+/// consequents, peaked at 1.0 GB).
+pub const MAX_CONSEQUENTS: usize = 6000;
+
+/// Largest number of rules a parameter set may ask for.
+pub const MAX_RULES: usize = 1 << 16;
+
+/// Learning method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Least squares for the consequents, gradient descent for the premises.
+    Hybrid,
+    /// Gradient descent for all parameters (consequents start at 0).
+    Backprop,
+}
+
+impl Method {
+    /// The name stored in model files: `hybrid` or `backprop`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Hybrid => "hybrid",
+            Method::Backprop => "backprop",
+        }
+    }
+}
+
+/// Training parameters; defaults are MATLAB's (10 epochs, error goal 0, step 0.01,
+/// decrease 0.9, increase 1.1, hybrid) except 2 gaussmf per input.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainParams {
+    /// MFs per input: one value for every input, or one per input.
+    pub mfs: Vec<usize>,
+    /// The MF family of every input.
+    pub mf_kind: MfKind,
+    /// Maximum number of epochs (at least 1).
+    pub epochs: usize,
+    /// Stop when the training RMSE is <= this (output units, >= 0).
+    pub error_goal: f64,
+    /// Initial step size k0: the length of the first normalised gradient step
+    /// (premise parameter units, > 0).
+    pub initial_step: f64,
+    /// Factor applied to the step size by the decrease rule, in (0, 1).
+    pub step_decrease: f64,
+    /// Factor applied to the step size by the increase rule, > 1.
+    pub step_increase: f64,
+    /// Hybrid (least squares + gradient) or backprop only.
+    pub method: Method,
+}
+
+impl Default for TrainParams {
+    fn default() -> Self {
+        TrainParams {
+            mfs: vec![2],
+            mf_kind: MfKind::Gauss,
+            epochs: 10,
+            error_goal: 0.0,
+            initial_step: 0.01,
+            step_decrease: 0.9,
+            step_increase: 1.1,
+            method: Method::Hybrid,
+        }
+    }
+}
+
+/// Parameters that passed [`TrainParams::check`]: the only way to train.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidParams(TrainParams);
+
+impl TrainParams {
+    /// Validate every field; the error ([`AnfisError::InvalidParam`]) names the field.
+    pub fn check(self) -> Result<ValidParams> {
+        if self.mfs.is_empty() || self.mfs.contains(&0) {
+            return Err(invalid_param("mfs", "need at least 1 MF per input"));
+        }
+        if self.mfs.iter().product::<usize>() > MAX_RULES {
+            return Err(invalid_param("mfs", "more than 65536 rules"));
+        }
+        if self.epochs == 0 {
+            return Err(invalid_param("epochs", "must be at least 1"));
+        }
+        if !(self.error_goal >= 0.0 && self.error_goal.is_finite()) {
+            return Err(invalid_param("error_goal", "must be finite and >= 0"));
+        }
+        if !(self.initial_step > 0.0 && self.initial_step.is_finite()) {
+            return Err(invalid_param("initial_step", "must be finite and > 0"));
+        }
+        if !(self.step_decrease > 0.0 && self.step_decrease < 1.0) {
+            return Err(invalid_param("step_decrease", "must be in (0, 1)"));
+        }
+        if !(self.step_increase > 1.0 && self.step_increase.is_finite()) {
+            return Err(invalid_param("step_increase", "must be finite and > 1"));
+        }
+        Ok(ValidParams(self))
+    }
+}
+
+impl ValidParams {
+    /// The checked parameters.
+    pub fn params(&self) -> &TrainParams {
+        &self.0
+    }
+
+    /// Grid-partition initial model for `train` (MF counts from the parameters, ranges
+    /// from the data; see [`Model::grid`]).
+    pub fn initial_model(&self, train: &TrainData) -> Result<Model> {
+        train.validate()?;
+        let n = train.n_inputs();
+        let mfs = match self.0.mfs.len() {
+            1 => vec![self.0.mfs[0]; n],
+            k if k == n => self.0.mfs.clone(),
+            k => {
+                return Err(invalid_param(
+                    "mfs",
+                    format!("{k} MF counts given for {n} inputs"),
+                ));
+            }
+        };
+        if train.rows() == 0 {
+            return Err(AnfisError::InvalidData("no training rows".into()));
+        }
+        Model::grid(
+            &train.input_names,
+            &train.input_ranges(),
+            &mfs,
+            self.0.mf_kind,
+            &train.output_name,
+            train.output_range(),
+        )
+    }
+}
