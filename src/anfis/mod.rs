@@ -55,6 +55,7 @@ mod error;
 mod eval;
 pub mod file;
 mod fis;
+mod fis_lex;
 mod fis_read;
 mod grad;
 mod kron;
