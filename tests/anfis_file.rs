@@ -122,3 +122,19 @@ fn csv_files_give_located_errors() {
             .contains("missing.csv")
     );
 }
+
+#[test]
+fn a_grid_too_large_to_count_is_refused_naming_inputs() {
+    let input = r#"(name: "x", range: (0.0, 1.0), mfs: [(label: "a", kind: "gaussmf", params: [0.5, 0.0]), (label: "b", kind: "gaussmf", params: [0.5, 1.0])])"#;
+    let text = format!(
+        r#"(format: "anfis-osl-model", version: 1, name: "w", inputs: [{}], output: (name: "y", range: (0.0, 1.0)), rules: [], consequents: [], training: None)"#,
+        vec![input; 64].join(",")
+    );
+    let e = from_ron(&text, Path::new("wide.ron"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("wide.ron: inputs") && e.contains("too many rules"),
+        "{e}"
+    );
+}

@@ -152,3 +152,37 @@ fn no_firing_gives_range_midpoint() {
     let y = m.eval(&[1000.0]).unwrap();
     assert_eq!(y, 3.0);
 }
+
+#[test]
+fn a_model_broken_in_memory_is_an_error_not_a_panic() {
+    let mut m = Model::grid(
+        &names(2),
+        &[[0.0, 1.0], [0.0, 1.0]],
+        &[2, 2],
+        MfKind::Gauss,
+        "y",
+        [0.0, 1.0],
+    )
+    .unwrap();
+    m.inputs[1].mfs.clear();
+    let e = m.eval(&[0.5, 0.5]).unwrap_err().to_string();
+    assert!(e.contains("inputs[1].mfs"), "{e}");
+    assert!(m.eval_batch(&[0.5, 0.5]).is_err());
+    assert!(m.firing_strengths(&[0.5, 0.5]).is_err());
+    assert!(
+        anfis_osl::anfis::Evaluator::new(&m)
+            .eval(&[0.5, 0.5])
+            .is_err()
+    );
+    assert!(m.validate().is_err());
+    // Too many rules to count (2^64) is refused too.
+    let wide = Model::grid(
+        &names(64),
+        &vec![[0.0, 1.0]; 64],
+        &[2; 64],
+        MfKind::Gauss,
+        "y",
+        [0.0, 1.0],
+    );
+    assert!(matches!(wide, Err(AnfisError::InvalidModel { .. })));
+}

@@ -222,3 +222,27 @@ fn the_callback_gets_the_model_each_report_measures() {
     assert_eq!(got.len(), 3);
     assert!((rmse(&got[2].1, &d) - got[2].0.rmse_train).abs() < 1e-12);
 }
+
+#[test]
+fn one_mf_count_on_many_inputs_is_refused_before_allocating() {
+    // 2 MFs on 40 inputs would be 2^40 rules.
+    let x: Vec<f64> = (0..40 * 10).map(|k| ((k * 37) % 11) as f64).collect();
+    let d = TrainData::new(x, vec![0.5; 10], 40).unwrap();
+    let e = params(1)
+        .check()
+        .unwrap()
+        .fit(&d, None, |_, _| Control::Continue)
+        .unwrap_err();
+    assert!(
+        matches!(&e, AnfisError::InvalidParam { field, .. } if field == "mfs"),
+        "{e}"
+    );
+    // Per-input counts whose product overflows are refused by `check`.
+    let e = TrainParams {
+        mfs: vec![usize::MAX, 2],
+        ..params(1)
+    }
+    .check()
+    .unwrap_err();
+    assert!(e.to_string().contains("mfs"), "{e}");
+}

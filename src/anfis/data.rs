@@ -122,9 +122,12 @@ impl TrainData {
         self.y.len()
     }
 
-    /// [min, max] of each input column (input units).
+    /// [min, max] of each input column (input units); empty without inputs.
     pub fn input_ranges(&self) -> Vec<[f64; 2]> {
         let n = self.n_inputs();
+        if n == 0 {
+            return Vec::new();
+        }
         let mut r = vec![[f64::INFINITY, f64::NEG_INFINITY]; n];
         for row in self.x.chunks_exact(n) {
             for (rk, &v) in r.iter_mut().zip(row) {

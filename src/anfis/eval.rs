@@ -45,7 +45,7 @@ impl Model {
     /// Normalised firing strengths wbar_j at one row (input units), one per rule in grid
     /// order; all zero if no rule fires.
     pub fn firing_strengths(&self, x: &[f64]) -> Result<Vec<f64>> {
-        self.check_len(x.len())?;
+        self.check_row(x.len())?;
         let mut s = self.scratch();
         let total = self.fire(x, &mut s);
         if total > 0.0 {
@@ -78,7 +78,7 @@ impl Model {
     /// # Ok::<(), anfis_osl::anfis::AnfisError>(())
     /// ```
     pub fn eval(&self, x: &[f64]) -> Result<f64> {
-        self.check_len(x.len())?;
+        self.check_row(x.len())?;
         let mut s = self.scratch();
         let total = self.fire(x, &mut s);
         Ok(self.output_from(x, &s.w, total))
@@ -87,6 +87,7 @@ impl Model {
     /// Outputs for many rows, `x` row-major with `n_inputs` columns (input units in,
     /// output units out), one per row.
     pub fn eval_batch(&self, x: &[f64]) -> Result<Vec<f64>> {
+        self.check_shape()?;
         let n = self.n_inputs();
         if !x.len().is_multiple_of(n) {
             return Err(AnfisError::InvalidData(format!(
@@ -101,6 +102,12 @@ impl Model {
                 self.output_from(row, &s.w, total)
             })
             .collect())
+    }
+
+    /// A consistent shape and a row of `len` inputs.
+    fn check_row(&self, len: usize) -> Result<()> {
+        self.check_shape()?;
+        self.check_len(len)
     }
 
     fn check_len(&self, len: usize) -> Result<()> {
@@ -119,19 +126,33 @@ impl Model {
 pub struct Evaluator<'m> {
     model: &'m Model,
     scratch: Scratch,
+    /// Whether the model's shape was consistent (checked once: the model is borrowed).
+    shape_ok: bool,
 }
 
 impl<'m> Evaluator<'m> {
     /// An evaluator of `model` with its work buffers allocated once.
     pub fn new(model: &'m Model) -> Evaluator<'m> {
+        let shape_ok = model.check_shape().is_ok();
         Evaluator {
             model,
-            scratch: model.scratch(),
+            scratch: if shape_ok {
+                model.scratch()
+            } else {
+                Scratch {
+                    mu: Vec::new(),
+                    w: Vec::new(),
+                }
+            },
+            shape_ok,
         }
     }
 
     /// Same as [`Model::eval`], reusing the work buffers.
     pub fn eval(&mut self, x: &[f64]) -> Result<f64> {
+        if !self.shape_ok {
+            self.model.check_shape()?;
+        }
         self.model.check_len(x.len())?;
         let total = self.model.fire(x, &mut self.scratch);
         Ok(self.model.output_from(x, &self.scratch.w, total))

@@ -4,7 +4,7 @@
 
 use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
-use super::model::{InputVar, Model, TrainingMeta};
+use super::model::{InputVar, Model, TrainingMeta, checked_rules};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -164,6 +164,12 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
     };
     if n == 0 {
         return Err(bad("inputs", "no inputs".into()));
+    }
+    if checked_rules(&model.mf_counts()).is_none() {
+        return Err(bad(
+            "inputs",
+            format!("the grid of {:?} MFs has too many rules", model.mf_counts()),
+        ));
     }
     let r = model.n_rules();
     if file.rules.len() != r {

@@ -7,7 +7,7 @@ use std::path::Path;
 use super::error::{AnfisError, Result};
 use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
-use super::model::{InputVar, Model};
+use super::model::{InputVar, Model, checked_rules};
 
 /// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
 /// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
@@ -54,7 +54,9 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
     if n == 0 {
         return Err(p.err(sys.name, sys.line, "NumInputs=0"));
     }
-    let mut inputs = Vec::with_capacity(n);
+    // No capacity from the file's counts: a huge NumInputs must fail on its missing
+    // sections, not allocate.
+    let mut inputs = Vec::new();
     for i in 1..=n {
         let sec_name = format!("[Input{i}]");
         let sec = p.section(&sec_name)?;
@@ -98,7 +100,14 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
             labels,
         });
     }
-    let grid: usize = inputs.iter().map(|v| v.mfs.len()).product();
+    let counts: Vec<usize> = inputs.iter().map(|v| v.mfs.len()).collect();
+    let Some(grid) = checked_rules(&counts) else {
+        return Err(p.err(
+            sys.name,
+            rules_line,
+            format!("NumRules={n_rules}: the grid of {counts:?} MFs has too many rules"),
+        ));
+    };
     if n_rules != grid {
         return Err(p.err(
             sys.name,
@@ -117,7 +126,7 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
             format!("NumMFs={m}: needs one linear output MF per rule ({n_rules})"),
         ));
     }
-    let mut outputs = Vec::with_capacity(m);
+    let mut outputs = Vec::new();
     for k in 1..=m {
         let (_, kind, params, line) = p.mf(out, k)?;
         if kind != "linear" {

@@ -140,13 +140,20 @@ impl Model {
                 mfs: list,
             });
         }
-        let n_rules: usize = mfs.iter().product();
+        let n_cons = checked_rules(mfs)
+            .and_then(|r| r.checked_mul(names.len() + 1))
+            .ok_or_else(|| {
+                invalid_model(
+                    "inputs",
+                    format!("the grid of {mfs:?} MFs has too many rules"),
+                )
+            })?;
         Ok(Model {
             name: "anfis".to_string(),
             inputs,
             output_name: output_name.to_string(),
             output_range,
-            consequents: vec![0.0; n_rules * (names.len() + 1)],
+            consequents: vec![0.0; n_cons],
             training: None,
         })
     }
@@ -163,7 +170,11 @@ impl Model {
 
     /// Number of rules: the product of the MF counts (the full grid).
     pub fn n_rules(&self) -> usize {
-        self.inputs.iter().map(|v| v.mfs.len()).product()
+        // Saturating: a grid too large to count (only in a model that fails `validate`)
+        // must not overflow here.
+        self.inputs
+            .iter()
+            .fold(1usize, |acc, v| acc.saturating_mul(v.mfs.len()))
     }
 
     /// Number of premise parameters (all MF parameters).
@@ -221,12 +232,15 @@ impl Model {
         Ok(())
     }
 
-    /// 0-based MF index of every input for rule `r` (last input fastest).
+    /// 0-based MF index of every input for rule `r` (last input fastest); `r` is taken
+    /// modulo the number of rules.
     pub fn rule(&self, mut r: usize) -> Vec<usize> {
         let mut t = vec![0; self.n_inputs()];
         for (i, v) in self.inputs.iter().enumerate().rev() {
-            t[i] = r % v.mfs.len();
-            r /= v.mfs.len();
+            // An input without MFs (an invalid model) gives index 0 rather than a panic.
+            let m = v.mfs.len().max(1);
+            t[i] = r % m;
+            r /= m;
         }
         t
     }
@@ -238,7 +252,7 @@ impl Model {
 
     /// Replace the consequents (length must be n_rules * (n_inputs + 1), all finite).
     pub fn set_consequents(&mut self, c: Vec<f64>) -> Result<()> {
-        let want = self.n_rules() * (self.n_inputs() + 1);
+        let want = self.n_rules().saturating_mul(self.n_inputs() + 1);
         if c.len() != want {
             return Err(invalid_model(
                 "consequents",
@@ -299,16 +313,47 @@ impl Model {
         if !self.output_range.iter().all(|x| x.is_finite()) {
             return Err(invalid_model("output.range", "not finite"));
         }
-        let want = self.n_rules() * (self.n_inputs() + 1);
+        self.check_consequent_count()?;
+        if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
+            return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
+        }
+        Ok(())
+    }
+
+    /// The shape evaluation relies on (inputs, MFs per input, rule and consequent counts),
+    /// checked in O(n_inputs): the fields are public, so a model changed in memory may
+    /// have lost it, and evaluating it must be an error rather than a panic.
+    pub(crate) fn check_shape(&self) -> Result<()> {
+        if self.inputs.is_empty() {
+            return Err(invalid_model("inputs", "no inputs"));
+        }
+        if let Some(i) = self.inputs.iter().position(|v| v.mfs.is_empty()) {
+            return Err(invalid_model(format!("inputs[{i}].mfs"), "no MFs"));
+        }
+        self.check_consequent_count()
+    }
+
+    /// The rule count fits in a `usize` and there are (n_inputs + 1) consequents per rule.
+    fn check_consequent_count(&self) -> Result<()> {
+        let want = checked_rules(&self.mf_counts())
+            .and_then(|r| r.checked_mul(self.n_inputs() + 1))
+            .ok_or_else(|| {
+                invalid_model(
+                    "inputs",
+                    format!("the grid of {:?} MFs has too many rules", self.mf_counts()),
+                )
+            })?;
         if self.consequents.len() != want {
             return Err(invalid_model(
                 "consequents",
                 format!("{} values, {want} needed", self.consequents.len()),
             ));
         }
-        if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
-            return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
-        }
         Ok(())
     }
+}
+
+/// The number of rules of a grid of `mfs` MFs per input, `None` if it overflows.
+pub(crate) fn checked_rules(mfs: &[usize]) -> Option<usize> {
+    mfs.iter().try_fold(1usize, |acc, &m| acc.checked_mul(m))
 }

@@ -4,14 +4,14 @@
 use super::data::TrainData;
 use super::error::{AnfisError, Result, invalid_param};
 use super::mf::MfKind;
-use super::model::Model;
+use super::model::{Model, checked_rules};
 
 /// Largest number of consequent parameters trained (A^T A is this squared, in f64,
 /// with copies for the ridge and the Cholesky factor: 3 MFs on 6 inputs, 5103
 /// consequents, peaked at 1.0 GB).
 pub const MAX_CONSEQUENTS: usize = 6000;
 
-/// Largest number of rules a parameter set may ask for.
+/// Largest number of rules a parameter set may ask for (checked before any allocation).
 pub const MAX_RULES: usize = 1 << 16;
 
 /// Learning method.
@@ -81,7 +81,7 @@ impl TrainParams {
         if self.mfs.is_empty() || self.mfs.contains(&0) {
             return Err(invalid_param("mfs", "need at least 1 MF per input"));
         }
-        if self.mfs.iter().product::<usize>() > MAX_RULES {
+        if checked_rules(&self.mfs).is_none_or(|r| r > MAX_RULES) {
             return Err(invalid_param("mfs", "more than 65536 rules"));
         }
         if self.epochs == 0 {
@@ -126,6 +126,17 @@ impl ValidParams {
         };
         if train.rows() == 0 {
             return Err(AnfisError::InvalidData("no training rows".into()));
+        }
+        // One MF count for many inputs can still make an enormous grid: refuse it
+        // before allocating its consequents.
+        if checked_rules(&mfs).is_none_or(|r| r > MAX_RULES) {
+            return Err(invalid_param(
+                "mfs",
+                format!(
+                    "{} MFs on {n} inputs make more than {MAX_RULES} rules",
+                    self.0.mfs[0]
+                ),
+            ));
         }
         Model::grid(
             &train.input_names,

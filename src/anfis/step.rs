@@ -50,12 +50,14 @@ impl StepSize {
         }
         let i = errors.len() - 1;
         let e = |b: usize| errors[i - b];
-        if i - self.last_decrease >= 4 && e(0) < e(1) && e(1) > e(2) && e(2) < e(3) && e(3) > e(4) {
+        // Checked: the bookkeeping fields are public and may be ahead of `errors`.
+        let since = |last: usize| i.checked_sub(last).is_some_and(|d| d >= 4);
+        if since(self.last_decrease) && e(0) < e(1) && e(1) > e(2) && e(2) < e(3) && e(3) > e(4) {
             self.k *= self.decrease;
             self.last_decrease = i;
             return StepChange::Decreased;
         }
-        if i - self.last_increase >= 4 && e(0) < e(1) && e(1) < e(2) && e(2) < e(3) && e(3) < e(4) {
+        if since(self.last_increase) && e(0) < e(1) && e(1) < e(2) && e(2) < e(3) && e(3) < e(4) {
             self.k *= self.increase;
             self.last_increase = i;
             return StepChange::Increased;

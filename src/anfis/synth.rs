@@ -37,18 +37,18 @@ pub(crate) fn fused_like(rows: usize, inputs: usize, seed: u64) -> TrainData {
         let target = blend * to_source + (1.0 - blend) * upwind;
         y.push((target - g(5)).sin() + 0.05 * (v.iter().sum::<f64>() * 0.1).cos());
     }
-    let mut d = TrainData::new(x, y, inputs).unwrap_or_else(|_| unreachable_data());
     let names = ["ux", "uy", "rho", "x", "y", "psi"];
-    for (k, name) in d.input_names.iter_mut().enumerate() {
-        if let Some(n) = names.get(k) {
-            *name = (*n).to_string();
-        }
+    // Every value is finite and x has `inputs` columns: valid by construction.
+    TrainData {
+        input_names: (0..inputs)
+            .map(|k| {
+                names
+                    .get(k)
+                    .map_or_else(|| format!("x{}", k + 1), |n| n.to_string())
+            })
+            .collect(),
+        output_name: "psi_c".into(),
+        x,
+        y,
     }
-    d.output_name = "psi_c".into();
-    d
-}
-
-// All generated values are finite and the shapes agree, so `TrainData::new` cannot fail.
-fn unreachable_data() -> TrainData {
-    unreachable!("synthetic data is finite and well shaped")
 }
