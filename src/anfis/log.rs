@@ -142,3 +142,54 @@ pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
     }
     Ok(rows)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn report(epoch: usize, rmse_train: f64, rmse_check: Option<f64>, step: f64) -> EpochReport {
+        EpochReport {
+            epoch,
+            epochs: 3,
+            rmse_train,
+            rmse_check,
+            step,
+            seconds: 0.0,
+        }
+    }
+
+    #[test]
+    fn same_bytes_as_the_hand_formatted_log_and_back() {
+        let h = [
+            report(1, 0.1 + 0.2, Some(1e-7), 0.01),
+            report(2, 1e21, None, 0.011000000000000001),
+            report(3, 5e-324, Some(123.0), 0.0099),
+        ];
+        // The format `train --log` wrote before the log had a module of its own.
+        let mut old = String::from("epoch,rmse_train,rmse_check,step\n");
+        for r in &h {
+            let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
+            old.push_str(&format!(
+                "{},{},{},{}\n",
+                r.epoch, r.rmse_train, chk, r.step
+            ));
+        }
+        let mut bytes = Vec::new();
+        write_log(&mut bytes, &h).unwrap();
+        assert_eq!(String::from_utf8(bytes).unwrap(), old);
+        let back = parse_log(&old, Path::new("l.csv")).unwrap();
+        assert_eq!(back, h.iter().map(LogRow::from).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn malformed_logs_give_located_errors() {
+        let p = |t: &str| parse_log(t, Path::new("l.csv")).unwrap_err().to_string();
+        let e = p("epoch,rmse,step\n1,0.5,0.01\n");
+        assert!(e.contains("l.csv: line 1") && e.contains("header"), "{e}");
+        let e = p("epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n2,x,,0.01\n");
+        assert!(e.contains("line 3, column 2") && e.contains("'x'"), "{e}");
+        let e = p("epoch,rmse_train,rmse_check,step\n1,0.5,0.01\n");
+        assert!(e.contains("line 2") && e.contains("3 fields"), "{e}");
+        assert!(p("epoch,rmse_train,rmse_check,step\n").contains("no epochs"));
+    }
+}
