@@ -182,10 +182,11 @@ fn chunk_pass(
             let outer = r / (inner * m);
             for o in 0..outer {
                 for a in 0..m {
+                    // One bounds check per block; summed in index order as before.
                     let base = (o * m + a) * inner;
                     let mut acc = 0.0;
-                    for t in base..base + inner {
-                        acc += gw[t];
+                    for g in &gw[base..base + inner] {
+                        acc += g;
                     }
                     bucket[off + a] += acc;
                 }

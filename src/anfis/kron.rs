@@ -17,14 +17,15 @@ pub(crate) fn kron_into<'a>(
     out[0] = scale;
     let mut len = 1;
     for g in factors {
+        let m = g.len();
         let (head, tail) = out.split_at_mut(len);
-        for (a, &ga) in g.iter().enumerate().skip(1) {
+        for a in 1..m {
             for (t, h) in tail[(a - 1) * len..a * len].iter_mut().zip(head.iter()) {
-                *t = h * ga;
+                *t = h * g[a];
             }
         }
         head.iter_mut().for_each(|h| *h *= g[0]);
-        len *= g.len();
+        len *= m;
     }
     len
 }
