@@ -1,13 +1,16 @@
-//! Reading MATLAB .fis files (see `fis`): sections, keys, MF and rule lines, each checked
-//! against what a first-order Sugeno ANFIS grid can hold; errors name the section and line.
+//! Reading MATLAB .fis files (see `fis`): the system, input, output and rule lines
+//! (split by `fis_lex`), each checked against what a first-order Sugeno ANFIS grid can
+//! hold; errors name the section and line.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use super::error::{AnfisError, Result};
+use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
-use super::model::{InputVar, Model};
+use super::model::{InputVar, Model, checked_rules};
 
-/// Reads a .fis file into a model.
+/// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
+/// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
 pub fn read_fis(path: &Path) -> Result<Model> {
     let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
         path: path.to_path_buf(),
@@ -16,183 +19,7 @@ pub fn read_fis(path: &Path) -> Result<Model> {
     parse_fis(&text, path)
 }
 
-struct Line<'a> {
-    no: usize,
-    key: &'a str,
-    value: &'a str,
-}
-
-struct Section<'a> {
-    name: &'a str,
-    line: usize,
-    entries: Vec<Line<'a>>,
-    /// Raw lines (for [Rules]).
-    raw: Vec<(usize, &'a str)>,
-}
-
-struct Parser<'a> {
-    path: PathBuf,
-    sections: Vec<Section<'a>>,
-}
-
-impl<'a> Parser<'a> {
-    fn err(&self, section: &str, line: usize, message: impl Into<String>) -> AnfisError {
-        AnfisError::Fis {
-            path: self.path.clone(),
-            section: section.to_string(),
-            line,
-            message: message.into(),
-        }
-    }
-
-    fn section(&self, name: &str) -> Result<&Section<'a>> {
-        self.sections
-            .iter()
-            .find(|s| s.name == name)
-            .ok_or_else(|| {
-                let last = self.sections.last().map_or(1, |s| s.line);
-                self.err(name, last, format!("section {name} is missing"))
-            })
-    }
-
-    fn get<'s>(&self, sec: &'s Section<'a>, key: &str) -> Result<&'s Line<'a>> {
-        sec.entries
-            .iter()
-            .find(|l| l.key == key)
-            .ok_or_else(|| self.err(sec.name, sec.line, format!("{key}= is missing")))
-    }
-
-    fn string(&self, sec: &Section<'a>, key: &str) -> Result<(String, usize)> {
-        let l = self.get(sec, key)?;
-        let v = l.value.trim();
-        let inner = v.strip_prefix('\'').and_then(|v| v.strip_suffix('\''));
-        inner.map(|s| (s.to_string(), l.no)).ok_or_else(|| {
-            self.err(
-                sec.name,
-                l.no,
-                format!("{key}: expected a quoted string, got {v}"),
-            )
-        })
-    }
-
-    fn count(&self, sec: &Section<'a>, key: &str) -> Result<(usize, usize)> {
-        let l = self.get(sec, key)?;
-        l.value
-            .trim()
-            .parse::<usize>()
-            .map(|v| (v, l.no))
-            .map_err(|_| {
-                self.err(
-                    sec.name,
-                    l.no,
-                    format!("{key}: expected a whole number, got {}", l.value.trim()),
-                )
-            })
-    }
-
-    fn numbers(&self, sec: &str, line: usize, text: &str) -> Result<Vec<f64>> {
-        let t = text.trim();
-        let inner = t
-            .strip_prefix('[')
-            .and_then(|t| t.strip_suffix(']'))
-            .ok_or_else(|| self.err(sec, line, format!("expected [numbers], got {t}")))?;
-        inner
-            .split(|c: char| c.is_whitespace() || c == ',')
-            .filter(|s| !s.is_empty())
-            .map(|s| {
-                s.parse::<f64>()
-                    .ok()
-                    .filter(|v| v.is_finite())
-                    .ok_or_else(|| self.err(sec, line, format!("`{s}` is not a finite number")))
-            })
-            .collect()
-    }
-
-    fn range(&self, sec: &Section<'a>) -> Result<[f64; 2]> {
-        let l = self.get(sec, "Range")?;
-        let v = self.numbers(sec.name, l.no, l.value)?;
-        match v[..] {
-            [lo, hi] if lo <= hi => Ok([lo, hi]),
-            _ => Err(self.err(
-                sec.name,
-                l.no,
-                format!(
-                    "Range needs [min max] with min <= max, got {}",
-                    l.value.trim()
-                ),
-            )),
-        }
-    }
-
-    /// `MFk='label':'type',[params]` -> (label, type, params).
-    fn mf(&self, sec: &Section<'a>, k: usize) -> Result<(String, String, Vec<f64>, usize)> {
-        let key = format!("MF{k}");
-        let l = self.get(sec, &key)?;
-        let bad = || {
-            self.err(
-                sec.name,
-                l.no,
-                format!(
-                    "{key}: expected 'label':'type',[params], got {}",
-                    l.value.trim()
-                ),
-            )
-        };
-        let (head, params) = l.value.split_once(',').ok_or_else(bad)?;
-        let (label, kind) = head.split_once(':').ok_or_else(bad)?;
-        let unq = |s: &str| {
-            s.trim()
-                .strip_prefix('\'')
-                .and_then(|s| s.strip_suffix('\''))
-                .map(str::to_string)
-        };
-        let (label, kind) = (unq(label).ok_or_else(bad)?, unq(kind).ok_or_else(bad)?);
-        Ok((label, kind, self.numbers(sec.name, l.no, params)?, l.no))
-    }
-}
-
-fn split_sections<'a>(text: &'a str, path: &Path) -> Result<Vec<Section<'a>>> {
-    let mut sections: Vec<Section<'a>> = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let no = i + 1;
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('%') || line.starts_with('#') {
-            continue;
-        }
-        if line.starts_with('[')
-            && line.ends_with(']')
-            && !line.contains('=')
-            && !line.contains(',')
-        {
-            sections.push(Section {
-                name: line,
-                line: no,
-                entries: Vec::new(),
-                raw: Vec::new(),
-            });
-            continue;
-        }
-        let Some(sec) = sections.last_mut() else {
-            return Err(AnfisError::Fis {
-                path: path.to_path_buf(),
-                section: "(none)".into(),
-                line: no,
-                message: "text before the first [section]".into(),
-            });
-        };
-        sec.raw.push((no, line));
-        if let Some((k, v)) = line.split_once('=') {
-            sec.entries.push(Line {
-                no,
-                key: k.trim(),
-                value: v,
-            });
-        }
-    }
-    Ok(sections)
-}
-
-/// Parses .fis text; `path` names it in errors.
+/// Parses .fis text (see [`read_fis`]); `path` names it in errors.
 pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
     let p = Parser {
         path: path.to_path_buf(),
@@ -227,7 +54,9 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
     if n == 0 {
         return Err(p.err(sys.name, sys.line, "NumInputs=0"));
     }
-    let mut inputs = Vec::with_capacity(n);
+    // No capacity from the file's counts: a huge NumInputs must fail on its missing
+    // sections, not allocate.
+    let mut inputs = Vec::new();
     for i in 1..=n {
         let sec_name = format!("[Input{i}]");
         let sec = p.section(&sec_name)?;
@@ -271,7 +100,14 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
             labels,
         });
     }
-    let grid: usize = inputs.iter().map(|v| v.mfs.len()).product();
+    let counts: Vec<usize> = inputs.iter().map(|v| v.mfs.len()).collect();
+    let Some(grid) = checked_rules(&counts) else {
+        return Err(p.err(
+            sys.name,
+            rules_line,
+            format!("NumRules={n_rules}: the grid of {counts:?} MFs has too many rules"),
+        ));
+    };
     if n_rules != grid {
         return Err(p.err(
             sys.name,
@@ -290,7 +126,7 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
             format!("NumMFs={m}: needs one linear output MF per rule ({n_rules})"),
         ));
     }
-    let mut outputs = Vec::with_capacity(m);
+    let mut outputs = Vec::new();
     for k in 1..=m {
         let (_, kind, params, line) = p.mf(out, k)?;
         if kind != "linear" {

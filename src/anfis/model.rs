@@ -1,6 +1,6 @@
 //! The first-order Sugeno model: inputs with their MFs, the full grid of rules in
-//! MATLAB genfis order, linear consequents; grid-partition initialisation and
-//! single-row / batch evaluation (product AND, normalised firing strengths).
+//! MATLAB genfis order, linear consequents; grid-partition initialisation, parameter
+//! access and validation. Evaluation is in `eval.rs`.
 
 use super::error::{AnfisError, Result, invalid_model};
 use super::mf::{Mf, MfKind};
@@ -9,9 +9,11 @@ use serde::{Deserialize, Serialize};
 /// One input variable: name, range of the training data (input units) and its MFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputVar {
+    /// Name of the input (a CSV header, `x1`, ...).
     pub name: String,
-    /// [min, max] of the training data for this input.
+    /// [min, max] of the training data for this input (input units).
     pub range: [f64; 2],
+    /// Its membership functions, in order (all of one kind).
     pub mfs: Vec<Mf>,
     /// One label per MF (MATLAB's default `in1mf1`, ... when not given).
     pub labels: Vec<String>,
@@ -26,6 +28,7 @@ pub struct TrainingMeta {
     pub epochs_run: usize,
     /// 1-based epoch whose parameters this model holds.
     pub best_epoch: usize,
+    /// Step size of the first epoch (premise parameter units).
     pub initial_step: f64,
     /// Step size after the last epoch's step-size update.
     pub final_step: f64,
@@ -45,13 +48,17 @@ pub struct TrainingMeta {
 /// per input unit, and output units), so f_r(x) = a . x + const.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
+    /// Name of the system (written to .fis files).
     pub name: String,
+    /// The inputs in order, each with its MFs.
     pub inputs: Vec<InputVar>,
+    /// Name of the output.
     pub output_name: String,
     /// [min, max] of the training outputs; the midpoint is the output when no rule fires.
     pub output_range: [f64; 2],
     /// n_rules x (n_inputs + 1), row-major.
     pub(crate) consequents: Vec<f64>,
+    /// How the model was trained; `None` for a model not (yet) trained or imported.
     pub training: Option<TrainingMeta>,
 }
 
@@ -133,17 +140,25 @@ impl Model {
                 mfs: list,
             });
         }
-        let n_rules: usize = mfs.iter().product();
+        let n_cons = checked_rules(mfs)
+            .and_then(|r| r.checked_mul(names.len() + 1))
+            .ok_or_else(|| {
+                invalid_model(
+                    "inputs",
+                    format!("the grid of {mfs:?} MFs has too many rules"),
+                )
+            })?;
         Ok(Model {
             name: "anfis".to_string(),
             inputs,
             output_name: output_name.to_string(),
             output_range,
-            consequents: vec![0.0; n_rules * (names.len() + 1)],
+            consequents: vec![0.0; n_cons],
             training: None,
         })
     }
 
+    /// Number of inputs.
     pub fn n_inputs(&self) -> usize {
         self.inputs.len()
     }
@@ -153,9 +168,13 @@ impl Model {
         self.inputs.iter().map(|v| v.mfs.len()).collect()
     }
 
-    /// Product of the MF counts.
+    /// Number of rules: the product of the MF counts (the full grid).
     pub fn n_rules(&self) -> usize {
-        self.inputs.iter().map(|v| v.mfs.len()).product()
+        // Saturating: a grid too large to count (only in a model that fails `validate`)
+        // must not overflow here.
+        self.inputs
+            .iter()
+            .fold(1usize, |acc, v| acc.saturating_mul(v.mfs.len()))
     }
 
     /// Number of premise parameters (all MF parameters).
@@ -168,7 +187,7 @@ impl Model {
     }
 
     /// All premise parameters: inputs in order, MFs in order, MATLAB parameter order
-    /// (the layout of `grad::Pass::premise`).
+    /// (gaussmf `[sigma c]`, gbellmf `[a b c]`; input units, b dimensionless).
     pub fn premise_params(&self) -> Vec<f64> {
         self.inputs
             .iter()
@@ -213,12 +232,15 @@ impl Model {
         Ok(())
     }
 
-    /// 0-based MF index of every input for rule `r` (last input fastest).
+    /// 0-based MF index of every input for rule `r` (last input fastest); `r` is taken
+    /// modulo the number of rules.
     pub fn rule(&self, mut r: usize) -> Vec<usize> {
         let mut t = vec![0; self.n_inputs()];
         for (i, v) in self.inputs.iter().enumerate().rev() {
-            t[i] = r % v.mfs.len();
-            r /= v.mfs.len();
+            // An input without MFs (an invalid model) gives index 0 rather than a panic.
+            let m = v.mfs.len().max(1);
+            t[i] = r % m;
+            r /= m;
         }
         t
     }
@@ -230,7 +252,7 @@ impl Model {
 
     /// Replace the consequents (length must be n_rules * (n_inputs + 1), all finite).
     pub fn set_consequents(&mut self, c: Vec<f64>) -> Result<()> {
-        let want = self.n_rules() * (self.n_inputs() + 1);
+        let want = self.n_rules().saturating_mul(self.n_inputs() + 1);
         if c.len() != want {
             return Err(invalid_model(
                 "consequents",
@@ -291,16 +313,47 @@ impl Model {
         if !self.output_range.iter().all(|x| x.is_finite()) {
             return Err(invalid_model("output.range", "not finite"));
         }
-        let want = self.n_rules() * (self.n_inputs() + 1);
+        self.check_consequent_count()?;
+        if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
+            return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
+        }
+        Ok(())
+    }
+
+    /// The shape evaluation relies on (inputs, MFs per input, rule and consequent counts),
+    /// checked in O(n_inputs): the fields are public, so a model changed in memory may
+    /// have lost it, and evaluating it must be an error rather than a panic.
+    pub(crate) fn check_shape(&self) -> Result<()> {
+        if self.inputs.is_empty() {
+            return Err(invalid_model("inputs", "no inputs"));
+        }
+        if let Some(i) = self.inputs.iter().position(|v| v.mfs.is_empty()) {
+            return Err(invalid_model(format!("inputs[{i}].mfs"), "no MFs"));
+        }
+        self.check_consequent_count()
+    }
+
+    /// The rule count fits in a `usize` and there are (n_inputs + 1) consequents per rule.
+    fn check_consequent_count(&self) -> Result<()> {
+        let want = checked_rules(&self.mf_counts())
+            .and_then(|r| r.checked_mul(self.n_inputs() + 1))
+            .ok_or_else(|| {
+                invalid_model(
+                    "inputs",
+                    format!("the grid of {:?} MFs has too many rules", self.mf_counts()),
+                )
+            })?;
         if self.consequents.len() != want {
             return Err(invalid_model(
                 "consequents",
                 format!("{} values, {want} needed", self.consequents.len()),
             ));
         }
-        if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
-            return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
-        }
         Ok(())
     }
+}
+
+/// The number of rules of a grid of `mfs` MFs per input, `None` if it overflows.
+pub(crate) fn checked_rules(mfs: &[usize]) -> Option<usize> {
+    mfs.iter().try_fold(1usize, |acc, &m| acc.checked_mul(m))
 }

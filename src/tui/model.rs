@@ -196,8 +196,10 @@ pub fn start_training(
             ..TrainParams::default()
         }
         .check()?;
-        let outcome = params.fit(&train, Some(&check), |r| {
-            if p.report(r.clone(), None) {
+        // Each epoch's model goes with its report: the snapshot the dashboard keeps (and
+        // autosaves on SIGHUP).
+        let outcome = params.fit(&train, Some(&check), |r, m| {
+            if p.report(r.clone(), Some(m.clone())) {
                 Control::Continue
             } else {
                 Control::Cancel
