@@ -151,26 +151,46 @@ impl TrainData {
 /// Read a numeric CSV file. The first row is a header if none of its fields is a
 /// number; a first row mixing numbers and text is an error. Empty lines are skipped.
 pub fn read_csv(path: &Path) -> Result<Dataset> {
-    let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    parse_csv(&text, path)
+    parse_csv(&read_text(path)?, path)
 }
 
-/// Parse CSV text; `path` only names the source in errors.
-pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
-    let err = |line: u64, column: Option<usize>, message: String| AnfisError::Csv {
+/// The whole text of `path`, or the I/O error naming it.
+pub(crate) fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// The engine's CSV reader: raw records of any length (the caller checks the header and the
+/// widths), fields trimmed.
+pub(crate) fn csv_reader(text: &str) -> csv::Reader<&[u8]> {
+    csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes())
+}
+
+/// A CSV error of `path` at `line` (1-based) and `column` (1-based, when known).
+pub(crate) fn csv_error(
+    path: &Path,
+    line: u64,
+    column: Option<usize>,
+    message: String,
+) -> AnfisError {
+    AnfisError::Csv {
         path: PathBuf::from(path),
         line,
         column,
         message,
-    };
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
+    }
+}
+
+/// Parse CSV text; `path` only names the source in errors.
+pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
+    let err = |line, column, message| csv_error(path, line, column, message);
+    let mut reader = csv_reader(text);
     let mut names: Option<Vec<String>> = None;
     let mut had_header = false;
     let mut cols = 0;

@@ -262,10 +262,7 @@ fn validate_meta(t: &TrainingMeta) -> std::result::Result<(), (&'static str, Str
 
 /// Load and validate a model file (`anfis-osl train` writes them).
 pub fn load_model(path: &Path) -> Result<Model> {
-    let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = super::data::read_text(path)?;
     from_ron(&text, path)
 }
 

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use super::error::{AnfisError, Result};
+use super::error::Result;
 use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, checked_rules};
@@ -12,10 +12,7 @@ use super::model::{InputVar, Model, checked_rules};
 /// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
 /// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
 pub fn read_fis(path: &Path) -> Result<Model> {
-    let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = super::data::read_text(path)?;
     parse_fis(&text, path)
 }
 

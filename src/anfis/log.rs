@@ -20,9 +20,10 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+use super::data::{csv_error, csv_reader, read_text};
 use super::error::{AnfisError, Result};
 use super::report::EpochReport;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The columns of a training log, in order.
 pub const COLUMNS: [&str; 4] = ["epoch", "rmse_train", "rmse_check", "step"];
@@ -77,26 +78,14 @@ pub fn save_log(path: &Path, history: &[EpochReport]) -> Result<()> {
 
 /// Reads a training log file.
 pub fn read_log(path: &Path) -> Result<Vec<LogRow>> {
-    let text = std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    parse_log(&text, path)
+    parse_log(&read_text(path)?, path)
 }
 
 /// Parses training-log text: the header must be [`COLUMNS`]; `path` only names the
 /// source in errors ([`AnfisError::Csv`], with line and column).
 pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
-    let err = |line: u64, column: Option<usize>, message: String| AnfisError::Csv {
-        path: PathBuf::from(path),
-        line,
-        column,
-        message,
-    };
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .from_reader(text.as_bytes());
+    let err = |line, column, message| csv_error(path, line, column, message);
+    let mut reader = csv_reader(text);
     let mut rows = Vec::new();
     for (k, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| {

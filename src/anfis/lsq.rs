@@ -100,18 +100,9 @@ impl Layout {
         let mut pair = Vec::new();
         let mut npairs = Vec::new();
         for v in &model.inputs {
-            let m = v.mfs.len();
-            let mut t = vec![0; m * m];
-            let mut idx = 0;
-            for a in 0..m {
-                for b in a..m {
-                    t[a * m + b] = idx;
-                    t[b * m + a] = idx;
-                    idx += 1;
-                }
-            }
+            let (t, count) = pair_index(v.mfs.len());
             pair.push(t);
-            npairs.push(idx);
+            npairs.push(count);
         }
         let n = model.n_inputs();
         Layout {
@@ -171,15 +162,7 @@ pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq 
     }
     // Scatter G into the full A^T A.
     let tuples: Vec<Vec<usize>> = (0..r).map(|j| model.rule(j)).collect();
-    let mut zidx = vec![0; n1 * n1];
-    let mut idx = 0;
-    for k in 0..n1 {
-        for m in k..n1 {
-            zidx[k * n1 + m] = idx;
-            zidx[m * n1 + k] = idx;
-            idx += 1;
-        }
-    }
+    let (zidx, _) = pair_index(n1);
     let mut ata = Mat::<f64>::zeros(p, p);
     for j in 0..r {
         for l in 0..r {
@@ -317,4 +300,19 @@ fn chunk_sums(
         Par::Seq,
     );
     clear_upper_simd_state();
+}
+
+/// The index of each unordered pair (a, b) of 0..m, as an m x m symmetric table (row-major),
+/// pairs numbered a-major with b >= a; and the number of pairs, m (m + 1) / 2.
+fn pair_index(m: usize) -> (Vec<usize>, usize) {
+    let mut t = vec![0; m * m];
+    let mut idx = 0;
+    for a in 0..m {
+        for b in a..m {
+            t[a * m + b] = idx;
+            t[b * m + a] = idx;
+            idx += 1;
+        }
+    }
+    (t, idx)
 }

@@ -28,13 +28,7 @@ pub(crate) enum Item {
         stroke: Stroke,
     },
     /// A circle, filled (or `none`) and optionally outlined.
-    Circle {
-        cx: f64,
-        cy: f64,
-        r: f64,
-        fill: String,
-        stroke: Option<Stroke>,
-    },
+    Circle(Circle),
     /// Text with its baseline at (x, y).
     Text {
         x: f64,
@@ -107,4 +101,18 @@ impl Stroke {
             dash: None,
         }
     }
+}
+
+/// A circle in pixel coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Circle {
+    /// Centre (px).
+    pub cx: f64,
+    pub cy: f64,
+    /// Radius (px).
+    pub r: f64,
+    /// A colour or `none`.
+    pub fill: String,
+    /// The outline, if any: a circle's outline is plain, no joins, caps or dashes to set.
+    pub stroke: Option<Stroke>,
 }

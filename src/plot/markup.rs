@@ -58,19 +58,13 @@ fn items(f: &mut Formatter<'_>, list: &[Item]) -> fmt::Result {
                 }
                 writeln!(f, "\" {}/>", StrokeAttrs(stroke))?;
             }
-            Item::Circle {
-                cx,
-                cy,
-                r,
-                fill,
-                stroke,
-            } => {
+            Item::Circle(c) => {
                 write!(
                     f,
-                    "<circle cx=\"{cx:.1}\" cy=\"{cy:.1}\" r=\"{r:.1}\" fill=\"{fill}\""
+                    "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{:.1}\" fill=\"{}\"",
+                    c.cx, c.cy, c.r, c.fill
                 )?;
-                // A circle's outline is plain: no joins, caps or dashes to set.
-                if let Some(s) = stroke {
+                if let Some(s) = &c.stroke {
                     write!(f, " stroke=\"{}\" stroke-width=\"{:.2}\"", s.color, s.width)?;
                 }
                 writeln!(f, "/>")?;

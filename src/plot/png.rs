@@ -102,20 +102,15 @@ fn draw_items(pixmap: &mut Pixmap, items: &[Item], t: Transform) {
                 polyline(pixmap, &[*from, *to], stroke, t);
             }
             Item::Polyline { points, stroke } => polyline(pixmap, points, stroke, t),
-            Item::Circle {
-                cx,
-                cy,
-                r,
-                fill,
-                stroke,
-            } => {
-                let Some(path) = PathBuilder::from_circle(*cx as f32, *cy as f32, *r as f32) else {
+            Item::Circle(c) => {
+                let Some(path) = PathBuilder::from_circle(c.cx as f32, c.cy as f32, c.r as f32)
+                else {
                     continue;
                 };
-                if let Some(rgb) = color(fill) {
+                if let Some(rgb) = color(&c.fill) {
                     pixmap.fill_path(&path, &paint(rgb, 1.0, true), FillRule::Winding, t, None);
                 }
-                if let Some(s) = stroke
+                if let Some(s) = &c.stroke
                     && let Some(rgb) = color(s.color)
                 {
                     pixmap.stroke_path(&path, &paint(rgb, 1.0, true), &skia_stroke(s), t, None);

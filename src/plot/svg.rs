@@ -2,7 +2,7 @@
 //! drawn on it. The figure modules draw through its calls; [`Svg::finish`] writes the SVG
 //! text and [`super::encode`] either format from the same list.
 
-use super::item::{Anchor, Item, Stroke};
+use super::item::{Anchor, Circle, Item, Stroke};
 
 /// A figure: its size in pixels and everything drawn on it, in order. Made by the figure
 /// modules' `draw` functions; turned into bytes by [`super::encode`] or
@@ -85,13 +85,13 @@ impl Svg {
 
     /// A circle; `fill` may be `none`.
     pub(crate) fn circle(&mut self, cx: f64, cy: f64, r: f64, fill: &str, stroke: Option<Stroke>) {
-        self.items.push(Item::Circle {
+        self.items.push(Item::Circle(Circle {
             cx,
             cy,
             r,
             fill: fill.to_string(),
             stroke,
-        });
+        }));
     }
 
     /// Text at (x, y) (the baseline), `size` px.
