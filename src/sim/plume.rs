@@ -94,15 +94,16 @@ impl Plume {
         let spread = self.cfg.sigma * dt.sqrt();
         let grow = self.cfg.growth * dt;
         let mut keep = 0;
+        // Scalars, not points, in this loop: it runs once per puff and step.
         for k in 0..self.xs.len() {
-            let p = Point2::new(self.xs[k], self.ys[k]);
-            let w = wind.at(&p);
+            let (x, y) = (self.xs[k], self.ys[k]);
+            let (u, v) = wind.at_xy(x, y);
             let nx: f64 = StandardNormal.sample(rng);
             let ny: f64 = StandardNormal.sample(rng);
-            let p = Point2::new(p.x + w.x * dt + spread * nx, p.y + w.y * dt + spread * ny);
-            if area.contains(&p) {
-                self.xs[keep] = p.x;
-                self.ys[keep] = p.y;
+            let (x, y) = (x + u * dt + spread * nx, y + v * dt + spread * ny);
+            if x >= area.x_min && x <= area.x_max && y >= area.y_min && y <= area.y_max {
+                self.xs[keep] = x;
+                self.ys[keep] = y;
                 self.r2s[keep] = self.r2s[k] + grow;
                 keep += 1;
             }

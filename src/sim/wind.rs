@@ -142,7 +142,14 @@ impl WindField {
     /// take the nearest ring value.
     #[inline]
     pub fn at(&self, p: &Point2<f64>) -> Vector2<f64> {
-        let (x, y) = (p.x, p.y);
+        let (u, v) = self.at_xy(p.x, p.y);
+        Vector2::new(u, v)
+    }
+
+    /// [`WindField::at`] on scalars: the puffs' hot loop calls it once per puff and step, and
+    /// a pair of floats travels in registers where a nalgebra vector would not.
+    #[inline]
+    pub(crate) fn at_xy(&self, x: f64, y: f64) -> (f64, f64) {
         let fx = ((x - self.x0) / self.dx).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
         let i = (fx as usize).min(self.nx - 2);
@@ -155,7 +162,7 @@ impl WindField {
             let top = f[c + n] + tx * (f[c + n + 1] - f[c + n]);
             bottom + ty * (top - bottom)
         };
-        Vector2::new(lerp2(&self.u), lerp2(&self.v))
+        (lerp2(&self.u), lerp2(&self.v))
     }
 
     /// Interior node positions (m) and their wind (m/s), for drawing and statistics.
