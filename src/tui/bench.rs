@@ -50,7 +50,7 @@ impl Headless {
 
     /// Presses a key named as in keymap files (`q`, `?`, `ctrl-c`, `space`, `enter`).
     pub fn press(&mut self, key: &str) -> Result<(), TuiError> {
-        let key = Key::parse(key).map_err(TuiError::Refused)?;
+        let key = Key::parse(key).map_err(|e| TuiError::Refused(e.to_string()))?;
         handle_key(&mut self.app, key);
         Ok(())
     }

@@ -196,8 +196,8 @@ impl Key {
         }
     }
 
-    /// Parses a key name (see the module doc); the error is the message.
-    pub fn parse(s: &str) -> Result<Key, String> {
+    /// Parses a key name (see the module doc).
+    pub fn parse(s: &str) -> Result<Key, UnknownKey> {
         let mut rest = s;
         let (mut ctrl, mut alt) = (false, false);
         loop {
@@ -232,9 +232,9 @@ impl Key {
                 "pagedown" => KeyCode::PageDown,
                 f if f.starts_with('f') => match f[1..].parse::<u8>() {
                     Ok(n @ 1..=12) => KeyCode::F(n),
-                    _ => return Err(format!("unknown key `{s}`")),
+                    _ => return Err(UnknownKey(s.to_string())),
                 },
-                _ => return Err(format!("unknown key `{s}`")),
+                _ => return Err(UnknownKey(s.to_string())),
             },
         };
         Ok(Key { code, ctrl, alt })
@@ -359,7 +359,9 @@ impl Keymap {
                 slot.1 = keys;
             }
         }
-        km.check_conflicts().map_err(bad)?;
+        if let Some(conflict) = km.conflict() {
+            return Err(bad(conflict));
+        }
         Ok(km)
     }
 
@@ -373,11 +375,12 @@ impl Keymap {
         Self::with_overrides(&src, &file)
     }
 
-    fn check_conflicts(&self) -> Result<(), String> {
+    /// A key bound to two actions, said in words.
+    fn conflict(&self) -> Option<String> {
         for (i, (a, keys)) in self.bindings.iter().enumerate() {
             for (b, other) in &self.bindings[i + 1..] {
                 if let Some(k) = keys.iter().find(|k| other.contains(k)) {
-                    return Err(format!(
+                    return Some(format!(
                         "key `{k}` is bound to both `{}` and `{}`",
                         a.name(),
                         b.name()
@@ -385,7 +388,7 @@ impl Keymap {
                 }
             }
         }
-        Ok(())
+        None
     }
 
     /// The keymap as a Markdown table (docs/dashboard.md is checked against it).
@@ -414,3 +417,8 @@ pub struct KeymapError {
     /// What is wrong.
     pub message: String,
 }
+
+/// A key name that is not a key.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown key `{0}`")]
+pub struct UnknownKey(pub String);
