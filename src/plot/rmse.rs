@@ -2,6 +2,7 @@
 //! `anfis-osl train --log` files or from the training record stored in a model file, several
 //! series in one figure with a legend.
 
+use crate::anfis::log::COLUMNS;
 use std::path::Path;
 
 use super::axes::{Frame, nice_ceil};
@@ -27,9 +28,10 @@ pub struct RmseSeries {
 pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
     let table = Table::parse(text, file)?;
     let (ce, ct, cc) = (
-        table.column("epoch")?,
-        table.column("rmse_train")?,
-        table.column("rmse_check")?,
+        // The columns `train --log` writes (anfis::log owns the format).
+        table.column(COLUMNS[0])?,
+        table.column(COLUMNS[1])?,
+        table.column(COLUMNS[2])?,
     );
     let mut s = RmseSeries {
         label: label.to_string(),

@@ -11,7 +11,7 @@ use super::legend::{Swatch, legend};
 use super::svg::Svg;
 use super::{PlotError, Result};
 use crate::base::Validate;
-use crate::experiment::Preset;
+use crate::experiment::{Preset, TRACE_COLUMNS};
 use crate::nav::Phase;
 use crate::sim::{Picture, PictureGrid, Weighting, World};
 
@@ -54,10 +54,11 @@ pub(crate) fn phase_color(p: Phase) -> &'static str {
 pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
     let table = Table::parse(text, file)?;
     let (ct, cx, cy, cp) = (
-        table.column("t")?,
-        table.column("x")?,
-        table.column("y")?,
-        table.column("phase")?,
+        // The columns `run --trace` writes (experiment::trace owns the format).
+        table.column(TRACE_COLUMNS[0])?,
+        table.column(TRACE_COLUMNS[1])?,
+        table.column(TRACE_COLUMNS[2])?,
+        table.column(TRACE_COLUMNS[7])?,
     );
     let mut points = Vec::with_capacity(table.rows().len());
     for row in table.rows() {
