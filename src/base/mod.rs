@@ -7,4 +7,4 @@ pub mod check;
 pub mod fs;
 
 pub use check::{Checked, FieldError, FieldErrors, Validate};
-pub use fs::{write_atomic, write_atomic_bytes};
+pub use fs::{OutputError, check_output, same_file, write_atomic, write_atomic_bytes};
