@@ -143,3 +143,20 @@ fn help_is_complete() {
         assert!(text.contains(flag), "run --help lists {flag}");
     }
 }
+
+#[test]
+fn statistics_that_would_run_for_ever_are_refused_up_front() {
+    for args in [
+        vec!["wind-stats", "--to", "1e12"],
+        vec!["plume-stats", "--x", "40", "--from", "0", "--to", "10", "--dy", "1e-9"],
+        vec!["plume-stats", "--x", "40", "--from", "0", "--to", "1e12"],
+    ] {
+        let out = bin().args(&args).output().expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?} was accepted");
+        assert!(
+            err.contains("more than") && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+}

@@ -160,3 +160,37 @@ fn plume_does_not_depend_on_the_robot() {
     let at = Point2::new(33.0, 7.0);
     assert_eq!(w1.wind().at(&at), w2.wind().at(&at));
 }
+
+#[test]
+fn values_that_would_make_the_work_unbounded_are_refused() {
+    for (src, field) in [
+        ("(wind: (k_x: 1e9))", "wind.k_x"),
+        ("(wind: (u0: (1e7, 0.0)))", "wind.u0"),
+        ("(episode: (warmup_s: 1e12))", "episode.warmup_s"),
+        ("(episode: (success_radius_m: 1e300))", "episode.success_radius_m"),
+        ("(robot: (speed: 1.8e19))", "robot.speed"),
+        ("(plume: (q: 1e300))", "plume.q"),
+        ("(source: (release_rate: 1e9))", "source.release_rate"),
+    ] {
+        let e = error_of(src);
+        assert!(
+            e.contains(&format!("field `{field}`")) && e.contains("must be at most"),
+            "{src}: {e}"
+        );
+    }
+    // Each value in range, but together an episode would take hours: refused by its cost.
+    let e = error_of("(wind: (k_x: 1000.0, k_y: 1000.0, nodes: (1000, 1000)))");
+    assert!(
+        e.contains("field `episode`") && e.contains("wind-grid updates"),
+        "{e}"
+    );
+    let e = error_of("(episode: (time_limit_s: 900000.0), plume: (max_puffs: 1000000))");
+    assert!(e.contains("puff updates"), "{e}");
+    let e = error_of(
+        "(area: (x_max: 10000.0, y_min: -5000.0, y_max: 5000.0), bayes: (cell_m: 0.1))",
+    );
+    assert!(
+        e.contains("field `bayes.cell_m`") && e.contains("cells"),
+        "{e}"
+    );
+}

@@ -63,6 +63,15 @@ impl FieldErrors {
         }
     }
 
+    /// Records "must be at most `max` (`why`), got `value`" for `path` when a finite `value`
+    /// exceeds `max`: the upper limits that keep the work an input asks for bounded. (A value
+    /// that is not finite is the lower check's to report.)
+    pub fn at_most(&mut self, path: &str, value: f64, max: f64, why: &str) {
+        if value.is_finite() && value > max {
+            self.push(path, format!("must be at most {max} ({why}), got {value}"));
+        }
+    }
+
     /// Validates `part` and records its errors under `prefix.` (a nested struct's fields).
     pub fn nested(&mut self, prefix: &str, part: &impl Validate) {
         let mut inner = FieldErrors::new();

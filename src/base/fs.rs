@@ -287,9 +287,10 @@ mod tests {
             .and_then(|f| f.set_modified(old))
             .expect("age it");
         // ... and one of this (live) process.
-        let live = dir
-            .path()
-            .join(format!(".m.ron.{}-00000000cafef00d.tmp", std::process::id()));
+        let live = dir.path().join(format!(
+            ".m.ron.{}-00000000cafef00d.tmp",
+            std::process::id()
+        ));
         std::fs::write(&live, b"in progress").expect("live");
         write_atomic_bytes(&out, b"model").expect("write");
         let names = listing(dir.path());
@@ -314,7 +315,14 @@ mod tests {
         assert!(check_output(&dir.path().join("new.csv"), &[&data]).is_ok());
         let e = check_output(&dir.path().join("no/such/folder/x.csv"), &[]).expect_err("folder");
         assert!(e.to_string().contains("cannot write there"), "{e}");
-        assert!(check_output(dir.path(), &[]).is_err(), "a folder is not a file");
-        assert_eq!(listing(dir.path()).len(), 2, "the probe leaves nothing behind");
+        assert!(
+            check_output(dir.path(), &[]).is_err(),
+            "a folder is not a file"
+        );
+        assert_eq!(
+            listing(dir.path()).len(),
+            2,
+            "the probe leaves nothing behind"
+        );
     }
 }

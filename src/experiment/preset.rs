@@ -150,6 +150,9 @@ fn located_lines(file: &str, errors: &[LocatedError]) -> String {
         .join("\n")
 }
 
+/// The most cells the Bayesian map may have (two arrays of f64 per cell: 64 MB).
+pub const MAX_MAP_CELLS: f64 = 4e6;
+
 impl Validate for Preset {
     fn validate(&self, e: &mut FieldErrors) {
         for f in self.world_config().errors() {
@@ -176,6 +179,29 @@ impl Validate for Preset {
         e.nested("zigzag", &self.zigzag);
         e.nested("moth", &self.moth);
         e.nested("bayes", &self.bayes);
+        e.at_most("episode.time_limit_s", t, 1e6, "s, eleven days of search");
+        e.at_most("episode.success_radius_m", r, 1e4, "m, the largest area");
+        e.at_most(
+            "episode.warmup_s",
+            w,
+            1e5,
+            "s, a day of plume before the search",
+        );
+        // What an episode costs, once every value is in range (the estimate needs them).
+        if e.is_empty() {
+            if let Some(why) = self.world_config().cost(w + t).excess() {
+                e.push(
+                    "episode",
+                    format!("an episode (warm-up and search) costs {why}"),
+                );
+            }
+            let cells = self.bayes.map_cells(&self.area);
+            e.require(cells <= MAX_MAP_CELLS, "bayes.cell_m", || {
+                format!(
+                    "the Bayesian map would have {cells:.3e} cells over the area, more than {MAX_MAP_CELLS:.0e}: use larger cells"
+                )
+            });
+        }
     }
 }
 

@@ -5,7 +5,10 @@ use nalgebra::Point2;
 
 use super::preset::Preset;
 use crate::base::{Checked, FieldErrors};
-use crate::sim::World;
+use crate::sim::{World, WorldCost};
+
+/// The most sample points a transect may have.
+pub const MAX_POINTS: f64 = 1e5;
 
 /// Where and when to sample.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,6 +62,30 @@ pub fn transect(
         "y_range",
         || format!("need y_min <= y_max, got {y0} .. {y1}"),
     );
+    if e.is_empty() {
+        let cost = preset.world_config().cost(spec.to_s);
+        if let Some(why) = cost.excess() {
+            e.push("to", format!("simulating to {} s costs {why}", spec.to_s));
+        }
+        let points = ((y1 - y0) / spec.dy + 1e-9).floor() + 1.0;
+        e.require(points <= MAX_POINTS, "dy", || {
+            format!(
+                "{} m across in steps of {} m is {points:.3e} sample points, more than {MAX_POINTS:.0e}: use a larger dy or a narrower y range",
+                y1 - y0,
+                spec.dy
+            )
+        });
+        // Each sample sums over the live puffs.
+        let sampled = ((spec.to_s - spec.from_s) / preset.episode.dt).ceil();
+        let live = cost.puff_updates / cost.steps.max(1.0);
+        let work = points * sampled * live;
+        e.require(work <= WorldCost::MAX_PUFF_UPDATES, "to", || {
+            format!(
+                "{points:.0} points x {sampled:.0} steps x up to {live:.0} puffs is {work:.3e} puff evaluations, more than {:.0e}: sample fewer points or a shorter window",
+                WorldCost::MAX_PUFF_UPDATES
+            )
+        });
+    }
     e.into_result(())?;
     let mut world = World::new(preset.world(), seed);
     let dt = preset.episode.dt;

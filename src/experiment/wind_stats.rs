@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use nalgebra::Point2;
+use nalgebra::{Point2, Vector2};
 
 use super::preset::Preset;
 use crate::base::{Checked, FieldErrors};
@@ -46,37 +46,49 @@ pub fn wind_stats(
         "to",
         || format!("need 0 <= from < to, got {from_s} .. {to_s}"),
     );
+    let cost = preset.world_config().cost(to_s);
+    if let Some(why) = cost.excess() {
+        e.push("to", format!("sampling to {to_s} s costs {why}"));
+    }
     e.into_result(())?;
-    let mut world = World::new(preset.world(), seed);
     let dt = preset.episode.dt;
     let (start, end) = ((from_s / dt).round() as usize, (to_s / dt).round() as usize);
-    let mut samples = Vec::with_capacity(end.saturating_sub(start));
-    for step in 0..end {
-        world.advance_environment();
-        if step >= start {
-            samples.push(world.wind().at(at));
+    // Two passes over the same seeded world rather than a stored series: the memory stays
+    // the same whatever the window (the means come first, then the spreads about them).
+    let samples = |visit: &mut dyn FnMut(Vector2<f64>)| {
+        let mut world = World::new(preset.world(), seed);
+        for step in 0..end {
+            world.advance_environment();
+            if step >= start {
+                visit(world.wind().at(at));
+            }
         }
-    }
-    let n = samples.len().max(1) as f64;
-    let mean_u = samples.iter().map(|s| s.x).sum::<f64>() / n;
-    let mean_v = samples.iter().map(|s| s.y).sum::<f64>() / n;
-    let std_u = (samples.iter().map(|s| (s.x - mean_u).powi(2)).sum::<f64>() / n).sqrt();
-    let std_v = (samples.iter().map(|s| (s.y - mean_v).powi(2)).sum::<f64>() / n).sqrt();
+    };
+    let (mut count, mut sum_u, mut sum_v, mut sum_speed) = (0usize, -0.0, -0.0, -0.0);
+    samples(&mut |w| {
+        count += 1;
+        sum_u += w.x;
+        sum_v += w.y;
+        sum_speed += length(&w);
+    });
+    let n = count.max(1) as f64;
+    let (mean_u, mean_v) = (sum_u / n, sum_v / n);
     let mean_dir = mean_v.atan2(mean_u);
-    let std_dir = (samples
-        .iter()
-        .map(|s| wrap(angle_of(s) - mean_dir).powi(2))
-        .sum::<f64>()
-        / n)
-        .sqrt();
+    let (mut dev_u, mut dev_v, mut dev_dir) = (-0.0, -0.0, -0.0);
+    samples(&mut |w| {
+        dev_u += (w.x - mean_u).powi(2);
+        dev_v += (w.y - mean_v).powi(2);
+        dev_dir += wrap(angle_of(&w) - mean_dir).powi(2);
+    });
+    let (std_u, std_v, std_dir) = ((dev_u / n).sqrt(), (dev_v / n).sqrt(), (dev_dir / n).sqrt());
     Ok(WindStats {
         mean_u,
         mean_v,
         std_u,
         std_v,
-        mean_speed: samples.iter().map(length).sum::<f64>() / n,
+        mean_speed: sum_speed / n,
         mean_dir_deg: mean_dir.to_degrees(),
         std_dir_deg: std_dir.to_degrees(),
-        samples: samples.len(),
+        samples: count,
     })
 }

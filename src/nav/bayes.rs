@@ -20,7 +20,7 @@ use super::zigzag::{Zigzag, ZigzagParams};
 use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point};
 use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::geom::{distance, length};
-use crate::sim::{PictureGrid, Readings};
+use crate::sim::{Area, PictureGrid, Readings};
 
 /// Bayesian-inference parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -131,6 +131,21 @@ impl Validate for BayesParams {
         e.need(fin(dm) && dm >= 0.0, "declare_mass", ">= 0", dm);
         let dr = self.declare_radius_m;
         e.need(fin(dr) && dr > 0.0, "declare_radius_m", "> 0 m", dr);
+        let m = "m, the largest area";
+        e.at_most("cell_m", self.cell_m, 1e4, m);
+        e.at_most("sigma0_m", self.sigma0_m, 1e4, m);
+        e.at_most("spread_m", sp, 1e4, m);
+        e.at_most("clear_radius_m", c, 1e4, m);
+        e.at_most("declare_radius_m", dr, 1e4, m);
+        e.at_most("update_every_s", u, 1e4, "s");
+    }
+}
+
+impl BayesParams {
+    /// Cells of the map over `area` (as a float: it can be huge for a tiny `cell_m`).
+    pub fn map_cells(&self, area: &Area) -> f64 {
+        let side = |extent: f64| (extent / self.cell_m).ceil().max(1.0);
+        side(area.width()) * side(area.height())
     }
 }
 

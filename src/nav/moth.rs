@@ -85,6 +85,11 @@ impl Validate for MothParams {
         );
         let d = self.declare_spread_m;
         e.need(d.is_finite() && d >= 0.0, "declare_spread_m", ">= 0 m", d);
+        e.at_most("lambda_s", self.lambda_s, 1e4, "s");
+        e.at_most("cast_width_m", w, 1e4, "m, the largest area");
+        e.at_most("cast_growth", g, 100.0, "per leg");
+        e.at_most("cast_max_width_m", m, 1e5, "m");
+        e.at_most("declare_spread_m", d, 1e4, "m, the largest area");
     }
 }
 

@@ -44,6 +44,8 @@ impl Validate for ZigzagParams {
         );
         e.need(l.is_finite() && l > 0.0, "leg_time_s", "> 0 s", l);
         e.need(m.is_finite() && m >= 0.0, "margin_m", ">= 0 m", m);
+        e.at_most("leg_time_s", l, 1e6, "s");
+        e.at_most("margin_m", m, 1e4, "m, the largest area");
     }
 }
 

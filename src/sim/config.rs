@@ -9,6 +9,7 @@ use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::geom::{point_tuple, vector_tuple};
+use super::wind::{substeps, substeps_per_s};
 use crate::base::{FieldErrors, Validate};
 
 /// The rectangular search area (m).
@@ -325,7 +326,25 @@ impl Validate for WorldConfig {
             ("area.y_max", a.y_max),
         ] {
             finite(e, p, v);
+            e.at_most(
+                p,
+                v.abs(),
+                1e6,
+                "|coordinate| in m: positions stay exact to a micron",
+            );
         }
+        e.at_most(
+            "area.x_max",
+            a.width(),
+            1e4,
+            "a width of 10 km: the grid and maps scale with it",
+        );
+        e.at_most(
+            "area.y_max",
+            a.height(),
+            1e4,
+            "a height of 10 km: the grid and maps scale with it",
+        );
         e.require(a.x_max > a.x_min, "area.x_max", || {
             format!("must exceed area.x_min ({})", a.x_min)
         });
@@ -337,9 +356,17 @@ impl Validate for WorldConfig {
             format!("({}, {}) lies outside the area", s.position.x, s.position.y)
         });
         non_negative(e, "source.release_rate", s.release_rate);
+        e.at_most(
+            "source.release_rate",
+            s.release_rate,
+            1e3,
+            "puffs/s: each is simulated",
+        );
         let w = &self.wind;
         finite(e, "wind.u0", w.u0.x);
         finite(e, "wind.u0", w.u0.y);
+        let storm = "m/s per component, a storm: the wind's sub-steps grow with |U0|";
+        e.at_most("wind.u0", w.u0.x.abs().max(w.u0.y.abs()), 30.0, storm);
         e.require(
             w.nodes.0 >= 2 && w.nodes.1 >= 2 && w.nodes.0 <= 1000 && w.nodes.1 <= 1000,
             "wind.nodes",
@@ -347,16 +374,27 @@ impl Validate for WorldConfig {
         );
         non_negative(e, "wind.k_x", w.k_x);
         non_negative(e, "wind.k_y", w.k_y);
+        let k = "m^2/s (Farrell: 1-30); the wind's sub-steps grow with K";
+        e.at_most("wind.k_x", w.k_x, 1e3, k);
+        e.at_most("wind.k_y", w.k_y, 1e3, k);
         let n = &self.noise;
         non_negative(e, "noise.zeta", n.zeta);
         non_negative(e, "noise.gain", n.gain);
         positive(e, "noise.damping", n.damping);
         positive(e, "noise.bandwidth", n.bandwidth);
+        e.at_most("noise.zeta", n.zeta, 100.0, "the paper uses 3 and 5");
+        e.at_most("noise.gain", n.gain, 50.0, "m/s per unit noise");
+        e.at_most("noise.damping", n.damping, 100.0, "a damping ratio");
+        e.at_most("noise.bandwidth", n.bandwidth, 100.0, "rad/s");
         let p = &self.plume;
         positive(e, "plume.r0_sq", p.r0_sq);
         non_negative(e, "plume.growth", p.growth);
         non_negative(e, "plume.sigma", p.sigma);
         positive(e, "plume.q", p.q);
+        e.at_most("plume.r0_sq", p.r0_sq, 100.0, "m^2: a release 20 m across");
+        e.at_most("plume.growth", p.growth, 100.0, "m^2/s");
+        e.at_most("plume.sigma", p.sigma, 100.0, "m/s^0.5");
+        e.at_most("plume.q", p.q, 1e9, "concentration units x m^3");
         e.require(
             p.max_puffs >= 1 && p.max_puffs <= 10_000_000,
             "plume.max_puffs",
@@ -367,15 +405,36 @@ impl Validate for WorldConfig {
             format!("({}, {}) lies outside the area", r.start.x, r.start.y)
         });
         finite(e, "robot.heading", r.heading);
+        e.at_most(
+            "robot.heading",
+            r.heading.abs(),
+            1e3,
+            "|rad|: any angle is one in [-pi, pi]",
+        );
         positive(e, "robot.speed", r.speed);
+        e.at_most(
+            "robot.speed",
+            r.speed,
+            50.0,
+            "m/s, faster than any ground robot",
+        );
         if let Some(rate) = r.max_turn_rate {
             positive(e, "robot.max_turn_rate", rate);
+            e.at_most("robot.max_turn_rate", rate, 1e3, "rad/s");
         }
         if let Some(tau) = r.turn_time_constant_s {
             positive(e, "robot.turn_time_constant_s", tau);
+            e.at_most("robot.turn_time_constant_s", tau, 1e4, "s");
         }
         let s = &self.sensor;
         non_negative(e, "sensor.threshold", s.threshold);
+        e.at_most("sensor.threshold", s.threshold, 1e9, "concentration units");
+        e.at_most(
+            "sensor.max_reading",
+            s.max_reading,
+            1e12,
+            "concentration units",
+        );
         e.require(
             s.max_reading.is_finite() && s.max_reading > s.threshold,
             "sensor.max_reading",
@@ -391,5 +450,77 @@ impl Validate for WorldConfig {
             "dt",
             || format!("must be in (0, 10] s, got {}", self.dt),
         );
+    }
+}
+
+/// What simulating a world for some time costs, counted before it runs: the quantities its
+/// work is proportional to. Upper bounds (live puffs are bounded by both the cap and what the
+/// source can have released).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WorldCost {
+    /// Control steps.
+    pub steps: f64,
+    /// Wind sub-steps per control step (the explicit scheme's stability).
+    pub substeps_per_step: f64,
+    /// Wind grid node updates (steps x sub-steps x nodes).
+    pub wind_node_updates: f64,
+    /// Puff updates (steps x live puffs, at most).
+    pub puff_updates: f64,
+}
+
+/// Beyond `max`, or not a number (a cost that overflowed or was undefined).
+fn over(v: f64, max: f64) -> bool {
+    v.is_nan() || v > max
+}
+
+impl WorldCost {
+    /// The most control steps one run may take.
+    pub const MAX_STEPS: f64 = 1e8;
+    /// The most wind-node updates one run may take (a few minutes of work).
+    pub const MAX_WIND_NODE_UPDATES: f64 = 5e10;
+    /// The most puff updates one run may take (a few minutes of work).
+    pub const MAX_PUFF_UPDATES: f64 = 2e10;
+
+    /// What is over the limits, in words; `None` when the run is affordable.
+    pub fn excess(&self) -> Option<String> {
+        if over(self.steps, Self::MAX_STEPS) {
+            return Some(format!(
+                "{:.3e} control steps, more than the {:.0e} one run may take: shorten it or raise dt",
+                self.steps,
+                Self::MAX_STEPS
+            ));
+        }
+        if over(self.wind_node_updates, Self::MAX_WIND_NODE_UPDATES) {
+            return Some(format!(
+                "{:.3e} wind-grid updates ({:.3e} sub-steps per control step), more than the {:.0e} one run may take: lower wind.k_x, wind.k_y, |wind.u0|, the noise, wind.nodes or the run's length",
+                self.wind_node_updates,
+                self.substeps_per_step,
+                Self::MAX_WIND_NODE_UPDATES
+            ));
+        }
+        if over(self.puff_updates, Self::MAX_PUFF_UPDATES) {
+            return Some(format!(
+                "{:.3e} puff updates, more than the {:.0e} one run may take: lower plume.max_puffs, source.release_rate or the run's length",
+                self.puff_updates,
+                Self::MAX_PUFF_UPDATES
+            ));
+        }
+        None
+    }
+}
+
+impl WorldConfig {
+    /// What `seconds` (s) of this world cost (meaningful for a valid configuration).
+    pub fn cost(&self, seconds: f64) -> WorldCost {
+        let steps = (seconds.max(0.0) / self.dt).ceil();
+        let per_step = substeps(self.dt, substeps_per_s(&self.area, &self.wind, &self.noise));
+        let nodes = ((self.wind.nodes.0 + 2) * (self.wind.nodes.1 + 2)) as f64;
+        let live = (self.plume.max_puffs as f64).min(self.source.release_rate * seconds + 1.0);
+        WorldCost {
+            steps,
+            substeps_per_step: per_step,
+            wind_node_updates: steps * per_step * nodes,
+            puff_updates: steps * live,
+        }
     }
 }

@@ -18,7 +18,7 @@ mod world;
 
 pub use config::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
-    WorldConfig,
+    WorldConfig, WorldCost,
 };
 pub use nalgebra::{Point2, Vector2};
 pub use picture::{Picture, PictureGrid, Weighting};
