@@ -18,6 +18,8 @@
 pub mod anfis;
 pub mod base;
 pub mod experiment;
+#[cfg(test)]
+mod fuzz;
 pub mod nav;
 #[cfg(feature = "plot")]
 pub mod plot;

@@ -148,7 +148,17 @@ fn help_is_complete() {
 fn statistics_that_would_run_for_ever_are_refused_up_front() {
     for args in [
         vec!["wind-stats", "--to", "1e12"],
-        vec!["plume-stats", "--x", "40", "--from", "0", "--to", "10", "--dy", "1e-9"],
+        vec![
+            "plume-stats",
+            "--x",
+            "40",
+            "--from",
+            "0",
+            "--to",
+            "10",
+            "--dy",
+            "1e-9",
+        ],
         vec!["plume-stats", "--x", "40", "--from", "0", "--to", "1e12"],
     ] {
         let out = bin().args(&args).output().expect("runs");

@@ -167,7 +167,10 @@ fn values_that_would_make_the_work_unbounded_are_refused() {
         ("(wind: (k_x: 1e9))", "wind.k_x"),
         ("(wind: (u0: (1e7, 0.0)))", "wind.u0"),
         ("(episode: (warmup_s: 1e12))", "episode.warmup_s"),
-        ("(episode: (success_radius_m: 1e300))", "episode.success_radius_m"),
+        (
+            "(episode: (success_radius_m: 1e300))",
+            "episode.success_radius_m",
+        ),
         ("(robot: (speed: 1.8e19))", "robot.speed"),
         ("(plume: (q: 1e300))", "plume.q"),
         ("(source: (release_rate: 1e9))", "source.release_rate"),
@@ -186,9 +189,8 @@ fn values_that_would_make_the_work_unbounded_are_refused() {
     );
     let e = error_of("(episode: (time_limit_s: 900000.0), plume: (max_puffs: 1000000))");
     assert!(e.contains("puff updates"), "{e}");
-    let e = error_of(
-        "(area: (x_max: 10000.0, y_min: -5000.0, y_max: 5000.0), bayes: (cell_m: 0.1))",
-    );
+    let e =
+        error_of("(area: (x_max: 10000.0, y_min: -5000.0, y_max: 5000.0), bayes: (cell_m: 0.1))");
     assert!(
         e.contains("field `bayes.cell_m`") && e.contains("cells"),
         "{e}"

@@ -374,6 +374,14 @@ impl Validate for WorldConfig {
         );
         non_negative(e, "wind.k_x", w.k_x);
         non_negative(e, "wind.k_y", w.k_y);
+        let noisy = self.noise.zeta > 0.0 && self.noise.gain > 0.0;
+        for (path, k) in [("wind.k_x", w.k_x), ("wind.k_y", w.k_y)] {
+            e.require(!noisy || k != 0.0, path, || {
+                "must be > 0 while the boundary noise is on (noise.zeta and noise.gain > 0): \
+                 without diffusion the centred scheme is unstable"
+                    .to_string()
+            });
+        }
         let k = "m^2/s (Farrell: 1-30); the wind's sub-steps grow with K";
         e.at_most("wind.k_x", w.k_x, 1e3, k);
         e.at_most("wind.k_y", w.k_y, 1e3, k);
@@ -386,6 +394,8 @@ impl Validate for WorldConfig {
         e.at_most("noise.gain", n.gain, 50.0, "m/s per unit noise");
         e.at_most("noise.damping", n.damping, 100.0, "a damping ratio");
         e.at_most("noise.bandwidth", n.bandwidth, 100.0, "rad/s");
+        let std = "m/s, the corners' wind std gain sqrt(zeta) sqrt(bandwidth / (4 damping))";
+        e.at_most("noise.gain", n.corner_std(), 10.0, std);
         let p = &self.plume;
         positive(e, "plume.r0_sq", p.r0_sq);
         non_negative(e, "plume.growth", p.growth);
@@ -492,7 +502,7 @@ impl WorldCost {
         }
         if over(self.wind_node_updates, Self::MAX_WIND_NODE_UPDATES) {
             return Some(format!(
-                "{:.3e} wind-grid updates ({:.3e} sub-steps per control step), more than the {:.0e} one run may take: lower wind.k_x, wind.k_y, |wind.u0|, the noise, wind.nodes or the run's length",
+                "{:.3e} wind-grid updates ({:.3e} sub-steps per control step), more than the {:.0e} one run may take: bring wind.k_x and wind.k_y nearer 10, lower |wind.u0|, the noise or wind.nodes, or shorten the run",
                 self.wind_node_updates,
                 self.substeps_per_step,
                 Self::MAX_WIND_NODE_UPDATES

@@ -63,6 +63,11 @@ impl WindField {
         }
     }
 
+    /// Sub-steps one control step of `dt` (s) takes (what the cost estimate counts).
+    pub fn substeps_per_step(&self, dt: f64) -> f64 {
+        substeps(dt, self.substeps_per_s)
+    }
+
     /// Advances the field by `dt` (s), in as many equal sub-steps as stability needs.
     pub(crate) fn update<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
         let n = substeps(dt, self.substeps_per_s) as usize;
@@ -188,12 +193,23 @@ pub(crate) fn substeps_per_s(area: &Area, cfg: &WindConfig, noise: &NoiseConfig)
     let speed = (cfg.u0.x.hypot(cfg.u0.y) + 5.0 * noise.corner_std()).max(1e-9);
     let k_min = cfg.k_x.min(cfg.k_y);
     let adv_rate = speed / dx.min(dy);
-    let centred_rate = if k_min > 0.0 {
-        speed * speed / k_min
-    } else {
-        0.0
-    };
-    diff_rate.max(adv_rate).max(centred_rate) / 0.8
+    // Without noise the field stays uniform at U0 and no scheme is unstable; with it, the
+    // centred advection term needs diffusion (infinitely many sub-steps without any: the
+    // configuration check refuses K = 0 with noise on).
+    let noisy = noise.zeta > 0.0 && noise.gain > 0.0;
+    let centred_rate = if noisy { speed * speed / k_min } else { 0.0 };
+    // The corners' noise filters are integrated with the same sub-steps. Explicit Euler on
+    // x'' + 2 z w x' + w^2 x is stable for h < 2 z / w when underdamped (h < 2 / |fastest
+    // eigenvalue| when overdamped), but near that limit it loses most of its damping and the
+    // noise's variance grows several-fold; a quarter of the limit keeps it within about 25%.
+    let (z, w) = (noise.damping, noise.bandwidth);
+    let filter_rate = 4.0
+        * match noisy {
+            false => 0.0,
+            true if z < 1.0 => w / (2.0 * z),
+            true => (z * w + w * (z * z - 1.0).sqrt()) / 2.0,
+        };
+    diff_rate.max(adv_rate).max(centred_rate).max(filter_rate) / 0.8
 }
 
 /// Sub-steps of one control step of `dt` (s) at `per_s` sub-steps per second: at least one.
@@ -257,6 +273,28 @@ mod tests {
             let (u, v) = (at.x, at.y);
             assert!((u - (0.5 + 0.01 * x - 0.02 * y)).abs() < 1e-12);
             assert!((v - 0.03 * y).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn stiff_noise_filters_stay_stable() {
+        // An overdamped corner filter (z = 50) is stiff: 1 s steps must be sub-stepped for it.
+        for (damping, bandwidth) in [(50.0, 0.2), (0.01, 5.0), (1.0, 20.0)] {
+            let mut w = field(NoiseConfig {
+                zeta: 3.0,
+                gain: 0.5,
+                damping,
+                bandwidth,
+            });
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(4);
+            for _ in 0..300 {
+                w.update(1.0, &mut rng);
+            }
+            assert!(
+                w.interior_nodes()
+                    .all(|(_, v)| v.x.is_finite() && v.x.abs() < 1e3 && v.y.abs() < 1e3),
+                "z {damping}, w {bandwidth}"
+            );
         }
     }
 

@@ -1,0 +1,146 @@
+//! Well-formed but extreme presets: every number drawn from its default, its range, its edges
+//! and far beyond (0, tiny, huge, NaN, infinities, negatives). A preset is either refused with
+//! named fields, or accepted with a cost under the limits; an accepted one then runs its first
+//! steps, and what they do (wind sub-steps, live puffs, the Bayesian map's cells) stays within
+//! what its cost estimate promised: the estimate that bounds every run's time and memory holds.
+
+use proptest::prelude::*;
+
+use crate::base::Validate;
+use crate::experiment::preset::MAX_MAP_CELLS;
+use crate::experiment::{NavigatorKind, Preset, build_navigator};
+use crate::sim::{Point2, Vector2, World, WorldCost};
+
+/// A value in [lo, hi] (log-uniform when the range spans decades), its default, or now and
+/// then one at the edges of f64: most presets are in range (and their cost is what is
+/// tested), some are not (and their errors are).
+fn num(default: f64, lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    let spread = if lo > 0.0 && hi / lo > 100.0 {
+        (lo.ln()..=hi.ln()).prop_map(f64::exp).boxed()
+    } else {
+        (lo..=hi).boxed()
+    };
+    prop_oneof![
+        30 => Just(default),
+        60 => spread,
+        1 => Just(hi * 10.0),
+        1 => Just(1e300),
+        1 => Just(-1.0),
+        1 => Just(1e-300),
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+    ]
+}
+
+fn count(default: usize, lo: usize, hi: usize) -> impl Strategy<Value = usize> {
+    prop_oneof![
+        30 => Just(default),
+        60 => lo..=hi,
+        1 => Just(hi * 10),
+        1 => Just(0usize),
+        1 => Just(usize::MAX),
+    ]
+}
+
+prop_compose! {
+    fn world_part()(
+        (x_max, y_half) in (num(100.0, 1.0, 1e4), num(50.0, 1.0, 5e3)),
+        (rate, u, v) in (num(10.0, 0.0, 1e3), num(1.0, -30.0, 30.0), num(0.0, -30.0, 30.0)),
+        (nodes, k_x, k_y) in (count(21, 2, 300), num(10.0, 0.0, 1e3), num(10.0, 0.0, 1e3)),
+        (zeta, gain, damping, bw) in (num(3.0, 0.0, 100.0), num(0.5, 0.0, 50.0),
+            num(0.1, 1e-3, 100.0), num(0.2, 1e-3, 100.0)),
+        (r0, growth, sigma, max_puffs) in (num(0.001, 1e-6, 100.0), num(0.001, 0.0, 100.0),
+            num(0.5, 0.0, 100.0), count(20_000, 1, 1_000_000)),
+    ) -> Preset {
+        let mut p = Preset::default();
+        p.area.x_max = x_max;
+        p.area.y_min = -y_half;
+        p.area.y_max = y_half;
+        p.source.release_rate = rate;
+        p.source.position = Point2::new((x_max * 0.2).min(20.0), 0.0);
+        p.wind.u0 = Vector2::new(u, v);
+        p.wind.nodes = (nodes, nodes);
+        p.wind.k_x = k_x;
+        p.wind.k_y = k_y;
+        p.noise.zeta = zeta;
+        p.noise.gain = gain;
+        p.noise.damping = damping;
+        p.noise.bandwidth = bw;
+        p.plume.r0_sq = r0;
+        p.plume.growth = growth;
+        p.plume.sigma = sigma;
+        p.plume.max_puffs = max_puffs;
+        p.robot.start = Point2::new(x_max * 0.6, 0.0);
+        p
+    }
+}
+
+prop_compose! {
+    fn preset()(
+        base in world_part(),
+        (speed, dt, limit, warmup) in (num(1.0, 0.01, 50.0), num(0.1, 1e-3, 10.0),
+            num(300.0, 1.0, 1e6), num(60.0, 0.0, 1e5)),
+        (radius, cell) in (num(2.0, 0.01, 1e4), num(1.0, 0.1, 1e4)),
+    ) -> Preset {
+        let mut p = base;
+        p.robot.speed = speed;
+        p.episode.dt = dt;
+        p.episode.time_limit_s = limit;
+        p.episode.warmup_s = warmup;
+        p.episode.success_radius_m = radius;
+        p.bayes.cell_m = cell;
+        p
+    }
+}
+
+/// Accepted cases so far (the test checks that the generator reaches valid presets at all).
+static ACCEPTED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+#[test]
+fn the_generator_reaches_accepted_presets() {
+    extreme_presets_are_refused_or_run_within_their_cost();
+    let n = ACCEPTED.load(std::sync::atomic::Ordering::Relaxed);
+    assert!(n >= 10, "only {n} of the generated presets were accepted");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn extreme_presets_are_refused_or_run_within_their_cost(p in preset()) {
+        let errors = p.errors();
+        let Ok(p) = p.check() else {
+            // Refused: every error names a field.
+            prop_assert!(!errors.is_empty());
+            prop_assert!(errors.iter().all(|e| !e.path.is_empty() && !e.message.is_empty()));
+            return Ok(());
+        };
+        ACCEPTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let seconds = p.episode.warmup_s + p.episode.time_limit_s;
+        let cost = p.world_config().cost(seconds);
+        prop_assert!(cost.excess().is_none(), "{cost:?}");
+        prop_assert!(cost.wind_node_updates <= WorldCost::MAX_WIND_NODE_UPDATES);
+        prop_assert!(p.bayes.map_cells(&p.area) <= MAX_MAP_CELLS);
+        // The first steps, while they stay cheap, do no more than the estimate says.
+        let mut world = World::new(p.world(), 5);
+        let mut nav = build_navigator(NavigatorKind::Bayes, &p, None)
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let nodes = ((p.wind.nodes.0 + 2) * (p.wind.nodes.1 + 2)) as f64;
+        let per_step = cost.substeps_per_step * nodes + p.plume.max_puffs as f64;
+        let steps = ((2e7 / per_step) as usize).clamp(1, 40);
+        for _ in 0..steps {
+            world.step(nav.decide(&world.sense()).psi_c);
+            prop_assert!(world.plume().len() <= p.plume.max_puffs);
+        }
+        prop_assert!(world.wind().substeps_per_step(p.episode.dt) <= cost.substeps_per_step);
+        let released = p.source.release_rate * steps as f64 * p.episode.dt;
+        // Live puffs: within the cap, and about what the source released (Poisson slack).
+        prop_assert!(
+            (world.plume().len() as f64) <= released + 10.0 * released.sqrt() + 20.0,
+            "{} puffs after releasing about {released}",
+            world.plume().len()
+        );
+        let r = world.sense();
+        prop_assert!(r.rho.is_finite() && r.wind.x.is_finite() && r.position.x.is_finite());
+    }
+}
