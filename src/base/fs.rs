@@ -50,7 +50,7 @@ pub fn write_atomic_bytes(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
     /// The output is one of the inputs (the same path, or another name of the same file).
-    #[error("{}: the output is the same file as the input {}: refusing to overwrite it", .output.display(), .input.display())]
+    #[error("{}: the output is the same file as {}: refusing to overwrite it", .output.display(), .input.display())]
     SameAsInput {
         /// The output asked for.
         output: PathBuf,
@@ -58,7 +58,7 @@ pub enum OutputError {
         input: PathBuf,
     },
     /// The output's folder does not exist, is not a folder, or takes no new file.
-    #[error("{}: cannot write there: {source}", .output.display())]
+    #[error("{}: cannot write there", .output.display())]
     Folder {
         /// The output asked for.
         output: PathBuf,
@@ -305,7 +305,7 @@ mod tests {
         std::fs::write(&data, b"1,2\n").expect("data");
         let again = dir.path().join(".").join("d.csv");
         let e = check_output(&again, &[&data]).expect_err("same file");
-        assert!(e.to_string().contains("same file as the input"), "{e}");
+        assert!(e.to_string().contains("same file as"), "{e}");
         #[cfg(unix)]
         {
             let link = dir.path().join("hard.csv");

@@ -37,6 +37,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.rows > 0 && args.inputs > 0,
         "--rows and --inputs must be > 0"
     );
+    // The data set is held in memory: check its size before making it.
+    const MAX_VALUES: usize = 100_000_000;
+    let values = args.rows.checked_mul(args.inputs + 1);
+    anyhow::ensure!(
+        values.is_some_and(|v| v <= MAX_VALUES),
+        "--rows {} x (--inputs {} + 1) values is more than {MAX_VALUES} (800 MB): use fewer rows or inputs",
+        args.rows,
+        args.inputs
+    );
     let data = bench::fused_like(args.rows, args.inputs, args.seed);
     if let Some(path) = &args.write_csv {
         bench::write_csv(&data, path).map_err(cannot_write)?;

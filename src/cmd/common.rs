@@ -14,6 +14,16 @@ pub fn load_preset(path: &Path) -> anyhow::Result<Checked<Preset>> {
     Ok(Preset::load(path)?)
 }
 
+/// Checks every output before any work: its folder takes a file, and it is none of the
+/// inputs nor another output (`train --out d.csv --data d.csv`, `--log` over the model).
+pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> anyhow::Result<()> {
+    for (k, out) in outputs.iter().enumerate() {
+        let others: Vec<&Path> = inputs.iter().chain(outputs[..k].iter()).copied().collect();
+        anfis_osl::base::check_output(out, &others)?;
+    }
+    Ok(())
+}
+
 /// Turns field errors into one error; `context` says whose fields they are.
 pub fn field_errors(context: &str, errs: FieldErrors) -> anyhow::Error {
     anyhow::anyhow!(errs.with_context(context))

@@ -37,6 +37,7 @@ pub struct ImportArgs {
 }
 
 pub fn export(args: ExportArgs) -> anyhow::Result<()> {
+    super::common::check_outputs(&[&args.fis], &[&args.model])?;
     let mut model = load_model(&args.model)?;
     if let Some(stem) = args.model.file_stem() {
         model.name = stem.to_string_lossy().into_owned();
@@ -69,6 +70,7 @@ pub fn export(args: ExportArgs) -> anyhow::Result<()> {
 }
 
 pub fn import(args: ImportArgs) -> anyhow::Result<()> {
+    super::common::check_outputs(&[&args.out], &[&args.fis])?;
     let model = read_fis(&args.fis)?;
     save_model(&model, &args.out)?;
     println!(

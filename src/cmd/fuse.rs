@@ -17,6 +17,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let inputs: Vec<&std::path::Path> = args.inputs.iter().map(PathBuf::as_path).collect();
+    super::common::check_outputs(&[&args.out], &inputs)?;
     let mut sets = Vec::new();
     for path in &args.inputs {
         sets.push((path, read_csv(path)?));

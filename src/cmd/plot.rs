@@ -140,6 +140,12 @@ fn done(out: &Path, fig: &Svg) -> anyhow::Result<()> {
 
 fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
     Format::from_path(&a.out)?;
+    super::common::check_outputs(
+        &[&a.out],
+        &std::iter::once(a.preset.as_path())
+            .chain(a.traces.iter().map(PathBuf::as_path))
+            .collect::<Vec<_>>(),
+    )?;
     anyhow::ensure!(
         (1..=2000).contains(&a.grid),
         "--grid must be 1..2000, got {}",
@@ -176,6 +182,14 @@ fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
 
 fn rmse_fig(a: RmseArgs) -> anyhow::Result<()> {
     Format::from_path(&a.out)?;
+    super::common::check_outputs(
+        &[&a.out],
+        &a.logs
+            .iter()
+            .chain(&a.models)
+            .map(PathBuf::as_path)
+            .collect::<Vec<_>>(),
+    )?;
     anyhow::ensure!(
         !a.logs.is_empty() || !a.models.is_empty(),
         "give at least one --log or --model"
@@ -201,6 +215,7 @@ fn rmse_fig(a: RmseArgs) -> anyhow::Result<()> {
 
 fn mfs_fig(a: MfsArgs) -> anyhow::Result<()> {
     Format::from_path(&a.out)?;
+    super::common::check_outputs(&[&a.out], &[a.model.as_path()])?;
     let model = anfis_osl::anfis::load_model(&a.model)?;
     let title = a
         .title
@@ -211,6 +226,7 @@ fn mfs_fig(a: MfsArgs) -> anyhow::Result<()> {
 
 fn eval_fig(a: EvalArgs) -> anyhow::Result<()> {
     Format::from_path(&a.out)?;
+    super::common::check_outputs(&[&a.out], &[a.json.as_path()])?;
     let rows = eval_chart::read_eval(&a.json)?;
     let doc = eval_chart::draw(&rows, a.title.as_deref());
     done(&a.out, &doc)

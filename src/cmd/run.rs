@@ -30,6 +30,11 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    if let Some(trace) = &args.trace {
+        let mut inputs = vec![args.preset.as_path()];
+        inputs.extend(args.model.as_deref());
+        super::common::check_outputs(&[trace], &inputs)?;
+    }
     let preset = load_preset(&args.preset)?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
     let model = super::common::load_model_arg(args.model.as_deref())?;

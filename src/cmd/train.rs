@@ -75,6 +75,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.out_check.is_none() || args.checking.is_some(),
         "--out-check needs --checking data"
     );
+    let mut outputs = vec![args.out.as_path()];
+    outputs.extend(args.out_check.as_deref());
+    outputs.extend(args.log.as_deref());
+    let mut inputs = vec![args.data.as_path()];
+    inputs.extend(args.checking.as_deref());
+    super::common::check_outputs(&outputs, &inputs)?;
     let train = read_csv(&args.data)?.into_train_data()?;
     let check = match &args.checking {
         Some(p) => {
