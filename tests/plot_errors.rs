@@ -118,3 +118,27 @@ fn cli_writes_svg_and_png_and_refuses_other_formats() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("none.csv: cannot read"), "{err}");
 }
+
+#[test]
+fn non_finite_numbers_anywhere_in_a_trace_or_log_are_refused() {
+    let head = "t,x,y,psi,rho,u_x,u_y,phase,psi_c,est_x,est_y\n";
+    let ok = "0.0,1,2,0,0,1,0,zigzag,0,,\n";
+    for (bad, column) in [
+        ("0.1,1,2,NaN,0,1,0,zigzag,0,,\n", "psi"),
+        ("0.1,1,2,0,inf,1,0,zigzag,0,,\n", "rho"),
+        ("0.1,1,2,0,0,1,0,zigzag,-inf,,\n", "psi_c"),
+        ("0.1,1,2,0,0,1,0,declared,0,NaN,3\n", "est_x"),
+    ] {
+        let m = msg(trajectory::parse_trace(&format!("{head}{ok}{bad}"), "a.csv"));
+        assert!(
+            m.starts_with(&format!("a.csv:3: `{column}` is not a finite number")),
+            "{m}"
+        );
+    }
+    let m = msg(rmse::parse_log(
+        "epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n2,0.4,,inf\n",
+        "l.csv",
+        "L",
+    ));
+    assert!(m.starts_with("l.csv:3: `step` is not a finite number"), "{m}");
+}

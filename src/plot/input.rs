@@ -85,6 +85,11 @@ impl Table {
         }
     }
 
+    /// The column named `name`, if the header has it.
+    pub(crate) fn optional_column(&self, name: &str) -> Option<Column> {
+        self.header.iter().position(|h| h == name).map(Column)
+    }
+
     /// The data rows in file order.
     pub(crate) fn rows(&self) -> impl ExactSizeIterator<Item = Row<'_>> {
         self.rows.iter().map(move |(line, record)| Row {

@@ -38,7 +38,12 @@ pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
         train: Vec::new(),
         check: Vec::new(),
     };
+    // The step size is not drawn, but a log with a NaN there is not one `train` wrote.
+    let step = table.optional_column(COLUMNS[3]);
     for row in table.rows() {
+        if let Some(c) = step.filter(|&c| !row.text(c).is_empty()) {
+            row.number(c)?;
+        }
         let epoch = row.number(ce)?;
         s.train.push((epoch, row.number(ct)?));
         if !row.text(cc).is_empty() {

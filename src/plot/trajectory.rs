@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use super::axes::Frame;
-use super::input::{Table, read_text};
+use super::input::{Column, Table, read_text};
 use super::item::{Anchor, Stroke};
 use super::legend::{Swatch, legend};
 use super::svg::Svg;
@@ -60,8 +60,22 @@ pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
         table.column(TRACE_COLUMNS[2])?,
         table.column(TRACE_COLUMNS[7])?,
     );
+    // The figure draws t, x, y and the phase, but a trace with a NaN or an infinity anywhere
+    // is not one `run` wrote: every other numeric column present must hold a finite number
+    // (or nothing, where a column may be empty: the estimate).
+    let others: Vec<Column> = TRACE_COLUMNS
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| ![0, 1, 2, 7].contains(k))
+        .filter_map(|(_, name)| table.optional_column(name))
+        .collect();
     let mut points = Vec::with_capacity(table.rows().len());
     for row in table.rows() {
+        for &c in &others {
+            if !row.text(c).is_empty() {
+                row.number(c)?;
+            }
+        }
         let name = row.text(cp);
         let phase = Phase::from_name(name).ok_or_else(|| {
             row.error(format!(
