@@ -4,6 +4,7 @@
 // (tests may: a failed unwrap is a failed test).
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+#[macro_use]
 mod cmd;
 
 use clap::{Parser, Subcommand};
@@ -84,10 +85,15 @@ fn main() -> std::process::ExitCode {
         Some(Command::Plot(args)) => cmd::plot::run(args),
         Some(Command::Bench(target)) => cmd::bench(target),
     };
+    // A failure to write the last of the output is a failure too.
+    let result = result.and_then(|()| {
+        use std::io::Write as _;
+        std::io::stdout().flush().map_err(cmd::stdout_error)
+    });
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {err:#}");
+            errln!("error: {err:#}");
             std::process::ExitCode::FAILURE
         }
     }

@@ -8,13 +8,21 @@ use std::path::Path;
 use cli_common::{bin, ok};
 
 fn refused(args: &[&str], dir: &Path, kept: &[&Path]) -> String {
-    let before: Vec<Vec<u8>> = kept.iter().map(|p| std::fs::read(p).expect("input")).collect();
+    let before: Vec<Vec<u8>> = kept
+        .iter()
+        .map(|p| std::fs::read(p).expect("input"))
+        .collect();
     let out = bin().current_dir(dir).args(args).output().expect("runs");
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(!out.status.success(), "{args:?} was accepted");
     assert!(!err.contains("panicked"), "{err}");
     for (p, b) in kept.iter().zip(before) {
-        assert_eq!(std::fs::read(p).expect("input"), b, "{} changed", p.display());
+        assert_eq!(
+            std::fs::read(p).expect("input"),
+            b,
+            "{} changed",
+            p.display()
+        );
     }
     err
 }
@@ -31,12 +39,16 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     for (args, kept) in [
         (vec!["train", "--data", "d.csv", "--out", "d.csv"], &data),
         (
-            vec!["train", "--data", "d.csv", "--out", "n.ron", "--log", "./d.csv"],
+            vec![
+                "train", "--data", "d.csv", "--out", "n.ron", "--log", "./d.csv",
+            ],
             &data,
         ),
         (vec!["export", "--model", "m.ron", "--fis", "m.ron"], &m),
         (
-            vec!["run", "--preset", "p.ron", "--seed", "1", "--trace", "p.ron"],
+            vec![
+                "run", "--preset", "p.ron", "--seed", "1", "--trace", "p.ron",
+            ],
             &p,
         ),
         (vec!["fuse", "d.csv", "d.csv", "--out", "d.csv"], &data),
@@ -46,7 +58,9 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     }
     // Two outputs of one command may not be one file either.
     let err = refused(
-        &["train", "--data", "d.csv", "--out", "n.ron", "--log", "n.ron"],
+        &[
+            "train", "--data", "d.csv", "--out", "n.ron", "--log", "n.ron",
+        ],
         d,
         &[&data],
     );
@@ -55,7 +69,9 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     // A distinct output is written as before.
     ok(bin()
         .current_dir(d)
-        .args(["train", "--data", "d.csv", "--out", "n.ron", "--log", "n.csv"])
+        .args([
+            "train", "--data", "d.csv", "--out", "n.ron", "--log", "n.csv",
+        ])
         .output()
         .expect("runs"));
     assert!(d.join("n.ron").exists() && d.join("n.csv").exists());
@@ -77,4 +93,48 @@ fn an_output_folder_that_cannot_take_the_file_is_refused_first() {
     );
     // No training ran: the message is the folder's, not a training report.
     assert!(!err.contains("training on"), "{err}");
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn a_full_standard_output_is_a_one_line_error_not_a_panic() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let rows = dir.path().join("rows.csv");
+    std::fs::write(&rows, "1,0,0.5,40,-5,3\n0.9,0.1,0,41,-5,3.1\n").expect("rows");
+    let fis = dir.path().join("m.fis");
+    for args in [
+        vec!["run", "--preset", "presets/paper-test2.ron", "--seed", "2"],
+        vec![
+            "wind-stats",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--to",
+            "150",
+        ],
+        vec![
+            "export",
+            "--model",
+            "models/fu-anfis.ron",
+            "--fis",
+            fis.to_str().unwrap(),
+        ],
+        vec![
+            "predict",
+            "--model",
+            "models/fu-anfis.ron",
+            "--data",
+            rows.to_str().unwrap(),
+        ],
+    ] {
+        let full = std::fs::File::create("/dev/full").expect("/dev/full");
+        let out = bin().args(&args).stdout(full).output().expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?} succeeded on a full disk");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert_eq!(
+            err.trim(),
+            "error: cannot write to the standard output: No space left on device (os error 28)",
+            "{args:?}"
+        );
+    }
 }

@@ -66,43 +66,49 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "rmse_train_first": s.rmse_train_first,
             "rmse_train_best": s.rmse_train_best,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?)?;
     } else {
         let how = s.solve_method;
-        println!(
+        outln!(
             "{} x {} data, {} MFs per input, {} rules, {} consequents, {} threads",
-            s.rows, s.inputs, s.mfs, s.rules, s.consequents, s.threads
-        );
-        println!(
+            s.rows,
+            s.inputs,
+            s.mfs,
+            s.rules,
+            s.consequents,
+            s.threads
+        )?;
+        outln!(
             "{} hybrid epochs in {:.3} s: {:.2} ms per epoch",
             s.epochs,
             s.seconds,
             s.seconds_per_epoch * 1e3
-        );
-        println!(
+        )?;
+        outln!(
             "  form A^T A, A^T y (incl. forward) {:8.2} ms",
             s.form_seconds_per_epoch * 1e3
-        );
-        println!(
+        )?;
+        outln!(
             "  solve ({how})                 {:8.2} ms",
             s.solve_seconds_per_epoch * 1e3
-        );
-        println!(
+        )?;
+        outln!(
             "  forward + error + gradient        {:8.2} ms",
             s.gradient_seconds_per_epoch * 1e3
-        );
-        println!(
+        )?;
+        outln!(
             "  (forward pass alone               {:8.2} ms)",
             s.forward_seconds * 1e3
-        );
-        println!(
+        )?;
+        outln!(
             "  (G = V^T Z gemms alone, 1 thread  {:8.2} ms)",
             s.gemm_only_seconds * 1e3
-        );
-        println!(
+        )?;
+        outln!(
             "  training RMSE {:.6} -> {:.6}",
-            s.rmse_train_first, s.rmse_train_best
-        );
+            s.rmse_train_first,
+            s.rmse_train_best
+        )?;
     }
     Ok(())
 }

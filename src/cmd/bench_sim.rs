@@ -36,25 +36,31 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     let s = measure(&preset, args.seed, args.warmup, args.seconds);
     if args.json {
-        println!("{}", serde_json::to_string(&s)?);
+        outln!("{}", serde_json::to_string(&s)?)?;
     } else {
-        println!("preset           {}", args.preset.display());
-        println!(
+        outln!("preset           {}", args.preset.display())?;
+        outln!(
             "simulated        {:.0} s at dt = {} s (after {:.0} s warm-up)",
-            s.sim_seconds, s.dt, args.warmup
-        );
-        println!(
+            s.sim_seconds,
+            s.dt,
+            args.warmup
+        )?;
+        outln!(
             "wall per sim s   {:.6} s  ({:.0}x real time, {:.1} us per step)",
-            s.wall_per_sim_s, s.realtime_factor, s.step_us
-        );
-        println!(
+            s.wall_per_sim_s,
+            s.realtime_factor,
+            s.step_us
+        )?;
+        outln!(
             "live puffs       mean {:.0}, max {}",
-            s.mean_live_puffs, s.max_live_puffs
-        );
-        println!(
+            s.mean_live_puffs,
+            s.max_live_puffs
+        )?;
+        outln!(
             "picture 200x120  {:.3} ms with {} puffs",
-            s.picture_ms, s.picture_puffs
-        );
+            s.picture_ms,
+            s.picture_puffs
+        )?;
     }
     Ok(())
 }

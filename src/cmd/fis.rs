@@ -60,12 +60,12 @@ pub fn export(args: ExportArgs) -> anyhow::Result<()> {
     let text = to_fis(&model);
     write_atomic(&args.fis, |w| std::io::Write::write_all(w, text.as_bytes()))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.fis.display()))?;
-    println!(
+    outln!(
         "{}: {} inputs, {} rules",
         args.fis.display(),
         model.n_inputs(),
         model.n_rules()
-    );
+    )?;
     Ok(())
 }
 
@@ -73,11 +73,11 @@ pub fn import(args: ImportArgs) -> anyhow::Result<()> {
     super::common::check_outputs(&[&args.out], &[&args.fis])?;
     let model = read_fis(&args.fis)?;
     save_model(&model, &args.out)?;
-    println!(
+    outln!(
         "{}: {} inputs, {} rules",
         args.out.display(),
         model.n_inputs(),
         model.n_rules()
-    );
+    )?;
     Ok(())
 }

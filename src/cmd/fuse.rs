@@ -48,10 +48,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         out.flush()
     })
     .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
-    println!(
+    outln!(
         "{}: {rows} rows x {cols} columns from {} files",
         args.out.display(),
         sets.len()
-    );
+    )?;
     Ok(())
 }

@@ -1,4 +1,23 @@
 //! Subcommand implementations: each file turns parsed arguments into calls on the library.
+//! They print through [`outln!`], which returns a failing standard output (a full disk) as an
+//! error instead of panicking as `println!` does; a closed pipe ends the process quietly by
+//! SIGPIPE, as `head` users expect (`main`).
+
+/// `println!` that returns an error instead of panicking when the standard output fails.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*).map_err($crate::cmd::stdout_error)
+    }};
+}
+
+/// `eprintln!` that ignores a failing standard error: nothing is left to tell it on.
+macro_rules! errln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
 
 pub mod bench_anfis;
 pub mod bench_sim;
@@ -33,4 +52,9 @@ pub fn bench(target: BenchTarget) -> anyhow::Result<()> {
         BenchTarget::Sim(args) => bench_sim::run(args),
         BenchTarget::Anfis(args) => bench_anfis::run(args),
     }
+}
+
+/// The error of a failing standard output.
+pub fn stdout_error(e: std::io::Error) -> anyhow::Error {
+    anyhow::anyhow!("cannot write to the standard output: {e}")
 }

@@ -134,7 +134,7 @@ fn labels(given: &[String], paths: &[&Path]) -> anyhow::Result<Vec<String>> {
 
 fn done(out: &Path, fig: &Svg) -> anyhow::Result<()> {
     let n = write_figure(out, fig)?;
-    println!("wrote {} ({n} bytes)", out.display());
+    outln!("wrote {} ({n} bytes)", out.display())?;
     Ok(())
 }
 

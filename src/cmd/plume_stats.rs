@@ -55,22 +55,31 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let points = transect(&preset, &spec, seed).map_err(|e| field_errors("plume-stats", e))?;
     if args.summary {
         match summarize(&points) {
-            Some(s) => eprintln!(
+            Some(s) => errln!(
                 "x = {} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}",
-                args.x, s.centre_y, s.rms_width, s.peak_mean, s.frac_above_at_centre
+                args.x,
+                s.centre_y,
+                s.rms_width,
+                s.peak_mean,
+                s.frac_above_at_centre
             ),
-            None => eprintln!("x = {} m: no odor reached the transect", args.x),
+            None => errln!("x = {} m: no odor reached the transect", args.x),
         }
     }
-    let mut out = csv::Writer::from_writer(std::io::stdout().lock());
-    out.write_record(["y", "mean_concentration", "frac_above_threshold"])?;
-    for p in &points {
-        out.write_record([
-            p.y.to_string(),
-            p.mean.to_string(),
-            p.frac_above.to_string(),
-        ])?;
-    }
-    out.flush()?;
+    // The standard output's errors, named as such (a full disk, say).
+    (|| -> std::io::Result<()> {
+        let mut out = csv::Writer::from_writer(std::io::stdout().lock());
+        out.write_record(["y", "mean_concentration", "frac_above_threshold"])?;
+        for p in &points {
+            out.write_record([
+                p.y.to_string(),
+                p.mean.to_string(),
+                p.frac_above.to_string(),
+            ])?;
+        }
+        out.flush()?;
+        Ok(())
+    })()
+    .map_err(super::stdout_error)?;
     Ok(())
 }

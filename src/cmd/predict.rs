@@ -34,8 +34,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let y = model.eval_batch(&x)?;
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     for v in y {
-        writeln!(out, "{v}")?;
+        writeln!(out, "{v}").map_err(super::stdout_error)?;
     }
-    out.flush()?;
+    out.flush().map_err(super::stdout_error)?;
     Ok(())
 }

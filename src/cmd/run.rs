@@ -45,12 +45,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .map_err(|e| anyhow::anyhow!("{}: cannot write the trace: {e}", path.display()))?;
     }
     if args.json {
-        println!("{}", serde_json::to_string(&result)?);
+        outln!("{}", serde_json::to_string(&result)?)?;
     } else {
         let first = result
             .first_detection_s
             .map_or("never".to_string(), |t| format!("{t:.1} s"));
-        println!(
+        outln!(
             "{} on {} (seed {}): {} after {:.1} s; first detection {}; path {:.1} m; final position ({:.1}, {:.1}) m",
             result.navigator,
             args.preset.display(),
@@ -65,7 +65,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             result.path_length_m,
             result.final_x,
             result.final_y
-        );
+        )?;
     }
     Ok(())
 }

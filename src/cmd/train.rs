@@ -159,25 +159,25 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "seconds": seconds,
             "seconds_per_epoch": seconds / epochs_run as f64,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?)?;
     } else {
-        println!(
+        outln!(
             "{} rows, {} inputs, {} rules; {epochs_run} epochs in {seconds:.3} s ({}), stop: {}",
             train.rows(),
             train.n_inputs(),
             outcome.model.n_rules(),
             params.params().method.name(),
             outcome.stop.name()
-        );
-        println!(
+        )?;
+        outln!(
             "training RMSE {first:.6} -> best {best:.6} (epoch {}), final step {:.6}",
             meta.map(|m| m.best_epoch).unwrap_or(0),
             outcome.final_step
-        );
+        )?;
         if let Some(c) = best_check {
-            println!("checking RMSE best {c:.6}");
+            outln!("checking RMSE best {c:.6}")?;
         }
-        println!("model saved to {}", args.out.display());
+        outln!("model saved to {}", args.out.display())?;
     }
     Ok(())
 }

@@ -38,9 +38,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let s = wind_stats(&preset, &at, args.from_s, args.to_s, seed)
         .map_err(|e| field_errors("wind-stats", e))?;
     if args.json {
-        println!("{}", serde_json::to_string(&s)?);
+        outln!("{}", serde_json::to_string(&s)?)?;
     } else {
-        println!(
+        outln!(
             "wind at ({}, {}) m over {}..{} s: mean ({:.3}, {:.3}) m/s, std ({:.3}, {:.3}) m/s, mean speed {:.3} m/s, direction {:.1} deg +/- {:.1} deg",
             args.x,
             args.y,
@@ -53,7 +53,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             s.mean_speed,
             s.mean_dir_deg,
             s.std_dir_deg
-        );
+        )?;
     }
     Ok(())
 }
