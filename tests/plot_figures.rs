@@ -59,12 +59,14 @@ fn quoted_trace_fields_parse() {
         trajectory::parse_trace(&quoted, "q.csv").unwrap(),
         trajectory::parse_trace(TRACE, "t.csv").unwrap()
     );
-    // A quoted comma is part of its field: `est_x` (not drawn) stays one column of eleven.
+    // A quoted comma is part of its field: `est_x` stays one column of eleven, so the row is
+    // refused for its value (every numeric column must be a number), not for its field count.
     let comma = TRACE.replace("declared,0,56,-37", "declared,0,\"56,1\",-37");
     assert_ne!(comma, TRACE);
-    assert_eq!(
-        trajectory::parse_trace(&comma, "c.csv").unwrap(),
-        trajectory::parse_trace(TRACE, "t.csv").unwrap()
+    let err = trajectory::parse_trace(&comma, "c.csv").unwrap_err().to_string();
+    assert!(
+        err.starts_with("c.csv:9:") && err.contains("`est_x` is not a finite number: `56,1`"),
+        "{err}"
     );
 }
 
