@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::batch::{Summary, summarize, write_records_csv};
-use anfis_osl::experiment::{NavigatorKind, Sweep};
+use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::sim::Point2;
 
 use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
@@ -29,6 +29,10 @@ pub struct Args {
     /// Start position X,Y (m) instead of the preset's; repeat for several (the paper's Fig. 9).
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
     pub starts: Vec<Point2<f64>>,
+    /// Give every episode its own simulated world instead of running the episodes of one
+    /// (preset, seed) in lockstep against one (the results are the same; only the time differs).
+    #[arg(long)]
+    pub no_share_world: bool,
     /// Worker threads [default: one per core]. Results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -54,8 +58,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         starts: args.starts.clone(),
         seeds: (args.first_seed..args.first_seed + args.seeds).collect(),
     };
+    let opts = RunOptions {
+        shard: Shard::WHOLE,
+        share_world: !args.no_share_world,
+    };
     let records = with_progress(sweep.len(), "episodes", args.threads, |tick| {
-        sweep.run(tick)
+        sweep.run_with(&opts, tick)
     })??;
     if let Some(path) = &args.csv {
         write_atomic(path, |w| write_records_csv(w, &records))

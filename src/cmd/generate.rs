@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::generate::GenerateSpec;
-use anfis_osl::experiment::{NavigatorKind, Sweep};
+use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::nav::InputRow;
 use anfis_osl::sim::Point2;
 
@@ -44,6 +44,10 @@ pub struct Args {
     /// --include-failures to learn from the searches it lost.
     #[arg(long, value_name = "MODEL.ron")]
     pub driver: Option<PathBuf>,
+    /// Give every episode its own simulated world instead of running the episodes of one
+    /// (preset, seed) in lockstep against one (the results are the same; only the time differs).
+    #[arg(long)]
+    pub no_share_world: bool,
     /// Worker threads [default: one per core]. The data do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -74,8 +78,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         raw_command: args.raw_command,
         driver,
     };
+    let opts = RunOptions {
+        shard: Shard::WHOLE,
+        share_world: !args.no_share_world,
+    };
     let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
-        spec.run(tick)
+        spec.run_with(&opts, tick)
     })??;
     anyhow::ensure!(
         !data.is_empty(),

@@ -7,9 +7,9 @@ use std::io::Write;
 use nalgebra::Point2;
 use serde::Serialize;
 
-use super::episode::{EpisodeResult, Outcome, run_episode};
+use super::episode::{EpisodeResult, Outcome};
 use super::error::ExperimentError;
-use super::sweep::Sweep;
+use super::sweep::{RunOptions, Sweep};
 
 /// One episode of a batch (a row of `eval --csv`).
 #[derive(Debug, Clone, Serialize)]
@@ -35,32 +35,38 @@ impl EpisodeRecord {
 }
 
 impl Sweep {
-    /// Runs every episode; `tick` is called once per finished episode (from worker threads).
-    /// Records come in the sweep's job order.
+    /// Runs every episode (sharing one world per (preset, seed)); `tick` is called once per
+    /// finished episode (from worker threads). Records come in the sweep's job order.
     pub fn run(&self, tick: &(dyn Fn() + Sync)) -> Result<Vec<EpisodeRecord>, ExperimentError> {
+        self.run_with(&RunOptions::default(), tick)
+    }
+
+    /// Runs the episodes of `opts.shard`, in job order; the records are the same with and
+    /// without `opts.share_world`, whatever the thread count.
+    pub fn run_with(
+        &self,
+        opts: &RunOptions,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<EpisodeRecord>, ExperimentError> {
         let prepared = self.prepare()?;
-        prepared.par_map(|job| {
-            let nav =
-                job.navigator
-                    .build(job.preset)
-                    .map_err(|source| ExperimentError::Navigator {
-                        preset: job.preset_name.to_string(),
-                        navigator: job.navigator.name().to_string(),
-                        source,
-                    })?;
-            let mut result = run_episode(job.preset, nav, job.seed, false);
-            // The factory names the navigator in reports (a user's may wrap a built-in one).
-            result.navigator = job.navigator.name().to_string();
-            tick();
-            let start = job.preset.robot.start;
-            Ok(EpisodeRecord {
-                preset: job.preset_name.to_string(),
-                navigator: job.navigator.name().to_string(),
-                start_x: start.x,
-                start_y: start.y,
-                result,
-            })
-        })
+        prepared.run_episodes(
+            opts,
+            false,
+            |job| Ok((job.build_navigator()?, ())),
+            |job, mut result, ()| {
+                // The factory names the navigator in reports (a user's may wrap a built-in one).
+                result.navigator = job.navigator.name().to_string();
+                tick();
+                let start = job.preset.robot.start;
+                Ok(EpisodeRecord {
+                    preset: job.preset_name.to_string(),
+                    navigator: job.navigator.name().to_string(),
+                    start_x: start.x,
+                    start_y: start.y,
+                    result,
+                })
+            },
+        )
     }
 }
 

@@ -6,10 +6,10 @@ use nalgebra::Point2;
 use serde::Serialize;
 
 use super::preset::Preset;
+use super::search::Search;
 use super::trace::TraceRow;
 use crate::base::Checked;
-use crate::nav::{Decision, Navigator, Phase};
-use crate::sim::geom::distance;
+use crate::nav::{Decision, Navigator};
 use crate::sim::{Readings, World};
 
 /// How an episode ended.
@@ -74,17 +74,7 @@ impl EpisodeResult {
 /// An episode in progress: the world, the navigator and what has happened so far.
 pub struct Episode {
     world: World,
-    nav: Box<dyn Navigator>,
-    seed: u64,
-    success_radius_m: f64,
-    max_steps: usize,
-    keep_trace: bool,
-    trace: Vec<TraceRow>,
-    first_detection_s: Option<f64>,
-    path_length_m: f64,
-    steps: usize,
-    last: Option<(Readings, Decision)>,
-    outcome: Option<Outcome>,
+    search: Search,
 }
 
 impl Episode {
@@ -97,23 +87,8 @@ impl Episode {
     ) -> Self {
         let mut world = World::new(preset.world(), seed);
         world.warm_up(preset.episode.warmup_s);
-        let ep = &preset.episode;
-        let mut e = Self {
-            world,
-            nav,
-            seed,
-            success_radius_m: ep.success_radius_m,
-            max_steps: (ep.time_limit_s / ep.dt).round() as usize,
-            keep_trace,
-            trace: Vec::new(),
-            first_detection_s: None,
-            path_length_m: 0.0,
-            steps: 0,
-            last: None,
-            outcome: None,
-        };
-        e.check_end();
-        e
+        let search = Search::new(preset, nav, seed, keep_trace, world.distance_to_source());
+        Self { world, search }
     }
 
     /// The world.
@@ -122,101 +97,47 @@ impl Episode {
     }
     /// The navigator.
     pub fn navigator(&self) -> &dyn Navigator {
-        self.nav.as_ref()
+        self.search.navigator()
     }
     /// The readings and the decision of the latest step.
     pub fn last(&self) -> Option<&(Readings, Decision)> {
-        self.last.as_ref()
+        self.search.last()
     }
     /// Every step so far, when the trace is kept.
     pub fn trace(&self) -> &[TraceRow] {
-        &self.trace
+        self.search.trace()
     }
     /// `Some` once the episode has ended.
     pub fn outcome(&self) -> Option<Outcome> {
-        self.outcome
+        self.search.outcome()
     }
     /// Time of the first detection (s).
     pub fn first_detection_s(&self) -> Option<f64> {
-        self.first_detection_s
+        self.search.first_detection_s()
     }
     /// Distance travelled so far (m).
     pub fn path_length_m(&self) -> f64 {
-        self.path_length_m
-    }
-
-    fn check_end(&mut self) {
-        if self.world.distance_to_source() <= self.success_radius_m {
-            self.outcome = Some(Outcome::Found);
-        } else if self.steps >= self.max_steps {
-            self.outcome = Some(Outcome::TimeLimit);
-        }
+        self.search.path_length_m()
     }
 
     /// One control step: sense, decide, move. Does nothing once the episode has ended;
     /// returns the outcome when it has.
     pub fn step(&mut self) -> Option<Outcome> {
-        if self.outcome.is_some() {
-            return self.outcome;
-        }
-        let r = self.world.sense();
-        if r.detected && self.first_detection_s.is_none() {
-            self.first_detection_s = Some(r.t);
-        }
-        let d = self.nav.decide(&r);
-        if self.keep_trace {
-            self.trace.push(TraceRow {
-                readings: r,
-                psi_c: d.psi_c,
-                phase: d.phase,
-                estimate: self.nav.estimate(),
-            });
-        }
-        self.last = Some((r, d));
-        if d.phase == Phase::Declared
-            && let Some(at) = self.nav.estimate()
+        if self.search.outcome().is_none()
+            && let Some(psi_c) = self.search.decide(self.world.sense())
         {
-            let hit = distance(&at, &self.world.config().source.position) <= self.success_radius_m;
-            self.outcome = Some(if hit {
-                Outcome::Found
-            } else {
-                Outcome::WrongDeclaration
-            });
-            return self.outcome;
+            let moved = self.world.step(psi_c);
+            self.search.moved(moved, self.world.distance_to_source());
         }
-        self.path_length_m += self.world.step(d.psi_c);
-        self.steps += 1;
-        self.check_end();
-        self.outcome
+        self.search.outcome()
     }
 
     /// Runs to the end and returns the result.
     pub fn finish(mut self) -> EpisodeResult {
         while self.step().is_none() {}
-        if self.keep_trace {
-            let phase = self.last.map_or(Phase::Zigzag, |(_, d)| d.phase);
-            self.trace.push(TraceRow {
-                readings: self.world.sense(),
-                psi_c: 0.0,
-                phase,
-                estimate: self.nav.estimate(),
-            });
-        }
-        let outcome = self.outcome.unwrap_or(Outcome::TimeLimit);
-        let at = self.world.robot().position;
-        EpisodeResult {
-            navigator: self.nav.name().to_string(),
-            seed: self.seed,
-            success: outcome == Outcome::Found,
-            outcome,
-            time_s: self.world.time_s(),
-            first_detection_s: self.first_detection_s,
-            path_length_m: self.path_length_m,
-            final_x: at.x,
-            final_y: at.y,
-            steps: self.steps,
-            trace: self.trace,
-        }
+        let world = &self.world;
+        self.search
+            .finish(|| world.sense(), world.robot().position, world.time_s())
     }
 }
 

@@ -30,6 +30,20 @@ pub enum ExperimentError {
         /// Why.
         source: NavError,
     },
+    /// A `--shard K/N` that is not one.
+    #[error("shard `{given}`: {why}")]
+    BadShard {
+        /// What was given.
+        given: String,
+        /// What is wrong.
+        why: &'static str,
+    },
+    /// A sweep too large to run: `what` says which counts multiply to what.
+    #[error("{what}")]
+    TooLarge {
+        /// The counts and their product, or where it overflowed.
+        what: String,
+    },
     /// A file could not be written or read.
     #[error("{}: {source}", .path.display())]
     Io {

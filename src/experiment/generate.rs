@@ -17,10 +17,9 @@
 use std::io::Write;
 use std::sync::Arc;
 
-use super::episode::Episode;
 use super::error::ExperimentError;
 use super::navigators::{NavigatorKind, build_navigator};
-use super::sweep::Sweep;
+use super::sweep::{Prepared, RunOptions, Sweep};
 use crate::anfis::{Model, TrainData};
 use crate::nav::{InputRow, Shadowed};
 use crate::sim::Robot;
@@ -57,105 +56,161 @@ pub struct Generated {
     pub used: usize,
 }
 
+/// The rows one search gave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchRows {
+    /// The search's job index in the sweep.
+    pub job: usize,
+    /// Whether it found the source.
+    pub success: bool,
+    /// Rows of `InputRow::PAPER.len() + 1` values, row-major.
+    pub values: Vec<f64>,
+}
+
 impl GenerateSpec {
     /// Searches to run.
     pub fn episodes(&self) -> usize {
         self.sweep.len()
     }
 
-    /// Runs every search in parallel; rows come out in a fixed order (instructor, preset,
-    /// start, seed), whatever the thread count. `tick` is called once per finished search.
+    /// Runs every search in parallel (sharing one world per (preset, seed)); rows come out in
+    /// a fixed order (instructor, preset, start, seed), whatever the thread count. `tick` is
+    /// called once per finished search.
     pub fn run(&self, tick: &(dyn Fn() + Sync)) -> Result<Generated, ExperimentError> {
+        self.run_with(&RunOptions::default(), tick)
+    }
+
+    /// Runs the searches of `opts.shard`: their rows in the data's order. The same with and
+    /// without `opts.share_world`, whatever the thread count.
+    pub fn run_with(
+        &self,
+        opts: &RunOptions,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Generated, ExperimentError> {
         let prepared = self.sweep.prepare()?;
+        let searches = self.searches(&prepared, opts, tick)?;
+        let episodes = searches.len();
+        let successes = searches.iter().filter(|s| s.success).count();
+        let kept: Vec<SearchRows> = searches
+            .into_iter()
+            .filter(|s| s.success || self.include_failures)
+            .collect();
+        let used = kept.len();
+        Ok(Generated::in_data_order(
+            &prepared, kept, episodes, successes, used,
+        ))
+    }
+
+    /// Every search of `opts.shard` and the rows it gave, in job order.
+    pub fn searches(
+        &self,
+        prepared: &Prepared<'_>,
+        opts: &RunOptions,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<SearchRows>, ExperimentError> {
         let inputs = InputRow::PAPER;
         let width = inputs.len() + 1;
         let every = self.every.max(1);
-        let per_episode: Vec<(bool, Vec<f64>)> = prepared.par_map(|job| {
-            let named = |source| ExperimentError::Navigator {
-                preset: job.preset_name.to_string(),
-                navigator: job.navigator.name().to_string(),
-                source,
-            };
-            let teacher = job.navigator.build(job.preset).map_err(named)?;
-            let (nav, labels) = match &self.driver {
-                Some(model) => {
-                    let driver = build_navigator(NavigatorKind::Anfis, job.preset, Some(model))
-                        .map_err(|source| ExperimentError::Navigator {
-                            preset: job.preset_name.to_string(),
-                            navigator: "driver".to_string(),
-                            source,
-                        })?;
-                    let (nav, labels) = Shadowed::new(driver, teacher);
-                    (Box::new(nav) as Box<_>, Some(labels))
-                }
-                None => (teacher, None),
-            };
-            let r = Episode::new(job.preset, nav, job.seed, true).finish();
-            // One label per decision, as the trace has one row per decision (plus the end).
-            let labels: Option<Vec<Option<f64>>> = labels.map(|l| match l.lock() {
-                Ok(v) => v.clone(),
-                Err(p) => p.into_inner().clone(),
-            });
-            tick();
-            let Some(first) = r.first_detection_s else {
-                return Ok((r.success, Vec::new()));
-            };
-            // The last trace row is the final state, with no command issued.
-            let steps = &r.trace[..r.trace.len().saturating_sub(1)];
-            let lim = if self.raw_command {
-                std::f64::consts::PI
-            } else {
-                Robot::new(&job.preset.robot).command_saturation(job.preset.episode.dt)
-            };
-            let mut values = Vec::new();
-            let mut row = vec![0.0; width];
-            for (i, t) in steps
-                .iter()
-                .enumerate()
-                .filter(|(_, t)| t.readings.t >= first - 1e-9)
-                .step_by(every)
-            {
-                let c = match &labels {
-                    Some(l) => match l.get(i).copied().flatten() {
-                        Some(c) => c,
-                        None => continue,
-                    },
-                    None => t.psi_c,
-                };
-                inputs.fill(&t.readings, &mut row[..width - 1]);
-                row[width - 1] = c.clamp(-lim, lim);
-                values.extend_from_slice(&row);
-            }
-            Ok((r.success, values))
-        })?;
-        let successes = per_episode.iter().filter(|(s, _)| *s).count();
-        let (mut values, mut used) = (Vec::new(), 0);
-        // Instructor-major: the fused data sets are the instructors' sets one after another.
-        let s = &self.sweep;
-        for n in 0..s.navigators.len() {
-            for p in 0..s.presets.len() {
-                for st in 0..s.starts.len().max(1) {
-                    for k in 0..s.seeds.len() {
-                        let (success, rows) = &per_episode[prepared.index_of(p, n, st, k)];
-                        if *success || self.include_failures {
-                            used += 1;
-                            values.extend_from_slice(rows);
-                        }
+        prepared.run_episodes(
+            opts,
+            true,
+            |job| {
+                let teacher = job.build_navigator()?;
+                Ok(match &self.driver {
+                    Some(model) => {
+                        let driver = build_navigator(NavigatorKind::Anfis, job.preset, Some(model))
+                            .map_err(|source| ExperimentError::Navigator {
+                                preset: job.preset_name.to_string(),
+                                navigator: "driver".to_string(),
+                                source,
+                            })?;
+                        let (nav, labels) = Shadowed::new(driver, teacher);
+                        (Box::new(nav) as Box<_>, Some(labels))
                     }
+                    None => (teacher, None),
+                })
+            },
+            |job, r, labels| {
+                // One label per decision, as the trace has one row per decision (plus the end).
+                let labels: Option<Vec<Option<f64>>> = labels.map(|l| match l.lock() {
+                    Ok(v) => v.clone(),
+                    Err(p) => p.into_inner().clone(),
+                });
+                tick();
+                let mut values = Vec::new();
+                let Some(first) = r.first_detection_s else {
+                    return Ok(SearchRows {
+                        job: job.index,
+                        success: r.success,
+                        values,
+                    });
+                };
+                // The last trace row is the final state, with no command issued.
+                let steps = &r.trace[..r.trace.len().saturating_sub(1)];
+                let lim = if self.raw_command {
+                    std::f64::consts::PI
+                } else {
+                    Robot::new(&job.preset.robot).command_saturation(job.preset.episode.dt)
+                };
+                let mut row = vec![0.0; width];
+                for (i, t) in steps
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, t)| t.readings.t >= first - 1e-9)
+                    .step_by(every)
+                {
+                    let c = match &labels {
+                        Some(l) => match l.get(i).copied().flatten() {
+                            Some(c) => c,
+                            None => continue,
+                        },
+                        None => t.psi_c,
+                    };
+                    inputs.fill(&t.readings, &mut row[..width - 1]);
+                    row[width - 1] = c.clamp(-lim, lim);
+                    values.extend_from_slice(&row);
                 }
-            }
-        }
-        Ok(Generated {
-            inputs,
-            values,
-            episodes: self.episodes(),
-            successes,
-            used,
-        })
+                Ok(SearchRows {
+                    job: job.index,
+                    success: r.success,
+                    values,
+                })
+            },
+        )
     }
 }
 
+/// A job's place in the data: instructor-major (instructor, preset, start, seed), so that a
+/// fused set is the instructors' sets one after another.
+pub fn data_rank(prepared: &Prepared<'_>, job: usize) -> usize {
+    let s = prepared.sweep();
+    let j = prepared.job(job);
+    let (presets, starts) = (s.presets.len(), s.starts.len().max(1));
+    ((j.navigator_index * presets + j.preset_index) * starts + j.start_index.unwrap_or(0))
+        * s.seeds.len()
+        + j.seed_index
+}
+
 impl Generated {
+    /// The rows of the searches `kept`, in the data's order ([`data_rank`]), with the tallies
+    /// of the searches run.
+    pub fn in_data_order(
+        prepared: &Prepared<'_>,
+        mut kept: Vec<SearchRows>,
+        episodes: usize,
+        successes: usize,
+        used: usize,
+    ) -> Self {
+        kept.sort_by_cached_key(|s| data_rank(prepared, s.job));
+        Self {
+            inputs: InputRow::PAPER,
+            values: kept.into_iter().flat_map(|s| s.values).collect(),
+            episodes,
+            successes,
+            used,
+        }
+    }
+
     /// Values per row: the inputs, then psi_c.
     pub fn width(&self) -> usize {
         self.inputs.len() + 1

@@ -9,6 +9,9 @@ pub mod generate;
 mod locate;
 pub mod navigators;
 pub mod preset;
+mod search;
+pub mod shard;
+mod shared;
 pub mod speed;
 pub mod sweep;
 pub mod trace;
@@ -21,5 +24,6 @@ pub use navigators::{
     BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
 };
 pub use preset::{EpisodeConfig, LocatedError, Preset, PresetError};
-pub use sweep::{Job, Prepared, Sweep};
+pub use shard::Shard;
+pub use sweep::{Job, Prepared, RunOptions, Sweep};
 pub use trace::{TRACE_COLUMNS, TraceRow, write_trace};

@@ -2,17 +2,69 @@
 //! expansion behind `eval` (batches of episodes) and `generate` (training data). A job's
 //! index gives its place in a fixed order (preset, navigator, start, seed; seeds fastest), so
 //! jobs are made on demand, never all held at once, and results in job order do not depend on
-//! the thread count.
+//! the thread count. The jobs of one (preset, seed) pair run in lockstep against one world
+//! (module `shared`) unless told otherwise; a [`Shard`] runs some pairs only.
 
 use std::sync::Arc;
 
 use nalgebra::Point2;
 use rayon::prelude::*;
 
+use super::episode::{EpisodeResult, run_episode};
 use super::error::ExperimentError;
 use super::navigators::NavigatorFactory;
 use super::preset::Preset;
+use super::shard::Shard;
+use super::shared::{Entrant, run_shared};
 use crate::base::Checked;
+use crate::nav::Navigator;
+
+/// The most episodes one run holds the results of (about 2 GB of them); a larger sweep runs
+/// in shards.
+pub const MAX_RUN_EPISODES: usize = 10_000_000;
+
+/// How a sweep's episodes run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Which share of the sweep to run.
+    pub shard: Shard,
+    /// Run the episodes of one (preset, seed) in lockstep against one world (the default);
+    /// `false` gives each episode its own world. Results are the same either way.
+    pub share_world: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            shard: Shard::WHOLE,
+            share_world: true,
+        }
+    }
+}
+
+/// The product of `factors` (each a count and what it counts, as the user wrote it: `3
+/// --preset`), or an error naming them when it overflows or exceeds `limit`.
+pub fn checked_product(factors: &[(usize, &str)], limit: usize) -> Result<usize, ExperimentError> {
+    let named = || {
+        factors
+            .iter()
+            .map(|(n, what)| format!("{n} {what}"))
+            .collect::<Vec<_>>()
+            .join(" x ")
+    };
+    let product = factors
+        .iter()
+        .try_fold(1usize, |acc, &(n, _)| acc.checked_mul(n))
+        .ok_or_else(|| ExperimentError::TooLarge {
+            what: format!("{} does not fit in a count", named()),
+        })?;
+    if product > limit {
+        return Err(ExperimentError::TooLarge {
+            what: format!("{} = {product}, more than {limit}", named()),
+        });
+    }
+    Ok(product)
+}
 
 /// What to run: every combination of the lists.
 ///
@@ -70,6 +122,19 @@ pub struct Job<'a> {
     pub seed_index: usize,
 }
 
+impl Job<'_> {
+    /// A fresh navigator for the job (an error names the preset and the navigator).
+    pub fn build_navigator(&self) -> Result<Box<dyn Navigator>, ExperimentError> {
+        self.navigator
+            .build(self.preset)
+            .map_err(|source| ExperimentError::Navigator {
+                preset: self.preset_name.to_string(),
+                navigator: self.navigator.name().to_string(),
+                source,
+            })
+    }
+}
+
 /// A sweep whose presets (with every start) and navigators were checked: ready to run.
 pub struct Prepared<'a> {
     sweep: &'a Sweep,
@@ -96,9 +161,19 @@ impl Sweep {
         self.len() == 0
     }
 
-    /// Checks every preset with every start, and that every navigator can be built on every
-    /// preset, before any episode runs: an error names the preset and the navigator.
+    /// Checks the sweep's size (it must fit in a count), every preset with every start, and
+    /// that every navigator can be built on every preset, before any episode runs: an error
+    /// names the preset and the navigator.
     pub fn prepare(&self) -> Result<Prepared<'_>, ExperimentError> {
+        checked_product(
+            &[
+                (self.presets.len(), "presets"),
+                (self.navigators.len(), "navigators"),
+                (self.starts.len().max(1), "starts"),
+                (self.seeds.len(), "seeds"),
+            ],
+            usize::MAX,
+        )?;
         let mut variants = Vec::new();
         for (name, preset) in &self.presets {
             for nav in &self.navigators {
@@ -128,6 +203,11 @@ impl Sweep {
 }
 
 impl Prepared<'_> {
+    /// The sweep.
+    pub fn sweep(&self) -> &Sweep {
+        self.sweep
+    }
+
     /// Episodes in the sweep.
     pub fn len(&self) -> usize {
         self.sweep.len()
@@ -163,6 +243,108 @@ impl Prepared<'_> {
     pub fn index_of(&self, preset: usize, navigator: usize, start: usize, seed: usize) -> usize {
         let s = self.sweep;
         ((preset * s.navigators.len() + navigator) * self.starts + start) * s.seeds.len() + seed
+    }
+
+    /// (preset, seed) pairs: the sweep's presets x seeds, numbered preset-major.
+    pub fn pairs(&self) -> usize {
+        self.sweep.presets.len() * self.sweep.seeds.len()
+    }
+
+    /// The (preset, seed) pair of job `index`.
+    pub fn pair_of(&self, index: usize) -> usize {
+        let job = self.job(index);
+        job.preset_index * self.sweep.seeds.len() + job.seed_index
+    }
+
+    /// The jobs of pair `g` (every navigator and start), in job order.
+    pub fn pair_jobs(&self, g: usize) -> impl Iterator<Item = usize> + '_ {
+        let seeds = self.sweep.seeds.len();
+        let (p, k) = (g / seeds, g % seeds);
+        (0..self.sweep.navigators.len())
+            .flat_map(move |n| (0..self.starts).map(move |st| self.index_of(p, n, st, k)))
+    }
+
+    /// Episodes in `shard`, refused beyond [`MAX_RUN_EPISODES`].
+    pub fn shard_len(&self, shard: Shard) -> Result<usize, ExperimentError> {
+        let what = if shard.is_whole() {
+            "pairs of (preset, seed)".to_string()
+        } else {
+            format!("pairs of (preset, seed) in shard {shard}")
+        };
+        checked_product(
+            &[
+                (shard.pairs_of(self.pairs()), &what),
+                (self.sweep.navigators.len(), "navigators"),
+                (self.starts, "starts"),
+            ],
+            MAX_RUN_EPISODES,
+        )
+    }
+
+    /// The jobs of `shard` in job order.
+    pub fn shard_jobs(&self, shard: Shard) -> Vec<usize> {
+        let mut jobs: Vec<usize> = (0..self.pairs())
+            .filter(|&g| shard.holds(g))
+            .flat_map(|g| self.pair_jobs(g))
+            .collect();
+        jobs.sort_unstable();
+        jobs
+    }
+
+    /// Runs the episodes of `opts.shard` in parallel, each with the navigator (and a state
+    /// `S`) that `start` makes for its job; `end` turns each result into a `T`. Results come
+    /// in job order whatever the thread count, and are the same with or without
+    /// `opts.share_world`. The first error stops the run.
+    pub fn run_episodes<S, T>(
+        &self,
+        opts: &RunOptions,
+        keep_trace: bool,
+        start: impl Fn(Job<'_>) -> Result<(Box<dyn Navigator>, S), ExperimentError> + Sync,
+        end: impl Fn(Job<'_>, EpisodeResult, S) -> Result<T, ExperimentError> + Sync,
+    ) -> Result<Vec<T>, ExperimentError>
+    where
+        S: Send,
+        T: Send,
+    {
+        self.shard_len(opts.shard)?;
+        if !opts.share_world {
+            let jobs = self.shard_jobs(opts.shard);
+            return jobs
+                .into_par_iter()
+                .map(|i| {
+                    let job = self.job(i);
+                    let (nav, state) = start(job)?;
+                    end(
+                        job,
+                        run_episode(job.preset, nav, job.seed, keep_trace),
+                        state,
+                    )
+                })
+                .collect();
+        }
+        let pairs: Vec<usize> = (0..self.pairs()).filter(|&g| opts.shard.holds(g)).collect();
+        let per_pair: Vec<Vec<(usize, T)>> = pairs
+            .into_par_iter()
+            .map(|g| {
+                let jobs: Vec<Job<'_>> = self.pair_jobs(g).map(|i| self.job(i)).collect();
+                let mut states = Vec::with_capacity(jobs.len());
+                let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
+                for job in &jobs {
+                    let (nav, state) = start(*job)?;
+                    entrants.push((job.preset, nav));
+                    states.push(state);
+                }
+                let seed = self.sweep.seeds[g % self.sweep.seeds.len()];
+                let results = run_shared(entrants, seed, keep_trace);
+                jobs.into_iter()
+                    .zip(results.into_iter().zip(states))
+                    .map(|(job, (r, state))| Ok((job.index, end(job, r, state)?)))
+                    .collect()
+            })
+            .collect::<Result<_, ExperimentError>>()?;
+        let mut all: Vec<(usize, T)> = per_pair.into_iter().flatten().collect();
+        all.sort_unstable_by_key(|(i, _)| *i);
+        Ok(all.into_iter().map(|(_, t)| t).collect())
     }
 
     /// Runs `f` on every job in parallel; the results come in job order, whatever the thread

@@ -8,6 +8,7 @@
 
 pub mod angle;
 mod config;
+mod environment;
 pub mod geom;
 mod noise;
 mod picture;
@@ -20,6 +21,7 @@ pub use config::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
     WorldConfig,
 };
+pub use environment::Environment;
 pub use nalgebra::{Point2, Vector2};
 pub use picture::{Picture, PictureGrid, Weighting};
 pub use plume::{Plume, Puff};

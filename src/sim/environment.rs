@@ -1,0 +1,116 @@
+//! The environment: wind and plume advanced by a fixed control step, fully determined by a
+//! seed, and what a robot's sensors read in it. It knows no robot: the wind and the plume draw
+//! from their own random streams, so one environment can serve any number of robots (the
+//! searches of one seed run in lockstep against it), and a [`World`](super::World) is one
+//! environment with one robot.
+
+use nalgebra::Point2;
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use super::config::WorldConfig;
+use super::picture::{Picture, Weighting};
+use super::plume::Plume;
+use super::robot::{Readings, Robot};
+use super::wind::WindField;
+use crate::base::Checked;
+
+/// Wind and plume of one seed.
+///
+/// ```
+/// use anfis_osl::base::Validate;
+/// use anfis_osl::sim::{Environment, Robot, WorldConfig};
+///
+/// let cfg = WorldConfig::default().check()?;
+/// let mut env = Environment::new(cfg.clone(), 7);
+/// env.warm_up(30.0);
+/// // Two robots read the same plume, each at its own position.
+/// let a = Robot::new(&cfg.robot);
+/// let mut b = a.clone();
+/// b.position.x = 30.0;
+/// let (ra, rb) = (env.sense(&a, 0.0), env.sense(&b, 0.0));
+/// assert_eq!(ra.rho, env.concentration_at(&a.position).min(cfg.sensor.max_reading));
+/// assert_ne!(ra.position, rb.position);
+/// # Ok::<(), anfis_osl::base::FieldErrors>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Environment {
+    cfg: WorldConfig,
+    wind: WindField,
+    plume: Plume,
+    wind_rng: Xoshiro256PlusPlus,
+    plume_rng: Xoshiro256PlusPlus,
+}
+
+impl Environment {
+    /// An environment at rest (wind at U0 everywhere, no puffs).
+    pub fn new(cfg: Checked<WorldConfig>, seed: u64) -> Self {
+        let cfg = cfg.into_inner();
+        let wind_rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let mut plume_rng = wind_rng.clone();
+        plume_rng.jump();
+        Self {
+            wind: WindField::new(&cfg.area, &cfg.wind, &cfg.noise),
+            plume: Plume::new(&cfg.plume, &cfg.source),
+            cfg,
+            wind_rng,
+            plume_rng,
+        }
+    }
+
+    /// The configuration it was built from (its robot part is only a default for worlds).
+    pub fn config(&self) -> &WorldConfig {
+        &self.cfg
+    }
+    /// The wind field.
+    pub fn wind(&self) -> &WindField {
+        &self.wind
+    }
+    /// The live puffs.
+    pub fn plume(&self) -> &Plume {
+        &self.plume
+    }
+
+    /// Advances wind and plume `seconds` (s) in control steps: lets the plume develop before a
+    /// search starts.
+    pub fn warm_up(&mut self, seconds: f64) {
+        let steps = (seconds / self.cfg.dt).round().max(0.0) as usize;
+        for _ in 0..steps {
+            self.advance();
+        }
+    }
+
+    /// Advances wind and plume by one control step.
+    pub fn advance(&mut self) {
+        let dt = self.cfg.dt;
+        self.wind.update(dt, &mut self.wind_rng);
+        self.plume
+            .update(dt, &self.wind, &self.cfg.area, &mut self.plume_rng);
+    }
+
+    /// What `robot`'s sensors read now; `t` is the search's clock (s).
+    pub fn sense(&self, robot: &Robot, t: f64) -> Readings {
+        let rho = self
+            .plume
+            .concentration_at(&robot.position)
+            .min(self.cfg.sensor.max_reading);
+        Readings {
+            t,
+            rho,
+            wind: self.wind.at(&robot.position),
+            position: robot.position,
+            psi: robot.psi,
+            detected: rho > self.cfg.sensor.threshold,
+        }
+    }
+
+    /// Concentration at any point (concentration units).
+    pub fn concentration_at(&self, p: &Point2<f64>) -> f64 {
+        self.plume.concentration_at(p)
+    }
+
+    /// Fills `picture` with the current puffs.
+    pub fn picture(&self, picture: &mut Picture, weighting: Weighting) {
+        picture.splat(&self.plume, weighting);
+    }
+}
