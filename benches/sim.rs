@@ -1,13 +1,17 @@
 //! Simulator benchmarks: one control step on paper-test2 (U0 = (1, 0), a steady ~800 live
-//! puffs) and a 200 x 120 concentration picture with about 3000 puffs (paper-test1 after
-//! 300 s). Slow-wind stepping is measured by `anfis-osl bench sim --preset
-//! presets/paper-test1.ron`, whose fixed duration keeps the puff count fixed too (here the
-//! plume would keep growing across criterion's iterations). Run: `cargo bench --bench sim`.
+//! puffs), a 200 x 120 concentration picture with about 3000 puffs (paper-test1 after
+//! 300 s), and point concentration at 300, 3000 and 20000 puffs (paper-test1's slow wind, the
+//! release rate set so that 300 s of it leave that many puffs): summed over every puff, through
+//! the spatial index once built (what each further robot in a shared world pays), and the
+//! index's build with one query. Slow-wind stepping is measured by `anfis-osl bench sim
+//! --preset presets/paper-test1.ron`, whose fixed duration keeps the puff count fixed too (here
+//! the plume would keep growing across criterion's iterations). Run: `cargo bench --bench sim`.
 
 use std::path::Path;
 
+use anfis_osl::base::Validate;
 use anfis_osl::experiment::Preset;
-use anfis_osl::sim::{Picture, PictureGrid, Weighting, World};
+use anfis_osl::sim::{Picture, PictureGrid, Point2, Weighting, World};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn world(preset: &str, warmup_s: f64) -> World {
@@ -39,6 +43,46 @@ fn bench(c: &mut Criterion) {
     g.bench_function("picture 200x120 paper-test1", |b| {
         b.iter(|| slow.picture(&mut pic, Weighting::Concentration))
     });
+    g.finish();
+    concentration(c);
+}
+
+/// Where a searching robot reads: crosswind transects from 5 m to 70 m downwind of the source.
+fn robot_points() -> Vec<Point2<f64>> {
+    let mut p = Vec::new();
+    for x in [25.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0] {
+        for k in 0..8 {
+            p.push(Point2::new(x, -8.0 + 16.0 * k as f64 / 7.0));
+        }
+    }
+    p
+}
+
+fn concentration(c: &mut Criterion) {
+    let mut g = c.benchmark_group("concentration");
+    g.sample_size(30);
+    let points = robot_points();
+    for n in [300usize, 3000, 20000] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/paper-test1.ron");
+        let mut p = (*Preset::load(&path).unwrap_or_else(|e| panic!("{e}"))).clone();
+        p.source.release_rate = n as f64 / 300.0;
+        p.plume.max_puffs = n;
+        let p = p.check().unwrap_or_else(|e| panic!("{e}"));
+        let mut w = World::new(p.world(), 1);
+        w.warm_up(300.0);
+        let plume = w.plume();
+        eprintln!("concentration bench: {} puffs", plume.len());
+        let sum = |f: &dyn Fn(&Point2<f64>) -> f64| points.iter().map(f).sum::<f64>();
+        g.bench_function(format!("{n} puffs, 64 points, direct"), |b| {
+            b.iter(|| sum(&|q| plume.concentration_direct(q)))
+        });
+        g.bench_function(format!("{n} puffs, 64 points, indexed"), |b| {
+            b.iter(|| sum(&|q| plume.concentration_at(q)))
+        });
+        g.bench_function(format!("{n} puffs, index build + 1 point"), |b| {
+            b.iter(|| plume.concentration_indexed(&points[20]))
+        });
+    }
     g.finish();
 }
 

@@ -13,6 +13,7 @@ pub mod geom;
 mod noise;
 mod picture;
 mod plume;
+mod puff_index;
 mod robot;
 mod wind;
 mod world;

@@ -7,6 +7,7 @@ use rand::Rng;
 use rand_distr::{Distribution, Poisson, StandardNormal};
 
 use super::config::{Area, PlumeConfig, SourceConfig};
+use super::puff_index::{Drift, IndexCache, PuffIndex};
 use super::wind::WindField;
 
 /// (2 pi)^(3/2).
@@ -14,7 +15,17 @@ const TWO_PI_POW_1_5: f64 = 15.749_609_945_722_419;
 
 /// Contributions beyond this many squared radii are below exp(-25) of a puff's peak and are
 /// skipped.
-const CUTOFF_R2: f64 = 50.0;
+pub(super) const CUTOFF_R2: f64 = 50.0;
+
+/// The contribution of the puff at (px, py) with squared radius r2 to the concentration at
+/// (x, y), before the factor Q / (2 pi)^(3/2); `None` beyond its reach. The direct sum and
+/// the index sum these same terms.
+#[inline]
+pub(super) fn contribution(x: f64, y: f64, px: f64, py: f64, r2: f64) -> Option<f64> {
+    let (dx, dy) = (x - px, y - py);
+    let d2 = dx * dx + dy * dy;
+    (d2 < CUTOFF_R2 * r2).then(|| (-0.5 * d2 / r2).exp() / (r2 * r2.sqrt()))
+}
 
 /// The live puffs, stored as columns for speed (m, m, m^2).
 #[derive(Debug, Clone)]
@@ -27,6 +38,8 @@ pub struct Plume {
     /// The release distribution, cached with the mean (puffs per step) it was built for.
     release: Option<(f64, Poisson<f64>)>,
     release_rate: f64,
+    /// The spatial index over the puffs, built on demand.
+    index: IndexCache,
 }
 
 /// One puff: its centre (m) and squared radius (m^2).
@@ -49,6 +62,7 @@ impl Plume {
             source: source.position,
             release: None,
             release_rate: source.release_rate,
+            index: IndexCache::default(),
         }
     }
 
@@ -69,6 +83,7 @@ impl Plume {
 
     /// Adds a puff (for pictures and tests of a chosen configuration; the cap does not apply).
     pub fn add(&mut self, puff: Puff) {
+        self.index.next_state(false);
         self.xs.push(puff.position.x);
         self.ys.push(puff.position.y);
         self.r2s.push(puff.r2);
@@ -108,6 +123,7 @@ impl Plume {
                 keep += 1;
             }
         }
+        self.index.next_state(keep < self.xs.len());
         self.xs.truncate(keep);
         self.ys.truncate(keep);
         self.r2s.truncate(keep);
@@ -136,16 +152,37 @@ impl Plume {
 
     /// Concentration at `p`: sum of Q / ((2 pi)^(3/2) r^3) exp(-d^2 / (2 r^2)) over puffs
     /// (the plane through the puff centres of 3-D Gaussian puffs; concentration units).
+    /// Many puffs queried more than once are summed through a spatial index, to the same value.
     pub fn concentration_at(&self, p: &Point2<f64>) -> f64 {
+        let c = self
+            .index
+            .sum(p.x, p.y, &self.xs, &self.ys, &self.r2s)
+            .unwrap_or_else(|| self.direct_sum(p));
+        c * self.cfg.q / TWO_PI_POW_1_5
+    }
+
+    /// The concentration at `p` summed over every puff, without the index (concentration
+    /// units): the reference the index is tested against.
+    pub fn concentration_direct(&self, p: &Point2<f64>) -> f64 {
+        self.direct_sum(p) * self.cfg.q / TWO_PI_POW_1_5
+    }
+
+    /// The concentration at `p` through an index built for this one query (concentration
+    /// units): what benchmarks measure.
+    pub fn concentration_indexed(&self, p: &Point2<f64>) -> f64 {
+        let index = PuffIndex::build(&self.xs, &self.ys, &self.r2s);
+        index.sum(p.x, p.y, Drift::NONE, &self.xs, &self.ys, &self.r2s) * self.cfg.q
+            / TWO_PI_POW_1_5
+    }
+
+    fn direct_sum(&self, p: &Point2<f64>) -> f64 {
         let (x, y) = (p.x, p.y);
         let mut c = 0.0;
         for k in 0..self.xs.len() {
-            let (dx, dy, r2) = (x - self.xs[k], y - self.ys[k], self.r2s[k]);
-            let d2 = dx * dx + dy * dy;
-            if d2 < CUTOFF_R2 * r2 {
-                c += (-0.5 * d2 / r2).exp() / (r2 * r2.sqrt());
+            if let Some(v) = contribution(x, y, self.xs[k], self.ys[k], self.r2s[k]) {
+                c += v;
             }
         }
-        c * self.cfg.q / TWO_PI_POW_1_5
+        c
     }
 }
