@@ -388,7 +388,10 @@ mod tests {
                 plume.concentration_direct(&p).to_bits()
             );
         }
-        assert_eq!(format!("{:?}", plume).contains("not indexed"), false);
+        assert!(
+            !format!("{plume:?}").contains("not indexed"),
+            "queried states are indexed"
+        );
         let mut moved = plume.clone();
         moved.add(Puff {
             position: Point2::new(30.0, 0.0),
