@@ -28,6 +28,8 @@ enum Command {
     Eval(cmd::eval::Args),
     /// Generate ANFIS training data (u_x, u_y, rho, x, y, psi, psi_c) from instructor searches.
     Generate(cmd::generate::Args),
+    /// Join the shard files of a sharded eval or generate into what one run writes.
+    Merge(cmd::merge::Args),
     /// Concatenate data sets with the same columns (the paper's fused set).
     Fuse(cmd::fuse::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
@@ -73,6 +75,7 @@ fn main() -> std::process::ExitCode {
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Generate(args)) => cmd::generate::run(args),
+        Some(Command::Merge(args)) => cmd::merge::run(args),
         Some(Command::Fuse(args)) => cmd::fuse::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),

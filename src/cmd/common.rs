@@ -1,9 +1,12 @@
-//! Helpers shared by the subcommands: loading presets, reporting field errors.
+//! Helpers shared by the subcommands: loading presets and parameter sweeps, checking what a
+//! sweep costs, reporting field errors.
 
 use std::path::{Path, PathBuf};
 
 use anfis_osl::base::{Checked, FieldErrors};
-use anfis_osl::experiment::Preset;
+use anfis_osl::experiment::grid::{Axis, Grid, load_sweep_file};
+use anfis_osl::experiment::shape::{MAX_RUN_EPISODES, checked_product};
+use anfis_osl::experiment::{Preset, Shard};
 use anfis_osl::sim::Point2;
 
 /// The preset used when none is named.
@@ -84,4 +87,112 @@ where
     let out = pool.install(|| job(&|| bar.inc(1)));
     bar.finish_and_clear();
     Ok(out)
+}
+
+/// The presets of a sweep: files, and a grid of swept fields over them.
+#[derive(clap::Args)]
+pub struct PresetArgs {
+    /// Scenario preset (RON); repeat for several.
+    #[arg(long = "preset", value_name = "FILE.ron")]
+    pub presets: Vec<PathBuf>,
+    /// Sweep a preset field over values: every combination of every --set over every preset
+    /// runs, named by its values (`--set noise.zeta=1,3,5 --set wind.u0.0=0.5,1`; values are
+    /// RON; docs/cluster.md).
+    #[arg(long = "set", value_name = "FIELD=V1,V2,...")]
+    pub set: Vec<String>,
+    /// A sweep file (RON): base presets and fields to sweep, added to --preset and --set.
+    #[arg(long = "sweep", value_name = "SWEEP.ron")]
+    pub sweep: Option<PathBuf>,
+}
+
+/// Presets ready for a sweep, with the names a parameter sweep gives them.
+pub struct SweptPresets {
+    /// (name, preset) in the sweep's order.
+    pub presets: Vec<(String, Checked<Preset>)>,
+    /// The swept fields (empty without a parameter sweep).
+    pub fields: Vec<String>,
+    /// Each preset's base name and swept values (`None` without a parameter sweep).
+    pub labels: Option<Vec<(String, Vec<String>)>>,
+}
+
+impl PresetArgs {
+    /// Loads the presets and expands the grid (its size checked first).
+    pub fn load(&self) -> anyhow::Result<SweptPresets> {
+        let mut paths = Vec::new();
+        let mut grid = Grid::default();
+        if let Some(file) = &self.sweep {
+            let (from_file, file_grid) = load_sweep_file(file)?;
+            paths.extend(from_file);
+            grid = file_grid;
+        }
+        paths.extend(self.presets.iter().cloned());
+        anyhow::ensure!(
+            !paths.is_empty(),
+            "no preset: give --preset FILE.ron or --sweep"
+        );
+        for arg in &self.set {
+            grid.push(Axis::parse(arg)?)?;
+        }
+        let bases = load_named_presets(&paths)?;
+        let fields = grid.fields();
+        let expanded = grid.expand(&bases)?;
+        let labels = (!fields.is_empty()).then(|| {
+            expanded
+                .iter()
+                .map(|p| (p.base.clone(), p.values.clone()))
+                .collect()
+        });
+        Ok(SweptPresets {
+            presets: expanded.into_iter().map(|p| (p.name, p.preset)).collect(),
+            fields,
+            labels,
+        })
+    }
+}
+
+/// The seeds `first .. first + count - 1`, refused when they overflow or exceed what a run
+/// holds; `flags` names the two options.
+pub fn seed_range(first: u64, count: u64, flags: (&str, &str)) -> anyhow::Result<Vec<u64>> {
+    let (first_flag, count_flag) = flags;
+    anyhow::ensure!(count >= 1, "{count_flag} must be at least 1");
+    anyhow::ensure!(
+        count <= MAX_RUN_EPISODES as u64,
+        "{count_flag} {count}: at most {MAX_RUN_EPISODES} seeds in a sweep"
+    );
+    let last = first.checked_add(count - 1).ok_or_else(|| {
+        anyhow::anyhow!("{first_flag} {first} with {count_flag} {count} runs past the largest seed")
+    })?;
+    Ok((first..=last).collect())
+}
+
+/// The counts of a sweep's lists, each with the flags that gave it.
+pub struct SweepCounts<'a> {
+    pub presets: (usize, &'a str),
+    pub navigators: (usize, &'a str),
+    pub starts: (usize, &'a str),
+    pub seeds: (usize, &'a str),
+}
+
+/// Checks a sweep's size before it is built: the product of the counts must fit in a count,
+/// and the episodes `shard` runs in what one run can hold. Errors name the flags.
+pub fn check_sweep_size(c: &SweepCounts<'_>, shard: Shard) -> anyhow::Result<()> {
+    let counts = [c.presets, c.navigators, c.starts, c.seeds];
+    let total = checked_product(&counts, usize::MAX)?;
+    let pairs = c.presets.0 * c.seeds.0;
+    let mine = shard.pairs_of(pairs) * c.navigators.0 * c.starts.0;
+    if mine > MAX_RUN_EPISODES {
+        let named: Vec<String> = counts.iter().map(|(n, f)| format!("{n} {f}")).collect();
+        let share = if shard.is_whole() {
+            String::new()
+        } else {
+            format!(", {mine} of them in shard {shard}")
+        };
+        anyhow::bail!(
+            "{} = {total} episodes{share}: more than one run holds ({MAX_RUN_EPISODES}); split \
+             the sweep with --shard K/N (N at least {})",
+            named.join(" x "),
+            total.div_ceil(MAX_RUN_EPISODES)
+        );
+    }
+    Ok(())
 }

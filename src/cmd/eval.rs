@@ -1,19 +1,24 @@
-//! `anfis-osl eval`: many episodes in parallel, summarised as in the paper's Table III.
+//! `anfis-osl eval`: many episodes in parallel, summarised as in the paper's Table III; with
+//! `--shard K/N`, one share of them written as a shard file for `merge`.
 
 use std::path::PathBuf;
 
 use anfis_osl::base::write_atomic;
-use anfis_osl::experiment::batch::{Summary, summarize, write_records_csv};
+use anfis_osl::experiment::batch::{summarize, write_records_csv};
+use anfis_osl::experiment::shard_file::{ShardHeader, ShardKind, SweepId, write_eval_shard};
 use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::sim::Point2;
 
-use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
+use super::common::{
+    PresetArgs, SweepCounts, check_sweep_size, load_model_arg, parse_point, seed_range,
+    with_progress,
+};
+use super::summary::{Swept, print_summary};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario preset (RON); repeat for several.
-    #[arg(long = "preset", required = true)]
-    pub presets: Vec<PathBuf>,
+    #[command(flatten)]
+    pub presets: PresetArgs,
     /// Navigator (zigzag, moth, bayes, anfis); repeat for several.
     #[arg(long = "navigator", required = true)]
     pub navigators: Vec<NavigatorKind>,
@@ -29,6 +34,10 @@ pub struct Args {
     /// Start position X,Y (m) instead of the preset's; repeat for several (the paper's Fig. 9).
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
     pub starts: Vec<Point2<f64>>,
+    /// Run only shard K of N (1-based): the episodes of every N-th (preset, seed) pair, written
+    /// to --csv as a shard file for `anfis-osl merge` (docs/cluster.md).
+    #[arg(long, value_name = "K/N", requires = "csv")]
+    pub shard: Option<Shard>,
     /// Give every episode its own simulated world instead of running the episodes of one
     /// (preset, seed) in lockstep against one (the results are the same; only the time differs).
     #[arg(long)]
@@ -39,97 +48,76 @@ pub struct Args {
     /// Print the summary as a JSON array instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Also write one row per episode to this CSV file.
+    /// Also write one row per episode to this CSV file (with --shard: the shard file).
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    anyhow::ensure!(args.seeds >= 1, "--seeds must be at least 1");
-    let presets = load_named_presets(&args.presets)?;
+    let shard = args.shard.unwrap_or(Shard::WHOLE);
+    let seeds = seed_range(args.first_seed, args.seeds, ("--first-seed", "--seeds"))?;
+    let loaded = args.presets.load()?;
+    check_sweep_size(
+        &SweepCounts {
+            presets: (loaded.presets.len(), "presets (--preset, --set, --sweep)"),
+            navigators: (args.navigators.len(), "--navigator"),
+            starts: (args.starts.len().max(1), "--start"),
+            seeds: (seeds.len(), "--seeds"),
+        },
+        shard,
+    )?;
     let model = load_model_arg(args.model.as_deref())?;
     let sweep = Sweep {
-        presets,
+        presets: loaded.presets,
         navigators: args
             .navigators
             .iter()
             .map(|k| k.factory(model.clone()))
             .collect(),
         starts: args.starts.clone(),
-        seeds: (args.first_seed..args.first_seed + args.seeds).collect(),
+        seeds,
     };
     let opts = RunOptions {
-        shard: Shard::WHOLE,
+        shard,
         share_world: !args.no_share_world,
     };
-    let records = with_progress(sweep.len(), "episodes", args.threads, |tick| {
+    let episodes = sweep.shape().shard_len(shard)?;
+    let records = with_progress(episodes, "episodes", args.threads, |tick| {
         sweep.run_with(&opts, tick)
     })??;
     if let Some(path) = &args.csv {
-        write_atomic(path, |w| write_records_csv(w, &records))
-            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
-    }
-    let summary = summarize(&records);
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
-    } else {
-        print_table(&summary, !args.starts.is_empty());
-    }
-    Ok(())
-}
-
-fn opt(v: Option<f64>) -> String {
-    v.map_or("-".to_string(), |t| format!("{t:.1}"))
-}
-
-fn print_table(rows: &[Summary], with_start: bool) {
-    let start_col = if with_start {
-        format!("{:>14}", "start (m)")
-    } else {
-        String::new()
-    };
-    // The preset column fits the longest name (at least 14 wide, as before).
-    let w = rows
-        .iter()
-        .map(|r| r.preset.len())
-        .max()
-        .unwrap_or(0)
-        .max(14);
-    println!(
-        "{:<w$} {:<9}{} {:>9} {:>8} {:>15} {:>8} {:>8} {:>8} {:>6}",
-        "preset",
-        "navigator",
-        start_col,
-        "episodes",
-        "success",
-        "95% interval",
-        "mean s",
-        "median s",
-        "std s",
-        "wrong"
-    );
-    for r in rows {
-        let start = if with_start {
-            format!("{:>14}", format!("({}, {})", r.start_x, r.start_y))
+        let written = if let Some(shard) = args.shard {
+            let header = ShardHeader {
+                shard: (shard.index(), shard.count()),
+                of: SweepId::new(
+                    &sweep,
+                    ShardKind::Eval,
+                    loaded.fields.clone(),
+                    loaded.labels.as_deref(),
+                ),
+                tally: None,
+            };
+            let jobs = sweep.shape().shard_jobs(shard);
+            write_atomic(path, |w| write_eval_shard(w, &header, &jobs, &records))
         } else {
-            String::new()
+            write_atomic(path, |w| write_records_csv(w, &records))
         };
-        println!(
-            "{:<w$} {:<9}{} {:>9} {:>7.0}% {:>15} {:>8} {:>8} {:>8} {:>6}",
-            r.preset,
-            r.navigator,
-            start,
-            r.episodes,
-            100.0 * r.success_rate,
-            format!(
-                "{:.0}-{:.0}%",
-                100.0 * r.success_ci_low,
-                100.0 * r.success_ci_high
-            ),
-            opt(r.mean_time_s),
-            opt(r.median_time_s),
-            opt(r.std_time_s),
-            r.wrong_declarations
-        );
+        written.map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
+        if let Some(shard) = args.shard {
+            eprintln!(
+                "{}: shard {shard}, {} of {} episodes; join the shards with `anfis-osl merge`",
+                path.display(),
+                records.len(),
+                sweep.len()
+            );
+        }
     }
+    let names = sweep.presets.iter().map(|(n, _)| n.clone());
+    let swept = Swept::new(loaded.fields, names, loaded.labels.as_deref());
+    print_summary(
+        &summarize(&records),
+        args.json,
+        !args.starts.is_empty(),
+        &swept,
+    )
 }

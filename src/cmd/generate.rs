@@ -1,23 +1,28 @@
-//! `anfis-osl generate`: ANFIS training data from the instructors' searches.
+//! `anfis-osl generate`: ANFIS training data from the instructors' searches; with
+//! `--shard K/N`, one share of the searches written as a shard file for `merge`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anfis_osl::base::write_atomic;
-use anfis_osl::experiment::generate::GenerateSpec;
+use anfis_osl::experiment::generate::{GenerateSpec, Generated};
+use anfis_osl::experiment::navigators::model_fingerprint;
+use anfis_osl::experiment::shard_file::{ShardHeader, ShardKind, SweepId, write_generate_shard};
 use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::nav::InputRow;
 use anfis_osl::sim::Point2;
 
-use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
+use super::common::{
+    PresetArgs, SweepCounts, check_sweep_size, load_model_arg, parse_point, seed_range,
+    with_progress,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
     /// Instructor (moth or bayes); repeat both to generate a fused set in one file.
     #[arg(long = "instructor", required = true)]
     pub instructors: Vec<NavigatorKind>,
-    /// Scenario preset (RON); repeat for several.
-    #[arg(long = "preset", required = true)]
-    pub presets: Vec<PathBuf>,
+    #[command(flatten)]
+    pub presets: PresetArgs,
     /// Searches per (instructor, preset, start), seeds seed .. seed + N - 1.
     #[arg(long, default_value_t = 50)]
     pub episodes: u64,
@@ -44,22 +49,37 @@ pub struct Args {
     /// --include-failures to learn from the searches it lost.
     #[arg(long, value_name = "MODEL.ron")]
     pub driver: Option<PathBuf>,
-    /// Give every episode its own simulated world instead of running the episodes of one
-    /// (preset, seed) in lockstep against one (the results are the same; only the time differs).
+    /// Run only shard K of N (1-based): the searches of every N-th (preset, seed) pair, written
+    /// to --out as a shard file for `anfis-osl merge` (docs/cluster.md).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// Give every search its own simulated world instead of running the searches of one
+    /// (preset, seed) in lockstep against one (the data are the same; only the time differs).
     #[arg(long)]
     pub no_share_world: bool,
     /// Worker threads [default: one per core]. The data do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Output CSV: header u_x,u_y,rho,x,y,psi,psi_c, one row per recorded step.
+    /// Output CSV: header u_x,u_y,rho,x,y,psi,psi_c, one row per recorded step (with --shard:
+    /// the shard file).
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    anyhow::ensure!(args.episodes >= 1, "--episodes must be at least 1");
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
-    let presets = load_named_presets(&args.presets)?;
+    let shard = args.shard.unwrap_or(Shard::WHOLE);
+    let seeds = seed_range(args.seed, args.episodes, ("--seed", "--episodes"))?;
+    let loaded = args.presets.load()?;
+    check_sweep_size(
+        &SweepCounts {
+            presets: (loaded.presets.len(), "presets (--preset, --set, --sweep)"),
+            navigators: (args.instructors.len(), "--instructor"),
+            starts: (args.starts.len().max(1), "--start"),
+            seeds: (seeds.len(), "--episodes"),
+        },
+        shard,
+    )?;
     let driver = load_model_arg(args.driver.as_deref())?;
     if let (Some(m), Some(path)) = (&driver, &args.driver) {
         InputRow::PAPER
@@ -68,10 +88,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let spec = GenerateSpec {
         sweep: Sweep {
-            presets,
+            presets: loaded.presets,
             navigators: args.instructors.iter().map(|k| k.factory(None)).collect(),
             starts: args.starts.clone(),
-            seeds: (args.seed..args.seed + args.episodes).collect(),
+            seeds,
         },
         every: args.every,
         include_failures: args.include_failures,
@@ -79,27 +99,65 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         driver,
     };
     let opts = RunOptions {
-        shard: Shard::WHOLE,
+        shard,
         share_world: !args.no_share_world,
     };
-    let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
-        spec.run_with(&opts, tick)
+    let searches = spec.sweep.shape().shard_len(shard)?;
+    let kept = with_progress(searches, "searches", args.threads, |tick| {
+        spec.run_kept(&opts, tick)
     })??;
+    let Some(shard) = args.shard else {
+        let data = kept.into_generated();
+        return write_data(&args.out, &data, args.include_failures);
+    };
+    let header = ShardHeader {
+        shard: (shard.index(), shard.count()),
+        of: SweepId::new(
+            &spec.sweep,
+            ShardKind::Generate {
+                every: spec.every,
+                include_failures: spec.include_failures,
+                raw_command: spec.raw_command,
+                driver: spec.driver.as_deref().map(model_fingerprint),
+            },
+            loaded.fields,
+            loaded.labels.as_deref(),
+        ),
+        tally: Some(kept.tally),
+    };
+    write_atomic(&args.out, |w| write_generate_shard(w, &header, &kept))
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
+    let rows: usize =
+        kept.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / (InputRow::PAPER.len() + 1);
+    println!(
+        "{}: shard {shard}: {rows} rows from {} of {} searches ({} successful); join the shards \
+         with `anfis-osl merge`",
+        args.out.display(),
+        kept.tally.used,
+        kept.tally.episodes,
+        kept.tally.successes
+    );
+    Ok(())
+}
+
+/// Writes the data set to `out` and prints its size and column ranges (what `generate` and a
+/// merge of its shards print); an empty set is refused.
+pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyhow::Result<()> {
     anyhow::ensure!(
         !data.is_empty(),
         "no rows: no search detected the plume{}",
-        if args.include_failures {
+        if include_failures {
             ""
         } else {
             " and succeeded"
         }
     );
-    write_atomic(&args.out, |w| data.write_csv(w))
-        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
+    write_atomic(out, |w| data.write_csv(w))
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", out.display()))?;
     let columns = data.inputs.columns();
     println!(
         "{}: {} rows x {} columns from {} of {} searches ({} successful)",
-        args.out.display(),
+        out.display(),
         data.len(),
         columns.len(),
         data.used,

@@ -7,11 +7,13 @@ pub mod eval;
 pub mod fis;
 pub mod fuse;
 pub mod generate;
+pub mod merge;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod plume_stats;
 pub mod predict;
 pub mod run;
+pub mod summary;
 pub mod train;
 #[cfg(feature = "tui")]
 pub mod tui;

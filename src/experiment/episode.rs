@@ -26,6 +26,18 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// Every outcome.
+    pub const ALL: [Outcome; 3] = [
+        Outcome::Found,
+        Outcome::TimeLimit,
+        Outcome::WrongDeclaration,
+    ];
+
+    /// The outcome named `name` in reports.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|o| o.name() == name)
+    }
+
     /// The name in reports (`found`, `time_limit`, `wrong_declaration`).
     pub fn name(self) -> &'static str {
         match self {

@@ -38,10 +38,32 @@ pub enum ExperimentError {
         /// What is wrong.
         why: &'static str,
     },
+    /// A parameter sweep (`--set`, a sweep file) that cannot be expanded.
+    #[error("sweep {what}")]
+    BadSweep {
+        /// The argument or file and what is wrong.
+        what: String,
+    },
     /// A sweep too large to run: `what` says which counts multiply to what.
     #[error("{what}")]
     TooLarge {
         /// The counts and their product, or where it overflowed.
+        what: String,
+    },
+    /// A shard file that cannot be merged: unreadable, or not of the sweep its fellows are of.
+    #[error("{file}{}: {what}", .line.map_or(String::new(), |l| format!(":{l}")))]
+    Shard {
+        /// The file.
+        file: String,
+        /// 1-based line, when one is at fault.
+        line: Option<usize>,
+        /// What is wrong.
+        what: String,
+    },
+    /// A set of shards that does not make a whole sweep (one missing, one twice).
+    #[error("{what}")]
+    Merge {
+        /// What is wrong, naming the shards.
         what: String,
     },
     /// A file could not be written or read.

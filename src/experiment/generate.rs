@@ -17,8 +17,11 @@
 use std::io::Write;
 use std::sync::Arc;
 
+use serde::{Deserialize, Serialize};
+
 use super::error::ExperimentError;
 use super::navigators::{NavigatorKind, build_navigator};
+use super::shape::Shape;
 use super::sweep::{Prepared, RunOptions, Sweep};
 use crate::anfis::{Model, TrainData};
 use crate::nav::{InputRow, Shadowed};
@@ -87,18 +90,32 @@ impl GenerateSpec {
         opts: &RunOptions,
         tick: &(dyn Fn() + Sync),
     ) -> Result<Generated, ExperimentError> {
+        Ok(self.run_kept(opts, tick)?.into_generated())
+    }
+
+    /// Runs the searches of `opts.shard`: the rows kept, by search, and the tally (what a
+    /// shard file holds).
+    pub fn run_kept(
+        &self,
+        opts: &RunOptions,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Kept, ExperimentError> {
         let prepared = self.sweep.prepare()?;
         let searches = self.searches(&prepared, opts, tick)?;
-        let episodes = searches.len();
-        let successes = searches.iter().filter(|s| s.success).count();
-        let kept: Vec<SearchRows> = searches
+        let tally = Tally {
+            episodes: searches.len(),
+            successes: searches.iter().filter(|s| s.success).count(),
+            used: searches
+                .iter()
+                .filter(|s| s.success || self.include_failures)
+                .count(),
+        };
+        let rows = searches
             .into_iter()
             .filter(|s| s.success || self.include_failures)
+            .map(|s| (s.job, s.values))
             .collect();
-        let used = kept.len();
-        Ok(Generated::in_data_order(
-            &prepared, kept, episodes, successes, used,
-        ))
+        Ok(Kept::new(&prepared.shape(), rows, tally))
     }
 
     /// Every search of `opts.shard` and the rows it gave, in job order.
@@ -180,37 +197,53 @@ impl GenerateSpec {
     }
 }
 
+/// How many searches ran, found the source, and had their rows kept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Tally {
+    /// Searches run.
+    pub episodes: usize,
+    /// Searches that found the source.
+    pub successes: usize,
+    /// Searches whose rows were kept.
+    pub used: usize,
+}
+
+/// The rows some searches kept, by search in the data's order, and their tally.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kept {
+    /// (job, rows of `InputRow::PAPER.len() + 1` values), in [`data_rank`] order.
+    pub rows: Vec<(usize, Vec<f64>)>,
+    /// The searches behind them.
+    pub tally: Tally,
+}
+
+impl Kept {
+    /// Puts `rows` (one entry per search) of a sweep of `shape` in the data's order.
+    pub fn new(shape: &Shape, mut rows: Vec<(usize, Vec<f64>)>, tally: Tally) -> Self {
+        rows.sort_by_cached_key(|(job, _)| data_rank(shape, *job));
+        Self { rows, tally }
+    }
+
+    /// The data set.
+    pub fn into_generated(self) -> Generated {
+        Generated {
+            inputs: InputRow::PAPER,
+            values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
+            episodes: self.tally.episodes,
+            successes: self.tally.successes,
+            used: self.tally.used,
+        }
+    }
+}
+
 /// A job's place in the data: instructor-major (instructor, preset, start, seed), so that a
 /// fused set is the instructors' sets one after another.
-pub fn data_rank(prepared: &Prepared<'_>, job: usize) -> usize {
-    let s = prepared.sweep();
-    let j = prepared.job(job);
-    let (presets, starts) = (s.presets.len(), s.starts.len().max(1));
-    ((j.navigator_index * presets + j.preset_index) * starts + j.start_index.unwrap_or(0))
-        * s.seeds.len()
-        + j.seed_index
+pub fn data_rank(shape: &Shape, job: usize) -> usize {
+    let at = shape.place(job);
+    ((at.navigator * shape.presets + at.preset) * shape.starts + at.start) * shape.seeds + at.seed
 }
 
 impl Generated {
-    /// The rows of the searches `kept`, in the data's order ([`data_rank`]), with the tallies
-    /// of the searches run.
-    pub fn in_data_order(
-        prepared: &Prepared<'_>,
-        mut kept: Vec<SearchRows>,
-        episodes: usize,
-        successes: usize,
-        used: usize,
-    ) -> Self {
-        kept.sort_by_cached_key(|s| data_rank(prepared, s.job));
-        Self {
-            inputs: InputRow::PAPER,
-            values: kept.into_iter().flat_map(|s| s.values).collect(),
-            episodes,
-            successes,
-            used,
-        }
-    }
-
     /// Values per row: the inputs, then psi_c.
     pub fn width(&self) -> usize {
         self.inputs.len() + 1

@@ -6,11 +6,15 @@ pub mod batch;
 pub mod episode;
 mod error;
 pub mod generate;
+pub mod grid;
 mod locate;
+pub mod merge;
 pub mod navigators;
 pub mod preset;
 mod search;
+pub mod shape;
 pub mod shard;
+pub mod shard_file;
 mod shared;
 pub mod speed;
 pub mod sweep;
@@ -24,6 +28,7 @@ pub use navigators::{
     BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
 };
 pub use preset::{EpisodeConfig, LocatedError, Preset, PresetError};
+pub use shape::Shape;
 pub use shard::Shard;
 pub use sweep::{Job, Prepared, RunOptions, Sweep};
 pub use trace::{TRACE_COLUMNS, TraceRow, write_trace};

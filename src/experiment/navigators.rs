@@ -8,6 +8,7 @@ use std::str::FromStr;
 use std::sync::Arc;
 
 use super::preset::Preset;
+use super::shard_file::fingerprint;
 use crate::anfis::Model;
 use crate::base::Checked;
 use crate::nav::{AnfisNav, Bayes, Moth, NavError, Navigator, Zigzag};
@@ -96,6 +97,11 @@ pub trait NavigatorFactory: Send + Sync {
     fn name(&self) -> &str;
     /// A navigator for one episode on `preset`.
     fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError>;
+    /// What tells this navigator from another of the same name, for checking that shards ran
+    /// the same sweep (a built-in one adds its model's fingerprint). The name by default.
+    fn identity(&self) -> String {
+        self.name().to_string()
+    }
 }
 
 /// A built-in navigator with its model.
@@ -114,6 +120,18 @@ impl NavigatorFactory for BuiltIn {
     fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> {
         build_navigator(self.kind, preset, self.model.as_ref())
     }
+    fn identity(&self) -> String {
+        match &self.model {
+            Some(m) => format!("{} model {}", self.kind, model_fingerprint(m)),
+            None => self.kind.name().to_string(),
+        }
+    }
+}
+
+/// The [`fingerprint`] of a model's RON text.
+pub fn model_fingerprint(model: &Model) -> String {
+    crate::anfis::file::to_ron(model)
+        .map_or_else(|e| format!("unwritable ({e})"), |t| fingerprint(&t))
 }
 
 /// A factory from a closure, named `name` in reports.

@@ -14,14 +14,11 @@ use super::episode::{EpisodeResult, run_episode};
 use super::error::ExperimentError;
 use super::navigators::NavigatorFactory;
 use super::preset::Preset;
+use super::shape::{Place, Shape};
 use super::shard::Shard;
 use super::shared::{Entrant, run_shared};
 use crate::base::Checked;
 use crate::nav::Navigator;
-
-/// The most episodes one run holds the results of (about 2 GB of them); a larger sweep runs
-/// in shards.
-pub const MAX_RUN_EPISODES: usize = 10_000_000;
 
 /// How a sweep's episodes run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,30 +37,6 @@ impl Default for RunOptions {
             share_world: true,
         }
     }
-}
-
-/// The product of `factors` (each a count and what it counts, as the user wrote it: `3
-/// --preset`), or an error naming them when it overflows or exceeds `limit`.
-pub fn checked_product(factors: &[(usize, &str)], limit: usize) -> Result<usize, ExperimentError> {
-    let named = || {
-        factors
-            .iter()
-            .map(|(n, what)| format!("{n} {what}"))
-            .collect::<Vec<_>>()
-            .join(" x ")
-    };
-    let product = factors
-        .iter()
-        .try_fold(1usize, |acc, &(n, _)| acc.checked_mul(n))
-        .ok_or_else(|| ExperimentError::TooLarge {
-            what: format!("{} does not fit in a count", named()),
-        })?;
-    if product > limit {
-        return Err(ExperimentError::TooLarge {
-            what: format!("{} = {product}, more than {limit}", named()),
-        });
-    }
-    Ok(product)
 }
 
 /// What to run: every combination of the lists.
@@ -140,20 +113,23 @@ pub struct Prepared<'a> {
     sweep: &'a Sweep,
     /// Every preset with every start, preset-major.
     variants: Vec<Checked<Preset>>,
-    starts: usize,
+    shape: Shape,
 }
 
 impl Sweep {
+    /// The sizes of its lists.
+    pub fn shape(&self) -> Shape {
+        Shape {
+            presets: self.presets.len(),
+            navigators: self.navigators.len(),
+            starts: self.starts.len().max(1),
+            seeds: self.seeds.len(),
+        }
+    }
+
     /// Episodes in the sweep (saturating: a count beyond `usize` is `usize::MAX`).
     pub fn len(&self) -> usize {
-        [
-            self.presets.len(),
-            self.navigators.len(),
-            self.starts.len().max(1),
-            self.seeds.len(),
-        ]
-        .into_iter()
-        .fold(1usize, usize::saturating_mul)
+        self.shape().len()
     }
 
     /// Whether the sweep has no episode.
@@ -165,15 +141,8 @@ impl Sweep {
     /// that every navigator can be built on every preset, before any episode runs: an error
     /// names the preset and the navigator.
     pub fn prepare(&self) -> Result<Prepared<'_>, ExperimentError> {
-        checked_product(
-            &[
-                (self.presets.len(), "presets"),
-                (self.navigators.len(), "navigators"),
-                (self.starts.len().max(1), "starts"),
-                (self.seeds.len(), "seeds"),
-            ],
-            usize::MAX,
-        )?;
+        let shape = self.shape();
+        shape.checked_len()?;
         let mut variants = Vec::new();
         for (name, preset) in &self.presets {
             for nav in &self.navigators {
@@ -197,7 +166,7 @@ impl Sweep {
         Ok(Prepared {
             sweep: self,
             variants,
-            starts: self.starts.len().max(1),
+            shape,
         })
     }
 }
@@ -218,77 +187,36 @@ impl Prepared<'_> {
         self.len() == 0
     }
 
+    /// The sizes of the sweep's lists.
+    pub fn shape(&self) -> Shape {
+        self.shape
+    }
+
     /// The job at `index` (< `len()`).
     pub fn job(&self, index: usize) -> Job<'_> {
         let s = self.sweep;
-        let seeds = s.seeds.len();
-        let (seed_index, rest) = (index % seeds, index / seeds);
-        let (start, rest) = (rest % self.starts, rest / self.starts);
-        let navs = s.navigators.len();
-        let (navigator_index, preset_index) = (rest % navs, rest / navs);
+        let at = self.shape.place(index);
         Job {
             index,
-            preset_name: &s.presets[preset_index].0,
-            preset: &self.variants[preset_index * self.starts + start],
-            navigator: s.navigators[navigator_index].as_ref(),
-            seed: s.seeds[seed_index],
-            preset_index,
-            navigator_index,
-            start_index: (!s.starts.is_empty()).then_some(start),
-            seed_index,
+            preset_name: &s.presets[at.preset].0,
+            preset: &self.variants[at.preset * self.shape.starts + at.start],
+            navigator: s.navigators[at.navigator].as_ref(),
+            seed: s.seeds[at.seed],
+            preset_index: at.preset,
+            navigator_index: at.navigator,
+            start_index: (!s.starts.is_empty()).then_some(at.start),
+            seed_index: at.seed,
         }
     }
 
     /// The index of a job by its place in each list.
     pub fn index_of(&self, preset: usize, navigator: usize, start: usize, seed: usize) -> usize {
-        let s = self.sweep;
-        ((preset * s.navigators.len() + navigator) * self.starts + start) * s.seeds.len() + seed
-    }
-
-    /// (preset, seed) pairs: the sweep's presets x seeds, numbered preset-major.
-    pub fn pairs(&self) -> usize {
-        self.sweep.presets.len() * self.sweep.seeds.len()
-    }
-
-    /// The (preset, seed) pair of job `index`.
-    pub fn pair_of(&self, index: usize) -> usize {
-        let job = self.job(index);
-        job.preset_index * self.sweep.seeds.len() + job.seed_index
-    }
-
-    /// The jobs of pair `g` (every navigator and start), in job order.
-    pub fn pair_jobs(&self, g: usize) -> impl Iterator<Item = usize> + '_ {
-        let seeds = self.sweep.seeds.len();
-        let (p, k) = (g / seeds, g % seeds);
-        (0..self.sweep.navigators.len())
-            .flat_map(move |n| (0..self.starts).map(move |st| self.index_of(p, n, st, k)))
-    }
-
-    /// Episodes in `shard`, refused beyond [`MAX_RUN_EPISODES`].
-    pub fn shard_len(&self, shard: Shard) -> Result<usize, ExperimentError> {
-        let what = if shard.is_whole() {
-            "pairs of (preset, seed)".to_string()
-        } else {
-            format!("pairs of (preset, seed) in shard {shard}")
-        };
-        checked_product(
-            &[
-                (shard.pairs_of(self.pairs()), &what),
-                (self.sweep.navigators.len(), "navigators"),
-                (self.starts, "starts"),
-            ],
-            MAX_RUN_EPISODES,
-        )
-    }
-
-    /// The jobs of `shard` in job order.
-    pub fn shard_jobs(&self, shard: Shard) -> Vec<usize> {
-        let mut jobs: Vec<usize> = (0..self.pairs())
-            .filter(|&g| shard.holds(g))
-            .flat_map(|g| self.pair_jobs(g))
-            .collect();
-        jobs.sort_unstable();
-        jobs
+        self.shape.index(Place {
+            preset,
+            navigator,
+            start,
+            seed,
+        })
     }
 
     /// Runs the episodes of `opts.shard` in parallel, each with the navigator (and a state
@@ -306,9 +234,9 @@ impl Prepared<'_> {
         S: Send,
         T: Send,
     {
-        self.shard_len(opts.shard)?;
+        self.shape.shard_len(opts.shard)?;
         if !opts.share_world {
-            let jobs = self.shard_jobs(opts.shard);
+            let jobs = self.shape.shard_jobs(opts.shard);
             return jobs
                 .into_par_iter()
                 .map(|i| {
@@ -322,11 +250,13 @@ impl Prepared<'_> {
                 })
                 .collect();
         }
-        let pairs: Vec<usize> = (0..self.pairs()).filter(|&g| opts.shard.holds(g)).collect();
+        let pairs: Vec<usize> = (0..self.shape.pairs())
+            .filter(|&g| opts.shard.holds(g))
+            .collect();
         let per_pair: Vec<Vec<(usize, T)>> = pairs
             .into_par_iter()
             .map(|g| {
-                let jobs: Vec<Job<'_>> = self.pair_jobs(g).map(|i| self.job(i)).collect();
+                let jobs: Vec<Job<'_>> = self.shape.pair_jobs(g).map(|i| self.job(i)).collect();
                 let mut states = Vec::with_capacity(jobs.len());
                 let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
                 for job in &jobs {
