@@ -150,9 +150,13 @@ impl PresetArgs {
     }
 }
 
-/// The seeds `first .. first + count - 1`, refused when they overflow or exceed what a run
-/// holds; `flags` names the two options.
-pub fn seed_range(first: u64, count: u64, flags: (&str, &str)) -> anyhow::Result<Vec<u64>> {
+/// The seeds `first ..= first + count - 1`, refused when they overflow or exceed what a run
+/// holds; `flags` names the two options. Nothing is allocated yet.
+pub fn seed_range(
+    first: u64,
+    count: u64,
+    flags: (&str, &str),
+) -> anyhow::Result<std::ops::RangeInclusive<u64>> {
     let (first_flag, count_flag) = flags;
     anyhow::ensure!(count >= 1, "{count_flag} must be at least 1");
     anyhow::ensure!(
@@ -162,7 +166,7 @@ pub fn seed_range(first: u64, count: u64, flags: (&str, &str)) -> anyhow::Result
     let last = first.checked_add(count - 1).ok_or_else(|| {
         anyhow::anyhow!("{first_flag} {first} with {count_flag} {count} runs past the largest seed")
     })?;
-    Ok((first..=last).collect())
+    Ok(first..=last)
 }
 
 /// The counts of a sweep's lists, each with the flags that gave it.

@@ -62,7 +62,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             presets: (loaded.presets.len(), "presets (--preset, --set, --sweep)"),
             navigators: (args.navigators.len(), "--navigator"),
             starts: (args.starts.len().max(1), "--start"),
-            seeds: (seeds.len(), "--seeds"),
+            seeds: (usize::try_from(args.seeds)?, "--seeds"),
         },
         shard,
     )?;
@@ -75,7 +75,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .map(|k| k.factory(model.clone()))
             .collect(),
         starts: args.starts.clone(),
-        seeds,
+        seeds: seeds.collect(),
     };
     let opts = RunOptions {
         shard,

@@ -76,7 +76,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             presets: (loaded.presets.len(), "presets (--preset, --set, --sweep)"),
             navigators: (args.instructors.len(), "--instructor"),
             starts: (args.starts.len().max(1), "--start"),
-            seeds: (seeds.len(), "--episodes"),
+            seeds: (usize::try_from(args.episodes)?, "--episodes"),
         },
         shard,
     )?;
@@ -91,7 +91,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             presets: loaded.presets,
             navigators: args.instructors.iter().map(|k| k.factory(None)).collect(),
             starts: args.starts.clone(),
-            seeds,
+            seeds: seeds.collect(),
         },
         every: args.every,
         include_failures: args.include_failures,
