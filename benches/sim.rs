@@ -3,7 +3,7 @@
 //! 300 s), and point concentration at 300, 3000 and 20000 puffs (paper-test1's slow wind, the
 //! release rate set so that 300 s of it leave that many puffs): summed over every puff, through
 //! the spatial index once built (what each further robot in a shared world pays), and the
-//! index's build with one query. Slow-wind stepping is measured by `anfis-osl bench sim
+//! index's build. Slow-wind stepping is measured by `anfis-osl bench sim
 //! --preset presets/paper-test1.ron`, whose fixed duration keeps the puff count fixed too (here
 //! the plume would keep growing across criterion's iterations). Run: `cargo bench --bench sim`.
 
@@ -11,7 +11,7 @@ use std::path::Path;
 
 use anfis_osl::base::Validate;
 use anfis_osl::experiment::Preset;
-use anfis_osl::sim::{Picture, PictureGrid, Point2, Weighting, World};
+use anfis_osl::sim::{Picture, PictureGrid, PlumeIndex, Point2, Weighting, World};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn world(preset: &str, warmup_s: f64) -> World {
@@ -76,11 +76,12 @@ fn concentration(c: &mut Criterion) {
         g.bench_function(format!("{n} puffs, 64 points, direct"), |b| {
             b.iter(|| sum(&|q| plume.concentration_direct(q)))
         });
+        let index = PlumeIndex::new(plume);
         g.bench_function(format!("{n} puffs, 64 points, indexed"), |b| {
-            b.iter(|| sum(&|q| plume.concentration_at(q)))
+            b.iter(|| sum(&|q| index.concentration_at(plume, q)))
         });
-        g.bench_function(format!("{n} puffs, index build + 1 point"), |b| {
-            b.iter(|| plume.concentration_indexed(&points[20]))
+        g.bench_function(format!("{n} puffs, index build"), |b| {
+            b.iter(|| PlumeIndex::new(plume))
         });
     }
     g.finish();

@@ -253,9 +253,11 @@ impl Prepared<'_> {
         let pairs: Vec<usize> = (0..self.shape.pairs())
             .filter(|&g| opts.shard.holds(g))
             .collect();
-        let per_pair: Vec<Vec<(usize, T)>> = pairs
+        // Each pair's results are appended to its worker's list at once, so that a run holds
+        // one copy of them (and briefly a second while the lists are joined).
+        let mut all: Vec<(usize, T)> = pairs
             .into_par_iter()
-            .map(|g| {
+            .map(|g| -> Result<Vec<(usize, T)>, ExperimentError> {
                 let jobs: Vec<Job<'_>> = self.shape.pair_jobs(g).map(|i| self.job(i)).collect();
                 let mut states = Vec::with_capacity(jobs.len());
                 let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
@@ -271,8 +273,14 @@ impl Prepared<'_> {
                     .map(|(job, (r, state))| Ok((job.index, end(job, r, state)?)))
                     .collect()
             })
-            .collect::<Result<_, ExperimentError>>()?;
-        let mut all: Vec<(usize, T)> = per_pair.into_iter().flatten().collect();
+            .try_fold(Vec::new, |mut acc, pair| {
+                acc.extend(pair?);
+                Ok::<_, ExperimentError>(acc)
+            })
+            .try_reduce(Vec::new, |mut a, b| {
+                a.extend(b);
+                Ok(a)
+            })?;
         all.sort_unstable_by_key(|(i, _)| *i);
         Ok(all.into_iter().map(|(_, t)| t).collect())
     }

@@ -25,7 +25,7 @@ pub use config::{
 pub use environment::Environment;
 pub use nalgebra::{Point2, Vector2};
 pub use picture::{Picture, PictureGrid, Weighting};
-pub use plume::{Plume, Puff};
+pub use plume::{Plume, PlumeIndex, Puff};
 pub use robot::{Readings, Robot};
 pub use wind::WindField;
 pub use world::World;

@@ -10,6 +10,27 @@ use super::config::{Area, PlumeConfig, SourceConfig};
 use super::puff_index::{Drift, IndexCache, PuffIndex};
 use super::wind::WindField;
 
+/// A spatial index over a plume's puffs as they are now, built once: what benchmarks measure
+/// (a plume keeps its own, carried from state to state).
+#[derive(Debug, Clone)]
+pub struct PlumeIndex(PuffIndex);
+
+impl PlumeIndex {
+    /// Indexes `plume`'s puffs.
+    pub fn new(plume: &Plume) -> Self {
+        Self(PuffIndex::build(&plume.xs, &plume.ys, &plume.r2s))
+    }
+
+    /// The concentration at `p` of `plume`, the plume indexed (concentration units): equal to
+    /// [`Plume::concentration_direct`] to the bit.
+    pub fn concentration_at(&self, plume: &Plume, p: &Point2<f64>) -> f64 {
+        self.0
+            .sum(p.x, p.y, Drift::NONE, &plume.xs, &plume.ys, &plume.r2s)
+            * plume.cfg.q
+            / TWO_PI_POW_1_5
+    }
+}
+
 /// (2 pi)^(3/2).
 const TWO_PI_POW_1_5: f64 = 15.749_609_945_722_419;
 
@@ -165,14 +186,6 @@ impl Plume {
     /// units): the reference the index is tested against.
     pub fn concentration_direct(&self, p: &Point2<f64>) -> f64 {
         self.direct_sum(p) * self.cfg.q / TWO_PI_POW_1_5
-    }
-
-    /// The concentration at `p` through an index built for this one query (concentration
-    /// units): what benchmarks measure.
-    pub fn concentration_indexed(&self, p: &Point2<f64>) -> f64 {
-        let index = PuffIndex::build(&self.xs, &self.ys, &self.r2s);
-        index.sum(p.x, p.y, Drift::NONE, &self.xs, &self.ys, &self.r2s) * self.cfg.q
-            / TWO_PI_POW_1_5
     }
 
     fn direct_sum(&self, p: &Point2<f64>) -> f64 {

@@ -275,7 +275,7 @@ impl std::fmt::Debug for IndexCache {
 mod tests {
     use super::*;
     use crate::base::Validate;
-    use crate::sim::{Point2, Puff, World, WorldConfig};
+    use crate::sim::{PlumeIndex, Point2, Puff, World, WorldConfig};
     use rand::{RngExt, SeedableRng};
     use rand_xoshiro::Xoshiro256PlusPlus;
 
@@ -384,7 +384,7 @@ mod tests {
                 plume.concentration_direct(&p).to_bits()
             );
             assert_eq!(
-                plume.concentration_indexed(&p).to_bits(),
+                PlumeIndex::new(plume).concentration_at(plume, &p).to_bits(),
                 plume.concentration_direct(&p).to_bits()
             );
         }
