@@ -2,17 +2,42 @@
 //! expansion behind `eval` (batches of episodes) and `generate` (training data). A job's
 //! index gives its place in a fixed order (preset, navigator, start, seed; seeds fastest), so
 //! jobs are made on demand, never all held at once, and results in job order do not depend on
-//! the thread count.
+//! the thread count. The jobs of one (preset, seed) pair run in lockstep against one world
+//! (module `shared`) unless told otherwise; a [`Shard`] runs some pairs only.
 
 use std::sync::Arc;
 
 use nalgebra::Point2;
 use rayon::prelude::*;
 
+use super::episode::{EpisodeResult, run_episode};
 use super::error::ExperimentError;
 use super::navigators::NavigatorFactory;
 use super::preset::Preset;
+use super::shape::{Place, Shape};
+use super::shard::Shard;
+use super::shared::{Entrant, run_shared};
 use crate::base::Checked;
+use crate::nav::Navigator;
+
+/// How a sweep's episodes run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Which share of the sweep to run.
+    pub shard: Shard,
+    /// Run the episodes of one (preset, seed) in lockstep against one world (the default);
+    /// `false` gives each episode its own world. Results are the same either way.
+    pub share_world: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            shard: Shard::WHOLE,
+            share_world: true,
+        }
+    }
+}
 
 /// What to run: every combination of the lists.
 ///
@@ -70,25 +95,41 @@ pub struct Job<'a> {
     pub seed_index: usize,
 }
 
+impl Job<'_> {
+    /// A fresh navigator for the job (an error names the preset and the navigator).
+    pub fn build_navigator(&self) -> Result<Box<dyn Navigator>, ExperimentError> {
+        self.navigator
+            .build(self.preset)
+            .map_err(|source| ExperimentError::Navigator {
+                preset: self.preset_name.to_string(),
+                navigator: self.navigator.name().to_string(),
+                source,
+            })
+    }
+}
+
 /// A sweep whose presets (with every start) and navigators were checked: ready to run.
 pub struct Prepared<'a> {
     sweep: &'a Sweep,
     /// Every preset with every start, preset-major.
     variants: Vec<Checked<Preset>>,
-    starts: usize,
+    shape: Shape,
 }
 
 impl Sweep {
+    /// The sizes of its lists.
+    pub fn shape(&self) -> Shape {
+        Shape {
+            presets: self.presets.len(),
+            navigators: self.navigators.len(),
+            starts: self.starts.len().max(1),
+            seeds: self.seeds.len(),
+        }
+    }
+
     /// Episodes in the sweep (saturating: a count beyond `usize` is `usize::MAX`).
     pub fn len(&self) -> usize {
-        [
-            self.presets.len(),
-            self.navigators.len(),
-            self.starts.len().max(1),
-            self.seeds.len(),
-        ]
-        .into_iter()
-        .fold(1usize, usize::saturating_mul)
+        self.shape().len()
     }
 
     /// Whether the sweep has no episode.
@@ -96,9 +137,12 @@ impl Sweep {
         self.len() == 0
     }
 
-    /// Checks every preset with every start, and that every navigator can be built on every
-    /// preset, before any episode runs: an error names the preset and the navigator.
+    /// Checks the sweep's size (it must fit in a count), every preset with every start, and
+    /// that every navigator can be built on every preset, before any episode runs: an error
+    /// names the preset and the navigator.
     pub fn prepare(&self) -> Result<Prepared<'_>, ExperimentError> {
+        let shape = self.shape();
+        shape.checked_len()?;
         let mut variants = Vec::new();
         for (name, preset) in &self.presets {
             for nav in &self.navigators {
@@ -122,12 +166,17 @@ impl Sweep {
         Ok(Prepared {
             sweep: self,
             variants,
-            starts: self.starts.len().max(1),
+            shape,
         })
     }
 }
 
 impl Prepared<'_> {
+    /// The sweep.
+    pub fn sweep(&self) -> &Sweep {
+        self.sweep
+    }
+
     /// Episodes in the sweep.
     pub fn len(&self) -> usize {
         self.sweep.len()
@@ -138,31 +187,102 @@ impl Prepared<'_> {
         self.len() == 0
     }
 
+    /// The sizes of the sweep's lists.
+    pub fn shape(&self) -> Shape {
+        self.shape
+    }
+
     /// The job at `index` (< `len()`).
     pub fn job(&self, index: usize) -> Job<'_> {
         let s = self.sweep;
-        let seeds = s.seeds.len();
-        let (seed_index, rest) = (index % seeds, index / seeds);
-        let (start, rest) = (rest % self.starts, rest / self.starts);
-        let navs = s.navigators.len();
-        let (navigator_index, preset_index) = (rest % navs, rest / navs);
+        let at = self.shape.place(index);
         Job {
             index,
-            preset_name: &s.presets[preset_index].0,
-            preset: &self.variants[preset_index * self.starts + start],
-            navigator: s.navigators[navigator_index].as_ref(),
-            seed: s.seeds[seed_index],
-            preset_index,
-            navigator_index,
-            start_index: (!s.starts.is_empty()).then_some(start),
-            seed_index,
+            preset_name: &s.presets[at.preset].0,
+            preset: &self.variants[at.preset * self.shape.starts + at.start],
+            navigator: s.navigators[at.navigator].as_ref(),
+            seed: s.seeds[at.seed],
+            preset_index: at.preset,
+            navigator_index: at.navigator,
+            start_index: (!s.starts.is_empty()).then_some(at.start),
+            seed_index: at.seed,
         }
     }
 
     /// The index of a job by its place in each list.
     pub fn index_of(&self, preset: usize, navigator: usize, start: usize, seed: usize) -> usize {
-        let s = self.sweep;
-        ((preset * s.navigators.len() + navigator) * self.starts + start) * s.seeds.len() + seed
+        self.shape.index(Place {
+            preset,
+            navigator,
+            start,
+            seed,
+        })
+    }
+
+    /// Runs the episodes of `opts.shard` in parallel, each with the navigator (and a state
+    /// `S`) that `start` makes for its job; `end` turns each result into a `T`. Results come
+    /// in job order whatever the thread count, and are the same with or without
+    /// `opts.share_world`. The first error stops the run.
+    pub fn run_episodes<S, T>(
+        &self,
+        opts: &RunOptions,
+        keep_trace: bool,
+        start: impl Fn(Job<'_>) -> Result<(Box<dyn Navigator>, S), ExperimentError> + Sync,
+        end: impl Fn(Job<'_>, EpisodeResult, S) -> Result<T, ExperimentError> + Sync,
+    ) -> Result<Vec<T>, ExperimentError>
+    where
+        S: Send,
+        T: Send,
+    {
+        self.shape.shard_len(opts.shard)?;
+        if !opts.share_world {
+            let jobs = self.shape.shard_jobs(opts.shard);
+            return jobs
+                .into_par_iter()
+                .map(|i| {
+                    let job = self.job(i);
+                    let (nav, state) = start(job)?;
+                    end(
+                        job,
+                        run_episode(job.preset, nav, job.seed, keep_trace),
+                        state,
+                    )
+                })
+                .collect();
+        }
+        let pairs: Vec<usize> = (0..self.shape.pairs())
+            .filter(|&g| opts.shard.holds(g))
+            .collect();
+        // Each pair's results are appended to its worker's list at once, so that a run holds
+        // one copy of them (and briefly a second while the lists are joined).
+        let mut all: Vec<(usize, T)> = pairs
+            .into_par_iter()
+            .map(|g| -> Result<Vec<(usize, T)>, ExperimentError> {
+                let jobs: Vec<Job<'_>> = self.shape.pair_jobs(g).map(|i| self.job(i)).collect();
+                let mut states = Vec::with_capacity(jobs.len());
+                let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
+                for job in &jobs {
+                    let (nav, state) = start(*job)?;
+                    entrants.push((job.preset, nav));
+                    states.push(state);
+                }
+                let seed = self.sweep.seeds[g % self.sweep.seeds.len()];
+                let results = run_shared(entrants, seed, keep_trace);
+                jobs.into_iter()
+                    .zip(results.into_iter().zip(states))
+                    .map(|(job, (r, state))| Ok((job.index, end(job, r, state)?)))
+                    .collect()
+            })
+            .try_fold(Vec::new, |mut acc, pair| {
+                acc.extend(pair?);
+                Ok::<_, ExperimentError>(acc)
+            })
+            .try_reduce(Vec::new, |mut a, b| {
+                a.extend(b);
+                Ok(a)
+            })?;
+        all.sort_unstable_by_key(|(i, _)| *i);
+        Ok(all.into_iter().map(|(_, t)| t).collect())
     }
 
     /// Runs `f` on every job in parallel; the results come in job order, whatever the thread

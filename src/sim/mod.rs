@@ -8,10 +8,12 @@
 
 pub mod angle;
 mod config;
+mod environment;
 pub mod geom;
 mod noise;
 mod picture;
 mod plume;
+mod puff_index;
 mod robot;
 mod wind;
 mod world;
@@ -20,9 +22,10 @@ pub use config::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
     WorldConfig, WorldCost,
 };
+pub use environment::Environment;
 pub use nalgebra::{Point2, Vector2};
 pub use picture::{Picture, PictureGrid, Weighting};
-pub use plume::{Plume, Puff};
+pub use plume::{Plume, PlumeIndex, Puff};
 pub use robot::{Readings, Robot};
 pub use wind::WindField;
 pub use world::World;
