@@ -4,4 +4,5 @@
 
 mod app;
 mod docs;
+mod freeze;
 mod render;
