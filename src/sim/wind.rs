@@ -43,20 +43,7 @@ impl WindField {
         let dy = area.height() / (iy - 1) as f64;
         let (nx, ny) = (ix + 2, iy + 2);
         let cells = nx * ny;
-        // Stability of explicit Euler with centred differences: diffusion needs
-        // dt <= 1 / (Kx/dx^2 + Ky/dy^2), advection dt <= min(dx, dy) / |u| and, against the
-        // centred advection term, dt <= 2 (K/2) / |u|^2. |u| is bounded generously by the
-        // mean plus five corner standard deviations; a safety factor of 0.8 on top.
-        let diff_rate = cfg.k_x / (dx * dx) + cfg.k_y / (dy * dy);
-        let speed = (cfg.u0.x.hypot(cfg.u0.y) + 5.0 * noise.corner_std()).max(1e-9);
-        let k_min = cfg.k_x.min(cfg.k_y);
-        let adv_rate = speed / dx.min(dy);
-        let centred_rate = if k_min > 0.0 {
-            speed * speed / k_min
-        } else {
-            0.0
-        };
-        let substeps_per_s = diff_rate.max(adv_rate).max(centred_rate) / 0.8;
+        let substeps_per_s = Self::substeps_per_s(area, cfg, noise);
         Self {
             nx,
             ny,
@@ -74,6 +61,28 @@ impl WindField {
             noise: ColouredNoise::new(noise, 8),
             substeps_per_s,
         }
+    }
+
+    /// Sub-steps per simulated second (1/s) the explicit update needs to stay stable with
+    /// these parameters: what one second of wind costs, known before a field is built.
+    pub fn substeps_per_s(area: &Area, cfg: &WindConfig, noise: &NoiseConfig) -> f64 {
+        let (ix, iy) = cfg.nodes;
+        let dx = area.width() / (ix.max(2) - 1) as f64;
+        let dy = area.height() / (iy.max(2) - 1) as f64;
+        // Stability of explicit Euler with centred differences: diffusion needs
+        // dt <= 1 / (Kx/dx^2 + Ky/dy^2), advection dt <= min(dx, dy) / |u| and, against the
+        // centred advection term, dt <= 2 (K/2) / |u|^2. |u| is bounded generously by the
+        // mean plus five corner standard deviations; a safety factor of 0.8 on top.
+        let diff_rate = cfg.k_x / (dx * dx) + cfg.k_y / (dy * dy);
+        let speed = (cfg.u0.x.hypot(cfg.u0.y) + 5.0 * noise.corner_std()).max(1e-9);
+        let k_min = cfg.k_x.min(cfg.k_y);
+        let adv_rate = speed / dx.min(dy);
+        let centred_rate = if k_min > 0.0 {
+            speed * speed / k_min
+        } else {
+            0.0
+        };
+        diff_rate.max(adv_rate).max(centred_rate) / 0.8
     }
 
     /// Advances the field by `dt` (s), in as many equal sub-steps as stability needs.
