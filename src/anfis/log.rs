@@ -1,7 +1,10 @@
 //! The training log (`anfis-osl train --log`): the one definition of its columns
 //! ([`COLUMNS`]: `epoch,rmse_train,rmse_check,step`) and of its bytes, written and read
 //! through the `csv` crate. Numbers are in Rust's shortest round-trip form, `rmse_check`
-//! is empty without checking data, and a log is saved atomically.
+//! is empty without checking data. A finished log is saved atomically ([`save_log`]); a
+//! log written while training runs ([`LogWriter`], `train --log`) gets one whole row per
+//! epoch, flushed, and [`LogTail`] reads such a file as it grows (`anfis-osl watch`),
+//! keeping a partial last line until its end arrives.
 //!
 //! ```
 //! use anfis_osl::anfis::EpochReport;
@@ -57,15 +60,61 @@ pub fn write_log<W: std::io::Write>(w: W, history: &[EpochReport]) -> std::io::R
     let mut out = csv::Writer::from_writer(w);
     out.write_record(COLUMNS)?;
     for r in history {
-        let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
-        out.write_record([
-            r.epoch.to_string(),
-            r.rmse_train.to_string(),
-            chk,
-            r.step.to_string(),
-        ])?;
+        out.write_record(record(r))?;
     }
     out.flush()
+}
+
+/// One epoch's fields as the log writes them.
+fn record(r: &EpochReport) -> [String; 4] {
+    let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
+    [
+        r.epoch.to_string(),
+        r.rmse_train.to_string(),
+        chk,
+        r.step.to_string(),
+    ]
+}
+
+/// A log written while training runs: the header at once, then one row per epoch, each
+/// flushed whole, so a reader ([`LogTail`]) follows it. The bytes are those of
+/// [`write_log`] for the same epochs.
+pub struct LogWriter {
+    out: csv::Writer<std::fs::File>,
+    path: std::path::PathBuf,
+}
+
+impl LogWriter {
+    /// Creates (or truncates) `path` and writes the header.
+    pub fn create(path: &Path) -> Result<LogWriter> {
+        let io = |source| AnfisError::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let file = std::fs::File::create(path).map_err(io)?;
+        let mut w = LogWriter {
+            out: csv::Writer::from_writer(file),
+            path: path.to_path_buf(),
+        };
+        w.write(COLUMNS.map(String::from))?;
+        Ok(w)
+    }
+
+    /// Appends one epoch's row.
+    pub fn append(&mut self, r: &EpochReport) -> Result<()> {
+        self.write(record(r))
+    }
+
+    fn write(&mut self, fields: [String; 4]) -> Result<()> {
+        let io = |source| AnfisError::Io {
+            path: self.path.clone(),
+            source,
+        };
+        self.out
+            .write_record(fields)
+            .map_err(|e| io(std::io::Error::other(e)))?;
+        self.out.flush().map_err(io)
+    }
 }
 
 /// Saves the log of `history` to `path` atomically.
@@ -101,36 +150,45 @@ pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
             }
             continue;
         }
-        if rec.len() != COLUMNS.len() {
-            let message = format!("{} fields, expected {}", rec.len(), COLUMNS.len());
-            return Err(err(line, None, message));
-        }
-        let number = |c: usize| -> Result<f64> {
-            rec[c]
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| err(line, Some(c + 1), format!("'{}' is not a number", &rec[c])))
-        };
-        let epoch = rec[0]
-            .parse::<usize>()
-            .map_err(|_| err(line, Some(1), format!("'{}' is not an epoch", &rec[0])))?;
-        rows.push(LogRow {
-            epoch,
-            rmse_train: number(1)?,
-            rmse_check: if rec[2].is_empty() {
-                None
-            } else {
-                Some(number(2)?)
-            },
-            step: number(3)?,
-        });
+        rows.push(row_from_record(&rec, line, path)?);
     }
     if rows.is_empty() {
         return Err(err(1, None, "no epochs in the log".into()));
     }
     Ok(rows)
 }
+
+/// One data row of a log (the record at `line` of `path`).
+fn row_from_record(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<LogRow> {
+    let err = |column, message| csv_error(path, line, column, message);
+    if rec.len() != COLUMNS.len() {
+        let message = format!("{} fields, expected {}", rec.len(), COLUMNS.len());
+        return Err(err(None, message));
+    }
+    let number = |c: usize| -> Result<f64> {
+        rec[c]
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| err(Some(c + 1), format!("'{}' is not a number", &rec[c])))
+    };
+    let epoch = rec[0]
+        .parse::<usize>()
+        .map_err(|_| err(Some(1), format!("'{}' is not an epoch", &rec[0])))?;
+    Ok(LogRow {
+        epoch,
+        rmse_train: number(1)?,
+        rmse_check: if rec[2].is_empty() {
+            None
+        } else {
+            Some(number(2)?)
+        },
+        step: number(3)?,
+    })
+}
+
+mod tail;
+pub use tail::{LogTail, TailState};
 
 #[cfg(test)]
 mod tests {

@@ -62,7 +62,8 @@ pub struct Args {
     /// Where to save the model of the lowest checking RMSE (needs --checking).
     #[arg(long)]
     out_check: Option<PathBuf>,
-    /// Write the learning curve as CSV: epoch,rmse_train,rmse_check,step.
+    /// Write the learning curve as CSV: epoch,rmse_train,rmse_check,step, one row per epoch
+    /// as training runs (`anfis-osl watch FILE` follows it).
     #[arg(long)]
     log: Option<PathBuf>,
     /// Print a JSON summary on stdout.
@@ -107,10 +108,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         },
     }
     .check()?;
+    let mut log = match &args.log {
+        Some(p) => Some(anfis::log::LogWriter::create(p).map_err(cannot_write)?),
+        None => None,
+    };
+    let mut log_error = None;
     let bar = progress_bar(args.epochs as u64);
     let started = Instant::now();
     let outcome = params
         .fit(&train, check.as_ref(), |r: &EpochReport, _: &Model| {
+            if let Some(Err(e)) = log.as_mut().map(|w| w.append(r)) {
+                log_error = Some(e);
+                return Control::Cancel;
+            }
             bar.set_position(r.epoch as u64);
             bar.set_message(match r.rmse_check {
                 Some(c) => format!("rmse {:.6}  check {c:.6}  step {:.4}", r.rmse_train, r.step),
@@ -125,8 +135,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let (Some(path), Some(m)) = (&args.out_check, &outcome.best_check) {
         anfis::save_model(m, path)?;
     }
-    if let Some(path) = &args.log {
-        anfis::log::save_log(path, &outcome.history).map_err(cannot_write)?;
+    if let Some(e) = log_error {
+        return Err(cannot_write(e));
     }
     let epochs_run = outcome.history.len();
     let first = outcome.history[0].rmse_train;
