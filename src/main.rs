@@ -11,8 +11,18 @@ use clap::{Parser, Subcommand};
 /// Odor source localization research: a filament plume simulator, navigators
 /// ("instructors") and a MATLAB-compatible ANFIS engine that learns to imitate them.
 #[derive(Parser)]
-#[command(name = "anfis-osl", version, about, long_about = None)]
+#[command(
+    name = "anfis-osl",
+    version,
+    about,
+    long_about = None,
+    args_conflicts_with_subcommands = true
+)]
 struct Cli {
+    /// With no subcommand: the dashboard, with its flags.
+    #[cfg(feature = "tui")]
+    #[command(flatten)]
+    dashboard: cmd::tui::Args,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -22,6 +32,9 @@ enum Command {
     /// The interactive terminal dashboard (also what no subcommand opens).
     #[cfg(feature = "tui")]
     Tui(cmd::tui::Args),
+    /// Follow a training log (train --log) full screen as it grows: curves, best, rate, ETA.
+    #[cfg(feature = "tui")]
+    Watch(cmd::watch::Args),
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
     /// Run many episodes in parallel and summarise them as in the paper's Table III.
@@ -61,7 +74,7 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         #[cfg(feature = "tui")]
-        None => cmd::tui::default_dashboard(),
+        None => cmd::tui::run(cli.dashboard),
         #[cfg(not(feature = "tui"))]
         None => {
             use clap::CommandFactory;
@@ -70,6 +83,8 @@ fn main() -> std::process::ExitCode {
         }
         #[cfg(feature = "tui")]
         Some(Command::Tui(args)) => cmd::tui::run(args),
+        #[cfg(feature = "tui")]
+        Some(Command::Watch(args)) => cmd::watch::run(args),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Generate(args)) => cmd::generate::run(args),

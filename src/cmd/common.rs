@@ -19,10 +19,6 @@ pub fn field_errors(context: &str, errs: FieldErrors) -> anyhow::Error {
     anyhow::anyhow!(errs.with_context(context))
 }
 
-pub fn default_preset_path() -> PathBuf {
-    PathBuf::from(DEFAULT_PRESET)
-}
-
 /// Parses `X,Y` (m).
 pub fn parse_point(s: &str) -> Result<Point2<f64>, String> {
     let (x, y) = s

@@ -15,6 +15,8 @@ pub mod run;
 pub mod train;
 #[cfg(feature = "tui")]
 pub mod tui;
+#[cfg(feature = "tui")]
+pub mod watch;
 pub mod wind_stats;
 
 use clap::Subcommand;

@@ -1,20 +1,32 @@
-//! `anfis-osl tui` (and `anfis-osl` with no subcommand): the interactive dashboard.
+//! `anfis-osl` with no subcommand (or `anfis-osl tui`): the interactive dashboard. Without a
+//! terminal (`ssh host anfis-osl` without `-t`) it says so in one line and exits with 2.
 
 use std::path::PathBuf;
 
-use anfis_osl::tui::{self, Marker, color_wanted};
+use anfis_osl::experiment::NavigatorKind;
+use anfis_osl::tui::{self, Colors, Marker, TuiError};
 
-#[derive(clap::Args, Default)]
+/// The dashboard's flags, taken at the top level and by `anfis-osl tui`.
+#[derive(clap::Args, Default, Clone)]
 pub struct Args {
-    /// Scenario preset (RON).
-    #[arg(long, default_value = super::common::DEFAULT_PRESET)]
-    pub preset: PathBuf,
-    /// ANFIS model to load [default: the shipped models/fu-anfis.ron, when present].
+    /// Scenario preset (RON) [default: presets/default.ron in this folder, else its built-in copy].
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<PathBuf>,
+    /// ANFIS model to load [default: models/fu-anfis.ron in this folder, else its built-in copy].
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
+    /// Navigator to start with: zigzag, moth, bayes or anfis [default: anfis when the model drives].
+    #[arg(long, value_name = "NAME")]
+    pub navigator: Option<NavigatorKind>,
+    /// Seed of the first episode (below 2^63) [default: the preset's].
+    #[arg(long)]
+    pub seed: Option<u64>,
     /// No colours (also when the NO_COLOR environment variable is set).
     #[arg(long)]
     pub no_color: bool,
+    /// Colours: 16, 256 or none [default: 256 when TERM or COLORTERM says the terminal has them, else 16].
+    #[arg(long, value_name = "16|256|none")]
+    pub colors: Option<Colors>,
     /// How the plume is drawn: braille (finest), halfblock, or block (any font).
     #[arg(
         long,
@@ -33,22 +45,27 @@ pub struct Args {
     pub mouse: bool,
 }
 
+/// Exits with 2 and one line when there is no terminal; other errors go to `main`.
+pub(super) fn no_terminal_exits(result: Result<(), TuiError>) -> anyhow::Result<()> {
+    match result {
+        Err(TuiError::NoTerminal) => {
+            eprintln!("anfis-osl: {}", TuiError::NoTerminal);
+            std::process::exit(2);
+        }
+        other => Ok(other?),
+    }
+}
+
 pub fn run(args: Args) -> anyhow::Result<()> {
-    Ok(tui::run(tui::Options {
+    no_terminal_exits(tui::run(tui::Options {
         preset: args.preset,
         model: args.model,
-        color: color_wanted(args.no_color),
+        navigator: args.navigator,
+        seed: args.seed,
+        colors: Colors::detect(args.no_color, args.colors),
         marker: args.marker,
         keymap: args.keys,
         paused: args.paused,
         mouse: args.mouse,
-    })?)
-}
-
-/// What `anfis-osl` with no subcommand does: the dashboard on the default preset.
-pub fn default_dashboard() -> anyhow::Result<()> {
-    run(Args {
-        preset: super::common::default_preset_path(),
-        ..Args::default()
-    })
+    }))
 }

@@ -1,30 +1,88 @@
-//! The dashboard's state and its plain state-transition functions: no terminal and no clock,
-//! so every transition is tested directly (`tests/tui_app.rs`). (The one thread it starts
-//! builds the next episode ahead of time, see `prefetch.rs`; results do not depend on it.)
+//! The dashboard's state and its small transitions: no terminal and no clock, so every
+//! transition is tested directly (`tests/app.rs`). The episode lifecycle is `episodes.rs`,
+//! what keys ask for `actions.rs`, training `trainer.rs`, file prompts `files.rs`.
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::base::Checked;
-use crate::experiment::{Episode, NavigatorKind, Outcome, Preset, build_navigator};
+use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
 
 use super::clock::Clock;
+use super::cost;
 use super::error::TuiError;
 use super::form::Form;
-use super::keymap::{Action, Keymap};
-use super::model::Model;
+use super::keymap::Keymap;
+use super::messages::{Level, Messages};
+use super::model::{self, Model};
 use super::prefetch::{self, Prefetch};
-use super::prompt::{Prompt, Purpose};
-use super::train::{Job, JobMsg};
+use super::prompt::Prompt;
+use super::stats::Stats;
+use super::train::Job;
 pub use super::train::{TrainStatus, Training};
+use super::train_setup::TrainSetup;
+use super::watch::WatchView;
 
 /// What has the keyboard.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Mode {
     Normal,
-    Help,
+    /// The help overlay, scrolled by `scroll` lines.
+    Help {
+        scroll: usize,
+    },
+    /// The message log, `scroll` lines up from its end.
+    Log {
+        scroll: usize,
+    },
     Form(Form),
     Prompt(Prompt),
+    TrainSetup(TrainSetup),
+    /// Asking whether a cancelled training run keeps its best model so far.
+    CancelTrain,
+    /// A training log followed full screen (`v`).
+    Watch(Box<WatchView>),
+}
+
+/// A panel of the screen; the focused one is shown in the right column and zoomed by `z`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    Field,
+    Status,
+    Mfs,
+    Training,
+    Stats,
+    Series,
+}
+
+impl Panel {
+    /// The order `tab` visits them in.
+    pub const CYCLE: [Panel; 6] = [
+        Panel::Mfs,
+        Panel::Training,
+        Panel::Stats,
+        Panel::Series,
+        Panel::Field,
+        Panel::Status,
+    ];
+    /// The panels that take turns below the status panel.
+    pub fn is_lower(self) -> bool {
+        matches!(
+            self,
+            Panel::Mfs | Panel::Training | Panel::Stats | Panel::Series
+        )
+    }
+    /// Its short name in hints.
+    pub fn name(self) -> &'static str {
+        match self {
+            Panel::Field => "plume",
+            Panel::Status => "status",
+            Panel::Mfs => "MFs",
+            Panel::Training => "train",
+            Panel::Stats => "stats",
+            Panel::Series => "rho(t)",
+        }
+    }
 }
 
 /// How an episode ended, for the status panel.
@@ -35,8 +93,15 @@ pub struct LastResult {
     pub seed: u64,
 }
 
+/// The dashboard's state.
 pub struct App {
     pub preset: Checked<Preset>,
+    /// The preset's name in titles and statistics (`default.ron`, `default.ron*2` once edited).
+    pub preset_name: String,
+    /// The file it came from (`None`: built in).
+    pub preset_path: Option<PathBuf>,
+    /// Form applies so far (each edited preset is a new group in the statistics).
+    pub edits: usize,
     pub keymap: Keymap,
     pub seed: u64,
     /// The navigator of the running episode.
@@ -50,32 +115,53 @@ pub struct App {
     /// Start the next episode (next seed) when one ends.
     pub auto_next: bool,
     pub mode: Mode,
-    pub episodes: usize,
-    pub successes: usize,
+    /// The focused panel, and the last focused of those below the status panel.
+    pub focus: Panel,
+    pub lower: Panel,
+    /// The focused panel fills the screen.
+    pub zoom: bool,
     pub last_result: Option<LastResult>,
-    /// One line of news for the user (errors included).
-    pub message: Option<String>,
+    pub messages: Messages,
+    pub stats: Stats,
     /// The ANFIS model: shown in the MF panel, driving the anfis navigator.
     pub model: Option<Arc<Model>>,
+    /// The model's name in titles (`models/fu-anfis.ron`, `fu-anfis.ron (built in)`).
+    pub model_name: Option<String>,
+    /// The file it came from or was saved to.
     pub model_path: Option<PathBuf>,
     pub training: Option<Training>,
+    /// The last training set-up, offered again by `t`.
+    pub last_setup: Option<TrainSetup>,
     pub job: Option<Job<Model>>,
-    /// The best model of the running job so far (saved on SIGHUP).
+    /// The latest epoch's model of the running job (drawn, and saved on SIGHUP).
     pub snapshot: Option<Model>,
+    /// A cancelled job keeps its best model so far.
+    pub keep_on_cancel: bool,
     pub quit: bool,
-    recorded: bool,
+    /// Suspend to the shell (ctrl-z) at the loop's next turn.
+    pub suspend: bool,
+    /// How far the help or the log drawn last can scroll (drawing sets it, keys clamp to it).
+    pub scroll_max: std::cell::Cell<usize>,
+    pub(crate) recorded: bool,
     /// The next seed's episode, being built.
-    prefetch: Option<Prefetch>,
+    pub(crate) prefetch: Option<Prefetch>,
+    /// The episode a reset asked for, being built in the background (a costly warm-up).
+    pub(crate) building: Option<Prefetch>,
 }
 
 impl App {
-    /// The dashboard on `preset`, paused or running, with the preset's seed.
+    /// The dashboard on `preset`, running, with the preset's seed; refused when the preset
+    /// is too costly for it (`cost.rs`).
     pub fn new(preset: Checked<Preset>, keymap: Keymap) -> Result<App, TuiError> {
-        let seed = preset.episode.seed;
+        let seed = preset.episode.seed % super::form::SEED_LIMIT;
         let nav = NavigatorKind::ALL[0];
+        cost::check(&preset, nav).map_err(TuiError::Refused)?;
         let episode = prefetch::build(&preset, nav, None, seed)?;
         Ok(App {
             preset,
+            preset_name: "preset".into(),
+            preset_path: None,
+            edits: 0,
             keymap,
             seed,
             nav,
@@ -86,249 +172,112 @@ impl App {
             show_map: true,
             auto_next: true,
             mode: Mode::Normal,
-            episodes: 0,
-            successes: 0,
+            focus: Panel::Mfs,
+            lower: Panel::Mfs,
+            zoom: false,
             last_result: None,
-            message: None,
+            messages: Messages::default(),
+            stats: Stats::default(),
             model: None,
+            model_name: None,
             model_path: None,
             training: None,
+            last_setup: None,
             job: None,
             snapshot: None,
+            keep_on_cancel: false,
             quit: false,
+            suspend: false,
+            scroll_max: std::cell::Cell::new(0),
             recorded: false,
             prefetch: None,
+            building: None,
         })
     }
 
     /// Whether the simulation should be advancing by the clock.
     pub fn running(&self) -> bool {
-        !self.paused && !self.quit
+        !self.paused && !self.quit && self.building.is_none()
     }
 
-    /// Restarts the episode with the current seed and the chosen navigator.
-    pub fn reset(&mut self) {
-        let (nav, seed) = (self.next_nav, self.seed);
-        let ready = self
-            .prefetch
-            .take()
-            .and_then(|p| p.take(&self.preset, nav, self.model.as_ref(), seed));
-        match ready.unwrap_or_else(|| prefetch::build(&self.preset, nav, self.model.as_ref(), seed))
-        {
-            Ok(e) => {
-                self.episode = e;
-                self.nav = nav;
-                self.recorded = false;
-                self.clock.clear();
+    /// Adds a message to the log (the message line shows it).
+    pub fn say(&mut self, level: Level, text: impl Into<String>) {
+        self.messages.push(level, text);
+    }
+
+    /// The latest message's text (tests).
+    #[cfg(test)]
+    pub fn message(&self) -> Option<&str> {
+        self.messages.last().map(|m| m.text.as_str())
+    }
+
+    /// Takes a new model: the MF panel shows it; when it takes the six OSL inputs the anfis
+    /// navigator is chosen for the next reset, else the dashboard says why it cannot drive
+    /// (and an anfis choice falls back to the moth instructor).
+    pub fn take_model(&mut self, m: Model, name: String, path: Option<PathBuf>) {
+        let m = Arc::new(m);
+        match model::can_drive(&m) {
+            Ok(()) => self.next_nav = NavigatorKind::Anfis,
+            Err(why) => {
+                let fallback = self.next_nav == NavigatorKind::Anfis;
+                if fallback {
+                    self.next_nav = NavigatorKind::Moth;
+                }
+                self.say(
+                    Level::Warn,
+                    format!(
+                        "{name}: shown in the MF panel, but it cannot drive the anfis navigator, \
+                         which needs the six OSL inputs ({why}){}",
+                        if fallback {
+                            "; the next episode runs moth"
+                        } else {
+                            ""
+                        }
+                    ),
+                );
             }
-            Err(e) => self.message = Some(format!("cannot start the episode: {e}")),
+        }
+        self.model = Some(m);
+        self.model_name = Some(name);
+        self.model_path = path;
+        self.prefetch = None;
+    }
+
+    /// Takes a model with no file behind it (tests, [`super::Headless`]).
+    pub fn set_model(&mut self, m: Model) {
+        self.take_model(m, "the model".into(), None);
+    }
+
+    /// The stem a saved copy of the model is named after.
+    pub fn model_stem(&self) -> String {
+        match (&self.model_path, &self.model_name) {
+            (Some(p), _) => p
+                .file_stem()
+                .map_or("model".into(), |s| s.to_string_lossy().into_owned()),
+            (None, Some(n)) if n.contains("built in") => "fu-anfis".into(),
+            _ => "trained".into(),
         }
     }
 
-    /// The navigator after `k` that can run now: the anfis navigator only with a model.
+    /// The navigator after `k` that can run now: the anfis navigator only with a model that
+    /// takes the six OSL inputs.
     pub fn next_usable(&self, k: NavigatorKind) -> NavigatorKind {
+        let drives = self
+            .model
+            .as_ref()
+            .is_some_and(|m| model::can_drive(m).is_ok());
         let mut n = next_kind(k);
-        while n == NavigatorKind::Anfis && self.model.is_none() && n != k {
+        while n == NavigatorKind::Anfis && !drives && n != k {
             n = next_kind(n);
         }
         n
     }
 
-    /// Takes a new model: the MF panel shows it, and the anfis navigator, when it accepts the
-    /// model (six OSL inputs), is chosen for the next reset.
-    pub fn set_model(&mut self, m: Model) {
-        let m = Arc::new(m);
-        if build_navigator(NavigatorKind::Anfis, &self.preset, Some(&m)).is_ok() {
-            self.next_nav = NavigatorKind::Anfis;
-        }
-        self.model = Some(m);
-        self.prefetch = None;
-    }
-
-    /// Starts building the next seed's episode in the background, unless that is under way.
-    fn prefetch_next(&mut self) {
-        if self.prefetch.is_none() {
-            self.prefetch = Prefetch::start(
-                &self.preset,
-                self.next_nav,
-                self.model.as_ref(),
-                self.seed.wrapping_add(1),
-            );
-        }
-    }
-
-    /// Advances up to `steps` control steps; returns how many were taken. An episode that ends
-    /// is counted, and with `auto_next` the next seed starts at once.
-    pub fn advance(&mut self, steps: usize) -> usize {
-        let mut taken = 0;
-        if steps > 0 {
-            self.prefetch_next();
-        }
-        while taken < steps {
-            if self.episode.outcome().is_none() {
-                self.episode.step();
-                taken += 1;
-            }
-            if self.episode.outcome().is_some() {
-                self.record_end();
-                if self.auto_next {
-                    self.seed = self.seed.wrapping_add(1);
-                    self.reset();
-                } else {
-                    self.paused = true;
-                    break;
-                }
-            }
-        }
-        taken
-    }
-
-    fn record_end(&mut self) {
-        if self.recorded {
-            return;
-        }
-        if let Some(outcome) = self.episode.outcome() {
-            self.recorded = true;
-            self.episodes += 1;
-            if outcome == Outcome::Found {
-                self.successes += 1;
-            }
-            self.last_result = Some(LastResult {
-                outcome,
-                time_s: self.episode.world().time_s(),
-                seed: self.seed,
-            });
-        }
-    }
-
-    /// Applies one keymap action.
-    pub fn apply(&mut self, action: Action) {
-        match action {
-            Action::Quit => self.quit = true,
-            Action::Help => {
-                self.mode = if self.mode == Mode::Help {
-                    Mode::Normal
-                } else {
-                    Mode::Help
-                }
-            }
-            Action::Pause => {
-                self.paused = !self.paused;
-                self.clock.clear();
-            }
-            Action::Step => {
-                self.paused = true;
-                self.advance(1);
-            }
-            Action::SpeedDown => self.clock.slower(),
-            Action::SpeedUp => self.clock.faster(),
-            Action::Reset => self.reset(),
-            Action::NewSeed => {
-                self.seed = self.seed.wrapping_add(1);
-                self.reset();
-            }
-            Action::NextNavigator => self.next_nav = self.next_usable(self.next_nav),
-            Action::SwitchNavigator => {
-                self.next_nav = self.next_usable(self.nav);
-                self.reset();
-            }
-            Action::ToggleMap => self.show_map = !self.show_map,
-            Action::ToggleAuto => self.auto_next = !self.auto_next,
-            Action::Train => self.start_training(),
-            Action::CancelTrain => match &self.job {
-                Some(job) => {
-                    job.cancel();
-                    self.message = Some("cancelling the training...".into());
-                }
-                None => self.message = Some("no training is running".into()),
-            },
-            Action::SaveModel => {
-                if self.model.is_some() {
-                    self.open_prompt(Purpose::SaveModel);
-                } else {
-                    self.message = Some("no model to save".into());
-                }
-            }
-            Action::LoadModel => self.open_prompt(Purpose::LoadModel),
-            Action::EditPreset => {
-                self.mode = Mode::Form(Form::from_preset(&self.preset, self.seed))
-            }
-            Action::SavePreset => self.open_prompt(Purpose::SavePreset),
-        }
-    }
-
-    /// Applies the form: a valid preset replaces the current one and restarts the episode.
-    pub fn finish_form(&mut self) {
-        let Mode::Form(form) = &mut self.mode else {
-            return;
-        };
-        match form.apply(&self.preset) {
-            Ok((preset, seed)) => {
-                self.preset = preset;
-                self.seed = seed;
-                self.mode = Mode::Normal;
-                self.reset();
-                self.message = Some("preset applied".into());
-            }
-            Err(errors) => form.errors = errors,
-        }
-    }
-
-    fn start_training(&mut self) {
-        if self.job.is_some() {
-            self.message = Some("training is already running (x cancels it)".into());
-            return;
-        }
-        self.open_prompt(Purpose::TrainData);
-    }
-
-    /// Takes over a started training job.
-    pub fn begin_job(&mut self, job: Job<Model>) {
-        self.job = Some(job);
-        self.snapshot = None;
-        self.training = Some(Training {
-            history: Vec::new(),
-            status: TrainStatus::Running,
-            elapsed_s: 0.0,
-        });
-        self.message = Some("training started".into());
-    }
-
-    /// One message from the training job.
-    pub fn on_job_msg(&mut self, msg: JobMsg<Model>) {
-        let Some(t) = &mut self.training else {
-            return;
-        };
-        match msg {
-            JobMsg::Epoch(info, snapshot) => {
-                t.elapsed_s = t.elapsed_s.max(info.seconds);
-                t.history.push(info);
-                if snapshot.is_some() {
-                    self.snapshot = snapshot;
-                }
-            }
-            JobMsg::Finished(result) => {
-                let cancelled = self.job.as_ref().is_some_and(|j| j.is_cancelled());
-                self.job = None;
-                self.snapshot = None;
-                match result {
-                    Ok(m) => {
-                        t.status = if cancelled {
-                            TrainStatus::Cancelled
-                        } else {
-                            TrainStatus::Done
-                        };
-                        self.set_model(m);
-                        self.model_path = None;
-                        self.message =
-                            Some("training ended: the new model is loaded (w saves it)".into());
-                    }
-                    Err(e) => {
-                        self.message = Some(format!("training failed: {e}"));
-                        t.status = TrainStatus::Failed(e.to_string());
-                    }
-                }
-            }
+    /// Focuses `p` (the lower panels remember the last one focused).
+    pub fn focus_on(&mut self, p: Panel) {
+        self.focus = p;
+        if p.is_lower() {
+            self.lower = p;
         }
     }
 }

@@ -10,7 +10,7 @@ use super::error::TuiError;
 use super::input::handle_key;
 use super::keymap::{Key, Keymap};
 use super::render::Ui;
-use super::theme::{Marker, Theme};
+use super::theme::{Colors, Marker, Theme};
 use crate::anfis::{EpochReport, Model};
 use crate::base::Checked;
 use crate::experiment::Preset;
@@ -38,7 +38,10 @@ impl Headless {
             .map_err(|e| TuiError::Refused(format!("test terminal: {e}")))?;
         Ok(Self {
             app,
-            ui: Ui::new(Theme::new(color), marker),
+            ui: Ui::new(
+                Theme::new(if color { Colors::Ansi16 } else { Colors::None }),
+                marker,
+            ),
             terminal,
         })
     }
@@ -71,6 +74,7 @@ impl Headless {
                 TrainStatus::Running
             },
             elapsed_s,
+            ..Training::default()
         });
     }
 

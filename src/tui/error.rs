@@ -33,9 +33,20 @@ pub enum TuiError {
         /// Why.
         source: std::io::Error,
     },
+    /// A file could not be read: missing, not a regular file, too large, not text.
+    #[error("{}: {source}", .path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: super::files::ReadError,
+    },
     /// What the user asked for cannot be done now (the message says why).
     #[error("{0}")]
     Refused(String),
+    /// Standard input or output is not a terminal (`ssh host anfis-osl` without `-t`).
+    #[error("the dashboard needs a terminal: use ssh -t (or a subcommand: anfis-osl --help)")]
+    NoTerminal,
     /// The terminal could not be set up or drawn to.
     #[error("terminal: {0}")]
     Terminal(#[from] std::io::Error),

@@ -1,5 +1,6 @@
-//! Key presses to state changes: in normal and help mode through the keymap, in the form and
-//! the file prompt as text editing. Plain functions on [`App`].
+//! Key presses to state changes: in normal mode through the keymap; the help and the message
+//! log scroll; forms, prompts and dialogs edit text through `LineEdit`. Plain functions on
+//! [`App`].
 
 use crossterm::event::{KeyCode, MouseEvent, MouseEventKind};
 
@@ -7,47 +8,95 @@ use super::app::{App, Mode};
 use super::keymap::{Action, Key};
 use super::prompt::Submit;
 
+/// New scroll position after a scrolling key (`None`: not one).
+fn scrolled(scroll: usize, key: Key) -> Option<usize> {
+    Some(match key.code {
+        KeyCode::Up | KeyCode::Char('k') => scroll.saturating_sub(1),
+        KeyCode::Down | KeyCode::Char('j') => scroll + 1,
+        KeyCode::PageUp => scroll.saturating_sub(10),
+        KeyCode::PageDown | KeyCode::Char(' ') => scroll + 10,
+        KeyCode::Home => 0,
+        KeyCode::End => usize::MAX,
+        _ => return None,
+    })
+}
+
+fn cancelled(key: Key) -> bool {
+    key.code == KeyCode::Esc || (key.ctrl && key.code == KeyCode::Char('c'))
+}
+
 /// Handles one key press.
 pub fn handle_key(app: &mut App, key: Key) {
+    let action = app.keymap.action(key);
     match &mut app.mode {
-        Mode::Normal => {
-            if let Some(action) = app.keymap.action(key) {
-                app.message = None;
-                app.apply(action);
+        Mode::Normal => match action {
+            Some(a) => app.apply(a),
+            None if key.code == KeyCode::Esc && app.zoom => app.zoom = false,
+            None => {}
+        },
+        Mode::Help { scroll } | Mode::Log { scroll } => {
+            let max = app.scroll_max.get();
+            if let Some(s) = scrolled((*scroll).min(max), key) {
+                *scroll = s.min(max);
+            } else if action == Some(Action::Quit) {
+                app.apply(Action::Quit);
+            } else if action == Some(Action::MessageLog) && matches!(app.mode, Mode::Help { .. }) {
+                app.apply(Action::MessageLog);
+            } else {
+                app.mode = Mode::Normal;
             }
         }
-        Mode::Help => match app.keymap.action(key) {
-            Some(Action::Quit) => app.apply(Action::Quit),
-            _ => app.mode = Mode::Normal,
-        },
         Mode::Form(form) => match key.code {
-            KeyCode::Esc => app.mode = Mode::Normal,
+            _ if cancelled(key) => app.mode = Mode::Normal,
             KeyCode::Enter => app.finish_form(),
             KeyCode::Tab | KeyCode::Down => form.next(),
             KeyCode::BackTab | KeyCode::Up => form.prev(),
-            KeyCode::Backspace => form.backspace(),
-            KeyCode::Char(c) if !key.ctrl && !key.alt => form.type_char(c),
-            KeyCode::Char('c') if key.ctrl => app.mode = Mode::Normal,
-            _ => {}
+            KeyCode::PageDown => form.jump_group(true),
+            KeyCode::PageUp => form.jump_group(false),
+            _ => {
+                if let Some(e) = form.selected_edit() {
+                    e.handle(key);
+                }
+            }
         },
         Mode::Prompt(prompt) => match key.code {
-            KeyCode::Esc => app.mode = Mode::Normal,
+            _ if cancelled(key) => app.mode = Mode::Normal,
             KeyCode::Enter => {
                 let purpose = prompt.purpose;
                 if let Submit::Go(path) = prompt.submit() {
                     app.finish_prompt(purpose, path);
                 }
             }
-            KeyCode::Backspace => prompt.backspace(),
-            KeyCode::Char(c) if !key.ctrl && !key.alt => prompt.type_char(c),
-            KeyCode::Char('c') if key.ctrl => app.mode = Mode::Normal,
+            _ => {
+                prompt.handle(key);
+            }
+        },
+        Mode::TrainSetup(setup) => match key.code {
+            _ if cancelled(key) => {
+                app.last_setup = Some(setup.clone());
+                app.mode = Mode::Normal;
+            }
+            KeyCode::Enter => app.finish_train_setup(),
+            _ => {
+                setup.handle(key);
+            }
+        },
+        Mode::CancelTrain => match key.code {
+            KeyCode::Char('d') => app.cancel_training(false),
+            KeyCode::Char('k') => app.cancel_training(true),
+            _ => app.mode = Mode::Normal,
+        },
+        Mode::Watch(_) => match key.code {
+            KeyCode::Char('q') | KeyCode::Esc => app.mode = Mode::Normal,
+            _ if action == Some(Action::Quit) => app.apply(Action::Quit),
+            _ if action == Some(Action::Suspend) => app.apply(Action::Suspend),
             _ => {}
         },
     }
 }
 
 /// Handles one mouse report (only with `--mouse`): the wheel changes the speed, a click runs
-/// or pauses; in a form, a prompt or the help, the mouse does nothing.
+/// or pauses; outside normal mode the mouse does nothing.
 pub fn handle_mouse(app: &mut App, ev: &MouseEvent) {
     if app.mode != Mode::Normal {
         return;

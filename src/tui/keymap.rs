@@ -1,5 +1,5 @@
-//! The one keymap: the dashboard's actions, their default keys, and the RON override file.
-//! The help overlay, the command bar and `docs/dashboard.md` are all generated from it.
+//! The one keymap: each action's keys (defaults below), and the RON override file. The help
+//! overlay, the command bar and `docs/dashboard.md` are all generated from it.
 //!
 //! Override file (RON): a map from action name to the keys that trigger it, replacing that
 //! action's defaults, e.g. `{ "quit": ["q", "ctrl-c"], "pause": ["p", "space"] }`. Key names:
@@ -8,268 +8,10 @@
 //! `ctrl-` or `alt-`.
 
 use std::collections::BTreeMap;
-use std::fmt;
 use std::path::Path;
 
-pub use crossterm::event::KeyCode;
-use crossterm::event::{KeyEvent, KeyModifiers};
-
-/// Everything a key can ask the dashboard to do outside a form or prompt.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Action {
-    Quit,
-    Help,
-    Pause,
-    Step,
-    SpeedDown,
-    SpeedUp,
-    Reset,
-    NewSeed,
-    NextNavigator,
-    SwitchNavigator,
-    ToggleMap,
-    ToggleAuto,
-    Train,
-    CancelTrain,
-    SaveModel,
-    LoadModel,
-    EditPreset,
-    SavePreset,
-}
-
-impl Action {
-    pub const ALL: [Action; 18] = [
-        Action::Quit,
-        Action::Help,
-        Action::Pause,
-        Action::Step,
-        Action::SpeedDown,
-        Action::SpeedUp,
-        Action::Reset,
-        Action::NewSeed,
-        Action::NextNavigator,
-        Action::SwitchNavigator,
-        Action::ToggleMap,
-        Action::ToggleAuto,
-        Action::Train,
-        Action::CancelTrain,
-        Action::SaveModel,
-        Action::LoadModel,
-        Action::EditPreset,
-        Action::SavePreset,
-    ];
-
-    /// The name used in the override file.
-    pub fn name(self) -> &'static str {
-        match self {
-            Action::Quit => "quit",
-            Action::Help => "help",
-            Action::Pause => "pause",
-            Action::Step => "step",
-            Action::SpeedDown => "speed_down",
-            Action::SpeedUp => "speed_up",
-            Action::Reset => "reset",
-            Action::NewSeed => "new_seed",
-            Action::NextNavigator => "next_navigator",
-            Action::SwitchNavigator => "switch_navigator",
-            Action::ToggleMap => "toggle_map",
-            Action::ToggleAuto => "toggle_auto",
-            Action::Train => "train",
-            Action::CancelTrain => "cancel_train",
-            Action::SaveModel => "save_model",
-            Action::LoadModel => "load_model",
-            Action::EditPreset => "edit_preset",
-            Action::SavePreset => "save_preset",
-        }
-    }
-
-    /// One-word label for the command bar.
-    pub fn label(self) -> &'static str {
-        match self {
-            Action::Quit => "quit",
-            Action::Help => "help",
-            Action::Pause => "run/pause",
-            Action::Step => "step",
-            Action::SpeedDown => "slower",
-            Action::SpeedUp => "faster",
-            Action::Reset => "reset",
-            Action::NewSeed => "seed",
-            Action::NextNavigator => "nav",
-            Action::SwitchNavigator => "nav now",
-            Action::ToggleMap => "map",
-            Action::ToggleAuto => "auto",
-            Action::Train => "train",
-            Action::CancelTrain => "cancel",
-            Action::SaveModel => "save model",
-            Action::LoadModel => "load model",
-            Action::EditPreset => "preset",
-            Action::SavePreset => "save preset",
-        }
-    }
-
-    /// What the action does, for the help overlay and the docs.
-    pub fn describe(self) -> &'static str {
-        match self {
-            Action::Quit => "Quit (the terminal is restored)",
-            Action::Help => "Show or hide this help",
-            Action::Pause => "Pause or run the simulation",
-            Action::Step => "Advance one control step (pauses)",
-            Action::SpeedDown => "Slower: x100 .. x0.25 real time",
-            Action::SpeedUp => "Faster: x0.25 .. x100, then as fast as possible",
-            Action::Reset => "Restart the episode (same seed, chosen navigator)",
-            Action::NewSeed => "Restart the episode with the next seed",
-            Action::NextNavigator => "Choose the next navigator (used from the next reset)",
-            Action::SwitchNavigator => "Switch to the next navigator now (restarts the episode)",
-            Action::ToggleMap => "Show or hide the Bayesian probability map",
-            Action::ToggleAuto => "Start the next episode by itself when one ends",
-            Action::Train => "Start background ANFIS training",
-            Action::CancelTrain => "Cancel the training in progress",
-            Action::SaveModel => "Save the current ANFIS model (file prompt, models/)",
-            Action::LoadModel => "Load an ANFIS model (file prompt, models/)",
-            Action::EditPreset => "Edit the preset's main parameters and apply them",
-            Action::SavePreset => "Save the preset (file prompt, presets/)",
-        }
-    }
-
-    /// Whether the action is shown in the bottom command bar (all are in the help).
-    pub fn in_bar(self) -> bool {
-        matches!(
-            self,
-            Action::Quit
-                | Action::Help
-                | Action::Pause
-                | Action::Step
-                | Action::SpeedDown
-                | Action::SpeedUp
-                | Action::Reset
-                | Action::NewSeed
-                | Action::NextNavigator
-                | Action::ToggleMap
-                | Action::Train
-                | Action::EditPreset
-        )
-    }
-
-    pub fn from_name(name: &str) -> Option<Action> {
-        Self::ALL.into_iter().find(|a| a.name() == name)
-    }
-}
-
-/// A key with its modifiers (only ctrl and alt matter; shift is in the character).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct Key {
-    pub code: KeyCode,
-    pub ctrl: bool,
-    pub alt: bool,
-}
-
-impl Key {
-    pub const fn plain(code: KeyCode) -> Self {
-        Self {
-            code,
-            ctrl: false,
-            alt: false,
-        }
-    }
-    pub const fn ch(c: char) -> Self {
-        Self::plain(KeyCode::Char(c))
-    }
-    pub const fn ctrl(c: char) -> Self {
-        Self {
-            code: KeyCode::Char(c),
-            ctrl: true,
-            alt: false,
-        }
-    }
-
-    pub fn from_event(ev: &KeyEvent) -> Self {
-        let code = match ev.code {
-            KeyCode::Char(c) if ev.modifiers.contains(KeyModifiers::CONTROL) => {
-                KeyCode::Char(c.to_ascii_lowercase())
-            }
-            c => c,
-        };
-        Self {
-            code,
-            ctrl: ev.modifiers.contains(KeyModifiers::CONTROL),
-            alt: ev.modifiers.contains(KeyModifiers::ALT),
-        }
-    }
-
-    /// Parses a key name (see the module doc).
-    pub fn parse(s: &str) -> Result<Key, UnknownKey> {
-        let mut rest = s;
-        let (mut ctrl, mut alt) = (false, false);
-        loop {
-            let lower = rest.to_ascii_lowercase();
-            if lower.starts_with("ctrl-") && rest.len() > 5 {
-                ctrl = true;
-                rest = &rest[5..];
-            } else if lower.starts_with("alt-") && rest.len() > 4 {
-                alt = true;
-                rest = &rest[4..];
-            } else {
-                break;
-            }
-        }
-        let mut chars = rest.chars();
-        let code = match (chars.next(), chars.next()) {
-            (Some(c), None) => KeyCode::Char(if ctrl { c.to_ascii_lowercase() } else { c }),
-            _ => match rest.to_ascii_lowercase().as_str() {
-                "space" => KeyCode::Char(' '),
-                "enter" => KeyCode::Enter,
-                "esc" => KeyCode::Esc,
-                "tab" => KeyCode::Tab,
-                "backtab" => KeyCode::BackTab,
-                "backspace" => KeyCode::Backspace,
-                "up" => KeyCode::Up,
-                "down" => KeyCode::Down,
-                "left" => KeyCode::Left,
-                "right" => KeyCode::Right,
-                "home" => KeyCode::Home,
-                "end" => KeyCode::End,
-                "pageup" => KeyCode::PageUp,
-                "pagedown" => KeyCode::PageDown,
-                f if f.starts_with('f') => match f[1..].parse::<u8>() {
-                    Ok(n @ 1..=12) => KeyCode::F(n),
-                    _ => return Err(UnknownKey(s.to_string())),
-                },
-                _ => return Err(UnknownKey(s.to_string())),
-            },
-        };
-        Ok(Key { code, ctrl, alt })
-    }
-}
-
-impl fmt::Display for Key {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.ctrl {
-            f.write_str("ctrl-")?;
-        }
-        if self.alt {
-            f.write_str("alt-")?;
-        }
-        match self.code {
-            KeyCode::Char(' ') => f.write_str("space"),
-            KeyCode::Char(c) => write!(f, "{c}"),
-            KeyCode::Enter => f.write_str("enter"),
-            KeyCode::Esc => f.write_str("esc"),
-            KeyCode::Tab => f.write_str("tab"),
-            KeyCode::BackTab => f.write_str("backtab"),
-            KeyCode::Backspace => f.write_str("backspace"),
-            KeyCode::Up => f.write_str("up"),
-            KeyCode::Down => f.write_str("down"),
-            KeyCode::Left => f.write_str("left"),
-            KeyCode::Right => f.write_str("right"),
-            KeyCode::Home => f.write_str("home"),
-            KeyCode::End => f.write_str("end"),
-            KeyCode::PageUp => f.write_str("pageup"),
-            KeyCode::PageDown => f.write_str("pagedown"),
-            KeyCode::F(n) => write!(f, "f{n}"),
-            other => write!(f, "{other:?}"),
-        }
-    }
-}
+pub use super::action::Action;
+pub use super::keys::{Key, KeyCode};
 
 /// Actions and their keys, in [`Action::ALL`] order.
 #[derive(Debug, Clone, PartialEq)]
@@ -291,12 +33,20 @@ fn default_keys(a: Action) -> Vec<Key> {
         Action::SwitchNavigator => vec![Key::ch('N')],
         Action::ToggleMap => vec![Key::ch('m')],
         Action::ToggleAuto => vec![Key::ch('a')],
+        Action::FocusNext => vec![Key::plain(KeyCode::Tab)],
+        Action::FocusPrev => vec![Key::plain(KeyCode::BackTab)],
+        Action::Zoom => vec![Key::ch('z')],
+        Action::MessageLog => vec![Key::ch('L')],
         Action::Train => vec![Key::ch('t')],
         Action::CancelTrain => vec![Key::ch('x')],
+        Action::Watch => vec![Key::ch('v')],
         Action::SaveModel => vec![Key::ch('w')],
         Action::LoadModel => vec![Key::ch('l')],
         Action::EditPreset => vec![Key::ch('e')],
+        Action::OpenPreset => vec![Key::ch('o')],
         Action::SavePreset => vec![Key::ch('W')],
+        Action::ExportStats => vec![Key::ch('c')],
+        Action::Suspend => vec![Key::ctrl('z')],
     }
 }
 
@@ -317,6 +67,7 @@ impl Keymap {
             .map(|(a, _)| *a)
     }
 
+    /// The keys bound to `action`.
     pub fn keys(&self, action: Action) -> &[Key] {
         self.bindings
             .iter()
@@ -330,6 +81,7 @@ impl Keymap {
         keys.join(" / ")
     }
 
+    /// Every action with its keys, in [`Action::ALL`] order.
     pub fn bindings(&self) -> &[(Action, Vec<Key>)] {
         &self.bindings
     }
@@ -368,9 +120,11 @@ impl Keymap {
     /// Reads an override file.
     pub fn load(path: &Path) -> Result<Keymap, KeymapError> {
         let file = path.display().to_string();
-        let src = std::fs::read_to_string(path).map_err(|e| KeymapError {
-            file: file.clone(),
-            message: format!("cannot read the keymap: {e}"),
+        let src = super::files::read_text(path, super::files::MAX_SMALL_FILE).map_err(|e| {
+            KeymapError {
+                file: file.clone(),
+                message: format!("cannot read the keymap: {e}"),
+            }
         })?;
         Self::with_overrides(&src, &file)
     }
@@ -417,8 +171,3 @@ pub struct KeymapError {
     /// What is wrong.
     pub message: String,
 }
-
-/// A key name that is not a key.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown key `{0}`")]
-pub struct UnknownKey(pub String);

@@ -2,57 +2,89 @@
 //! functions and background training. Only this module imports ratatui, crossterm and tokio;
 //! the engine below knows nothing of it.
 //!
-//! Its public surface is [`run`] with its [`Options`], and [`Headless`], the same dashboard
-//! drawn without a terminal (benchmarks, screenshots). Inside:
-//! - `app`: the state and its plain transitions; `input`: keys to transitions;
-//! - `keymap`: actions, default keys, the RON override file; `theme`: colours, markers;
-//! - `clock`: speed levels and the step accumulator; `form`, `prompt`: editing state;
-//! - `files`: what the file prompts do (models, presets, training data);
+//! Its public surface is [`run`] with its [`Options`], [`watch`] (a training log followed
+//! full screen) with its [`WatchOptions`], and [`Headless`], the same dashboard drawn without a
+//! terminal (benchmarks, screenshots). Inside:
+//! - `app`: the state; `episodes`: resets, stepping, ended episodes; `actions`: what keys ask
+//!   for; `trainer`: training runs; `input`: keys to transitions;
+//! - `action`, `keys`, `keymap`: actions, key names, default keys, the RON override file;
+//! - `theme`: colours, markers; `backend`: 16-colour codes; `terminal`: set-up, restore,
+//!   suspend; `run`: the event loop;
+//! - `clock`: speed levels and the step accumulator; `cost`: what a preset costs;
+//! - `lineedit`, `complete`, `prompt`, `form` (+ `form_ron`), `train_setup`: editing state;
+//! - `files`: capped reads, fresh save paths, what the file prompts do; `builtin`: the
+//!   shipped preset and model built in;
+//! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
-//! - `train`: background jobs; `model`: the seam to the ANFIS engine;
-//! - `render`: one file per panel; `run`: the event loop; `terminal`: set-up, restore.
+//! - `train`: background jobs; `model`: the seam to the ANFIS engine; `watch`: the log view;
+//! - `render`: one file per panel.
 
+pub(crate) mod action;
+pub(crate) mod actions;
 pub(crate) mod app;
+pub(crate) mod backend;
 mod bench;
+pub(crate) mod builtin;
 pub(crate) mod clock;
+pub(crate) mod complete;
+pub(crate) mod cost;
+pub(crate) mod episodes;
 mod error;
 pub(crate) mod files;
 pub(crate) mod form;
+pub(crate) mod form_ron;
 pub(crate) mod input;
 pub(crate) mod keymap;
+pub(crate) mod keys;
+pub(crate) mod lineedit;
+pub(crate) mod messages;
 pub(crate) mod model;
 pub(crate) mod prefetch;
 pub(crate) mod prompt;
 pub(crate) mod render;
 pub(crate) mod run;
+pub(crate) mod stats;
 pub(crate) mod terminal;
 #[cfg(test)]
 mod tests;
 pub(crate) mod theme;
 pub(crate) mod train;
+pub(crate) mod train_setup;
+pub(crate) mod train_spec;
+pub(crate) mod trainer;
+pub(crate) mod watch;
 
 use std::path::{Path, PathBuf};
 
-use crate::experiment::Preset;
+use crate::experiment::NavigatorKind;
 
 pub(crate) use app::App;
 pub use bench::Headless;
 pub use error::TuiError;
+pub use files::ReadError;
 pub(crate) use keymap::Keymap;
 pub use keymap::KeymapError;
+use messages::Level;
 pub(crate) use render::Ui;
 pub(crate) use theme::Theme;
-pub use theme::{Marker, UnknownMarker, color_wanted};
+pub use theme::{Colors, Marker, UnknownColors, UnknownMarker};
+pub use watch::{WatchOptions, run as watch};
 
 /// How the dashboard is opened.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Options {
-    /// The preset file to open.
-    pub preset: PathBuf,
-    /// A model to load; `None` loads the shipped one if there is one.
+    /// The preset file to open; `None`: `presets/default.ron` in the working directory, or
+    /// the built-in copy of it.
+    pub preset: Option<PathBuf>,
+    /// A model to load; `None`: `models/fu-anfis.ron` in the working directory, or the
+    /// built-in copy of it.
     pub model: Option<PathBuf>,
-    /// Colours (false: the monochrome theme).
-    pub color: bool,
+    /// The navigator to start with (default: anfis with a model that drives, else zigzag).
+    pub navigator: Option<NavigatorKind>,
+    /// The seed of the first episode (default: the preset's); below 2^63.
+    pub seed: Option<u64>,
+    /// The colours the terminal gets.
+    pub colors: Colors,
     /// How the plume is drawn.
     pub marker: Marker,
     /// A keymap override file (RON).
@@ -63,47 +95,86 @@ pub struct Options {
     pub mouse: bool,
 }
 
-/// The shipped FU-ANFIS model, loaded when no `--model` is given and the file exists.
-pub const SHIPPED_MODEL: &str = "models/fu-anfis.ron";
+pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
 /// Where a training run in progress is saved on SIGHUP.
 pub const AUTOSAVE: &str = "models/autosave.ron";
+
+/// The name a file is shown by: its file name.
+fn file_name(p: &Path) -> String {
+    p.file_name().map_or_else(
+        || p.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
 
 /// Builds the app from the options: every file is read and checked before the terminal is
 /// touched, so bad input is reported on the normal screen.
 pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
-    let preset = Preset::load(&opts.preset)?;
+    let here = |p: &str| Path::new(p).is_file();
+    let (preset, name, path) = match &opts.preset {
+        Some(p) => (files::load_preset(p)?, file_name(p), Some(p.clone())),
+        None if here(SHIPPED_PRESET) => {
+            let p = PathBuf::from(SHIPPED_PRESET);
+            (files::load_preset(&p)?, file_name(&p), Some(p))
+        }
+        None => (
+            builtin::preset()?,
+            "default.ron (built in)".to_string(),
+            None,
+        ),
+    };
     let keymap = match &opts.keymap {
         Some(p) => Keymap::load(p)?,
         None => Keymap::default(),
     };
     let mut app = App::new(preset, keymap)?;
+    app.preset_name = name;
+    app.preset_path = path;
     app.paused = opts.paused;
+    if app.preset_path.is_none() {
+        app.say(
+            Level::Info,
+            format!("{SHIPPED_PRESET} is not in this folder: the built-in copy is in use"),
+        );
+    }
     match &opts.model {
-        Some(p) => {
-            app.set_model(model::load(p)?);
-            app.model_path = Some(p.clone());
-        }
-        None if Path::new(SHIPPED_MODEL).exists() => match model::load(Path::new(SHIPPED_MODEL)) {
-            Ok(m) => {
-                app.set_model(m);
-                app.model_path = Some(PathBuf::from(SHIPPED_MODEL));
-            }
-            Err(e) => app.message = Some(e.to_string()),
+        Some(p) => app.take_model(model::load(p)?, p.display().to_string(), Some(p.clone())),
+        None if here(SHIPPED_MODEL) => match model::load(Path::new(SHIPPED_MODEL)) {
+            Ok(m) => app.take_model(m, SHIPPED_MODEL.into(), Some(SHIPPED_MODEL.into())),
+            Err(e) => app.say(Level::Error, e.to_string()),
         },
-        None => {}
+        None => app.take_model(builtin::model()?, "fu-anfis.ron (built in)".into(), None),
+    }
+    if let Some(seed) = opts.seed {
+        if seed >= form::SEED_LIMIT {
+            return Err(TuiError::Refused(format!(
+                "--seed {seed}: the dashboard's seeds are below 2^63 (training searches use those above)"
+            )));
+        }
+        app.seed = seed;
+    }
+    if let Some(k) = opts.navigator {
+        if let Some(why) = app.cannot_run(k) {
+            return Err(TuiError::Refused(format!("--navigator {k}: {why}")));
+        }
+        app.next_nav = k;
     }
     // With a model that can drive, the dashboard opens on the anfis navigator.
-    if app.next_nav != app.nav {
+    if app.next_nav != app.nav || opts.seed.is_some() {
         app.reset();
     }
     Ok(app)
 }
 
 /// Opens the dashboard and runs it until the user quits; the terminal is restored on every
-/// way out.
+/// way out. Without a terminal on standard input and output it touches nothing and returns
+/// [`TuiError::NoTerminal`].
 pub fn run(opts: Options) -> Result<(), TuiError> {
     let mut app = build_app(&opts)?;
-    let mut ui = Ui::new(Theme::new(opts.color), opts.marker);
+    if !terminal::is_terminal() {
+        return Err(TuiError::NoTerminal);
+    }
+    let mut ui = Ui::new(Theme::new(opts.colors), opts.marker);
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
@@ -115,12 +186,7 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
             panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
         });
     }
-    let result = rt.block_on(run::run(
-        &mut guard.terminal,
-        &mut app,
-        &mut ui,
-        Path::new(AUTOSAVE),
-    ));
+    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, Path::new(AUTOSAVE)));
     drop(guard);
     result
 }

@@ -1,26 +1,27 @@
-//! The seam to the ANFIS engine (`crate::anfis`): loading and saving models, what the
-//! membership-function panel draws, and the training job (data from a CSV file or generated
-//! now from the current instructor, then hybrid learning on a worker thread).
+//! The seam to the ANFIS engine (`crate::anfis`): loading and saving models (size-capped,
+//! regular files only), what the membership-function panel draws, and the training job of
+//! the set-up dialog (data from CSV files or generated now by an instructor, then learning on
+//! a worker thread).
 
 use std::path::Path;
 
-use crate::anfis::{self, Control, Mf, MfKind, TrainData, TrainParams};
+use nalgebra::Point2;
+
+use crate::anfis::{self, Control, Mf, TrainData};
 use crate::base::Checked;
-use crate::experiment::generate::GenerateSpec;
+use crate::experiment::generate::{GenerateSpec, Generated};
 use crate::experiment::{NavigatorKind, Preset, Sweep};
 use crate::nav::{Input, InputRow};
 use crate::sim::Readings;
 
 use super::error::TuiError;
+use super::files::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
+use super::form::SEED_LIMIT;
 use super::train::{Job, Progress};
+use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
 
 /// A trained ANFIS model.
 pub type Model = anfis::Model;
-
-/// Epochs of a dashboard training run (the paper's FU-ANFIS setting: 2 gaussmf per input).
-pub const EPOCHS: usize = 50;
-/// Searches generated for a training run when no data set is given.
-pub const GENERATED_SEEDS: u64 = 6;
 
 /// One input as the panel shows it.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,9 +45,20 @@ pub struct MfView {
     pub rules: Vec<(String, f64)>,
 }
 
-/// Reads a model file.
+/// Reads a model file, refusing what is not a regular file or is too large to be a model.
 pub fn load(path: &Path) -> Result<Model, TuiError> {
-    Ok(anfis::load_model(path)?)
+    let text = read_text(path, MAX_MODEL_FILE).map_err(|source| TuiError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(anfis::file::from_ron(&text, path)?)
+}
+
+/// Whether the model can drive the anfis navigator (the six OSL inputs), and if not why.
+pub fn can_drive(model: &Model) -> Result<(), String> {
+    InputRow::PAPER
+        .check_model(model)
+        .map_err(|e| e.to_string())
 }
 
 /// Writes a model file atomically, creating its folder.
@@ -111,50 +123,90 @@ pub fn mf_view(model: &Model, readings: Option<&Readings>) -> MfView {
     MfView { inputs, rules }
 }
 
-/// Training data: a CSV data set (`data`), or rows generated now on the preset by `nav` if it
-/// is an instructor (moth or bayes), else by the moth method.
-fn training_data(
-    data: Option<&Path>,
+/// Seeds of the training searches start here: search k of a run started at dashboard seed s
+/// uses seed `TRAIN_SEEDS + (s + k) mod 2^63`, and the dashboard's own episodes run on seeds
+/// below 2^63 (the form refuses others), so no training search is an episode that follows.
+pub const TRAIN_SEEDS: u64 = SEED_LIMIT;
+
+/// The seed of training search `k` of a run started at dashboard seed `seed`.
+pub fn train_seed(seed: u64, k: u64) -> u64 {
+    TRAIN_SEEDS | (seed.wrapping_add(k) & (SEED_LIMIT - 1))
+}
+
+/// Reads a CSV data set, refusing what is not a regular file or is too large to hold.
+fn read_data(path: &Path) -> Result<TrainData, TuiError> {
+    let text = read_text(path, MAX_DATA_FILE).map_err(|source| TuiError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(anfis::parse_csv(&text, path)?.into_train_data()?)
+}
+
+/// Rows generated now: `instructor`'s searches on the preset at each start, seeds from
+/// [`train_seed`], a few at a time so a cancel is heard between them.
+fn generate(
     preset: &Checked<Preset>,
-    nav: NavigatorKind,
+    instructor: NavigatorKind,
+    searches: usize,
+    starts: &[Point2<f64>],
     seed: u64,
+    p: &Progress<Model>,
 ) -> Result<TrainData, TuiError> {
-    if let Some(path) = data {
-        return Ok(anfis::read_csv(path)?.into_train_data()?);
+    let total = searches * starts.len().max(1);
+    let chunk = rayon::current_num_threads().max(2);
+    let mut all: Option<Generated> = None;
+    for first in (0..searches).step_by(chunk) {
+        if p.cancelled() {
+            return Err(TuiError::Refused(
+                "cancelled while generating the data".into(),
+            ));
+        }
+        let done = first * starts.len().max(1);
+        p.status(format!("generating: {done}/{total} {instructor} searches"));
+        let seeds = (first..(first + chunk).min(searches)).map(|k| train_seed(seed, k as u64));
+        let spec = GenerateSpec {
+            sweep: Sweep {
+                presets: vec![("dashboard".into(), preset.clone())],
+                navigators: vec![instructor.factory(None)],
+                starts: starts.to_vec(),
+                seeds: seeds.collect(),
+            },
+            every: 1,
+            include_failures: false,
+            raw_command: false,
+            driver: None,
+        };
+        let got = spec.run(&|| {})?;
+        match &mut all {
+            None => all = Some(got),
+            Some(a) => {
+                a.values.extend_from_slice(&got.values);
+                a.episodes += got.episodes;
+                a.successes += got.successes;
+                a.used += got.used;
+            }
+        }
     }
-    // Only the instructors teach: with zigzag or ANFIS running, the moth method does.
-    let nav = match nav {
-        NavigatorKind::Moth | NavigatorKind::Bayes => nav,
-        NavigatorKind::Zigzag | NavigatorKind::Anfis => NavigatorKind::Moth,
-    };
-    let spec = GenerateSpec {
-        sweep: Sweep {
-            presets: vec![("dashboard".into(), preset.clone())],
-            navigators: vec![nav.factory(None)],
-            starts: Vec::new(),
-            seeds: (seed..seed + GENERATED_SEEDS).collect(),
-        },
-        every: 1,
-        include_failures: false,
-        raw_command: false,
-        driver: None,
-    };
-    let got = spec.run(&|| {})?;
+    let got = all.ok_or_else(|| TuiError::Refused("no searches to run".into()))?;
     if got.is_empty() {
         return Err(TuiError::Refused(format!(
-            "{nav} found the source in none of {} searches: no rows to learn from",
+            "{instructor} found the source in none of {} searches: no rows to learn from",
             got.episodes
         )));
     }
+    p.status(format!(
+        "generated: {} of {} searches found the source",
+        got.successes, got.episodes
+    ));
     Ok(got.train_data()?)
 }
 
-/// Every `k`-th row (k = 4) goes to the checking set, the rest to training.
-fn split(d: &TrainData) -> Result<(TrainData, TrainData), TuiError> {
+/// Every `k`-th row goes to the checking set, the rest to training.
+fn split(d: &TrainData, k: usize) -> Result<(TrainData, TrainData), TuiError> {
     let n = d.n_inputs();
     let (mut tx, mut ty, mut cx, mut cy) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (i, (row, &y)) in d.x.chunks_exact(n).zip(&d.y).enumerate() {
-        if i % 4 == 3 {
+        if i % k == k - 1 {
             cx.extend_from_slice(row);
             cy.push(y);
         } else {
@@ -171,34 +223,50 @@ fn split(d: &TrainData) -> Result<(TrainData, TrainData), TuiError> {
     Ok((named(tx, ty)?, named(cx, cy)?))
 }
 
-/// Starts training in the background: on the CSV file `data`, or on data generated now from
-/// `nav`'s searches on the preset (seeds `seed` ..). A quarter of the rows check.
+/// Starts training in the background as `spec` says, on `preset` (generated searches from
+/// dashboard seed `seed`, see [`train_seed`]).
 pub fn start_training(
-    data: Option<&Path>,
+    spec: TrainSpec,
     preset: &Checked<Preset>,
-    nav: NavigatorKind,
     seed: u64,
 ) -> Result<Job<Model>, TuiError> {
-    if data.is_none() && nav == NavigatorKind::Anfis {
-        return Err(TuiError::Refused(
-            "the data is generated from an instructor: choose zigzag, moth or bayes (n, N) first"
-                .into(),
-        ));
-    }
-    let (data, preset) = (data.map(Path::to_path_buf), preset.clone());
+    let preset = preset.clone();
     Job::spawn("anfis-train", move |p: &Progress<Model>| {
-        let all = training_data(data.as_deref(), &preset, nav, seed)?;
-        let (train, check) = split(&all)?;
-        let params = TrainParams {
-            mfs: vec![2; train.n_inputs()],
-            mf_kind: MfKind::Gauss,
-            epochs: EPOCHS,
-            ..TrainParams::default()
-        }
-        .check()?;
-        // Each epoch's model goes with its report: the snapshot the dashboard keeps (and
-        // autosaves on SIGHUP).
-        let outcome = params.fit(&train, Some(&check), |r, m| {
+        let all = match &spec.data {
+            DataSpec::Generate {
+                instructor,
+                searches,
+                starts,
+            } => generate(&preset, *instructor, *searches, starts, seed, p)?,
+            DataSpec::Csv(path) => {
+                p.status(format!("reading {}", path.display()));
+                read_data(path)?
+            }
+        };
+        let (train, check) = match &spec.checking {
+            CheckSpec::Split(k) => {
+                let (t, c) = split(&all, *k)?;
+                (t, Some(c))
+            }
+            CheckSpec::File(path) => {
+                let c = read_data(path)?;
+                if c.n_inputs() != all.n_inputs() {
+                    return Err(TuiError::Refused(format!(
+                        "{}: {} columns, the training data has {}",
+                        path.display(),
+                        c.n_inputs() + 1,
+                        all.n_inputs() + 1
+                    )));
+                }
+                (all, Some(c))
+            }
+            CheckSpec::None => (all, None),
+        };
+        p.rows(train.rows(), check.as_ref().map_or(0, TrainData::rows));
+        let params = spec.params.clone().check()?;
+        // Each epoch's model goes with its report: the MF panel draws it, and it is kept for
+        // the autosave on SIGHUP.
+        let outcome = params.fit(&train, check.as_ref(), |r, m| {
             if p.report(r.clone(), Some(m.clone())) {
                 Control::Continue
             } else {
@@ -215,6 +283,7 @@ mod tests {
     use std::sync::Arc;
 
     use super::*;
+    use crate::anfis::MfKind;
     use crate::base::Validate;
     use crate::nav::{AnfisNav, NavContext, Navigator, Phase, ZigzagParams};
 

@@ -1,8 +1,9 @@
 //! The next episode, warmed up ahead of time: an episode's world needs a warm-up (150 s of
 //! plume at dt = 0.1 s, tens of milliseconds) before the robot starts, which would stall the
 //! screen at every reset. While one episode runs, the next seed's is built on a worker thread;
-//! a reset that asks for exactly that episode takes it, any other builds its own. The result
-//! is the same either way: the world depends only on the preset and the seed.
+//! a reset that asks for exactly that episode takes it, any other builds its own (or, when the
+//! warm-up is costly, has one built in the background). The result is the same either way:
+//! the world depends only on the preset and the seed.
 
 use std::sync::{Arc, mpsc};
 
@@ -58,22 +59,46 @@ impl Prefetch {
         })
     }
 
-    /// The episode if it is the one asked for (waiting for it to finish), else `None`.
-    pub fn take(
-        self,
+    /// Whether it builds exactly this episode.
+    pub fn is_for(
+        &self,
         preset: &Checked<Preset>,
         nav: NavigatorKind,
         model: Option<&Arc<Model>>,
         seed: u64,
-    ) -> Option<Result<Episode, TuiError>> {
+    ) -> bool {
         let same_model = match (&self.model, model) {
             (None, None) => true,
             (Some(a), Some(b)) => Arc::ptr_eq(a, b),
             _ => false,
         };
-        if self.seed != seed || self.nav != nav || !same_model || &self.preset != preset {
-            return None;
+        self.seed == seed && self.nav == nav && same_model && &self.preset == preset
+    }
+
+    /// The navigator it builds for.
+    pub fn nav(&self) -> NavigatorKind {
+        self.nav
+    }
+    /// The seed it builds.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The episode, waiting for it (the builder thread always sends).
+    pub fn wait(self) -> Result<Episode, TuiError> {
+        self.rx
+            .recv()
+            .unwrap_or_else(|_| Err(TuiError::Refused("the episode builder stopped".into())))
+    }
+
+    /// The episode if it is built, without waiting.
+    pub fn try_take(&mut self) -> Option<Result<Episode, TuiError>> {
+        match self.rx.try_recv() {
+            Ok(r) => Some(r),
+            Err(mpsc::TryRecvError::Empty) => None,
+            Err(mpsc::TryRecvError::Disconnected) => {
+                Some(Err(TuiError::Refused("the episode builder stopped".into())))
+            }
         }
-        self.rx.recv().ok()
     }
 }

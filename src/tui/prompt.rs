@@ -1,8 +1,12 @@
-//! The small file prompt: a path typed into one line, with a default folder, and a second
-//! Enter to confirm before a file is overwritten. Plain state; the app decides what to do
-//! with the path.
+//! The file prompt: a path typed into one line (cursor keys, home/end, ctrl-u, tab completion),
+//! with a default path, and a second Enter to confirm before a file is overwritten. Plain
+//! state; `files.rs` decides what a submitted path does.
 
 use std::path::{Path, PathBuf};
+
+use super::complete::complete;
+use super::keys::{Key, KeyCode};
+use super::lineedit::LineEdit;
 
 /// What the prompt is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -10,36 +14,44 @@ pub enum Purpose {
     SaveModel,
     LoadModel,
     SavePreset,
-    /// A CSV data set to train on; empty = generate one now from the current instructor.
-    TrainData,
+    OpenPreset,
+    ExportStats,
+    Watch,
 }
 
 impl Purpose {
+    /// The prompt's title.
     pub fn title(self) -> &'static str {
         match self {
             Purpose::SaveModel => "save the model to",
             Purpose::LoadModel => "load a model from",
             Purpose::SavePreset => "save the preset to",
-            Purpose::TrainData => {
-                "train on a CSV data set (empty: generate one now from the navigator)"
-            }
+            Purpose::OpenPreset => "open the preset",
+            Purpose::ExportStats => "export the episodes (CSV) to",
+            Purpose::Watch => "watch the training log (train --log)",
         }
     }
     fn writes(self) -> bool {
-        matches!(self, Purpose::SaveModel | Purpose::SavePreset)
+        matches!(
+            self,
+            Purpose::SaveModel | Purpose::SavePreset | Purpose::ExportStats
+        )
     }
 }
 
+/// The prompt's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Prompt {
     pub purpose: Purpose,
-    pub text: String,
+    pub edit: LineEdit,
     /// Set after the first Enter on an existing file: the next Enter overwrites it.
     pub confirm: bool,
     pub error: Option<String>,
+    /// Names that matched the last tab, when several did.
+    pub candidates: Vec<String>,
 }
 
-/// What Enter did.
+/// What a key did.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Submit {
     /// Asking for confirmation first.
@@ -51,29 +63,48 @@ pub enum Submit {
 }
 
 impl Prompt {
+    /// A prompt for `purpose` holding `default`.
     pub fn new(purpose: Purpose, default: &Path) -> Self {
         Self {
             purpose,
-            text: default.display().to_string(),
+            edit: LineEdit::new(&default.display().to_string()),
             confirm: false,
             error: None,
+            candidates: Vec::new(),
         }
     }
 
-    pub fn type_char(&mut self, c: char) {
-        if !c.is_control() && self.text.len() < 400 {
-            self.text.push(c);
-        }
-        self.confirm = false;
+    /// The text typed.
+    #[cfg(test)]
+    pub fn text(&self) -> String {
+        self.edit.text()
     }
-    pub fn backspace(&mut self) {
-        self.text.pop();
+    /// Replaces the text.
+    #[cfg(test)]
+    pub fn set_text(&mut self, text: &str) {
+        self.edit.set(text);
         self.confirm = false;
     }
 
+    /// An editing key or tab; false when the key is not the prompt's.
+    pub fn handle(&mut self, key: Key) -> bool {
+        if key.code == KeyCode::Tab && !key.ctrl {
+            let c = complete(&self.edit.text());
+            self.edit.set(&c.text);
+            self.candidates = c.candidates;
+        } else if self.edit.handle(key) {
+            self.candidates.clear();
+        } else {
+            return false;
+        }
+        self.confirm = false;
+        true
+    }
+
+    /// Enter.
     pub fn submit(&mut self) -> Submit {
-        let path = PathBuf::from(self.text.trim());
-        if path.as_os_str().is_empty() && self.purpose != Purpose::TrainData {
+        let path = PathBuf::from(self.edit.text().trim());
+        if path.as_os_str().is_empty() {
             self.error = Some("type a file name".into());
             return Submit::Invalid;
         }
@@ -99,7 +130,16 @@ mod tests {
         assert_eq!(p.submit(), Submit::Go(file.clone()));
         let mut p = Prompt::new(Purpose::LoadModel, &file);
         assert_eq!(p.submit(), Submit::Go(file));
-        p.text.clear();
+        p.set_text("");
         assert_eq!(p.submit(), Submit::Invalid);
+    }
+
+    #[test]
+    fn tab_completes_the_path() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("only.ron"), "").unwrap();
+        let mut p = Prompt::new(Purpose::LoadModel, &dir.path().join("on"));
+        assert!(p.handle(Key::plain(KeyCode::Tab)));
+        assert_eq!(p.text(), dir.path().join("only.ron").display().to_string());
     }
 }

@@ -1,25 +1,27 @@
 //! The dashboard's loop: one task owns the terminal and selects over the crossterm event
 //! stream, the fixed-step simulation clock, the training channel, the frame deadline (about
-//! 30 fps) and SIGTERM/SIGHUP. It draws only when something changed and drains every pending
-//! training message before drawing. Paused and idle, nothing wakes it but events.
+//! 30 fps), a watched log's polls, a background warm-up's end, and SIGTERM/SIGHUP/SIGTSTP. It
+//! draws only when something changed and drains every pending training message before
+//! drawing. The simulation's share of a frame is bounded by wall time, checked after every
+//! step. Paused and idle, nothing wakes it but events.
 
 use std::path::Path;
 use std::time::{Duration, Instant};
 
 use crossterm::event::{Event, EventStream, KeyEventKind};
 use futures_util::StreamExt;
-use ratatui::Terminal;
-use ratatui::backend::Backend;
 use tokio::signal::unix::{SignalKind, signal};
 use tokio::time::sleep_until;
 
-use super::app::App;
+use super::app::{App, Mode};
 use super::error::TuiError;
 use super::input::{handle_key, handle_mouse};
 use super::keymap::Key;
 use super::model::Model;
 use super::render::Ui;
+use super::terminal::{self, Guard};
 use super::train::{Job, JobMsg};
+use super::watch::POLL;
 
 /// Frame period: the screen is redrawn at most this often.
 pub const FRAME: Duration = Duration::from_millis(33);
@@ -37,7 +39,8 @@ async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
 }
 
 /// Steps the simulation for `wall` seconds of wall time at the clock's speed, within
-/// `budget` of wall time. Returns whether anything moved.
+/// `budget` of wall time (checked after every step: a step's cost is bounded by the preset's
+/// cost check). Returns whether anything moved.
 pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     let dt = app.preset.episode.dt;
     let owed = app.clock.owed_steps(wall, dt, 100_000);
@@ -45,7 +48,7 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     let mut left = owed;
     let mut moved = false;
     while left > 0 && app.running() {
-        let n = app.advance(left.min(16));
+        let n = app.advance(1);
         moved |= n > 0;
         left = left.saturating_sub(n.max(1));
         if start.elapsed() >= budget {
@@ -74,6 +77,7 @@ pub async fn save_on_hangup(app: &mut App, path: &Path) {
                                 app.snapshot = snapshot;
                             }
                         }
+                        Some(JobMsg::Status(_) | JobMsg::Rows { .. }) => {}
                     },
                     _ = &mut deadline => break app.snapshot.take(),
                 }
@@ -89,18 +93,17 @@ pub async fn save_on_hangup(app: &mut App, path: &Path) {
 }
 
 /// Runs until the user quits, the input ends or a signal arrives.
-pub async fn run<B: Backend>(
-    terminal: &mut Terminal<B>,
+pub async fn run(
+    guard: &mut Guard,
     app: &mut App,
     ui: &mut Ui,
     autosave: &Path,
-) -> Result<(), TuiError>
-where
-    B::Error: Send + Sync + 'static + Into<std::io::Error>,
-{
+) -> Result<(), TuiError> {
     let mut events = EventStream::new();
     let mut sigterm = signal(SignalKind::terminate())?;
     let mut sighup = signal(SignalKind::hangup())?;
+    // Caught, so the terminal is restored before the process stops (see terminal::suspend).
+    let mut sigtstp = signal(SignalKind::from_raw(libc::SIGTSTP))?;
     let mut dirty = true;
     // A key press is drawn at once, past the frame cap: keys are rare, latency matters.
     let mut urgent = false;
@@ -108,6 +111,7 @@ where
     let mut last_sim = Instant::now();
     let mut next_tick = Instant::now() + FRAME;
     let mut next_second = Instant::now() + Duration::from_secs(1);
+    let mut next_poll = Instant::now() + POLL;
     let mut train_started: Option<Instant> = None;
     loop {
         while let Some(msg) = app.job.as_mut().and_then(|j| j.try_recv()) {
@@ -117,9 +121,15 @@ where
         if app.quit {
             break;
         }
+        if std::mem::take(&mut app.suspend) {
+            terminal::suspend(guard)?;
+            dirty = true;
+            urgent = true;
+            last_sim = Instant::now();
+        }
         let now = Instant::now();
         if dirty && (urgent || now >= next_frame) {
-            terminal.draw(|f| ui.draw(f, app)).map_err(Into::into)?;
+            guard.terminal.draw(|f| ui.draw(f, app))?;
             dirty = false;
             urgent = false;
             next_frame = now + FRAME;
@@ -134,6 +144,8 @@ where
         } else {
             train_started = None;
         }
+        // A watched log is polled, a background warm-up looked at, while there is one.
+        let polling = matches!(app.mode, Mode::Watch(_)) || app.building.is_some();
         tokio::select! {
             ev = events.next() => match ev {
                 Some(Ok(Event::Key(k))) if k.kind != KeyEventKind::Release => {
@@ -147,7 +159,7 @@ where
                     urgent = true;
                 }
                 Some(Ok(Event::Resize(..))) => {
-                    terminal.autoresize().map_err(Into::into)?;
+                    guard.terminal.autoresize()?;
                     dirty = true;
                 }
                 Some(Ok(_)) => {}
@@ -175,6 +187,13 @@ where
                 next_tick = (next_tick + period).max(Instant::now());
             }
             _ = sleep_until(next_frame.into()), if dirty => {}
+            _ = sleep_until(next_poll.into()), if polling => {
+                next_poll = Instant::now() + if app.building.is_some() { FRAME } else { POLL };
+                if let Mode::Watch(v) = &mut app.mode {
+                    dirty |= v.poll() || v.idle_s().is_some();
+                }
+                dirty |= app.poll_building();
+            }
             _ = sleep_until(next_second.into()), if training => {
                 next_second = Instant::now() + Duration::from_secs(1);
                 if let (Some(t), Some(s)) = (&mut app.training, train_started) {
@@ -182,6 +201,7 @@ where
                 }
                 dirty = true;
             }
+            _ = sigtstp.recv() => app.suspend = true,
             _ = sigterm.recv() => break,
             _ = sighup.recv() => {
                 save_on_hangup(app, autosave).await;

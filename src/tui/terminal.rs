@@ -1,8 +1,10 @@
 //! The terminal's set-up and its restoration on every way out: normal quit, error (a guard's
 //! drop), panic in any thread (a hook that restores first, then prints the panic and ends the
-//! process, in the manner of bottom), and SIGTERM/SIGHUP (handled by the loop in `run.rs`).
+//! process, in the manner of bottom), SIGTERM/SIGHUP (handled by the loop in `run.rs`), and
+//! suspension (ctrl-z, SIGTSTP: restored, stopped, entered again on SIGCONT). Nothing is
+//! touched without a terminal on both standard input and output.
 
-use std::io::{self, Stdout, Write};
+use std::io::{self, IsTerminal, Stdout, Write};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use crossterm::cursor::{Hide, Show};
@@ -12,14 +14,22 @@ use crossterm::terminal::{
     EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
 };
 use ratatui::Terminal;
-use ratatui::backend::CrosstermBackend;
+
+use super::backend::AnsiBackend;
 
 /// Whether the terminal is in the dashboard's state (raw mode, alternate screen).
 static ACTIVE: AtomicBool = AtomicBool::new(false);
 
 /// Restores the terminal when dropped.
 pub struct Guard {
-    pub terminal: Terminal<CrosstermBackend<Stdout>>,
+    pub terminal: Terminal<AnsiBackend<Stdout>>,
+    mouse: bool,
+}
+
+/// Whether standard input and output are both terminals (`ssh host cmd` without `-t` gives
+/// pipes).
+pub fn is_terminal() -> bool {
+    io::stdin().is_terminal() && io::stdout().is_terminal()
 }
 
 impl Drop for Guard {
@@ -28,10 +38,8 @@ impl Drop for Guard {
     }
 }
 
-/// Raw mode, alternate screen, hidden cursor (and mouse reports with `mouse`); the panic hook
-/// is installed first.
-pub fn setup(mouse: bool) -> io::Result<Guard> {
-    install_panic_hook();
+/// Raw mode, alternate screen, hidden cursor (and mouse reports with `mouse`).
+fn enter(mouse: bool) -> io::Result<()> {
     enable_raw_mode()?;
     ACTIVE.store(true, Ordering::SeqCst);
     let mut out = io::stdout();
@@ -46,13 +54,32 @@ pub fn setup(mouse: bool) -> io::Result<Guard> {
         restore();
         return Err(e);
     }
-    match Terminal::new(CrosstermBackend::new(out)) {
-        Ok(terminal) => Ok(Guard { terminal }),
+    Ok(())
+}
+
+/// Sets the terminal up for the dashboard; the panic hook is installed first.
+pub fn setup(mouse: bool) -> io::Result<Guard> {
+    install_panic_hook();
+    enter(mouse)?;
+    match Terminal::new(AnsiBackend::new(io::stdout())) {
+        Ok(terminal) => Ok(Guard { terminal, mouse }),
         Err(e) => {
             restore();
             Err(e)
         }
     }
+}
+
+/// Suspends to the shell: the terminal restored, the process stopped (as SIGTSTP would), and
+/// on SIGCONT (`fg`) the terminal entered again and the screen redrawn whole.
+pub fn suspend(guard: &mut Guard) -> io::Result<()> {
+    restore();
+    // SAFETY: raise has no preconditions; SIGSTOP stops this process until SIGCONT.
+    unsafe {
+        libc::raise(libc::SIGSTOP);
+    }
+    enter(guard.mouse)?;
+    guard.terminal.clear()
 }
 
 /// Puts the terminal back (idempotent; safe from a panic hook).

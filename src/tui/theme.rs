@@ -1,5 +1,7 @@
-//! Colours and field symbols: a 16-colour default theme (safe over SSH and in any terminal) and
-//! a monochrome one for `NO_COLOR` / `--no-color`, where shapes and letters carry the meaning.
+//! Colours and field symbols: a 16-colour theme (the ANSI colours every terminal has, written
+//! as 16-colour codes by `backend.rs`), a 256-colour one with a finer plume ramp for terminals
+//! that say they have 256 colours (`TERM=*-256color`, `COLORTERM`), and a monochrome one for
+//! `NO_COLOR` / `--no-color`, where shapes and letters carry the meaning.
 
 use crate::nav::Phase;
 use ratatui::style::{Color, Modifier, Style};
@@ -36,9 +38,59 @@ impl std::str::FromStr for Marker {
 /// Intensity levels of the plume picture (0 = nothing).
 pub const LEVELS: usize = 6;
 
+/// The colours the terminal gets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Colors {
+    /// None at all (`NO_COLOR`, `--no-color`).
+    None,
+    /// The 16 ANSI colours.
+    #[default]
+    Ansi16,
+    /// The 256-colour palette.
+    Ansi256,
+}
+
+/// `--colors` values that are none of 16, 256, none.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown colour depth `{0}` (choose from: 16, 256, none)")]
+pub struct UnknownColors(pub String);
+
+impl std::str::FromStr for Colors {
+    type Err = UnknownColors;
+    fn from_str(s: &str) -> Result<Self, UnknownColors> {
+        match s {
+            "16" => Ok(Colors::Ansi16),
+            "256" => Ok(Colors::Ansi256),
+            "none" => Ok(Colors::None),
+            _ => Err(UnknownColors(s.to_string())),
+        }
+    }
+}
+
+impl Colors {
+    /// What the terminal is taken to have: none with `--no-color` or a non-empty `NO_COLOR`,
+    /// else `forced` (`--colors`), else 256 when `COLORTERM` is set or `TERM` names a
+    /// 256-colour terminal, else 16.
+    pub fn detect(no_color_flag: bool, forced: Option<Colors>) -> Colors {
+        let var = |k: &str| std::env::var(k).unwrap_or_default();
+        if no_color_flag || !var("NO_COLOR").is_empty() {
+            Colors::None
+        } else if let Some(c) = forced {
+            c
+        } else if !var("COLORTERM").is_empty() || var("TERM").contains("256color") {
+            Colors::Ansi256
+        } else {
+            Colors::Ansi16
+        }
+    }
+}
+
+/// Styles of every element of the screen.
 #[derive(Debug, Clone)]
 pub struct Theme {
+    /// Any colour at all.
     pub color: bool,
+    pub colors: Colors,
     /// Plume colours by level 1..LEVELS (index 0 unused).
     pub plume: [Color; LEVELS + 1],
     pub wind: Style,
@@ -60,11 +112,37 @@ pub struct Theme {
 }
 
 impl Theme {
+    /// The theme for `colors`.
+    pub fn new(colors: Colors) -> Self {
+        let mut t = Self::named(colors != Colors::None);
+        t.colors = colors;
+        if colors == Colors::Ansi256 {
+            // A ramp from deep blue through green and yellow to orange and white.
+            t.plume = [
+                Color::Reset,
+                Color::Indexed(26),
+                Color::Indexed(31),
+                Color::Indexed(71),
+                Color::Indexed(178),
+                Color::Indexed(208),
+                Color::Indexed(231),
+            ];
+            t.map = [
+                Color::Reset,
+                Color::Indexed(236),
+                Color::Indexed(90),
+                Color::Indexed(163),
+            ];
+        }
+        t
+    }
+
     /// The 16-colour theme, or the monochrome one when `color` is false.
-    pub fn new(color: bool) -> Self {
+    fn named(color: bool) -> Self {
         if color {
             Self {
                 color,
+                colors: Colors::Ansi16,
                 plume: [
                     Color::Reset,
                     Color::Blue,
@@ -104,6 +182,7 @@ impl Theme {
             let plain = Style::new();
             Self {
                 color,
+                colors: Colors::None,
                 plume: [Color::Reset; LEVELS + 1],
                 wind: plain,
                 source: plain.add_modifier(Modifier::BOLD),
@@ -155,9 +234,4 @@ impl Theme {
             }
         }
     }
-}
-
-/// Whether colour is wanted: not with `--no-color`, nor when `NO_COLOR` is set and not empty.
-pub fn color_wanted(no_color_flag: bool) -> bool {
-    !no_color_flag && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
 }

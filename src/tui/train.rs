@@ -1,7 +1,7 @@
 //! Background jobs (after gitui's asyncjob): work runs on its own thread, reports progress
 //! through a channel the dashboard's loop selects over, and stops between steps when its cancel
 //! flag is set. Generic over what the job produces, so it is tested without the ANFIS engine.
-//! Also the training panel's state ([`Training`]).
+//! Also the training panel's state ([`Training`]): curves, best epochs, rows, rate, ETA.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -17,6 +17,10 @@ pub enum JobMsg<M> {
     /// An epoch ended; `snapshot` is the model of that epoch, when the job offers one (drawn
     /// live, and kept for the autosave on SIGHUP).
     Epoch(EpochReport, Option<M>),
+    /// What the job is doing before its epochs start ("generating: 3/20 searches").
+    Status(String),
+    /// The rows it trains and checks on.
+    Rows { train: usize, check: usize },
     /// The job ended: its result (a cancelled job ends with the best model so far, or an error).
     Finished(Result<M, TuiError>),
 }
@@ -33,8 +37,17 @@ impl<M> Progress<M> {
         let _ = self.tx.send(JobMsg::Epoch(info, snapshot));
         !self.cancelled()
     }
+    /// Whether the dashboard asked the job to stop.
     pub fn cancelled(&self) -> bool {
         self.cancel.load(Ordering::Relaxed)
+    }
+    /// Says what the job is doing.
+    pub fn status(&self, text: String) {
+        let _ = self.tx.send(JobMsg::Status(text));
+    }
+    /// Says how many rows it trains and checks on.
+    pub fn rows(&self, train: usize, check: usize) {
+        let _ = self.tx.send(JobMsg::Rows { train, check });
     }
 }
 
@@ -76,6 +89,7 @@ impl<M> Job<M> {
     pub fn cancel(&self) {
         self.cancel.store(true, Ordering::Relaxed);
     }
+    /// Whether [`cancel`](Self::cancel) was called.
     pub fn is_cancelled(&self) -> bool {
         self.cancel.load(Ordering::Relaxed)
     }
@@ -108,16 +122,20 @@ impl<M> Job<M> {
 }
 
 /// How the latest training run stands.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub enum TrainStatus {
+    #[default]
     Running,
     Done,
-    Cancelled,
+    /// Cancelled; the best model so far was kept (with its epoch) or discarded.
+    Cancelled {
+        kept: Option<usize>,
+    },
     Failed(String),
 }
 
 /// The training panel's state: the curves so far and how the run stands.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Training {
     /// Every epoch's report so far.
     pub history: Vec<EpochReport>,
@@ -125,18 +143,47 @@ pub struct Training {
     pub status: TrainStatus,
     /// Wall seconds since the start, updated by the loop while running.
     pub elapsed_s: f64,
+    /// What the job said it is doing, before the epochs start.
+    pub phase: Option<String>,
+    /// Rows trained and checked on, once known.
+    pub rows: Option<(usize, usize)>,
 }
 
 impl Training {
     /// Seconds left, from the mean wall time per epoch so far.
     pub fn estimate_s(&self) -> Option<f64> {
         let last = self.history.last()?;
-        if self.status != TrainStatus::Running || self.history.is_empty() {
+        if self.status != TrainStatus::Running {
             return None;
         }
-        let per = self.history.iter().map(|r| r.seconds).sum::<f64>() / self.history.len() as f64;
-        Some(per * last.epochs.saturating_sub(last.epoch) as f64)
+        let rate = self.rate()?;
+        Some(last.epochs.saturating_sub(last.epoch) as f64 / rate)
     }
+    /// Epochs per wall second so far.
+    pub fn rate(&self) -> Option<f64> {
+        let s: f64 = self.history.iter().map(|r| r.seconds).sum();
+        (s > 0.0).then(|| self.history.len() as f64 / s)
+    }
+    /// The epoch (1-based) and value of the lowest checking RMSE so far.
+    pub fn best_check(&self) -> Option<(usize, f64)> {
+        best(
+            self.history
+                .iter()
+                .filter_map(|r| Some((r.epoch, r.rmse_check?))),
+        )
+    }
+    /// The epoch and value of the lowest training RMSE so far.
+    pub fn best_train(&self) -> Option<(usize, f64)> {
+        best(self.history.iter().map(|r| (r.epoch, r.rmse_train)))
+    }
+}
+
+/// The (epoch, value) of the lowest value; the first of equals.
+pub fn best(it: impl Iterator<Item = (usize, f64)>) -> Option<(usize, f64)> {
+    it.fold(None, |b: Option<(usize, f64)>, (e, v)| match b {
+        Some((_, bv)) if v.partial_cmp(&bv) != Some(std::cmp::Ordering::Less) => b,
+        _ => Some((e, v)),
+    })
 }
 
 #[cfg(test)]
@@ -171,6 +218,7 @@ mod tests {
                     assert_eq!(r.ok(), Some(7));
                     break;
                 }
+                Some(_) => {}
                 None => panic!("channel closed early"),
             }
         }

@@ -6,27 +6,44 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
 use crate::tui::app::{App, Mode};
+use crate::tui::keymap::Action;
 use crate::tui::theme::Theme;
 
 /// The bar's items that fit in `width` columns, whole.
 pub fn spans<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Span<'a>> {
+    let pairs = |v: &[(&str, &str)]| -> Vec<(String, String)> {
+        v.iter()
+            .map(|(k, l)| (k.to_string(), l.to_string()))
+            .collect()
+    };
     let items: Vec<(String, String)> = match &app.mode {
-        Mode::Normal | Mode::Help => app
-            .keymap
-            .bindings()
+        Mode::Normal | Mode::Help { .. } | Mode::Log { .. } => Action::BAR
             .iter()
-            .filter(|(a, keys)| a.in_bar() && !keys.is_empty())
-            .map(|(a, keys)| (keys[0].to_string(), a.label().to_string()))
+            .filter_map(|&a| {
+                let k = app.keymap.keys(a).first()?;
+                Some((k.to_string(), a.label().to_string()))
+            })
             .collect(),
-        Mode::Form(_) => vec![
-            ("enter".into(), "apply".into()),
-            ("tab".into(), "next".into()),
-            ("esc".into(), "cancel".into()),
-        ],
-        Mode::Prompt(_) => vec![
-            ("enter".into(), "ok".into()),
-            ("esc".into(), "cancel".into()),
-        ],
+        Mode::Form(_) => pairs(&[
+            ("enter", "apply"),
+            ("up/down", "move"),
+            ("pgup/pgdn", "group"),
+            ("esc", "cancel"),
+        ]),
+        Mode::Prompt(_) => pairs(&[
+            ("enter", "ok"),
+            ("tab", "complete"),
+            ("ctrl-u", "clear"),
+            ("esc", "cancel"),
+        ]),
+        Mode::TrainSetup(_) => pairs(&[
+            ("enter", "start"),
+            ("up/down", "move"),
+            ("left/right", "choose"),
+            ("esc", "cancel"),
+        ]),
+        Mode::CancelTrain => pairs(&[("d", "discard"), ("k", "keep best"), ("esc", "go on")]),
+        Mode::Watch(_) => pairs(&[("q/esc", "back")]),
     };
     let mut out = Vec::new();
     let mut used = 0usize;

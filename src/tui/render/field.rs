@@ -1,14 +1,18 @@
 //! The plume field: the concentration picture (splatted puffs) on a log scale in braille,
 //! half-block or block characters, wind arrows on a coarse grid, the Bayesian map as a
-//! background overlay, the path coloured by phase, the source, the robot and axes in metres.
+//! background overlay, the path coloured by phase, the source, the robot and axes in metres;
+//! the title names the preset, the navigator and the seed, the bottom border is the legend.
 
 use crate::sim::{Picture, PictureGrid, Point2, Weighting};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
-use ratatui::widgets::{Block, Borders, Widget};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
 
 use super::dots::braille_bit;
+use crate::experiment::NavigatorKind;
+use crate::nav::Phase;
 use crate::tui::app::App;
 use crate::tui::theme::{LEVELS, Marker, Theme};
 
@@ -56,6 +60,37 @@ fn shade(level: usize) -> char {
     }
 }
 
+/// The legend: the symbols, and the path's colours (letters without colour) in the phases
+/// of the running navigator.
+fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
+    let mut spans = vec![
+        Span::styled(" ◎", theme.source),
+        Span::raw(" source "),
+        Span::styled("●", theme.robot),
+        Span::raw(" robot "),
+    ];
+    let phases: &[Phase] = match nav {
+        NavigatorKind::Zigzag => &[Phase::Zigzag],
+        NavigatorKind::Moth => &[Phase::Zigzag, Phase::Surge, Phase::Cast],
+        NavigatorKind::Bayes => &[Phase::Zigzag, Phase::Bayes],
+        NavigatorKind::Anfis => &[Phase::Zigzag, Phase::Anfis],
+    };
+    // Without colour the path is the phase's letter: `z=zigzag`.
+    let eq = if theme.color { "" } else { "=" };
+    for &ph in phases {
+        spans.push(Span::styled(
+            theme.phase_char(ph).to_string(),
+            theme.phase(ph),
+        ));
+        spans.push(Span::raw(format!("{eq}{} ", ph.name())));
+    }
+    if nav == NavigatorKind::Bayes {
+        spans.push(Span::styled("×", theme.estimate));
+        spans.push(Span::raw(" estimate "));
+    }
+    Line::from(spans)
+}
+
 /// Draws the field panel into `area`.
 pub fn render(
     app: &App,
@@ -64,12 +99,13 @@ pub fn render(
     scratch: &mut FieldScratch,
     area: Rect,
     buf: &mut Buffer,
+    focused: bool,
 ) {
-    let title = format!(" plume · {} · seed {} ", app.nav, app.seed);
-    let block = Block::default()
-        .borders(Borders::ALL)
-        .title(title)
-        .title_style(theme.title);
+    let title = format!(
+        "plume · {} · {} · seed {}",
+        app.preset_name, app.nav, app.seed
+    );
+    let block = super::block(title, focused, theme).title_bottom(legend(theme, app.nav));
     let inner = block.inner(area);
     block.render(area, buf);
     if inner.width <= Y_LABEL_W + 2 || inner.height < 3 {

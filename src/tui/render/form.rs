@@ -1,80 +1,78 @@
-//! The preset form and the file prompt, drawn as centred popups.
+//! The preset form, drawn as a popup: the fields under their group headers, scrolled so the
+//! selected one is in view (with how many rows are above and below), fields found wrong
+//! marked, the errors and the turbulence-rule note below.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget, Wrap};
 
-use super::centered;
-use crate::tui::form::{Form, LABELS};
-use crate::tui::prompt::Prompt;
+use super::dialogs::{edit_line, popup};
+use crate::tui::form::{Form, unit};
 use crate::tui::theme::Theme;
 
 pub fn render_form(form: &Form, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let mut lines: Vec<Line<'_>> = LABELS
-        .iter()
-        .zip(&form.texts)
-        .enumerate()
-        .map(|(i, (label, text))| {
-            let style = if i == form.selected {
-                theme.highlight
+    let w = 76u16.min(area.width);
+    let label_w = 26usize;
+    let value_w = (w as usize).saturating_sub(label_w + 4);
+    // Rows: a header before each group, then its fields; `at[k]` is field k's row.
+    let mut rows: Vec<Line<'_>> = Vec::new();
+    let mut at = Vec::with_capacity(form.fields.len());
+    let mut group: Option<&str> = None;
+    for (k, f) in form.fields.iter().enumerate() {
+        if group != Some(f.leaf.group.as_str()) {
+            group = Some(f.leaf.group.as_str());
+            let name = if f.leaf.group.is_empty() {
+                "preset"
             } else {
-                theme.value
+                &f.leaf.group
             };
-            let cursor = if i == form.selected { "_" } else { "" };
-            Line::from(vec![
-                Span::styled(format!("{label:>16}  "), theme.label),
-                Span::styled(format!("{text}{cursor}"), style),
-            ])
-        })
-        .collect();
-    lines.push(Line::raw(""));
-    for e in &form.errors {
-        lines.push(Line::styled(e.clone(), theme.bad));
+            rows.push(Line::styled(format!("{name}:"), theme.title));
+        }
+        at.push(rows.len());
+        let path = f.leaf.path();
+        let u = unit(&path);
+        let label = if u.is_empty() {
+            f.leaf.name.clone()
+        } else {
+            format!("{} ({u})", f.leaf.name)
+        };
+        let label_style = if f.bad { theme.bad } else { theme.label };
+        let mark = if f.bad { "!" } else { " " };
+        let mut spans = vec![Span::styled(
+            format!("{mark}{label:>w$}  ", w = label_w - 1),
+            label_style,
+        )];
+        spans.extend(edit_line(&f.edit, value_w, theme, k == form.selected));
+        rows.push(Line::from(spans));
     }
-    lines.push(Line::styled(
-        "enter apply & reset · tab/up/down move · esc cancel",
-        theme.dim,
-    ));
-    let h = lines.len() as u16 + 2;
-    popup(lines, " preset ".into(), (60, h), theme, area, buf);
-}
-
-pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let mut lines = vec![Line::styled(format!("{}_", prompt.text), theme.highlight)];
-    if prompt.confirm {
-        lines.push(Line::styled(
-            "the file exists: enter again to overwrite it, esc to keep it",
-            theme.bad,
+    let mut tail: Vec<Line<'_>> = form
+        .errors
+        .iter()
+        .map(|e| Line::styled(e.clone(), theme.bad))
+        .collect();
+    if form.turbulence_rule {
+        tail.push(Line::styled(
+            "U0 keeps the turbulence rule: gain = 0.6 |U0|, sigma = 0.5 sqrt |U0|",
+            theme.dim,
         ));
     }
-    if let Some(e) = &prompt.error {
-        lines.push(Line::styled(e.clone(), theme.bad));
-    }
-    lines.push(Line::styled("enter ok · esc cancel", theme.dim));
-    let h = lines.len() as u16 + 4;
-    let title = format!(" {} ", prompt.purpose.title());
-    popup(lines, title, (70, h), theme, area, buf);
-}
-
-/// `lines` in a bordered box of at most `size` (w, h) cells, centred over `area`.
-fn popup(
-    lines: Vec<Line<'_>>,
-    title: String,
-    size: (u16, u16),
-    theme: &Theme,
-    area: Rect,
-    buf: &mut Buffer,
-) {
-    let rect = centered(area, size.0, size.1);
-    Clear.render(rect, buf);
-    Paragraph::new(lines)
-        .wrap(Wrap { trim: false })
-        .block(
-            Block::default()
-                .borders(Borders::ALL)
-                .title(title)
-                .title_style(theme.title),
-        )
-        .render(rect, buf);
+    tail.push(Line::styled(
+        "enter applies (checked as a file) · up/down · pgup/pgdn group · esc",
+        theme.dim,
+    ));
+    let h = area.height.min(rows.len() as u16 + tail.len() as u16 + 2);
+    let room = (h as usize).saturating_sub(2 + tail.len()).max(1);
+    let sel = at.get(form.selected).copied().unwrap_or(0);
+    let start = (sel + 2)
+        .saturating_sub(room)
+        .min(rows.len().saturating_sub(room));
+    let end = (start + room).min(rows.len());
+    let title = format!(
+        " preset: every field · ↑ {} ↓ {} rows ",
+        start,
+        rows.len() - end
+    );
+    let mut lines: Vec<Line<'_>> = rows[start..end].to_vec();
+    lines.extend(tail);
+    popup(lines, title, (w, h), theme, area, buf);
 }

@@ -1,4 +1,5 @@
-//! The help overlay (`?`): every action with its keys, generated from the keymap.
+//! The help overlay (`?`): every action with its keys, generated from the keymap, then the
+//! keys of the dialogs; it scrolls (up/down, pgup/pgdn, home/end) and says what it hides.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -6,8 +7,21 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 
 use super::centered;
+use crate::tui::app::App;
 use crate::tui::keymap::Keymap;
 use crate::tui::theme::Theme;
+
+/// The keys of the dialogs, after the keymap's actions.
+pub const DIALOG_KEYS: [&str; 8] = [
+    "Text fields: left/right, home/end (ctrl-a/e), ctrl-u / ctrl-k delete to the",
+    "  start / the end, ctrl-w the word before; tab completes a file name.",
+    "Preset form, training set-up: up/down (tab) move, pgup/pgdn jump a group,",
+    "  left/right or space change a choice, enter applies, esc leaves as it was.",
+    "Cancel (x): d discards the run, k keeps its best model so far, esc goes on.",
+    "Watch view (v): q or esc goes back to the dashboard.",
+    "Help and message log: up/down, pgup/pgdn, home/end scroll; other keys close.",
+    "Zoomed (z): esc or z goes back.",
+];
 
 pub fn lines<'a>(keymap: &Keymap, theme: &Theme) -> Vec<Line<'a>> {
     let mut out: Vec<Line<'_>> = keymap
@@ -21,24 +35,29 @@ pub fn lines<'a>(keymap: &Keymap, theme: &Theme) -> Vec<Line<'a>> {
         })
         .collect();
     out.push(Line::raw(""));
-    out.push(Line::styled(
-        "In the form and the file prompt: type, tab/up/down to move, enter to apply, esc to leave.",
-        theme.dim,
-    ));
-    out.push(Line::styled("Any key closes this help.", theme.dim));
+    out.extend(DIALOG_KEYS.iter().map(|l| Line::styled(*l, theme.dim)));
     out
 }
 
-pub fn render(keymap: &Keymap, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let lines = lines(keymap, theme);
-    let h = lines.len() as u16 + 2;
-    let popup = centered(area, 92, h);
+pub fn render(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let lines = lines(&app.keymap, theme);
+    let popup = centered(area, 92, lines.len() as u16 + 2);
+    let h = popup.height.saturating_sub(2) as usize;
+    let max = lines.len().saturating_sub(h);
+    app.scroll_max.set(max);
+    let start = scroll.min(max);
+    let end = (start + h).min(lines.len());
+    let (above, below) = (start, lines.len() - end);
+    let title = match (above, below) {
+        (0, 0) => " help: keys ".to_string(),
+        (a, b) => format!(" help: keys · ↑ {a} more · ↓ {b} more (up/down) "),
+    };
     Clear.render(popup, buf);
-    Paragraph::new(lines)
+    Paragraph::new(lines[start..end].to_vec())
         .block(
             Block::default()
                 .borders(Borders::ALL)
-                .title(" help: keys ")
+                .title(title)
                 .title_style(theme.title),
         )
         .render(popup, buf);

@@ -1,28 +1,52 @@
 //! The membership-function panel: for each ANFIS input its MF curves over the input's range,
-//! the current value marked with its grades, and the strongest rules firing now.
+//! the current value marked with its grades, and the strongest rules firing now. While a
+//! training run goes, it draws that run's latest epoch's model; its title names the model,
+//! and when inputs do not fit it says how many are hidden.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 use super::dots::Dots;
-use crate::tui::model::MfView;
+use crate::tui::app::App;
+use crate::tui::model::{self, MfView};
 use crate::tui::theme::Theme;
 
-pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let block = Block::default()
-        .borders(Borders::ALL)
-        .title(" membership functions ")
-        .title_style(theme.title);
+/// The model drawn and its title: the running training's latest epoch, else the model in use.
+fn shown(app: &App) -> Option<(MfView, String)> {
+    let readings = app.episode.last().map(|(r, _)| r);
+    if let (Some(m), Some(t)) = (&app.snapshot, &app.training) {
+        let epoch = t.history.last().map_or(0, |r| r.epoch);
+        return Some((
+            model::mf_view(m, readings),
+            format!("training, epoch {epoch}"),
+        ));
+    }
+    let m = app.model.as_ref()?;
+    let name = app.model_name.clone().unwrap_or_else(|| "model".into());
+    Some((model::mf_view(m, readings), name))
+}
+
+pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: bool) {
+    let got = shown(app);
+    let title = match &got {
+        Some((_, name)) => format!("MFs · {name}"),
+        None => "membership functions".into(),
+    };
+    let block = super::block(title, focused, theme);
     let inner = block.inner(area);
     block.render(area, buf);
-    let Some(view) = view.filter(|v| !v.inputs.is_empty()) else {
-        Paragraph::new(note.to_string())
+    let Some((view, _)) = got.filter(|(v, _)| !v.inputs.is_empty()) else {
+        Paragraph::new("no model loaded: l loads one, t trains one")
             .style(theme.dim)
             .wrap(Wrap { trim: true })
             .render(inner, buf);
         return;
     };
+    draw_view(&view, theme, inner, buf);
+}
+
+fn draw_view(view: &MfView, theme: &Theme, inner: Rect, buf: &mut Buffer) {
     let n = view.inputs.len() as u16;
     // Every input gets a line; with room, a label line and up to 4 rows of curves each,
     // otherwise the label and the curves share one line. Rules get what is left (up to 3).
@@ -40,13 +64,18 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
         .saturating_sub(used)
         .min(3)
         .min(view.rules.len() as u16);
-    let avail = inner.height.saturating_sub(rule_rows);
+    // When not every input fits, the last row says how many are hidden.
+    let fits = if two_line { n * 2 } else { n };
+    let hint = u16::from(inner.height < fits);
+    let avail = inner.height.saturating_sub(rule_rows).saturating_sub(hint);
     let styles = [theme.train, theme.check, theme.good, theme.bad];
     let mut y = inner.y;
+    let mut drawn = 0usize;
     for input in &view.inputs {
         if y + 1 > inner.y + avail {
             break;
         }
+        drawn += 1;
         let [lo, hi] = input.range;
         let grades: Vec<String> = match input.value {
             Some(x) => input
@@ -109,6 +138,16 @@ pub fn render(view: Option<&MfView>, note: &str, theme: &Theme, area: Rect, buf:
             }
         }
         y += h;
+    }
+    if drawn < view.inputs.len() && inner.height > 0 {
+        let msg = format!(
+            "▾ {} of {} inputs shown (z zooms)",
+            drawn,
+            view.inputs.len()
+        );
+        let row = inner.y + inner.height - 1;
+        buf.set_stringn(inner.x, row, msg, inner.width as usize, theme.dim);
+        return;
     }
     for (label, w) in view.rules.iter().take(rule_rows as usize) {
         if y >= inner.y + inner.height {

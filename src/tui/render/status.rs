@@ -1,13 +1,15 @@
-//! The sensor and status panel: time, rho, detection, wind, headings, phase, speed, the episode's
-//! outcome and the running count of episodes and successes.
+//! The sensor and status panel, two readings a line so it fits 80 x 24: time and speed, rho
+//! and detection, wind, headings, phase, navigator, the episode's state, the toggles, the
+//! last result and the model in use.
 
-use crate::experiment::Outcome;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Paragraph, Widget};
 
+use crate::experiment::Outcome;
 use crate::tui::app::App;
+use crate::tui::cost;
 use crate::tui::theme::Theme;
 
 fn deg(rad: f64) -> String {
@@ -15,93 +17,132 @@ fn deg(rad: f64) -> String {
     format!("{:.0}°", rad.to_degrees().round() + 0.0)
 }
 
+fn on(b: bool) -> &'static str {
+    if b { "on" } else { "off" }
+}
+
 /// The panel's lines (also what the tests read).
 pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     let ep = &app.episode;
     let world = ep.world();
-    let row = |label: &str, value: String, style| {
+    let (l, v) = (theme.label, theme.value);
+    let pair = |a: &str, x: String, b: &str, y: String| {
         Line::from(vec![
-            Span::styled(format!("{label:<9}"), theme.label),
-            Span::styled(value, style),
+            Span::styled(format!("{a} "), l),
+            Span::styled(format!("{x:<11}"), v),
+            Span::styled(format!("{b} "), l),
+            Span::styled(y, v),
         ])
     };
-    let v = theme.value;
-    let mut out = vec![row("time", format!("{:.1} s", world.time_s()), v)];
+    let run = if app.paused { "paused" } else { "running" };
+    let mut out = vec![Line::from(vec![
+        Span::styled("time ", l),
+        Span::styled(format!("{:<10}", format!("{:.1} s", world.time_s())), v),
+        Span::styled(format!("{} {run}", app.clock.label()), v),
+    ])];
     match ep.last() {
         Some((r, d)) => {
             let det = if r.detected {
-                Span::styled(" DETECT", theme.good)
+                Span::styled("DETECT", theme.good)
             } else {
-                Span::styled(" -", theme.dim)
+                Span::styled("-", theme.dim)
             };
-            let mut rho = row("rho", format!("{:.4}", r.rho), v);
-            rho.spans.push(det);
-            out.push(rho);
-            out.push(row("u", format!("{:.2} m/s", r.wind_speed()), v));
-            out.push(row("phi", deg(r.wind_direction()), v));
-            out.push(row("psi", deg(r.psi), v));
-            out.push(row("psi_c", deg(d.psi_c), v));
-            out.push(row(
-                "phase",
-                d.phase.name().to_string(),
-                theme.phase(d.phase),
+            out.push(Line::from(vec![
+                Span::styled("rho  ", l),
+                Span::styled(format!("{:<11.4}", r.rho), v),
+                det,
+            ]));
+            out.push(pair(
+                "u   ",
+                format!("{:.2} m/s", r.wind_speed()),
+                "phi  ",
+                deg(r.wind_direction()),
             ));
+            out.push(pair("psi ", deg(r.psi), "psi_c", deg(d.psi_c)));
         }
         None => {
-            for l in ["rho", "u", "phi", "psi", "psi_c", "phase"] {
-                out.push(row(l, "-".into(), theme.dim));
-            }
+            out.push(Line::styled("rho -  u -  phi -", theme.dim));
+            out.push(Line::styled("psi -  psi_c -", theme.dim));
         }
     }
+    // The navigator (then the one the next reset starts) and its phase.
     let nav = if app.next_nav == app.nav {
         app.nav.to_string()
     } else {
-        format!("{} (next: {})", app.nav, app.next_nav)
+        format!("{}→{}", app.nav, app.next_nav)
     };
-    out.push(row("nav", nav, v));
-    let run = if app.paused { "paused" } else { "running" };
-    out.push(row("speed", format!("{} {run}", app.clock.label()), v));
-    let state = match ep.outcome() {
-        None => (
-            format!("searching, {:.1} m off", world.distance_to_source()),
-            v,
-        ),
-        Some(Outcome::Found) => ("found the source".into(), theme.good),
-        Some(Outcome::TimeLimit) => ("time limit".into(), theme.bad),
-        Some(Outcome::WrongDeclaration) => ("declared the wrong place".into(), theme.bad),
+    let mut nav_line = vec![Span::styled("nav  ", l), Span::styled(nav, v)];
+    if let Some((_, d)) = ep.last() {
+        nav_line.push(Span::styled(" (", l));
+        nav_line.push(Span::styled(
+            d.phase.name().to_string(),
+            theme.phase(d.phase),
+        ));
+        nav_line.push(Span::styled(")", l));
+    }
+    out.push(Line::from(nav_line));
+    let state = if let Some(b) = &app.building {
+        let s = cost::estimate(&app.preset).warmup_s;
+        (
+            format!("warming up seed {} (~{s:.0} s)...", b.seed()),
+            theme.title,
+        )
+    } else {
+        match ep.outcome() {
+            None => (
+                format!("searching, {:.1} m off", world.distance_to_source()),
+                v,
+            ),
+            Some(Outcome::Found) => ("found the source".into(), theme.good),
+            Some(Outcome::TimeLimit) => ("time limit".into(), theme.bad),
+            Some(Outcome::WrongDeclaration) => ("declared the wrong place".into(), theme.bad),
+        }
     };
-    out.push(row("episode", state.0, state.1));
+    out.push(Line::styled(state.0, state.1));
+    out.push(Line::from(vec![
+        Span::styled("auto ", l),
+        Span::styled(format!("{} ", on(app.auto_next)), v),
+        Span::styled("map ", l),
+        Span::styled(format!("{} ", on(app.show_map)), v),
+        Span::styled("puffs ", l),
+        Span::styled(world.plume().len().to_string(), v),
+    ]));
     if let Some(last) = app.last_result {
         let what = match last.outcome {
             Outcome::Found => "found",
             Outcome::TimeLimit => "time limit",
-            Outcome::WrongDeclaration => "wrong declaration",
+            Outcome::WrongDeclaration => "wrong place",
         };
-        out.push(row(
-            "last",
-            format!("{what} at {:.1} s (seed {})", last.time_s, last.seed),
-            v,
-        ));
+        out.push(Line::from(vec![
+            Span::styled("last  ", l),
+            Span::styled(
+                format!("{what} {:.1} s, seed {}", last.time_s, last.seed),
+                v,
+            ),
+        ]));
     }
-    out.push(row(
-        "count",
-        format!("{} episodes, {} found", app.episodes, app.successes),
-        v,
-    ));
-    out.push(row("puffs", world.plume().len().to_string(), v));
-    if let Some(m) = &app.message {
-        out.push(Line::styled(m.clone(), theme.title));
-    }
+    let model = app
+        .model_name
+        .clone()
+        .unwrap_or_else(|| "none (l loads)".into());
+    out.push(Line::from(vec![
+        Span::styled("model ", l),
+        Span::styled(model, v),
+    ]));
     out
 }
 
-pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let block = Block::default()
-        .borders(Borders::ALL)
-        .title(" sensor & status ")
-        .title_style(theme.title);
-    Paragraph::new(lines(app, theme))
-        .block(block)
-        .wrap(Wrap { trim: true })
-        .render(area, buf);
+/// Rows the panel takes in a column `avail` rows high: all its lines (as [`lines`] makes
+/// them) and its borders when they fit, leaving a lower panel its rows.
+pub fn height(app: &App, avail: u16) -> u16 {
+    let readings = if app.episode.last().is_some() { 3 } else { 2 };
+    let want = 2 + 1 + readings + 3 + u16::from(app.last_result.is_some()) + 1;
+    want.min(avail.saturating_sub(super::LOWER_MIN_H)).max(6)
+}
+
+pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: bool) {
+    let block = super::block("status".into(), focused, theme);
+    let inner = block.inner(area);
+    let lines = super::fit(lines(app, theme), inner.height as usize, theme);
+    Paragraph::new(lines).block(block).render(area, buf);
 }

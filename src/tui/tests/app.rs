@@ -1,40 +1,16 @@
 //! State-transition tests of the dashboard without a terminal: keys through the keymap, the
-//! clock, resets and seeds, episode counting, the preset form, the file prompt, the keymap
-//! override file and training messages (through a stand-in job: the seam works without the
-//! ANFIS engine).
+//! clock, resets and seeds, episode statistics, panels and zoom, messages, the preset form and
+//! file, the keymap override file, the mouse.
 
-use std::path::Path;
-
-use crate::anfis::EpochReport;
-use crate::base::{Checked, Validate};
-use crate::experiment::{NavigatorKind, Preset};
-use crate::tui::TuiError;
-use crate::tui::app::{App, Mode, TrainStatus, next_kind};
+use crate::experiment::NavigatorKind;
+use crate::tui::app::{App, Mode, Panel, next_kind};
+use crate::tui::episodes::next_seed;
+use crate::tui::form::SEED_LIMIT;
 use crate::tui::input::handle_key;
 use crate::tui::keymap::{Action, Key, KeyCode, Keymap};
-use crate::tui::model::{self, Model};
-use crate::tui::train::{Job, Progress};
+use crate::tui::model::train_seed;
 
-/// The default preset with a short warm-up, so tests stay fast.
-fn preset() -> Checked<Preset> {
-    let mut p = Preset::load(Path::new("presets/default.ron"))
-        .expect("default preset")
-        .into_inner();
-    p.episode.warmup_s = 20.0;
-    p.check().expect("valid")
-}
-
-fn app() -> App {
-    App::new(preset(), Keymap::default()).expect("app")
-}
-
-fn press(app: &mut App, c: char) {
-    handle_key(app, Key::ch(c));
-}
-
-fn code(app: &mut App, k: KeyCode) {
-    handle_key(app, Key::plain(k));
-}
+use super::common::{app, code, preset_with, press, six_input_model};
 
 #[test]
 fn advancing_moves_the_clock_and_the_robot() {
@@ -89,6 +65,7 @@ fn navigator_choice_cycles_over_all_kinds() {
     press(&mut a, 'n');
     assert_eq!(a.next_nav, next_kind(first));
     assert_eq!(a.nav, first, "n only chooses; the next reset switches");
+    assert!(a.message().unwrap_or("").contains("next navigator"));
     press(&mut a, 'r');
     assert_eq!(a.nav, a.next_nav);
     let mut k = first;
@@ -101,28 +78,73 @@ fn navigator_choice_cycles_over_all_kinds() {
 }
 
 #[test]
-fn episodes_are_counted_and_the_next_seed_starts() {
-    let mut p = preset().into_inner();
-    p.episode.time_limit_s = 2.0;
-    let mut a = App::new(p.check().unwrap(), Keymap::default()).unwrap();
+fn ended_episodes_are_counted_per_preset_and_navigator() {
+    let mut a = App::new(preset_with(20.0, 2.0), Keymap::default()).unwrap();
+    a.preset_name = "short".into();
     a.advance(25);
-    assert_eq!(a.episodes, 1);
-    assert_eq!(a.successes, 0);
+    assert_eq!(a.stats.records().len(), 1);
     assert_eq!(a.seed, 2);
-    assert!(a.last_result.is_some());
+    assert_eq!(a.last_result.map(|r| r.seed), Some(1));
+    a.next_nav = NavigatorKind::Moth;
+    a.reset();
+    a.advance(25);
+    let s = a.stats.summary();
+    assert_eq!(s.len(), 2, "one row per navigator");
+    assert_eq!(
+        (s[0].navigator.as_str(), s[1].navigator.as_str()),
+        ("zigzag", "moth")
+    );
+    assert!(s.iter().all(|r| r.preset == "short" && r.episodes == 1));
+    assert!(s[0].success_ci_high > s[0].success_ci_low);
     a.auto_next = false;
     a.advance(100);
-    assert_eq!(a.episodes, 2);
     assert!(a.paused, "without auto, an ended episode pauses");
+    let n = a.stats.records().len();
     a.advance(100);
-    assert_eq!(a.episodes, 2, "an ended episode is counted once");
+    assert_eq!(
+        a.stats.records().len(),
+        n,
+        "an ended episode is counted once"
+    );
+    // Exported as `eval --csv` writes them.
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("eps.csv");
+    press(&mut a, 'c');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("c opens the export prompt")
+    };
+    p.set_text(&csv.display().to_string());
+    code(&mut a, KeyCode::Enter);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("preset,navigator,start_x"), "{text}");
+    assert_eq!(text.lines().count(), n + 1);
 }
 
 #[test]
-fn help_opens_and_any_key_closes_it() {
+fn dashboard_seeds_and_training_seeds_never_meet() {
+    assert_eq!(next_seed(SEED_LIMIT - 1), 0);
+    for s in [0, 1, 7, SEED_LIMIT - 1] {
+        assert!(next_seed(s) < SEED_LIMIT);
+        for k in [0, 1, 499] {
+            assert!(train_seed(s, k) >= SEED_LIMIT, "{s} {k}");
+        }
+    }
+    assert_ne!(train_seed(1, 0), train_seed(1, 1));
+}
+
+#[test]
+fn help_scrolls_and_closes() {
     let mut a = app();
     press(&mut a, '?');
-    assert_eq!(a.mode, Mode::Help);
+    assert_eq!(a.mode, Mode::Help { scroll: 0 });
+    a.scroll_max.set(5);
+    code(&mut a, KeyCode::Down);
+    code(&mut a, KeyCode::End);
+    assert_eq!(
+        a.mode,
+        Mode::Help { scroll: 5 },
+        "clamped to what was drawn"
+    );
     press(&mut a, 'z');
     assert_eq!(a.mode, Mode::Normal);
     press(&mut a, '?');
@@ -131,72 +153,51 @@ fn help_opens_and_any_key_closes_it() {
 }
 
 #[test]
-fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
+fn panels_take_turns_and_zoom() {
     let mut a = app();
-    a.advance(10);
-    press(&mut a, 'e');
-    assert!(matches!(a.mode, Mode::Form(_)));
-    // U0 east: clear it, type 1.5.
-    for _ in 0..10 {
-        code(&mut a, KeyCode::Backspace);
-    }
-    for c in "1.5".chars() {
-        press(&mut a, c);
-    }
-    code(&mut a, KeyCode::Enter);
-    assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.preset.wind.u0.x, 1.5);
-    assert_eq!(a.episode.world().time_s(), 0.0, "applying resets");
-
-    press(&mut a, 'e');
+    assert_eq!((a.focus, a.lower), (Panel::Mfs, Panel::Mfs));
     code(&mut a, KeyCode::Tab);
-    code(&mut a, KeyCode::Tab); // zeta
-    for _ in 0..10 {
-        code(&mut a, KeyCode::Backspace);
+    assert_eq!((a.focus, a.lower), (Panel::Training, Panel::Training));
+    for _ in 0..3 {
+        code(&mut a, KeyCode::Tab);
     }
-    press(&mut a, '-');
-    press(&mut a, '1');
-    code(&mut a, KeyCode::Enter);
-    match &a.mode {
-        Mode::Form(f) => assert!(
-            f.errors.iter().any(|e| e.contains("zeta")),
-            "{:?}",
-            f.errors
-        ),
-        m => panic!("form should stay open, got {m:?}"),
-    }
+    assert_eq!(a.focus, Panel::Field);
+    assert_eq!(
+        a.lower,
+        Panel::Series,
+        "the lower panels remember the last one"
+    );
+    code(&mut a, KeyCode::BackTab);
+    assert_eq!(a.focus, Panel::Series);
+    press(&mut a, 'z');
+    assert!(a.zoom);
     code(&mut a, KeyCode::Esc);
-    assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.preset.noise.zeta, preset().noise.zeta);
+    assert!(!a.zoom, "esc unzooms");
 }
 
 #[test]
-fn saving_the_preset_asks_before_overwriting() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("sub").join("p.ron");
+fn toggles_say_what_they_did_and_the_log_keeps_it() {
     let mut a = app();
-    press(&mut a, 'W');
-    let Mode::Prompt(p) = &mut a.mode else {
-        panic!("prompt expected")
-    };
-    p.text = file.display().to_string();
-    code(&mut a, KeyCode::Enter);
-    assert_eq!(a.mode, Mode::Normal);
-    let saved = Preset::load(&file).expect("saved preset loads");
-    assert_eq!(saved, a.preset);
-
-    press(&mut a, 'W');
-    let Mode::Prompt(p) = &mut a.mode else {
-        panic!("prompt expected")
-    };
-    p.text = file.display().to_string();
-    code(&mut a, KeyCode::Enter);
-    match &a.mode {
-        Mode::Prompt(p) => assert!(p.confirm, "asks first"),
-        m => panic!("prompt should ask, got {m:?}"),
-    }
-    code(&mut a, KeyCode::Enter);
-    assert_eq!(a.mode, Mode::Normal);
+    press(&mut a, 'a');
+    assert!(!a.auto_next);
+    assert!(a.message().unwrap_or("").contains("auto: off"));
+    press(&mut a, 'm');
+    assert!(
+        a.message()
+            .unwrap_or("")
+            .contains("only the bayes navigator")
+    );
+    press(&mut a, 'L');
+    assert!(matches!(a.mode, Mode::Log { .. }));
+    assert_eq!(a.messages.iter().count(), 2);
+    press(&mut a, 'x');
+    assert_eq!(
+        a.mode,
+        Mode::Normal,
+        "a key other than a scroll key closes the log"
+    );
+    press(&mut a, 'x');
+    assert!(a.message().unwrap_or("").contains("no training"));
 }
 
 #[test]
@@ -206,7 +207,7 @@ fn loading_a_model_reports_errors_in_the_prompt() {
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("prompt expected")
     };
-    p.text = "models/does-not-exist.ron".into();
+    p.set_text("models/does-not-exist.ron");
     code(&mut a, KeyCode::Enter);
     match &a.mode {
         Mode::Prompt(p) => assert!(
@@ -220,6 +221,24 @@ fn loading_a_model_reports_errors_in_the_prompt() {
     }
     press(&mut a, 'w'); // typed into the prompt, not an action
     assert!(matches!(a.mode, Mode::Prompt(_)));
+}
+
+#[test]
+fn the_anfis_navigator_needs_a_model_that_drives() {
+    let mut a = app();
+    let mut seen = Vec::new();
+    for _ in 0..NavigatorKind::ALL.len() * 2 {
+        press(&mut a, 'n');
+        seen.push(a.next_nav);
+    }
+    assert!(!seen.contains(&NavigatorKind::Anfis), "{seen:?}");
+    a.set_model(six_input_model());
+    assert_eq!(a.next_nav, NavigatorKind::Anfis, "a new model is chosen");
+    press(&mut a, 'r');
+    assert_eq!(a.nav, NavigatorKind::Anfis, "{:?}", a.message());
+    assert_eq!(a.episode.navigator().name(), "anfis");
+    a.advance(20);
+    assert_eq!(a.episode.trace().len(), 20);
 }
 
 #[test]
@@ -252,189 +271,10 @@ fn keymap_overrides_and_their_errors() {
             assert_eq!(Key::parse(&k.to_string()), Ok(*k), "{a:?}");
         }
     }
-}
-
-fn epoch(e: usize) -> EpochReport {
-    EpochReport {
-        epoch: e,
-        epochs: 10,
-        rmse_train: 1.0 / e as f64,
-        rmse_check: Some(1.2 / e as f64),
-        step: 0.01,
-        seconds: 0.1,
-    }
-}
-
-/// Drains a job into the app the way the loop does.
-fn drain(a: &mut App) {
-    while let Some(job) = a.job.as_mut() {
-        match job.try_recv() {
-            Some(m) => a.on_job_msg(m),
-            None => std::thread::sleep(std::time::Duration::from_millis(1)),
-        }
-    }
-}
-
-#[test]
-fn training_messages_fill_the_panel_state() {
-    let mut a = app();
-    let job = Job::spawn("test-train", |p: &Progress<Model>| {
-        for e in 1..=3 {
-            p.report(epoch(e), None);
-        }
-        Err(TuiError::Refused("stand-in job: no engine".to_string()))
-    })
-    .unwrap();
-    a.begin_job(job);
-    press(&mut a, 't');
-    assert!(a.message.as_deref().unwrap_or("").contains("already"));
-    drain(&mut a);
-    let t = a.training.as_ref().unwrap();
-    assert_eq!(t.history.len(), 3);
-    assert!(matches!(&t.status, TrainStatus::Failed(e) if e.contains("stand-in")));
-    assert!(a.job.is_none());
-}
-
-#[test]
-fn cancel_reaches_the_job() {
-    let mut a = app();
-    let job = Job::spawn("test-train", |p: &Progress<Model>| {
-        let mut e = 1;
-        while p.report(epoch(e), None) {
-            e += 1;
-            std::thread::sleep(std::time::Duration::from_millis(2));
-        }
-        Err(TuiError::Refused(format!("cancelled after {e}")))
-    })
-    .unwrap();
-    a.begin_job(job);
-    press(&mut a, 'x');
-    drain(&mut a);
-    assert!(a.job.is_none());
-    press(&mut a, 'x');
-    assert_eq!(a.message.as_deref(), Some("no training is running"));
-}
-
-#[test]
-fn training_on_a_data_set_then_save_and_load_the_model() {
-    let dir = tempfile::tempdir().unwrap();
-    // z = sin(x)/x * sin(y)/y on an 11 x 11 grid (Jang's sinc).
-    let mut csv = String::from("a,b,z\n");
-    let sinc = |v: f64| if v == 0.0 { 1.0 } else { v.sin() / v };
-    for i in 0..11 {
-        for j in 0..11 {
-            let (x, y) = (-10.0 + 2.0 * i as f64, -10.0 + 2.0 * j as f64);
-            csv.push_str(&format!("{x},{y},{}\n", sinc(x) * sinc(y)));
-        }
-    }
-    let data = dir.path().join("sinc.csv");
-    std::fs::write(&data, csv).unwrap();
-    let mut a = app();
-    press(&mut a, 't');
-    let Mode::Prompt(p) = &mut a.mode else {
-        panic!("t opens the data-set prompt")
-    };
-    p.text = data.display().to_string();
-    code(&mut a, KeyCode::Enter);
-    assert_eq!(a.mode, Mode::Normal);
-    assert!(a.job.is_some(), "{:?}", a.message);
-    drain(&mut a);
-    let t = a.training.as_ref().unwrap();
-    assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message);
-    assert_eq!(t.history.len(), model::EPOCHS);
-    assert!(t.history.iter().all(|e| e.rmse_check.is_some()));
-    assert_ne!(
-        a.next_nav,
-        NavigatorKind::Anfis,
-        "a 2-input model cannot drive"
-    );
-    let view = model::mf_view(a.model.as_ref().unwrap(), None);
-    assert_eq!(view.inputs.len(), 2);
-    assert_eq!(view.inputs[0].name, "a");
-
-    let saved = dir.path().join("models").join("m.ron");
-    press(&mut a, 'w');
-    let Mode::Prompt(p) = &mut a.mode else {
-        panic!("w opens the save prompt")
-    };
-    p.text = saved.display().to_string();
-    code(&mut a, KeyCode::Enter);
-    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message);
-    assert!(saved.exists());
-    a.model = None;
-    press(&mut a, 'l');
-    code(&mut a, KeyCode::Enter); // the prompt offers the path just saved
-    assert_eq!(a.mode, Mode::Normal);
-    assert!(a.model.is_some());
-}
-
-#[test]
-fn the_anfis_navigator_needs_a_model_and_runs_with_one() {
-    let mut a = app();
-    // Without a model the cycle skips anfis.
-    let mut seen = Vec::new();
-    for _ in 0..NavigatorKind::ALL.len() * 2 {
-        press(&mut a, 'n');
-        seen.push(a.next_nav);
-    }
-    assert!(!seen.contains(&NavigatorKind::Anfis), "{seen:?}");
-    // A grid model over the six OSL inputs (untrained: consequents 0) drives the robot.
-    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let ranges = [
-        [-1.0, 1.0],
-        [-1.0, 1.0],
-        [0.0, 10.0],
-        [0.0, 100.0],
-        [-50.0, 50.0],
-        [-3.2, 3.2],
-    ];
-    let m = crate::anfis::Model::grid(
-        &names,
-        &ranges,
-        &[2; 6],
-        crate::anfis::MfKind::Gauss,
-        "psi_c",
-        [-3.2, 3.2],
-    )
-    .unwrap();
-    a.set_model(m);
-    assert_eq!(
-        a.next_nav,
-        NavigatorKind::Anfis,
-        "a new model is chosen to drive"
-    );
-    press(&mut a, 'r');
-    assert_eq!(a.nav, NavigatorKind::Anfis, "{:?}", a.message);
-    assert_eq!(a.episode.navigator().name(), "anfis");
-    a.advance(20);
-    assert_eq!(a.episode.trace().len(), 20);
-    // Training data cannot come from the anfis navigator itself.
-    press(&mut a, 't');
-    code(&mut a, KeyCode::Enter);
-    assert!(
-        matches!(&a.mode, Mode::Prompt(p) if p.error.as_deref().is_some_and(|e| e.contains("instructor")))
-    );
-}
-
-#[test]
-fn a_bad_data_set_fails_the_training_with_its_name() {
-    let mut a = app();
-    press(&mut a, 't');
-    let Mode::Prompt(p) = &mut a.mode else {
-        panic!("prompt expected")
-    };
-    p.text = "no/such/data.csv".into();
-    code(&mut a, KeyCode::Enter);
-    drain(&mut a);
-    match &a.training.as_ref().unwrap().status {
-        TrainStatus::Failed(e) => assert!(e.contains("no/such/data.csv"), "{e}"),
-        s => panic!("expected a failure, got {s:?}"),
-    }
-    press(&mut a, 'w');
-    assert_eq!(a.message.as_deref(), Some("no model to save"));
+    let e = Keymap::load(std::path::Path::new("/dev/zero"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not a regular file"), "{e}");
 }
 
 #[test]
@@ -484,4 +324,11 @@ fn the_mouse_wheel_sets_the_speed_and_a_click_pauses() {
     press(&mut a, '?');
     handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
     assert!(a.paused, "the mouse does nothing over the help");
+}
+
+#[test]
+fn ctrl_z_asks_the_loop_to_suspend() {
+    let mut a = app();
+    handle_key(&mut a, Key::ctrl('z'));
+    assert!(a.suspend);
 }

@@ -8,12 +8,13 @@ use std::sync::mpsc;
 use std::time::Duration;
 
 use crate::anfis::{MfKind, Model};
-use crate::base::{Checked, Validate};
-use crate::experiment::{NavigatorKind, Preset};
+use crate::experiment::NavigatorKind;
 use crate::tui::app::{App, Mode};
 use crate::tui::input::handle_key;
 use crate::tui::keymap::{Key, KeyCode, Keymap};
 use crate::tui::run::{SIM_BUDGET, advance_by_clock};
+
+use super::common::{preset_with, six_input_model};
 
 /// Runs `f` on a thread; fails the test if it has not returned within `secs`.
 fn within<T: Send + 'static>(secs: f64, what: &str, f: impl FnOnce() -> T + Send + 'static) -> T {
@@ -25,31 +26,6 @@ fn within<T: Send + 'static>(secs: f64, what: &str, f: impl FnOnce() -> T + Send
         Ok(v) => v,
         Err(_) => panic!("froze: {what} did not return within {secs} s"),
     }
-}
-
-fn preset(time_limit_s: f64) -> Checked<Preset> {
-    let mut p = Preset::load(Path::new("presets/default.ron"))
-        .expect("default preset")
-        .into_inner();
-    p.episode.warmup_s = 10.0;
-    p.episode.time_limit_s = time_limit_s;
-    p.check().expect("valid")
-}
-
-fn six_input_model() -> Model {
-    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let ranges = [
-        [-1.0, 1.0],
-        [-1.0, 1.0],
-        [0.0, 10.0],
-        [0.0, 100.0],
-        [-50.0, 50.0],
-        [0.0, 6.3],
-    ];
-    Model::grid(&names, &ranges, &[2; 6], MfKind::Gauss, "psi_c", [-3.2, 3.2]).expect("grid")
 }
 
 fn two_input_model_file(dir: &Path) -> PathBuf {
@@ -72,7 +48,7 @@ fn type_path(a: &mut App, path: &Path) {
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("a prompt is open, got {:?}", a.mode)
     };
-    p.text = path.display().to_string();
+    p.set_text(&path.display().to_string());
     handle_key(a, Key::plain(KeyCode::Enter));
 }
 
@@ -82,7 +58,7 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     let file = two_input_model_file(dir.path());
     let a = within(60.0, "the incompatible model at max speed", move || {
         // Episodes of 2 s, so they end (and the next must start) within a few frames.
-        let mut a = App::new(preset(2.0), Keymap::default()).unwrap();
+        let mut a = App::new(preset_with(10.0, 2.0), Keymap::default()).unwrap();
         a.set_model(six_input_model());
         a.reset();
         assert_eq!(a.nav, NavigatorKind::Anfis);
@@ -100,10 +76,10 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     // The model was taken (the MF panel shows it) but cannot drive: the dashboard says so
     // and goes on with a navigator that can run.
     assert_eq!(a.model.as_ref().unwrap().n_inputs(), 2);
-    assert!(a.episodes >= 1, "episodes go on: {}", a.episodes);
+    let ended = a.stats.records().len();
+    assert!(ended >= 1, "episodes go on: {ended}");
     assert_ne!(a.nav, NavigatorKind::Anfis);
-    let said = a.message.clone().unwrap_or_default();
-    assert!(said.contains("six"), "{said}");
+    assert!(a.messages.any("six OSL inputs"), "{:?}", a.message());
     let mut a = a;
     handle_key(&mut a, Key::ch('q'));
     assert!(a.quit, "q quits at once");
@@ -112,33 +88,40 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
 #[test]
 fn an_exploding_u0_in_the_form_is_refused_before_any_work() {
     let a = within(30.0, "applying U0 east = 1e7", || {
-        let mut a = App::new(preset(300.0), Keymap::default()).unwrap();
+        let mut a = App::new(preset_with(10.0, 300.0), Keymap::default()).unwrap();
         handle_key(&mut a, Key::ch('e'));
         let Mode::Form(f) = &mut a.mode else {
             panic!("e opens the form")
         };
-        f.texts[0] = "1e7".into(); // U0 east (m/s)
+        assert!(f.select_path("wind.u0"), "the form has wind.u0");
+        f.set_selected_text("1e7, 0.0");
         handle_key(&mut a, Key::plain(KeyCode::Enter));
         a
     });
     match &a.mode {
         Mode::Form(f) => {
             assert!(
-                f.errors.iter().any(|e| e.contains("wind.u0") || e.contains("wind")),
+                f.errors
+                    .iter()
+                    .any(|e| e.contains("wind.u0") || e.contains("wind")),
                 "{:?}",
                 f.errors
             );
         }
         m => panic!("the form stays open with the reason, got {m:?}"),
     }
-    assert_eq!(a.preset.wind.u0.x, preset(300.0).wind.u0.x, "the preset is kept");
+    assert_eq!(
+        a.preset.wind.u0.x,
+        preset_with(10.0, 300.0).wind.u0.x,
+        "the preset is kept"
+    );
 }
 
 /// `l` on a path that is not a regular file: refused at once, named, and the keys work.
 fn load_refused(path: &Path) -> String {
     let path = path.to_path_buf();
     let a = within(10.0, &format!("loading {}", path.display()), move || {
-        let mut a = App::new(preset(300.0), Keymap::default()).unwrap();
+        let mut a = App::new(preset_with(10.0, 300.0), Keymap::default()).unwrap();
         handle_key(&mut a, Key::ch('l'));
         type_path(&mut a, &path);
         a
@@ -159,11 +142,17 @@ fn loading_a_fifo_is_refused_without_blocking() {
         return;
     }
     let e = load_refused(&fifo);
-    assert!(e.contains("pipe.ron") && e.contains("not a regular file"), "{e}");
+    assert!(
+        e.contains("pipe.ron") && e.contains("not a regular file"),
+        "{e}"
+    );
 }
 
 #[test]
 fn loading_dev_zero_is_refused_without_reading_it() {
     let e = load_refused(Path::new("/dev/zero"));
-    assert!(e.contains("/dev/zero") && e.contains("not a regular file"), "{e}");
+    assert!(
+        e.contains("/dev/zero") && e.contains("not a regular file"),
+        "{e}"
+    );
 }

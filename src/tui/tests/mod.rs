@@ -1,8 +1,13 @@
-//! The dashboard's tests without a terminal: state transitions ([`app`]), drawing with
-//! ratatui's TestBackend and insta snapshots ([`render`]), and the keymap table of
-//! docs/dashboard.md ([`docs`]). The end-to-end tests in tmux are `tests/tui_e2e.rs`.
+//! The dashboard's tests without a terminal: state transitions ([`app`], [`training`],
+//! [`presets`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
+//! insta snapshots ([`render`], [`screens`]), and the keymap table of docs/dashboard.md
+//! ([`docs`]). The end-to-end tests in tmux are `tests/tui_e2e.rs`.
 
 mod app;
+mod common;
 mod docs;
 mod freeze;
+mod presets;
 mod render;
+mod screens;
+mod training;

@@ -4,30 +4,35 @@
 
 use std::path::Path;
 
-use crate::base::Validate;
 use crate::experiment::Preset;
 use crate::tui::app::App;
 use crate::tui::input::handle_key;
 use crate::tui::keymap::{Key, Keymap};
+use crate::tui::theme::Colors;
 use crate::tui::{Marker, Theme, Ui};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
-fn app(steps: usize) -> App {
-    let mut p = Preset::load(Path::new("presets/default.ron"))
-        .expect("default preset")
-        .into_inner();
-    p.episode.warmup_s = 60.0;
-    let p = p.check().expect("valid");
-    let mut a = App::new(p, Keymap::default()).expect("app");
+use super::common::{preset_with, six_input_model};
+
+/// An app on the default preset (60 s warm-up) `steps` steps in, paused, named as the
+/// dashboard names the shipped file.
+pub fn app(steps: usize) -> App {
+    let mut a = App::new(preset_with(60.0, 300.0), Keymap::default()).expect("app");
+    a.preset_name = "default.ron".into();
     a.advance(steps);
     a.paused = true;
     a
 }
 
-fn screen(app: &App, w: u16, h: u16, marker: Marker, color: bool) -> String {
+fn colors(color: bool) -> Colors {
+    if color { Colors::Ansi16 } else { Colors::None }
+}
+
+/// The screen drawn at `w` x `h`, as TestBackend writes it.
+pub fn screen(app: &App, w: u16, h: u16, marker: Marker, color: bool) -> String {
     let mut term = Terminal::new(TestBackend::new(w, h)).expect("test terminal");
-    let mut ui = Ui::new(Theme::new(color), marker);
+    let mut ui = Ui::new(Theme::new(colors(color)), marker);
     term.draw(|f| ui.draw(f, app)).expect("draw");
     // (TestBackend's own text form cannot show a zero-width screen.)
     if w == 0 {
@@ -124,10 +129,10 @@ fn the_bayes_map_overlay_toggles() {
         return;
     };
     assert!(a.episode.navigator().map().is_some(), "bayes exposes a map");
-    let theme = Theme::new(true);
+    let theme = Theme::new(Colors::Ansi16);
     let overlay_cells = |a: &App| {
         let mut term = Terminal::new(TestBackend::new(160, 48)).unwrap();
-        let mut ui = Ui::new(Theme::new(true), Marker::Braille);
+        let mut ui = Ui::new(Theme::new(Colors::Ansi16), Marker::Braille);
         term.draw(|f| ui.draw(f, a)).unwrap();
         term.backend()
             .buffer()
@@ -145,31 +150,10 @@ fn the_bayes_map_overlay_toggles() {
 
 #[test]
 fn snapshot_160x48_model_and_training() {
-    use crate::anfis::{EpochReport, MfKind, Model};
+    use crate::anfis::EpochReport;
     use crate::tui::app::{TrainStatus, Training};
     let mut a = app(300);
-    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let ranges = [
-        [-0.5, 1.5],
-        [-1.0, 1.0],
-        [0.0, 20.0],
-        [0.0, 100.0],
-        [-50.0, 50.0],
-        [-3.2, 3.2],
-    ];
-    let m = Model::grid(
-        &names,
-        &ranges,
-        &[2; 6],
-        MfKind::Gauss,
-        "psi_c",
-        [-3.2, 3.2],
-    )
-    .expect("grid model");
-    a.set_model(m);
+    a.take_model(six_input_model(), "grid.ron".into(), None);
     let history = (1..=30)
         .map(|e| EpochReport {
             epoch: e,
@@ -184,8 +168,11 @@ fn snapshot_160x48_model_and_training() {
         history,
         status: TrainStatus::Running,
         elapsed_s: 3.0,
+        rows: Some((4512, 1504)),
+        ..Training::default()
     });
     insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
+    a.focus_on(crate::tui::app::Panel::Training);
     let small = screen(&a, 80, 24, Marker::Braille, true);
     assert!(small.contains("epoch 30/50"), "{small}");
 }
@@ -193,11 +180,8 @@ fn snapshot_160x48_model_and_training() {
 #[test]
 fn the_bar_and_the_help_follow_the_keymap() {
     let km = Keymap::with_overrides(r#"{ "quit": ["ctrl-q"], "help": ["h"] }"#, "k.ron").unwrap();
-    let mut p = Preset::load(Path::new("presets/default.ron"))
-        .unwrap()
-        .into_inner();
-    p.episode.warmup_s = 5.0;
-    let mut a = App::new(p.check().unwrap(), km).unwrap();
+    let p = Preset::load(Path::new("presets/default.ron")).unwrap();
+    let mut a = App::new(p, km).unwrap();
     let s = screen(&a, 160, 48, Marker::Braille, true);
     let bar = s.lines().last().unwrap_or("");
     assert!(

@@ -1,0 +1,182 @@
+//! What each keymap action does to the [`App`], with the feedback it gives; and applying a
+//! preset from the form or a file (checked for cost first).
+
+use crate::base::Checked;
+use crate::experiment::{NavigatorKind, Preset};
+
+use super::app::{App, Mode, Panel};
+use super::episodes::next_seed;
+use super::form::Form;
+use super::keymap::Action;
+use super::messages::Level;
+use super::prompt::Purpose;
+
+impl App {
+    /// Applies one keymap action.
+    pub fn apply(&mut self, action: Action) {
+        match action {
+            Action::Quit => self.quit = true,
+            Action::Help => {
+                self.mode = match self.mode {
+                    Mode::Help { .. } => Mode::Normal,
+                    _ => Mode::Help { scroll: 0 },
+                }
+            }
+            Action::MessageLog => {
+                self.mode = match self.mode {
+                    Mode::Log { .. } => Mode::Normal,
+                    _ => Mode::Log { scroll: usize::MAX },
+                }
+            }
+            Action::Pause => {
+                self.paused = !self.paused;
+                self.clock.clear();
+            }
+            Action::Step => {
+                self.paused = true;
+                self.advance(1);
+            }
+            Action::SpeedDown => self.clock.slower(),
+            Action::SpeedUp => self.clock.faster(),
+            Action::Reset => self.reset(),
+            Action::NewSeed => {
+                self.seed = next_seed(self.seed);
+                self.reset();
+            }
+            Action::NextNavigator => {
+                self.next_nav = self.next_usable(self.next_nav);
+                self.say(
+                    Level::Info,
+                    format!("next navigator: {} (r starts it)", self.next_nav),
+                );
+            }
+            Action::SwitchNavigator => {
+                self.next_nav = self.next_usable(self.nav);
+                self.reset();
+            }
+            Action::ToggleMap => {
+                self.show_map = !self.show_map;
+                let state = if self.show_map { "shown" } else { "hidden" };
+                let note = if self.nav == NavigatorKind::Bayes {
+                    ""
+                } else {
+                    " (only the bayes navigator has one)"
+                };
+                self.say(Level::Info, format!("probability map: {state}{note}"));
+            }
+            Action::ToggleAuto => {
+                self.auto_next = !self.auto_next;
+                self.say(
+                    Level::Info,
+                    if self.auto_next {
+                        "auto: on, the next seed starts when an episode ends"
+                    } else {
+                        "auto: off, an ended episode pauses"
+                    },
+                );
+            }
+            Action::FocusNext | Action::FocusPrev => {
+                let c = Panel::CYCLE;
+                let i = c.iter().position(|&p| p == self.focus).unwrap_or(0);
+                let j = if action == Action::FocusNext {
+                    (i + 1) % c.len()
+                } else {
+                    (i + c.len() - 1) % c.len()
+                };
+                self.focus_on(c[j]);
+            }
+            Action::Zoom => self.zoom = !self.zoom,
+            Action::Train => self.open_train_setup(),
+            Action::CancelTrain => {
+                if self.job.is_some() {
+                    self.mode = Mode::CancelTrain;
+                } else {
+                    self.say(Level::Warn, "no training is running");
+                }
+            }
+            Action::Watch => self.open_prompt(Purpose::Watch),
+            Action::SaveModel => {
+                if self.model.is_some() {
+                    self.open_prompt(Purpose::SaveModel);
+                } else {
+                    self.say(Level::Warn, "no model to save");
+                }
+            }
+            Action::LoadModel => self.open_prompt(Purpose::LoadModel),
+            Action::EditPreset => {
+                self.mode = Mode::Form(Form::from_preset(&self.preset, self.seed))
+            }
+            Action::OpenPreset => self.open_prompt(Purpose::OpenPreset),
+            Action::SavePreset => self.open_prompt(Purpose::SavePreset),
+            Action::ExportStats => {
+                if self.stats.records().is_empty() {
+                    self.say(Level::Warn, "no episode has ended yet: nothing to export");
+                } else {
+                    self.open_prompt(Purpose::ExportStats);
+                }
+            }
+            Action::Suspend => self.suspend = true,
+        }
+    }
+
+    /// Replaces the preset (named `name`) and restarts on `seed`, if the preset can run with
+    /// the chosen navigator; else says why and keeps the old one.
+    pub fn switch_preset(
+        &mut self,
+        preset: Checked<Preset>,
+        name: String,
+        seed: u64,
+    ) -> Result<(), String> {
+        let old = std::mem::replace(&mut self.preset, preset);
+        if let Some(why) = self.cannot_run(self.next_nav) {
+            self.preset = old;
+            return Err(why);
+        }
+        self.preset_name = name;
+        self.seed = seed % super::form::SEED_LIMIT;
+        self.prefetch = None;
+        self.reset();
+        Ok(())
+    }
+
+    /// Applies the form: a valid preset whose cost the dashboard can bear replaces the
+    /// current one and restarts the episode; otherwise the form stays with the reasons.
+    pub fn finish_form(&mut self) {
+        let Mode::Form(form) = &mut self.mode else {
+            return;
+        };
+        let (preset, notes) = match form.apply() {
+            Ok(v) => v,
+            Err(errors) => {
+                form.errors = errors;
+                return;
+            }
+        };
+        let base = self
+            .preset_name
+            .split('*')
+            .next()
+            .unwrap_or("preset")
+            .to_string();
+        let seed = preset.episode.seed;
+        let name = format!("{base}*{}", self.edits + 1);
+        let mode = std::mem::replace(&mut self.mode, Mode::Normal);
+        match self.switch_preset(preset, name, seed) {
+            Ok(()) => {
+                self.edits += 1;
+                let mut text = format!("preset applied as {}", self.preset_name);
+                for n in notes {
+                    text.push_str("; ");
+                    text.push_str(&n);
+                }
+                self.say(Level::Info, text);
+            }
+            Err(why) => {
+                self.mode = mode;
+                if let Mode::Form(form) = &mut self.mode {
+                    form.errors = vec![why];
+                }
+            }
+        }
+    }
+}

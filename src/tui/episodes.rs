@@ -1,0 +1,195 @@
+//! The episode lifecycle on [`App`]: resets (the next seed's episode prefetched; a costly
+//! warm-up built in the background while the screen says so), stepping, and what an ended
+//! episode leaves (the statistics and the status panel's last result; not a message, which at
+//! speed would push the news out of the log). A reset that cannot start pauses the simulation
+//! and says why; nothing here loops on a failure.
+
+use crate::experiment::batch::EpisodeRecord;
+use crate::experiment::{Episode, EpisodeResult, NavigatorKind, Outcome};
+
+use super::app::{App, LastResult};
+use super::cost;
+use super::error::TuiError;
+use super::form::SEED_LIMIT;
+use super::messages::Level;
+use super::model;
+use super::prefetch::{self, Prefetch};
+
+/// The seed after `s` (the dashboard's seeds stay below 2^63, see [`SEED_LIMIT`]).
+pub fn next_seed(s: u64) -> u64 {
+    (s + 1) % SEED_LIMIT
+}
+
+impl App {
+    /// Why `nav` cannot run now, if it cannot: the anfis navigator without a model that
+    /// drives, or the preset too costly for it.
+    pub fn cannot_run(&self, nav: NavigatorKind) -> Option<String> {
+        if nav == NavigatorKind::Anfis {
+            match &self.model {
+                None => {
+                    return Some(
+                        "the anfis navigator needs a model: l loads one, t trains one".into(),
+                    );
+                }
+                Some(m) => {
+                    if let Err(why) = model::can_drive(m) {
+                        return Some(format!("the model cannot drive the anfis navigator: {why}"));
+                    }
+                }
+            }
+        }
+        cost::check(&self.preset, nav).err()
+    }
+
+    /// Pauses with an error message.
+    fn halt(&mut self, why: String) {
+        self.paused = true;
+        self.say(Level::Error, why);
+    }
+
+    /// Restarts the episode with the current seed and the chosen navigator. The prefetched
+    /// episode is used when it is the one asked for; a warm-up estimated above
+    /// [`cost::BACKGROUND_WARMUP_S`] is built in the background.
+    pub fn reset(&mut self) {
+        let (nav, seed) = (self.next_nav, self.seed);
+        if let Some(why) = self.cannot_run(nav) {
+            self.halt(format!("cannot start {nav} on seed {seed}: {why}"));
+            return;
+        }
+        let background = cost::estimate(&self.preset).warmup_s > cost::BACKGROUND_WARMUP_S;
+        self.building = None;
+        let ready = self
+            .prefetch
+            .take()
+            .filter(|p| p.is_for(&self.preset, nav, self.model.as_ref(), seed));
+        let pending = match ready {
+            Some(p) if !background => return self.install(p.wait(), nav, seed),
+            Some(p) => Some(p),
+            None if !background => {
+                let built = prefetch::build(&self.preset, nav, self.model.as_ref(), seed);
+                return self.install(built, nav, seed);
+            }
+            None => Prefetch::start(&self.preset, nav, self.model.as_ref(), seed),
+        };
+        match pending {
+            Some(p) => {
+                self.building = Some(p);
+                self.poll_building();
+            }
+            None => {
+                let built = prefetch::build(&self.preset, nav, self.model.as_ref(), seed);
+                self.install(built, nav, seed);
+            }
+        }
+    }
+
+    /// Takes the background episode once it is built; true when it was.
+    pub fn poll_building(&mut self) -> bool {
+        let Some(p) = &mut self.building else {
+            return false;
+        };
+        let Some(result) = p.try_take() else {
+            return false;
+        };
+        let (nav, seed) = (p.nav(), p.seed());
+        self.building = None;
+        self.install(result, nav, seed);
+        true
+    }
+
+    fn install(&mut self, built: Result<Episode, TuiError>, nav: NavigatorKind, seed: u64) {
+        match built {
+            Ok(e) => {
+                self.episode = e;
+                self.nav = nav;
+                self.recorded = false;
+                self.clock.clear();
+            }
+            Err(e) => self.halt(format!("cannot start {nav} on seed {seed}: {e}")),
+        }
+    }
+
+    /// Starts building the next seed's episode in the background, unless that is under way.
+    fn prefetch_next(&mut self) {
+        if self.prefetch.is_none() && self.cannot_run(self.next_nav).is_none() {
+            self.prefetch = Prefetch::start(
+                &self.preset,
+                self.next_nav,
+                self.model.as_ref(),
+                next_seed(self.seed),
+            );
+        }
+    }
+
+    /// Advances up to `steps` control steps; returns how many were taken. An episode that ends
+    /// is counted, and with `auto_next` the next seed starts at once; when it cannot start (or
+    /// is still warming up) stepping stops here.
+    pub fn advance(&mut self, steps: usize) -> usize {
+        if self.building.is_some() && !self.poll_building() {
+            return 0;
+        }
+        if steps > 0 {
+            self.prefetch_next();
+        }
+        let mut taken = 0;
+        while taken < steps {
+            if self.episode.outcome().is_none() {
+                self.episode.step();
+                taken += 1;
+            }
+            if self.episode.outcome().is_some() {
+                self.record_end();
+                if !self.auto_next {
+                    self.paused = true;
+                    break;
+                }
+                self.seed = next_seed(self.seed);
+                self.reset();
+                if self.building.is_some() || self.episode.outcome().is_some() {
+                    break;
+                }
+            }
+        }
+        taken
+    }
+
+    /// Counts an ended episode (once): the statistics, the status panel, the message line.
+    fn record_end(&mut self) {
+        if self.recorded {
+            return;
+        }
+        let Some(outcome) = self.episode.outcome() else {
+            return;
+        };
+        self.recorded = true;
+        let ep = &self.episode;
+        let world = ep.world();
+        let at = world.robot().position;
+        let start = self.preset.robot.start;
+        let result = EpisodeResult {
+            navigator: self.nav.to_string(),
+            seed: self.seed,
+            success: outcome == Outcome::Found,
+            outcome,
+            time_s: world.time_s(),
+            first_detection_s: ep.first_detection_s(),
+            path_length_m: ep.path_length_m(),
+            final_x: at.x,
+            final_y: at.y,
+            steps: ep.trace().len(),
+            trace: Vec::new(),
+        };
+        self.last_result = Some(LastResult {
+            outcome,
+            time_s: result.time_s,
+            seed: self.seed,
+        });
+        self.stats.push(EpisodeRecord {
+            preset: self.preset_name.clone(),
+            navigator: self.nav.to_string(),
+            start_x: start.x,
+            start_y: start.y,
+            result,
+        });
+    }
+}

@@ -1,0 +1,193 @@
+//! The popups: the file prompt, the training set-up dialog and the cancel question, with the
+//! two pieces the preset form shares: a centred bordered popup and an edited line with its
+//! cursor.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
+
+use super::centered;
+use crate::tui::app::App;
+use crate::tui::lineedit::LineEdit;
+use crate::tui::prompt::Prompt;
+use crate::tui::theme::Theme;
+use crate::tui::train_setup::TrainSetup;
+
+/// `lines` in a bordered box of at most `size` (w, h) cells, centred over `area`.
+pub fn popup(
+    lines: Vec<Line<'_>>,
+    title: String,
+    size: (u16, u16),
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let rect = centered(area, size.0, size.1);
+    Clear.render(rect, buf);
+    Paragraph::new(lines)
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .title(title)
+                .title_style(theme.title),
+        )
+        .render(rect, buf);
+}
+
+/// An edited line in `width` columns, the cursor shown reversed when `active`.
+pub fn edit_line<'a>(e: &LineEdit, width: usize, theme: &Theme, active: bool) -> Vec<Span<'a>> {
+    let style = if active { theme.highlight } else { theme.value };
+    if !active {
+        let (shown, _) = e.window(width);
+        return vec![Span::styled(shown, style)];
+    }
+    let (shown, at) = e.window(width.saturating_sub(1).max(1));
+    let chars: Vec<char> = shown.chars().collect();
+    let before: String = chars[..at.min(chars.len())].iter().collect();
+    let under: String = chars.get(at).map_or(" ".into(), |c| c.to_string());
+    let after: String = chars
+        .get(at + 1..)
+        .map_or(String::new(), |r| r.iter().collect());
+    vec![
+        Span::styled(before, style),
+        Span::styled(
+            under,
+            style.add_modifier(Modifier::REVERSED | Modifier::UNDERLINED),
+        ),
+        Span::styled(after, style),
+    ]
+}
+
+/// Rows of matches shown at most.
+const CANDIDATE_ROWS: usize = 3;
+
+/// Matches of the last tab, in rows that fit `width` (the last says how many are left).
+fn candidates<'a>(names: &[String], width: usize, theme: &Theme) -> Vec<Line<'a>> {
+    let mut rows: Vec<String> = vec![String::new()];
+    for (k, n) in names.iter().enumerate() {
+        let len = |s: &String| s.chars().count();
+        if len(rows.last().unwrap_or(&String::new())) + n.chars().count() + 2 > width {
+            if rows.len() == CANDIDATE_ROWS {
+                if let Some(last) = rows.last_mut() {
+                    last.push_str(&format!("… {} more", names.len() - k));
+                }
+                break;
+            }
+            rows.push(String::new());
+        }
+        if let Some(last) = rows.last_mut() {
+            last.push_str(n);
+            last.push_str("  ");
+        }
+    }
+    rows.into_iter()
+        .filter(|r| !r.is_empty())
+        .map(|r| Line::styled(r, theme.dim))
+        .collect()
+}
+
+pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let w = 72u16.min(area.width);
+    let inner_w = w.saturating_sub(2) as usize;
+    let mut lines = vec![Line::from(edit_line(&prompt.edit, inner_w, theme, true))];
+    lines.extend(candidates(&prompt.candidates, inner_w, theme));
+    if prompt.confirm {
+        lines.push(Line::styled(
+            "the file exists: enter again to overwrite it, esc to keep it",
+            theme.bad,
+        ));
+    }
+    if let Some(e) = &prompt.error {
+        for chunk in e.chars().collect::<Vec<_>>().chunks(inner_w.max(1)) {
+            lines.push(Line::styled(chunk.iter().collect::<String>(), theme.bad));
+        }
+    }
+    lines.push(Line::styled(
+        "enter ok · tab completes · ctrl-u clears · esc cancels",
+        theme.dim,
+    ));
+    let h = lines.len() as u16 + 2;
+    let title = format!(" {} ", prompt.purpose.title());
+    popup(lines, title, (w, h), theme, area, buf);
+}
+
+pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let w = 76u16.min(area.width);
+    let label_w = 20usize;
+    let value_w = (w as usize).saturating_sub(label_w + 4);
+    let rows = s.rows();
+    let selected = s.selected.min(rows.len().saturating_sub(1));
+    let mut lines = Vec::new();
+    for (k, &r) in rows.iter().enumerate() {
+        let active = k == selected;
+        let mut spans = vec![Span::styled(
+            format!("{:>label_w$}  ", r.label()),
+            theme.label,
+        )];
+        if r.choices().is_empty() {
+            spans.extend(edit_line(s.edit(r), value_w, theme, active));
+        } else {
+            for (i, c) in r.choices().iter().enumerate() {
+                let chosen = i == s.choice(r);
+                let style = match (chosen, active) {
+                    (true, true) => theme.highlight,
+                    (true, false) => theme.value.add_modifier(Modifier::BOLD),
+                    _ => theme.dim,
+                };
+                let mark = if chosen { "(•)" } else { "( )" };
+                spans.push(Span::styled(format!("{mark} {c} "), style));
+            }
+        }
+        lines.push(Line::from(spans));
+    }
+    lines.extend(candidates(&s.candidates, w as usize - 2, theme));
+    for e in &s.errors {
+        lines.push(Line::styled(e.clone(), theme.bad));
+    }
+    lines.push(Line::styled(
+        "enter starts · up/down move · left/right choose · tab completes · esc",
+        theme.dim,
+    ));
+    let h = (lines.len() as u16 + 2).min(area.height);
+    // At 80 x 24 the dialog may not fit: keep the selected row in view.
+    let room = h.saturating_sub(2) as usize;
+    let skip = (selected + 1).saturating_sub(room.saturating_sub(s.errors.len() + 1));
+    let lines = lines.into_iter().skip(skip).collect();
+    popup(
+        lines,
+        " train an ANFIS model ".into(),
+        (w, h),
+        theme,
+        area,
+        buf,
+    );
+}
+
+pub fn render_cancel(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let best = app
+        .training
+        .as_ref()
+        .and_then(|t| t.best_check().or(t.best_train()));
+    let keep = match best {
+        Some((e, v)) => format!("k  keep the best model so far (epoch {e}, rmse {v:.4})"),
+        None => "k  keep the best model so far (no epoch has ended yet)".into(),
+    };
+    let lines = vec![
+        Line::styled(
+            "d  discard the run (the dashboard's model stays)",
+            theme.value,
+        ),
+        Line::styled(keep, theme.value),
+        Line::styled("esc  go on training", theme.dim),
+    ];
+    popup(
+        lines,
+        " cancel the training? ".into(),
+        (64, 5),
+        theme,
+        area,
+        buf,
+    );
+}

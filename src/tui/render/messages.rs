@@ -1,0 +1,114 @@
+//! The message line above the command bar (the latest message, whole: it takes up to three
+//! rows when long) and the message log overlay (`L`: every kept message, wrapped, scrollable).
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
+
+use crate::tui::app::App;
+use crate::tui::messages::{Level, Message};
+use crate::tui::theme::Theme;
+
+/// Rows of message line at most.
+const MAX_ROWS: u16 = 3;
+
+fn style(m: &Message, theme: &Theme) -> Style {
+    match m.level {
+        Level::Info => theme.value,
+        Level::Warn => theme.title,
+        Level::Error => theme.bad,
+    }
+}
+
+fn text(m: &Message) -> String {
+    format!("[{}] {}", m.number, m.text)
+}
+
+/// Characters of `s` cut into rows of `width`.
+fn rows_of(s: &str, width: usize) -> Vec<String> {
+    let chars: Vec<char> = s.chars().collect();
+    chars
+        .chunks(width.max(1))
+        .map(|c| c.iter().collect())
+        .collect()
+}
+
+/// Rows the message line takes at `width`: the latest message whole, up to three rows.
+pub fn rows(app: &App, width: u16) -> u16 {
+    let n = app
+        .messages
+        .last()
+        .map_or(1, |m| rows_of(&text(m), width as usize).len());
+    (n as u16).clamp(1, MAX_ROWS)
+}
+
+pub fn render_line(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let Some(m) = app.messages.last() else {
+        buf.set_stringn(
+            area.x,
+            area.y,
+            "messages appear here · L shows them all",
+            area.width as usize,
+            theme.dim,
+        );
+        return;
+    };
+    let mut rows = rows_of(&text(m), area.width as usize);
+    if rows.len() > area.height as usize {
+        rows.truncate(area.height as usize);
+        if let Some(last) = rows.last_mut() {
+            let keep = last.chars().count().saturating_sub(10);
+            *last = last.chars().take(keep).collect::<String>() + "… (L: log)";
+        }
+    }
+    for (k, r) in rows.iter().enumerate() {
+        buf.set_stringn(
+            area.x,
+            area.y + k as u16,
+            r,
+            area.width as usize,
+            style(m, theme),
+        );
+    }
+}
+
+/// The log overlay from line `scroll` (clamped: opened at the newest).
+pub fn render_log(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let popup = super::centered(
+        area,
+        area.width.saturating_sub(4),
+        area.height.saturating_sub(2),
+    );
+    Clear.render(popup, buf);
+    let inner_w = popup.width.saturating_sub(2) as usize;
+    let mut lines: Vec<Line<'_>> = Vec::new();
+    for m in app.messages.iter() {
+        for r in rows_of(&text(m), inner_w) {
+            lines.push(Line::from(Span::styled(r, style(m, theme))));
+        }
+    }
+    if lines.is_empty() {
+        lines.push(Line::styled("no messages yet", theme.dim));
+    }
+    let h = popup.height.saturating_sub(2) as usize;
+    let max = lines.len().saturating_sub(h);
+    app.scroll_max.set(max);
+    let start = scroll.min(max);
+    let end = (start + h).min(lines.len());
+    let title = format!(
+        " messages: lines {}-{} of {} · up/down scroll · other keys close ",
+        start + 1,
+        end,
+        lines.len()
+    );
+    Paragraph::new(lines[start..end].to_vec())
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .title(title)
+                .title_style(theme.title),
+        )
+        .render(popup, buf);
+}

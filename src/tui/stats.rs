@@ -1,0 +1,56 @@
+//! Statistics of the episodes the dashboard ran, per (preset, navigator, start): the same
+//! records and Table III summary as `anfis-osl eval` (`experiment::batch`), so the CSV export
+//! reads like `eval --csv`.
+
+use std::path::Path;
+
+use crate::experiment::batch::{EpisodeRecord, Summary, summarize, write_records_csv};
+
+/// Every ended episode and the summary of their groups.
+#[derive(Debug, Clone, Default)]
+pub struct Stats {
+    records: Vec<EpisodeRecord>,
+    summary: Vec<Summary>,
+}
+
+impl Stats {
+    /// Adds an ended episode and updates the summary.
+    pub fn push(&mut self, record: EpisodeRecord) {
+        self.records.push(record);
+        self.summary = summarize(&self.records);
+    }
+    /// Every ended episode, in order.
+    pub fn records(&self) -> &[EpisodeRecord] {
+        &self.records
+    }
+    /// One row per (preset, navigator, start) group, in first-seen order.
+    pub fn summary(&self) -> &[Summary] {
+        &self.summary
+    }
+    /// Writes the episodes as `eval --csv` does, atomically.
+    pub fn export(&self, path: &Path) -> std::io::Result<()> {
+        crate::base::write_atomic(path, |w| write_records_csv(w, &self.records))
+    }
+}
+
+/// A summary row in words, for a panel `width` columns wide: the group, then the counts and
+/// the success rate with its 95% interval, then the mean and median time of the successes.
+pub fn describe(s: &Summary) -> [String; 3] {
+    let pct = |v: f64| format!("{:.0}", 100.0 * v);
+    let times = match (s.mean_time_s, s.median_time_s) {
+        (Some(m), Some(md)) => format!("time mean {m:.1} s, median {md:.1} s"),
+        _ => "time: no success yet".to_string(),
+    };
+    [
+        format!("{} · {}", s.preset, s.navigator),
+        format!(
+            "{}/{} found {}% [{}-{}%]",
+            s.successes,
+            s.episodes,
+            pct(s.success_rate),
+            pct(s.success_ci_low),
+            pct(s.success_ci_high)
+        ),
+        times,
+    ]
+}

@@ -1,0 +1,113 @@
+//! Presets by keyboard: the form (every field, validated as a file is, the turbulence rule),
+//! another preset file opened while running (cost-checked), and saving the preset.
+
+use crate::tui::app::Mode;
+use crate::tui::input::handle_key;
+use crate::tui::keymap::{Key, KeyCode};
+
+use super::common::{app, code, preset, press};
+
+#[test]
+fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
+    let mut a = app();
+    a.advance(10);
+    press(&mut a, 'e');
+    let Mode::Form(f) = &mut a.mode else {
+        panic!("e opens the form")
+    };
+    assert!(f.select_path("wind.u0"));
+    // Edit with the keys: clear the line, type a new U0.
+    handle_key(&mut a, Key::ctrl('u'));
+    for c in "1.5, 0".chars() {
+        press(&mut a, c);
+    }
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    assert_eq!(a.preset.wind.u0.x, 1.5);
+    assert_eq!(a.preset.noise.gain, 0.9, "the turbulence rule: 0.6 |U0|");
+    assert_eq!(a.episode.world().time_s(), 0.0, "applying resets");
+    assert!(a.preset_name.ends_with("*1"), "{}", a.preset_name);
+
+    press(&mut a, 'e');
+    let Mode::Form(f) = &mut a.mode else {
+        panic!("e opens the form")
+    };
+    assert!(f.select_path("noise.zeta"));
+    f.set_selected_text("-1");
+    code(&mut a, KeyCode::Enter);
+    match &a.mode {
+        Mode::Form(f) => assert!(
+            f.errors.iter().any(|e| e.contains("noise.zeta")),
+            "{:?}",
+            f.errors
+        ),
+        m => panic!("form should stay open, got {m:?}"),
+    }
+    code(&mut a, KeyCode::Esc);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.preset.noise.zeta, preset().noise.zeta);
+}
+
+#[test]
+fn another_preset_file_opens_while_running() {
+    let mut a = app();
+    a.advance(10);
+    press(&mut a, 'o');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("o opens the preset prompt")
+    };
+    p.set_text("presets/paper-test2.ron");
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    assert_eq!(a.preset.wind.u0.x, 1.0);
+    assert_eq!(a.preset_name, "paper-test2.ron");
+    assert_eq!(a.episode.world().time_s(), 0.0);
+    // A preset that parses but costs too much is refused in the prompt.
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("fast.ron");
+    std::fs::write(&bad, "(wind: (u0: (1e7, 0.0)))").unwrap();
+    press(&mut a, 'o');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("o opens the preset prompt")
+    };
+    p.set_text(&bad.display().to_string());
+    code(&mut a, KeyCode::Enter);
+    match &a.mode {
+        Mode::Prompt(p) => {
+            let e = p.error.as_deref().unwrap_or("");
+            assert!(e.contains("too costly") && e.contains("wind.u0"), "{e}");
+        }
+        m => panic!("the prompt stays with the reason, got {m:?}"),
+    }
+    assert_eq!(a.preset.wind.u0.x, 1.0, "the preset is kept");
+}
+
+#[test]
+fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("sub").join("p.ron");
+    let mut a = app();
+    press(&mut a, 'W');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("prompt expected")
+    };
+    assert!(!std::path::Path::new(&p.text()).exists(), "{}", p.text());
+    p.set_text(&file.display().to_string());
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal);
+    let saved = crate::experiment::Preset::load(&file).expect("saved preset loads");
+    assert_eq!(saved, a.preset);
+
+    press(&mut a, 'W');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("prompt expected")
+    };
+    p.set_text(&file.display().to_string());
+    code(&mut a, KeyCode::Enter);
+    match &a.mode {
+        Mode::Prompt(p) => assert!(p.confirm, "asks first"),
+        m => panic!("prompt should ask, got {m:?}"),
+    }
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal);
+}

@@ -1,0 +1,223 @@
+//! Training in the dashboard: the set-up dialog, the job's messages (through stand-in jobs, so
+//! the seam works without the engine), a real run on a CSV file to done, cancelling with and
+//! without keeping the best model, and saving a new model under a fresh name.
+
+use crate::anfis::EpochReport;
+use crate::experiment::NavigatorKind;
+use crate::tui::TuiError;
+use crate::tui::app::{Mode, TrainStatus};
+use crate::tui::keymap::KeyCode;
+use crate::tui::model::{self, Model};
+use crate::tui::train::{Job, Progress};
+use crate::tui::train_setup::Row;
+
+use super::common::{app, code, drain, press, sinc_csv, six_input_model};
+
+fn epoch(e: usize) -> EpochReport {
+    EpochReport {
+        epoch: e,
+        epochs: 10,
+        rmse_train: 1.0 / e as f64,
+        rmse_check: Some(1.2 / e as f64),
+        step: 0.01,
+        seconds: 0.1,
+    }
+}
+
+#[test]
+fn training_messages_fill_the_panel_state() {
+    let mut a = app();
+    let job = Job::spawn("test-train", |p: &Progress<Model>| {
+        p.status("generating: 0/2 moth searches".into());
+        p.rows(30, 10);
+        for e in 1..=3 {
+            p.report(epoch(e), None);
+        }
+        Err(TuiError::Refused("stand-in job: no engine".to_string()))
+    })
+    .unwrap();
+    a.begin_job(job);
+    press(&mut a, 't');
+    assert!(a.message().unwrap_or("").contains("already"));
+    drain(&mut a);
+    let t = a.training.as_ref().unwrap();
+    assert_eq!(t.history.len(), 3);
+    assert_eq!(t.rows, Some((30, 10)));
+    let (best_epoch, best) = t.best_check().unwrap();
+    assert!(
+        best_epoch == 3 && (best - 0.4).abs() < 1e-12,
+        "{best_epoch} {best}"
+    );
+    assert!((t.rate().unwrap() - 10.0).abs() < 1e-9, "3 epochs in 0.3 s");
+    assert!(matches!(&t.status, TrainStatus::Failed(e) if e.contains("stand-in")));
+    assert!(a.job.is_none());
+}
+
+/// A stand-in job that runs epochs until cancelled, then returns its "best model".
+fn endless(a: &mut crate::tui::app::App) {
+    let job = Job::spawn("test-train", |p: &Progress<Model>| {
+        let mut e = 1;
+        while p.report(epoch(e), Some(six_input_model())) {
+            e += 1;
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
+        Ok(six_input_model())
+    })
+    .unwrap();
+    a.begin_job(job);
+}
+
+#[test]
+fn cancel_discards_or_keeps_the_best_so_far() {
+    let mut a = app();
+    endless(&mut a);
+    press(&mut a, 'x');
+    assert_eq!(a.mode, Mode::CancelTrain);
+    code(&mut a, KeyCode::Esc);
+    assert!(a.job.is_some(), "esc goes on training");
+    press(&mut a, 'x');
+    press(&mut a, 'd');
+    drain(&mut a);
+    assert!(a.model.is_none(), "discarded: no model taken");
+    assert_eq!(
+        a.training.as_ref().unwrap().status,
+        TrainStatus::Cancelled { kept: None }
+    );
+    endless(&mut a);
+    press(&mut a, 'x');
+    press(&mut a, 'k');
+    drain(&mut a);
+    assert!(a.model.is_some(), "kept");
+    assert!(matches!(
+        a.training.as_ref().unwrap().status,
+        TrainStatus::Cancelled { kept: Some(_) }
+    ));
+    assert!(
+        a.message().unwrap_or("").contains("best model so far"),
+        "{:?}",
+        a.message()
+    );
+    // The kept model drives at once.
+    assert_eq!(a.nav, NavigatorKind::Anfis);
+}
+
+#[test]
+fn a_run_on_a_csv_file_from_the_dialog_to_done_then_saved_under_a_fresh_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = sinc_csv(dir.path());
+    let mut a = app();
+    press(&mut a, 't');
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("t opens the set-up dialog")
+    };
+    assert!(s.set_choice(Row::Data, "CSV file"));
+    s.set_text(Row::CsvFile, &data.display().to_string());
+    s.set_text(Row::Mfs, "3");
+    s.set_text(Row::Epochs, "20");
+    assert!(s.set_choice(Row::MfType, "gbell"));
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    drain(&mut a);
+    let t = a.training.as_ref().unwrap();
+    assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message());
+    assert_eq!(t.history.len(), 20);
+    assert_eq!(t.rows, Some((91, 30)), "every 4th row checks");
+    let m = a.model.as_ref().unwrap();
+    assert_eq!(m.n_rules(), 9, "3 MFs on 2 inputs");
+    assert_ne!(
+        a.next_nav,
+        NavigatorKind::Anfis,
+        "a 2-input model cannot drive"
+    );
+    assert!(a.messages.any("cannot drive"), "{:?}", a.message());
+    let view = model::mf_view(m, None);
+    assert_eq!(view.inputs[0].name, "a");
+    // The save prompt offers a fresh name, never an existing (or shipped) file.
+    press(&mut a, 'w');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("w opens the save prompt")
+    };
+    let offered = p.text();
+    assert!(offered.starts_with("models/trained"), "{offered}");
+    assert!(!std::path::Path::new(&offered).exists(), "{offered}");
+    let saved = dir.path().join("models").join("m.ron");
+    p.set_text(&saved.display().to_string());
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    assert!(saved.exists());
+    // `t` offers the set-up just used.
+    press(&mut a, 't');
+    let Mode::TrainSetup(s) = &a.mode else {
+        panic!("t opens the dialog")
+    };
+    assert_eq!(s.text(Row::Epochs), "20");
+}
+
+#[test]
+fn the_dialog_refuses_what_cannot_start_and_names_it() {
+    let mut a = app();
+    press(&mut a, 't');
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("t opens the set-up dialog")
+    };
+    s.set_choice(Row::Data, "CSV file");
+    s.set_text(Row::CsvFile, "/dev/zero");
+    code(&mut a, KeyCode::Enter);
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("the dialog stays open")
+    };
+    assert!(
+        s.errors
+            .iter()
+            .any(|e| e.contains("/dev/zero") && e.contains("not a regular file")),
+        "{:?}",
+        s.errors
+    );
+    s.set_text(Row::CsvFile, "no/such/data.csv");
+    code(&mut a, KeyCode::Enter);
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("the dialog stays open")
+    };
+    assert!(
+        s.errors.iter().any(|e| e.contains("no/such/data.csv")),
+        "{:?}",
+        s.errors
+    );
+    s.set_choice(Row::Data, "generate now");
+    s.set_text(Row::Searches, "100000");
+    code(&mut a, KeyCode::Enter);
+    let Mode::TrainSetup(s) = &a.mode else {
+        panic!("the dialog stays open")
+    };
+    assert!(
+        s.errors.iter().any(|e| e.starts_with("searches")),
+        "{:?}",
+        s.errors
+    );
+    assert!(a.job.is_none());
+}
+
+#[test]
+fn generated_training_data_uses_seeds_no_episode_uses() {
+    let mut a = app();
+    a.seed = 5;
+    press(&mut a, 't');
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("t opens the set-up dialog")
+    };
+    s.set_text(Row::Searches, "2");
+    s.set_text(Row::Epochs, "3");
+    code(&mut a, KeyCode::Enter);
+    assert!(a.job.is_some(), "{:?}", a.message());
+    let said = a.message().unwrap_or("").to_string();
+    let from = model::train_seed(5, 0);
+    assert!(said.contains(&format!("seeds from {from}")), "{said}");
+    drain(&mut a);
+    // Done, or refused because neither search found the source: either is said.
+    let t = a.training.as_ref().unwrap();
+    assert!(
+        matches!(t.status, TrainStatus::Done | TrainStatus::Failed(_)),
+        "{:?}",
+        t.status
+    );
+}

@@ -1,0 +1,207 @@
+//! The training set-up dialog (`t`): where the data come from (generated now by an
+//! instructor: which, how many searches, from which starts; or a CSV file), the checking data
+//! (a split, a second file, or none), MFs per input, MF type, epochs, the initial step and the
+//! step rules, the method. Plain state: choices cycle with left/right, text fields edit with
+//! [`LineEdit`]; `train_spec.rs` checks it into a `TrainSpec`.
+
+use super::complete::complete;
+use super::keys::{Key, KeyCode};
+use super::lineedit::LineEdit;
+
+/// The rows of the dialog.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Row {
+    Data,
+    Instructor,
+    Searches,
+    Starts,
+    CsvFile,
+    Checking,
+    SplitEvery,
+    CheckFile,
+    Mfs,
+    MfType,
+    Epochs,
+    Step,
+    StepDecrease,
+    StepIncrease,
+    Method,
+}
+
+const ROWS: [Row; 15] = [
+    Row::Data,
+    Row::Instructor,
+    Row::Searches,
+    Row::Starts,
+    Row::CsvFile,
+    Row::Checking,
+    Row::SplitEvery,
+    Row::CheckFile,
+    Row::Mfs,
+    Row::MfType,
+    Row::Epochs,
+    Row::Step,
+    Row::StepDecrease,
+    Row::StepIncrease,
+    Row::Method,
+];
+
+impl Row {
+    /// The row's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Row::Data => "data",
+            Row::Instructor => "instructor",
+            Row::Searches => "searches per start",
+            Row::Starts => "starts (x,y; ..) m",
+            Row::CsvFile => "CSV file",
+            Row::Checking => "checking data",
+            Row::SplitEvery => "every k-th row, k",
+            Row::CheckFile => "checking CSV file",
+            Row::Mfs => "MFs per input",
+            Row::MfType => "MF type",
+            Row::Epochs => "epochs",
+            Row::Step => "initial step",
+            Row::StepDecrease => "step decrease",
+            Row::StepIncrease => "step increase",
+            Row::Method => "method",
+        }
+    }
+    /// The choices of a choice row.
+    pub fn choices(self) -> &'static [&'static str] {
+        match self {
+            Row::Data => &["generate now", "CSV file"],
+            Row::Instructor => &["moth", "bayes"],
+            Row::Checking => &["split", "CSV file", "none"],
+            Row::MfType => &["gauss", "gbell"],
+            Row::Method => &["hybrid", "backprop"],
+            _ => &[],
+        }
+    }
+    fn is_path(self) -> bool {
+        matches!(self, Row::CsvFile | Row::CheckFile)
+    }
+}
+
+/// The dialog's state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainSetup {
+    /// One editor per text row and one index per choice row, in [`ROWS`] order.
+    pub texts: Vec<LineEdit>,
+    pub choices: Vec<usize>,
+    /// Index into [`TrainSetup::rows`] (the visible rows).
+    pub selected: usize,
+    pub errors: Vec<String>,
+    /// Names matching the last tab in a file row.
+    pub candidates: Vec<String>,
+}
+
+impl Default for TrainSetup {
+    fn default() -> Self {
+        let text = |r: Row| match r {
+            Row::Searches => "20",
+            Row::SplitEvery => "4",
+            Row::Mfs => "2",
+            Row::Epochs => "100",
+            Row::Step => "0.01",
+            Row::StepDecrease => "0.9",
+            Row::StepIncrease => "1.1",
+            _ => "",
+        };
+        Self {
+            texts: ROWS.iter().map(|&r| LineEdit::new(text(r))).collect(),
+            choices: vec![0; ROWS.len()],
+            selected: 0,
+            errors: Vec::new(),
+            candidates: Vec::new(),
+        }
+    }
+}
+
+fn at(r: Row) -> usize {
+    ROWS.iter().position(|&x| x == r).unwrap_or(0)
+}
+
+impl TrainSetup {
+    /// The rows shown with the current choices, in order.
+    pub fn rows(&self) -> Vec<Row> {
+        let generate = self.choice(Row::Data) == 0;
+        let checking = self.choice(Row::Checking);
+        ROWS.into_iter()
+            .filter(|r| match r {
+                Row::Instructor | Row::Searches | Row::Starts => generate,
+                Row::CsvFile => !generate,
+                Row::SplitEvery => checking == 0,
+                Row::CheckFile => checking == 1,
+                _ => true,
+            })
+            .collect()
+    }
+    /// The chosen index of a choice row.
+    pub fn choice(&self, r: Row) -> usize {
+        self.choices[at(r)]
+    }
+    /// The text of a text row.
+    pub fn text(&self, r: Row) -> String {
+        self.texts[at(r)].text()
+    }
+    /// The editor of a text row.
+    pub fn edit(&self, r: Row) -> &LineEdit {
+        &self.texts[at(r)]
+    }
+    /// Sets a text row (tests).
+    #[cfg(test)]
+    pub fn set_text(&mut self, r: Row, text: &str) {
+        self.texts[at(r)].set(text);
+    }
+    /// Sets a choice row by its label; false if it has no such choice (tests).
+    #[cfg(test)]
+    pub fn set_choice(&mut self, r: Row, label: &str) -> bool {
+        match r.choices().iter().position(|c| *c == label) {
+            Some(k) => {
+                self.choices[at(r)] = k;
+                true
+            }
+            None => false,
+        }
+    }
+    /// The selected row.
+    pub fn current(&self) -> Row {
+        let rows = self.rows();
+        rows[self.selected.min(rows.len() - 1)]
+    }
+
+    /// Handles a key other than enter and esc; false when it is not the dialog's.
+    pub fn handle(&mut self, key: Key) -> bool {
+        let n = self.rows().len();
+        let row = self.current();
+        let choices = row.choices().len();
+        match key.code {
+            KeyCode::Tab if row.is_path() => {
+                let c = complete(&self.text(row));
+                self.texts[at(row)].set(&c.text);
+                self.candidates = c.candidates;
+                return true;
+            }
+            KeyCode::Down | KeyCode::Tab => self.selected = (self.selected + 1) % n,
+            KeyCode::Up | KeyCode::BackTab => self.selected = (self.selected + n - 1) % n,
+            KeyCode::Left | KeyCode::Right | KeyCode::Char(' ') if choices > 0 => {
+                let c = &mut self.choices[at(row)];
+                *c = if key.code == KeyCode::Left {
+                    (*c + choices - 1) % choices
+                } else {
+                    (*c + 1) % choices
+                };
+                self.selected = self.selected.min(self.rows().len() - 1);
+            }
+            _ if choices == 0 => {
+                if !self.texts[at(row)].handle(key) {
+                    return false;
+                }
+            }
+            _ => return false,
+        }
+        self.candidates.clear();
+        true
+    }
+}

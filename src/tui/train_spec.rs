@@ -1,0 +1,211 @@
+//! The training set-up checked: [`TrainSetup::spec`] reads every row of the dialog and gives
+//! a [`TrainSpec`] (where the rows come from, the checking data, the engine's parameters,
+//! checked by the engine's own `TrainParams::check`), or every problem, each naming its row.
+
+use std::path::PathBuf;
+
+use nalgebra::Point2;
+
+use super::train_setup::{Row, TrainSetup};
+use crate::anfis::{Method, MfKind, TrainParams};
+use crate::experiment::{NavigatorKind, Preset};
+
+/// Most searches one training run may generate (per start).
+pub const MAX_SEARCHES: usize = 500;
+/// Most epochs of one run.
+pub const MAX_EPOCHS: usize = 100_000;
+
+/// Where the rows come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DataSpec {
+    /// Searches of `instructor` now, `searches` seeds at each of `starts` (empty: the
+    /// preset's start).
+    Generate {
+        instructor: NavigatorKind,
+        searches: usize,
+        starts: Vec<Point2<f64>>,
+    },
+    /// A CSV data set (header row, the last column the output).
+    Csv(PathBuf),
+}
+
+/// Where the checking rows come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CheckSpec {
+    /// Every k-th row of the data.
+    Split(usize),
+    /// A second CSV file with the same columns.
+    File(PathBuf),
+    /// No checking data.
+    None,
+}
+
+/// A checked training set-up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainSpec {
+    pub data: DataSpec,
+    pub checking: CheckSpec,
+    pub params: TrainParams,
+}
+
+impl TrainSetup {
+    /// The set-up checked: every problem found, each naming its row.
+    pub fn spec(&self, preset: &Preset) -> Result<TrainSpec, Vec<String>> {
+        let mut errors = Vec::new();
+        let mut whole = |r: Row, lo: usize, hi: usize| -> usize {
+            match self.text(r).trim().parse::<usize>() {
+                Ok(v) if (lo..=hi).contains(&v) => v,
+                _ => {
+                    errors.push(format!(
+                        "{}: `{}` is not a whole number in {lo} ..= {hi}",
+                        r.label(),
+                        self.text(r)
+                    ));
+                    lo
+                }
+            }
+        };
+        let searches = whole(Row::Searches, 1, MAX_SEARCHES);
+        let split = whole(Row::SplitEvery, 2, 100);
+        let epochs = whole(Row::Epochs, 1, MAX_EPOCHS);
+        let mut num = |r: Row| -> f64 {
+            match self.text(r).trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => v,
+                _ => {
+                    errors.push(format!("{}: `{}` is not a number", r.label(), self.text(r)));
+                    f64::NAN
+                }
+            }
+        };
+        let (step, dec, inc) = (
+            num(Row::Step),
+            num(Row::StepDecrease),
+            num(Row::StepIncrease),
+        );
+        let mfs: Vec<usize> = match self
+            .text(Row::Mfs)
+            .split(',')
+            .map(|t| t.trim().parse::<usize>())
+            .collect()
+        {
+            Ok(v) => v,
+            Err(_) => {
+                errors.push(format!(
+                    "{}: `{}` is not a number or a comma list of numbers",
+                    Row::Mfs.label(),
+                    self.text(Row::Mfs)
+                ));
+                vec![2]
+            }
+        };
+        let generate = self.choice(Row::Data) == 0;
+        let mut starts = Vec::new();
+        if generate {
+            for part in self
+                .text(Row::Starts)
+                .split(';')
+                .filter(|s| !s.trim().is_empty())
+            {
+                match parse_point(part) {
+                    Some(p) if preset.area.contains(&p) => starts.push(p),
+                    Some(p) => errors.push(format!(
+                        "{}: ({}, {}) lies outside the area",
+                        Row::Starts.label(),
+                        p.x,
+                        p.y
+                    )),
+                    None => errors.push(format!(
+                        "{}: `{}` is not x,y",
+                        Row::Starts.label(),
+                        part.trim()
+                    )),
+                }
+            }
+        }
+        let mut path = |r: Row| -> PathBuf {
+            let t = self.text(r);
+            if t.trim().is_empty() {
+                errors.push(format!("{}: type a file name (tab completes)", r.label()));
+            }
+            PathBuf::from(t.trim())
+        };
+        let data = if generate {
+            DataSpec::Generate {
+                instructor: [NavigatorKind::Moth, NavigatorKind::Bayes]
+                    [self.choice(Row::Instructor)],
+                searches,
+                starts,
+            }
+        } else {
+            DataSpec::Csv(path(Row::CsvFile))
+        };
+        let checking = match self.choice(Row::Checking) {
+            0 => CheckSpec::Split(split),
+            1 => CheckSpec::File(path(Row::CheckFile)),
+            _ => CheckSpec::None,
+        };
+        let params = TrainParams {
+            mfs,
+            mf_kind: [MfKind::Gauss, MfKind::GBell][self.choice(Row::MfType)],
+            epochs,
+            error_goal: 0.0,
+            initial_step: step,
+            step_decrease: dec,
+            step_increase: inc,
+            method: [Method::Hybrid, Method::Backprop][self.choice(Row::Method)],
+        };
+        if errors.is_empty()
+            && let Err(e) = params.clone().check()
+        {
+            errors.push(e.to_string());
+        }
+        if errors.is_empty() {
+            Ok(TrainSpec {
+                data,
+                checking,
+                params,
+            })
+        } else {
+            Err(errors)
+        }
+    }
+}
+
+fn parse_point(s: &str) -> Option<Point2<f64>> {
+    let (x, y) = s.split_once(',')?;
+    let (x, y): (f64, f64) = (x.trim().parse().ok()?, y.trim().parse().ok()?);
+    (x.is_finite() && y.is_finite()).then(|| Point2::new(x, y))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tui::keys::{Key, KeyCode};
+
+    #[test]
+    fn choices_show_their_rows_and_the_spec_is_checked() {
+        let p = Preset::default();
+        let mut s = TrainSetup::default();
+        assert!(s.rows().contains(&Row::Searches) && !s.rows().contains(&Row::CsvFile));
+        let spec = s.spec(&p).unwrap();
+        assert_eq!(spec.params.epochs, 100);
+        assert_eq!(spec.checking, CheckSpec::Split(4));
+        assert!(matches!(spec.data, DataSpec::Generate { searches: 20, .. }));
+        s.handle(Key::plain(KeyCode::Right));
+        assert_eq!(s.choice(Row::Data), 1);
+        assert!(s.rows().contains(&Row::CsvFile) && !s.rows().contains(&Row::Searches));
+        let e = s.spec(&p).unwrap_err();
+        assert!(e[0].starts_with("CSV file"), "{e:?}");
+        s.set_choice(Row::Data, "generate now");
+        s.set_text(Row::Epochs, "0");
+        s.set_text(Row::StepDecrease, "1.5");
+        s.set_text(Row::Starts, "60,-40; 500,0");
+        let e = s.spec(&p).unwrap_err();
+        assert!(e.iter().any(|x| x.starts_with("epochs")), "{e:?}");
+        assert!(e.iter().any(|x| x.contains("outside the area")), "{e:?}");
+        s.set_text(Row::Epochs, "10");
+        s.set_text(Row::Starts, "60,-40; 80,30");
+        let e = s.spec(&p).unwrap_err();
+        assert!(e[0].contains("step_decrease"), "{e:?}");
+    }
+}

@@ -1,0 +1,212 @@
+//! Training on [`App`]: the set-up dialog's submit (everything checked, the generation's cost
+//! too, before a thread starts), the job's messages, and its end: done (the new model drives
+//! at once when it can), cancelled (discarded, or its best model so far kept, as the user
+//! chose) or failed.
+
+use super::app::{App, Mode, TrainStatus, Training};
+use super::cost;
+use super::files::{MAX_DATA_FILE, check_readable};
+use super::messages::Level;
+use super::model::{self, Model};
+use super::train::{Job, JobMsg};
+use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
+use crate::experiment::NavigatorKind;
+
+/// Most wall time the data generation of one run may take, estimated (s).
+pub const MAX_GENERATE_S: f64 = 600.0;
+
+impl App {
+    /// Opens the set-up dialog (with the last set-up), unless a run is under way.
+    pub fn open_train_setup(&mut self) {
+        if self.job.is_some() {
+            self.say(Level::Warn, "training is already running (x cancels it)");
+            return;
+        }
+        self.mode = Mode::TrainSetup(self.last_setup.clone().unwrap_or_default());
+    }
+
+    /// Why the spec cannot start: files that cannot be read, a generation too costly.
+    fn spec_problems(&self, spec: &TrainSpec) -> Vec<String> {
+        let mut out = Vec::new();
+        let file = |label: &str, p: &std::path::Path| {
+            check_readable(p, MAX_DATA_FILE)
+                .err()
+                .map(|e| format!("{label}: {}: {e}", p.display()))
+        };
+        match &spec.data {
+            DataSpec::Csv(p) => out.extend(file("CSV file", p)),
+            DataSpec::Generate {
+                instructor,
+                searches,
+                starts,
+            } => {
+                if let Some(why) = self.cannot_run_instructor(*instructor) {
+                    out.push(why);
+                } else {
+                    let c = cost::estimate(&self.preset);
+                    let n = (searches * starts.len().max(1)) as f64;
+                    let cores = rayon::current_num_threads().max(1) as f64;
+                    let s = n * (c.warmup_s + c.steps * c.step_s) / cores;
+                    if s > MAX_GENERATE_S {
+                        out.push(format!(
+                            "generating {n} searches would take about {s:.0} s (at most \
+                             {MAX_GENERATE_S} s): fewer searches, or a CSV file"
+                        ));
+                    }
+                }
+            }
+        }
+        if let CheckSpec::File(p) = &spec.checking {
+            out.extend(file("checking CSV file", p));
+        }
+        out
+    }
+
+    fn cannot_run_instructor(&self, k: NavigatorKind) -> Option<String> {
+        cost::check(&self.preset, k)
+            .err()
+            .map(|why| format!("the {k} instructor on this preset: {why}"))
+    }
+
+    /// Enter in the dialog: a checked set-up starts the job; otherwise the dialog shows why.
+    pub fn finish_train_setup(&mut self) {
+        let Mode::TrainSetup(setup) = &self.mode else {
+            return;
+        };
+        let setup = setup.clone();
+        let result = setup.spec(&self.preset).and_then(|spec| {
+            let problems = self.spec_problems(&spec);
+            if problems.is_empty() {
+                Ok(spec)
+            } else {
+                Err(problems)
+            }
+        });
+        let started = result.and_then(|spec| {
+            let what = match &spec.data {
+                DataSpec::Generate {
+                    instructor,
+                    searches,
+                    starts,
+                } => format!(
+                    "{} {instructor} searches (seeds from {})",
+                    searches * starts.len().max(1),
+                    model::train_seed(self.seed, 0)
+                ),
+                DataSpec::Csv(p) => p.display().to_string(),
+            };
+            let epochs = spec.params.epochs;
+            model::start_training(spec, &self.preset, self.seed)
+                .map(|job| (job, format!("training started: {epochs} epochs on {what}")))
+                .map_err(|e| vec![e.to_string()])
+        });
+        match started {
+            Ok((job, text)) => {
+                self.last_setup = Some(setup);
+                self.mode = Mode::Normal;
+                self.begin_job(job);
+                self.say(Level::Info, text);
+            }
+            Err(errors) => {
+                if let Mode::TrainSetup(s) = &mut self.mode {
+                    s.errors = errors;
+                }
+            }
+        }
+    }
+
+    /// Takes over a started training job.
+    pub fn begin_job(&mut self, job: Job<Model>) {
+        self.job = Some(job);
+        self.snapshot = None;
+        self.keep_on_cancel = false;
+        self.training = Some(Training::default());
+    }
+
+    /// The answer of the cancel dialog: stop after the current epoch, keeping the best
+    /// model so far or not.
+    pub fn cancel_training(&mut self, keep: bool) {
+        self.mode = Mode::Normal;
+        let Some(job) = &self.job else {
+            return;
+        };
+        job.cancel();
+        self.keep_on_cancel = keep;
+        let then = if keep {
+            "its best model so far is kept"
+        } else {
+            "it is discarded"
+        };
+        self.say(
+            Level::Info,
+            format!("cancelling the training after this epoch: {then}"),
+        );
+    }
+
+    /// One message from the training job.
+    pub fn on_job_msg(&mut self, msg: JobMsg<Model>) {
+        let Some(t) = &mut self.training else {
+            return;
+        };
+        match msg {
+            JobMsg::Epoch(info, snapshot) => {
+                t.elapsed_s = t.elapsed_s.max(info.seconds);
+                t.phase = None;
+                t.history.push(info);
+                if snapshot.is_some() {
+                    self.snapshot = snapshot;
+                }
+            }
+            JobMsg::Status(text) => t.phase = Some(text),
+            JobMsg::Rows { train, check } => t.rows = Some((train, check)),
+            JobMsg::Finished(result) => {
+                let cancelled = self.job.as_ref().is_some_and(|j| j.is_cancelled());
+                self.job = None;
+                self.snapshot = None;
+                match result {
+                    Ok(_) if cancelled && !self.keep_on_cancel => {
+                        t.status = TrainStatus::Cancelled { kept: None };
+                        self.say(Level::Info, "training cancelled: its model is discarded");
+                    }
+                    Ok(m) => {
+                        let best = m.training.as_ref().map_or(0, |x| x.best_epoch);
+                        let name = "trained, not saved".to_string();
+                        if cancelled {
+                            t.status = TrainStatus::Cancelled { kept: Some(best) };
+                        } else {
+                            t.status = TrainStatus::Done;
+                        }
+                        self.take_model(m, name, None);
+                        self.finished_model(cancelled, best);
+                    }
+                    Err(e) if cancelled => {
+                        t.status = TrainStatus::Cancelled { kept: None };
+                        self.say(Level::Info, format!("training cancelled: {e}"));
+                    }
+                    Err(e) => {
+                        t.status = TrainStatus::Failed(e.to_string());
+                        self.say(Level::Error, format!("training failed: {e}"));
+                    }
+                }
+            }
+        }
+    }
+
+    /// After a run gave a model: it drives at once when it can.
+    fn finished_model(&mut self, cancelled: bool, best: usize) {
+        let how = if cancelled {
+            format!("training cancelled: the best model so far (epoch {best}) is loaded")
+        } else {
+            format!("training done: the best model (epoch {best}) is loaded")
+        };
+        if self.next_nav == NavigatorKind::Anfis {
+            self.reset();
+            self.say(
+                Level::Info,
+                format!("{how} and drives now (seed {}); w saves it", self.seed),
+            );
+        } else {
+            self.say(Level::Info, format!("{how}; w saves it"));
+        }
+    }
+}

@@ -1,0 +1,195 @@
+//! The watch view: a training log (`train --log`) followed as it grows, full screen: curves,
+//! epoch, best epochs, rate and ETA (`anfis-osl watch LOG.csv`, or `v` in the dashboard). The
+//! file is read by `anfis::log::LogTail` (a bounded read per poll; partial and malformed lines
+//! never fatal); the rate comes from when new epochs arrive. [`run`] is the standalone screen.
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use crossterm::event::{Event, EventStream, KeyEventKind};
+use futures_util::StreamExt;
+use tokio::signal::unix::{SignalKind, signal};
+
+use super::error::TuiError;
+use super::keys::{Key, KeyCode};
+use super::render::watch as draw;
+use super::terminal;
+use super::theme::{Colors, Theme};
+use super::train::best;
+use crate::anfis::log::{LogRow, LogTail};
+
+/// How often the file is looked at.
+pub const POLL: Duration = Duration::from_millis(250);
+/// Bytes read per poll at most, so a huge log is read over several frames.
+pub const READ_PER_POLL: usize = 1 << 20;
+/// The rate is measured over this much recent wall time (s).
+const RATE_WINDOW_S: f64 = 60.0;
+
+/// The view's state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WatchView {
+    pub tail: LogTail,
+    /// The run's epochs, when given (`--epochs`): the ETA needs them.
+    pub epochs: Option<usize>,
+    opened: Instant,
+    /// (wall seconds since opening, epochs read) whenever epochs arrived after the first read.
+    arrivals: VecDeque<(f64, usize)>,
+    /// Wall seconds since opening of the last arrival.
+    last_arrival: Option<f64>,
+}
+
+impl WatchView {
+    /// A view of `path`, nothing read yet.
+    pub fn new(path: &Path, epochs: Option<usize>) -> Self {
+        let mut v = Self {
+            tail: LogTail::new(path),
+            epochs,
+            opened: Instant::now(),
+            arrivals: VecDeque::new(),
+            last_arrival: None,
+        };
+        v.poll();
+        v
+    }
+
+    /// Reads what was appended; true when something changed.
+    pub fn poll(&mut self) -> bool {
+        let before = (
+            self.tail.rows().len(),
+            self.tail.malformed_count(),
+            self.tail.state().clone(),
+        );
+        let restarts = self.tail.restarts();
+        let added = self.tail.poll(READ_PER_POLL);
+        let now = self.opened.elapsed().as_secs_f64();
+        if self.tail.restarts() != restarts {
+            self.arrivals.clear();
+        }
+        if added > 0 {
+            // The first read of a file already written is no measure of the rate.
+            self.arrivals.push_back((now, self.tail.rows().len()));
+            self.last_arrival = Some(now);
+            while self.arrivals.len() > 2
+                && self
+                    .arrivals
+                    .front()
+                    .is_some_and(|(t, _)| now - t > RATE_WINDOW_S)
+            {
+                self.arrivals.pop_front();
+            }
+        }
+        before
+            != (
+                self.tail.rows().len(),
+                self.tail.malformed_count(),
+                self.tail.state().clone(),
+            )
+    }
+
+    /// The rows read.
+    pub fn rows(&self) -> &[LogRow] {
+        self.tail.rows()
+    }
+    /// Epochs per wall second while watching, once epochs arrived twice.
+    pub fn rate(&self) -> Option<f64> {
+        let (t0, n0) = *self.arrivals.front()?;
+        let (t1, n1) = *self.arrivals.back()?;
+        (t1 > t0 && n1 > n0).then(|| (n1 - n0) as f64 / (t1 - t0))
+    }
+    /// Seconds left, with `--epochs` and a rate.
+    pub fn eta_s(&self) -> Option<f64> {
+        let total = self.epochs?;
+        let last = self.rows().last()?.epoch;
+        Some(total.saturating_sub(last) as f64 / self.rate()?)
+    }
+    /// Seconds since the last epoch arrived.
+    pub fn idle_s(&self) -> Option<f64> {
+        Some(self.opened.elapsed().as_secs_f64() - self.last_arrival?)
+    }
+    /// (epoch, value) of the lowest training RMSE.
+    pub fn best_train(&self) -> Option<(usize, f64)> {
+        best(self.rows().iter().map(|r| (r.epoch, r.rmse_train)))
+    }
+    /// (epoch, value) of the lowest checking RMSE.
+    pub fn best_check(&self) -> Option<(usize, f64)> {
+        best(
+            self.rows()
+                .iter()
+                .filter_map(|r| Some((r.epoch, r.rmse_check?))),
+        )
+    }
+}
+
+/// How `anfis-osl watch` is opened.
+#[derive(Debug, Clone)]
+pub struct WatchOptions {
+    /// The log file (it may not exist yet).
+    pub log: PathBuf,
+    /// The run's epochs, for the ETA.
+    pub epochs: Option<usize>,
+    /// Colours.
+    pub colors: Colors,
+}
+
+/// Runs the watch screen until `q`; the terminal is restored on every way out.
+pub fn run(opts: WatchOptions) -> Result<(), TuiError> {
+    if !terminal::is_terminal() {
+        return Err(TuiError::NoTerminal);
+    }
+    let mut view = WatchView::new(&opts.log, opts.epochs);
+    let theme = Theme::new(opts.colors);
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()?;
+    let mut guard = terminal::setup(false)?;
+    let result = rt.block_on(async {
+        let mut events = EventStream::new();
+        let mut sigterm = signal(SignalKind::terminate())?;
+        let mut sighup = signal(SignalKind::hangup())?;
+        let mut sigtstp = signal(SignalKind::from_raw(libc::SIGTSTP))?;
+        let mut tick = tokio::time::interval(POLL);
+        let mut dirty = true;
+        loop {
+            if dirty {
+                guard
+                    .terminal
+                    .draw(|f| draw::render(&view, &theme, f.area(), f.buffer_mut(), "q quits"))?;
+                dirty = false;
+            }
+            tokio::select! {
+                ev = events.next() => match ev {
+                    Some(Ok(Event::Key(k))) if k.kind != KeyEventKind::Release => {
+                        let key = Key::from_event(&k);
+                        match key.code {
+                            KeyCode::Char('q') | KeyCode::Esc => break,
+                            KeyCode::Char('c') if key.ctrl => break,
+                            KeyCode::Char('z') if key.ctrl => {
+                                terminal::suspend(&mut guard)?;
+                                dirty = true;
+                            }
+                            _ => {}
+                        }
+                    }
+                    Some(Ok(Event::Resize(..))) => {
+                        guard.terminal.autoresize()?;
+                        dirty = true;
+                    }
+                    Some(Ok(_)) => {}
+                    Some(Err(e)) => return Err(TuiError::Terminal(e)),
+                    None => break,
+                },
+                _ = tick.tick() => dirty |= view.poll() || view.idle_s().is_some(),
+                _ = sigtstp.recv() => {
+                    terminal::suspend(&mut guard)?;
+                    dirty = true;
+                }
+                _ = sigterm.recv() => break,
+                _ = sighup.recv() => break,
+            }
+        }
+        Ok(())
+    });
+    drop(guard);
+    result
+}
