@@ -1,5 +1,7 @@
-//! Bad input to `anfis-osl tui` is reported before the terminal is touched: a clear message
-//! naming the file and what is wrong, and a non-zero exit.
+//! The dashboard's command line without a terminal: bad input is reported before the terminal
+//! is touched (a clear message naming the file and what is wrong, a non-zero exit), the
+//! dashboard's flags are taken at the top level, and with no terminal at all (`ssh host
+//! anfis-osl` without `-t`) it says so in one line and exits with 2.
 
 use std::process::Command;
 
@@ -62,4 +64,97 @@ fn a_model_that_cannot_be_loaded_is_named() {
     let (ok, err) = tui(&["--model", "models/none.ron"]);
     assert!(!ok);
     assert!(err.contains("models/none.ron"), "{err}");
+}
+
+/// The dashboard run as `ssh host anfis-osl` runs it: no terminal on stdin or stdout.
+fn without_a_terminal(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_anfis-osl"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("run anfis-osl")
+}
+
+#[test]
+fn without_a_terminal_it_says_so_in_one_line_and_exits_2() {
+    for args in [
+        &[][..],
+        &["tui"],
+        &["--navigator", "moth", "--seed", "7"],
+        &["watch", "x.csv"],
+    ] {
+        let out = without_a_terminal(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(
+            err,
+            "anfis-osl: the dashboard needs a terminal: use ssh -t (or a subcommand: anfis-osl --help)\n",
+            "{args:?}"
+        );
+        assert!(
+            out.stdout.is_empty(),
+            "{args:?}: nothing written to the terminal"
+        );
+    }
+}
+
+#[test]
+fn the_dashboard_flags_work_at_the_top_level_and_are_checked_first() {
+    let out = without_a_terminal(&["--preset", "presets/nope.ron"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("presets/nope.ron"), "{err}");
+    let out = without_a_terminal(&["--seed", "18446744073709551615"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("below 2^63"), "{err}");
+    let out = without_a_terminal(&["--navigator", "jump"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("zigzag, moth, bayes, anfis"),
+        "{err}"
+    );
+    // Top-level flags and a subcommand do not mix.
+    let out = without_a_terminal(&["--preset", "presets/default.ron", "run"]);
+    assert!(!out.status.success());
+    // A model that cannot drive, asked to drive.
+    let dir = tempfile::tempdir().unwrap();
+    let m = dir.path().join("m.ron");
+    let names = vec!["a".to_string()];
+    let model = anfis_osl::anfis::Model::grid(
+        &names,
+        &[[0.0, 1.0]],
+        &[2],
+        anfis_osl::anfis::MfKind::Gauss,
+        "z",
+        [0.0, 1.0],
+    )
+    .unwrap();
+    anfis_osl::anfis::save_model(&model, &m).unwrap();
+    let out = without_a_terminal(&["--model", m.to_str().unwrap(), "--navigator", "anfis"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("--navigator anfis"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_fifo_given_as_the_preset_is_refused_without_blocking() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("p.ron");
+    if !Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        eprintln!("SKIPPED: mkfifo is not available");
+        return;
+    }
+    let (ok, err) = tui(&["--preset", fifo.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(
+        err.contains("p.ron") && err.contains("not a regular file"),
+        "{err}"
+    );
 }

@@ -1,246 +1,293 @@
-//! End to end: the real binary in a tmux pane (160 x 48), driven by send-keys and read with
-//! capture-pane. Checks the plume, the path, the source, the help overlay, the key-to-screen
-//! latency while running, and that `q` leaves the terminal restored. Skipped, with a message,
-//! only when tmux is missing (CI installs it).
+//! End to end: the real binary in tmux panes, driven by send-keys and read with capture-pane,
+//! mostly at 80 x 24 (the classic SSH size): a training run set up in the dialog to "done"; a
+//! training log watched as it grows; an incompatible model loaded at full speed (q still quits
+//! at once); a start outside the repository; ctrl-z and fg; signals, a worker's panic and
+//! resizes leaving the terminal restored; the colour codes of each theme. Skipped, with a
+//! message, only when tmux is missing (CI installs it). Screens are polled, never slept for.
 
-use std::process::Command;
+mod tui_common;
+
+use std::io::Write;
 use std::time::{Duration, Instant};
 
-fn tmux(args: &[&str]) -> Option<String> {
-    let out = Command::new("tmux").args(args).output().ok()?;
-    out.status
-        .success()
-        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+use tui_common::{BIN, COOKED, REPO, Session, braille_count, have_tmux, sinc_csv, tmux};
+
+/// The command, then its exit status and whether the terminal is cooked again.
+fn then_report(cmd: &str) -> String {
+    format!("sh -c '{cmd}; echo EXITED:$?; {COOKED}'")
 }
 
-/// A tmux session killed on drop, whatever the test did.
-struct Session(String);
-
-impl Session {
-    fn start(name: &str, cmd: &str) -> Session {
-        let s = Session(format!("{name}-{}", std::process::id()));
-        let dir = env!("CARGO_MANIFEST_DIR");
-        tmux(&[
-            "new-session",
-            "-d",
-            "-s",
-            &s.0,
-            "-x",
-            "160",
-            "-y",
-            "48",
-            "-c",
-            dir,
-            cmd,
-        ])
-        .expect("tmux new-session");
-        // Keep the pane after the command exits, so its last screen can be read.
-        tmux(&["set-option", "-t", &s.0, "remain-on-exit", "on"]);
-        s
-    }
-    fn screen(&self) -> String {
-        tmux(&["capture-pane", "-p", "-t", &self.0]).unwrap_or_default()
-    }
-    /// The screen and the history above it (the shell's lines after the dashboard left).
-    fn screen_all(&self) -> String {
-        tmux(&["capture-pane", "-p", "-S", "-100", "-t", &self.0]).unwrap_or_default()
-    }
-    fn wait_for_all(&self, secs: f64, pred: impl Fn(&str) -> bool) -> Result<String, String> {
-        let end = Instant::now() + Duration::from_secs_f64(secs);
-        loop {
-            let s = self.screen_all();
-            if pred(&s) || Instant::now() > end {
-                return if pred(&s) { Ok(s) } else { Err(s) };
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
-    }
-    fn keys(&self, keys: &str) {
-        tmux(&["send-keys", "-t", &self.0, "-l", keys]).expect("send-keys");
-    }
-    fn key_named(&self, key: &str) {
-        tmux(&["send-keys", "-t", &self.0, key]).expect("send-keys");
-    }
-    /// Polls the screen until `pred` holds, up to `secs`.
-    fn wait_for(&self, secs: f64, pred: impl Fn(&str) -> bool) -> Result<String, String> {
-        let end = Instant::now() + Duration::from_secs_f64(secs);
-        loop {
-            let s = self.screen();
-            if pred(&s) {
-                return Ok(s);
-            }
-            if Instant::now() > end {
-                return Err(s);
-            }
-            std::thread::sleep(Duration::from_millis(5));
-        }
-    }
-    fn alternate_on(&self) -> bool {
-        tmux(&["display-message", "-p", "-t", &self.0, "#{alternate_on}"])
-            .is_some_and(|s| s.trim() == "1")
-    }
-}
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        let _ = tmux(&["kill-session", "-t", &self.0]);
-    }
-}
-
-fn have_tmux() -> bool {
-    if Command::new("tmux").arg("-V").output().is_ok() {
-        return true;
-    }
-    eprintln!("SKIPPED: tmux is not installed (CI installs it in .ci/run)");
-    false
-}
-
-/// Prints COOKED when the terminal is back in canonical (line) mode, i.e. raw mode is off.
-const COOKED: &str = "stty -a | tr \" ;\" \"\\n\\n\" | grep -qx icanon && echo COOKED";
-
-fn braille_count(s: &str) -> usize {
-    s.chars()
-        .filter(|c| ('\u{2801}'..='\u{28ff}').contains(c))
-        .count()
+/// Waits for a clean exit: status 0, cooked terminal, normal screen, dashboard gone.
+fn expect_clean_exit(s: &Session, secs: f64) {
+    let end = s
+        .wait_for_all(secs, |t| t.contains("EXITED:") && t.contains("COOKED"))
+        .unwrap_or_else(|t| panic!("no clean exit:\n{t}"));
+    assert!(end.contains("EXITED:0"), "{end}");
+    assert!(!end.contains("│"), "dashboard left on screen:\n{end}");
+    assert!(!s.alternate_on(), "alternate screen still on");
 }
 
 #[test]
-fn dashboard_in_tmux() {
+fn dashboard_at_160x48_plume_help_and_form() {
     if !have_tmux() {
         return;
     }
-    let bin = env!("CARGO_BIN_EXE_anfis-osl");
-    let s = Session::start(
-        "anfis-osl-e2e",
-        &format!("sh -c '{bin} tui --preset presets/default.ron; echo EXITED:$?; {COOKED}'"),
+    let s = Session::start_in(
+        "e2e-big",
+        REPO,
+        (160, 48),
+        &then_report(&format!("{BIN} tui")),
     );
     let screen = s
         .wait_for(20.0, |t| {
-            t.contains("sensor & status") && braille_count(t) > 50 && t.matches('•').count() > 3
+            t.contains("status") && braille_count(t) > 50 && t.matches('•').count() > 3
         })
         .unwrap_or_else(|t| panic!("no plume and path on the screen:\n{t}"));
-    if std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models/fu-anfis.ron")).exists() {
-        assert!(
-            screen.contains("plume · anfis") && screen.contains("u_x = "),
-            "the shipped model drives and shows:\n{screen}"
-        );
+    assert!(
+        screen.contains("plume · default.ron · anfis")
+            && screen.contains("MFs · models/fu-anfis.ron")
+            && screen.contains("u_x "),
+        "the shipped model drives and shows:\n{screen}"
+    );
+    for want in ['◎', '●'] {
+        assert!(screen.contains(want), "{want}:\n{screen}");
     }
-    assert!(screen.contains('◎'), "source symbol:\n{screen}");
-    assert!(screen.contains('●'), "robot symbol:\n{screen}");
-    assert!(screen.contains("100 m"), "x axis in metres:\n{screen}");
+    assert!(
+        screen.contains("100 m") && screen.contains("rho(t)"),
+        "{screen}"
+    );
     assert!(
         s.alternate_on(),
         "the dashboard runs on the alternate screen"
     );
-
-    // Key to screen while the simulation runs: the help overlay appears.
-    let t0 = Instant::now();
     s.keys("?");
-    let help = s
-        .wait_for(5.0, |t| t.contains("help: keys"))
-        .unwrap_or_else(|t| panic!("no help overlay:\n{t}"));
-    let latency = t0.elapsed();
-    assert!(help.contains("Pause or run the simulation"), "{help}");
-    eprintln!("key to screen (help overlay, tmux polling included): {latency:?}");
+    s.expect(5.0, "Pause or run the simulation");
     s.keys("?");
     s.wait_for(5.0, |t| !t.contains("help: keys"))
         .unwrap_or_else(|t| panic!("help did not close:\n{t}"));
-
-    // The form opens and closes.
     s.keys("e");
-    s.wait_for(5.0, |t| t.contains("U0 east"))
-        .unwrap_or_else(|t| panic!("no form:\n{t}"));
+    s.expect(5.0, "u0 (m/s)");
     s.key_named("Escape");
-    s.wait_for(5.0, |t| !t.contains("U0 east"))
+    s.wait_for(5.0, |t| !t.contains("u0 (m/s)"))
         .unwrap_or_else(|t| panic!("form did not close:\n{t}"));
-
-    // Background training on data generated now from the running navigator: the curve, the
-    // epoch counter and the MF panel appear, and the keys keep working meanwhile.
-    // It opens on the shipped FU-ANFIS model; the data comes from an instructor: switch to the
-    // next navigator (zigzag) now.
-    s.keys("N");
-    s.wait_for(10.0, |t| t.contains("plume · zigzag"))
-        .unwrap_or_else(|t| panic!("N did not switch to zigzag:\n{t}"));
-    s.keys("t");
-    s.wait_for(5.0, |t| t.contains("train on a CSV data set"))
-        .unwrap_or_else(|t| panic!("no training prompt:\n{t}"));
-    s.key_named("Enter");
-    let trained = s
-        .wait_for(120.0, |t| t.contains("epoch 50/50") && t.contains(" done"))
-        .unwrap_or_else(|t| panic!("training did not finish:\n{t}"));
-    // Both RMSE figures are shown (their values depend on the generated data).
-    let shows = |label: &str| {
-        trained
-            .split(label)
-            .skip(1)
-            .any(|rest| rest.starts_with(|c: char| c.is_ascii_digit()))
-    };
-    assert!(shows("train ") && shows("check "), "{trained}");
-    assert!(
-        trained.contains("u_x = ") && trained.contains("rule "),
-        "MF panel:\n{trained}"
-    );
-    let curve_rows = trained
-        .lines()
-        .skip_while(|l| !l.contains("training (rmse, log)"))
-        .filter(|l| braille_count(l.split('│').nth(3).unwrap_or("")) > 3)
-        .count();
-    assert!(curve_rows >= 2, "no RMSE curve:\n{trained}");
-    // The new model drives the anfis navigator from the next reset.
-    assert!(trained.contains("anfis"), "{trained}");
-    s.keys("r");
-    s.wait_for(10.0, |t| {
-        t.contains("plume · anfis") && t.contains("nav      anfis")
-    })
-    .unwrap_or_else(|t| panic!("the anfis navigator did not start:\n{t}"));
-
     s.keys("q");
-    let end = s
-        .wait_for_all(10.0, |t| t.contains("EXITED:0") && t.contains("COOKED"))
-        .unwrap_or_else(|t| panic!("q did not exit cleanly:\n{t}"));
-    assert!(
-        !end.contains("sensor & status"),
-        "dashboard left on screen:\n{end}"
-    );
-    assert!(!s.alternate_on(), "alternate screen still on after q");
+    expect_clean_exit(&s, 10.0);
 }
 
 #[test]
-fn sigterm_restores_the_terminal() {
+fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
     if !have_tmux() {
         return;
     }
-    let bin = env!("CARGO_BIN_EXE_anfis-osl");
     let s = Session::start(
-        "anfis-osl-term",
+        "e2e-train",
+        &then_report(&format!("{BIN} --navigator zigzag")),
+    );
+    s.expect(20.0, "plume · default.ron · zigzag");
+    // The training panel in view, then the dialog: 3 searches of the moth, 15 epochs.
+    s.key_named("Tab");
+    s.expect(5.0, "no training yet");
+    s.keys("t");
+    s.expect(5.0, "train an ANFIS model");
+    for k in ["Down", "Down", "C-u"] {
+        s.key_named(k);
+    }
+    s.keys("3");
+    for _ in 0..6 {
+        s.key_named("Down");
+    }
+    s.key_named("C-u");
+    s.keys("15");
+    s.key_named("Enter");
+    s.expect(5.0, "training started: 15 epochs on 3 moth searches");
+    let done = s.expect(120.0, "epoch 15/15 · done");
+    assert!(
+        done.contains("train 0.") && done.contains("check 0."),
+        "{done}"
+    );
+    assert!(done.contains("rows ") && done.contains("┆best@"), "{done}");
+    let curve_rows = done
+        .lines()
+        .skip_while(|l| !l.contains("training (rmse)"))
+        .filter(|l| braille_count(l.split('│').nth(3).unwrap_or("")) > 3)
+        .count();
+    assert!(curve_rows >= 2, "no RMSE curve:\n{done}");
+    // The new model drives at once, and the message line says so.
+    let driving = s.expect(10.0, "plume · default.ron · anfis");
+    assert!(driving.contains("drives now"), "{driving}");
+    assert!(driving.contains("model trained, not saved"), "{driving}");
+    s.keys("q");
+    expect_clean_exit(&s, 10.0);
+}
+
+#[test]
+fn watch_follows_a_log_that_grows_at_80x24() {
+    if !have_tmux() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let log = dir.path().join("rmse.csv");
+    let cmd = format!("{BIN} watch {} --epochs 6", log.display());
+    let s = Session::start("e2e-watch", &then_report(&cmd));
+    s.expect(10.0, "waiting for");
+    let mut f = std::fs::File::create(&log).expect("log");
+    write!(
+        f,
+        "epoch,rmse_train,rmse_check,step\n1,0.5,0.6,0.01\n2,0.45"
+    )
+    .expect("write");
+    f.flush().expect("flush");
+    s.expect(5.0, "partial last line");
+    s.expect(5.0, "epoch 1/6");
+    write!(f, ",0.55,0.01\nthree,x,,0.01\n3,0.41,0.52,0.011\n").expect("write");
+    f.flush().expect("flush");
+    let screen = s.expect(5.0, "epoch 3/6");
+    assert!(
+        screen.contains("1 malformed line") && screen.contains("'three'"),
+        "{screen}"
+    );
+    for e in 4..=6 {
+        std::thread::sleep(Duration::from_millis(300));
+        writeln!(f, "{e},{},{},0.012", 0.4 - 0.01 * e as f64, 0.5).expect("write");
+        f.flush().expect("flush");
+    }
+    let end = s.expect(5.0, "epoch 6/6");
+    assert!(
+        end.contains("epochs/s") && end.contains("(best 0.3400 @6)"),
+        "{end}"
+    );
+    assert!(braille_count(&end) > 10, "a chart:\n{end}");
+    s.keys("q");
+    expect_clean_exit(&s, 10.0);
+}
+
+#[test]
+fn an_incompatible_model_at_max_speed_and_q_quits_at_once() {
+    if !have_tmux() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let data = sinc_csv(dir.path());
+    let model = dir.path().join("two-inputs.ron");
+    let out = std::process::Command::new(BIN)
+        .args(["train", "--epochs", "2", "--data"])
+        .arg(&data)
+        .arg("--out")
+        .arg(&model)
+        .output()
+        .expect("train");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Episodes of 3 s, so at "max" they end and restart many times a second.
+    let preset = dir.path().join("short.ron");
+    std::fs::write(&preset, "(episode: (time_limit_s: 3.0, warmup_s: 20.0))").expect("preset");
+    let cmd = format!("{BIN} --preset {}", preset.display());
+    let s = Session::start("e2e-incompat", &then_report(&cmd));
+    s.expect(20.0, "plume · short.ron · anfis");
+    s.keys("++++++++++");
+    s.expect(5.0, "max running");
+    s.keys("l");
+    s.expect(5.0, "load a model from");
+    s.key_named("C-u");
+    s.keys(&model.display().to_string());
+    s.key_named("Enter");
+    // (The message line wraps at words: each word is whole on the screen.)
+    let said = s.expect(10.0, "cannot");
+    assert!(said.contains("OSL") && said.contains("moth"), "{said}");
+    // The episodes go on with the moth instructor; the keys answer.
+    s.expect(10.0, "plume · short.ron · moth");
+    s.keys("?");
+    s.expect(5.0, "help: keys");
+    let t0 = Instant::now();
+    s.keys("q");
+    expect_clean_exit(&s, 5.0);
+    eprintln!("q to exit at max speed: {:?}", t0.elapsed());
+}
+
+#[test]
+fn started_outside_the_repository_it_opens_on_the_built_in_preset_and_model() {
+    if !have_tmux() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let here = dir.path().to_str().expect("utf-8 path");
+    let s = Session::start_in("e2e-outside", here, (80, 24), &then_report(BIN));
+    let screen = s.expect(20.0, "plume · builtin:default.ron · anfis");
+    assert!(screen.contains("model builtin:fu-anfis.ron"), "{screen}");
+    assert!(screen.contains("MFs · builtin:fu-anfis.ron"), "{screen}");
+    assert!(
+        screen.contains("presets/default.ron and models/fu-anfis.ron not in this folder"),
+        "{screen}"
+    );
+    s.keys("q");
+    expect_clean_exit(&s, 10.0);
+}
+
+#[test]
+fn ctrl_z_suspends_to_the_shell_and_fg_brings_it_back() {
+    if !have_tmux() {
+        return;
+    }
+    let s = Session::start("e2e-suspend", "bash --norc --noprofile -i");
+    s.keys(&format!("{BIN} --paused; echo EXITED:$?"));
+    s.key_named("Enter");
+    s.expect(20.0, "status");
+    assert!(s.alternate_on());
+    s.key_named("C-z");
+    s.wait_for_all(10.0, |t| t.contains("Stopped"))
+        .unwrap_or_else(|t| panic!("not stopped:\n{t}"));
+    assert!(
+        !s.alternate_on(),
+        "the terminal is restored while suspended"
+    );
+    s.keys(COOKED);
+    s.key_named("Enter");
+    s.wait_for_all(5.0, |t| t.lines().any(|l| l.trim() == "COOKED"))
+        .unwrap_or_else(|t| panic!("raw mode left on while suspended:\n{t}"));
+    s.keys("fg");
+    s.key_named("Enter");
+    let back = s.expect(10.0, "status");
+    assert!(back.contains("plume ·") && s.alternate_on(), "{back}");
+    // (The shell went on with `echo` when the job stopped; fg's own status says how it ended.)
+    s.keys("q");
+    s.wait_for(10.0, |_| !s.alternate_on())
+        .unwrap_or_else(|t| panic!("q did not leave the dashboard:\n{t}"));
+    s.keys("echo FG:$?");
+    s.key_named("Enter");
+    s.wait_for_all(10.0, |t| t.contains("FG:0"))
+        .unwrap_or_else(|t| panic!("no clean exit after fg and q:\n{t}"));
+}
+
+#[test]
+fn sigterm_and_a_worker_panic_restore_the_terminal() {
+    if !have_tmux() {
+        return;
+    }
+    let s = Session::start(
+        "e2e-term",
+        // (A background job's stdin is /dev/null: give it the terminal.)
         &format!(
-            "sh -c '{bin} tui --paused & pid=$!; sleep 2; kill -TERM $pid; wait $pid; echo EXITED:$?'"
+            "sh -c '{BIN} --paused </dev/tty & pid=$!; sleep 2; kill -TERM $pid; wait $pid; \
+             echo EXITED:$?'"
         ),
     );
     let end = s
         .wait_for_all(20.0, |t| t.contains("EXITED:"))
         .unwrap_or_else(|t| panic!("no exit after SIGTERM:\n{t}"));
-    assert!(end.contains("EXITED:0"), "{end}");
-    assert!(!end.contains("sensor & status"), "{end}");
+    assert!(end.contains("EXITED:0") && !end.contains("│time "), "{end}");
     assert!(!s.alternate_on());
-}
-
-#[test]
-fn a_worker_panic_restores_the_terminal() {
-    if !have_tmux() {
-        return;
-    }
-    let bin = env!("CARGO_BIN_EXE_anfis-osl");
     let s = Session::start(
-        "anfis-osl-panic",
-        &format!("sh -c 'ANFIS_OSL_TUI_TEST_PANIC=worker {bin} tui; echo EXITED:$?; {COOKED}'"),
+        "e2e-panic",
+        &then_report(&format!("ANFIS_OSL_TUI_TEST_PANIC=worker {BIN}")),
     );
     let end = s
         .wait_for_all(20.0, |t| t.contains("EXITED:") && t.contains("COOKED"))
         .unwrap_or_else(|t| panic!("no exit (or raw mode left on) after the panic:\n{t}"));
     assert!(end.contains("EXITED:101"), "{end}");
     assert!(end.contains("test panic in a worker thread"), "{end}");
-    assert!(!end.contains("sensor & status"), "{end}");
     assert!(!s.alternate_on());
 }
 
@@ -249,10 +296,9 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     if !have_tmux() {
         return;
     }
-    let bin = env!("CARGO_BIN_EXE_anfis-osl");
     let dir = tempfile::tempdir().expect("tempdir");
     let csv = dir.path().join("big.csv");
-    let out = Command::new(bin)
+    let out = std::process::Command::new(BIN)
         .args([
             "bench",
             "anfis",
@@ -270,56 +316,38 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let preset = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/default.ron");
-    // Run in the temporary folder: the autosave goes to its models/.
-    let s = Session(format!("anfis-osl-hup-{}", std::process::id()));
-    tmux(&[
-        "new-session",
-        "-d",
-        "-s",
-        &s.0,
-        "-x",
-        "160",
-        "-y",
-        "48",
-        "-c",
-        dir.path().to_str().unwrap(),
-        // exec: the pane's process is the dashboard itself, to signal it by the pane's pid.
-        &format!("exec {bin} tui --preset {preset}"),
-    ])
-    .expect("tmux new-session");
-    tmux(&["set-option", "-t", &s.0, "remain-on-exit", "on"]);
-    s.wait_for(20.0, |t| t.contains("sensor & status"))
-        .unwrap_or_else(|t| panic!("no dashboard:\n{t}"));
-
+    let preset = format!("{REPO}/presets/default.ron");
+    // Run in the temporary folder (the autosave goes to its models/); exec: the pane's
+    // process is the dashboard itself, to signal it by the pane's pid.
+    let here = dir.path().to_str().expect("utf-8 path");
+    let s = Session::start_in(
+        "e2e-hup",
+        here,
+        (80, 24),
+        &format!("exec {BIN} --preset {preset}"),
+    );
+    s.expect(20.0, "status");
     tmux(&["resize-window", "-t", &s.0, "-x", "100", "-y", "30"]);
-    let small = s
-        .wait_for(5.0, |t| {
-            let lines: Vec<&str> = t.lines().collect();
-            lines.len() >= 30
-                && lines[29].contains("quit")
-                && lines[0].chars().count() <= 100
-                && lines[0].contains("sensor & status")
-        })
-        .unwrap_or_else(|t| panic!("no redraw at 100 x 30:\n{t}"));
-    assert!(small.contains("plume"), "{small}");
+    s.wait_for(5.0, |t| {
+        let lines: Vec<&str> = t.lines().collect();
+        lines.len() >= 30 && lines[29].contains("quit") && lines[0].chars().count() <= 100
+    })
+    .unwrap_or_else(|t| panic!("no redraw at 100 x 30:\n{t}"));
     tmux(&["resize-window", "-t", &s.0, "-x", "40", "-y", "10"]);
-    s.wait_for(5.0, |t| t.contains("too small"))
-        .unwrap_or_else(|t| panic!("no too-small message:\n{t}"));
-    tmux(&["resize-window", "-t", &s.0, "-x", "160", "-y", "48"]);
-    s.wait_for(5.0, |t| t.contains("sensor & status"))
-        .unwrap_or_else(|t| panic!("no redraw at 160 x 48:\n{t}"));
-
+    s.expect(5.0, "too small");
+    tmux(&["resize-window", "-t", &s.0, "-x", "80", "-y", "24"]);
+    s.expect(5.0, "status");
     s.keys("t");
-    s.wait_for(5.0, |t| t.contains("train on a CSV data set"))
-        .unwrap_or_else(|t| panic!("no training prompt:\n{t}"));
-    s.keys(csv.to_str().unwrap());
+    s.expect(5.0, "train an ANFIS model");
+    s.key_named("Right");
+    s.key_named("Down");
+    s.keys(csv.to_str().expect("utf-8 path"));
     s.key_named("Enter");
-    s.wait_for(60.0, |t| t.contains("epoch 2/50"))
-        .unwrap_or_else(|t| panic!("training did not start:\n{t}"));
-    let pid = tmux(&["display-message", "-p", "-t", &s.0, "#{pane_pid}"]).unwrap_or_default();
-    Command::new("kill")
-        .args(["-HUP", pid.trim()])
+    s.key_named("Tab");
+    s.expect(60.0, "epoch 2/100");
+    let pid = s.pane_pid();
+    std::process::Command::new("kill")
+        .args(["-HUP", &pid])
         .status()
         .expect("kill");
     let dead = || {
@@ -328,7 +356,7 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
             "-p",
             "-t",
             &s.0,
-            "#{pane_dead} #{pane_dead_status}#{?pane_dead_signal, signal #{pane_dead_signal},}",
+            "#{pane_dead} #{pane_dead_status}",
         ])
         .unwrap_or_default()
     };
@@ -350,52 +378,63 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     assert!(!s.alternate_on());
 }
 
-/// The SGR colour codes on the pane's screen (capture-pane -e).
+/// The SGR colour parameters on the pane's screen: `38;5;n` / `48;5;n` as `256:n`, and the
+/// 16-colour codes as `sgrN`.
 fn colour_codes(s: &Session) -> Vec<String> {
-    let screen = tmux(&["capture-pane", "-e", "-p", "-t", &s.0]).unwrap_or_default();
     let mut out = Vec::new();
-    for part in screen.split("\x1b[").skip(1) {
+    for part in s.screen_codes().split("\x1b[").skip(1) {
         let Some(end) = part.find('m') else { continue };
-        for code in part[..end].split(';').collect::<Vec<_>>().windows(3) {
-            if (code[0] == "38" || code[0] == "48") && code[1] == "5" {
-                out.push(code[2].to_string());
+        let params: Vec<&str> = part[..end].split(';').collect();
+        let mut k = 0;
+        while k < params.len() {
+            match params[k] {
+                "38" | "48" if params.get(k + 1) == Some(&"5") => {
+                    out.push(format!("256:{}", params.get(k + 2).unwrap_or(&"?")));
+                    k += 3;
+                }
+                p => {
+                    if let Ok(n) = p.parse::<u32>()
+                        && ((30..=37).contains(&n)
+                            || (40..=47).contains(&n)
+                            || (90..=107).contains(&n))
+                    {
+                        out.push(format!("sgr{n}"));
+                    }
+                    k += 1;
+                }
             }
-        }
-        let p = &part[..end];
-        if let Ok(n) = p.parse::<u32>()
-            && ((30..=37).contains(&n) || (40..=47).contains(&n) || (90..=107).contains(&n))
-        {
-            out.push(format!("sgr{n}"));
         }
     }
     out
 }
 
 #[test]
-fn sixteen_colours_and_no_color() {
+fn sixteen_colours_256_colours_and_no_colour() {
     if !have_tmux() {
         return;
     }
-    let bin = env!("CARGO_BIN_EXE_anfis-osl");
-    let s = Session::start("anfis-osl-colour", &format!("{bin} tui --marker block"));
-    let screen = s
-        .wait_for(20.0, |t| t.contains("sensor & status") && t.contains('▒'))
-        .unwrap_or_else(|t| panic!("no block plume:\n{t}"));
-    assert!(screen.contains('→') || screen.contains('↗') || screen.contains('↘'));
-    let codes = colour_codes(&s);
-    assert!(!codes.is_empty(), "the default theme has colours");
-    for c in &codes {
-        if let Ok(n) = c.parse::<u32>() {
-            assert!(n < 16, "colour {n} is outside the 16-colour palette");
-        }
-    }
-    drop(s);
-    let s = Session::start(
-        "anfis-osl-nocolour",
-        &format!("env NO_COLOR=1 {bin} tui --marker block"),
+    let run = |name: &str, env: &str| {
+        let s = Session::start(
+            name,
+            &format!("env -u COLORTERM {env} {BIN} --marker block"),
+        );
+        s.wait_for(20.0, |t| t.contains("status") && t.contains('▒'))
+            .unwrap_or_else(|t| panic!("no block plume ({env}):\n{t}"));
+        colour_codes(&s)
+    };
+    let codes = run("e2e-c16", "TERM=xterm");
+    assert!(codes.iter().any(|c| c.starts_with("sgr")), "{codes:?}");
+    assert!(
+        codes.iter().all(|c| c.starts_with("sgr")),
+        "a terminal without 256 colours gets only the 16 ANSI codes: {codes:?}"
     );
-    s.wait_for(20.0, |t| t.contains("sensor & status") && t.contains('▒'))
-        .unwrap_or_else(|t| panic!("no block plume:\n{t}"));
-    let codes = colour_codes(&s);
+    let codes = run("e2e-c256", "TERM=xterm-256color");
+    assert!(
+        codes
+            .iter()
+            .any(|c| c.starts_with("256:") && c[4..].parse::<u32>().is_ok_and(|n| n >= 16)),
+        "the 256-colour theme uses the palette: {codes:?}"
+    );
+    let codes = run("e2e-c0", "TERM=xterm-256color NO_COLOR=1");
     assert!(codes.is_empty(), "NO_COLOR still shows colours: {codes:?}");
 }

@@ -125,7 +125,7 @@ pub struct App {
     pub stats: Stats,
     /// The ANFIS model: shown in the MF panel, driving the anfis navigator.
     pub model: Option<Arc<Model>>,
-    /// The model's name in titles (`models/fu-anfis.ron`, `fu-anfis.ron (built in)`).
+    /// The model's name in titles (`models/fu-anfis.ron`, `builtin:fu-anfis.ron`).
     pub model_name: Option<String>,
     /// The file it came from or was saved to.
     pub model_path: Option<PathBuf>,
@@ -212,40 +212,45 @@ impl App {
     }
 
     /// Takes a new model: the MF panel shows it; when it takes the six OSL inputs the anfis
-    /// navigator is chosen for the next reset, else the dashboard says why it cannot drive
-    /// (and an anfis choice falls back to the moth instructor).
-    pub fn take_model(&mut self, m: Model, name: String, path: Option<PathBuf>) {
+    /// navigator is chosen for the next reset, else an anfis choice falls back to the moth
+    /// instructor and the words saying why it cannot drive are returned, for the caller's
+    /// message.
+    pub fn take_model(&mut self, m: Model, name: String, path: Option<PathBuf>) -> Option<String> {
         let m = Arc::new(m);
-        match model::can_drive(&m) {
-            Ok(()) => self.next_nav = NavigatorKind::Anfis,
+        let cannot = match model::can_drive(&m) {
+            Ok(()) => {
+                self.next_nav = NavigatorKind::Anfis;
+                None
+            }
             Err(why) => {
                 let fallback = self.next_nav == NavigatorKind::Anfis;
                 if fallback {
                     self.next_nav = NavigatorKind::Moth;
                 }
-                self.say(
-                    Level::Warn,
-                    format!(
-                        "{name}: shown in the MF panel, but it cannot drive the anfis navigator, \
-                         which needs the six OSL inputs ({why}){}",
-                        if fallback {
-                            "; the next episode runs moth"
-                        } else {
-                            ""
-                        }
-                    ),
-                );
+                let then = if fallback {
+                    "; the next episode runs moth"
+                } else {
+                    ""
+                };
+                Some(format!(
+                    "it is shown in the MF panel, but it cannot drive the anfis navigator, \
+                     which needs the six OSL inputs ({why}){then}"
+                ))
             }
-        }
+        };
         self.model = Some(m);
         self.model_name = Some(name);
         self.model_path = path;
         self.prefetch = None;
+        cannot
     }
 
-    /// Takes a model with no file behind it (tests, [`super::Headless`]).
+    /// Takes a model with no file behind it (tests, [`super::Headless`]); says when it
+    /// cannot drive.
     pub fn set_model(&mut self, m: Model) {
-        self.take_model(m, "the model".into(), None);
+        if let Some(why) = self.take_model(m, "the model".into(), None) {
+            self.say(Level::Warn, format!("the model: {why}"));
+        }
     }
 
     /// The stem a saved copy of the model is named after.
@@ -254,7 +259,7 @@ impl App {
             (Some(p), _) => p
                 .file_stem()
                 .map_or("model".into(), |s| s.to_string_lossy().into_owned()),
-            (None, Some(n)) if n.contains("built in") => "fu-anfis".into(),
+            (None, Some(n)) if n == super::builtin::MODEL_NAME => "fu-anfis".into(),
             _ => "trained".into(),
         }
     }

@@ -14,6 +14,11 @@ pub const SHIPPED_PRESET: &str = "presets/default.ron";
 /// Where the shipped FU-ANFIS model is in the repository.
 pub const SHIPPED_MODEL: &str = "models/fu-anfis.ron";
 
+/// How the built-in preset is named on screen.
+pub const PRESET_NAME: &str = "builtin:default.ron";
+/// How the built-in model is named on screen.
+pub const MODEL_NAME: &str = "builtin:fu-anfis.ron";
+
 const PRESET_TEXT: &str = include_str!("../../presets/default.ron");
 const MODEL_TEXT: &str = include_str!("../../models/fu-anfis.ron");
 

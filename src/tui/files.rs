@@ -153,8 +153,10 @@ impl App {
             },
             Purpose::LoadModel => model::load(&path).map(|m| {
                 let name = path.display().to_string();
-                self.take_model(m, name, Some(path.clone()));
-                "model loaded".to_string()
+                match self.take_model(m, name, Some(path.clone())) {
+                    None => "model loaded".to_string(),
+                    Some(why) => format!("model loaded; {why}"),
+                }
             }),
             Purpose::OpenPreset => self.open_preset(&path),
             Purpose::ExportStats => self

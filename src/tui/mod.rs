@@ -117,11 +117,7 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
             let p = PathBuf::from(SHIPPED_PRESET);
             (files::load_preset(&p)?, file_name(&p), Some(p))
         }
-        None => (
-            builtin::preset()?,
-            "default.ron (built in)".to_string(),
-            None,
-        ),
+        None => (builtin::preset()?, builtin::PRESET_NAME.to_string(), None),
     };
     let keymap = match &opts.keymap {
         Some(p) => Keymap::load(p)?,
@@ -131,19 +127,36 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     app.preset_name = name;
     app.preset_path = path;
     app.paused = opts.paused;
+    let mut built_in = Vec::new();
     if app.preset_path.is_none() {
-        app.say(
-            Level::Info,
-            format!("{SHIPPED_PRESET} is not in this folder: the built-in copy is in use"),
-        );
+        built_in.push(SHIPPED_PRESET);
     }
     match &opts.model {
-        Some(p) => app.take_model(model::load(p)?, p.display().to_string(), Some(p.clone())),
+        Some(p) => {
+            let name = p.display().to_string();
+            if let Some(why) = app.take_model(model::load(p)?, name.clone(), Some(p.clone())) {
+                app.say(Level::Warn, format!("{name}: {why}"));
+            }
+        }
         None if here(SHIPPED_MODEL) => match model::load(Path::new(SHIPPED_MODEL)) {
-            Ok(m) => app.take_model(m, SHIPPED_MODEL.into(), Some(SHIPPED_MODEL.into())),
+            Ok(m) => {
+                app.take_model(m, SHIPPED_MODEL.into(), Some(SHIPPED_MODEL.into()));
+            }
             Err(e) => app.say(Level::Error, e.to_string()),
         },
-        None => app.take_model(builtin::model()?, "fu-anfis.ron (built in)".into(), None),
+        None => {
+            app.take_model(builtin::model()?, builtin::MODEL_NAME.into(), None);
+            built_in.push(SHIPPED_MODEL);
+        }
+    }
+    if !built_in.is_empty() {
+        app.say(
+            Level::Info,
+            format!(
+                "{} not in this folder: the built-in copy is in use",
+                built_in.join(" and ")
+            ),
+        );
     }
     if let Some(seed) = opts.seed {
         if seed >= form::SEED_LIMIT {

@@ -176,8 +176,8 @@ impl App {
                         } else {
                             t.status = TrainStatus::Done;
                         }
-                        self.take_model(m, name, None);
-                        self.finished_model(cancelled, best);
+                        let cannot = self.take_model(m, name, None);
+                        self.finished_model(cancelled, best, cannot);
                     }
                     Err(e) if cancelled => {
                         t.status = TrainStatus::Cancelled { kept: None };
@@ -192,21 +192,22 @@ impl App {
         }
     }
 
-    /// After a run gave a model: it drives at once when it can.
-    fn finished_model(&mut self, cancelled: bool, best: usize) {
+    /// After a run gave a model: it drives at once when it can (`cannot`: why not).
+    fn finished_model(&mut self, cancelled: bool, best: usize, cannot: Option<String>) {
         let how = if cancelled {
             format!("training cancelled: the best model so far (epoch {best}) is loaded")
         } else {
             format!("training done: the best model (epoch {best}) is loaded")
         };
-        if self.next_nav == NavigatorKind::Anfis {
-            self.reset();
-            self.say(
-                Level::Info,
-                format!("{how} and drives now (seed {}); w saves it", self.seed),
-            );
-        } else {
-            self.say(Level::Info, format!("{how}; w saves it"));
+        match cannot {
+            None => {
+                self.reset();
+                self.say(
+                    Level::Info,
+                    format!("{how} and drives now (seed {}); w saves it", self.seed),
+                );
+            }
+            Some(why) => self.say(Level::Warn, format!("{how}; {why}; w saves it")),
         }
     }
 }

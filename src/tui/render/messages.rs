@@ -26,13 +26,41 @@ fn text(m: &Message) -> String {
     format!("[{}] {}", m.number, m.text)
 }
 
-/// Characters of `s` cut into rows of `width`.
-fn rows_of(s: &str, width: usize) -> Vec<String> {
-    let chars: Vec<char> = s.chars().collect();
-    chars
-        .chunks(width.max(1))
-        .map(|c| c.iter().collect())
-        .collect()
+/// `s` wrapped at spaces into rows of at most `width` characters (a longer word is cut).
+pub fn rows_of(s: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    let mut rows = vec![String::new()];
+    for word in s.split(' ') {
+        let mut word: Vec<char> = word.chars().collect();
+        loop {
+            let row = rows.last_mut().map_or(0, |r| r.chars().count());
+            let sep = usize::from(row > 0);
+            if row + sep + word.len() <= width {
+                if let Some(r) = rows.last_mut() {
+                    if sep == 1 {
+                        r.push(' ');
+                    }
+                    r.extend(word.iter());
+                }
+                break;
+            }
+            if row > 0 {
+                rows.push(String::new());
+                continue;
+            }
+            // A word longer than a row: cut it.
+            let rest = word.split_off(width);
+            if let Some(r) = rows.last_mut() {
+                r.extend(word.iter());
+            }
+            rows.push(String::new());
+            word = rest;
+        }
+    }
+    while rows.len() > 1 && rows.last().is_some_and(String::is_empty) {
+        rows.pop();
+    }
+    rows
 }
 
 /// Rows the message line takes at `width`: the latest message whole, up to three rows.

@@ -131,7 +131,8 @@ fn s80x24_a_long_message_is_seen_whole_and_the_log_keeps_all() {
                 needs 6: u_x, u_y, rho, x, y, psi)";
     a.say(Level::Warn, long);
     let s = at80(&a);
-    let flat: String = s.lines().map(|l| l.trim_matches('"')).collect();
+    // The message rows, wrapped at words, hold the whole message.
+    let flat = s.split_whitespace().collect::<Vec<_>>().join(" ");
     assert!(flat.contains("needs 6: u_x, u_y, rho, x, y, psi)"), "{s}");
     insta::assert_snapshot!(s);
     for k in 0..30 {
