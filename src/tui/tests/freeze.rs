@@ -156,3 +156,32 @@ fn loading_dev_zero_is_refused_without_reading_it() {
         "{e}"
     );
 }
+
+#[test]
+fn a_costly_warm_up_is_built_in_the_background_while_keys_work() {
+    use crate::tui::cost;
+    // A warm-up estimated above the background threshold (about a second of real work).
+    let p = preset_with(1200.0, 300.0);
+    assert!(cost::estimate(&p).warmup_s > cost::BACKGROUND_WARMUP_S);
+    let mut a = within(30.0, "building the first episode", move || {
+        App::new(p, Keymap::default()).unwrap()
+    });
+    handle_key(&mut a, Key::ch('s'));
+    assert!(
+        a.building.is_some(),
+        "the next seed warms up in the background"
+    );
+    assert!(!a.running(), "the simulation waits for it");
+    assert_eq!(a.advance(10), 0);
+    handle_key(&mut a, Key::ch('?'));
+    assert_eq!(a.mode, Mode::Help { scroll: 0 }, "keys work meanwhile");
+    handle_key(&mut a, Key::plain(KeyCode::Esc));
+    let a = within(60.0, "the background warm-up", move || {
+        while !a.poll_building() {
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        a
+    });
+    assert!(a.building.is_none() && a.running());
+    assert_eq!((a.seed, a.episode.world().time_s()), (2, 0.0));
+}
