@@ -143,6 +143,9 @@ pub struct App {
     /// How far the help or the log drawn last can scroll (drawing sets it, keys clamp to it).
     pub scroll_max: std::cell::Cell<usize>,
     pub(crate) recorded: bool,
+    /// The running episode's navigator as the statistics name it (the anfis navigator with
+    /// its model: `anfis:fu-anfis.ron`).
+    pub(crate) nav_label: String,
     /// The next seed's episode, being built.
     pub(crate) prefetch: Option<Prefetch>,
     /// The episode a reset asked for, being built in the background (a costly warm-up).
@@ -190,6 +193,7 @@ impl App {
             suspend: false,
             scroll_max: std::cell::Cell::new(0),
             recorded: false,
+            nav_label: nav.to_string(),
             prefetch: None,
             building: None,
         })

@@ -102,6 +102,13 @@ impl App {
             Ok(e) => {
                 self.episode = e;
                 self.nav = nav;
+                self.nav_label = match (nav, &self.model_name) {
+                    (NavigatorKind::Anfis, Some(name)) => {
+                        let file = name.rsplit('/').next().unwrap_or(name);
+                        format!("anfis:{file}")
+                    }
+                    _ => nav.to_string(),
+                };
                 self.recorded = false;
                 self.clock.clear();
             }
@@ -167,7 +174,7 @@ impl App {
         let at = world.robot().position;
         let start = self.preset.robot.start;
         let result = EpisodeResult {
-            navigator: self.nav.to_string(),
+            navigator: self.nav_label.clone(),
             seed: self.seed,
             success: outcome == Outcome::Found,
             outcome,
@@ -186,7 +193,7 @@ impl App {
         });
         self.stats.push(EpisodeRecord {
             preset: self.preset_name.clone(),
-            navigator: self.nav.to_string(),
+            navigator: self.nav_label.clone(),
             start_x: start.x,
             start_y: start.y,
             result,

@@ -1,4 +1,6 @@
-//! Statistics of the episodes the dashboard ran, per (preset, navigator, start): the same
+//! Statistics of the episodes the dashboard ran, per (preset, navigator, start), the anfis
+//! navigator named with its model (`anfis:fu-anfis.ron`), an edited preset with its edit
+//! (`default.ron*2`), so no row mixes two of them: the same
 //! records and Table III summary as `anfis-osl eval` (`experiment::batch`), so the CSV export
 //! reads like `eval --csv`.
 
@@ -38,7 +40,7 @@ impl Stats {
 pub fn describe(s: &Summary) -> [String; 3] {
     let pct = |v: f64| format!("{:.0}", 100.0 * v);
     let times = match (s.mean_time_s, s.median_time_s) {
-        (Some(m), Some(md)) => format!("time mean {m:.1} s, median {md:.1} s"),
+        (Some(m), Some(md)) => format!("mean {m:.1} s, median {md:.1} s"),
         _ => "time: no success yet".to_string(),
     };
     [

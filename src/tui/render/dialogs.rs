@@ -40,7 +40,14 @@ pub fn popup(
 pub fn edit_line<'a>(e: &LineEdit, width: usize, theme: &Theme, active: bool) -> Vec<Span<'a>> {
     let style = if active { theme.highlight } else { theme.value };
     if !active {
-        let (shown, _) = e.window(width);
+        // Not being edited: the start of the text, cut with `…` when longer.
+        let text = e.text();
+        let shown: String = if text.chars().count() > width {
+            let head: String = text.chars().take(width.saturating_sub(1)).collect();
+            head + "…"
+        } else {
+            text
+        };
         return vec![Span::styled(shown, style)];
     }
     let (shown, at) = e.window(width.saturating_sub(1).max(1));

@@ -11,14 +11,16 @@ use super::chart;
 use crate::tui::app::{App, TrainStatus, Training};
 use crate::tui::theme::Theme;
 
-/// How the run stands, in a word or two.
-fn status(t: &Training) -> String {
+/// How the run stands, in a word; and what came of it, when there is more to say.
+fn status(t: &Training) -> (&'static str, Option<String>) {
     match &t.status {
-        TrainStatus::Running => "running".to_string(),
-        TrainStatus::Done => "done".to_string(),
-        TrainStatus::Cancelled { kept: Some(e) } => format!("cancelled, kept epoch {e}"),
-        TrainStatus::Cancelled { kept: None } => "cancelled, discarded".to_string(),
-        TrainStatus::Failed(e) => format!("failed: {e}"),
+        TrainStatus::Running => ("running", None),
+        TrainStatus::Done => ("done", None),
+        TrainStatus::Cancelled { kept: Some(e) } => {
+            ("cancelled", Some(format!("kept its best, epoch {e}")))
+        }
+        TrainStatus::Cancelled { kept: None } => ("cancelled", Some("discarded".into())),
+        TrainStatus::Failed(e) => ("failed", Some(e.clone())),
     }
 }
 
@@ -26,18 +28,19 @@ fn status(t: &Training) -> String {
 /// epoch and status (or what the run does before its epochs), rate, ETA and rows, the latest
 /// RMSEs, and the legend with the best checking RMSE.
 pub fn lines<'a>(t: &Training, theme: &Theme) -> Vec<Line<'a>> {
+    let (word, more) = status(t);
     let Some(e) = t.history.last() else {
-        let doing = t.phase.clone().unwrap_or_else(|| "starting".into());
+        let doing = more.or(t.phase.clone()).unwrap_or_else(|| "starting".into());
         return vec![
-            Line::styled(format!("{} · {:.0} s", status(t), t.elapsed_s), theme.value),
+            Line::styled(format!("{word} · {:.0} s", t.elapsed_s), theme.value),
             Line::styled(doing, theme.label),
         ];
     };
     let mut out = vec![Line::styled(
-        format!("epoch {}/{} · {}", e.epoch, e.epochs, status(t)),
+        format!("epoch {}/{} · {word}", e.epoch, e.epochs),
         theme.value,
     )];
-    let mut pace = Vec::new();
+    let mut pace: Vec<String> = more.into_iter().collect();
     if let Some(r) = t.rate() {
         pace.push(format!("{r:.1} ep/s"));
     }

@@ -121,6 +121,18 @@ fn ended_episodes_are_counted_per_preset_and_navigator() {
 }
 
 #[test]
+fn the_anfis_navigator_is_counted_per_model() {
+    let mut a = App::new(preset_with(20.0, 2.0), Keymap::default()).unwrap();
+    for name in ["models/a.ron", "models/b.ron"] {
+        a.take_model(six_input_model(), name.into(), None);
+        a.reset();
+        a.advance(21);
+    }
+    let navs: Vec<&str> = a.stats.summary().iter().map(|s| s.navigator.as_str()).collect();
+    assert_eq!(navs, ["anfis:a.ron", "anfis:b.ron"]);
+}
+
+#[test]
 fn dashboard_seeds_and_training_seeds_never_meet() {
     assert_eq!(next_seed(SEED_LIMIT - 1), 0);
     for s in [0, 1, 7, SEED_LIMIT - 1] {
