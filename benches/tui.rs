@@ -1,8 +1,8 @@
 //! Dashboard benchmarks: one whole frame at 200 x 60 into ratatui's TestBackend with about
 //! 3000 puffs (paper-test1 after a 300 s warm-up), for each marker; and a key press handled
 //! and drawn (the loop's work between a key arriving and the screen changing, less the
-//! terminal's own write); and the frame with a model and a training run in their panels.
-//! Run: `cargo bench --bench tui`.
+//! terminal's own write); the frame with a model and a training run in their panels; and the
+//! same at 80 x 24, the SSH size. Run: `cargo bench --bench tui`.
 
 use std::path::Path;
 
@@ -13,13 +13,17 @@ use anfis_osl::tui::{Headless, Marker};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn dashboard(marker: Marker) -> Headless {
+    sized(marker, 200, 60)
+}
+
+fn sized(marker: Marker, w: u16, h: u16) -> Headless {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/paper-test1.ron");
     let mut p = Preset::load(&path)
         .unwrap_or_else(|e| panic!("{e}"))
         .into_inner();
     p.episode.warmup_s = 300.0;
     let p = p.check().unwrap_or_else(|e| panic!("{e}"));
-    let mut d = Headless::new(p, 200, 60, marker, true).unwrap_or_else(|e| panic!("{e}"));
+    let mut d = Headless::new(p, w, h, marker, true).unwrap_or_else(|e| panic!("{e}"));
     d.advance(300);
     d
 }
@@ -63,9 +67,7 @@ fn bench(c: &mut Criterion) {
         });
     }
     // The same frame with a 6-input, 64-rule model in the MF panel and 50 epochs of curves.
-    let mut full = dashboard(Marker::Braille);
-    full.set_model(model());
-    full.show_training(
+    let history = || {
         (1..=50)
             .map(|e| EpochReport {
                 epoch: e,
@@ -75,13 +77,27 @@ fn bench(c: &mut Criterion) {
                 step: 0.01,
                 seconds: 0.03,
             })
-            .collect(),
-        true,
-    );
+            .collect()
+    };
+    let mut full = dashboard(Marker::Braille);
+    full.set_model(model());
+    full.show_training(history(), true);
     g.bench_function(
         "frame 200x60 paper-test1 braille, model and training",
         |b| b.iter(|| full.draw().unwrap_or_else(|e| panic!("{e}"))),
     );
+    let mut small = sized(Marker::Braille, 80, 24);
+    small.set_model(model());
+    small.show_training(history(), true);
+    g.bench_function("frame 80x24 paper-test1 braille, model and training", |b| {
+        b.iter(|| small.draw().unwrap_or_else(|e| panic!("{e}")))
+    });
+    g.bench_function("key to frame 80x24 (help toggle)", |b| {
+        b.iter(|| {
+            small.press("?").unwrap_or_else(|e| panic!("{e}"));
+            small.draw().unwrap_or_else(|e| panic!("{e}"));
+        })
+    });
     let mut d = dashboard(Marker::Braille);
     g.bench_function("key to frame 200x60 (help toggle)", |b| {
         b.iter(|| {

@@ -30,7 +30,9 @@ fn status(t: &Training) -> (&'static str, Option<String>) {
 pub fn lines<'a>(t: &Training, theme: &Theme) -> Vec<Line<'a>> {
     let (word, more) = status(t);
     let Some(e) = t.history.last() else {
-        let doing = more.or(t.phase.clone()).unwrap_or_else(|| "starting".into());
+        let doing = more
+            .or(t.phase.clone())
+            .unwrap_or_else(|| "starting".into());
         return vec![
             Line::styled(format!("{word} · {:.0} s", t.elapsed_s), theme.value),
             Line::styled(doing, theme.label),

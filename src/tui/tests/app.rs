@@ -128,7 +128,12 @@ fn the_anfis_navigator_is_counted_per_model() {
         a.reset();
         a.advance(21);
     }
-    let navs: Vec<&str> = a.stats.summary().iter().map(|s| s.navigator.as_str()).collect();
+    let navs: Vec<&str> = a
+        .stats
+        .summary()
+        .iter()
+        .map(|s| s.navigator.as_str())
+        .collect();
     assert_eq!(navs, ["anfis:a.ron", "anfis:b.ron"]);
 }
 
@@ -343,4 +348,25 @@ fn ctrl_z_asks_the_loop_to_suspend() {
     let mut a = app();
     handle_key(&mut a, Key::ctrl('z'));
     assert!(a.suspend);
+}
+
+#[test]
+fn the_watch_view_opens_from_the_dashboard_and_q_goes_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("rmse.csv");
+    std::fs::write(&log, "epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n").unwrap();
+    let mut a = app();
+    press(&mut a, 'v');
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("v opens the prompt")
+    };
+    p.set_text(&log.display().to_string());
+    code(&mut a, KeyCode::Enter);
+    let Mode::Watch(v) = &a.mode else {
+        panic!("enter opens the view, got {:?}", a.mode)
+    };
+    assert_eq!(v.rows().len(), 1);
+    press(&mut a, 'q');
+    assert_eq!(a.mode, Mode::Normal);
+    assert!(!a.quit, "q leaves the view, not the dashboard");
 }
