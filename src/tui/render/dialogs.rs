@@ -24,7 +24,11 @@ pub fn popup(
     area: Rect,
     buf: &mut Buffer,
 ) {
-    let rect = centered(area, size.0, size.1);
+    boxed(lines, title, centered(area, size.0, size.1), theme, buf);
+}
+
+/// `lines` in a bordered box over `rect`, what was under it cleared.
+fn boxed(lines: Vec<Line<'_>>, title: String, rect: Rect, theme: &Theme, buf: &mut Buffer) {
     Clear.render(rect, buf);
     Paragraph::new(lines)
         .block(
@@ -34,6 +38,27 @@ pub fn popup(
                 .title_style(theme.title),
         )
         .render(rect, buf);
+}
+
+/// `lines` in a box over `rect` from line `scroll` on (clamped; how far it can scroll is left
+/// in `app.scroll_max` for the keys); `title` gets the first and last line shown (1-based)
+/// and how many lines there are.
+pub fn scrolled(
+    app: &App,
+    lines: Vec<Line<'_>>,
+    scroll: usize,
+    title: impl Fn(usize, usize, usize) -> String,
+    rect: Rect,
+    theme: &Theme,
+    buf: &mut Buffer,
+) {
+    let h = rect.height.saturating_sub(2) as usize;
+    let max = lines.len().saturating_sub(h);
+    app.scroll_max.set(max);
+    let start = scroll.min(max);
+    let end = (start + h).min(lines.len());
+    let title = title(start + 1, end, lines.len());
+    boxed(lines[start..end].to_vec(), title, rect, theme, buf);
 }
 
 /// An edited line in `width` columns, the cursor shown reversed when `active`.

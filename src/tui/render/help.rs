@@ -1,15 +1,14 @@
 //! The help overlay (`?`): every action with its keys, generated from the keymap, then the
 //! keys of the dialogs; it scrolls (up/down, pgup/pgdn, home/end) and says what it hides.
 
-use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
-use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
-
 use super::centered;
+use super::dialogs::scrolled;
 use crate::tui::app::App;
 use crate::tui::keymap::Keymap;
 use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
 
 /// The keys of the dialogs, after the keymap's actions.
 pub const DIALOG_KEYS: [&str; 8] = [
@@ -42,23 +41,9 @@ pub fn lines<'a>(keymap: &Keymap, theme: &Theme) -> Vec<Line<'a>> {
 pub fn render(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let lines = lines(&app.keymap, theme);
     let popup = centered(area, 92, lines.len() as u16 + 2);
-    let h = popup.height.saturating_sub(2) as usize;
-    let max = lines.len().saturating_sub(h);
-    app.scroll_max.set(max);
-    let start = scroll.min(max);
-    let end = (start + h).min(lines.len());
-    let (above, below) = (start, lines.len() - end);
-    let title = match (above, below) {
+    let title = |first: usize, last: usize, n: usize| match (first - 1, n - last) {
         (0, 0) => " help: keys ".to_string(),
         (a, b) => format!(" help: keys · ↑ {a} more · ↓ {b} more (up/down) "),
     };
-    Clear.render(popup, buf);
-    Paragraph::new(lines[start..end].to_vec())
-        .block(
-            Block::default()
-                .borders(Borders::ALL)
-                .title(title)
-                .title_style(theme.title),
-        )
-        .render(popup, buf);
+    scrolled(app, lines, scroll, title, popup, theme, buf);
 }

@@ -5,7 +5,6 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 
 use crate::tui::app::App;
 use crate::tui::messages::{Level, Message};
@@ -109,7 +108,6 @@ pub fn render_log(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut
         area.width.saturating_sub(4),
         area.height.saturating_sub(2),
     );
-    Clear.render(popup, buf);
     let inner_w = popup.width.saturating_sub(2) as usize;
     let mut lines: Vec<Line<'_>> = Vec::new();
     for m in app.messages.iter() {
@@ -120,23 +118,8 @@ pub fn render_log(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut
     if lines.is_empty() {
         lines.push(Line::styled("no messages yet", theme.dim));
     }
-    let h = popup.height.saturating_sub(2) as usize;
-    let max = lines.len().saturating_sub(h);
-    app.scroll_max.set(max);
-    let start = scroll.min(max);
-    let end = (start + h).min(lines.len());
-    let title = format!(
-        " messages: lines {}-{} of {} · up/down scroll · other keys close ",
-        start + 1,
-        end,
-        lines.len()
-    );
-    Paragraph::new(lines[start..end].to_vec())
-        .block(
-            Block::default()
-                .borders(Borders::ALL)
-                .title(title)
-                .title_style(theme.title),
-        )
-        .render(popup, buf);
+    let title = |first, last, n| {
+        format!(" messages: lines {first}-{last} of {n} · up/down scroll · other keys close ")
+    };
+    super::dialogs::scrolled(app, lines, scroll, title, popup, theme, buf);
 }
