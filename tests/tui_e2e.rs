@@ -115,7 +115,7 @@ fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
     // The new model drives at once, and the message line says so.
     let driving = s.expect(10.0, "plume · default.ron · anfis");
     assert!(driving.contains("drives now"), "{driving}");
-    assert!(driving.contains("model trained, not saved"), "{driving}");
+    assert!(driving.contains("model trained #1 (not saved)"), "{driving}");
     s.keys("q");
     expect_clean_exit(&s, 10.0);
 }

@@ -137,6 +137,8 @@ pub struct App {
     pub snapshot: Option<Model>,
     /// A cancelled job keeps its best model so far.
     pub keep_on_cancel: bool,
+    /// Training runs started so far (a trained model is named by its run's number).
+    pub runs: usize,
     pub quit: bool,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     pub suspend: bool,
@@ -189,6 +191,7 @@ impl App {
             job: None,
             snapshot: None,
             keep_on_cancel: false,
+            runs: 0,
             quit: false,
             suspend: false,
             scroll_max: std::cell::Cell::new(0),

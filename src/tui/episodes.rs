@@ -102,10 +102,11 @@ impl App {
             Ok(e) => {
                 self.episode = e;
                 self.nav = nav;
+                // The model by its file name, or its name without what is in parentheses.
                 self.nav_label = match (nav, &self.model_name) {
                     (NavigatorKind::Anfis, Some(name)) => {
                         let file = name.rsplit('/').next().unwrap_or(name);
-                        format!("anfis:{file}")
+                        format!("anfis:{}", file.split(" (").next().unwrap_or(file))
                     }
                     _ => nav.to_string(),
                 };

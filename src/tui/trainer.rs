@@ -117,6 +117,7 @@ impl App {
 
     /// Takes over a started training job.
     pub fn begin_job(&mut self, job: Job<Model>) {
+        self.runs += 1;
         self.job = Some(job);
         self.snapshot = None;
         self.keep_on_cancel = false;
@@ -170,7 +171,7 @@ impl App {
                     }
                     Ok(m) => {
                         let best = m.training.as_ref().map_or(0, |x| x.best_epoch);
-                        let name = "trained, not saved".to_string();
+                        let name = format!("trained #{} (not saved)", self.runs);
                         if cancelled {
                             t.status = TrainStatus::Cancelled { kept: Some(best) };
                         } else {
