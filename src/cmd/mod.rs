@@ -36,6 +36,8 @@ pub mod summary;
 pub mod train;
 #[cfg(feature = "tui")]
 pub mod tui;
+#[cfg(feature = "tui")]
+pub mod watch;
 pub mod wind_stats;
 
 use clap::Subcommand;
