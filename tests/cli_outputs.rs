@@ -52,6 +52,69 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
             &p,
         ),
         (vec!["fuse", "d.csv", "d.csv", "--out", "d.csv"], &data),
+        (
+            vec![
+                "eval",
+                "--navigator",
+                "moth",
+                "--preset",
+                "p.ron",
+                "--seeds",
+                "1",
+                "--csv",
+                "p.ron",
+            ],
+            &p,
+        ),
+        (
+            vec![
+                "eval",
+                "--navigator",
+                "moth",
+                "--preset",
+                "p.ron",
+                "--navigator",
+                "anfis",
+                "--model",
+                "m.ron",
+                "--seeds",
+                "1",
+                "--csv",
+                "m.ron",
+            ],
+            &m,
+        ),
+        (
+            vec![
+                "generate",
+                "--instructor",
+                "moth",
+                "--preset",
+                "p.ron",
+                "--episodes",
+                "1",
+                "--out",
+                "./p.ron",
+            ],
+            &p,
+        ),
+        (
+            vec![
+                "generate",
+                "--instructor",
+                "moth",
+                "--preset",
+                "p.ron",
+                "--episodes",
+                "1",
+                "--driver",
+                "m.ron",
+                "--out",
+                "m.ron",
+            ],
+            &m,
+        ),
+        (vec!["merge", "d.csv", "--out", "d.csv"], &data),
     ] {
         let err = refused(&args, d, &[kept.as_path()]);
         assert!(err.contains("same file as"), "{args:?}: {err}");
@@ -93,6 +156,40 @@ fn an_output_folder_that_cannot_take_the_file_is_refused_first() {
     );
     // No training ran: the message is the folder's, not a training report.
     assert!(!err.contains("training on"), "{err}");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let preset = root.join("presets/paper-test2.ron");
+    let preset = preset.to_str().expect("utf-8 path");
+    for args in [
+        vec![
+            "eval",
+            "--navigator",
+            "moth",
+            "--preset",
+            preset,
+            "--seeds",
+            "1",
+            "--csv",
+            "no/e.csv",
+        ],
+        vec![
+            "generate",
+            "--instructor",
+            "moth",
+            "--preset",
+            preset,
+            "--episodes",
+            "1",
+            "--out",
+            "no/g.csv",
+        ],
+    ] {
+        let out = bin().current_dir(d).args(&args).output().expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?} was accepted");
+        // Refused before the searches: no summary was printed.
+        assert!(err.contains(": cannot write there"), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?} ran the searches first");
+    }
 }
 
 #[cfg(target_os = "linux")]
@@ -124,6 +221,36 @@ fn a_full_standard_output_is_a_one_line_error_not_a_panic() {
             "models/fu-anfis.ron",
             "--data",
             rows.to_str().unwrap(),
+        ],
+        vec![
+            "eval",
+            "--navigator",
+            "moth",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--seeds",
+            "2",
+        ],
+        vec![
+            "eval",
+            "--navigator",
+            "moth",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--seeds",
+            "2",
+            "--json",
+        ],
+        vec![
+            "generate",
+            "--instructor",
+            "moth",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--episodes",
+            "1",
+            "--out",
+            dir.path().join("g.csv").to_str().unwrap(),
         ],
     ] {
         let full = std::fs::File::create("/dev/full").expect("/dev/full");

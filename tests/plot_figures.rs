@@ -63,7 +63,9 @@ fn quoted_trace_fields_parse() {
     // refused for its value (every numeric column must be a number), not for its field count.
     let comma = TRACE.replace("declared,0,56,-37", "declared,0,\"56,1\",-37");
     assert_ne!(comma, TRACE);
-    let err = trajectory::parse_trace(&comma, "c.csv").unwrap_err().to_string();
+    let err = trajectory::parse_trace(&comma, "c.csv")
+        .unwrap_err()
+        .to_string();
     assert!(
         err.starts_with("c.csv:9:") && err.contains("`est_x` is not a finite number: `56,1`"),
         "{err}"

@@ -122,6 +122,15 @@ pub struct SweptPresets {
 }
 
 impl PresetArgs {
+    /// The files given (presets and the sweep file): what an output must not overwrite.
+    pub fn files(&self) -> Vec<&Path> {
+        self.presets
+            .iter()
+            .map(PathBuf::as_path)
+            .chain(self.sweep.as_deref())
+            .collect()
+    }
+
     /// Loads the presets and expands the grid (its size checked first).
     pub fn load(&self) -> anyhow::Result<SweptPresets> {
         let mut paths = Vec::new();

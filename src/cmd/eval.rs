@@ -10,8 +10,8 @@ use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::sim::Point2;
 
 use super::common::{
-    PresetArgs, SweepCounts, check_sweep_size, load_model_arg, parse_point, seed_range,
-    with_progress,
+    PresetArgs, SweepCounts, check_outputs, check_sweep_size, load_model_arg, parse_point,
+    seed_range, with_progress,
 };
 use super::summary::{Swept, print_summary};
 
@@ -56,6 +56,11 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let seeds = seed_range(args.first_seed, args.seeds, ("--first-seed", "--seeds"))?;
+    if let Some(csv) = &args.csv {
+        let mut inputs = args.presets.files();
+        inputs.extend(args.model.as_deref());
+        check_outputs(&[csv], &inputs)?;
+    }
     let loaded = args.presets.load()?;
     check_sweep_size(
         &SweepCounts {
@@ -104,7 +109,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         };
         written.map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
         if let Some(shard) = args.shard {
-            eprintln!(
+            errln!(
                 "{}: shard {shard}, {} of {} episodes; join the shards with `anfis-osl merge`",
                 path.display(),
                 records.len(),

@@ -12,8 +12,8 @@ use anfis_osl::nav::InputRow;
 use anfis_osl::sim::Point2;
 
 use super::common::{
-    PresetArgs, SweepCounts, check_sweep_size, load_model_arg, parse_point, seed_range,
-    with_progress,
+    PresetArgs, SweepCounts, check_outputs, check_sweep_size, load_model_arg, parse_point,
+    seed_range, with_progress,
 };
 
 #[derive(clap::Args)]
@@ -70,6 +70,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let seeds = seed_range(args.seed, args.episodes, ("--seed", "--episodes"))?;
+    let mut inputs = args.presets.files();
+    inputs.extend(args.driver.as_deref());
+    check_outputs(&[&args.out], &inputs)?;
     let loaded = args.presets.load()?;
     check_sweep_size(
         &SweepCounts {
@@ -129,14 +132,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
     let rows: usize =
         kept.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / (InputRow::PAPER.len() + 1);
-    println!(
+    outln!(
         "{}: shard {shard}: {rows} rows from {} of {} searches ({} successful); join the shards \
          with `anfis-osl merge`",
         args.out.display(),
         kept.tally.used,
         kept.tally.episodes,
         kept.tally.successes
-    );
+    )?;
     Ok(())
 }
 
@@ -155,7 +158,7 @@ pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyho
     write_atomic(out, |w| data.write_csv(w))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", out.display()))?;
     let columns = data.inputs.columns();
-    println!(
+    outln!(
         "{}: {} rows x {} columns from {} of {} searches ({} successful)",
         out.display(),
         data.len(),
@@ -163,9 +166,9 @@ pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyho
         data.used,
         data.episodes,
         data.successes
-    );
+    )?;
     for (name, (lo, hi)) in columns.iter().zip(data.column_ranges()) {
-        println!("  {name:<6} [{lo:.2}, {hi:.2}]");
+        outln!("  {name:<6} [{lo:.2}, {hi:.2}]")?;
     }
     Ok(())
 }

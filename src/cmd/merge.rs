@@ -1,7 +1,7 @@
 //! `anfis-osl merge`: shard files of one `eval` or `generate` sweep joined into exactly what
 //! one unsharded run writes and prints.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::batch::{summarize, write_records_csv};
@@ -26,6 +26,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let shards: Vec<&Path> = args.shards.iter().map(PathBuf::as_path).collect();
+    super::common::check_outputs(&[&args.out], &shards)?;
     match merge(&args.shards)? {
         Merged::Eval { of, records } => {
             write_atomic(&args.out, |w| write_records_csv(w, &records))

@@ -60,7 +60,7 @@ pub fn print_summary(
 ) -> anyhow::Result<()> {
     if json {
         if swept.fields.is_empty() {
-            println!("{}", serde_json::to_string_pretty(rows)?);
+            outln!("{}", serde_json::to_string_pretty(rows)?)?;
         } else {
             let rows: Vec<JsonRow<'_>> = rows
                 .iter()
@@ -73,10 +73,10 @@ pub fn print_summary(
                     }
                 })
                 .collect();
-            println!("{}", serde_json::to_string_pretty(&rows)?);
+            outln!("{}", serde_json::to_string_pretty(&rows)?)?;
         }
     } else {
-        print_table(rows, with_start, swept);
+        print_table(rows, with_start, swept)?;
     }
     Ok(())
 }
@@ -107,7 +107,7 @@ fn opt(v: Option<f64>) -> String {
     v.map_or("-".to_string(), |t| format!("{t:.1}"))
 }
 
-fn print_table(rows: &[Summary], with_start: bool, swept: &Swept) {
+fn print_table(rows: &[Summary], with_start: bool, swept: &Swept) -> anyhow::Result<()> {
     let start_col = if with_start {
         format!("{:>14}", "start (m)")
     } else {
@@ -140,7 +140,7 @@ fn print_table(rows: &[Summary], with_start: bool, swept: &Swept) {
             .map(|(i, &cw)| format!("{:<cw$} ", values.get(i).map_or("", String::as_str)))
             .collect()
     };
-    println!(
+    outln!(
         "{:<w$} {}{:<9}{} {:>9} {:>8} {:>15} {:>8} {:>8} {:>8} {:>6}",
         "preset",
         cells(&swept.fields),
@@ -153,7 +153,7 @@ fn print_table(rows: &[Summary], with_start: bool, swept: &Swept) {
         "median s",
         "std s",
         "wrong"
-    );
+    )?;
     for r in rows {
         let (base, values) = swept.label(&r.preset);
         let start = if with_start {
@@ -161,7 +161,7 @@ fn print_table(rows: &[Summary], with_start: bool, swept: &Swept) {
         } else {
             String::new()
         };
-        println!(
+        outln!(
             "{:<w$} {}{:<9}{} {:>9} {:>7.0}% {:>15} {:>8} {:>8} {:>8} {:>6}",
             base,
             cells(values),
@@ -178,6 +178,7 @@ fn print_table(rows: &[Summary], with_start: bool, swept: &Swept) {
             opt(r.median_time_s),
             opt(r.std_time_s),
             r.wrong_declarations
-        );
+        )?;
     }
+    Ok(())
 }

@@ -49,7 +49,7 @@ pub struct Args {
 pub(super) fn no_terminal_exits(result: Result<(), TuiError>) -> anyhow::Result<()> {
     match result {
         Err(TuiError::NoTerminal) => {
-            eprintln!("anfis-osl: {}", TuiError::NoTerminal);
+            errln!("anfis-osl: {}", TuiError::NoTerminal);
             std::process::exit(2);
         }
         other => Ok(other?),

@@ -65,7 +65,12 @@ fn another_preset_file_opens_while_running() {
     // A preset that parses but costs too much is refused in the prompt.
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("fast.ron");
-    std::fs::write(&bad, "(wind: (u0: (1e7, 0.0)))").unwrap();
+    // (Every field in range, but a million live puffs make each control step too slow.)
+    std::fs::write(
+        &bad,
+        "(source: (release_rate: 1000.0), plume: (max_puffs: 1000000), episode: (time_limit_s: 1000.0))",
+    )
+    .unwrap();
     press(&mut a, 'o');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("o opens the preset prompt")
@@ -75,7 +80,10 @@ fn another_preset_file_opens_while_running() {
     match &a.mode {
         Mode::Prompt(p) => {
             let e = p.error.as_deref().unwrap_or("");
-            assert!(e.contains("too costly") && e.contains("wind.u0"), "{e}");
+            assert!(
+                e.contains("too costly") && e.contains("plume.max_puffs"),
+                "{e}"
+            );
         }
         m => panic!("the prompt stays with the reason, got {m:?}"),
     }
