@@ -395,6 +395,8 @@ fn bad_shards_sweeps_and_sizes_are_refused_naming_the_flag() {
         "--shard K/N",
     );
     // 9e6 pairs, half of them in shard 1/2, x 2 navigators x 2 starts: 1.8e7 episodes.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = dir.path().join("x.csv");
     let big = [
         "--seeds",
         "9000000",
@@ -407,7 +409,8 @@ fn bad_shards_sweeps_and_sizes_are_refused_naming_the_flag() {
         "--shard",
         "1/2",
         "--csv",
-        "/nonexistent/x.csv",
+        csv.to_str().expect("utf-8 path"),
     ];
     refused_soon(&big, "in shard 1/2");
+    assert!(!csv.exists(), "a refused shard writes nothing");
 }
