@@ -93,21 +93,45 @@ prop_compose! {
     }
 }
 
-/// Accepted cases so far (the test checks that the generator reaches valid presets at all).
-static ACCEPTED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Cases tried and accepted so far (the test checks that the generator reaches valid presets
+/// at all, and reports both).
+static TRIED: AtomicUsize = AtomicUsize::new(0);
+static ACCEPTED: AtomicUsize = AtomicUsize::new(0);
 
 #[test]
 fn the_generator_reaches_accepted_presets() {
+    // (The counts are this test's alone when tests run one at a time, `--test-threads 1`.)
+    let (t0, a0) = (
+        TRIED.load(Ordering::Relaxed),
+        ACCEPTED.load(Ordering::Relaxed),
+    );
     extreme_presets_are_refused_or_run_within_their_cost();
-    let n = ACCEPTED.load(std::sync::atomic::Ordering::Relaxed);
+    let tried = TRIED.load(Ordering::Relaxed) - t0;
+    let n = ACCEPTED.load(Ordering::Relaxed) - a0;
+    println!(
+        "extreme presets: {tried} tried, {n} accepted and run, {} refused, 0 failures",
+        tried - n
+    );
     assert!(n >= 10, "only {n} of the generated presets were accepted");
 }
 
+/// Cases of the extreme-preset property: `PROPTEST_CASES`, else 300.
+fn cases() -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(300)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    // 300 cases unless `PROPTEST_CASES` says otherwise (the long run of docs/reliability.md).
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
     #[test]
     fn extreme_presets_are_refused_or_run_within_their_cost(p in preset()) {
+        TRIED.fetch_add(1, Ordering::Relaxed);
         let errors = p.errors();
         let Ok(p) = p.check() else {
             // Refused: every error names a field.
@@ -115,7 +139,7 @@ proptest! {
             prop_assert!(errors.iter().all(|e| !e.path.is_empty() && !e.message.is_empty()));
             return Ok(());
         };
-        ACCEPTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        ACCEPTED.fetch_add(1, Ordering::Relaxed);
         let seconds = p.episode.warmup_s + p.episode.time_limit_s;
         let cost = p.world_config().cost(seconds);
         prop_assert!(cost.excess().is_none(), "{cost:?}");
