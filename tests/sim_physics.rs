@@ -191,3 +191,27 @@ fn interior_wind_tracks_u0() {
         "the boundary noise reaches the interior (max deviation {spread})"
     );
 }
+
+/// Stormy corner noise over the grid makes the centred scheme overshoot; unheld, the overshoot
+/// fed itself until the field was NaN (paper-test5, seed 53, before 360 s). The field is held
+/// finite and says so, while paper-test5's seed 1 and paper-test2 are never held.
+#[test]
+fn an_overshooting_wind_is_held_finite_and_says_so() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let load = |name: &str| Preset::load(&root.join("presets").join(name)).expect("preset");
+    let finite_after = |p: &Checked<Preset>, seed: u64| {
+        let mut w = World::new(p.world(), seed);
+        for _ in 0..(600.0 / p.episode.dt) as usize {
+            w.step(0.0);
+        }
+        let finite = w
+            .wind()
+            .interior_nodes()
+            .all(|(_, v)| v.x.is_finite() && v.y.is_finite());
+        (finite, w.wind().was_held())
+    };
+    let test5 = load("paper-test5.ron");
+    assert_eq!(finite_after(&test5, 53), (true, true));
+    assert_eq!(finite_after(&test5, 1), (true, false));
+    assert_eq!(finite_after(&load("paper-test2.ron"), 1), (true, false));
+}

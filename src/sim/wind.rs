@@ -33,7 +33,54 @@ pub struct WindField {
     noise: ColouredNoise,
     /// Sub-steps per call of `update`, so the explicit scheme stays stable for any dt.
     substeps_per_s: f64,
+    /// The square of the speed (m^2/s^2) past which a node is held (`HELD_SPEED_FACTOR` times
+    /// the speed the sub-steps are sized for); infinite without noise, where the field stays
+    /// uniform.
+    held_speed_sq: f64,
+    /// Set once a node has been held at the speed cap.
+    held: bool,
 }
+
+/// The sub-steps per second (1/s) a wind speed needs on a grid: advection (CFL) and the centred
+/// advection term against diffusion.
+#[derive(Debug, Clone, Copy)]
+struct SpeedRate {
+    /// The smaller node spacing (m).
+    spacing: f64,
+    /// The smaller diffusivity (m^2/s).
+    k_min: f64,
+}
+
+impl SpeedRate {
+    fn new(area: &Area, cfg: &WindConfig) -> Self {
+        let (ix, iy) = cfg.nodes;
+        let dx = area.width() / (ix.max(2) - 1) as f64;
+        let dy = area.height() / (iy.max(2) - 1) as f64;
+        Self {
+            spacing: dx.min(dy),
+            k_min: cfg.k_x.min(cfg.k_y),
+        }
+    }
+
+    /// Sub-steps per second for `speed` (m/s), with the 0.8 safety factor; `noisy` says
+    /// whether the centred term applies (a uniform field has no gradients to destabilise).
+    fn per_s(&self, speed: f64, noisy: bool) -> f64 {
+        let adv_rate = speed / self.spacing;
+        let centred_rate = if noisy {
+            speed * speed / self.k_min
+        } else {
+            0.0
+        };
+        adv_rate.max(centred_rate) / 0.8
+    }
+}
+
+/// A node faster than this multiple of the speed the sub-steps were sized for is held at it.
+/// Centred differences overshoot at high cell Peclet numbers (|u| dx / (K/2) well above 2, as
+/// with paper-test5's noise), and an overshoot can feed itself until the field is infinite,
+/// then NaN (paper-test5 seeds 43 and 53 within 600 s). No shipped preset's other seeds come
+/// near this multiple (the largest seen over seeds 1-60 was 1.32).
+const HELD_SPEED_FACTOR: f64 = 2.0;
 
 impl WindField {
     /// The field at rest: U0 at every node, the noise filters at zero.
@@ -44,6 +91,11 @@ impl WindField {
         let (nx, ny) = (ix + 2, iy + 2);
         let cells = nx * ny;
         let substeps_per_s = substeps_per_s(area, cfg, noise);
+        let held_speed_sq = if is_noisy(noise) {
+            (HELD_SPEED_FACTOR * speed_bound(cfg, noise)).powi(2)
+        } else {
+            f64::INFINITY
+        };
         Self {
             nx,
             ny,
@@ -60,6 +112,8 @@ impl WindField {
             dv: vec![0.0; cells],
             noise: ColouredNoise::new(noise, 8),
             substeps_per_s,
+            held_speed_sq,
+            held: false,
         }
     }
 
@@ -70,13 +124,21 @@ impl WindField {
 
     /// Advances the field by `dt` (s), in as many equal sub-steps as stability needs.
     pub(crate) fn update<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
-        let n = substeps(dt, self.substeps_per_s) as usize;
+        let per_s = self.substeps_per_s;
+        let n = substeps(dt, per_s) as usize;
         let h = dt / n as f64;
         for _ in 0..n {
             self.apply_boundary();
             self.noise.update(h, rng);
             self.euler_interior(h);
         }
+    }
+
+    /// Whether a node has been held at the speed cap (`HELD_SPEED_FACTOR`): the field left
+    /// the range where the explicit scheme follows the flow, and what it shows since is not
+    /// the preset's physics (docs/simulator.md, "Limits").
+    pub fn was_held(&self) -> bool {
+        self.held
     }
 
     /// Corners: U0 + noise (channels: u at 4 corners, then v); edges: linear between corners.
@@ -122,10 +184,36 @@ impl WindField {
                     + ky * (v[n] + v[s] - 2.0 * vc);
             }
         }
+        let mut over = false;
+        let max_sq = self.held_speed_sq;
         for j in 1..ny - 1 {
             for c in j * nx + 1..j * nx + nx - 1 {
-                self.u[c] += h * self.du[c];
-                self.v[c] += h * self.dv[c];
+                let (u, v) = (self.u[c] + h * self.du[c], self.v[c] + h * self.dv[c]);
+                // (`|`, not `||`: a branch-free test keeps the loop vectorized.)
+                over |= u * u + v * v > max_sq;
+                self.u[c] = u;
+                self.v[c] = v;
+            }
+        }
+        if over {
+            self.hold(max_sq);
+        }
+    }
+
+    /// Holds every interior node faster than sqrt(`max_sq`) (m/s) at that speed, its
+    /// direction kept, so that the field stays finite whatever the preset
+    /// (`HELD_SPEED_FACTOR`).
+    #[cold]
+    fn hold(&mut self, max_sq: f64) {
+        self.held = true;
+        for j in 1..self.ny - 1 {
+            for c in j * self.nx + 1..j * self.nx + self.nx - 1 {
+                let sq = self.u[c] * self.u[c] + self.v[c] * self.v[c];
+                if sq > max_sq {
+                    let f = (max_sq / sq).sqrt();
+                    self.u[c] *= f;
+                    self.v[c] *= f;
+                }
             }
         }
     }
@@ -190,14 +278,11 @@ pub(crate) fn substeps_per_s(area: &Area, cfg: &WindConfig, noise: &NoiseConfig)
     let dx = area.width() / (ix.max(2) - 1) as f64;
     let dy = area.height() / (iy.max(2) - 1) as f64;
     let diff_rate = cfg.k_x / (dx * dx) + cfg.k_y / (dy * dy);
-    let speed = (cfg.u0.x.hypot(cfg.u0.y) + 5.0 * noise.corner_std()).max(1e-9);
-    let k_min = cfg.k_x.min(cfg.k_y);
-    let adv_rate = speed / dx.min(dy);
     // Without noise the field stays uniform at U0 and no scheme is unstable; with it, the
     // centred advection term needs diffusion (infinitely many sub-steps without any: the
     // configuration check refuses K = 0 with noise on).
-    let noisy = noise.zeta > 0.0 && noise.gain > 0.0;
-    let centred_rate = if noisy { speed * speed / k_min } else { 0.0 };
+    let noisy = is_noisy(noise);
+    let speed_rate = SpeedRate::new(area, cfg).per_s(speed_bound(cfg, noise), noisy);
     // The corners' noise filters are integrated with the same sub-steps. Explicit Euler on
     // x'' + 2 z w x' + w^2 x is stable for h < 2 z / w when underdamped (h < 2 / |fastest
     // eigenvalue| when overdamped), but near that limit it loses most of its damping and the
@@ -209,7 +294,18 @@ pub(crate) fn substeps_per_s(area: &Area, cfg: &WindConfig, noise: &NoiseConfig)
             true if z < 1.0 => w / (2.0 * z),
             true => (z * w + w * (z * z - 1.0).sqrt()) / 2.0,
         };
-    diff_rate.max(adv_rate).max(centred_rate).max(filter_rate) / 0.8
+    (diff_rate.max(filter_rate) / 0.8).max(speed_rate)
+}
+
+/// Whether the corners' noise can move at all.
+fn is_noisy(noise: &NoiseConfig) -> bool {
+    noise.zeta > 0.0 && noise.gain > 0.0
+}
+
+/// The wind speed (m/s) the sub-steps are sized for: |U0| plus five corner standard
+/// deviations, a generous bound on what the corners reach.
+fn speed_bound(cfg: &WindConfig, noise: &NoiseConfig) -> f64 {
+    (cfg.u0.x.hypot(cfg.u0.y) + 5.0 * noise.corner_std()).max(1e-9)
 }
 
 /// Sub-steps of one control step of `dt` (s) at `per_s` sub-steps per second: at least one.
