@@ -45,12 +45,18 @@ pub struct Args {
     pub mouse: bool,
 }
 
-/// Exits with 2 and one line when there is no terminal; other errors go to `main`.
+/// Exits with 2 and one line when there is no terminal, with 128 + the signal's number when
+/// SIGINT or SIGQUIT ended the dashboard; other errors go to `main`.
 pub(super) fn no_terminal_exits(result: Result<(), TuiError>) -> anyhow::Result<()> {
     match result {
         Err(TuiError::NoTerminal) => {
             eprintln!("anfis-osl: {}", TuiError::NoTerminal);
             std::process::exit(2);
+        }
+        Err(e @ TuiError::Signal { code, .. }) => {
+            use std::io::Write;
+            let _ = writeln!(std::io::stderr(), "anfis-osl: {e}");
+            std::process::exit(code);
         }
         other => Ok(other?),
     }

@@ -15,6 +15,9 @@ impl App {
     /// Applies one keymap action.
     pub fn apply(&mut self, action: Action) {
         match action {
+            Action::Quit if self.run_to_save() && self.mode != Mode::QuitSave => {
+                self.mode = Mode::QuitSave;
+            }
             Action::Quit => self.quit = true,
             Action::Help => {
                 self.mode = match self.mode {

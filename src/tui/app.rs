@@ -40,6 +40,8 @@ pub enum Mode {
     TrainSetup(TrainSetup),
     /// Asking whether a cancelled training run keeps its best model so far.
     CancelTrain,
+    /// Quitting with a training run whose model is not saved: autosave it, quit, or stay.
+    QuitSave,
     /// A training log followed full screen (`v`).
     Watch(Box<WatchView>),
 }
@@ -140,6 +142,12 @@ pub struct App {
     /// Training runs started so far (a trained model is named by its run's number).
     pub runs: usize,
     pub quit: bool,
+    /// Autosave the training run on the way out (the quit dialog's `s`).
+    pub save_on_quit: bool,
+    /// The model is a training run's (finished or cancelled, kept) and has not been saved.
+    pub unsaved_run: bool,
+    /// The folder whose `models/` and `presets/` saves are confined to (`.`).
+    pub root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     pub suspend: bool,
     /// How far the help or the log drawn last can scroll (drawing sets it, keys clamp to it).
@@ -193,6 +201,9 @@ impl App {
             keep_on_cancel: false,
             runs: 0,
             quit: false,
+            save_on_quit: false,
+            unsaved_run: false,
+            root: PathBuf::from("."),
             suspend: false,
             scroll_max: std::cell::Cell::new(0),
             recorded: false,
@@ -200,6 +211,12 @@ impl App {
             prefetch: None,
             building: None,
         })
+    }
+
+    /// Whether a training run is running, or ran and its model is not saved: what quitting
+    /// or a signal autosaves.
+    pub fn run_to_save(&self) -> bool {
+        self.job.is_some() || self.unsaved_run
     }
 
     /// Whether the simulation should be advancing by the clock.
@@ -246,6 +263,7 @@ impl App {
             }
         };
         self.model = Some(m);
+        self.unsaved_run = false;
         self.model_name = Some(name);
         self.model_path = path;
         self.prefetch = None;

@@ -47,6 +47,14 @@ pub enum TuiError {
     /// Standard input or output is not a terminal (`ssh host anfis-osl` without `-t`).
     #[error("the dashboard needs a terminal: use ssh -t (or a subcommand: anfis-osl --help)")]
     NoTerminal,
+    /// A signal ended the dashboard (SIGINT, SIGQUIT): the process exits with `code`.
+    #[error("stopped by {name}")]
+    Signal {
+        /// The signal's name.
+        name: &'static str,
+        /// The exit status (128 + the signal's number).
+        code: i32,
+    },
     /// The terminal could not be set up or drawn to.
     #[error("terminal: {0}")]
     Terminal(#[from] std::io::Error),

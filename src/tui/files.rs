@@ -1,7 +1,8 @@
 //! Files the dashboard reads and writes: every read refuses what is not a regular file (a
 //! FIFO would block, `/dev/zero` never ends) and caps the size before reading; default save
-//! paths are fresh names, never an existing (or shipped) file; and what each file prompt does
-//! once a path is submitted. Errors stay in the prompt.
+//! paths are fresh names in `models/` and `presets/`, never an existing (or shipped) file;
+//! and what each file prompt does once a path is submitted (saves through `save.rs`: a
+//! replaced file is kept as a numbered backup). Errors stay in the prompt.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -11,6 +12,7 @@ use super::error::TuiError;
 use super::messages::Level;
 use super::model;
 use super::prompt::{Prompt, Purpose};
+use super::save;
 use crate::experiment::Preset;
 
 /// Largest preset or keymap file read (bytes).
@@ -101,9 +103,8 @@ pub fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
         .unwrap_or(first)
 }
 
-/// Writes the preset atomically, creating its folder.
+/// Writes the preset atomically (its folder exists: `save::write_file` makes it).
 pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), TuiError> {
-    model::make_parent(path)?;
     crate::base::write_atomic_bytes(path, preset.to_ron().as_bytes()).map_err(|source| {
         TuiError::File {
             path: path.to_path_buf(),
@@ -132,7 +133,7 @@ impl App {
             Purpose::SaveModel => fresh_path(Path::new("models"), &self.model_stem(), "ron"),
             Purpose::OpenPreset => PathBuf::from("presets/"),
             Purpose::SavePreset => fresh_path(Path::new("presets"), "custom", "ron"),
-            Purpose::ExportStats => fresh_path(Path::new("."), "dashboard-episodes", "csv"),
+            Purpose::ExportStats => fresh_path(Path::new("presets"), "dashboard-episodes", "csv"),
             Purpose::Watch => PathBuf::new(),
         }
     }
@@ -140,17 +141,52 @@ impl App {
     /// Opens the file prompt for `purpose`.
     pub fn open_prompt(&mut self, purpose: Purpose) {
         let default = self.default_path(purpose);
-        self.mode = Mode::Prompt(Prompt::new(purpose, &default));
+        let mut prompt = Prompt::new(purpose, &default);
+        prompt.root = self.root.clone();
+        self.mode = Mode::Prompt(prompt);
+    }
+
+    /// Writes the file of a save prompt (see `save::write_file`); what the message line says.
+    fn save_to(&self, purpose: Purpose, path: &Path) -> Result<String, TuiError> {
+        // A relative path is in the dashboard's folder (`.` but in tests).
+        let path = &self.root.join(path);
+        let (what, kept) = match purpose {
+            Purpose::SavePreset => (
+                "preset saved".to_string(),
+                save::write_file(path, |p| save_preset(&self.preset, p))?,
+            ),
+            Purpose::SaveModel => {
+                let m = self
+                    .model
+                    .as_ref()
+                    .ok_or_else(|| TuiError::Refused("no model to save".into()))?;
+                (
+                    "model saved".into(),
+                    save::write_file(path, |p| model::save(m, p))?,
+                )
+            }
+            _ => {
+                let kept = save::write_file(path, |p| {
+                    self.stats.export(p).map_err(|source| TuiError::File {
+                        path: p.to_path_buf(),
+                        source,
+                    })
+                })?;
+                (
+                    format!("{} episodes exported", self.stats.records().len()),
+                    kept,
+                )
+            }
+        };
+        Ok(save::saved_text(&what, kept.as_deref()))
     }
 
     /// Carries out a submitted prompt. Errors stay in the prompt; success closes it.
     pub fn finish_prompt(&mut self, purpose: Purpose, path: PathBuf) {
         let result = match purpose {
-            Purpose::SavePreset => save_preset(&self.preset, &path).map(|()| "preset saved".into()),
-            Purpose::SaveModel => match &self.model {
-                Some(m) => model::save(m, &path).map(|()| "model saved".into()),
-                None => Err(TuiError::Refused("no model to save".into())),
-            },
+            Purpose::SavePreset | Purpose::SaveModel | Purpose::ExportStats => {
+                self.save_to(purpose, &path)
+            }
             Purpose::LoadModel => model::load(&path).map(|m| {
                 let name = path.display().to_string();
                 match self.take_model(m, name, Some(path.clone())) {
@@ -159,14 +195,6 @@ impl App {
                 }
             }),
             Purpose::OpenPreset => self.open_preset(&path),
-            Purpose::ExportStats => self
-                .stats
-                .export(&path)
-                .map(|()| format!("{} episodes exported", self.stats.records().len()))
-                .map_err(|source| TuiError::File {
-                    path: path.clone(),
-                    source,
-                }),
             Purpose::Watch => {
                 self.mode = Mode::Watch(Box::new(super::watch::WatchView::new(&path, None)));
                 return;
@@ -177,6 +205,7 @@ impl App {
                 if purpose == Purpose::SaveModel {
                     self.model_path = Some(path.clone());
                     self.model_name = Some(path.display().to_string());
+                    self.unsaved_run = false;
                 }
                 self.mode = Mode::Normal;
                 self.say(Level::Info, format!("{}: {done}", path.display()));
@@ -184,7 +213,7 @@ impl App {
             Err(e) => {
                 if let Mode::Prompt(p) = &mut self.mode {
                     p.error = Some(e.to_string());
-                    p.confirm = false;
+                    p.clear_asks();
                 }
             }
         }

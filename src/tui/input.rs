@@ -81,6 +81,14 @@ pub fn handle_key(app: &mut App, key: Key) {
                 setup.handle(key);
             }
         },
+        Mode::QuitSave => match key.code {
+            KeyCode::Char('s') => {
+                app.save_on_quit = true;
+                app.quit = true;
+            }
+            _ if action == Some(Action::Quit) => app.apply(Action::Quit),
+            _ => app.mode = Mode::Normal,
+        },
         Mode::CancelTrain => match key.code {
             KeyCode::Char('d') => app.cancel_training(false),
             KeyCode::Char('k') => app.cancel_training(true),

@@ -12,7 +12,8 @@
 //!   suspend; `run`: the event loop;
 //! - `clock`: speed levels and the step accumulator; `cost`: what a preset costs;
 //! - `lineedit`, `complete`, `prompt`, `form` (+ `form_ron`), `train_setup`: editing state;
-//! - `files`: capped reads, fresh save paths, what the file prompts do; `builtin`: the
+//! - `files`: capped reads, fresh save paths, what the file prompts do; `save`: saves
+//!   confined to `models/` and `presets/`, numbered backups and autosaves; `builtin`: the
 //!   shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
@@ -43,6 +44,7 @@ pub(crate) mod prefetch;
 pub(crate) mod prompt;
 pub(crate) mod render;
 pub(crate) mod run;
+pub(crate) mod save;
 pub(crate) mod stats;
 pub(crate) mod terminal;
 #[cfg(test)]
@@ -54,6 +56,7 @@ pub(crate) mod train_spec;
 pub(crate) mod trainer;
 pub(crate) mod watch;
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::experiment::NavigatorKind;
@@ -96,8 +99,9 @@ pub struct Options {
 }
 
 pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
-/// Where a training run in progress is saved on SIGHUP.
-pub const AUTOSAVE: &str = "models/autosave.ron";
+/// The folder a training run is autosaved to, as `autosave-N.ron` (the next free N), on
+/// SIGHUP, SIGTERM, SIGINT and the quit dialog's `s`.
+pub const AUTOSAVE_DIR: &str = save::AUTOSAVE_DIR;
 
 /// The name a file is shown by: its file name.
 fn file_name(p: &Path) -> String {
@@ -199,7 +203,31 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
             panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
         });
     }
-    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, Path::new(AUTOSAVE)));
+    let autosave_dir = app.root.join(AUTOSAVE_DIR);
+    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, &autosave_dir));
     drop(guard);
-    result
+    let ending = result?;
+    // The terminal is restored: say on the normal screen what was saved (a hung-up
+    // terminal may take no more output: errors writing it are ignored).
+    let mut err = std::io::stderr();
+    match &ending.autosave {
+        Some(Ok(p)) => {
+            let _ = writeln!(
+                err,
+                "anfis-osl: the training run is saved to {}",
+                p.display()
+            );
+        }
+        Some(Err(e)) => {
+            let _ = writeln!(err, "anfis-osl: autosave failed: {e}");
+        }
+        None => {}
+    }
+    match ending.signal {
+        Some(s) if s.exit_code() != 0 => Err(TuiError::Signal {
+            name: s.name(),
+            code: s.exit_code(),
+        }),
+        _ => Ok(()),
+    }
 }

@@ -61,21 +61,9 @@ pub fn can_drive(model: &Model) -> Result<(), String> {
         .map_err(|e| e.to_string())
 }
 
-/// Writes a model file atomically, creating its folder.
+/// Writes a model file atomically (its folder exists: `save::write_file` makes it).
 pub fn save(model: &Model, path: &Path) -> Result<(), TuiError> {
-    make_parent(path)?;
     Ok(anfis::save_model(model, path)?)
-}
-
-/// Creates the folder `path` is to be written in.
-pub(super) fn make_parent(path: &Path) -> Result<(), TuiError> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|source| TuiError::File {
-            path: dir.to_path_buf(),
-            source,
-        })?;
-    }
-    Ok(())
 }
 
 /// The model's input values for these readings, as the navigator builds them: a model that

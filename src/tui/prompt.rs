@@ -1,12 +1,14 @@
 //! The file prompt: a path typed into one line (cursor keys, home/end, ctrl-u, tab completion),
-//! with a default path, and a second Enter to confirm before a file is overwritten. Plain
-//! state; `files.rs` decides what a submitted path does.
+//! with a default path, and a second Enter to confirm a save outside `models/` and `presets/`
+//! (`save.rs` tells where a path lands) and another before a file is replaced (it is kept as
+//! a numbered backup). Plain state; `files.rs` decides what a submitted path does.
 
 use std::path::{Path, PathBuf};
 
 use super::complete::complete;
 use super::keys::{Key, KeyCode};
 use super::lineedit::LineEdit;
+use super::save::{Place, place};
 
 /// What the prompt is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,13 +41,26 @@ impl Purpose {
     }
 }
 
+/// What a save asks the user to confirm with a second Enter.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Ask {
+    /// The path lands outside `models/` and `presets/` (where, and the folder it creates).
+    Outside(Place),
+    /// The file exists: it is replaced, its previous version kept as a backup.
+    Overwrite,
+}
+
 /// The prompt's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Prompt {
     pub purpose: Purpose,
     pub edit: LineEdit,
-    /// Set after the first Enter on an existing file: the next Enter overwrites it.
-    pub confirm: bool,
+    /// The folder saves are confined to the `models/` and `presets/` of (`.`).
+    pub root: PathBuf,
+    /// The question the last Enter asked: the next Enter confirms it.
+    pub asked: Option<Ask>,
+    /// The questions confirmed for the text as it is (an edit clears them).
+    confirmed: Vec<Ask>,
     pub error: Option<String>,
     /// Names that matched the last tab, when several did.
     pub candidates: Vec<String>,
@@ -68,7 +83,9 @@ impl Prompt {
         Self {
             purpose,
             edit: LineEdit::new(&default.display().to_string()),
-            confirm: false,
+            root: PathBuf::from("."),
+            asked: None,
+            confirmed: Vec::new(),
             error: None,
             candidates: Vec::new(),
         }
@@ -83,7 +100,29 @@ impl Prompt {
     #[cfg(test)]
     pub fn set_text(&mut self, text: &str) {
         self.edit.set(text);
-        self.confirm = false;
+        self.clear_asks();
+    }
+
+    /// Forgets what was asked and confirmed (the text changed, or the write failed).
+    pub fn clear_asks(&mut self) {
+        self.asked = None;
+        self.confirmed.clear();
+    }
+
+    /// What writing `path` needs confirmed, in the order asked.
+    fn asks(&self, path: &Path) -> Vec<Ask> {
+        let mut asks = Vec::new();
+        if !self.purpose.writes() {
+            return asks;
+        }
+        let at = place(&self.root, path);
+        if at != Place::Inside {
+            asks.push(Ask::Outside(at));
+        }
+        if std::fs::symlink_metadata(self.root.join(path)).is_ok() {
+            asks.push(Ask::Overwrite);
+        }
+        asks
     }
 
     /// An editing key or tab; false when the key is not the prompt's.
@@ -97,7 +136,7 @@ impl Prompt {
         } else {
             return false;
         }
-        self.confirm = false;
+        self.clear_asks();
         true
     }
 
@@ -108,11 +147,20 @@ impl Prompt {
             self.error = Some("type a file name".into());
             return Submit::Invalid;
         }
-        if self.purpose.writes() && path.exists() && !self.confirm {
-            self.confirm = true;
-            return Submit::Confirm;
+        if let Some(a) = self.asked.take() {
+            self.confirmed.push(a);
         }
-        Submit::Go(path)
+        let next = self
+            .asks(&path)
+            .into_iter()
+            .find(|a| !self.confirmed.contains(a));
+        match next {
+            Some(a) => {
+                self.asked = Some(a);
+                Submit::Confirm
+            }
+            None => Submit::Go(path),
+        }
     }
 }
 
@@ -123,10 +171,13 @@ mod tests {
     #[test]
     fn overwrite_needs_a_second_enter() {
         let dir = tempfile::tempdir().unwrap();
-        let file = dir.path().join("m.ron");
+        std::fs::create_dir(dir.path().join("models")).unwrap();
+        let file = dir.path().join("models/m.ron");
         std::fs::write(&file, "x").unwrap();
         let mut p = Prompt::new(Purpose::SaveModel, &file);
+        p.root = dir.path().to_path_buf();
         assert_eq!(p.submit(), Submit::Confirm);
+        assert_eq!(p.asked, Some(Ask::Overwrite));
         assert_eq!(p.submit(), Submit::Go(file.clone()));
         let mut p = Prompt::new(Purpose::LoadModel, &file);
         assert_eq!(p.submit(), Submit::Go(file));

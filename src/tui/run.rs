@@ -1,11 +1,12 @@
 //! The dashboard's loop: one task owns the terminal and selects over the crossterm event
 //! stream, the fixed-step simulation clock, the training channel, the frame deadline (about
-//! 30 fps), a watched log's polls, a background warm-up's end, and SIGTERM/SIGHUP/SIGTSTP. It
-//! draws only when something changed and drains every pending training message before
-//! drawing. The simulation's share of a frame is bounded by wall time, checked after every
+//! 30 fps), a watched log's polls, a background warm-up's end, and the signals: SIGTERM,
+//! SIGHUP and SIGINT end it with the training run autosaved (when one runs or ran unsaved),
+//! SIGQUIT ends it at once, SIGTSTP suspends. It draws only when something changed and drains
+//! every pending training message before drawing. The simulation's share of a frame is bounded by wall time, checked after every
 //! step. Paused and idle, nothing wakes it but events.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use crossterm::event::{Event, EventStream, KeyEventKind};
@@ -19,6 +20,7 @@ use super::input::{handle_key, handle_mouse};
 use super::keymap::Key;
 use super::model::Model;
 use super::render::Ui;
+use super::save;
 use super::terminal::{self, Guard};
 use super::train::{Job, JobMsg};
 use super::watch::POLL;
@@ -59,37 +61,95 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     moved
 }
 
-/// On SIGHUP: a training run in progress is cancelled and its best model so far saved to
-/// `path` (waiting up to 5 s for the current epoch to end).
-pub async fn save_on_hangup(app: &mut App, path: &Path) {
-    let model = match app.job.as_mut() {
-        Some(job) => {
-            job.cancel();
-            let deadline = tokio::time::sleep(Duration::from_secs(5));
-            tokio::pin!(deadline);
-            loop {
-                tokio::select! {
-                    msg = job.recv() => match msg {
-                        Some(JobMsg::Finished(Ok(m))) => break Some(m),
-                        Some(JobMsg::Finished(Err(_))) | None => break None,
-                        Some(JobMsg::Epoch(_, snapshot)) => {
-                            if snapshot.is_some() {
-                                app.snapshot = snapshot;
-                            }
-                        }
-                        Some(JobMsg::Status(_) | JobMsg::Rows { .. }) => {}
-                    },
-                    _ = &mut deadline => break app.snapshot.take(),
+/// A signal that ended the dashboard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stop {
+    Term,
+    Hangup,
+    Interrupt,
+    Quit,
+}
+
+impl Stop {
+    /// Its name, `SIGTERM`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stop::Term => "SIGTERM",
+            Stop::Hangup => "SIGHUP",
+            Stop::Interrupt => "SIGINT",
+            Stop::Quit => "SIGQUIT",
+        }
+    }
+    /// The exit status it ends the process with: SIGTERM and SIGHUP are asked-for ends (0);
+    /// SIGINT and SIGQUIT interrupt, 128 + the signal's number as a shell reports it.
+    pub fn exit_code(self) -> i32 {
+        match self {
+            Stop::Term | Stop::Hangup => 0,
+            Stop::Interrupt => 128 + libc::SIGINT,
+            Stop::Quit => 128 + libc::SIGQUIT,
+        }
+    }
+    /// Whether the training run is autosaved first (SIGQUIT asks to stop at once).
+    fn saves(self) -> bool {
+        self != Stop::Quit
+    }
+}
+
+/// How the loop ended: the signal, if one, and the autosave, if one was made (its path, or
+/// why it failed), for the normal screen once the terminal is restored.
+#[derive(Debug, Default)]
+pub struct Ending {
+    pub signal: Option<Stop>,
+    pub autosave: Option<Result<PathBuf, TuiError>>,
+}
+
+/// The model a training run leaves: a run in progress is cancelled and its best model so far
+/// taken (waiting up to 5 s for the current epoch to end; else the latest epoch's); a run
+/// that ended unsaved gives the dashboard's model.
+async fn run_model(app: &mut App) -> Option<Model> {
+    let Some(job) = app.job.as_mut() else {
+        return app
+            .unsaved_run
+            .then(|| app.model.as_deref().cloned())
+            .flatten();
+    };
+    job.cancel();
+    let deadline = tokio::time::sleep(Duration::from_secs(5));
+    tokio::pin!(deadline);
+    loop {
+        tokio::select! {
+            msg = job.recv() => match msg {
+                Some(JobMsg::Finished(Ok(m))) => break Some(m),
+                Some(JobMsg::Finished(Err(_))) | None => break app.snapshot.take(),
+                Some(JobMsg::Epoch(_, snapshot)) => {
+                    if snapshot.is_some() {
+                        app.snapshot = snapshot;
+                    }
                 }
+                Some(JobMsg::Status(_) | JobMsg::Rows { .. }) => {}
+            },
+            _ = &mut deadline => break app.snapshot.take(),
+        }
+    }
+}
+
+/// Saves the training run's model (see [`run_model`]) to the next free
+/// `dir/autosave-N.ron`; `None` when there is nothing to save.
+pub async fn autosave(app: &mut App, dir: &Path) -> Option<Result<PathBuf, TuiError>> {
+    let model = run_model(app).await?;
+    Some(save::reserve_autosave(dir).and_then(|path| {
+        match super::model::save(&model, &path) {
+            Ok(()) => {
+                app.unsaved_run = false;
+                Ok(path)
+            }
+            Err(e) => {
+                // The reserved empty file is not an autosave.
+                let _ = std::fs::remove_file(&path);
+                Err(e)
             }
         }
-        None => None,
-    };
-    if let Some(m) = model
-        && let Err(e) = super::model::save(&m, path)
-    {
-        eprintln!("{}: autosave failed: {e}", path.display());
-    }
+    }))
 }
 
 /// Runs until the user quits, the input ends or a signal arrives.
@@ -97,11 +157,15 @@ pub async fn run(
     guard: &mut Guard,
     app: &mut App,
     ui: &mut Ui,
-    autosave: &Path,
-) -> Result<(), TuiError> {
+    autosave_dir: &Path,
+) -> Result<Ending, TuiError> {
     let mut events = EventStream::new();
     let mut sigterm = signal(SignalKind::terminate())?;
     let mut sighup = signal(SignalKind::hangup())?;
+    // Raw mode turns ctrl-c into a key; these come from another shell (kill -INT, -QUIT).
+    let mut sigint = signal(SignalKind::interrupt())?;
+    let mut sigquit = signal(SignalKind::quit())?;
+    let mut stop = None;
     // Caught, so the terminal is restored before the process stops (see terminal::suspend).
     let mut sigtstp = signal(SignalKind::from_raw(libc::SIGTSTP))?;
     let mut dirty = true;
@@ -202,15 +266,28 @@ pub async fn run(
                 dirty = true;
             }
             _ = sigtstp.recv() => app.suspend = true,
-            _ = sigterm.recv() => break,
-            _ = sighup.recv() => {
-                save_on_hangup(app, autosave).await;
-                break;
-            }
+            _ = sigterm.recv() => stop = Some(Stop::Term),
+            _ = sighup.recv() => stop = Some(Stop::Hangup),
+            _ = sigint.recv() => stop = Some(Stop::Interrupt),
+            _ = sigquit.recv() => stop = Some(Stop::Quit),
         }
+        if stop.is_some() {
+            break;
+        }
+    }
+    let save = match stop {
+        Some(s) => s.saves(),
+        None => app.save_on_quit,
+    };
+    let mut ending = Ending {
+        signal: stop,
+        autosave: None,
+    };
+    if save {
+        ending.autosave = autosave(app, autosave_dir).await;
     }
     if let Some(job) = &app.job {
         job.cancel();
     }
-    Ok(())
+    Ok(ending)
 }

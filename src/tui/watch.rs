@@ -14,6 +14,7 @@ use tokio::signal::unix::{SignalKind, signal};
 use super::error::TuiError;
 use super::keys::{Key, KeyCode};
 use super::render::watch as draw;
+use super::run::Stop;
 use super::terminal;
 use super::theme::{Colors, Theme};
 use super::train::best;
@@ -132,7 +133,8 @@ pub struct WatchOptions {
     pub colors: Colors,
 }
 
-/// Runs the watch screen until `q`; the terminal is restored on every way out.
+/// Runs the watch screen until `q`; the terminal is restored on every way out (SIGINT and
+/// SIGQUIT then end it with [`TuiError::Signal`]).
 pub fn run(opts: WatchOptions) -> Result<(), TuiError> {
     if !terminal::is_terminal() {
         return Err(TuiError::NoTerminal);
@@ -148,6 +150,8 @@ pub fn run(opts: WatchOptions) -> Result<(), TuiError> {
         let mut sigterm = signal(SignalKind::terminate())?;
         let mut sighup = signal(SignalKind::hangup())?;
         let mut sigtstp = signal(SignalKind::from_raw(libc::SIGTSTP))?;
+        let mut sigint = signal(SignalKind::interrupt())?;
+        let mut sigquit = signal(SignalKind::quit())?;
         let mut tick = tokio::time::interval(POLL);
         let mut dirty = true;
         loop {
@@ -186,10 +190,18 @@ pub fn run(opts: WatchOptions) -> Result<(), TuiError> {
                 }
                 _ = sigterm.recv() => break,
                 _ = sighup.recv() => break,
+                _ = sigint.recv() => return Ok(Some(Stop::Interrupt)),
+                _ = sigquit.recv() => return Ok(Some(Stop::Quit)),
             }
         }
-        Ok(())
+        Ok(None)
     });
     drop(guard);
-    result
+    match result? {
+        Some(s) => Err(TuiError::Signal {
+            name: s.name(),
+            code: s.exit_code(),
+        }),
+        None => Ok(()),
+    }
 }

@@ -43,6 +43,11 @@ pub fn spans<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Span<'a>> {
             ("esc", "cancel"),
         ]),
         Mode::CancelTrain => pairs(&[("d", "discard"), ("k", "keep best"), ("esc", "go on")]),
+        Mode::QuitSave => vec![
+            ("s".into(), "save and quit".into()),
+            (app.keymap.keys_text(Action::Quit), "quit, not saved".into()),
+            ("esc".into(), "stay".into()),
+        ],
         Mode::Watch(_) => pairs(&[("q/esc", "back")]),
     };
     let mut out = Vec::new();

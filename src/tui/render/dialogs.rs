@@ -1,4 +1,5 @@
-//! The popups: the file prompt, the training set-up dialog and the cancel question, with the
+//! The popups: the file prompt (with its confirmations), the training set-up dialog, the
+//! cancel question and the question on quitting with an unsaved training run, with the
 //! two pieces the preset form shares: a centred bordered popup and an edited line with its
 //! cursor.
 
@@ -10,8 +11,10 @@ use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 
 use super::centered;
 use crate::tui::app::App;
+use crate::tui::keymap::Action;
 use crate::tui::lineedit::LineEdit;
-use crate::tui::prompt::Prompt;
+use crate::tui::prompt::{Ask, Prompt};
+use crate::tui::save::{self, Place};
 use crate::tui::theme::Theme;
 use crate::tui::train_setup::TrainSetup;
 
@@ -125,16 +128,31 @@ pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffe
     let inner_w = w.saturating_sub(2) as usize;
     let mut lines = vec![Line::from(edit_line(&prompt.edit, inner_w, theme, true))];
     lines.extend(candidates(&prompt.candidates, inner_w, theme));
-    if prompt.confirm {
-        lines.push(Line::styled(
-            "the file exists: enter again to overwrite it, esc to keep it",
-            theme.bad,
-        ));
-    }
-    if let Some(e) = &prompt.error {
-        for chunk in e.chars().collect::<Vec<_>>().chunks(inner_w.max(1)) {
-            lines.push(Line::styled(chunk.iter().collect::<String>(), theme.bad));
+    let ask = match &prompt.asked {
+        Some(Ask::Outside(Place::Outside { resolved, creates })) => {
+            let made = creates
+                .as_ref()
+                .map_or(String::new(), |c| format!(", creating {}", c.display()));
+            Some(format!(
+                "{} is outside {}/ and {}/ of this folder{made}: enter again to write there, \
+                 esc to cancel",
+                resolved.display(),
+                save::FOLDERS[0],
+                save::FOLDERS[1]
+            ))
         }
+        Some(Ask::Outside(Place::Inside)) | None => None,
+        Some(Ask::Overwrite) => Some(
+            "the file exists: enter again to replace it (the old one is kept as NAME.~N~), \
+             esc to keep it"
+                .into(),
+        ),
+    };
+    for chunk in ask.iter().flat_map(|a| wrap(a, inner_w)) {
+        lines.push(Line::styled(chunk, theme.bad));
+    }
+    for chunk in prompt.error.iter().flat_map(|e| wrap(e, inner_w)) {
+        lines.push(Line::styled(chunk, theme.bad));
     }
     lines.push(Line::styled(
         "enter ok · tab completes · ctrl-u clears · esc cancels",
@@ -143,6 +161,32 @@ pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffe
     let h = lines.len() as u16 + 2;
     let title = format!(" {} ", prompt.purpose.title());
     popup(lines, title, (w, h), theme, area, buf);
+}
+
+/// `text` in lines of at most `width` characters, broken at spaces (a longer word is cut).
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        let (n, w) = (line.chars().count(), word.chars().count());
+        if n > 0 && n + 1 + w > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+        while line.chars().count() > width {
+            let head: String = line.chars().take(width).collect();
+            line = line.chars().skip(width).collect();
+            lines.push(head);
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
 }
 
 pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer) {
@@ -222,4 +266,33 @@ pub fn render_cancel(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         area,
         buf,
     );
+}
+
+/// The question on quitting with a training run not saved; the quit keys from the keymap.
+pub fn render_quit(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let what = if app.job.is_some() {
+        "a training run is in progress"
+    } else {
+        "the trained model is not saved"
+    };
+    let lines = vec![
+        Line::styled(what, theme.value),
+        Line::styled(
+            format!(
+                "s  save it to {}/{}-N.ron (the next free N) and quit",
+                save::AUTOSAVE_DIR,
+                save::AUTOSAVE_STEM
+            ),
+            theme.value,
+        ),
+        Line::styled(
+            format!(
+                "{}  quit without saving",
+                app.keymap.keys_text(Action::Quit)
+            ),
+            theme.value,
+        ),
+        Line::styled("esc  stay", theme.dim),
+    ];
+    popup(lines, " quit? ".into(), (66, 6), theme, area, buf);
 }

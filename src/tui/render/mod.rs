@@ -138,6 +138,7 @@ impl Ui {
             Mode::Prompt(p) => dialogs::render_prompt(p, t, area, buf),
             Mode::TrainSetup(s) => dialogs::render_setup(s, t, area, buf),
             Mode::CancelTrain => dialogs::render_cancel(app, t, area, buf),
+            Mode::QuitSave => dialogs::render_quit(app, t, area, buf),
         }
     }
 

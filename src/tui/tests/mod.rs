@@ -1,5 +1,5 @@
 //! The dashboard's tests without a terminal: state transitions ([`app`], [`training`],
-//! [`presets`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
+//! [`presets`]), saves, backups and autosaves ([`save`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
 //! insta snapshots ([`render`], [`screens`]), and the keymap table of docs/dashboard.md
 //! ([`docs`]). The end-to-end tests in tmux are `tests/tui_e2e.rs`.
 
@@ -9,5 +9,6 @@ mod docs;
 mod freeze;
 mod presets;
 mod render;
+mod save;
 mod screens;
 mod training;

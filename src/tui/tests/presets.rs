@@ -4,6 +4,7 @@
 use crate::tui::app::Mode;
 use crate::tui::input::handle_key;
 use crate::tui::keymap::{Key, KeyCode};
+use crate::tui::prompt::Ask;
 
 use super::common::{app, code, preset, press};
 
@@ -85,8 +86,9 @@ fn another_preset_file_opens_while_running() {
 #[test]
 fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
     let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("sub").join("p.ron");
+    let file = dir.path().join("presets").join("sub").join("p.ron");
     let mut a = app();
+    a.root = dir.path().to_path_buf();
     press(&mut a, 'W');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("prompt expected")
@@ -105,9 +107,20 @@ fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
     p.set_text(&file.display().to_string());
     code(&mut a, KeyCode::Enter);
     match &a.mode {
-        Mode::Prompt(p) => assert!(p.confirm, "asks first"),
+        Mode::Prompt(p) => assert_eq!(p.asked, Some(Ask::Overwrite), "asks first"),
         m => panic!("prompt should ask, got {m:?}"),
     }
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal);
+    let backup = dir.path().join("presets/sub/p.ron.~1~");
+    assert!(
+        a.message().unwrap_or("").contains("p.ron.~1~"),
+        "{:?}",
+        a.message()
+    );
+    assert_eq!(
+        crate::experiment::Preset::load(&backup).expect("the backup loads"),
+        saved,
+        "the previous version is kept"
+    );
 }

@@ -220,6 +220,33 @@ fn s80x24_cancel_dialog_and_prompt() {
 }
 
 #[test]
+fn s80x24_quit_question_and_a_save_outside_asked_first() {
+    let mut a = training_app(12, 100, TrainStatus::Done);
+    a.unsaved_run = true;
+    handle_key(&mut a, Key::ch('q'));
+    let s = at80(&a);
+    assert!(
+        s.contains("q / ctrl-c  quit without saving") && s.contains("models/autosave-N.ron"),
+        "{s}"
+    );
+    insta::assert_snapshot!(s);
+    handle_key(&mut a, Key::plain(KeyCode::Esc));
+    handle_key(&mut a, Key::ch('W'));
+    let Mode::Prompt(p) = &mut a.mode else {
+        panic!("W opens the prompt")
+    };
+    p.set_text("/no-such-folder/p.ron");
+    handle_key(&mut a, Key::plain(KeyCode::Enter));
+    let s = at80(&a);
+    assert!(
+        s.contains("/no-such-folder/p.ron is outside models/"),
+        "{s}"
+    );
+    assert!(s.contains("creating /no-such-folder"), "{s}");
+    insta::assert_snapshot!("s80x24_prompt_outside", s);
+}
+
+#[test]
 fn s80x24_watch_view_with_a_partial_and_a_malformed_line() {
     let dir = tempfile::tempdir().unwrap();
     let log = dir.path().join("rmse.csv");

@@ -133,6 +133,7 @@ fn a_run_on_a_csv_file_from_the_dialog_to_done_then_saved_under_a_fresh_name() {
     let view = model::mf_view(m, None);
     assert_eq!(view.inputs[0].name, "a");
     // The save prompt offers a fresh name, never an existing (or shipped) file.
+    a.root = dir.path().to_path_buf();
     press(&mut a, 'w');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("w opens the save prompt")
