@@ -1,5 +1,6 @@
 //! End to end: the real binary in tmux panes, driven by send-keys and read with capture-pane,
-//! mostly at 80 x 24 (the classic SSH size): a training run set up in the dialog to "done"; a
+//! mostly at 80 x 24 (the classic SSH size): a training run set up in the dialog to "done"
+//! (quitting then asks about its unsaved model); a
 //! training log watched as it grows; an incompatible model loaded at full speed (q still quits
 //! at once); a start outside the repository. (The terminal's own cases, ctrl-z, signals,
 //! panics, resizes and colours, are `tui_terminal.rs`.) Skipped, with a message, only when
@@ -119,6 +120,10 @@ fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
         driving.contains("model trained #1 (not saved)"),
         "{driving}"
     );
+    // Its model is not saved: q asks first (s autosaves, a quit key again quits unsaved).
+    s.keys("q");
+    let ask = s.expect(5.0, "the trained model is not saved");
+    assert!(ask.contains("q / ctrl-c  quit without saving"), "{ask}");
     s.keys("q");
     expect_clean_exit(&s, 10.0);
 }

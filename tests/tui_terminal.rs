@@ -1,8 +1,10 @@
 //! End to end, the terminal's side: the real binary in tmux panes at 80 x 24: ctrl-z suspends
-//! to the shell and fg brings the dashboard back; SIGTERM, SIGHUP (saving the training run),
-//! a worker thread's panic and resizes leave the terminal restored; each theme writes only the
-//! colour codes it should, as tmux captures them. Skipped, with a message, only when tmux is
-//! missing (CI installs it). Screens are polled, never slept for.
+//! to the shell and fg brings the dashboard back; SIGTERM, SIGHUP (saving the training run to
+//! the next numbered autosave), a worker thread's panic and resizes leave the terminal
+//! restored; each theme writes only the colour codes it should, as tmux captures them.
+//! (SIGINT, SIGQUIT and the autosave on SIGTERM and ctrl-c are `tui_signals.rs`.) Skipped,
+//! with a message, only when tmux is missing (CI installs it). Screens are polled, never
+//! slept for.
 
 mod tui_common;
 
@@ -109,6 +111,10 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     // Run in the temporary folder (the autosave goes to its models/); exec: the pane's
     // process is the dashboard itself, to signal it by the pane's pid.
     let here = dir.path().to_str().expect("utf-8 path");
+    std::fs::create_dir(dir.path().join("models")).expect("models/");
+    for earlier in ["autosave.ron", "autosave-1.ron"] {
+        std::fs::write(dir.path().join("models").join(earlier), "earlier").expect("earlier");
+    }
     let s = Session::start_in(
         "e2e-hup",
         here,
@@ -153,7 +159,8 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     while !dead().starts_with('1') && Instant::now() < end {
         std::thread::sleep(Duration::from_millis(20));
     }
-    let saved = dir.path().join("models/autosave.ron");
+    // Numbered: an earlier autosave (of the old name or a number) is never replaced.
+    let saved = dir.path().join("models/autosave-2.ron");
     // (tmux does not always report the exit status of a pane whose server it started in the
     // same instant; a death by signal it does report.)
     let status = dead();
@@ -164,6 +171,10 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     );
     assert!(saved.exists(), "no autosave at {}", saved.display());
     anfis_osl::anfis::load_model(&saved).expect("the autosave loads");
+    for earlier in ["autosave.ron", "autosave-1.ron"] {
+        let text = std::fs::read_to_string(dir.path().join("models").join(earlier));
+        assert_eq!(text.expect("still there"), "earlier", "{earlier} kept");
+    }
     assert!(!s.alternate_on());
 }
 
