@@ -203,8 +203,9 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
             panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
         });
     }
-    let autosave_dir = app.root.join(AUTOSAVE_DIR);
-    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, &autosave_dir));
+    // (The dashboard's folder is the working one: `app.root` is `.`.)
+    let autosave_dir = Path::new(AUTOSAVE_DIR);
+    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, autosave_dir));
     drop(guard);
     let ending = result?;
     // The terminal is restored: say on the normal screen what was saved (a hung-up

@@ -108,7 +108,8 @@ fn ended_episodes_are_counted_per_preset_and_navigator() {
     );
     // Exported as `eval --csv` writes them.
     let dir = tempfile::tempdir().unwrap();
-    let csv = dir.path().join("eps.csv");
+    let csv = dir.path().join("presets").join("eps.csv");
+    a.root = dir.path().to_path_buf();
     press(&mut a, 'c');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("c opens the export prompt")

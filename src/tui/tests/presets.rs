@@ -63,7 +63,8 @@ fn another_preset_file_opens_while_running() {
     assert_eq!(a.preset.wind.u0.x, 1.0);
     assert_eq!(a.preset_name, "paper-test2.ron");
     assert_eq!(a.episode.world().time_s(), 0.0);
-    // A preset that parses but costs too much is refused in the prompt.
+    // A preset whose U0 would make the wind's sub-steps unbounded is refused in the prompt
+    // (by the field's upper bound now, before the cost check), naming the file and field.
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("fast.ron");
     std::fs::write(&bad, "(wind: (u0: (1e7, 0.0)))").unwrap();
@@ -76,7 +77,7 @@ fn another_preset_file_opens_while_running() {
     match &a.mode {
         Mode::Prompt(p) => {
             let e = p.error.as_deref().unwrap_or("");
-            assert!(e.contains("too costly") && e.contains("wind.u0"), "{e}");
+            assert!(e.contains("fast.ron") && e.contains("wind.u0"), "{e}");
         }
         m => panic!("the prompt stays with the reason, got {m:?}"),
     }
