@@ -75,12 +75,7 @@ fn external_sigint_and_sigquit_restore_the_terminal_and_exit_non_zero() {
 
 /// Trains on a small CSV data set from the dialog until the model is taken (not saved).
 fn train_to_done(s: &Session, csv: &Path) {
-    s.keys("t");
-    s.expect(5.0, "train an ANFIS model");
-    s.key_named("Right");
-    s.key_named("Down");
-    s.keys(csv.to_str().expect("utf-8 path"));
-    s.key_named("Enter");
+    s.start_csv_training(csv);
     s.expect(120.0, "trained #1 (not saved)");
 }
 

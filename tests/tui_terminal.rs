@@ -132,12 +132,7 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     s.expect(5.0, "too small");
     tmux(&["resize-window", "-t", &s.0, "-x", "80", "-y", "24"]);
     s.expect(5.0, "status");
-    s.keys("t");
-    s.expect(5.0, "train an ANFIS model");
-    s.key_named("Right");
-    s.key_named("Down");
-    s.keys(csv.to_str().expect("utf-8 path"));
-    s.key_named("Enter");
+    s.start_csv_training(&csv);
     s.key_named("Tab");
     s.expect(60.0, "epoch 2/100");
     let pid = s.pane_pid();

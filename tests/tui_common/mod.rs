@@ -115,6 +115,16 @@ impl Session {
         tmux(&["display-message", "-p", "-t", &self.0, "#{alternate_on}"])
             .is_some_and(|s| s.trim() == "1")
     }
+    /// Opens the training dialog and starts a run on the CSV data set `csv` (the dialog's
+    /// other defaults).
+    pub fn start_csv_training(&self, csv: &std::path::Path) {
+        self.keys("t");
+        self.expect(5.0, "train an ANFIS model");
+        self.key_named("Right");
+        self.key_named("Down");
+        self.keys(csv.to_str().expect("utf-8 path"));
+        self.key_named("Enter");
+    }
     /// The pane's process id (the dashboard itself when started with `exec`).
     pub fn pane_pid(&self) -> String {
         tmux(&["display-message", "-p", "-t", &self.0, "#{pane_pid}"])
