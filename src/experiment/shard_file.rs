@@ -17,7 +17,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::batch::EpisodeRecord;
+use super::batch::{EpisodeRecord, RECORD_COLUMNS};
 use super::episode::{EpisodeResult, Outcome};
 use super::error::ExperimentError;
 use super::generate::{Kept, Tally};
@@ -183,23 +183,14 @@ pub struct ShardHeader {
     pub tally: Option<Tally>,
 }
 
-/// The columns of an `eval` shard: the job index, then the episode at full precision.
-pub const EVAL_SHARD_COLUMNS: [&str; 14] = [
-    "job",
-    "preset",
-    "navigator",
-    "start_x",
-    "start_y",
-    "seed",
-    "success",
-    "outcome",
-    "time_s",
-    "first_detection_s",
-    "path_length_m",
-    "final_x",
-    "final_y",
-    "steps",
-];
+/// The columns of an `eval` shard: the job index, then the episode at full precision (the
+/// columns of `eval --csv`), then its control steps.
+pub fn eval_shard_columns() -> Vec<&'static str> {
+    std::iter::once("job")
+        .chain(RECORD_COLUMNS)
+        .chain(std::iter::once("steps"))
+        .collect()
+}
 
 fn write_header<W: Write>(w: &mut W, what: &str, h: &ShardHeader) -> std::io::Result<()> {
     let ron = ron::to_string(h).map_err(std::io::Error::other)?;
@@ -220,7 +211,7 @@ pub fn write_eval_shard<W: Write>(
 ) -> std::io::Result<()> {
     write_header(&mut w, "eval", header)?;
     let mut out = csv::Writer::from_writer(w);
-    out.write_record(EVAL_SHARD_COLUMNS)?;
+    out.write_record(eval_shard_columns())?;
     for (job, r) in jobs.iter().zip(records) {
         let e = &r.result;
         out.write_record([
@@ -338,7 +329,7 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
         .collect();
     let rows = match header.of.kind {
         ShardKind::Eval => {
-            if heading != EVAL_SHARD_COLUMNS {
+            if heading != eval_shard_columns() {
                 return Err(bad(path, Some(3), "not the columns of an eval shard"));
             }
             let mut rows = Vec::new();
@@ -380,7 +371,8 @@ fn number<T: std::str::FromStr>(text: &str, column: &str) -> Result<T, String> {
 }
 
 fn eval_row(rec: &csv::StringRecord) -> Result<(usize, EpisodeRecord), String> {
-    let f = |i: usize| number::<f64>(&rec[i], EVAL_SHARD_COLUMNS[i]);
+    let columns = eval_shard_columns();
+    let f = |i: usize| number::<f64>(&rec[i], columns[i]);
     let outcome = Outcome::from_name(&rec[7])
         .ok_or_else(|| format!("`outcome`: `{}` is not an outcome", &rec[7]))?;
     let success = match &rec[6] {
