@@ -8,13 +8,21 @@ use std::path::Path;
 use cli_common::{bin, ok};
 
 fn refused(args: &[&str], dir: &Path, kept: &[&Path]) -> String {
-    let before: Vec<Vec<u8>> = kept.iter().map(|p| std::fs::read(p).expect("input")).collect();
+    let before: Vec<Vec<u8>> = kept
+        .iter()
+        .map(|p| std::fs::read(p).expect("input"))
+        .collect();
     let out = bin().current_dir(dir).args(args).output().expect("runs");
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(!out.status.success(), "{args:?} was accepted");
     assert!(!err.contains("panicked"), "{err}");
     for (p, b) in kept.iter().zip(before) {
-        assert_eq!(std::fs::read(p).expect("input"), b, "{} changed", p.display());
+        assert_eq!(
+            std::fs::read(p).expect("input"),
+            b,
+            "{} changed",
+            p.display()
+        );
     }
     err
 }
@@ -31,12 +39,16 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     for (args, kept) in [
         (vec!["train", "--data", "d.csv", "--out", "d.csv"], &data),
         (
-            vec!["train", "--data", "d.csv", "--out", "n.ron", "--log", "./d.csv"],
+            vec![
+                "train", "--data", "d.csv", "--out", "n.ron", "--log", "./d.csv",
+            ],
             &data,
         ),
         (vec!["export", "--model", "m.ron", "--fis", "m.ron"], &m),
         (
-            vec!["run", "--preset", "p.ron", "--seed", "1", "--trace", "p.ron"],
+            vec![
+                "run", "--preset", "p.ron", "--seed", "1", "--trace", "p.ron",
+            ],
             &p,
         ),
         (vec!["fuse", "d.csv", "d.csv", "--out", "d.csv"], &data),
@@ -46,7 +58,9 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     }
     // Two outputs of one command may not be one file either.
     let err = refused(
-        &["train", "--data", "d.csv", "--out", "n.ron", "--log", "n.ron"],
+        &[
+            "train", "--data", "d.csv", "--out", "n.ron", "--log", "n.ron",
+        ],
         d,
         &[&data],
     );
@@ -55,7 +69,9 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     // A distinct output is written as before.
     ok(bin()
         .current_dir(d)
-        .args(["train", "--data", "d.csv", "--out", "n.ron", "--log", "n.csv"])
+        .args([
+            "train", "--data", "d.csv", "--out", "n.ron", "--log", "n.csv",
+        ])
         .output()
         .expect("runs"));
     assert!(d.join("n.ron").exists() && d.join("n.csv").exists());

@@ -129,7 +129,10 @@ fn non_finite_numbers_anywhere_in_a_trace_or_log_are_refused() {
         ("0.1,1,2,0,0,1,0,zigzag,-inf,,\n", "psi_c"),
         ("0.1,1,2,0,0,1,0,declared,0,NaN,3\n", "est_x"),
     ] {
-        let m = msg(trajectory::parse_trace(&format!("{head}{ok}{bad}"), "a.csv"));
+        let m = msg(trajectory::parse_trace(
+            &format!("{head}{ok}{bad}"),
+            "a.csv",
+        ));
         assert!(
             m.starts_with(&format!("a.csv:3: `{column}` is not a finite number")),
             "{m}"
@@ -140,5 +143,8 @@ fn non_finite_numbers_anywhere_in_a_trace_or_log_are_refused() {
         "l.csv",
         "L",
     ));
-    assert!(m.starts_with("l.csv:3: `step` is not a finite number"), "{m}");
+    assert!(
+        m.starts_with("l.csv:3: `step` is not a finite number"),
+        "{m}"
+    );
 }

@@ -48,6 +48,26 @@ pub fn parse_point(s: &str) -> Result<Point2<f64>, String> {
     Ok(Point2::new(num(x)?, num(y)?))
 }
 
+/// The presets with `--source` applied (each preset crossed with every source) and, with
+/// `--random-layout`, the default random layout on every preset that has none.
+pub fn place_sources(
+    presets: Vec<(String, Checked<Preset>)>,
+    sources: &[Point2<f64>],
+    random_layout: bool,
+) -> anyhow::Result<Vec<(String, Checked<Preset>)>> {
+    use anfis_osl::experiment::layout::{with_random_layouts, with_sources};
+    anyhow::ensure!(
+        sources.is_empty() || !random_layout,
+        "--source and --random-layout exclude each other: a random layout draws the source"
+    );
+    let placed = if random_layout {
+        with_random_layouts(presets)
+    } else {
+        with_sources(presets, sources)
+    };
+    placed.map_err(|(name, e)| field_errors(&name, e))
+}
+
 /// Loads `--model` if given, shared so every command reports a bad model the same way.
 pub fn load_model_arg(
     path: Option<&Path>,

@@ -7,7 +7,9 @@ use anfis_osl::experiment::batch::{Summary, summarize, write_records_csv};
 use anfis_osl::experiment::{NavigatorKind, Sweep};
 use anfis_osl::sim::Point2;
 
-use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
+use super::common::{
+    load_model_arg, load_named_presets, parse_point, place_sources, with_progress,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -29,6 +31,14 @@ pub struct Args {
     /// Start position X,Y (m) instead of the preset's; repeat for several (the paper's Fig. 9).
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
     pub starts: Vec<Point2<f64>>,
+    /// Source position X,Y (m) instead of the preset's; repeat for several (each preset is
+    /// run with each source, named `PRESET source (X, Y)`).
+    #[arg(long = "source", value_parser = parse_point, allow_hyphen_values = true)]
+    pub sources: Vec<Point2<f64>>,
+    /// Draw source and start per seed from the default random layout region
+    /// (docs/navigators.md, "Source placement") on presets without a `layout` section.
+    #[arg(long)]
+    pub random_layout: bool,
     /// Worker threads [default: one per core]. Results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -42,7 +52,11 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.seeds >= 1, "--seeds must be at least 1");
-    let presets = load_named_presets(&args.presets)?;
+    let presets = place_sources(
+        load_named_presets(&args.presets)?,
+        &args.sources,
+        args.random_layout,
+    )?;
     let model = load_model_arg(args.model.as_deref())?;
     let sweep = Sweep {
         presets,

@@ -8,7 +8,9 @@ use anfis_osl::experiment::{NavigatorKind, Sweep};
 use anfis_osl::nav::InputRow;
 use anfis_osl::sim::Point2;
 
-use super::common::{load_model_arg, load_named_presets, parse_point, with_progress};
+use super::common::{
+    load_model_arg, load_named_presets, parse_point, place_sources, with_progress,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -27,6 +29,13 @@ pub struct Args {
     /// Start position X,Y (m) instead of the preset's; repeat for several.
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
     pub starts: Vec<Point2<f64>>,
+    /// Source position X,Y (m) instead of the preset's; repeat for several.
+    #[arg(long = "source", value_parser = parse_point, allow_hyphen_values = true)]
+    pub sources: Vec<Point2<f64>>,
+    /// Draw source and start per seed from the default random layout region on presets
+    /// without a `layout` section.
+    #[arg(long)]
+    pub random_layout: bool,
     /// Keep every N-th control step after the first detection.
     #[arg(long, default_value_t = 1)]
     pub every: usize,
@@ -55,7 +64,11 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.episodes >= 1, "--episodes must be at least 1");
     anyhow::ensure!(args.every >= 1, "--every must be at least 1");
-    let presets = load_named_presets(&args.presets)?;
+    let presets = place_sources(
+        load_named_presets(&args.presets)?,
+        &args.sources,
+        args.random_layout,
+    )?;
     let driver = load_model_arg(args.driver.as_deref())?;
     if let (Some(m), Some(path)) = (&driver, &args.driver) {
         InputRow::PAPER

@@ -158,6 +158,8 @@ fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
     );
     let preset = load_preset(&a.preset)?;
     let seed = a.seed.unwrap_or(preset.episode.seed);
+    // A preset with a `layout` section: the source (and plume) of this seed's layout.
+    let preset = preset.for_seed(seed).into_owned();
     let paths: Vec<&Path> = a.traces.iter().map(PathBuf::as_path).collect();
     let names = labels(&a.labels, &paths)?;
     let mut traces = Vec::new();

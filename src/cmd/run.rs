@@ -21,6 +21,13 @@ pub struct Args {
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Source position X,Y (m) instead of the preset's.
+    #[arg(long, value_parser = super::common::parse_point, allow_hyphen_values = true)]
+    pub source: Option<anfis_osl::sim::Point2<f64>>,
+    /// Draw source and start from the seed, in the default random layout region, if the
+    /// preset has no `layout` section.
+    #[arg(long)]
+    pub random_layout: bool,
     /// Print the outcome as one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -35,7 +42,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         inputs.extend(args.model.as_deref());
         super::common::check_outputs(&[trace], &inputs)?;
     }
-    let preset = load_preset(&args.preset)?;
+    let named = vec![(
+        args.preset.display().to_string(),
+        load_preset(&args.preset)?,
+    )];
+    let sources: Vec<_> = args.source.into_iter().collect();
+    let placed = super::common::place_sources(named, &sources, args.random_layout)?;
+    let Some((_, preset)) = placed.into_iter().next() else {
+        anyhow::bail!("no preset");
+    };
     let seed = args.seed.unwrap_or(preset.episode.seed);
     let model = super::common::load_model_arg(args.model.as_deref())?;
     let nav = build_navigator(args.navigator, &preset, model.as_ref())?;
@@ -50,8 +65,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let first = result
             .first_detection_s
             .map_or("never".to_string(), |t| format!("{t:.1} s"));
+        // A drawn layout is the seed's: say which.
+        let layout = preset.layout_for_seed(seed).map_or(String::new(), |(l, _)| {
+            format!(
+                "; layout: source ({:.1}, {:.1}) m, start ({:.1}, {:.1}) m, wind ({:.2}, {:.2}) m/s",
+                l.source.x, l.source.y, l.start.x, l.start.y, l.u0.x, l.u0.y
+            )
+        });
         println!(
-            "{} on {} (seed {}): {} after {:.1} s; first detection {}; path {:.1} m; final position ({:.1}, {:.1}) m",
+            "{} on {} (seed {}): {} after {:.1} s; first detection {}; path {:.1} m; final position ({:.1}, {:.1}) m{layout}",
             result.navigator,
             args.preset.display(),
             seed,

@@ -88,13 +88,16 @@ pub struct Episode {
 }
 
 impl Episode {
-    /// Builds the world for `seed`, warms it up, and places the robot at its start.
+    /// Builds the world for `seed` (with the seed's layout, if the preset draws one), warms it
+    /// up, and places the robot at its start.
     pub fn new(
         preset: &Checked<Preset>,
         nav: Box<dyn Navigator>,
         seed: u64,
         keep_trace: bool,
     ) -> Self {
+        // A preset with a `layout` draws its source and start from the seed.
+        let preset = preset.for_seed(seed);
         let mut world = World::new(preset.world(), seed);
         world.warm_up(preset.episode.warmup_s);
         let ep = &preset.episode;

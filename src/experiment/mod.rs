@@ -6,6 +6,7 @@ pub mod batch;
 pub mod episode;
 mod error;
 pub mod generate;
+pub mod layout;
 mod locate;
 pub mod navigators;
 pub mod preset;
@@ -17,6 +18,7 @@ pub mod wind_stats;
 
 pub use episode::{Episode, EpisodeResult, Outcome, run_episode};
 pub use error::ExperimentError;
+pub use layout::{Layout, LayoutConfig};
 pub use navigators::{
     BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
 };

@@ -8,6 +8,7 @@ use std::path::Path;
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
+use super::layout::LayoutConfig;
 use super::locate::locate;
 use crate::base::{Checked, FieldError, FieldErrors, Validate};
 use crate::nav::{BayesParams, MothParams, NavContext, ZigzagParams};
@@ -72,6 +73,9 @@ pub struct Preset {
     pub moth: MothParams,
     /// The Bayesian instructor.
     pub bayes: BayesParams,
+    /// Random layouts: when present, each episode seed draws the source, the start (and
+    /// optionally the mean wind) from this region (`experiment::layout`).
+    pub layout: Option<LayoutConfig>,
 }
 
 impl Default for Preset {
@@ -89,6 +93,7 @@ impl Default for Preset {
             zigzag: ZigzagParams::default(),
             moth: MothParams::default(),
             bayes: BayesParams::default(),
+            layout: None,
         }
     }
 }
@@ -179,6 +184,7 @@ impl Validate for Preset {
         e.nested("zigzag", &self.zigzag);
         e.nested("moth", &self.moth);
         e.nested("bayes", &self.bayes);
+        super::layout::validate_in_preset(self, e);
         e.at_most("episode.time_limit_s", t, 1e6, "s, eleven days of search");
         e.at_most("episode.success_radius_m", r, 1e4, "m, the largest area");
         e.at_most(
@@ -297,8 +303,10 @@ impl Checked<Preset> {
         self.part(|p| &p.bayes)
     }
 
-    /// The same preset with the robot starting at `start` (m); refused outside the area.
+    /// The same preset with the robot starting at `start` (m); refused outside the area, and
+    /// for a preset that draws its layout per seed.
     pub fn with_start(&self, start: Point2<f64>) -> Result<Checked<Preset>, FieldErrors> {
+        super::layout::refuse_with_layout(self, "start")?;
         let mut p = (**self).clone();
         p.robot.start = start;
         p.check()
