@@ -68,14 +68,23 @@ pub fn place_sources(
     placed.map_err(|(name, e)| field_errors(&name, e))
 }
 
-/// Loads `--model` if given, shared so every command reports a bad model the same way.
+/// Loads `--model` if given, shared so every command reports a bad model the same way: a
+/// model whose inputs the ANFIS navigator cannot build is refused, the file and the input
+/// named.
 pub fn load_model_arg(
     path: Option<&Path>,
 ) -> anyhow::Result<Option<std::sync::Arc<anfis_osl::anfis::Model>>> {
-    match path {
-        None => Ok(None),
-        Some(p) => Ok(Some(std::sync::Arc::new(anfis_osl::anfis::load_model(p)?))),
-    }
+    let Some(p) = path else { return Ok(None) };
+    let model = anfis_osl::anfis::load_model(p)?;
+    anfis_osl::nav::InputRow::for_model(&model)
+        .map_err(|e| anyhow::anyhow!("{}: cannot drive the robot: {e}", p.display()))?;
+    Ok(Some(std::sync::Arc::new(model)))
+}
+
+/// Parses `--inputs NAME,NAME,...`: a model input row by names (docs/navigators.md).
+pub fn parse_inputs(s: &str) -> Result<anfis_osl::nav::InputRow, String> {
+    let names: Vec<&str> = s.split(',').map(str::trim).collect();
+    anfis_osl::nav::InputRow::from_names(&names).map_err(|e| e.to_string())
 }
 
 /// Presets named by their file stems, for reports.

@@ -56,7 +56,12 @@ pub struct Args {
     /// Worker threads [default: one per core]. The data do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Output CSV: header u_x,u_y,rho,x,y,psi,psi_c, one row per recorded step.
+    /// The model inputs recorded, by name, comma-separated (docs/navigators.md, "Model
+    /// inputs"); the command psi_c follows them.
+    #[arg(long, value_parser = super::common::parse_inputs, default_value = "u_x,u_y,rho,x,y,psi")]
+    pub inputs: InputRow,
+    /// Output CSV: header of the inputs (u_x,u_y,rho,x,y,psi by default) then psi_c, one row
+    /// per recorded step.
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
 }
@@ -70,11 +75,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.random_layout,
     )?;
     let driver = load_model_arg(args.driver.as_deref())?;
-    if let (Some(m), Some(path)) = (&driver, &args.driver) {
-        InputRow::PAPER
-            .check_model(m)
-            .map_err(|e| anyhow::anyhow!("{}: cannot drive: {e}", path.display()))?;
-    }
     let spec = GenerateSpec {
         sweep: Sweep {
             presets,
@@ -88,7 +88,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         driver,
     };
     let data = with_progress(spec.episodes(), "searches", args.threads, |tick| {
-        spec.run(tick)
+        spec.run_with_inputs(args.inputs, tick)
     })??;
     anyhow::ensure!(
         !data.is_empty(),

@@ -1,6 +1,7 @@
 //! Training data for ANFIS from the instructors (the paper's section II.B): run an instructor in
 //! many simulated searches and record, for every control step after the first detection, the
-//! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c.
+//! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c
+//! (or any other input row: [`GenerateSpec::run_with_inputs`]).
 //!
 //! The columns are the ANFIS navigator's input row ([`InputRow`], psi in [0, 2 pi)), then
 //! psi_c: the instructor's command (positive = clockwise), wrapped into [-pi, pi] and, by
@@ -22,7 +23,7 @@ use super::error::ExperimentError;
 use super::navigators::{NavigatorKind, build_navigator};
 use super::sweep::Sweep;
 use crate::anfis::{Model, TrainData};
-use crate::nav::{InputRow, Shadowed};
+use crate::nav::{InputRow, RowBuilder, Shadowed};
 use crate::sim::Robot;
 
 /// What to run: every instructor x preset x start x seed of `sweep` (its navigators are the
@@ -65,10 +66,19 @@ impl GenerateSpec {
 
     /// Runs every search in parallel; rows come out in a fixed order (instructor, preset,
     /// start, seed), whatever the thread count. `tick` is called once per finished search.
+    /// The rows hold the paper's six inputs ([`InputRow::PAPER`]).
     pub fn run(&self, tick: &(dyn Fn() + Sync)) -> Result<Generated, ExperimentError> {
+        self.run_with_inputs(InputRow::PAPER, tick)
+    }
+
+    /// As [`GenerateSpec::run`], with rows of `inputs`: each search's trace is replayed
+    /// through a [`RowBuilder`] from its first step, as the ANFIS navigator builds its rows.
+    pub fn run_with_inputs(
+        &self,
+        inputs: InputRow,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Generated, ExperimentError> {
         let prepared = self.sweep.prepare()?;
-        let inputs = InputRow::PAPER;
-        let width = inputs.len() + 1;
         let every = self.every.max(1);
         let per_episode: Vec<(bool, Vec<f64>)> = prepared.par_map(|job| {
             let named = |source| ExperimentError::Navigator {
@@ -108,13 +118,19 @@ impl GenerateSpec {
                 Robot::new(&job.preset.robot).command_saturation(job.preset.episode.dt)
             };
             let mut values = Vec::new();
-            let mut row = vec![0.0; width];
-            for (i, t) in steps
-                .iter()
-                .enumerate()
-                .filter(|(_, t)| t.readings.t >= first - 1e-9)
-                .step_by(every)
-            {
+            let mut builder = RowBuilder::new(inputs);
+            // Every step goes through the builder (the inputs that remember need them all);
+            // every `every`-th from the first detection on is kept.
+            let mut since_first = 0usize;
+            for (i, t) in steps.iter().enumerate() {
+                let row = builder.observe(&t.readings);
+                if t.readings.t < first - 1e-9 {
+                    continue;
+                }
+                since_first += 1;
+                if (since_first - 1) % every != 0 {
+                    continue;
+                }
                 let c = match &labels {
                     Some(l) => match l.get(i).copied().flatten() {
                         Some(c) => c,
@@ -122,9 +138,8 @@ impl GenerateSpec {
                     },
                     None => t.psi_c,
                 };
-                inputs.fill(&t.readings, &mut row[..width - 1]);
-                row[width - 1] = c.clamp(-lim, lim);
-                values.extend_from_slice(&row);
+                values.extend_from_slice(row);
+                values.push(c.clamp(-lim, lim));
             }
             Ok((r.success, values))
         })?;

@@ -1,10 +1,13 @@
 //! The ANFIS navigator (the paper's section II.D): zigzag until the first detection, then the
-//! heading command a trained model gives for its input row ([`InputRow`]: the paper's six
-//! inputs u_x, u_y, rho, x, y, psi with psi in [0, 2 pi)), wrapped into [-pi, pi]. Phase
-//! `anfis`.
+//! heading command a trained model gives for its input row, wrapped into [-pi, pi]. Phase
+//! `anfis`. The row is the one the model's file names ([`InputRow::for_model`]: the paper's six
+//! inputs u_x, u_y, rho, x, y, psi with psi in [0, 2 pi), or any of the inputs of
+//! `nav::inputs`), built every step by a [`RowBuilder`] so that the inputs that remember see
+//! the whole search.
 
 use std::sync::Arc;
 
+use super::features::RowBuilder;
 use super::inputs::InputRow;
 use super::zigzag::{Zigzag, ZigzagParams};
 use super::{Decision, NavContext, NavError, Navigator, Phase};
@@ -16,25 +19,22 @@ use crate::sim::angle::wrap;
 /// Drives the robot by a trained ANFIS model.
 pub struct AnfisNav {
     model: Arc<Model>,
-    inputs: InputRow,
-    row: Vec<f64>,
+    rows: RowBuilder,
     zigzag: Zigzag,
     detected_once: bool,
 }
 
 impl AnfisNav {
-    /// Refuses a model that does not take the paper's six inputs ([`InputRow::PAPER`]).
+    /// Refuses a model whose inputs the navigator cannot build (an error names the input).
     pub fn new(
         model: Arc<Model>,
         zigzag: Checked<ZigzagParams>,
         ctx: NavContext,
     ) -> Result<Self, NavError> {
-        let inputs = InputRow::PAPER;
-        inputs.check_model(&model)?;
+        let rows = RowBuilder::for_model(&model)?;
         Ok(Self {
             model,
-            row: vec![0.0; inputs.len()],
-            inputs,
+            rows,
             zigzag: Zigzag::new(zigzag, ctx),
             detected_once: false,
         })
@@ -47,7 +47,13 @@ impl AnfisNav {
 
     /// The inputs the model is given.
     pub fn inputs(&self) -> InputRow {
-        self.inputs
+        self.rows.inputs()
+    }
+
+    /// The row the model was given at the latest step (the latest readings' row before the
+    /// first detection, when the model is not yet asked).
+    pub fn row(&self) -> &[f64] {
+        self.rows.row()
     }
 }
 
@@ -57,13 +63,15 @@ impl Navigator for AnfisNav {
     }
 
     fn decide(&mut self, r: &Readings) -> Decision {
+        // Every step, so that the inputs that remember see the whole search.
+        let row = self.rows.observe(r);
         self.detected_once |= r.detected;
         if !self.detected_once {
             return self.zigzag.decide(r);
         }
-        self.inputs.fill(r, &mut self.row);
-        // A model that cannot evaluate this row (it never can after check_model) goes straight.
-        let psi_c = self.model.eval(&self.row).map(wrap).unwrap_or(0.0);
+        // A model that cannot evaluate this row (it never can: the row is the model's) goes
+        // straight.
+        let psi_c = self.model.eval(row).map(wrap).unwrap_or(0.0);
         Decision {
             psi_c: if psi_c.is_finite() { psi_c } else { 0.0 },
             phase: Phase::Anfis,
@@ -112,20 +120,19 @@ mod tests {
 
     #[test]
     fn refuses_models_with_the_wrong_inputs() {
-        let e = AnfisNav::new(Arc::new(model(&["a", "b"])), zz(), ctx())
+        let e = AnfisNav::new(Arc::new(model(&["u_x", "b"])), zz(), ctx())
             .err()
             .expect("refused");
         let e = e.to_string();
-        assert!(e.contains("2 inputs") && e.contains("u_x"), "{e}");
-        let e = AnfisNav::new(
-            Arc::new(model(&["u_y", "u_x", "rho", "x", "y", "psi"])),
+        assert!(e.contains("`b`") && e.contains("wind_rel"), "{e}");
+        // Any order and subset of the known inputs is a row.
+        let nav = AnfisNav::new(
+            Arc::new(model(&["u_y", "u_x", "rho", "t_last"])),
             zz(),
             ctx(),
         )
-        .err()
-        .expect("refused");
-        let e = e.to_string();
-        assert!(e.contains("in that order"), "{e}");
+        .expect("known inputs");
+        assert_eq!(nav.inputs().names(), ["u_y", "u_x", "rho", "t_last"]);
         assert!(AnfisNav::new(Arc::new(model(&INPUTS)), zz(), ctx()).is_ok());
         assert!(
             AnfisNav::new(

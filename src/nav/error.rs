@@ -30,6 +30,25 @@ pub enum NavError {
         /// The inputs the navigator builds.
         expected: Vec<String>,
     },
+    /// A model input the navigator cannot build.
+    #[error("the model takes the input `{name}`, which the ANFIS navigator cannot build (it builds: {})", .known.join(", "))]
+    UnknownInput {
+        /// The model's input name.
+        name: String,
+        /// The inputs the navigator can build.
+        known: Vec<String>,
+    },
+    /// An input listed twice in a row.
+    #[error("the input `{0}` is listed twice")]
+    RepeatedInput(String),
+    /// A row with no inputs or too many.
+    #[error("a row takes 1 to {max} inputs, got {} ({})", .found.len(), .found.join(", "))]
+    RowSize {
+        /// The inputs asked for.
+        found: Vec<String>,
+        /// The most a row may have.
+        max: usize,
+    },
     /// The ANFIS navigator was asked for without a model.
     #[error("the anfis navigator needs a trained model (--model FILE.ron)")]
     NoModel,
