@@ -128,7 +128,7 @@ impl GenerateSpec {
                     continue;
                 }
                 since_first += 1;
-                if (since_first - 1) % every != 0 {
+                if !(since_first - 1).is_multiple_of(every) {
                     continue;
                 }
                 let c = match &labels {

@@ -269,12 +269,15 @@ pub(super) fn validate_in_preset(p: &Preset, e: &mut FieldErrors) {
     }
 }
 
+/// Presets with their names, as the sweeps take them.
+type Named = Vec<(String, Checked<Preset>)>;
+
 /// Every preset with every source: named `NAME source (X, Y)`, in preset-major order; `sources`
 /// empty gives the presets as they are. An error names the preset and the source.
 pub fn with_sources(
     presets: Vec<(String, Checked<Preset>)>,
     sources: &[Point2<f64>],
-) -> Result<Vec<(String, Checked<Preset>)>, (String, FieldErrors)> {
+) -> Result<Named, (String, FieldErrors)> {
     if sources.is_empty() {
         return Ok(presets);
     }
@@ -295,7 +298,7 @@ pub fn with_sources(
 /// layouts)`.
 pub fn with_random_layouts(
     presets: Vec<(String, Checked<Preset>)>,
-) -> Result<Vec<(String, Checked<Preset>)>, (String, FieldErrors)> {
+) -> Result<Named, (String, FieldErrors)> {
     presets
         .into_iter()
         .map(|(name, p)| {
