@@ -51,6 +51,7 @@ fn steady_plume_matches_closed_form() {
             to_s: 1300.0,
             dy: 0.25,
             y_range: Some((-half, half)),
+            window_s: None,
         };
         let pts = transect(&p, &spec, 11).expect("valid transect");
         let total: f64 = pts.iter().map(|q| q.mean).sum();

@@ -33,6 +33,10 @@ pub struct Args {
     /// threshold to stderr.
     #[arg(long)]
     pub summary: bool,
+    /// Also give, per point, the fraction of windows of this length with a detection (s); a
+    /// column `frac_windows_detected` after the others.
+    #[arg(long = "window", value_name = "S")]
+    pub window_s: Option<f64>,
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
@@ -51,10 +55,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         to_s: args.to_s,
         dy: args.dy,
         y_range,
+        window_s: args.window_s,
     };
     let points = transect(&preset, &spec, seed).map_err(|e| field_errors("plume-stats", e))?;
     if args.summary {
         match summarize(&points) {
+            Some(s) if args.window_s.is_some() => eprintln!(
+                "x = {} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}, of windows with a detection {:.2}",
+                args.x,
+                s.centre_y,
+                s.rms_width,
+                s.peak_mean,
+                s.frac_above_at_centre,
+                s.frac_windows_at_centre
+            ),
             Some(s) => eprintln!(
                 "x = {} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}",
                 args.x, s.centre_y, s.rms_width, s.peak_mean, s.frac_above_at_centre
@@ -63,13 +77,21 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
     }
     let mut out = csv::Writer::from_writer(std::io::stdout().lock());
-    out.write_record(["y", "mean_concentration", "frac_above_threshold"])?;
+    let mut header = vec!["y", "mean_concentration", "frac_above_threshold"];
+    if args.window_s.is_some() {
+        header.push("frac_windows_detected");
+    }
+    out.write_record(&header)?;
     for p in &points {
-        out.write_record([
+        let mut row = vec![
             p.y.to_string(),
             p.mean.to_string(),
             p.frac_above.to_string(),
-        ])?;
+        ];
+        if args.window_s.is_some() {
+            row.push(p.frac_windows.to_string());
+        }
+        out.write_record(&row)?;
     }
     out.flush()?;
     Ok(())

@@ -1,5 +1,7 @@
 //! Plume statistics: a cross-wind transect at x = X, time-averaged, giving at each y the mean
-//! concentration and the fraction of time above the detection threshold.
+//! concentration, the fraction of time above the detection threshold and, over windows of a
+//! given length, the fraction of windows with a detection (what a navigator that decides once
+//! a window sees: the infotaxis likelihood's calibration, docs/navigators.md).
 
 use nalgebra::Point2;
 
@@ -23,6 +25,8 @@ pub struct TransectSpec {
     pub dy: f64,
     /// Sampled span of y (m); the whole area when `None`.
     pub y_range: Option<(f64, f64)>,
+    /// Length of the detection windows (s); `None`: one control step.
+    pub window_s: Option<f64>,
 }
 
 /// One sample point's statistics.
@@ -34,6 +38,8 @@ pub struct TransectPoint {
     pub mean: f64,
     /// Fraction of the sampled steps with concentration above the preset's threshold.
     pub frac_above: f64,
+    /// Fraction of the whole windows (of `window_s`) with a step above the threshold.
+    pub frac_windows: f64,
 }
 
 /// Runs the preset's world (no robot influence) and samples the transect every control step.
@@ -56,6 +62,13 @@ pub fn transect(
         || format!("need 0 <= from < to, got {} .. {}", spec.from_s, spec.to_s),
     );
     e.need(spec.dy > 0.0 && spec.dy.is_finite(), "dy", "> 0 m", spec.dy);
+    let window = spec.window_s.unwrap_or(preset.episode.dt);
+    e.need(
+        window.is_finite() && window > 0.0 && window <= spec.to_s - spec.from_s,
+        "window",
+        "> 0 s and no longer than the sampled span",
+        window,
+    );
     let (y0, y1) = spec.y_range.unwrap_or((a.y_min, a.y_max));
     e.require(
         y0.is_finite() && y1.is_finite() && y1 >= y0,
@@ -94,6 +107,11 @@ pub fn transect(
     let ys: Vec<f64> = (0..n).map(|k| y0 + k as f64 * spec.dy).collect();
     let mut sum = vec![0.0; n];
     let mut above = vec![0usize; n];
+    // Steps per window; a window counts once whole.
+    let per_window = ((window / dt).round() as usize).max(1);
+    let mut in_window = vec![false; n];
+    let mut windows_hit = vec![0usize; n];
+    let mut windows = 0usize;
     let start = (spec.from_s / dt).round() as usize;
     let end = (spec.to_s / dt).round() as usize;
     for _ in 0..start {
@@ -106,9 +124,18 @@ pub fn transect(
             let c = world.concentration_at(&Point2::new(spec.x, y));
             sum[k] += c;
             above[k] += usize::from(c > threshold);
+            in_window[k] |= c > threshold;
         }
         samples += 1;
+        if samples.is_multiple_of(per_window) {
+            windows += 1;
+            for (hit, w) in windows_hit.iter_mut().zip(in_window.iter_mut()) {
+                *hit += usize::from(*w);
+                *w = false;
+            }
+        }
     }
+    let w = windows.max(1) as f64;
     let s = samples.max(1) as f64;
     Ok(ys
         .iter()
@@ -117,6 +144,7 @@ pub fn transect(
             y,
             mean: sum[k] / s,
             frac_above: above[k] as f64 / s,
+            frac_windows: windows_hit[k] as f64 / w,
         })
         .collect())
 }
@@ -132,6 +160,8 @@ pub struct TransectSummary {
     pub peak_mean: f64,
     /// Fraction of time above the threshold at the sample nearest the centre.
     pub frac_above_at_centre: f64,
+    /// Fraction of windows with a detection there.
+    pub frac_windows_at_centre: f64,
 }
 
 /// Summarises a transect; `None` when it saw no odor at all.
@@ -155,5 +185,6 @@ pub fn summarize(points: &[TransectPoint]) -> Option<TransectSummary> {
         rms_width: var.sqrt(),
         peak_mean,
         frac_above_at_centre: nearest.frac_above,
+        frac_windows_at_centre: nearest.frac_windows,
     })
 }
