@@ -14,7 +14,7 @@ use super::common::{
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Instructor (moth or bayes); repeat both to generate a fused set in one file.
+    /// Instructor (moth, bayes or infotaxis); repeat several to generate a fused set in one file.
     #[arg(long = "instructor", required = true)]
     pub instructors: Vec<NavigatorKind>,
     /// Scenario preset (RON); repeat for several.

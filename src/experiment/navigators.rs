@@ -10,7 +10,7 @@ use std::sync::Arc;
 use super::preset::Preset;
 use crate::anfis::Model;
 use crate::base::Checked;
-use crate::nav::{AnfisNav, Bayes, Moth, NavError, Navigator, Zigzag};
+use crate::nav::{AnfisNav, Bayes, Infotaxis, Moth, NavError, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -21,22 +21,25 @@ pub enum NavigatorKind {
     Moth,
     /// The Bayesian instructor.
     Bayes,
-    /// Needs a trained model (six inputs u_x, u_y, rho, x, y, psi).
+    /// Needs a trained model (the inputs its file names; the paper's six by default).
     Anfis,
+    /// Infotaxis: the entropy-minimising search over a belief of source cells.
+    Infotaxis,
 }
 
 /// A navigator name that is none of [`NavigatorKind::ALL`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, anfis)")]
+#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, anfis, infotaxis)")]
 pub struct UnknownNavigator(pub String);
 
 impl NavigatorKind {
     /// Every built-in navigator.
-    pub const ALL: [NavigatorKind; 4] = [
+    pub const ALL: [NavigatorKind; 5] = [
         NavigatorKind::Zigzag,
         NavigatorKind::Moth,
         NavigatorKind::Bayes,
         NavigatorKind::Anfis,
+        NavigatorKind::Infotaxis,
     ];
 
     /// The name on the command line and in reports.
@@ -46,6 +49,7 @@ impl NavigatorKind {
             NavigatorKind::Moth => "moth",
             NavigatorKind::Bayes => "bayes",
             NavigatorKind::Anfis => "anfis",
+            NavigatorKind::Infotaxis => "infotaxis",
         }
     }
 
@@ -83,6 +87,7 @@ pub fn build_navigator(
         NavigatorKind::Zigzag => Box::new(Zigzag::new(zz, ctx)),
         NavigatorKind::Moth => Box::new(Moth::new(preset.moth_params(), zz, ctx)),
         NavigatorKind::Bayes => Box::new(Bayes::new(preset.bayes_params(), zz, ctx)),
+        NavigatorKind::Infotaxis => Box::new(Infotaxis::new(preset.infotaxis_params(), zz, ctx)),
         NavigatorKind::Anfis => {
             let model = model.ok_or(NavError::NoModel)?;
             Box::new(AnfisNav::new(Arc::clone(model), zz, ctx)?)

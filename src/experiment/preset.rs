@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::layout::LayoutConfig;
 use super::locate::locate;
 use crate::base::{Checked, FieldError, FieldErrors, Validate};
-use crate::nav::{BayesParams, MothParams, NavContext, ZigzagParams};
+use crate::nav::{BayesParams, InfotaxisParams, MothParams, NavContext, ZigzagParams};
 use crate::sim::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
     WorldConfig,
@@ -73,6 +73,8 @@ pub struct Preset {
     pub moth: MothParams,
     /// The Bayesian instructor.
     pub bayes: BayesParams,
+    /// The infotaxis navigator.
+    pub infotaxis: InfotaxisParams,
     /// Random layouts: when present, each episode seed draws the source, the start (and
     /// optionally the mean wind) from this region (`experiment::layout`).
     pub layout: Option<LayoutConfig>,
@@ -93,6 +95,7 @@ impl Default for Preset {
             zigzag: ZigzagParams::default(),
             moth: MothParams::default(),
             bayes: BayesParams::default(),
+            infotaxis: InfotaxisParams::default(),
             layout: None,
         }
     }
@@ -155,8 +158,12 @@ fn located_lines(file: &str, errors: &[LocatedError]) -> String {
         .join("\n")
 }
 
-/// The most cells the Bayesian map may have (two arrays of f64 per cell: 64 MB).
+/// The most cells the Bayesian map or the infotaxis belief may have (two arrays of f64 per
+/// cell: 64 MB).
 pub const MAX_MAP_CELLS: f64 = 4e6;
+
+/// The most belief-cell visits an infotaxis search may take (a few minutes of work).
+pub const MAX_BELIEF_WORK: f64 = 2e10;
 
 impl Validate for Preset {
     fn validate(&self, e: &mut FieldErrors) {
@@ -184,6 +191,7 @@ impl Validate for Preset {
         e.nested("zigzag", &self.zigzag);
         e.nested("moth", &self.moth);
         e.nested("bayes", &self.bayes);
+        e.nested("infotaxis", &self.infotaxis);
         super::layout::validate_in_preset(self, e);
         e.at_most("episode.time_limit_s", t, 1e6, "s, eleven days of search");
         e.at_most("episode.success_radius_m", r, 1e4, "m, the largest area");
@@ -201,6 +209,18 @@ impl Validate for Preset {
                     format!("an episode (warm-up and search) costs {why}"),
                 );
             }
+            let cells = self.infotaxis.cells(&self.area);
+            e.require(cells <= MAX_MAP_CELLS, "infotaxis.cell_m", || {
+                format!(
+                    "the infotaxis belief would have {cells:.3e} cells over the area, more than {MAX_MAP_CELLS:.0e}: use larger cells"
+                )
+            });
+            let work = self.infotaxis.work(&self.area, t);
+            e.require(work <= MAX_BELIEF_WORK, "infotaxis", || {
+                format!(
+                    "a search would visit {work:.3e} belief cells (decisions x cells x (headings + 2)), more than {MAX_BELIEF_WORK:.0e}: use larger cells, fewer headings or a longer decide_every_s"
+                )
+            });
             let cells = self.bayes.map_cells(&self.area);
             e.require(cells <= MAX_MAP_CELLS, "bayes.cell_m", || {
                 format!(
@@ -301,6 +321,11 @@ impl Checked<Preset> {
     /// The Bayesian parameters, checked with the whole.
     pub fn bayes_params(&self) -> Checked<BayesParams> {
         self.part(|p| &p.bayes)
+    }
+
+    /// The infotaxis parameters, checked with the whole.
+    pub fn infotaxis_params(&self) -> Checked<InfotaxisParams> {
+        self.part(|p| &p.infotaxis)
     }
 
     /// The same preset with the robot starting at `start` (m); refused outside the area, and

@@ -1,6 +1,7 @@
 //! Navigators: from the robot's sensor readings (and their own memory) to a heading command
 //! and the phase they are in. The zigzag plume finder, the two instructors (moth-inspired and
-//! Bayesian) and the ANFIS navigator all implement [`Navigator`]; so can a user's own.
+//! Bayesian), infotaxis and the ANFIS navigator all implement [`Navigator`]; so can a user's
+//! own.
 //!
 //! ```
 //! use anfis_osl::base::Validate;
@@ -27,6 +28,8 @@ mod bayes;
 mod bayes_map;
 mod error;
 pub mod features;
+mod infotaxis;
+mod infotaxis_belief;
 pub mod inputs;
 mod moth;
 mod shadow;
@@ -42,6 +45,8 @@ pub use bayes::{Bayes, BayesParams};
 pub use bayes_map::SourceMap;
 pub use error::NavError;
 pub use features::{Memory, RowBuilder};
+pub use infotaxis::{Infotaxis, InfotaxisParams, Objective};
+pub use infotaxis_belief::{Belief, Outcomes, PlumeLikelihood};
 pub use inputs::{Input, InputRow};
 pub use moth::{Moth, MothParams};
 pub use shadow::{Labels, Shadowed};
@@ -61,18 +66,21 @@ pub enum Phase {
     Bayes,
     /// Heading from a trained ANFIS model.
     Anfis,
+    /// Infotaxis: the heading that minimises the belief's expected entropy.
+    Infotaxis,
     /// The navigator has declared the source.
     Declared,
 }
 
 impl Phase {
     /// Every phase, in the order above.
-    pub const ALL: [Phase; 6] = [
+    pub const ALL: [Phase; 7] = [
         Phase::Zigzag,
         Phase::Surge,
         Phase::Cast,
         Phase::Bayes,
         Phase::Anfis,
+        Phase::Infotaxis,
         Phase::Declared,
     ];
 
@@ -85,6 +93,7 @@ impl Phase {
             Phase::Bayes => "bayes",
             Phase::Anfis => "anfis",
             Phase::Declared => "declared",
+            Phase::Infotaxis => "infotaxis",
         }
     }
 
@@ -138,7 +147,7 @@ pub trait Navigator: Send {
     fn name(&self) -> &str;
     /// The heading command for these readings, and the phase it belongs to.
     fn decide(&mut self, readings: &Readings) -> Decision;
-    /// Internal state worth drawing, if any (the Bayesian map).
+    /// Internal state worth drawing, if any (the Bayesian map, the infotaxis belief).
     fn map(&self) -> Option<MapView<'_>> {
         None
     }

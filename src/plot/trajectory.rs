@@ -45,6 +45,7 @@ pub(crate) fn phase_color(p: Phase) -> &'static str {
         Phase::Cast => "#e6ab02",
         Phase::Bayes => "#7b3294",
         Phase::Anfis => "#00b7c7",
+        Phase::Infotaxis => "#2c7bb6",
         Phase::Declared => "#1a9850",
     }
 }

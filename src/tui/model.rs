@@ -124,7 +124,7 @@ fn training_data(
     }
     // Only the instructors teach: with zigzag or ANFIS running, the moth method does.
     let nav = match nav {
-        NavigatorKind::Moth | NavigatorKind::Bayes => nav,
+        NavigatorKind::Moth | NavigatorKind::Bayes | NavigatorKind::Infotaxis => nav,
         NavigatorKind::Zigzag | NavigatorKind::Anfis => NavigatorKind::Moth,
     };
     let spec = GenerateSpec {

@@ -136,6 +136,7 @@ impl Theme {
             Phase::Cast => Color::LightRed,
             Phase::Bayes => Color::LightMagenta,
             Phase::Anfis => Color::LightCyan,
+            Phase::Infotaxis => Color::LightBlue,
             Phase::Declared => Color::White,
         })
     }
@@ -151,6 +152,7 @@ impl Theme {
                 Phase::Cast => 'c',
                 Phase::Bayes => 'b',
                 Phase::Anfis => 'a',
+                Phase::Infotaxis => 'i',
                 Phase::Declared => 'd',
             }
         }

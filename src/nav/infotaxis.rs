@@ -1,0 +1,465 @@
+//! Infotaxis (Vergassola, Villermaux & Shraiman, Nature 2007) in this continuous world: a
+//! belief over source cells, updated every decision window from detections and non-detections
+//! through a mean-plume likelihood (`infotaxis_belief`), and a heading chosen among candidate
+//! headings as the one whose point `lookahead_m` ahead minimises the expected entropy of the
+//! belief (the chance of ending the search there included). Zigzag until the first detection,
+//! as every navigator here; the belief learns from the non-detections meanwhile. Phases
+//! `zigzag`, `infotaxis`, `declared`.
+//!
+//! The likelihood's plume axis is the robot's own measured wind, averaged over the last
+//! `wind_window_s`; the spread of the measured direction over that window is the meander
+//! that widens the plume. Declare rule (optional): when the robot is within
+//! `declare_radius_m` of the most probable cell and at least `declare_mass` of the belief lies
+//! within that radius of it, the cell's centre is declared the source.
+
+use std::collections::VecDeque;
+
+use nalgebra::{Point2, Vector2};
+use serde::{Deserialize, Serialize};
+
+use super::infotaxis_belief::{Belief, PlumeLikelihood, circular_std};
+use super::zigzag::{Zigzag, ZigzagParams};
+use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point, command_toward};
+use crate::base::{Checked, FieldErrors, Validate};
+use crate::sim::geom::{direction, distance};
+use crate::sim::{Area, PictureGrid, Readings};
+
+/// What a decision minimises over the candidates' outcomes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// The expected entropy of the belief (Vergassola et al. 2007): infotaxis proper.
+    Entropy,
+    /// Space-aware infotaxis (Loisy & Eloy 2022): the expected log2 of the mean distance to
+    /// the source plus half the entropy's volume of possible cells, which trades some
+    /// exploration for heading toward the belief's mass.
+    SpaceAware,
+}
+
+/// Infotaxis parameters (the preset's `infotaxis` section).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InfotaxisParams {
+    /// Side of a belief cell (m).
+    pub cell_m: f64,
+    /// The belief is updated and a heading chosen this often; "detected" means a detection at
+    /// any control step of the window (s).
+    pub decide_every_s: f64,
+    /// What a decision minimises.
+    pub objective: Objective,
+    /// Candidate headings, evenly spaced around the current one (the current one included).
+    pub headings: usize,
+    /// Each candidate is judged at the point this far ahead along it (m).
+    pub lookahead_m: f64,
+    /// The search ends when the robot comes this close to the source (m; the preset's
+    /// `episode.success_radius_m`): the capture disk of the expected entropy, and the cells
+    /// ruled out around the robot at every step.
+    pub capture_radius_m: f64,
+    /// Puffs the source releases per second (the presets' `source.release_rate`).
+    pub rate_hz: f64,
+    /// The sensor detects a puff whose centre is this close (m).
+    pub reach_m: f64,
+    /// Probability of a detection the plume model cannot explain (eps).
+    pub eps: f64,
+    /// The plume's width at the source and the radius of its near field (m).
+    pub near_m: f64,
+    /// The puffs' crosswind variance per metre downwind (m^2 / m; sigma^2 / U, 0.25 m in the
+    /// paper's presets).
+    pub spread_m: f64,
+    /// Factor on the measured wind direction's standard deviation: the meander's angle.
+    pub meander: f64,
+    /// The meander's angle is at least this (deg).
+    pub min_meander_deg: f64,
+    /// The measured wind is averaged over this window for the plume's axis and meander (s).
+    pub wind_window_s: f64,
+    /// Exponent on a window's likelihood in the update: 1 counts every window as independent
+    /// evidence; below 1 counts consecutive windows, which see the same meander, partly.
+    pub evidence: f64,
+    /// Share of the uniform belief mixed in at every update: a source the model has ruled
+    /// out is never ruled out for good.
+    pub mix: f64,
+    /// Declare when this much belief lies within `declare_radius_m` of the most probable
+    /// cell and the robot is there; 0 or above 1 never declares.
+    pub declare_mass: f64,
+    /// The radius of that test (m).
+    pub declare_radius_m: f64,
+}
+
+impl Default for InfotaxisParams {
+    fn default() -> Self {
+        Self {
+            cell_m: 1.0,
+            decide_every_s: 1.0,
+            objective: Objective::Entropy,
+            headings: 8,
+            lookahead_m: 2.0,
+            capture_radius_m: 2.0,
+            rate_hz: 10.0,
+            reach_m: 0.5,
+            eps: 0.05,
+            near_m: 1.0,
+            spread_m: 0.25,
+            meander: 1.0,
+            min_meander_deg: 2.0,
+            wind_window_s: 30.0,
+            evidence: 1.0,
+            mix: 1e-4,
+            declare_mass: 0.0,
+            declare_radius_m: 2.0,
+        }
+    }
+}
+
+/// The most candidate headings.
+pub const MAX_HEADINGS: usize = 64;
+
+impl Validate for InfotaxisParams {
+    fn validate(&self, e: &mut FieldErrors) {
+        let fin = |v: f64| v.is_finite();
+        let c = self.cell_m;
+        e.need(fin(c) && c >= 0.1, "cell_m", ">= 0.1 m", c);
+        e.at_most("cell_m", c, 1e4, "m, the largest area");
+        let d = self.decide_every_s;
+        e.need(fin(d) && d > 0.0, "decide_every_s", "> 0 s", d);
+        e.at_most("decide_every_s", d, 1e4, "s");
+        let h = self.headings;
+        e.require((1..=MAX_HEADINGS).contains(&h), "headings", || {
+            format!("must be 1 to {MAX_HEADINGS}, got {h}")
+        });
+        for (path, v) in [
+            ("lookahead_m", self.lookahead_m),
+            ("capture_radius_m", self.capture_radius_m),
+            ("near_m", self.near_m),
+            ("reach_m", self.reach_m),
+            ("declare_radius_m", self.declare_radius_m),
+        ] {
+            e.need(fin(v) && v > 0.0, path, "> 0 m", v);
+            e.at_most(path, v, 1e4, "m, the largest area");
+        }
+        let rate = self.rate_hz;
+        e.need(fin(rate) && rate > 0.0, "rate_hz", "> 0 puffs/s", rate);
+        e.at_most("rate_hz", rate, 1e6, "puffs/s");
+        e.need(
+            self.eps > 0.0 && self.eps < 1.0,
+            "eps",
+            "in (0, 1)",
+            self.eps,
+        );
+        let s = self.spread_m;
+        e.need(fin(s) && s >= 0.0, "spread_m", ">= 0 m", s);
+        e.at_most("spread_m", s, 1e4, "m^2 / m");
+        let m = self.meander;
+        e.need(fin(m) && m >= 0.0, "meander", ">= 0", m);
+        e.at_most("meander", m, 100.0, "times the measured spread");
+        let md = self.min_meander_deg;
+        e.need(
+            fin(md) && (0.0..=90.0).contains(&md),
+            "min_meander_deg",
+            "in [0, 90] deg",
+            md,
+        );
+        let w = self.wind_window_s;
+        e.need(fin(w) && w > 0.0, "wind_window_s", "> 0 s", w);
+        e.at_most("wind_window_s", w, 3600.0, "s");
+        let b = self.evidence;
+        e.need(fin(b) && b > 0.0 && b <= 1.0, "evidence", "in (0, 1]", b);
+        let x = self.mix;
+        e.need(fin(x) && (0.0..1.0).contains(&x), "mix", "in [0, 1)", x);
+        let dm = self.declare_mass;
+        e.need(fin(dm) && dm >= 0.0, "declare_mass", ">= 0", dm);
+    }
+}
+
+impl InfotaxisParams {
+    /// Cells of the belief over `area` (as a float: it can be huge for a tiny `cell_m`).
+    pub fn cells(&self, area: &Area) -> f64 {
+        let side = |extent: f64| (extent / self.cell_m).ceil().max(1.0);
+        side(area.width()) * side(area.height())
+    }
+
+    /// Cell visits of a search of `seconds` (s): each decision passes over the belief once for
+    /// the update and once per candidate.
+    pub fn work(&self, area: &Area, seconds: f64) -> f64 {
+        let decisions = (seconds / self.decide_every_s).ceil() + 1.0;
+        decisions * self.cells(area) * (self.headings as f64 + 2.0)
+    }
+}
+
+/// The infotaxis navigator.
+#[derive(Debug, Clone)]
+pub struct Infotaxis {
+    p: InfotaxisParams,
+    ctx: NavContext,
+    zigzag: Zigzag,
+    belief: Belief,
+    /// Measured wind of the latest control steps, newest last (m/s).
+    wind: VecDeque<Vector2<f64>>,
+    detected_once: bool,
+    detected_in_window: bool,
+    steps_in_window: usize,
+    /// The heading chosen at the latest decision (rad).
+    heading: Option<f64>,
+    declared: Option<Point2<f64>>,
+}
+
+impl Infotaxis {
+    /// A uniform belief over the area; zigzag until the first detection.
+    pub fn new(
+        p: Checked<InfotaxisParams>,
+        zigzag: Checked<ZigzagParams>,
+        ctx: NavContext,
+    ) -> Self {
+        let p = p.into_inner();
+        Self {
+            zigzag: Zigzag::new(zigzag, ctx.clone()),
+            belief: Belief::uniform(&ctx.area, p.cell_m),
+            p,
+            ctx,
+            wind: VecDeque::new(),
+            detected_once: false,
+            detected_in_window: false,
+            steps_in_window: 0,
+            heading: None,
+            declared: None,
+        }
+    }
+
+    /// The belief over source cells.
+    pub fn belief(&self) -> &Belief {
+        &self.belief
+    }
+
+    /// The likelihood of the current window: the plume along the mean measured wind, widened
+    /// by the measured direction's spread.
+    pub fn likelihood(&self) -> PlumeLikelihood {
+        let n = self.wind.len().max(1) as f64;
+        let mean: Vector2<f64> = self.wind.iter().sum::<Vector2<f64>>() / n;
+        let units: Vector2<f64> = self
+            .wind
+            .iter()
+            .filter(|w| w.norm() > 0.0)
+            .map(|w| w / w.norm())
+            .sum::<Vector2<f64>>()
+            / n;
+        let along = if mean.norm() > 0.0 {
+            mean / mean.norm()
+        } else {
+            Vector2::new(1.0, 0.0)
+        };
+        let theta =
+            (self.p.meander * circular_std(units.norm())).max(self.p.min_meander_deg.to_radians());
+        // The speed enters through the puffs per metre; a calm is taken as 5 cm/s.
+        let speed = mean.norm().max(0.05);
+        PlumeLikelihood {
+            along,
+            hits_m: PlumeLikelihood::hits(
+                self.p.rate_hz,
+                speed,
+                self.p.reach_m,
+                self.p.decide_every_s,
+            ),
+            eps: self.p.eps,
+            near_m: self.p.near_m,
+            spread_m: self.p.spread_m,
+            meander: theta,
+            evidence: self.p.evidence,
+        }
+    }
+
+    /// The candidate heading (rad) whose point ahead has the lowest expected objective; ties
+    /// go to the smaller turn, the current heading first.
+    fn choose(&mut self, r: &Readings, lik: &PlumeLikelihood) -> f64 {
+        self.belief.prepare();
+        let k = self.p.headings;
+        let a = &self.ctx.area;
+        let mut best: Option<(f64, f64)> = None;
+        // Offsets 0, +1, -1, +2, -2, ... steps of 2 pi / k from the current heading.
+        for i in 0..k {
+            let step = i.div_ceil(2) as f64 * if i % 2 == 1 { 1.0 } else { -1.0 };
+            let h = r.psi + step * std::f64::consts::TAU / k as f64;
+            let q = r.position + direction(h) * self.p.lookahead_m;
+            if !a.contains(&q) {
+                continue;
+            }
+            let o = self.belief.outcomes(&q, lik, self.p.capture_radius_m);
+            let e = match self.p.objective {
+                Objective::Entropy => o.chance[0] * o.entropy[0] + o.chance[1] * o.entropy[1],
+                Objective::SpaceAware => o.space_aware(self.p.cell_m),
+            };
+            if best.is_none_or(|(be, _)| e < be - 1e-12) {
+                best = Some((e, h));
+            }
+        }
+        // Every candidate leaves the area (a corner): head for its centre.
+        best.map_or_else(
+            || crate::sim::geom::bearing(&r.position, &a.centre()),
+            |(_, h)| h,
+        )
+    }
+
+    fn declare_check(&mut self, r: &Readings) {
+        let (m, rad) = (self.p.declare_mass, self.p.declare_radius_m);
+        if m <= 0.0 || m > 1.0 {
+            return;
+        }
+        let at = self.belief.centre(self.belief.argmax());
+        if distance(&at, &r.position) <= rad && self.belief.mass_near(&at, rad) >= m {
+            self.declared = Some(at);
+        }
+    }
+}
+
+impl Navigator for Infotaxis {
+    fn name(&self) -> &str {
+        "infotaxis"
+    }
+
+    fn decide(&mut self, r: &Readings) -> Decision {
+        if let Some(t) = self.declared {
+            return Decision {
+                psi_c: command_to_point(r, &t),
+                phase: Phase::Declared,
+            };
+        }
+        let cap = (self.p.wind_window_s / self.ctx.dt).round().max(1.0) as usize;
+        self.wind.push_back(r.wind);
+        while self.wind.len() > cap {
+            self.wind.pop_front();
+        }
+        self.detected_in_window |= r.detected;
+        self.steps_in_window += 1;
+        // The search has not ended: the source is not within the capture radius of the robot.
+        self.belief
+            .rule_out_near(&r.position, self.p.capture_radius_m);
+        let every = (self.p.decide_every_s / self.ctx.dt).round().max(1.0) as usize;
+        let first = r.detected && !self.detected_once;
+        self.detected_once |= r.detected;
+        // A window ends after its steps, or at the first detection (the search proper starts).
+        if self.steps_in_window >= every || first {
+            let lik = self.likelihood();
+            self.belief
+                .update(&r.position, &lik, self.detected_in_window, self.p.mix);
+            self.detected_in_window = false;
+            self.steps_in_window = 0;
+            if self.detected_once {
+                self.heading = Some(self.choose(r, &lik));
+                self.declare_check(r);
+                if let Some(t) = self.declared {
+                    return Decision {
+                        psi_c: command_to_point(r, &t),
+                        phase: Phase::Declared,
+                    };
+                }
+            }
+        }
+        match (self.detected_once, self.heading) {
+            (true, Some(h)) => Decision {
+                psi_c: command_toward(r.psi, h),
+                phase: Phase::Infotaxis,
+            },
+            _ => self.zigzag.decide(r),
+        }
+    }
+
+    fn map(&self) -> Option<MapView<'_>> {
+        let b = &self.belief;
+        Some(MapView {
+            grid: PictureGrid {
+                x_min: b.x_min,
+                x_max: b.x_min + b.nx as f64 * b.cell_m,
+                y_min: b.y_min,
+                y_max: b.y_min + b.ny as f64 * b.cell_m,
+                nx: b.nx,
+                ny: b.ny,
+            },
+            values: &b.p,
+        })
+    }
+
+    fn estimate(&self) -> Option<Point2<f64>> {
+        if let Some(d) = self.declared {
+            return Some(d);
+        }
+        self.detected_once
+            .then(|| self.belief.centre(self.belief.argmax()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::angle::wrap;
+
+    fn nav(p: InfotaxisParams) -> Infotaxis {
+        Infotaxis::new(
+            p.check().unwrap(),
+            ZigzagParams::default().check().unwrap(),
+            NavContext::default(),
+        )
+    }
+
+    fn reading(t: f64, x: f64, y: f64, psi: f64, detected: bool) -> Readings {
+        Readings {
+            detected,
+            rho: if detected { 1.0 } else { 0.0 },
+            ..Readings::at(t, x, y, psi, 1.0, 0.0)
+        }
+    }
+
+    #[test]
+    fn zigzag_until_the_first_detection_then_up_the_plume() {
+        let mut n = nav(InfotaxisParams::default());
+        let d = n.decide(&reading(0.0, 60.0, 0.0, 0.0, false));
+        assert_eq!(d.phase, Phase::Zigzag);
+        assert!(n.estimate().is_none());
+        // Detections in a steady wind toward +x, the robot heading downwind (+x): infotaxis
+        // turns it around, upwind (toward -x), where the detections say the source is.
+        let mut d = n.decide(&reading(0.1, 60.0, 0.0, 0.0, true));
+        for k in 2..40 {
+            d = n.decide(&reading(0.1 * k as f64, 60.0, 0.0, 0.0, true));
+        }
+        assert_eq!(d.phase, Phase::Infotaxis);
+        let h = wrap(0.0 - d.psi_c);
+        assert!(h.abs() > 2.0, "heading {h} turns upwind");
+        let est = n.estimate().expect("an estimate");
+        assert!(est.x < 60.0 && est.y.abs() < 2.0, "{est:?}");
+        let total: f64 = n.belief().p.iter().sum();
+        assert!((total - 1.0).abs() < 1e-9);
+        assert_eq!(n.map().expect("a map").values.len(), 100 * 100);
+    }
+
+    #[test]
+    fn declares_on_a_concentrated_belief_at_the_robot() {
+        let mut n = nav(InfotaxisParams {
+            declare_mass: 0.5,
+            ..InfotaxisParams::default()
+        });
+        n.detected_once = true;
+        let k = 50 * n.belief.nx + 30; // centre (30.5, 0.5)
+        n.belief.p.iter_mut().for_each(|v| *v = 0.0);
+        n.belief.p[k] = 1.0;
+        n.declare_check(&reading(10.0, 30.0, 0.0, 0.0, false));
+        assert_eq!(n.declared, Some(Point2::new(30.5, 0.5)));
+        assert_eq!(
+            n.decide(&reading(10.1, 30.0, 0.0, 0.0, false)).phase,
+            Phase::Declared
+        );
+    }
+
+    #[test]
+    fn parameters_out_of_range_are_named() {
+        let e = InfotaxisParams {
+            headings: 0,
+            rate_hz: -1.0,
+            cell_m: f64::NAN,
+            ..InfotaxisParams::default()
+        }
+        .check()
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("headings") && e.contains("rate_hz") && e.contains("cell_m"),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,484 @@
+//! The infotaxis navigator's belief over source cells (see `infotaxis`): the detection
+//! likelihood built on the mean plume, the Bayes update, and the expected entropy after a move.
+//!
+//! **Likelihood.** In the frame of the measured mean wind (unit vector `a` downwind, `n` to
+//! its left), a source at cell c seen from a point q lies X = (q - c).a downwind and
+//! Y = (q - c).n across. A detection is a puff within reach of the sensor, so, as in
+//! Vergassola et al.'s hit model, the chance of one in a window is 1 - exp(-Lambda), Lambda the
+//! expected number of puffs within reach during the window. The puffs of method.md section 3
+//! pass at U with n / U of them per metre along the wind, their centres Gaussian across it
+//! with variance s^2 = near_m^2 + spread_m X (spread_m = sigma^2 / U, the closed form's
+//! dispersion; the puffs' own size is folded into near_m and the reach d). Within reach at
+//! some time of a window of T seconds is the area pi d^2 plus the strip 2 d U T the air
+//! carries past, so at the instantaneous plume's centre Lambda = n (pi d^2 / U + 2 d T) /
+//! (sqrt(2 pi) s). The wind's meander sweeps that plume from side to side, which over a
+//! search widens it to w^2 = s^2 + (meander X)^2 (meander: the measured wind direction's
+//! spread) and spreads its puffs over that width:
+//!
+//! Lambda(X, Y) = h / w exp(-Y^2 / (2 w^2)),   h = n (pi d^2 / U + 2 d T) / sqrt(2 pi),
+//!
+//! for X > 0; upwind of the source (X <= 0) only its near field, with w = near_m and
+//! X^2 + Y^2 in the exponent. In slow, dense plumes Lambda is large and the chance is a
+//! plateau across the plume; in fast, sparse ones it is small and the chance Gaussian
+//! (docs/navigators.md compares both with `plume-stats --window`). A detection is then
+//! eps + (1 - eps) (1 - exp(-Lambda)) likely: eps stands for detections the model cannot
+//! explain (gusts, a plume bent by the wind's history). Cells farther than 5 w across (5
+//! near_m upwind) count as out of the plume, so a window costs the cells of the plume's cone,
+//! not the whole map, beyond a cheap test per cell.
+//!
+//! **Expected entropy** after moving to q, Vergassola et al. (2007): with probability P_f
+//! (the belief within the capture radius of q) the search ends, entropy 0; otherwise the
+//! robot detects or not, and the belief's entropy becomes that of the posterior. Written with
+//! the unnormalised posteriors P_j f_j (f = the likelihood of the outcome), the expectation is
+//! sum over outcomes of Z ln Z - sum_j P_j f_j (ln P_j + ln f_j), Z = sum_j P_j f_j, over the
+//! cells outside the capture disk; the cells outside the cone share f = eps (or 1 - eps) and
+//! enter through the belief's total sums, so a candidate costs one pass of cheap tests.
+
+use std::f64::consts::PI;
+
+use nalgebra::{Point2, Vector2};
+
+use crate::sim::Area;
+use crate::sim::geom::distance;
+
+/// The mean-plume detection likelihood of one decision window.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlumeLikelihood {
+    /// Downwind unit vector of the measured mean wind.
+    pub along: Vector2<f64>,
+    /// h: the expected puffs within reach in one window at the centre of a plume 1 m wide
+    /// (m; the module's documentation).
+    pub hits_m: f64,
+    /// Probability of a detection the model cannot explain.
+    pub eps: f64,
+    /// The plume's width at the source, and the near field's radius (m).
+    pub near_m: f64,
+    /// The puffs' crosswind variance per metre downwind (m^2 / m).
+    pub spread_m: f64,
+    /// The meander's angular spread (rad): the width grows by (meander X)^2.
+    pub meander: f64,
+    /// Exponent on a window's likelihood in the update (1: windows independent; below 1: the
+    /// evidence of consecutive windows, which see the same meander, counted partly).
+    pub evidence: f64,
+}
+
+impl PlumeLikelihood {
+    /// h for a plume of `rate_hz` puffs per second in a wind of `speed` (m/s), a sensor
+    /// reach of `reach_m` (m) and windows of `window_s` (s).
+    pub fn hits(rate_hz: f64, speed: f64, reach_m: f64, window_s: f64) -> f64 {
+        rate_hz * (PI * reach_m * reach_m / speed + 2.0 * reach_m * window_s) / (2.0 * PI).sqrt()
+    }
+
+    /// Expected puffs within reach in one window at offset (x downwind, y across) from a
+    /// source (m): Lambda; 0 beyond 5 widths.
+    #[inline]
+    pub fn lambda(&self, x: f64, y: f64) -> f64 {
+        let n2 = self.near_m * self.near_m;
+        if x <= 0.0 {
+            let d2 = x * x + y * y;
+            if d2 > 25.0 * n2 {
+                return 0.0;
+            }
+            return self.hits_m / self.near_m * (-0.5 * d2 / n2).exp();
+        }
+        let mx = self.meander * x;
+        let w2 = n2 + self.spread_m * x + mx * mx;
+        if y * y > 25.0 * w2 {
+            return 0.0;
+        }
+        self.hits_m / w2.sqrt() * (-0.5 * y * y / w2).exp()
+    }
+
+    /// Probability of a detection in one window at offset (x downwind, y across) from a
+    /// source (m), without the unexplained part eps: 1 - exp(-Lambda).
+    #[inline]
+    pub fn plume(&self, x: f64, y: f64) -> f64 {
+        -(-self.lambda(x, y)).exp_m1()
+    }
+
+    /// The offset (downwind, across) of point `q` from cell centre `c` (m).
+    #[inline]
+    fn offset(&self, q: &Point2<f64>, cx: f64, cy: f64) -> (f64, f64) {
+        let (dx, dy) = (q.x - cx, q.y - cy);
+        let a = &self.along;
+        (dx * a.x + dy * a.y, dy * a.x - dx * a.y)
+    }
+}
+
+/// The belief: a probability per cell that the source lies there.
+#[derive(Debug, Clone)]
+pub struct Belief {
+    /// West edge of the first cell (m).
+    pub x_min: f64,
+    /// South edge of the first row (m).
+    pub y_min: f64,
+    /// Side of a cell (m).
+    pub cell_m: f64,
+    /// Cells along x.
+    pub nx: usize,
+    /// Cells along y.
+    pub ny: usize,
+    /// Probabilities, row-major by y, summing to 1.
+    pub p: Vec<f64>,
+    /// ln p per cell (0 where p = 0) and sum p: refreshed by `prepare`.
+    ln_p: Vec<f64>,
+    total: f64,
+}
+
+/// x ln x, 0 at 0.
+#[inline]
+fn xlnx(x: f64) -> f64 {
+    if x > 0.0 { x * x.ln() } else { 0.0 }
+}
+
+impl Belief {
+    /// A uniform prior over `area` in cells of `cell_m` (m).
+    pub fn uniform(area: &Area, cell_m: f64) -> Self {
+        let nx = (area.width() / cell_m).ceil().max(1.0) as usize;
+        let ny = (area.height() / cell_m).ceil().max(1.0) as usize;
+        let n = nx * ny;
+        Self {
+            x_min: area.x_min,
+            y_min: area.y_min,
+            cell_m,
+            nx,
+            ny,
+            p: vec![1.0 / n as f64; n],
+            ln_p: vec![0.0; n],
+            total: 1.0,
+        }
+    }
+
+    /// Centre of cell `k` (m).
+    #[inline]
+    pub fn centre(&self, k: usize) -> Point2<f64> {
+        let (i, j) = (k % self.nx, k / self.nx);
+        Point2::new(
+            self.x_min + (i as f64 + 0.5) * self.cell_m,
+            self.y_min + (j as f64 + 0.5) * self.cell_m,
+        )
+    }
+
+    /// The most probable cell.
+    pub fn argmax(&self) -> usize {
+        let mut best = 0;
+        for (k, &v) in self.p.iter().enumerate() {
+            if v > self.p[best] {
+                best = k;
+            }
+        }
+        best
+    }
+
+    /// Probability within `radius` (m) of a point.
+    pub fn mass_near(&self, at: &Point2<f64>, radius: f64) -> f64 {
+        (0..self.p.len())
+            .filter(|&k| distance(&self.centre(k), at) <= radius)
+            .map(|k| self.p[k])
+            .sum()
+    }
+
+    /// Entropy of the belief (nats).
+    pub fn entropy(&self) -> f64 {
+        -self.p.iter().map(|&v| xlnx(v)).sum::<f64>()
+    }
+
+    /// The Bayes update for one window observed at `robot`: every cell times the likelihood
+    /// of what was seen (a detection or none), then mixed with `mix` of the uniform belief
+    /// (a source the model has all but ruled out is never ruled out for good) and normalised.
+    pub fn update(&mut self, robot: &Point2<f64>, lik: &PlumeLikelihood, detected: bool, mix: f64) {
+        let eps = lik.eps;
+        // Cells outside the cone keep their share: their factor (eps, or 1 - eps) is the one
+        // the others are divided by.
+        let outside = if detected { eps } else { 1.0 - eps };
+        let b = lik.evidence;
+        for k in 0..self.p.len() {
+            let c = self.centre(k);
+            let (x, y) = lik.offset(robot, c.x, c.y);
+            let m = lik.plume(x, y);
+            if m > 0.0 {
+                let mu = eps + (1.0 - eps) * m;
+                let f = if detected { mu } else { 1.0 - mu } / outside;
+                self.p[k] *= if b == 1.0 { f } else { f.powf(b) };
+            }
+        }
+        let sum: f64 = self.p.iter().sum();
+        let n = self.p.len() as f64;
+        if sum > 0.0 && sum.is_finite() {
+            let (keep, add) = ((1.0 - mix) / sum, mix / n);
+            self.p.iter_mut().for_each(|v| *v = *v * keep + add);
+        } else {
+            self.p.iter_mut().for_each(|v| *v = 1.0 / n);
+        }
+    }
+
+    /// The source is not within `radius` (m) of `at`: the robot is there and has not found
+    /// it. Those cells are set to 0 and the rest renormalised (back to uniform if nothing is
+    /// left).
+    pub fn rule_out_near(&mut self, at: &Point2<f64>, radius: f64) {
+        let mut removed = 0.0;
+        let c = self.cell_m;
+        let cell = |v: f64, origin: f64, n: usize| {
+            (((v - origin) / c).floor().max(0.0) as usize).min(n - 1)
+        };
+        let (i0, i1) = (
+            cell(at.x - radius, self.x_min, self.nx),
+            cell(at.x + radius, self.x_min, self.nx),
+        );
+        let (j0, j1) = (
+            cell(at.y - radius, self.y_min, self.ny),
+            cell(at.y + radius, self.y_min, self.ny),
+        );
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                let k = j * self.nx + i;
+                if distance(&self.centre(k), at) <= radius {
+                    removed += self.p[k];
+                    self.p[k] = 0.0;
+                }
+            }
+        }
+        if removed > 0.0 {
+            self.normalise();
+        }
+    }
+
+    /// Scales the belief to sum 1; uniform when nothing (or nothing finite) is left.
+    fn normalise(&mut self) {
+        let sum: f64 = self.p.iter().sum();
+        if sum > 0.0 && sum.is_finite() {
+            self.p.iter_mut().for_each(|v| *v /= sum);
+        } else {
+            let n = self.p.len() as f64;
+            self.p.iter_mut().for_each(|v| *v = 1.0 / n);
+        }
+    }
+
+    /// Refreshes ln p and sum p: call after an update, before [`Belief::outcomes`].
+    pub fn prepare(&mut self) {
+        let mut t = 0.0;
+        for (l, &v) in self.ln_p.iter_mut().zip(&self.p) {
+            *l = if v > 0.0 { v.ln() } else { 0.0 };
+            t += v;
+        }
+        self.total = t;
+    }
+
+    /// What moving to `q` may lead to: the search ends there with the probability that the
+    /// source lies within `capture_m` (m) of it; otherwise the robot detects or not, with the
+    /// window's likelihood as the chance and the update's posterior (likelihood to the power
+    /// `evidence`) as the belief after.
+    pub fn outcomes(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> Outcomes {
+        let (eps, b) = (lik.eps, lik.evidence);
+        let r2 = capture_m * capture_m;
+        // Cells not in the capture disk: mass, sum p ln p and sum p d (d: the distance to q)
+        // of all and of the cone; per outcome o (a detection, none) over the cone: chance
+        // sum p f, posterior mass w = sum p f^b, t = sum p f^b (ln p + b ln f), sum p f^b d.
+        let (mut m_all, mut s_all, mut d_all) = (0.0, 0.0, 0.0);
+        let (mut mc, mut sc, mut dc) = (0.0, 0.0, 0.0);
+        let mut acc = [[0.0f64; 4]; 2];
+        for k in 0..self.p.len() {
+            let p = self.p[k];
+            if p <= 0.0 {
+                continue;
+            }
+            let c = self.centre(k);
+            let (dx, dy) = (q.x - c.x, q.y - c.y);
+            let d2 = dx * dx + dy * dy;
+            if d2 <= r2 {
+                continue;
+            }
+            let lp = self.ln_p[k];
+            let d = d2.sqrt();
+            m_all += p;
+            s_all += p * lp;
+            d_all += p * d;
+            let (x, y) = lik.offset(q, c.x, c.y);
+            let m = lik.plume(x, y);
+            if m <= 0.0 {
+                continue;
+            }
+            mc += p;
+            sc += p * lp;
+            dc += p * d;
+            let f = eps + (1.0 - eps) * m;
+            for (a, f) in acc.iter_mut().zip([f, 1.0 - f]) {
+                let lf = f.ln();
+                let fb = if b == 1.0 { f } else { (b * lf).exp() };
+                a[0] += p * f;
+                a[1] += p * fb;
+                a[2] += p * fb * (lp + b * lf);
+                a[3] += p * fb * d;
+            }
+        }
+        // The cells outside the cone share one likelihood.
+        let (mo, so, dout) = ((m_all - mc).max(0.0), s_all - sc, (d_all - dc).max(0.0));
+        let mut out = Outcomes {
+            found: (self.total - m_all).max(0.0),
+            chance: [0.0; 2],
+            entropy: [0.0; 2],
+            distance_m: [0.0; 2],
+        };
+        for (o, (a, f)) in acc.iter_mut().zip([eps, 1.0 - eps]).enumerate() {
+            let lf = f.ln();
+            let fb = (b * lf).exp();
+            a[0] += f * mo;
+            a[1] += fb * mo;
+            a[2] += fb * (so + b * mo * lf);
+            a[3] += fb * dout;
+            out.chance[o] = a[0];
+            if a[1] > 0.0 {
+                // The normalised posterior's entropy, ln w - t / w, and mean distance.
+                out.entropy[o] = a[1].ln() - a[2] / a[1];
+                out.distance_m[o] = a[3] / a[1];
+            }
+        }
+        out
+    }
+
+    /// The expected entropy (nats) after moving to `q` ([`Belief::outcomes`]; a search that
+    /// ends has entropy 0): infotaxis's objective (Vergassola et al. 2007).
+    pub fn expected_entropy(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> f64 {
+        let o = self.outcomes(q, lik, capture_m);
+        o.chance[0] * o.entropy[0] + o.chance[1] * o.entropy[1]
+    }
+}
+
+/// The outcomes of a move (see [`Belief::outcomes`]); index 0 is a detection, 1 none.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcomes {
+    /// Probability that the move ends the search (the source within the capture radius).
+    pub found: f64,
+    /// Probability of each observation without the search ending (with `found`, they sum to 1).
+    pub chance: [f64; 2],
+    /// Entropy of the belief after each observation (nats).
+    pub entropy: [f64; 2],
+    /// Mean distance from the point to the source under that belief (m).
+    pub distance_m: [f64; 2],
+}
+
+impl Outcomes {
+    /// The expected space-aware objective of Loisy & Eloy (2022),
+    /// J = log2(D / cell + 2^(H - 1) - 1/2), H in bits, J = 0 once the source is found: the
+    /// entropy's "volume" of the cells still possible, plus the mean distance to them.
+    pub fn space_aware(&self, cell_m: f64) -> f64 {
+        (0..2)
+            .map(|o| {
+                let h_bits = self.entropy[o] / std::f64::consts::LN_2;
+                let j = (self.distance_m[o] / cell_m + (h_bits - 1.0).exp2() - 0.5)
+                    .max(1e-12)
+                    .log2();
+                self.chance[o] * j
+            })
+            .sum()
+    }
+}
+
+/// The circular standard deviation (rad) of directions whose unit vectors average to a vector
+/// of length `r` (in [0, 1]): sqrt(-2 ln r); pi for no common direction at all.
+pub fn circular_std(r: f64) -> f64 {
+    if r <= 0.0 {
+        PI
+    } else {
+        (-2.0 * r.min(1.0).ln()).sqrt().min(PI)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lik() -> PlumeLikelihood {
+        PlumeLikelihood {
+            along: Vector2::new(1.0, 0.0),
+            hits_m: 2.0,
+            eps: 0.05,
+            near_m: 1.0,
+            spread_m: 0.25,
+            meander: 0.1,
+            evidence: 1.0,
+        }
+    }
+
+    #[test]
+    fn the_plume_likelihood_is_downwind_and_widens() {
+        let l = lik();
+        // On the axis 20 m downwind: w^2 = 1 + 5 + 4, Lambda = h / w.
+        let w = 10.0f64.sqrt();
+        assert!((l.lambda(20.0, 0.0) - 2.0 / w).abs() < 1e-12);
+        assert!((l.plume(20.0, 0.0) - (1.0 - (-2.0 / w).exp())).abs() < 1e-12);
+        // One width across: Lambda times e^-1/2.
+        assert!((l.lambda(20.0, w) - 2.0 / w * (-0.5f64).exp()).abs() < 1e-12);
+        assert_eq!(l.plume(20.0, 5.1 * w), 0.0, "beyond 5 widths");
+        // Upwind of the source only its near field.
+        assert!((l.lambda(-1.0, 0.0) - 2.0 * (-0.5f64).exp()).abs() < 1e-12);
+        assert_eq!(l.plume(-6.0, 0.0), 0.0);
+        assert!(l.plume(40.0, 0.0) < l.plume(10.0, 0.0));
+        // h: puffs within 0.5 m for 1 s of a plume of 10 puffs/s at 1 m/s, 1 m wide.
+        let h = PlumeLikelihood::hits(10.0, 1.0, 0.5, 1.0);
+        assert!((h - 10.0 * (PI * 0.25 + 1.0) / (2.0 * PI).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_detection_puts_the_mass_upwind_on_the_wind_line() {
+        let mut b = Belief::uniform(&Area::default(), 1.0);
+        let robot = Point2::new(60.0, 0.0);
+        for _ in 0..5 {
+            b.update(&robot, &lik(), true, 0.0);
+        }
+        let s: f64 = b.p.iter().sum();
+        assert!((s - 1.0).abs() < 1e-9);
+        let c = b.centre(b.argmax());
+        assert!(
+            c.x < 60.0 && c.y.abs() < 1.0,
+            "peak upwind on the axis: {c:?}"
+        );
+        let downwind: f64 = (0..b.p.len())
+            .filter(|&k| b.centre(k).x > 62.0)
+            .map(|k| b.p[k])
+            .sum();
+        assert!(downwind < 1e-3, "{downwind}");
+    }
+
+    #[test]
+    fn expected_entropy_matches_the_posteriors_computed_directly() {
+        for evidence in [1.0, 0.4] {
+            expected_entropy_directly(evidence);
+        }
+    }
+
+    fn expected_entropy_directly(evidence: f64) {
+        let mut b = Belief::uniform(&Area::default(), 2.0);
+        let l = PlumeLikelihood { evidence, ..lik() };
+        b.update(&Point2::new(60.0, 0.0), &l, true, 1e-4);
+        b.update(&Point2::new(55.0, 3.0), &l, false, 1e-4);
+        b.prepare();
+        let q = Point2::new(50.0, 1.0);
+        let fast = b.expected_entropy(&q, &l, 2.0);
+        // Directly: the capture disk ends the search; otherwise each outcome's posterior.
+        let mut post = [Vec::new(), Vec::new()];
+        let mut pf = 0.0;
+        for k in 0..b.p.len() {
+            let c = b.centre(k);
+            if distance(&c, &q) <= 2.0 {
+                pf += b.p[k];
+                continue;
+            }
+            let (x, y) = l.offset(&q, c.x, c.y);
+            let f = l.eps + (1.0 - l.eps) * l.plume(x, y);
+            for (o, f) in [f, 1.0 - f].into_iter().enumerate() {
+                post[o].push((b.p[k] * f, b.p[k] * f.powf(evidence)));
+            }
+        }
+        let mut slow = 0.0;
+        for v in &post {
+            let chance: f64 = v.iter().map(|x| x.0).sum();
+            let z: f64 = v.iter().map(|x| x.1).sum();
+            let h: f64 = -v.iter().map(|&(_, x)| xlnx(x / z)).sum::<f64>();
+            slow += chance * h;
+        }
+        assert!(pf > 0.0);
+        assert!((fast - slow).abs() < 1e-9 * slow.abs(), "{fast} vs {slow}");
+        assert!(fast < b.entropy(), "information is gained on average");
+    }
+}
