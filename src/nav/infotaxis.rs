@@ -3,8 +3,8 @@
 //! through a mean-plume likelihood (`infotaxis_belief`), and a heading chosen among candidate
 //! headings as the one whose point `lookahead_m` ahead minimises the expected entropy of the
 //! belief (the chance of ending the search there included). Zigzag until the first detection,
-//! as every navigator here; the belief learns from the non-detections meanwhile. Phases
-//! `zigzag`, `infotaxis`, `declared`.
+//! as every navigator here (or, with `zigzag_first` off, infotaxis from the start); the belief
+//! learns from the non-detections meanwhile. Phases `zigzag`, `infotaxis`, `declared`.
 //!
 //! The likelihood's plume axis is the robot's own measured wind, averaged over the last
 //! `wind_window_s`; the spread of the measured direction over that window is the meander
@@ -83,6 +83,9 @@ pub struct InfotaxisParams {
     pub declare_mass: f64,
     /// The radius of that test (m).
     pub declare_radius_m: f64,
+    /// Zigzag until the first detection (as every navigator here); `false`: infotaxis from
+    /// the start, on the non-detections alone (docs/navigators.md measures both).
+    pub zigzag_first: bool,
 }
 
 impl Default for InfotaxisParams {
@@ -99,13 +102,14 @@ impl Default for InfotaxisParams {
             eps: 0.05,
             near_m: 1.0,
             spread_m: 0.25,
-            meander: 1.0,
+            meander: 2.0,
             min_meander_deg: 2.0,
-            wind_window_s: 30.0,
-            evidence: 1.0,
+            wind_window_s: 5.0,
+            evidence: 0.5,
             mix: 1e-4,
             declare_mass: 0.0,
             declare_radius_m: 2.0,
+            zigzag_first: true,
         }
     }
 }
@@ -194,6 +198,7 @@ pub struct Infotaxis {
     belief: Belief,
     /// Measured wind of the latest control steps, newest last (m/s).
     wind: VecDeque<Vector2<f64>>,
+    /// Searching by infotaxis: a detection has come (or `zigzag_first` is off).
     detected_once: bool,
     detected_in_window: bool,
     steps_in_window: usize,
@@ -203,20 +208,22 @@ pub struct Infotaxis {
 }
 
 impl Infotaxis {
-    /// A uniform belief over the area; zigzag until the first detection.
+    /// A uniform belief over the area; zigzag until the first detection unless
+    /// `zigzag_first` is off.
     pub fn new(
         p: Checked<InfotaxisParams>,
         zigzag: Checked<ZigzagParams>,
         ctx: NavContext,
     ) -> Self {
         let p = p.into_inner();
+        let searching = !p.zigzag_first;
         Self {
             zigzag: Zigzag::new(zigzag, ctx.clone()),
             belief: Belief::uniform(&ctx.area, p.cell_m),
             p,
             ctx,
             wind: VecDeque::new(),
-            detected_once: false,
+            detected_once: searching,
             detected_in_window: false,
             steps_in_window: 0,
             heading: None,
