@@ -196,3 +196,81 @@ fn values_that_would_make_the_work_unbounded_are_refused() {
         "{e}"
     );
 }
+
+#[test]
+fn the_infotaxis_section_is_bounded_and_its_cost_checked_before_a_search() {
+    for (src, field, what) in [
+        (
+            "(infotaxis: (headings: 0))",
+            "infotaxis.headings",
+            "must be 1 to",
+        ),
+        (
+            "(infotaxis: (headings: 65))",
+            "infotaxis.headings",
+            "must be 1 to",
+        ),
+        ("(infotaxis: (cell_m: 0.01))", "infotaxis.cell_m", ">= 0.1"),
+        (
+            "(infotaxis: (cell_m: 1e5))",
+            "infotaxis.cell_m",
+            "must be at most",
+        ),
+        (
+            "(infotaxis: (decide_every_s: 0.0))",
+            "infotaxis.decide_every_s",
+            "> 0",
+        ),
+        (
+            "(infotaxis: (decide_every_s: 1e9))",
+            "infotaxis.decide_every_s",
+            "must be at most",
+        ),
+        ("(infotaxis: (eps: 1.0))", "infotaxis.eps", "(0, 1)"),
+        (
+            "(infotaxis: (evidence: 1.5))",
+            "infotaxis.evidence",
+            "(0, 1]",
+        ),
+        ("(infotaxis: (mix: 1.0))", "infotaxis.mix", "[0, 1)"),
+        (
+            "(infotaxis: (lookahead_m: 1e300))",
+            "infotaxis.lookahead_m",
+            "must be at most",
+        ),
+        (
+            "(infotaxis: (wind_window_s: 1e7))",
+            "infotaxis.wind_window_s",
+            "must be at most",
+        ),
+        ("(infotaxis: (unknown: 1.0))", "infotaxis", "unknown"),
+    ] {
+        let e = error_of(src);
+        assert!(
+            e.contains(&format!("`{field}")) && e.contains(what),
+            "{src}: {e}"
+        );
+    }
+    // Too many cells for the area: refused by their count, before any work.
+    let e = error_of(
+        "(area: (x_max: 10000.0, y_min: -5000.0, y_max: 5000.0), infotaxis: (cell_m: 1.0))",
+    );
+    assert!(
+        e.contains("field `infotaxis.cell_m`") && e.contains("cells"),
+        "{e}"
+    );
+    // Cells and headings in range, but a long search deciding often would take hours.
+    let e = error_of(
+        "(episode: (time_limit_s: 100000.0), infotaxis: (cell_m: 0.5, headings: 64, decide_every_s: 0.1))",
+    );
+    assert!(
+        e.contains("field `infotaxis`") && e.contains("belief cells"),
+        "{e}"
+    );
+    // The defaults cost well under the bound on every shipped preset.
+    for path in shipped() {
+        let p = Preset::load(&path).expect("a shipped preset loads");
+        let t = p.episode.time_limit_s;
+        assert!(p.infotaxis.work(&p.area, t, p.episode.dt) < 1e9, "{path:?}");
+    }
+}

@@ -215,10 +215,10 @@ impl Validate for Preset {
                     "the infotaxis belief would have {cells:.3e} cells over the area, more than {MAX_MAP_CELLS:.0e}: use larger cells"
                 )
             });
-            let work = self.infotaxis.work(&self.area, t);
+            let work = self.infotaxis.work(&self.area, t, self.episode.dt);
             e.require(work <= MAX_BELIEF_WORK, "infotaxis", || {
                 format!(
-                    "a search would visit {work:.3e} belief cells (decisions x cells x (headings + 2)), more than {MAX_BELIEF_WORK:.0e}: use larger cells, fewer headings or a longer decide_every_s"
+                    "a search would visit {work:.3e} belief cells (cells x (decisions x (headings + 2) + steps)), more than {MAX_BELIEF_WORK:.0e}: use larger cells, fewer headings or a longer decide_every_s"
                 )
             });
             let cells = self.bayes.map_cells(&self.area);

@@ -181,11 +181,13 @@ impl InfotaxisParams {
         side(area.width()) * side(area.height())
     }
 
-    /// Cell visits of a search of `seconds` (s): each decision passes over the belief once for
-    /// the update and once per candidate.
-    pub fn work(&self, area: &Area, seconds: f64) -> f64 {
+    /// Cell visits of a search of `seconds` (s) in control steps of `dt` (s): each decision
+    /// passes over the belief once for the update, once to prepare and once per candidate;
+    /// each step may renormalise it once (the cells around the robot ruled out).
+    pub fn work(&self, area: &Area, seconds: f64, dt: f64) -> f64 {
         let decisions = (seconds / self.decide_every_s).ceil() + 1.0;
-        decisions * self.cells(area) * (self.headings as f64 + 2.0)
+        let steps = (seconds / dt).ceil() + 1.0;
+        self.cells(area) * (decisions * (self.headings as f64 + 2.0) + steps)
     }
 }
 
