@@ -1,12 +1,17 @@
-//! Navigator benchmarks: a whole episode with each instructor (warm-up included), on Test 2
-//! and on slow-wind Test 1 where the Bayesian back-trace is longest. Run:
-//! `cargo bench --bench nav`.
+//! Navigator benchmarks: a whole episode with each instructor and infotaxis (warm-up
+//! included), on Test 2 and on slow-wind Test 1 where the Bayesian back-trace is longest; and
+//! one infotaxis decision on the default 100 x 100 belief (the update, and the expected
+//! entropy of each candidate heading). Run: `cargo bench --bench nav`.
 
+use std::hint::black_box;
 use std::path::Path;
 
 use anfis_osl::base::Checked;
 use anfis_osl::experiment::{NavigatorKind, Preset, build_navigator, run_episode};
+use anfis_osl::nav::{Belief, InfotaxisParams, PlumeLikelihood};
+use anfis_osl::sim::{Area, Point2};
 use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::Vector2;
 
 fn preset(name: &str) -> Checked<Preset> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -20,7 +25,11 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     for (file, seed) in [("paper-test2.ron", 2), ("paper-test1.ron", 9)] {
         let p = preset(file);
-        for kind in [NavigatorKind::Moth, NavigatorKind::Bayes] {
+        for kind in [
+            NavigatorKind::Moth,
+            NavigatorKind::Bayes,
+            NavigatorKind::Infotaxis,
+        ] {
             let r = run_episode(
                 &p,
                 build_navigator(kind, &p, None).expect("instructor"),
@@ -46,5 +55,50 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// One decision of infotaxis with the default parameters, on a belief that has seen a few
+/// windows in a Test 2 wind (1 m/s along +x).
+fn decision(c: &mut Criterion) {
+    let p = InfotaxisParams::default();
+    let lik = PlumeLikelihood {
+        along: Vector2::new(1.0, 0.0),
+        hits_m: PlumeLikelihood::hits(p.rate_hz, 1.0, p.reach_m, p.decide_every_s),
+        eps: p.eps,
+        near_m: p.near_m,
+        spread_m: p.spread_m,
+        meander: 0.2,
+        evidence: p.evidence,
+    };
+    let mut b = Belief::uniform(&Area::default(), p.cell_m);
+    for (k, detected) in [true, false, true, true, false].into_iter().enumerate() {
+        b.update(&Point2::new(60.0 - k as f64, 0.5), &lik, detected, p.mix);
+    }
+    let robot = Point2::new(55.0, 0.0);
+    let mut g = c.benchmark_group("infotaxis decision");
+    g.bench_function("update 100x100", |bench| {
+        bench.iter(|| {
+            let mut b = b.clone();
+            b.update(black_box(&robot), &lik, true, p.mix);
+            b
+        })
+    });
+    g.bench_function(
+        format!("prepare + {} candidates 100x100", p.headings),
+        |bench| {
+            let mut b = b.clone();
+            bench.iter(|| {
+                b.prepare();
+                (0..p.headings)
+                    .map(|i| {
+                        let h = i as f64 * std::f64::consts::TAU / p.headings as f64;
+                        let q = robot + Vector2::new(h.cos(), h.sin()) * p.lookahead_m;
+                        b.expected_entropy(&q, &lik, p.capture_radius_m)
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            })
+        },
+    );
+    g.finish();
+}
+
+criterion_group!(benches, bench, decision);
 criterion_main!(benches);
