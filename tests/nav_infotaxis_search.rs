@@ -30,15 +30,15 @@ fn successes(presets: Vec<(String, anfis_osl::base::Checked<Preset>)>, seeds: u6
 
 #[test]
 fn infotaxis_finds_the_source_in_the_papers_tests_and_at_random_layouts() {
-    // Measured on the commit that added this test with
+    // Measured with zigzag_max_s = 120 s (the default) by
     //   anfis-osl eval --preset presets/paper-test2.ron --preset presets/paper-test4.ron \
     //     --navigator infotaxis --seeds 10
-    // 10 of 10 in Test 2, 8 of 10 in Test 4; the slack allows a change of the simulator's
+    // 10 of 10 in Test 2, 9 of 10 in Test 4; the slack allows a change of the simulator's
     // random streams, not a navigator that stopped searching.
     let found = successes(vec![preset("paper-test2"), preset("paper-test4")], 10);
     assert!(
         found >= 15,
-        "{found} of 20 searches found the source (measured 18)"
+        "{found} of 20 searches found the source (measured 19)"
     );
     // Unseen sources: `eval --preset presets/paper-test3.ron --navigator infotaxis --seeds 10
     // --random-layout` found 9 of 10.

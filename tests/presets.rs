@@ -243,6 +243,11 @@ fn the_infotaxis_section_is_bounded_and_its_cost_checked_before_a_search() {
             "infotaxis.wind_window_s",
             "must be at most",
         ),
+        (
+            "(infotaxis: (zigzag_max_s: -1.0))",
+            "infotaxis.zigzag_max_s",
+            ">= 0",
+        ),
         ("(infotaxis: (unknown: 1.0))", "infotaxis", "unknown"),
     ] {
         let e = error_of(src);

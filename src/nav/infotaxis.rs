@@ -3,8 +3,8 @@
 //! through a mean-plume likelihood (`infotaxis_belief`), and a heading chosen among candidate
 //! headings as the one whose point `lookahead_m` ahead minimises the expected entropy of the
 //! belief (the chance of ending the search there included). Zigzag until the first detection,
-//! as every navigator here (or, with `zigzag_first` off, infotaxis from the start); the belief
-//! learns from the non-detections meanwhile. Phases `zigzag`, `infotaxis`, `declared`.
+//! as every navigator here, or `zigzag_max_s` at most (0: infotaxis from the start); the
+//! belief learns from the non-detections meanwhile. Phases `zigzag`, `infotaxis`, `declared`.
 //!
 //! The likelihood's plume axis is the robot's own measured wind, averaged over the last
 //! `wind_window_s`; the spread of the measured direction over that window is the meander
@@ -83,9 +83,10 @@ pub struct InfotaxisParams {
     pub declare_mass: f64,
     /// The radius of that test (m).
     pub declare_radius_m: f64,
-    /// Zigzag until the first detection (as every navigator here); `false`: infotaxis from
-    /// the start, on the non-detections alone (docs/navigators.md measures both).
-    pub zigzag_first: bool,
+    /// Zigzag until the first detection (as every navigator here) or for this long at most
+    /// (s; the zigzag's leg by default), then infotaxis, on the non-detections alone if need
+    /// be; 0: infotaxis from the start (docs/navigators.md measures these).
+    pub zigzag_max_s: f64,
 }
 
 impl Default for InfotaxisParams {
@@ -109,7 +110,7 @@ impl Default for InfotaxisParams {
             mix: 1e-4,
             declare_mass: 0.0,
             declare_radius_m: 2.0,
-            zigzag_first: true,
+            zigzag_max_s: 120.0,
         }
     }
 }
@@ -169,6 +170,9 @@ impl Validate for InfotaxisParams {
         e.need(fin(b) && b > 0.0 && b <= 1.0, "evidence", "in (0, 1]", b);
         let x = self.mix;
         e.need(fin(x) && (0.0..1.0).contains(&x), "mix", "in [0, 1)", x);
+        let z = self.zigzag_max_s;
+        e.need(fin(z) && z >= 0.0, "zigzag_max_s", ">= 0 s", z);
+        e.at_most("zigzag_max_s", z, 1e6, "s");
         let dm = self.declare_mass;
         e.need(fin(dm) && dm >= 0.0, "declare_mass", ">= 0", dm);
     }
@@ -200,8 +204,10 @@ pub struct Infotaxis {
     belief: Belief,
     /// Measured wind of the latest control steps, newest last (m/s).
     wind: VecDeque<Vector2<f64>>,
-    /// Searching by infotaxis: a detection has come (or `zigzag_first` is off).
-    detected_once: bool,
+    /// Searching by infotaxis: a detection has come, or `zigzag_max_s` has passed.
+    searching: bool,
+    /// Control steps so far.
+    steps: usize,
     detected_in_window: bool,
     steps_in_window: usize,
     /// The heading chosen at the latest decision (rad).
@@ -210,22 +216,22 @@ pub struct Infotaxis {
 }
 
 impl Infotaxis {
-    /// A uniform belief over the area; zigzag until the first detection unless
-    /// `zigzag_first` is off.
+    /// A uniform belief over the area; zigzag until the first detection or `zigzag_max_s`.
     pub fn new(
         p: Checked<InfotaxisParams>,
         zigzag: Checked<ZigzagParams>,
         ctx: NavContext,
     ) -> Self {
         let p = p.into_inner();
-        let searching = !p.zigzag_first;
+        let searching = p.zigzag_max_s <= 0.0;
         Self {
             zigzag: Zigzag::new(zigzag, ctx.clone()),
             belief: Belief::uniform(&ctx.area, p.cell_m),
             p,
             ctx,
             wind: VecDeque::new(),
-            detected_once: searching,
+            searching,
+            steps: 0,
             detected_in_window: false,
             steps_in_window: 0,
             heading: None,
@@ -341,16 +347,18 @@ impl Navigator for Infotaxis {
         self.belief
             .rule_out_near(&r.position, self.p.capture_radius_m);
         let every = (self.p.decide_every_s / self.ctx.dt).round().max(1.0) as usize;
-        let first = r.detected && !self.detected_once;
-        self.detected_once |= r.detected;
-        // A window ends after its steps, or at the first detection (the search proper starts).
+        self.steps += 1;
+        let zigzag_over = self.steps as f64 * self.ctx.dt >= self.p.zigzag_max_s;
+        let first = (r.detected || zigzag_over) && !self.searching;
+        self.searching |= first;
+        // A window ends after its steps, or when the search proper starts.
         if self.steps_in_window >= every || first {
             let lik = self.likelihood();
             self.belief
                 .update(&r.position, &lik, self.detected_in_window, self.p.mix);
             self.detected_in_window = false;
             self.steps_in_window = 0;
-            if self.detected_once {
+            if self.searching {
                 self.heading = Some(self.choose(r, &lik));
                 self.declare_check(r);
                 if let Some(t) = self.declared {
@@ -361,7 +369,7 @@ impl Navigator for Infotaxis {
                 }
             }
         }
-        match (self.detected_once, self.heading) {
+        match (self.searching, self.heading) {
             (true, Some(h)) => Decision {
                 psi_c: command_toward(r.psi, h),
                 phase: Phase::Infotaxis,
@@ -389,7 +397,7 @@ impl Navigator for Infotaxis {
         if let Some(d) = self.declared {
             return Some(d);
         }
-        self.detected_once
+        self.searching
             .then(|| self.belief.centre(self.belief.argmax()))
     }
 }
@@ -438,12 +446,37 @@ mod tests {
     }
 
     #[test]
+    fn infotaxis_takes_over_after_zigzag_max_s_without_a_detection() {
+        let mut n = nav(InfotaxisParams {
+            zigzag_max_s: 5.0,
+            ..InfotaxisParams::default()
+        });
+        let phase = |n: &mut Infotaxis, k: usize| {
+            n.decide(&reading(0.1 * k as f64, 60.0, -40.0, 1.5, false))
+                .phase
+        };
+        assert!((0..49).all(|k| phase(&mut n, k) == Phase::Zigzag));
+        assert_eq!(phase(&mut n, 49), Phase::Infotaxis, "at 5 s");
+        assert!(n.estimate().is_some());
+        let mut n = nav(InfotaxisParams {
+            zigzag_max_s: 0.0,
+            ..InfotaxisParams::default()
+        });
+        let phases: Vec<Phase> = (0..11).map(|k| phase(&mut n, k)).collect();
+        assert_eq!(
+            phases[10],
+            Phase::Infotaxis,
+            "from the first window: {phases:?}"
+        );
+    }
+
+    #[test]
     fn declares_on_a_concentrated_belief_at_the_robot() {
         let mut n = nav(InfotaxisParams {
             declare_mass: 0.5,
             ..InfotaxisParams::default()
         });
-        n.detected_once = true;
+        n.searching = true;
         let k = 50 * n.belief.nx + 30; // centre (30.5, 0.5)
         n.belief.p.iter_mut().for_each(|v| *v = 0.0);
         n.belief.p[k] = 1.0;
