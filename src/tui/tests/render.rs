@@ -95,11 +95,11 @@ fn too_small_says_so() {
     assert!(s.contains("too small"), "{s}");
 }
 
-/// An app running the Bayesian navigator (when this build has one), `steps` steps in.
-fn bayes_app(steps: usize) -> Option<App> {
+/// An app running the navigator `name` (when this build has one), `steps` steps in.
+fn nav_app(name: &str, steps: usize) -> Option<App> {
     let kind = crate::experiment::NavigatorKind::ALL
         .into_iter()
-        .find(|k| k.name() == "bayes")?;
+        .find(|k| k.name() == name)?;
     let mut a = app(0);
     a.next_nav = kind;
     a.reset();
@@ -110,7 +110,7 @@ fn bayes_app(steps: usize) -> Option<App> {
 
 #[test]
 fn snapshot_160x48_bayes() {
-    let Some(a) = bayes_app(400) else {
+    let Some(a) = nav_app("bayes", 400) else {
         eprintln!("SKIPPED: no bayes navigator in this build");
         return;
     };
@@ -119,11 +119,24 @@ fn snapshot_160x48_bayes() {
 
 #[test]
 fn the_bayes_map_overlay_toggles() {
-    let Some(mut a) = bayes_app(400) else {
-        eprintln!("SKIPPED: no bayes navigator in this build");
+    map_overlay_toggles("bayes");
+}
+
+#[test]
+fn the_infotaxis_belief_overlay_toggles() {
+    map_overlay_toggles("infotaxis");
+}
+
+/// The navigator `name`'s map is drawn as cell backgrounds, and `m` hides it.
+fn map_overlay_toggles(name: &str) {
+    let Some(mut a) = nav_app(name, 400) else {
+        eprintln!("SKIPPED: no {name} navigator in this build");
         return;
     };
-    assert!(a.episode.navigator().map().is_some(), "bayes exposes a map");
+    assert!(
+        a.episode.navigator().map().is_some(),
+        "{name} exposes a map"
+    );
     let theme = Theme::new(true);
     let overlay_cells = |a: &App| {
         let mut term = Terminal::new(TestBackend::new(160, 48)).unwrap();
@@ -139,7 +152,7 @@ fn the_bayes_map_overlay_toggles() {
     let on = overlay_cells(&a);
     handle_key(&mut a, Key::ch('m'));
     let off = overlay_cells(&a);
-    assert!(on > 0, "the map shows");
+    assert!(on > 0, "{name}'s map shows");
     assert_eq!(off, 0, "m hides it");
 }
 
