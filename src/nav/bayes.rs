@@ -20,7 +20,7 @@ use super::zigzag::{Zigzag, ZigzagParams};
 use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point};
 use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::geom::{distance, length};
-use crate::sim::{Area, PictureGrid, Readings};
+use crate::sim::{Area, Readings};
 
 /// Bayesian-inference parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -281,17 +281,9 @@ impl Navigator for Bayes {
     }
 
     fn map(&self) -> Option<MapView<'_>> {
-        let m = &self.map;
         Some(MapView {
-            grid: PictureGrid {
-                x_min: m.x_min,
-                x_max: m.x_min + m.nx as f64 * m.cell_m,
-                y_min: m.y_min,
-                y_max: m.y_min + m.ny as f64 * m.cell_m,
-                nx: m.nx,
-                ny: m.ny,
-            },
-            values: &m.p,
+            grid: self.map.cells.picture_grid(),
+            values: &self.map.p,
         })
     }
 
@@ -363,7 +355,7 @@ mod tests {
     fn planner_heads_to_the_most_probable_cell() {
         let mut b = bayes();
         b.detected_once = true;
-        let peak = 70 * b.map.nx + 20; // centre (20.5, 20.5)
+        let peak = 70 * b.map.cells.nx + 20; // centre (20.5, 20.5)
         b.map.p.iter_mut().for_each(|v| *v = 1e-6);
         b.map.p[peak] = 1.0;
         let r = reading(60.0, -20.0, false);

@@ -6,22 +6,15 @@ use std::f64::consts::PI;
 
 use nalgebra::Point2;
 
+use super::cells::{Cells, argmax};
 use crate::sim::Area;
 use crate::sim::geom::distance;
 
 /// The source probability map.
 #[derive(Debug, Clone)]
 pub struct SourceMap {
-    /// West edge of the first cell (m).
-    pub x_min: f64,
-    /// South edge of the first row (m).
-    pub y_min: f64,
-    /// Side of a cell (m).
-    pub cell_m: f64,
-    /// Cells along x.
-    pub nx: usize,
-    /// Cells along y.
-    pub ny: usize,
+    /// The cells over the area.
+    pub cells: Cells,
     /// Probabilities, row-major by y, summing to 1.
     pub p: Vec<f64>,
     /// Scratch: sum over releases of ln(1 - q_ij), and the cells it touched.
@@ -34,17 +27,11 @@ pub struct SourceMap {
 impl SourceMap {
     /// A uniform prior over `area` in cells of `cell_m` (m).
     pub fn uniform(area: &Area, cell_m: f64) -> Self {
-        let nx = (area.width() / cell_m).ceil().max(1.0) as usize;
-        let ny = (area.height() / cell_m).ceil().max(1.0) as usize;
-        let n = nx * ny;
+        let cells = Cells::over(area, cell_m);
         Self {
-            x_min: area.x_min,
-            y_min: area.y_min,
-            cell_m,
-            nx,
-            ny,
-            p: vec![1.0 / n as f64; n],
-            log_miss: vec![0.0; n],
+            cells,
+            p: cells.uniform(),
+            log_miss: vec![0.0; cells.len()],
             touched: Vec::new(),
             wx: Vec::new(),
             wy: Vec::new(),
@@ -53,30 +40,17 @@ impl SourceMap {
 
     /// Centre of cell `k` (m).
     pub fn centre(&self, k: usize) -> Point2<f64> {
-        let (i, j) = (k % self.nx, k / self.nx);
-        Point2::new(
-            self.x_min + (i as f64 + 0.5) * self.cell_m,
-            self.y_min + (j as f64 + 0.5) * self.cell_m,
-        )
+        self.cells.centre(k)
     }
 
     /// The most probable cell (its index).
     pub fn argmax(&self) -> usize {
-        let mut best = 0;
-        for (k, &v) in self.p.iter().enumerate() {
-            if v > self.p[best] {
-                best = k;
-            }
-        }
-        best
+        argmax(&self.p)
     }
 
     /// Probability of the cells whose centres satisfy `pred`.
     pub fn mass_where(&self, pred: impl Fn(&Point2<f64>) -> bool) -> f64 {
-        (0..self.p.len())
-            .filter(|&k| pred(&self.centre(k)))
-            .map(|k| self.p[k])
-            .sum()
+        self.cells.mass_where(&self.p, pred)
     }
 
     /// Probability within `radius` (m) of a point.
@@ -85,19 +59,9 @@ impl SourceMap {
     }
 
     fn clear_near(&mut self, at: &Point2<f64>, radius: f64, factor: f64) {
-        let (x, y) = (at.x, at.y);
-        let c = self.cell_m;
-        let i0 = (((x - radius - self.x_min) / c).floor().max(0.0) as usize).min(self.nx - 1);
-        let i1 = (((x + radius - self.x_min) / c).floor().max(0.0) as usize).min(self.nx - 1);
-        let j0 = (((y - radius - self.y_min) / c).floor().max(0.0) as usize).min(self.ny - 1);
-        let j1 = (((y + radius - self.y_min) / c).floor().max(0.0) as usize).min(self.ny - 1);
-        for j in j0..=j1 {
-            for i in i0..=i1 {
-                let k = j * self.nx + i;
-                if distance(&self.centre(k), at) <= radius {
-                    self.p[k] *= factor;
-                }
-            }
+        let cells = self.cells;
+        for k in cells.disk(at, radius) {
+            self.p[k] *= factor;
         }
     }
 
@@ -105,16 +69,17 @@ impl SourceMap {
     fn add_release(&mut self, c: &Point2<f64>, s2: f64) {
         let (cx, cy) = (c.x, c.y);
         let s = s2.sqrt();
-        let c = self.cell_m;
-        let Some(i0) = gauss_1d(cx, s, self.x_min, c, self.nx, &mut self.wx) else {
+        let g = self.cells;
+        let c = g.cell_m;
+        let Some(i0) = gauss_1d(cx, s, g.x_min, c, g.nx, &mut self.wx) else {
             return;
         };
-        let Some(j0) = gauss_1d(cy, s, self.y_min, c, self.ny, &mut self.wy) else {
+        let Some(j0) = gauss_1d(cy, s, g.y_min, c, g.ny, &mut self.wy) else {
             return;
         };
         let area = c * c;
         for (dj, &gy) in self.wy.iter().enumerate() {
-            let row = (j0 + dj) * self.nx + i0;
+            let row = (j0 + dj) * g.nx + i0;
             for (di, &gx) in self.wx.iter().enumerate() {
                 let k = row + di;
                 let q = (area * gx * gy).min(0.999_999);

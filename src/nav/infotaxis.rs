@@ -22,7 +22,7 @@ use super::zigzag::{Zigzag, ZigzagParams};
 use super::{Decision, MapView, NavContext, Navigator, Phase, command_to_point, command_toward};
 use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::geom::{direction, distance};
-use crate::sim::{Area, PictureGrid, Readings};
+use crate::sim::{Area, Readings};
 
 /// What a decision minimises over the candidates' outcomes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -379,17 +379,9 @@ impl Navigator for Infotaxis {
     }
 
     fn map(&self) -> Option<MapView<'_>> {
-        let b = &self.belief;
         Some(MapView {
-            grid: PictureGrid {
-                x_min: b.x_min,
-                x_max: b.x_min + b.nx as f64 * b.cell_m,
-                y_min: b.y_min,
-                y_max: b.y_min + b.ny as f64 * b.cell_m,
-                nx: b.nx,
-                ny: b.ny,
-            },
-            values: &b.p,
+            grid: self.belief.cells.picture_grid(),
+            values: &self.belief.p,
         })
     }
 

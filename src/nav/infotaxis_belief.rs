@@ -38,6 +38,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Point2, Vector2};
 
+use super::cells::{Cells, argmax};
 use crate::sim::Area;
 use crate::sim::geom::distance;
 
@@ -108,16 +109,8 @@ impl PlumeLikelihood {
 /// The belief: a probability per cell that the source lies there.
 #[derive(Debug, Clone)]
 pub struct Belief {
-    /// West edge of the first cell (m).
-    pub x_min: f64,
-    /// South edge of the first row (m).
-    pub y_min: f64,
-    /// Side of a cell (m).
-    pub cell_m: f64,
-    /// Cells along x.
-    pub nx: usize,
-    /// Cells along y.
-    pub ny: usize,
+    /// The cells over the area.
+    pub cells: Cells,
     /// Probabilities, row-major by y, summing to 1.
     pub p: Vec<f64>,
     /// ln p per cell (0 where p = 0) and sum p: refreshed by `prepare`.
@@ -134,17 +127,11 @@ fn xlnx(x: f64) -> f64 {
 impl Belief {
     /// A uniform prior over `area` in cells of `cell_m` (m).
     pub fn uniform(area: &Area, cell_m: f64) -> Self {
-        let nx = (area.width() / cell_m).ceil().max(1.0) as usize;
-        let ny = (area.height() / cell_m).ceil().max(1.0) as usize;
-        let n = nx * ny;
+        let cells = Cells::over(area, cell_m);
         Self {
-            x_min: area.x_min,
-            y_min: area.y_min,
-            cell_m,
-            nx,
-            ny,
-            p: vec![1.0 / n as f64; n],
-            ln_p: vec![0.0; n],
+            cells,
+            p: cells.uniform(),
+            ln_p: vec![0.0; cells.len()],
             total: 1.0,
         }
     }
@@ -152,30 +139,18 @@ impl Belief {
     /// Centre of cell `k` (m).
     #[inline]
     pub fn centre(&self, k: usize) -> Point2<f64> {
-        let (i, j) = (k % self.nx, k / self.nx);
-        Point2::new(
-            self.x_min + (i as f64 + 0.5) * self.cell_m,
-            self.y_min + (j as f64 + 0.5) * self.cell_m,
-        )
+        self.cells.centre(k)
     }
 
     /// The most probable cell.
     pub fn argmax(&self) -> usize {
-        let mut best = 0;
-        for (k, &v) in self.p.iter().enumerate() {
-            if v > self.p[best] {
-                best = k;
-            }
-        }
-        best
+        argmax(&self.p)
     }
 
     /// Probability within `radius` (m) of a point.
     pub fn mass_near(&self, at: &Point2<f64>, radius: f64) -> f64 {
-        (0..self.p.len())
-            .filter(|&k| distance(&self.centre(k), at) <= radius)
-            .map(|k| self.p[k])
-            .sum()
+        self.cells
+            .mass_where(&self.p, |c| distance(c, at) <= radius)
     }
 
     /// Entropy of the belief (nats).
@@ -217,26 +192,10 @@ impl Belief {
     /// left).
     pub fn rule_out_near(&mut self, at: &Point2<f64>, radius: f64) {
         let mut removed = 0.0;
-        let c = self.cell_m;
-        let cell = |v: f64, origin: f64, n: usize| {
-            (((v - origin) / c).floor().max(0.0) as usize).min(n - 1)
-        };
-        let (i0, i1) = (
-            cell(at.x - radius, self.x_min, self.nx),
-            cell(at.x + radius, self.x_min, self.nx),
-        );
-        let (j0, j1) = (
-            cell(at.y - radius, self.y_min, self.ny),
-            cell(at.y + radius, self.y_min, self.ny),
-        );
-        for j in j0..=j1 {
-            for i in i0..=i1 {
-                let k = j * self.nx + i;
-                if distance(&self.centre(k), at) <= radius {
-                    removed += self.p[k];
-                    self.p[k] = 0.0;
-                }
-            }
+        let cells = self.cells;
+        for k in cells.disk(at, radius) {
+            removed += self.p[k];
+            self.p[k] = 0.0;
         }
         if removed > 0.0 {
             self.normalise();

@@ -26,6 +26,7 @@
 pub mod anfis;
 mod bayes;
 mod bayes_map;
+pub mod cells;
 mod error;
 pub mod features;
 mod infotaxis;

@@ -73,7 +73,7 @@ fn declares_on_a_concentrated_belief_at_the_robot() {
         ..InfotaxisParams::default()
     });
     n.searching = true;
-    let k = 50 * n.belief.nx + 30; // centre (30.5, 0.5)
+    let k = 50 * n.belief.cells.nx + 30; // centre (30.5, 0.5)
     n.belief.p.iter_mut().for_each(|v| *v = 0.0);
     n.belief.p[k] = 1.0;
     n.declare_check(&reading(10.0, 30.0, 0.0, 0.0, false));
