@@ -16,7 +16,7 @@ pub struct Args {
     /// Scenario preset (RON); repeat for several.
     #[arg(long = "preset", required = true)]
     pub presets: Vec<PathBuf>,
-    /// Navigator (zigzag, moth, bayes, anfis, infotaxis); repeat for several.
+    /// Navigator (zigzag, moth, bayes, infotaxis, anfis); repeat for several.
     #[arg(long = "navigator", required = true)]
     pub navigators: Vec<NavigatorKind>,
     /// Trained ANFIS model (RON) for --navigator anfis.

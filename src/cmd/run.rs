@@ -12,7 +12,7 @@ pub struct Args {
     /// Scenario preset (RON).
     #[arg(long, default_value = super::common::DEFAULT_PRESET)]
     pub preset: PathBuf,
-    /// Navigator: zigzag, moth, bayes, anfis or infotaxis (anfis needs --model).
+    /// Navigator: zigzag, moth, bayes, infotaxis or anfis (anfis needs --model).
     #[arg(long, default_value = "zigzag")]
     pub navigator: NavigatorKind,
     /// Trained ANFIS model (RON) for --navigator anfis.

@@ -21,15 +21,15 @@ pub enum NavigatorKind {
     Moth,
     /// The Bayesian instructor.
     Bayes,
-    /// Needs a trained model (the inputs its file names; the paper's six by default).
-    Anfis,
     /// Infotaxis: the entropy-minimising search over a belief of source cells.
     Infotaxis,
+    /// Needs a trained model (the inputs its file names; the paper's six by default).
+    Anfis,
 }
 
 /// A navigator name that is none of [`NavigatorKind::ALL`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, anfis, infotaxis)")]
+#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, infotaxis, anfis)")]
 pub struct UnknownNavigator(pub String);
 
 impl NavigatorKind {
@@ -38,8 +38,8 @@ impl NavigatorKind {
         NavigatorKind::Zigzag,
         NavigatorKind::Moth,
         NavigatorKind::Bayes,
-        NavigatorKind::Anfis,
         NavigatorKind::Infotaxis,
+        NavigatorKind::Anfis,
     ];
 
     /// The name on the command line and in reports.
