@@ -169,8 +169,9 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .expect("runs");
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
+    // Refused naming the file, the input no navigator builds and those it does.
     assert!(
-        err.contains("2 inputs") && err.contains("u_x, u_y, rho, x, y, psi"),
+        err.contains("two.ron") && err.contains("input `a`") && err.contains("u_x, u_y, rho"),
         "{err}"
     );
 
@@ -288,7 +289,8 @@ fn dagger_rows_follow_the_driver_and_carry_the_instructors_commands() {
     };
     assert_eq!(driven("1"), driven("2"));
 
-    // A model with other inputs than the six cannot drive; the error names the file.
+    // A model with an input the navigator cannot build cannot drive; the error names the file
+    // and the input.
     let csv = dir.path().join("two.csv");
     let rows: String = (0..40)
         .map(|i| format!("{},{},{}\n", i, i % 7, i % 3))
@@ -312,7 +314,7 @@ fn dagger_rows_follow_the_driver_and_carry_the_instructors_commands() {
         .expect("runs");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        !out.status.success() && err.contains("two.ron") && err.contains("needs 6"),
+        !out.status.success() && err.contains("two.ron") && err.contains("input `a`"),
         "{err}"
     );
 }
