@@ -298,7 +298,7 @@ impl Infotaxis {
             }
             let o = self.belief.outcomes(&q, lik, self.p.capture_radius_m);
             let e = match self.p.objective {
-                Objective::Entropy => o.chance[0] * o.entropy[0] + o.chance[1] * o.entropy[1],
+                Objective::Entropy => o.expected_entropy(),
                 Objective::SpaceAware => o.space_aware(self.p.cell_m),
             };
             if best.is_none_or(|(be, _)| e < be - 1e-12) {

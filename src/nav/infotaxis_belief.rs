@@ -298,8 +298,7 @@ impl Belief {
     /// The expected entropy (nats) after moving to `q` ([`Belief::outcomes`]; a search that
     /// ends has entropy 0): infotaxis's objective (Vergassola et al. 2007).
     pub fn expected_entropy(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> f64 {
-        let o = self.outcomes(q, lik, capture_m);
-        o.chance[0] * o.entropy[0] + o.chance[1] * o.entropy[1]
+        self.outcomes(q, lik, capture_m).expected_entropy()
     }
 }
 
@@ -317,6 +316,12 @@ pub struct Outcomes {
 }
 
 impl Outcomes {
+    /// The expected entropy (nats): each observation's chance times the entropy after it (a
+    /// search that ends counts 0).
+    pub fn expected_entropy(&self) -> f64 {
+        self.chance[0] * self.entropy[0] + self.chance[1] * self.entropy[1]
+    }
+
     /// The expected space-aware objective of Loisy & Eloy (2022),
     /// J = log2(D / cell + 2^(H - 1) - 1/2), H in bits, J = 0 once the source is found: the
     /// entropy's "volume" of the cells still possible, plus the mean distance to them.
