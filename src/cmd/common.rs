@@ -47,14 +47,43 @@ pub fn parse_point(s: &str) -> Result<Point2<f64>, String> {
     Ok(Point2::new(num(x)?, num(y)?))
 }
 
-/// Loads `--model` if given, shared so every command reports a bad model the same way.
+/// The presets with `--source` applied (each preset crossed with every source) and, with
+/// `--random-layout`, the default random layout on every preset that has none.
+pub fn place_sources(
+    presets: Vec<(String, Checked<Preset>)>,
+    sources: &[Point2<f64>],
+    random_layout: bool,
+) -> anyhow::Result<Vec<(String, Checked<Preset>)>> {
+    use anfis_osl::experiment::layout::{with_random_layouts, with_sources};
+    anyhow::ensure!(
+        sources.is_empty() || !random_layout,
+        "--source and --random-layout exclude each other: a random layout draws the source"
+    );
+    let placed = if random_layout {
+        with_random_layouts(presets)
+    } else {
+        with_sources(presets, sources)
+    };
+    placed.map_err(|(name, e)| field_errors(&name, e))
+}
+
+/// Loads `--model` if given, shared so every command reports a bad model the same way: a
+/// model whose inputs the ANFIS navigator cannot build is refused, the file and the input
+/// named.
 pub fn load_model_arg(
     path: Option<&Path>,
 ) -> anyhow::Result<Option<std::sync::Arc<anfis_osl::anfis::Model>>> {
-    match path {
-        None => Ok(None),
-        Some(p) => Ok(Some(std::sync::Arc::new(anfis_osl::anfis::load_model(p)?))),
-    }
+    let Some(p) = path else { return Ok(None) };
+    let model = anfis_osl::anfis::load_model(p)?;
+    anfis_osl::nav::InputRow::for_model(&model)
+        .map_err(|e| anyhow::anyhow!("{}: cannot drive the robot: {e}", p.display()))?;
+    Ok(Some(std::sync::Arc::new(model)))
+}
+
+/// Parses `--inputs NAME,NAME,...`: a model input row by names (docs/navigators.md).
+pub fn parse_inputs(s: &str) -> Result<anfis_osl::nav::InputRow, String> {
+    let names: Vec<&str> = s.split(',').map(str::trim).collect();
+    anfis_osl::nav::InputRow::from_names(&names).map_err(|e| e.to_string())
 }
 
 /// Presets named by their file stems, for reports.
@@ -109,6 +138,14 @@ pub struct PresetArgs {
     /// A sweep file (RON): base presets and fields to sweep, added to --preset and --set.
     #[arg(long = "sweep", value_name = "SWEEP.ron")]
     pub sweep: Option<PathBuf>,
+    /// Source position X,Y (m) instead of the preset's; repeat for several (each preset is
+    /// run with each source, named `PRESET source (X, Y)`).
+    #[arg(long = "source", value_parser = parse_point, allow_hyphen_values = true)]
+    pub sources: Vec<Point2<f64>>,
+    /// Draw source and start per seed from the default random layout region
+    /// (docs/navigators.md, "Source placement") on presets without a `layout` section.
+    #[arg(long)]
+    pub random_layout: bool,
 }
 
 /// Presets ready for a sweep, with the names a parameter sweep gives them.
@@ -148,7 +185,11 @@ impl PresetArgs {
         for arg in &self.set {
             grid.push(Axis::parse(arg)?)?;
         }
-        let bases = load_named_presets(&paths)?;
+        let bases = place_sources(
+            load_named_presets(&paths)?,
+            &self.sources,
+            self.random_layout,
+        )?;
         let fields = grid.fields();
         let expanded = grid.expand(&bases)?;
         let labels = (!fields.is_empty()).then(|| {

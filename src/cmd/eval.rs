@@ -19,7 +19,7 @@ use super::summary::{Swept, print_summary};
 pub struct Args {
     #[command(flatten)]
     pub presets: PresetArgs,
-    /// Navigator (zigzag, moth, bayes, anfis); repeat for several.
+    /// Navigator (zigzag, moth, bayes, infotaxis, anfis); repeat for several.
     #[arg(long = "navigator", required = true)]
     pub navigators: Vec<NavigatorKind>,
     /// Trained ANFIS model (RON) for --navigator anfis.

@@ -18,7 +18,7 @@ use super::common::{
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Instructor (moth or bayes); repeat both to generate a fused set in one file.
+    /// Instructor (moth, bayes or infotaxis); repeat several to generate a fused set in one file.
     #[arg(long = "instructor", required = true)]
     pub instructors: Vec<NavigatorKind>,
     #[command(flatten)]
@@ -32,6 +32,13 @@ pub struct Args {
     /// Start position X,Y (m) instead of the preset's; repeat for several.
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
     pub starts: Vec<Point2<f64>>,
+    /// Source position X,Y (m) instead of the preset's; repeat for several.
+    #[arg(long = "source", value_parser = parse_point, allow_hyphen_values = true)]
+    pub sources: Vec<Point2<f64>>,
+    /// Draw source and start per seed from the default random layout region on presets
+    /// without a `layout` section.
+    #[arg(long)]
+    pub random_layout: bool,
     /// Keep every N-th control step after the first detection.
     #[arg(long, default_value_t = 1)]
     pub every: usize,
@@ -60,8 +67,12 @@ pub struct Args {
     /// Worker threads [default: one per core]. The data do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Output CSV: header u_x,u_y,rho,x,y,psi,psi_c, one row per recorded step (with --shard:
-    /// the shard file).
+    /// The model inputs recorded, by name, comma-separated (docs/navigators.md, "Model
+    /// inputs"); the command psi_c follows them.
+    #[arg(long, value_parser = super::common::parse_inputs, default_value = "u_x,u_y,rho,x,y,psi")]
+    pub inputs: InputRow,
+    /// Output CSV: header of the inputs (u_x,u_y,rho,x,y,psi by default) then psi_c, one row
+    /// per recorded step (with --shard: the shard file).
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
 }
@@ -84,11 +95,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         shard,
     )?;
     let driver = load_model_arg(args.driver.as_deref())?;
-    if let (Some(m), Some(path)) = (&driver, &args.driver) {
-        InputRow::PAPER
-            .check_model(m)
-            .map_err(|e| anyhow::anyhow!("{}: cannot drive: {e}", path.display()))?;
-    }
     let spec = GenerateSpec {
         sweep: Sweep {
             presets: loaded.presets,
@@ -100,6 +106,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         include_failures: args.include_failures,
         raw_command: args.raw_command,
         driver,
+        inputs: args.inputs,
     };
     let opts = RunOptions {
         shard,
@@ -122,6 +129,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 include_failures: spec.include_failures,
                 raw_command: spec.raw_command,
                 driver: spec.driver.as_deref().map(model_fingerprint),
+                inputs: spec.inputs.names().iter().map(|n| n.to_string()).collect(),
             },
             loaded.fields,
             loaded.labels.as_deref(),
@@ -131,7 +139,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     write_atomic(&args.out, |w| write_generate_shard(w, &header, &kept))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
     let rows: usize =
-        kept.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / (InputRow::PAPER.len() + 1);
+        kept.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / (kept.inputs.len() + 1);
     outln!(
         "{}: shard {shard}: {rows} rows from {} of {} searches ({} successful); join the shards \
          with `anfis-osl merge`",

@@ -1,6 +1,7 @@
 //! Training data for ANFIS from the instructors (the paper's section II.B): run an instructor in
 //! many simulated searches and record, for every control step after the first detection, the
-//! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c.
+//! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c
+//! (or any other input row: [`GenerateSpec::run_with_inputs`]).
 //!
 //! The columns are the ANFIS navigator's input row ([`InputRow`], psi in [0, 2 pi)), then
 //! psi_c: the instructor's command (positive = clockwise), wrapped into [-pi, pi] and, by
@@ -24,7 +25,7 @@ use super::navigators::{NavigatorKind, build_navigator};
 use super::shape::Shape;
 use super::sweep::{Prepared, RunOptions, Sweep};
 use crate::anfis::{Model, TrainData};
-use crate::nav::{InputRow, Shadowed};
+use crate::nav::{InputRow, RowBuilder, Shadowed};
 use crate::sim::Robot;
 
 /// What to run: every instructor x preset x start x seed of `sweep` (its navigators are the
@@ -42,6 +43,10 @@ pub struct GenerateSpec {
     /// Drive the searches with this ANFIS model while the instructor only labels the states
     /// the model visits (`nav::Shadowed`, DAgger); `None`: the instructor drives.
     pub driver: Option<Arc<Model>>,
+    /// The inputs each row records ([`InputRow::PAPER`], the paper's six, by default): each
+    /// search's trace is replayed through a [`RowBuilder`] from its first step, as the ANFIS
+    /// navigator builds its rows.
+    pub inputs: InputRow,
 }
 
 /// The generated rows and what they came from.
@@ -66,7 +71,7 @@ pub struct SearchRows {
     pub job: usize,
     /// Whether it found the source.
     pub success: bool,
-    /// Rows of `InputRow::PAPER.len() + 1` values, row-major.
+    /// Rows of `inputs.len() + 1` values, row-major.
     pub values: Vec<f64>,
 }
 
@@ -115,7 +120,7 @@ impl GenerateSpec {
             .filter(|s| s.success || self.include_failures)
             .map(|s| (s.job, s.values))
             .collect();
-        Ok(Kept::new(&prepared.shape(), rows, tally))
+        Ok(Kept::new(self.inputs, &prepared.shape(), rows, tally))
     }
 
     /// Every search of `opts.shard` and the rows it gave, in job order.
@@ -125,8 +130,7 @@ impl GenerateSpec {
         opts: &RunOptions,
         tick: &(dyn Fn() + Sync),
     ) -> Result<Vec<SearchRows>, ExperimentError> {
-        let inputs = InputRow::PAPER;
-        let width = inputs.len() + 1;
+        let inputs = self.inputs;
         let every = self.every.max(1);
         prepared.run_episodes(
             opts,
@@ -169,13 +173,19 @@ impl GenerateSpec {
                 } else {
                     Robot::new(&job.preset.robot).command_saturation(job.preset.episode.dt)
                 };
-                let mut row = vec![0.0; width];
-                for (i, t) in steps
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, t)| t.readings.t >= first - 1e-9)
-                    .step_by(every)
-                {
+                let mut builder = RowBuilder::new(inputs);
+                // Every step goes through the builder (the inputs that remember need them
+                // all); every `every`-th from the first detection on is kept.
+                let mut since_first = 0usize;
+                for (i, t) in steps.iter().enumerate() {
+                    let row = builder.observe(&t.readings);
+                    if t.readings.t < first - 1e-9 {
+                        continue;
+                    }
+                    since_first += 1;
+                    if !(since_first - 1).is_multiple_of(every) {
+                        continue;
+                    }
                     let c = match &labels {
                         Some(l) => match l.get(i).copied().flatten() {
                             Some(c) => c,
@@ -183,9 +193,8 @@ impl GenerateSpec {
                         },
                         None => t.psi_c,
                     };
-                    inputs.fill(&t.readings, &mut row[..width - 1]);
-                    row[width - 1] = c.clamp(-lim, lim);
-                    values.extend_from_slice(&row);
+                    values.extend_from_slice(row);
+                    values.push(c.clamp(-lim, lim));
                 }
                 Ok(SearchRows {
                     job: job.index,
@@ -211,7 +220,9 @@ pub struct Tally {
 /// The rows some searches kept, by search in the data's order, and their tally.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Kept {
-    /// (job, rows of `InputRow::PAPER.len() + 1` values), in [`data_rank`] order.
+    /// The inputs of each row (then psi_c).
+    pub inputs: InputRow,
+    /// (job, rows of `inputs.len() + 1` values), in [`data_rank`] order.
     pub rows: Vec<(usize, Vec<f64>)>,
     /// The searches behind them.
     pub tally: Tally,
@@ -219,15 +230,24 @@ pub struct Kept {
 
 impl Kept {
     /// Puts `rows` (one entry per search) of a sweep of `shape` in the data's order.
-    pub fn new(shape: &Shape, mut rows: Vec<(usize, Vec<f64>)>, tally: Tally) -> Self {
+    pub fn new(
+        inputs: InputRow,
+        shape: &Shape,
+        mut rows: Vec<(usize, Vec<f64>)>,
+        tally: Tally,
+    ) -> Self {
         rows.sort_by_cached_key(|(job, _)| data_rank(shape, *job));
-        Self { rows, tally }
+        Self {
+            inputs,
+            rows,
+            tally,
+        }
     }
 
     /// The data set.
     pub fn into_generated(self) -> Generated {
         Generated {
-            inputs: InputRow::PAPER,
+            inputs: self.inputs,
             values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
             episodes: self.tally.episodes,
             successes: self.tally.successes,

@@ -12,7 +12,8 @@ use super::error::ExperimentError;
 use super::generate::{Generated, Kept, Tally};
 use super::shape::{MAX_RUN_EPISODES, checked_product};
 use super::shard::Shard;
-use super::shard_file::{ShardContents, ShardRows, SweepId, read_shard};
+use super::shard_file::{ShardContents, ShardKind, ShardRows, SweepId, read_shard};
+use crate::nav::InputRow;
 
 /// What merged shards give.
 #[derive(Debug, Clone)]
@@ -207,7 +208,13 @@ fn merge_generate(
             by_job.entry(*job).or_default().extend_from_slice(row);
         }
     }
-    let kept = Kept::new(&of.shape, by_job.into_iter().collect(), tally);
+    let inputs = match &of.kind {
+        ShardKind::Generate { inputs, .. } => {
+            InputRow::from_names(inputs).map_err(|e| merge_error(e.to_string()))?
+        }
+        ShardKind::Eval => return Err(merge_error("eval shards are not training data".into())),
+    };
+    let kept = Kept::new(inputs, &of.shape, by_job.into_iter().collect(), tally);
     Ok(Merged::Generate {
         of: of.clone(),
         data: kept.into_generated(),

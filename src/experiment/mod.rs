@@ -7,6 +7,7 @@ pub mod episode;
 mod error;
 pub mod generate;
 pub mod grid;
+pub mod layout;
 mod locate;
 pub mod merge;
 pub mod navigators;
@@ -24,6 +25,7 @@ pub mod wind_stats;
 
 pub use episode::{Episode, EpisodeResult, Outcome, run_episode};
 pub use error::ExperimentError;
+pub use layout::{Layout, LayoutConfig};
 pub use navigators::{
     BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
 };

@@ -11,7 +11,7 @@ use super::preset::Preset;
 use super::shard_file::fingerprint;
 use crate::anfis::Model;
 use crate::base::Checked;
-use crate::nav::{AnfisNav, Bayes, Moth, NavError, Navigator, Zigzag};
+use crate::nav::{AnfisNav, Bayes, Infotaxis, Moth, NavError, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -22,21 +22,24 @@ pub enum NavigatorKind {
     Moth,
     /// The Bayesian instructor.
     Bayes,
-    /// Needs a trained model (six inputs u_x, u_y, rho, x, y, psi).
+    /// Infotaxis: the entropy-minimising search over a belief of source cells.
+    Infotaxis,
+    /// Needs a trained model (the inputs its file names; the paper's six by default).
     Anfis,
 }
 
 /// A navigator name that is none of [`NavigatorKind::ALL`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, anfis)")]
+#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, infotaxis, anfis)")]
 pub struct UnknownNavigator(pub String);
 
 impl NavigatorKind {
     /// Every built-in navigator.
-    pub const ALL: [NavigatorKind; 4] = [
+    pub const ALL: [NavigatorKind; 5] = [
         NavigatorKind::Zigzag,
         NavigatorKind::Moth,
         NavigatorKind::Bayes,
+        NavigatorKind::Infotaxis,
         NavigatorKind::Anfis,
     ];
 
@@ -47,6 +50,7 @@ impl NavigatorKind {
             NavigatorKind::Moth => "moth",
             NavigatorKind::Bayes => "bayes",
             NavigatorKind::Anfis => "anfis",
+            NavigatorKind::Infotaxis => "infotaxis",
         }
     }
 
@@ -84,6 +88,7 @@ pub fn build_navigator(
         NavigatorKind::Zigzag => Box::new(Zigzag::new(zz, ctx)),
         NavigatorKind::Moth => Box::new(Moth::new(preset.moth_params(), zz, ctx)),
         NavigatorKind::Bayes => Box::new(Bayes::new(preset.bayes_params(), zz, ctx)),
+        NavigatorKind::Infotaxis => Box::new(Infotaxis::new(preset.infotaxis_params(), zz, ctx)),
         NavigatorKind::Anfis => {
             let model = model.ok_or(NavError::NoModel)?;
             Box::new(AnfisNav::new(Arc::clone(model), zz, ctx)?)

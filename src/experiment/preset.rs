@@ -8,9 +8,10 @@ use std::path::Path;
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
+use super::layout::LayoutConfig;
 use super::locate::locate;
 use crate::base::{Checked, FieldError, FieldErrors, Validate};
-use crate::nav::{BayesParams, MothParams, NavContext, ZigzagParams};
+use crate::nav::{BayesParams, InfotaxisParams, MothParams, NavContext, ZigzagParams};
 use crate::sim::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
     WorldConfig,
@@ -72,6 +73,11 @@ pub struct Preset {
     pub moth: MothParams,
     /// The Bayesian instructor.
     pub bayes: BayesParams,
+    /// The infotaxis navigator.
+    pub infotaxis: InfotaxisParams,
+    /// Random layouts: when present, each episode seed draws the source, the start (and
+    /// optionally the mean wind) from this region (`experiment::layout`).
+    pub layout: Option<LayoutConfig>,
 }
 
 impl Default for Preset {
@@ -89,6 +95,8 @@ impl Default for Preset {
             zigzag: ZigzagParams::default(),
             moth: MothParams::default(),
             bayes: BayesParams::default(),
+            infotaxis: InfotaxisParams::default(),
+            layout: None,
         }
     }
 }
@@ -150,8 +158,12 @@ fn located_lines(file: &str, errors: &[LocatedError]) -> String {
         .join("\n")
 }
 
-/// The most cells the Bayesian map may have (two arrays of f64 per cell: 64 MB).
+/// The most cells the Bayesian map or the infotaxis belief may have (two arrays of f64 per
+/// cell: 64 MB).
 pub const MAX_MAP_CELLS: f64 = 4e6;
+
+/// The most belief-cell visits an infotaxis search may take (a few minutes of work).
+pub const MAX_BELIEF_WORK: f64 = 2e10;
 
 impl Validate for Preset {
     fn validate(&self, e: &mut FieldErrors) {
@@ -179,6 +191,8 @@ impl Validate for Preset {
         e.nested("zigzag", &self.zigzag);
         e.nested("moth", &self.moth);
         e.nested("bayes", &self.bayes);
+        e.nested("infotaxis", &self.infotaxis);
+        super::layout::validate_in_preset(self, e);
         e.at_most("episode.time_limit_s", t, 1e6, "s, eleven days of search");
         e.at_most("episode.success_radius_m", r, 1e4, "m, the largest area");
         e.at_most(
@@ -195,6 +209,18 @@ impl Validate for Preset {
                     format!("an episode (warm-up and search) costs {why}"),
                 );
             }
+            let cells = self.infotaxis.cells(&self.area);
+            e.require(cells <= MAX_MAP_CELLS, "infotaxis.cell_m", || {
+                format!(
+                    "the infotaxis belief would have {cells:.3e} cells over the area, more than {MAX_MAP_CELLS:.0e}: use larger cells"
+                )
+            });
+            let work = self.infotaxis.work(&self.area, t, self.episode.dt);
+            e.require(work <= MAX_BELIEF_WORK, "infotaxis", || {
+                format!(
+                    "a search would visit {work:.3e} belief cells (cells x (decisions x (headings + 2) + steps)), more than {MAX_BELIEF_WORK:.0e}: use larger cells, fewer headings or a longer decide_every_s"
+                )
+            });
             let cells = self.bayes.map_cells(&self.area);
             e.require(cells <= MAX_MAP_CELLS, "bayes.cell_m", || {
                 format!(
@@ -297,8 +323,15 @@ impl Checked<Preset> {
         self.part(|p| &p.bayes)
     }
 
-    /// The same preset with the robot starting at `start` (m); refused outside the area.
+    /// The infotaxis parameters, checked with the whole.
+    pub fn infotaxis_params(&self) -> Checked<InfotaxisParams> {
+        self.part(|p| &p.infotaxis)
+    }
+
+    /// The same preset with the robot starting at `start` (m); refused outside the area, and
+    /// for a preset that draws its layout per seed.
     pub fn with_start(&self, start: Point2<f64>) -> Result<Checked<Preset>, FieldErrors> {
+        super::layout::refuse_with_layout(self, "start")?;
         let mut p = (**self).clone();
         p.robot.start = start;
         p.check()

@@ -54,6 +54,8 @@ pub enum ShardKind {
         raw_command: bool,
         /// Fingerprint of the driving model (DAgger), if any.
         driver: Option<String>,
+        /// The inputs each row records, by name (then psi_c).
+        inputs: Vec<String>,
     },
 }
 
@@ -242,7 +244,7 @@ pub fn write_generate_shard<W: Write>(
 ) -> std::io::Result<()> {
     write_header(&mut w, "generate", header)?;
     let mut out = csv::Writer::from_writer(w);
-    let columns = InputRow::PAPER.columns();
+    let columns = kept.inputs.columns();
     out.write_record(std::iter::once("job").chain(columns.iter().copied()))?;
     for (job, values) in &kept.rows {
         for row in values.chunks_exact(columns.len()) {
@@ -327,7 +329,7 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
         .iter()
         .map(str::to_string)
         .collect();
-    let rows = match header.of.kind {
+    let rows = match &header.of.kind {
         ShardKind::Eval => {
             if heading != eval_shard_columns() {
                 return Err(bad(path, Some(3), "not the columns of an eval shard"));
@@ -340,8 +342,10 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
             }
             ShardRows::Eval(rows)
         }
-        ShardKind::Generate { .. } => {
-            let columns = InputRow::PAPER.columns();
+        ShardKind::Generate { inputs, .. } => {
+            let columns = InputRow::from_names(inputs)
+                .map_err(|e| bad(path, Some(2), e.to_string()))?
+                .columns();
             if heading.first().map(String::as_str) != Some("job") || heading[1..] != columns[..] {
                 return Err(bad(path, Some(3), "not the columns of a generate shard"));
             }

@@ -259,14 +259,17 @@ impl Prepared<'_> {
             .into_par_iter()
             .map(|g| -> Result<Vec<(usize, T)>, ExperimentError> {
                 let jobs: Vec<Job<'_>> = self.shape.pair_jobs(g).map(|i| self.job(i)).collect();
+                let seed = self.sweep.seeds[g % self.sweep.seeds.len()];
+                // A preset with a `layout` draws its source and start from the seed, the same
+                // for every search of the pair (as `Episode::new` does for one).
+                let placed: Vec<_> = jobs.iter().map(|j| j.preset.for_seed(seed)).collect();
                 let mut states = Vec::with_capacity(jobs.len());
                 let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
-                for job in &jobs {
+                for (job, preset) in jobs.iter().zip(&placed) {
                     let (nav, state) = start(*job)?;
-                    entrants.push((job.preset, nav));
+                    entrants.push((preset, nav));
                     states.push(state);
                 }
-                let seed = self.sweep.seeds[g % self.sweep.seeds.len()];
                 let results = run_shared(entrants, seed, keep_trace);
                 jobs.into_iter()
                     .zip(results.into_iter().zip(states))

@@ -163,6 +163,7 @@ fn generate(
             include_failures: false,
             raw_command: false,
             driver: None,
+            inputs: InputRow::PAPER,
         };
         let got = spec.run(&|| {})?;
         match &mut all {

@@ -215,6 +215,7 @@ impl Theme {
             Phase::Cast => Color::LightRed,
             Phase::Bayes => Color::LightMagenta,
             Phase::Anfis => Color::LightCyan,
+            Phase::Infotaxis => Color::LightBlue,
             Phase::Declared => Color::White,
         })
     }
@@ -230,6 +231,7 @@ impl Theme {
                 Phase::Cast => 'c',
                 Phase::Bayes => 'b',
                 Phase::Anfis => 'a',
+                Phase::Infotaxis => 'i',
                 Phase::Declared => 'd',
             }
         }

@@ -74,6 +74,7 @@ fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
         NavigatorKind::Moth => &[Phase::Zigzag, Phase::Surge, Phase::Cast],
         NavigatorKind::Bayes => &[Phase::Zigzag, Phase::Bayes],
         NavigatorKind::Anfis => &[Phase::Zigzag, Phase::Anfis],
+        NavigatorKind::Infotaxis => &[Phase::Zigzag, Phase::Infotaxis],
     };
     // Without colour the path is the phase's letter: `z=zigzag`.
     let eq = if theme.color { "" } else { "=" };
