@@ -32,13 +32,6 @@ pub struct Args {
     /// Start position X,Y (m) instead of the preset's; repeat for several.
     #[arg(long = "start", value_parser = parse_point, allow_hyphen_values = true)]
     pub starts: Vec<Point2<f64>>,
-    /// Source position X,Y (m) instead of the preset's; repeat for several.
-    #[arg(long = "source", value_parser = parse_point, allow_hyphen_values = true)]
-    pub sources: Vec<Point2<f64>>,
-    /// Draw source and start per seed from the default random layout region on presets
-    /// without a `layout` section.
-    #[arg(long)]
-    pub random_layout: bool,
     /// Keep every N-th control step after the first detection.
     #[arg(long, default_value_t = 1)]
     pub every: usize,

@@ -24,9 +24,11 @@ use crate::base::{Checked, FieldErrors, Validate};
 use crate::sim::geom::{direction, distance};
 use crate::sim::{Area, Readings};
 
-/// What a decision minimises over the candidates' outcomes.
+/// What a decision minimises over the candidates' outcomes. Written by name as a string
+/// (`objective: "entropy"`), so that a preset passes through parameter sweeps, which handle
+/// presets as RON values (where a bare variant name would be lost).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(into = "String", try_from = "String")]
 pub enum Objective {
     /// The expected entropy of the belief (Vergassola et al. 2007): infotaxis proper.
     Entropy,
@@ -34,6 +36,32 @@ pub enum Objective {
     /// the source plus half the entropy's volume of possible cells, which trades some
     /// exploration for heading toward the belief's mass.
     SpaceAware,
+}
+
+impl Objective {
+    /// The name in presets.
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::Entropy => "entropy",
+            Objective::SpaceAware => "space_aware",
+        }
+    }
+}
+
+impl From<Objective> for String {
+    fn from(o: Objective) -> String {
+        o.name().to_string()
+    }
+}
+
+impl TryFrom<String> for Objective {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, String> {
+        [Objective::Entropy, Objective::SpaceAware]
+            .into_iter()
+            .find(|o| o.name() == s)
+            .ok_or_else(|| format!("unknown objective `{s}` (entropy or space_aware)"))
+    }
 }
 
 /// Infotaxis parameters (the preset's `infotaxis` section).
