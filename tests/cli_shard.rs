@@ -262,6 +262,23 @@ fn one_shared_world_gives_the_results_of_one_world_each() {
     ok(run(&generate, &[&a]));
     ok(run(&generate, &[&b, Path::new("--no-share-world")]));
     assert_eq!(std::fs::read(&a).expect("a"), std::fs::read(&b).expect("b"));
+    // Layouts drawn per seed (source, start): the shared world is the seed's layout too.
+    let layouts = [
+        "eval",
+        "--preset",
+        "presets/paper-test2.ron",
+        "--random-layout",
+        "--navigator",
+        "moth",
+        "--navigator",
+        "infotaxis",
+        "--seeds",
+        "4",
+        "--csv",
+    ];
+    ok(run(&layouts, &[&a]));
+    ok(run(&layouts, &[&b, Path::new("--no-share-world")]));
+    assert_eq!(std::fs::read(&a).expect("a"), std::fs::read(&b).expect("b"));
 }
 
 #[test]

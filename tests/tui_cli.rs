@@ -111,7 +111,7 @@ fn the_dashboard_flags_work_at_the_top_level_and_are_checked_first() {
     let out = without_a_terminal(&["--navigator", "jump"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        !out.status.success() && err.contains("zigzag, moth, bayes, anfis"),
+        !out.status.success() && err.contains("zigzag, moth, bayes, infotaxis, anfis"),
         "{err}"
     );
     // Top-level flags and a subcommand do not mix.

@@ -15,7 +15,7 @@ pub struct Args {
     /// ANFIS model to load [default: models/fu-anfis.ron in this folder, else its built-in copy].
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
-    /// Navigator to start with: zigzag, moth, bayes or anfis [default: anfis when the model drives].
+    /// Navigator to start with: zigzag, moth, bayes, infotaxis or anfis [default: anfis when the model drives].
     #[arg(long, value_name = "NAME")]
     pub navigator: Option<NavigatorKind>,
     /// Seed of the first episode (below 2^63) [default: the preset's].
