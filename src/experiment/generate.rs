@@ -1,7 +1,7 @@
 //! Training data for ANFIS from the instructors (the paper's section II.B): run an instructor in
 //! many simulated searches and record, for every control step after the first detection, the
 //! six sensor inputs and the heading command it chose: u_x, u_y, rho, x, y, psi, psi_c
-//! (or any other input row: [`GenerateSpec::run_with_inputs`]).
+//! (or any other input row: [`GenerateSpec::inputs`]).
 //!
 //! The columns are the ANFIS navigator's input row ([`InputRow`], psi in [0, 2 pi)), then
 //! psi_c: the instructor's command (positive = clockwise), wrapped into [-pi, pi] and, by
