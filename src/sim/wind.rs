@@ -41,45 +41,11 @@ pub struct WindField {
     held: bool,
 }
 
-/// The sub-steps per second (1/s) a wind speed needs on a grid: advection (CFL) and the centred
-/// advection term against diffusion.
-#[derive(Debug, Clone, Copy)]
-struct SpeedRate {
-    /// The smaller node spacing (m).
-    spacing: f64,
-    /// The smaller diffusivity (m^2/s).
-    k_min: f64,
-}
-
-impl SpeedRate {
-    fn new(area: &Area, cfg: &WindConfig) -> Self {
-        let (ix, iy) = cfg.nodes;
-        let dx = area.width() / (ix.max(2) - 1) as f64;
-        let dy = area.height() / (iy.max(2) - 1) as f64;
-        Self {
-            spacing: dx.min(dy),
-            k_min: cfg.k_x.min(cfg.k_y),
-        }
-    }
-
-    /// Sub-steps per second for `speed` (m/s), with the 0.8 safety factor; `noisy` says
-    /// whether the centred term applies (a uniform field has no gradients to destabilise).
-    fn per_s(&self, speed: f64, noisy: bool) -> f64 {
-        let adv_rate = speed / self.spacing;
-        let centred_rate = if noisy {
-            speed * speed / self.k_min
-        } else {
-            0.0
-        };
-        adv_rate.max(centred_rate) / 0.8
-    }
-}
-
 /// A node faster than this multiple of the speed the sub-steps were sized for is held at it.
 /// Centred differences overshoot at high cell Peclet numbers (|u| dx / (K/2) well above 2, as
 /// with paper-test5's noise), and an overshoot can feed itself until the field is infinite,
-/// then NaN (paper-test5 seeds 43 and 53 within 600 s). No shipped preset's other seeds come
-/// near this multiple (the largest seen over seeds 1-60 was 1.32).
+/// then NaN (paper-test5 seeds 43 and 53 within 600 s). The other seeds probed stay well
+/// below this multiple (docs/simulator.md, "Limits").
 const HELD_SPEED_FACTOR: f64 = 2.0;
 
 impl WindField {
@@ -124,8 +90,7 @@ impl WindField {
 
     /// Advances the field by `dt` (s), in as many equal sub-steps as stability needs.
     pub(crate) fn update<R: Rng + ?Sized>(&mut self, dt: f64, rng: &mut R) {
-        let per_s = self.substeps_per_s;
-        let n = substeps(dt, per_s) as usize;
+        let n = substeps(dt, self.substeps_per_s) as usize;
         let h = dt / n as f64;
         for _ in 0..n {
             self.apply_boundary();
@@ -282,7 +247,13 @@ pub(crate) fn substeps_per_s(area: &Area, cfg: &WindConfig, noise: &NoiseConfig)
     // centred advection term needs diffusion (infinitely many sub-steps without any: the
     // configuration check refuses K = 0 with noise on).
     let noisy = is_noisy(noise);
-    let speed_rate = SpeedRate::new(area, cfg).per_s(speed_bound(cfg, noise), noisy);
+    let speed = speed_bound(cfg, noise);
+    let adv_rate = speed / dx.min(dy);
+    let centred_rate = if noisy {
+        speed * speed / cfg.k_x.min(cfg.k_y)
+    } else {
+        0.0
+    };
     // The corners' noise filters are integrated with the same sub-steps. Explicit Euler on
     // x'' + 2 z w x' + w^2 x is stable for h < 2 z / w when underdamped (h < 2 / |fastest
     // eigenvalue| when overdamped), but near that limit it loses most of its damping and the
@@ -294,7 +265,7 @@ pub(crate) fn substeps_per_s(area: &Area, cfg: &WindConfig, noise: &NoiseConfig)
             true if z < 1.0 => w / (2.0 * z),
             true => (z * w + w * (z * z - 1.0).sqrt()) / 2.0,
         };
-    (diff_rate.max(filter_rate) / 0.8).max(speed_rate)
+    diff_rate.max(adv_rate).max(centred_rate).max(filter_rate) / 0.8
 }
 
 /// Whether the corners' noise can move at all.
