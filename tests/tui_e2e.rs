@@ -223,7 +223,9 @@ fn started_outside_the_repository_it_opens_on_the_built_in_preset_and_model() {
     let dir = tempfile::tempdir().expect("tempdir");
     let here = dir.path().to_str().expect("utf-8 path");
     let s = Session::start_in("e2e-outside", here, (80, 24), &then_report(BIN));
-    let screen = s.expect(20.0, "plume · builtin:default.ron · anfis");
+    s.expect(20.0, "plume · builtin:default.ron · anfis");
+    // (The first frame may still be on its way to the bottom rows: wait for the message.)
+    let screen = s.expect(10.0, "not in this folder");
     assert!(screen.contains("model builtin:fu-anfis.ron"), "{screen}");
     assert!(screen.contains("MFs · builtin:fu-anfis.ron"), "{screen}");
     assert!(
