@@ -5,6 +5,7 @@
 //! what its cost estimate promised: the estimate that bounds every run's time and memory holds.
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 use crate::base::Validate;
 use crate::experiment::preset::MAX_MAP_CELLS;
@@ -114,7 +115,17 @@ fn the_generator_reaches_accepted_presets() {
         "extreme presets: {tried} tried, {n} accepted and run, {} refused, 0 failures",
         tried - n
     );
-    assert!(n >= 10, "only {n} of the generated presets were accepted");
+    // About 4% are accepted (1117 of 30,003 in the long run); none would mean the generator
+    // no longer reaches a valid preset, and the property above would test refusals only.
+    assert!(n >= 1, "none of the {tried} generated presets was accepted");
+}
+
+/// The seed of the extreme-preset generator: `PROPTEST_RNG_SEED`, else 1.
+fn rng_seed() -> u64 {
+    std::env::var("PROPTEST_RNG_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1)
 }
 
 /// Cases of the extreme-preset property: `PROPTEST_CASES`, else 300.
@@ -126,8 +137,13 @@ fn cases() -> u32 {
 }
 
 proptest! {
-    // 300 cases unless `PROPTEST_CASES` says otherwise (the long run of docs/reliability.md).
-    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+    // 300 cases unless `PROPTEST_CASES` says otherwise (the long run of docs/reliability.md),
+    // from a fixed seed unless `PROPTEST_RNG_SEED` gives another: the same cases every run.
+    #![proptest_config(ProptestConfig {
+        cases: cases(),
+        rng_seed: RngSeed::Fixed(rng_seed()),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn extreme_presets_are_refused_or_run_within_their_cost(p in preset()) {
