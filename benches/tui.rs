@@ -29,7 +29,8 @@ fn sized(marker: Marker, w: u16, h: u16) -> Headless {
 }
 
 fn model() -> Model {
-    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
+    let names: Vec<String> = anfis_osl::nav::InputRow::PAPER
+        .names()
         .iter()
         .map(|s| s.to_string())
         .collect();

@@ -331,14 +331,15 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
         .collect();
     let rows = match &header.of.kind {
         ShardKind::Eval => {
-            if heading != eval_shard_columns() {
+            let columns = eval_shard_columns();
+            if heading != columns {
                 return Err(bad(path, Some(3), "not the columns of an eval shard"));
             }
             let mut rows = Vec::new();
             for (i, rec) in csv.records().enumerate() {
                 let line = i + 4;
                 let rec = rec.map_err(|e| bad(path, Some(line), e.to_string()))?;
-                rows.push(eval_row(&rec).map_err(|what| bad(path, Some(line), what))?);
+                rows.push(eval_row(&rec, &columns).map_err(|what| bad(path, Some(line), what))?);
             }
             ShardRows::Eval(rows)
         }
@@ -374,8 +375,8 @@ fn number<T: std::str::FromStr>(text: &str, column: &str) -> Result<T, String> {
         .map_err(|_| format!("`{column}`: `{text}` is not a number"))
 }
 
-fn eval_row(rec: &csv::StringRecord) -> Result<(usize, EpisodeRecord), String> {
-    let columns = eval_shard_columns();
+/// One row of an eval shard; `columns` names its fields ([`eval_shard_columns`]).
+fn eval_row(rec: &csv::StringRecord, columns: &[&str]) -> Result<(usize, EpisodeRecord), String> {
     let f = |i: usize| number::<f64>(&rec[i], columns[i]);
     let outcome = Outcome::from_name(&rec[7])
         .ok_or_else(|| format!("`outcome`: `{}` is not an outcome", &rec[7]))?;

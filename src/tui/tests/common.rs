@@ -40,7 +40,8 @@ pub fn code(app: &mut App, k: KeyCode) {
 
 /// A grid model over the six OSL inputs (untrained: its consequents are 0).
 pub fn six_input_model() -> Model {
-    let names: Vec<String> = ["u_x", "u_y", "rho", "x", "y", "psi"]
+    let names: Vec<String> = crate::nav::InputRow::PAPER
+        .names()
         .iter()
         .map(|s| s.to_string())
         .collect();
