@@ -181,6 +181,49 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .expect("runs");
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("no/such.ron"));
+
+    // A plume finder the navigator does not have: refused by train before the work, and in a
+    // model file naming the file and the finder.
+    let out = bin()
+        .args(["train", "--data"])
+        .arg(&data)
+        .args(["--epochs", "2", "--finder", "spiral", "--out"])
+        .arg(dir.path().join("never.ron"))
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--finder") && err.contains("`spiral`"),
+        "{err}"
+    );
+    assert!(!dir.path().join("never.ron").exists());
+    let general = std::fs::read_to_string("models/fu-anfis-general.ron").expect("shipped");
+    assert!(general.contains("finder: Some(\"infotaxis\")"));
+    let odd = dir.path().join("odd-finder.ron");
+    std::fs::write(
+        &odd,
+        general.replace("finder: Some(\"infotaxis\")", "finder: Some(\"spiral\")"),
+    )
+    .expect("write");
+    let out = bin()
+        .args([
+            "eval",
+            "--preset",
+            "presets/paper-test2.ron",
+            "--navigator",
+            "anfis",
+        ])
+        .args(["--seeds", "1", "--model"])
+        .arg(&odd)
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("odd-finder.ron") && err.contains("finder `spiral`"),
+        "{err}"
+    );
 }
 
 /// `generate --driver`: the model drives (rows follow the ANFIS navigator's own path, step for

@@ -25,6 +25,9 @@ struct ModelFile {
     /// Per rule, `[a_1 .. a_n, const]`.
     consequents: Vec<Vec<f64>>,
     training: Option<TrainingMeta>,
+    /// The navigator's plume finder before the first detection (absent: the paper's zigzag).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    finder: Option<String>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -87,6 +90,7 @@ pub fn to_ron(model: &Model) -> Result<String> {
             .map(<[f64]>::to_vec)
             .collect(),
         training: model.training.clone(),
+        finder: model.finder.clone(),
     };
     let cfg = ron::ser::PrettyConfig::new().compact_arrays(true);
     ron::ser::to_string_pretty(&file, cfg)
@@ -161,6 +165,7 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
         output_range: [file.output.range.0, file.output.range.1],
         consequents: Vec::new(),
         training: file.training,
+        finder: file.finder,
     };
     if n == 0 {
         return Err(bad("inputs", "no inputs".into()));

@@ -66,6 +66,10 @@ pub struct Args {
     /// as training runs (`anfis-osl watch FILE` follows it).
     #[arg(long)]
     log: Option<PathBuf>,
+    /// The plume finder the model's navigator runs before its first detection, recorded in
+    /// the model file: zigzag (the paper's, the default) or infotaxis (docs/navigators.md).
+    #[arg(long)]
+    finder: Option<String>,
     /// Print a JSON summary on stdout.
     #[arg(long)]
     json: bool,
@@ -82,6 +86,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut inputs = vec![args.data.as_path()];
     inputs.extend(args.checking.as_deref());
     super::common::check_outputs(&outputs, &inputs)?;
+    if let Some(f) = &args.finder {
+        anfis_osl::nav::Finder::from_name(f).map_err(|e| anyhow::anyhow!("--finder: {e}"))?;
+    }
     let train = read_csv(&args.data)?.into_train_data()?;
     let check = match &args.checking {
         Some(p) => {
@@ -137,6 +144,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .with_context(|| format!("training on {}", args.data.display()))?;
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
+    let mut outcome = outcome;
+    outcome.model.finder = args.finder.clone();
+    if let Some(m) = outcome.best_check.as_mut() {
+        m.finder = args.finder.clone();
+    }
     anfis::save_model(&outcome.model, &args.out)?;
     if let (Some(path), Some(m)) = (&args.out_check, &outcome.best_check) {
         anfis::save_model(m, path)?;

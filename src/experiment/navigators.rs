@@ -91,7 +91,12 @@ pub fn build_navigator(
         NavigatorKind::Infotaxis => Box::new(Infotaxis::new(preset.infotaxis_params(), zz, ctx)),
         NavigatorKind::Anfis => {
             let model = model.ok_or(NavError::NoModel)?;
-            Box::new(AnfisNav::new(Arc::clone(model), zz, ctx)?)
+            Box::new(AnfisNav::new(
+                Arc::clone(model),
+                zz,
+                preset.infotaxis_params(),
+                ctx,
+            )?)
         }
     })
 }

@@ -1,4 +1,5 @@
-//! The ANFIS navigator (the paper's section II.D): zigzag until the first detection, then the
+//! The ANFIS navigator (the paper's section II.D): a plume finder until the first detection
+//! (the paper's zigzag, or infotaxis where the model's file names it: [`Finder`]), then the
 //! heading command a trained model gives for its input row, wrapped into [-pi, pi]. Phase
 //! `anfis`. The row is the one the model's file names ([`InputRow::for_model`]: the paper's six
 //! inputs u_x, u_y, rho, x, y, psi with psi in [0, 2 pi), or any of the inputs of
@@ -7,35 +8,98 @@
 
 use std::sync::Arc;
 
-use super::features::RowBuilder;
+use super::features::{RowBuilder, T_LAST_CAP_S};
+use super::infotaxis::{Infotaxis, InfotaxisParams};
 use super::inputs::InputRow;
 use super::zigzag::{Zigzag, ZigzagParams};
-use super::{Decision, NavContext, NavError, Navigator, Phase};
+use super::{Decision, MapView, NavContext, NavError, Navigator, Phase};
 use crate::anfis::Model;
 use crate::base::Checked;
 use crate::sim::Readings;
 use crate::sim::angle::wrap;
 
+/// How the ANFIS navigator searches before its first detection, when the model has nothing
+/// to go on. A model file names it (`finder`); a model without one takes the paper's zigzag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Finder {
+    /// The paper's zigzag across the wind (`nav::zigzag`).
+    #[default]
+    Zigzag,
+    /// The infotaxis navigator (`nav::infotaxis`): its zigzag for `zigzag_max_s`, then
+    /// infotaxis on the non-detections, so a zigzag that misses the plume does not end the
+    /// search. It watches every step, the model's included, and takes over again whenever
+    /// nothing has been detected for [`REFIND_AFTER_S`], until the next detection.
+    Infotaxis,
+}
+
+impl Finder {
+    /// Every finder.
+    pub const ALL: [Finder; 2] = [Finder::Zigzag, Finder::Infotaxis];
+
+    /// The name a model file gives it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Finder::Zigzag => "zigzag",
+            Finder::Infotaxis => "infotaxis",
+        }
+    }
+
+    /// The finder of this name, or an error listing the names.
+    pub fn from_name(name: &str) -> Result<Finder, NavError> {
+        Self::ALL
+            .into_iter()
+            .find(|f| f.name() == name)
+            .ok_or_else(|| NavError::UnknownFinder(name.to_string()))
+    }
+
+    /// The finder a model's file names (the zigzag if it names none).
+    pub fn for_model(model: &Model) -> Result<Finder, NavError> {
+        model
+            .finder
+            .as_deref()
+            .map_or(Ok(Finder::Zigzag), Self::from_name)
+    }
+}
+
+/// With the infotaxis finder, the model hands the search back to it after this long without
+/// a detection (s): the time since the last detection (`t_last`) saturates there, so the
+/// model cannot tell a plume lost a minute ago from one lost for good.
+pub const REFIND_AFTER_S: f64 = T_LAST_CAP_S;
+
+/// The finder running before the first detection.
+enum Finding {
+    Zigzag(Zigzag),
+    Infotaxis(Box<Infotaxis>),
+}
+
 /// Drives the robot by a trained ANFIS model.
 pub struct AnfisNav {
     model: Arc<Model>,
     rows: RowBuilder,
-    zigzag: Zigzag,
+    finding: Finding,
     detected_once: bool,
 }
 
 impl AnfisNav {
-    /// Refuses a model whose inputs the navigator cannot build (an error names the input).
+    /// Refuses a model whose inputs the navigator cannot build (an error names the input) or
+    /// whose finder it does not know. `infotaxis` parametrises the infotaxis finder.
     pub fn new(
         model: Arc<Model>,
         zigzag: Checked<ZigzagParams>,
+        infotaxis: Checked<InfotaxisParams>,
         ctx: NavContext,
     ) -> Result<Self, NavError> {
         let rows = RowBuilder::for_model(&model)?;
+        let finding = match Finder::for_model(&model)? {
+            Finder::Zigzag => Finding::Zigzag(Zigzag::new(zigzag, ctx)),
+            Finder::Infotaxis => {
+                Finding::Infotaxis(Box::new(Infotaxis::new(infotaxis, zigzag, ctx)))
+            }
+        };
         Ok(Self {
             model,
             rows,
-            zigzag: Zigzag::new(zigzag, ctx),
+            finding,
             detected_once: false,
         })
     }
@@ -64,17 +128,35 @@ impl Navigator for AnfisNav {
 
     fn decide(&mut self, r: &Readings) -> Decision {
         // Every step, so that the inputs that remember see the whole search.
-        let row = self.rows.observe(r);
+        self.rows.observe(r);
         self.detected_once |= r.detected;
-        if !self.detected_once {
-            return self.zigzag.decide(r);
+        let lost = self.rows.memory().t_since_detection(r.t) >= REFIND_AFTER_S;
+        let found = match &mut self.finding {
+            Finding::Zigzag(z) if !self.detected_once => Some(z.decide(r)),
+            Finding::Zigzag(_) => None,
+            // Every step, so that its belief learns from the model's path too.
+            Finding::Infotaxis(i) => {
+                let d = i.decide(r);
+                (!self.detected_once || lost).then_some(d)
+            }
+        };
+        if let Some(d) = found {
+            return d;
         }
         // A model that cannot evaluate this row (it never can: the row is the model's) goes
         // straight.
-        let psi_c = self.model.eval(row).map(wrap).unwrap_or(0.0);
+        let psi_c = self.model.eval(self.rows.row()).map(wrap).unwrap_or(0.0);
         Decision {
             psi_c: if psi_c.is_finite() { psi_c } else { 0.0 },
             phase: Phase::Anfis,
+        }
+    }
+
+    /// The infotaxis finder's belief.
+    fn map(&self) -> Option<MapView<'_>> {
+        match &self.finding {
+            Finding::Infotaxis(i) => i.map(),
+            Finding::Zigzag(_) => None,
         }
     }
 }
@@ -116,11 +198,15 @@ mod tests {
         ZigzagParams::default().check().unwrap()
     }
 
+    fn it() -> Checked<InfotaxisParams> {
+        InfotaxisParams::default().check().unwrap()
+    }
+
     const INPUTS: [&str; 6] = ["u_x", "u_y", "rho", "x", "y", "psi"];
 
     #[test]
     fn refuses_models_with_the_wrong_inputs() {
-        let e = AnfisNav::new(Arc::new(model(&["u_x", "b"])), zz(), ctx())
+        let e = AnfisNav::new(Arc::new(model(&["u_x", "b"])), zz(), it(), ctx())
             .err()
             .expect("refused");
         let e = e.to_string();
@@ -129,15 +215,17 @@ mod tests {
         let nav = AnfisNav::new(
             Arc::new(model(&["u_y", "u_x", "rho", "t_last"])),
             zz(),
+            it(),
             ctx(),
         )
         .expect("known inputs");
         assert_eq!(nav.inputs().names(), ["u_y", "u_x", "rho", "t_last"]);
-        assert!(AnfisNav::new(Arc::new(model(&INPUTS)), zz(), ctx()).is_ok());
+        assert!(AnfisNav::new(Arc::new(model(&INPUTS)), zz(), it(), ctx()).is_ok());
         assert!(
             AnfisNav::new(
                 Arc::new(model(&["x1", "x2", "x3", "x4", "x5", "x6"])),
                 zz(),
+                it(),
                 ctx()
             )
             .is_ok()
@@ -152,7 +240,7 @@ mod tests {
             .flat_map(|_| [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.0])
             .collect();
         m.set_consequents(c).expect("consequents");
-        let mut nav = AnfisNav::new(Arc::new(m), zz(), ctx()).expect("valid");
+        let mut nav = AnfisNav::new(Arc::new(m), zz(), it(), ctx()).expect("valid");
         let mut r = Readings::at(0.0, 60.0, -40.0, 0.0, 1.0, 0.0);
         assert_eq!(nav.decide(&r).phase, Phase::Zigzag);
         r.detected = true;
@@ -169,5 +257,42 @@ mod tests {
             Phase::Anfis,
             "stays with the model after the first detection"
         );
+    }
+
+    #[test]
+    fn the_infotaxis_finder_searches_first_and_again_when_the_plume_is_lost() {
+        let mut m = model(&INPUTS);
+        m.finder = Some("spiral".into());
+        let e = AnfisNav::new(Arc::new(m.clone()), zz(), it(), ctx())
+            .err()
+            .expect("refused");
+        assert_eq!(e, NavError::UnknownFinder("spiral".into()));
+        m.finder = Some("infotaxis".into());
+        let mut nav = AnfisNav::new(Arc::new(m), zz(), it(), ctx()).expect("valid");
+        assert!(nav.map().is_some(), "the finder's belief is drawn");
+        let mut r = Readings::at(0.0, 60.0, -40.0, 0.0, 1.0, 0.0);
+        // Its zigzag first, then infotaxis on the non-detections (after zigzag_max_s).
+        assert_eq!(nav.decide(&r).phase, Phase::Zigzag);
+        let step = |nav: &mut AnfisNav, r: &mut Readings, detected: bool| {
+            r.t += 0.1;
+            r.detected = detected;
+            nav.decide(r).phase
+        };
+        let mut phase = Phase::Zigzag;
+        while r.t < it().zigzag_max_s + 1.0 {
+            phase = step(&mut nav, &mut r, false);
+        }
+        assert_eq!(phase, Phase::Infotaxis);
+        assert_eq!(step(&mut nav, &mut r, true), Phase::Anfis);
+        // The model drives until nothing has been detected for REFIND_AFTER_S.
+        let found_at = r.t;
+        while r.t < found_at + REFIND_AFTER_S - 0.5 {
+            assert_eq!(step(&mut nav, &mut r, false), Phase::Anfis, "t {}", r.t);
+        }
+        while r.t < found_at + REFIND_AFTER_S + 0.5 {
+            phase = step(&mut nav, &mut r, false);
+        }
+        assert_eq!(phase, Phase::Infotaxis);
+        assert_eq!(step(&mut nav, &mut r, true), Phase::Anfis);
     }
 }

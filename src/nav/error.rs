@@ -49,6 +49,9 @@ pub enum NavError {
         /// The most a row may have.
         max: usize,
     },
+    /// A model file names a plume finder the ANFIS navigator does not have.
+    #[error("the model's finder `{0}` is unknown (the ANFIS navigator has: zigzag, infotaxis)")]
+    UnknownFinder(String),
     /// The ANFIS navigator was asked for without a model.
     #[error("the anfis navigator needs a trained model (--model FILE.ron)")]
     NoModel,

@@ -274,7 +274,7 @@ mod tests {
     use super::*;
     use crate::anfis::MfKind;
     use crate::base::Validate;
-    use crate::nav::{AnfisNav, NavContext, Navigator, Phase, ZigzagParams};
+    use crate::nav::{AnfisNav, InfotaxisParams, NavContext, Navigator, Phase, ZigzagParams};
 
     /// A model of the six inputs whose command is psi itself: the navigator's command tells
     /// which heading it fed the model.
@@ -313,8 +313,13 @@ mod tests {
     fn the_mf_view_and_the_navigator_build_the_same_row_for_negative_headings() {
         let model = heading_model();
         let zz = ZigzagParams::default().check().expect("valid");
-        let mut nav = AnfisNav::new(Arc::new(model.clone()), zz, NavContext::default())
-            .expect("the model takes the six inputs");
+        let mut nav = AnfisNav::new(
+            Arc::new(model.clone()),
+            zz,
+            InfotaxisParams::default().check().expect("valid"),
+            NavContext::default(),
+        )
+        .expect("the model takes the six inputs");
         for psi in [-3.0, -2.0, -0.5, -1e-9, 0.0, 1.0, 3.1] {
             let mut r = Readings::at(12.0, 40.0, -7.5, psi, 0.9, -0.2);
             r.rho = 2.5;
