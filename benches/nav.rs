@@ -52,6 +52,28 @@ fn bench(c: &mut Criterion) {
             });
         }
     }
+    // The general model: the infotaxis finder watches every step, so it costs about what
+    // infotaxis does.
+    let general = std::sync::Arc::new(
+        anfis_osl::anfis::load_model(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis-general.ron"),
+        )
+        .unwrap_or_else(|e| panic!("{e}")),
+    );
+    for (file, seed) in [("paper-test2.ron", 2), ("paper-test1.ron", 9)] {
+        let p = preset(file);
+        let nav = || {
+            build_navigator(NavigatorKind::Anfis, &p, Some(&general)).expect("the general model")
+        };
+        let r = run_episode(&p, nav(), seed, false);
+        eprintln!(
+            "{file} fu-anfis-general seed {seed}: {:.1} s simulated, success {}",
+            r.time_s, r.success
+        );
+        g.bench_function(format!("fu-anfis-general {file} seed {seed}"), |b| {
+            b.iter(|| run_episode(&p, nav(), seed, false))
+        });
+    }
     g.finish();
 }
 

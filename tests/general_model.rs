@@ -1,12 +1,14 @@
-//! `models/fu-anfis-general.ron` (docs/reproduce.md) at layouts it never saw: a small version
-//! of docs/results.md's generalization table (random layouts x the paper's Tests 1-5 winds,
-//! seeds 1-20; the training searches ran on seeds 1001-1150 with other winds).
+//! `models/fu-anfis-general.ron` (docs/reproduce.md) and infotaxis at layouts they never
+//! saw: a small version of docs/results.md's generalization table (random layouts x the
+//! paper's Tests 1-5 winds, seeds 1-20; the model's training searches ran on seeds 1001-1150
+//! in other winds).
 //!
-//! The goal (at least 95% success on average over 50 layouts per wind, none below
-//! 85%, no slower than 1.1x the faster instructor) is not reached yet (docs/results.md says by
-//! how much); this test guards the level the model does reach, so that a change that loses it
-//! fails: over these 100 searches at least 90% found, at least 80% in each wind, and on the
-//! searches both found, no slower than 1.25x the moth in total.
+//! The goals (docs/results.md, "Random layouts") are over 50 layouts per wind; 20 give a
+//! wider spread, so each bar here has one search (5%) of slack: the general model finds the
+//! source in at least 93 of the 100 searches (the goal: 95% on average) and in at least 16 of
+//! 20 in each wind (none below 85%), and where both found it, takes at most 1.2x the moth's
+//! time (the goal: 1.1x, not yet reached over 50 layouts); infotaxis finds it in at least 17
+//! of 20 in each of Tests 1-4 (the goal: 90%).
 
 use std::path::Path;
 use std::sync::Arc;
@@ -40,6 +42,7 @@ fn the_general_model_searches_at_unseen_layouts_and_winds() {
         navigators: vec![
             NavigatorKind::Anfis.factory(Some(Arc::new(model))),
             NavigatorKind::Moth.factory(None),
+            NavigatorKind::Infotaxis.factory(None),
         ],
         starts: Vec::new(),
         seeds: (1..=20).collect(),
@@ -53,22 +56,26 @@ fn the_general_model_searches_at_unseen_layouts_and_winds() {
         r.result.success.then_some(r.result.time_s)
     };
     let (mut found, mut both_anfis, mut both_moth) = (0, 0.0, 0.0);
-    for (preset, _) in &presets {
-        let mut here = 0;
+    for (k, (preset, _)) in presets.iter().enumerate() {
+        let (mut here, mut infotaxis) = (0, 0);
         for seed in 1..=20 {
             let (a, m) = (time(preset, "anfis", seed), time(preset, "moth", seed));
             here += usize::from(a.is_some());
+            infotaxis += usize::from(time(preset, "infotaxis", seed).is_some());
             if let (Some(a), Some(m)) = (a, m) {
                 both_anfis += a;
                 both_moth += m;
             }
         }
-        println!("{preset}: {here}/20 found");
-        assert!(here >= 16, "{preset}: found the source in {here}/20");
+        println!("{preset}: general {here}/20, infotaxis {infotaxis}/20 found");
+        assert!(here >= 16, "{preset}: the general model found {here}/20");
+        if k < 4 {
+            assert!(infotaxis >= 17, "{preset}: infotaxis found {infotaxis}/20");
+        }
         found += here;
     }
     let ratio = both_anfis / both_moth;
-    println!("{found}/100 found; {ratio:.2}x the moth's time where both found it");
-    assert!(found >= 90, "found the source in {found}/100");
-    assert!(ratio <= 1.25, "{ratio:.2}x the moth's time");
+    println!("general: {found}/100 found; {ratio:.3}x the moth's time where both found it");
+    assert!(found >= 93, "the general model found {found}/100");
+    assert!(ratio <= 1.2, "{ratio:.3}x the moth's time");
 }

@@ -115,6 +115,11 @@ pub struct InfotaxisParams {
     /// (s; the zigzag's leg by default), then infotaxis, on the non-detections alone if need
     /// be; 0: infotaxis from the start (docs/navigators.md measures these).
     pub zigzag_max_s: f64,
+    /// At the first step, rule out the cells downwind of the start (along the measured
+    /// wind): the plume is searched for upwind, as by the zigzag of every navigator here. A
+    /// uniform prior (`false`) keeps their mass, and the non-detections, which say nothing
+    /// of a source downwind, leave the most of it there and draw the search downwind.
+    pub upwind_prior: bool,
 }
 
 impl Default for InfotaxisParams {
@@ -139,6 +144,7 @@ impl Default for InfotaxisParams {
             declare_mass: 0.0,
             declare_radius_m: 2.0,
             zigzag_max_s: 120.0,
+            upwind_prior: true,
         }
     }
 }
@@ -368,6 +374,9 @@ impl Navigator for Infotaxis {
         self.wind.push_back(r.wind);
         while self.wind.len() > cap {
             self.wind.pop_front();
+        }
+        if self.steps == 0 && self.p.upwind_prior && r.wind.norm() > 0.0 {
+            self.belief.keep_upwind_of(&r.position, &r.wind.normalize());
         }
         self.detected_in_window |= r.detected;
         self.steps_in_window += 1;

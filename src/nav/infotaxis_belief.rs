@@ -202,6 +202,18 @@ impl Belief {
         }
     }
 
+    /// Zeroes the cells downwind of `at` (along the unit vector `downwind`) and renormalises
+    /// (the upwind prior, `InfotaxisParams::upwind_prior`).
+    pub fn keep_upwind_of(&mut self, at: &Point2<f64>, downwind: &nalgebra::Vector2<f64>) {
+        for k in 0..self.p.len() {
+            let c = self.centre(k);
+            if (c - at).dot(downwind) > 0.0 {
+                self.p[k] = 0.0;
+            }
+        }
+        self.normalise();
+    }
+
     /// Scales the belief to sum 1; uniform when nothing (or nothing finite) is left.
     fn normalise(&mut self) {
         let sum: f64 = self.p.iter().sum();
