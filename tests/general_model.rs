@@ -4,11 +4,11 @@
 //! in other winds).
 //!
 //! The goals (docs/results.md, "Random layouts") are over 50 layouts per wind; 20 give a
-//! wider spread, so each bar here has one search (5%) of slack: the general model finds the
-//! source in at least 93 of the 100 searches (the goal: 95% on average) and in at least 16 of
-//! 20 in each wind (none below 85%), and where both found it, takes at most 1.2x the moth's
-//! time (the goal: 1.1x, not yet reached over 50 layouts); infotaxis finds it in at least 17
-//! of 20 in each of Tests 1-4 (the goal: 90%).
+//! wider spread, so each bar here has some slack: the general model finds the source in at
+//! least 93 of the 100 searches (the goal: 95% on average) and in at least 16 of 20 in each
+//! wind (one search under the goal's 85%), and where both found it, takes at most 1.2x the
+//! moth's time (the goal: 1.1x, not yet reached over 50 layouts); infotaxis finds it in at
+//! least 17 of 20 in each of Tests 1-4 (one search under the goal's 90%).
 
 use std::path::Path;
 use std::sync::Arc;

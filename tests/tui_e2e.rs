@@ -204,7 +204,7 @@ fn an_incompatible_model_at_max_speed_and_q_quits_at_once() {
     s.key_named("Enter");
     // (The message line wraps at words: each word is whole on the screen.)
     let said = s.expect(10.0, "cannot");
-    assert!(said.contains("OSL") && said.contains("moth"), "{said}");
+    assert!(said.contains("input") && said.contains("moth"), "{said}");
     // The episodes go on with the moth instructor; the keys answer.
     s.expect(10.0, "plume · short.ron · moth");
     s.keys("?");

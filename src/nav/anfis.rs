@@ -66,7 +66,7 @@ impl Finder {
 /// model cannot tell a plume lost a minute ago from one lost for good.
 pub const REFIND_AFTER_S: f64 = T_LAST_CAP_S;
 
-/// The finder running before the first detection.
+/// The finder: before the first detection, and with infotaxis after a lost plume too.
 enum Finding {
     Zigzag(Zigzag),
     Infotaxis(Box<Infotaxis>),
@@ -150,6 +150,10 @@ impl Navigator for AnfisNav {
             psi_c: if psi_c.is_finite() { psi_c } else { 0.0 },
             phase: Phase::Anfis,
         }
+    }
+
+    fn model_row(&self) -> Option<(&Model, &[f64])> {
+        Some((&self.model, self.rows.row()))
     }
 
     /// The infotaxis finder's belief.

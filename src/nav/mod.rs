@@ -156,6 +156,11 @@ pub trait Navigator: Send {
     fn estimate(&self) -> Option<Point2<f64>> {
         None
     }
+    /// The model driving and the input row it was given at the latest step, memory
+    /// included (the ANFIS navigator).
+    fn model_row(&self) -> Option<(&crate::anfis::Model, &[f64])> {
+        None
+    }
 }
 
 /// The heading command that turns heading `psi` toward `target` (rad, positive clockwise).

@@ -235,8 +235,8 @@ impl App {
         self.messages.last().map(|m| m.text.as_str())
     }
 
-    /// Takes a new model: the MF panel shows it; when it takes the six OSL inputs the anfis
-    /// navigator is chosen for the next reset, else an anfis choice falls back to the moth
+    /// Takes a new model: the MF panel shows it; when the anfis navigator can build its inputs
+    /// (and has its finder) the anfis navigator is chosen for the next reset, else an anfis choice falls back to the moth
     /// instructor and the words saying why it cannot drive are returned, for the caller's
     /// message.
     pub fn take_model(&mut self, m: Model, name: String, path: Option<PathBuf>) -> Option<String> {
@@ -257,8 +257,8 @@ impl App {
                     ""
                 };
                 Some(format!(
-                    "it is shown in the MF panel, but it cannot drive the anfis navigator, \
-                     which needs the six OSL inputs ({why}){then}"
+                    "it is shown in the MF panel, but it cannot drive the anfis navigator{then}: \
+                     {why}"
                 ))
             }
         };
@@ -289,8 +289,8 @@ impl App {
         }
     }
 
-    /// The navigator after `k` that can run now: the anfis navigator only with a model that
-    /// takes the six OSL inputs.
+    /// The navigator after `k` that can run now: the anfis navigator only with a model it can
+    /// drive.
     pub fn next_usable(&self, k: NavigatorKind) -> NavigatorKind {
         let drives = self
             .model

@@ -54,10 +54,12 @@ pub fn load(path: &Path) -> Result<Model, TuiError> {
     Ok(anfis::file::from_ron(&text, path)?)
 }
 
-/// Whether the model can drive the anfis navigator (the six OSL inputs), and if not why.
+/// Whether the model can drive the anfis navigator (inputs it builds, a finder it has), and
+/// if not why.
 pub fn can_drive(model: &Model) -> Result<(), String> {
-    InputRow::PAPER
-        .check_model(model)
+    InputRow::for_model(model)
+        .and_then(|_| crate::nav::Finder::for_model(model))
+        .map(|_| ())
         .map_err(|e| e.to_string())
 }
 
@@ -87,6 +89,16 @@ pub fn mf_view(model: &Model, readings: Option<&Readings>) -> MfView {
         Some(r) => input_values(model, r),
         None => vec![None; model.n_inputs()],
     };
+    mf_view_of(model, values)
+}
+
+/// The panel's view of `model` given the row the navigator built for it (the inputs that
+/// remember as the navigator remembers them).
+pub fn mf_view_row(model: &Model, row: &[f64]) -> MfView {
+    mf_view_of(model, row.iter().copied().map(Some).collect())
+}
+
+fn mf_view_of(model: &Model, values: Vec<Option<f64>>) -> MfView {
     let inputs = model
         .inputs
         .iter()
@@ -350,5 +362,39 @@ mod tests {
                 .expect("rules");
             assert!(view.rules[0].0.starts_with(&format!("rule {} ", best + 1)));
         }
+    }
+
+    #[test]
+    fn the_general_model_drives_and_its_panel_shows_the_navigators_row() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis-general.ron");
+        let model = load(&path).expect("the shipped general model");
+        assert_eq!(can_drive(&model), Ok(()));
+        let zz = ZigzagParams::default().check().expect("valid");
+        let mut nav = AnfisNav::new(
+            Arc::new(model.clone()),
+            zz,
+            InfotaxisParams::default().check().expect("valid"),
+            NavContext::default(),
+        )
+        .expect("drives");
+        let mut r = Readings::at(1.0, 50.0, 0.0, 3.0, 1.0, 0.0);
+        r.detected = true;
+        nav.decide(&r);
+        let r = Readings::at(4.0, 53.0, 1.0, 3.0, 1.0, 0.0);
+        nav.decide(&r);
+        let (driving, row) = nav.model_row().expect("the anfis navigator has a row");
+        assert_eq!(driving, &model);
+        let shown: Vec<f64> = mf_view_row(&model, row)
+            .inputs
+            .iter()
+            .map(|i| i.value.expect("known"))
+            .collect();
+        // t_last (3 s since the detection) as the navigator remembers it, not the 60 s a
+        // search without memory would show.
+        assert_eq!(shown, row);
+        assert_eq!(shown[1], 3.0);
+        let mut bad = model.clone();
+        bad.finder = Some("spiral".into());
+        assert!(can_drive(&bad).unwrap_err().contains("spiral"));
     }
 }

@@ -24,6 +24,13 @@ fn shown(app: &App) -> Option<(MfView, String)> {
     }
     let m = app.model.as_ref()?;
     let name = app.model_name.clone().unwrap_or_else(|| "model".into());
+    // The model driving the episode: the navigator's own row, its memory included.
+    if let Some((driving, row)) = app.episode.navigator().model_row()
+        && (std::ptr::eq(driving, &**m) || driving == &**m)
+        && app.episode.last().is_some()
+    {
+        return Some((model::mf_view_row(m, row), name));
+    }
     Some((model::mf_view(m, readings), name))
 }
 

@@ -79,7 +79,11 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     let ended = a.stats.records().len();
     assert!(ended >= 1, "episodes go on: {ended}");
     assert_ne!(a.nav, NavigatorKind::Anfis);
-    assert!(a.messages.any("six OSL inputs"), "{:?}", a.message());
+    assert!(
+        a.messages.any("cannot drive the anfis navigator"),
+        "{:?}",
+        a.message()
+    );
     let mut a = a;
     handle_key(&mut a, Key::ch('q'));
     assert!(a.quit, "q quits at once");
