@@ -321,17 +321,21 @@ mod tests {
         m
     }
 
-    #[test]
-    fn the_mf_view_and_the_navigator_build_the_same_row_for_negative_headings() {
-        let model = heading_model();
-        let zz = ZigzagParams::default().check().expect("valid");
-        let mut nav = AnfisNav::new(
+    /// The ANFIS navigator on `model`, with the default zigzag and infotaxis parameters.
+    fn navigator(model: &Model) -> AnfisNav {
+        AnfisNav::new(
             Arc::new(model.clone()),
-            zz,
+            ZigzagParams::default().check().expect("valid"),
             InfotaxisParams::default().check().expect("valid"),
             NavContext::default(),
         )
-        .expect("the model takes the six inputs");
+        .expect("the model drives")
+    }
+
+    #[test]
+    fn the_mf_view_and_the_navigator_build_the_same_row_for_negative_headings() {
+        let model = heading_model();
+        let mut nav = navigator(&model);
         for psi in [-3.0, -2.0, -0.5, -1e-9, 0.0, 1.0, 3.1] {
             let mut r = Readings::at(12.0, 40.0, -7.5, psi, 0.9, -0.2);
             r.rho = 2.5;
@@ -369,14 +373,7 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/fu-anfis-general.ron");
         let model = load(&path).expect("the shipped general model");
         assert_eq!(can_drive(&model), Ok(()));
-        let zz = ZigzagParams::default().check().expect("valid");
-        let mut nav = AnfisNav::new(
-            Arc::new(model.clone()),
-            zz,
-            InfotaxisParams::default().check().expect("valid"),
-            NavContext::default(),
-        )
-        .expect("drives");
+        let mut nav = navigator(&model);
         let mut r = Readings::at(1.0, 50.0, 0.0, 3.0, 1.0, 0.0);
         r.detected = true;
         nav.decide(&r);
