@@ -75,8 +75,7 @@ pub fn load_model_arg(
 ) -> anyhow::Result<Option<std::sync::Arc<anfis_osl::anfis::Model>>> {
     let Some(p) = path else { return Ok(None) };
     let model = anfis_osl::anfis::load_model(p)?;
-    anfis_osl::nav::InputRow::for_model(&model)
-        .and_then(|_| anfis_osl::nav::Finder::for_model(&model))
+    anfis_osl::nav::check_model(&model)
         .map_err(|e| anyhow::anyhow!("{}: cannot drive the robot: {e}", p.display()))?;
     Ok(Some(std::sync::Arc::new(model)))
 }

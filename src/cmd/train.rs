@@ -128,7 +128,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut log_error = None;
     let bar = progress_bar(args.epochs as u64);
     let started = Instant::now();
-    let outcome = params
+    let mut outcome = params
         .fit(&train, check.as_ref(), |r: &EpochReport, _: &Model| {
             if let Some(Err(e)) = log.as_mut().map(|w| w.append(r)) {
                 log_error = Some(e);
@@ -144,7 +144,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .with_context(|| format!("training on {}", args.data.display()))?;
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let mut outcome = outcome;
     outcome.model.finder = args.finder.clone();
     if let Some(m) = outcome.best_check.as_mut() {
         m.finder = args.finder.clone();

@@ -80,6 +80,14 @@ pub struct AnfisNav {
     detected_once: bool,
 }
 
+/// Whether the ANFIS navigator can drive `model`: it builds every input the model names and
+/// has the finder it names (the error says which is missing).
+pub fn check_model(model: &Model) -> Result<(), NavError> {
+    InputRow::for_model(model)?;
+    Finder::for_model(model)?;
+    Ok(())
+}
+
 impl AnfisNav {
     /// Refuses a model whose inputs the navigator cannot build (an error names the input) or
     /// whose finder it does not know. `infotaxis` parametrises the infotaxis finder.

@@ -41,7 +41,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::sim::{Area, PictureGrid, Readings};
 
-pub use anfis::{AnfisNav, Finder};
+pub use anfis::{AnfisNav, Finder, check_model};
 pub use bayes::{Bayes, BayesParams};
 pub use bayes_map::SourceMap;
 pub use error::NavError;

@@ -235,10 +235,10 @@ impl App {
         self.messages.last().map(|m| m.text.as_str())
     }
 
-    /// Takes a new model: the MF panel shows it; when the anfis navigator can build its inputs
-    /// (and has its finder) the anfis navigator is chosen for the next reset, else an anfis choice falls back to the moth
-    /// instructor and the words saying why it cannot drive are returned, for the caller's
-    /// message.
+    /// Takes a new model: the MF panel shows it; when the anfis navigator can drive it
+    /// (`nav::check_model`) the anfis navigator is chosen for the next reset, else an anfis
+    /// choice falls back to the moth instructor and the words saying why it cannot drive are
+    /// returned, for the caller's message.
     pub fn take_model(&mut self, m: Model, name: String, path: Option<PathBuf>) -> Option<String> {
         let m = Arc::new(m);
         let cannot = match model::can_drive(&m) {

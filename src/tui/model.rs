@@ -57,10 +57,7 @@ pub fn load(path: &Path) -> Result<Model, TuiError> {
 /// Whether the model can drive the anfis navigator (inputs it builds, a finder it has), and
 /// if not why.
 pub fn can_drive(model: &Model) -> Result<(), String> {
-    InputRow::for_model(model)
-        .and_then(|_| crate::nav::Finder::for_model(model))
-        .map(|_| ())
-        .map_err(|e| e.to_string())
+    crate::nav::check_model(model).map_err(|e| e.to_string())
 }
 
 /// Writes a model file atomically (its folder exists: `save::write_file` makes it).
