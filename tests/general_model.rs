@@ -1,14 +1,14 @@
 //! `models/fu-anfis-general.ron` (docs/reproduce.md) and infotaxis at layouts they never
 //! saw: a small version of docs/results.md's generalization table (random layouts x the
-//! paper's Tests 1-5 winds, seeds 1-20; the model's training searches ran on seeds 1001-1150
+//! paper's Tests 1-5 winds, seeds 1-20; the model's training searches ran on seeds 1001-1300
 //! in other winds).
 //!
 //! The goals (docs/results.md, "Random layouts") are over 50 layouts per wind; 20 give a
 //! wider spread, so each bar here has some slack: the general model finds the source in at
 //! least 93 of the 100 searches (the goal: 95% on average) and in at least 16 of 20 in each
-//! wind (one search under the goal's 85%), and where both found it, takes at most 1.2x the
-//! moth's time (the goal: 1.1x, not yet reached over 50 layouts); infotaxis finds it in at
-//! least 17 of 20 in each of Tests 1-4 (one search under the goal's 90%).
+//! wind (one search under the goal's 85%), and where both found it, takes at most 1.15x the
+//! moth's time (the goal: 1.1x); infotaxis finds it in at least 17 of 20 in each of Tests
+//! 1-4 (one search under the goal's 90%).
 
 use std::path::Path;
 use std::sync::Arc;
@@ -77,5 +77,5 @@ fn the_general_model_searches_at_unseen_layouts_and_winds() {
     let ratio = both_anfis / both_moth;
     println!("general: {found}/100 found; {ratio:.3}x the moth's time where both found it");
     assert!(found >= 93, "the general model found {found}/100");
-    assert!(ratio <= 1.2, "{ratio:.3}x the moth's time");
+    assert!(ratio <= 1.15, "{ratio:.3}x the moth's time");
 }
