@@ -2,7 +2,7 @@
 
 mod cli_common;
 
-use cli_common::{bin, ok};
+use cli_common::{bin, ok, refused};
 
 #[test]
 fn eval_json_is_the_same_whatever_the_thread_count() {
@@ -92,8 +92,7 @@ fn eval_rejects_bad_input() {
         ])
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown navigator `ant`"));
+    assert!(refused(out).contains("unknown navigator `ant`"));
     let out = bin()
         .args([
             "eval",
@@ -106,8 +105,7 @@ fn eval_rejects_bad_input() {
         ])
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("robot.start"));
+    assert!(refused(out).contains("robot.start"));
     let out = bin()
         .args([
             "eval",
@@ -120,8 +118,7 @@ fn eval_rejects_bad_input() {
         ])
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("expected X,Y"));
+    assert!(refused(out).contains("expected X,Y"));
 }
 
 #[test]

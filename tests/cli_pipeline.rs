@@ -4,7 +4,7 @@ use std::path::Path;
 
 mod cli_common;
 
-use cli_common::{bin, ok};
+use cli_common::{bin, ok, refused};
 
 fn generate(out: &Path, threads: &str) -> String {
     ok(bin()
@@ -145,8 +145,7 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .args(["run", "--navigator", "anfis"])
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("needs a trained model"));
+    assert!(refused(out).contains("needs a trained model"));
 
     let dir = tempfile::tempdir().expect("tempdir");
     let data = dir.path().join("two.csv");
@@ -167,8 +166,7 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .arg(&model)
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(out);
     // Refused naming the file, the input no navigator builds and those it does.
     assert!(
         err.contains("two.ron") && err.contains("input `a`") && err.contains("u_x, u_y, rho"),
@@ -179,8 +177,7 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .args(["run", "--navigator", "anfis", "--model", "no/such.ron"])
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such.ron"));
+    assert!(refused(out).contains("no/such.ron"));
 
     // A plume finder the navigator does not have: refused by train before the work, and in a
     // model file naming the file and the finder.
@@ -191,8 +188,7 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .arg(dir.path().join("never.ron"))
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(out);
     assert!(
         err.contains("--finder") && err.contains("`spiral`"),
         "{err}"
@@ -218,8 +214,7 @@ fn anfis_navigator_refuses_missing_or_wrong_models() {
         .arg(&odd)
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(out);
     assert!(
         err.contains("odd-finder.ron") && err.contains("finder `spiral`"),
         "{err}"

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 mod cli_common;
 
-use cli_common::{bin, ok};
+use cli_common::{bin, ok, refused};
 
 #[test]
 fn run_json_and_trace() {
@@ -65,8 +65,7 @@ fn bad_preset_fails_with_location() {
         .arg(&bad)
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(out);
     assert!(err.contains("bad.ron:2:11: field `plume.q`"), "{err}");
     assert!(!err.contains("panicked"));
 }
@@ -117,8 +116,7 @@ fn plume_stats_prints_a_transect() {
         .args(["plume-stats", "--x", "500", "--from", "0", "--to", "1"])
         .output()
         .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("outside the area"));
+    assert!(refused(out).contains("outside the area"));
 }
 
 #[test]

@@ -13,11 +13,13 @@
 use std::path::Path;
 use std::sync::Arc;
 
+mod paper_common;
+
 use anfis_osl::anfis::load_model;
-use anfis_osl::base::Checked;
 use anfis_osl::experiment::layout::with_random_layouts;
-use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
+use anfis_osl::experiment::{NavigatorKind, Sweep};
 use anfis_osl::nav::{Finder, InputRow};
+use paper_common::paper_presets;
 
 #[test]
 fn the_general_model_searches_at_unseen_layouts_and_winds() {
@@ -28,14 +30,7 @@ fn the_general_model_searches_at_unseen_layouts_and_winds() {
     assert!(!inputs.names().contains(&"x") && !inputs.names().contains(&"y"));
     assert_eq!(Finder::for_model(&model), Ok(Finder::Infotaxis));
 
-    let presets: Vec<(String, Checked<Preset>)> = (1..=5)
-        .map(|k| {
-            let name = format!("paper-test{k}");
-            let p = Preset::load(&root.join(format!("presets/{name}.ron")))
-                .unwrap_or_else(|e| panic!("{e}"));
-            (name, p)
-        })
-        .collect();
+    let presets = paper_presets(1..=5);
     let presets = with_random_layouts(presets).unwrap_or_else(|(n, e)| panic!("{n}: {e}"));
     let sweep = Sweep {
         presets: presets.clone(),

@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+mod paper_common;
+
 use anfis_osl::anfis::load_model;
 use anfis_osl::nav::InputRow;
 
@@ -33,20 +35,13 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
 /// time no worse than the slower instructor's.
 #[test]
 fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
-    use anfis_osl::base::Checked;
     use anfis_osl::experiment::batch::{Summary, summarize};
-    use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
+    use anfis_osl::experiment::{NavigatorKind, Sweep};
+    use paper_common::paper_presets;
     use std::sync::Arc;
 
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let presets: Vec<(String, Checked<Preset>)> = (1..=4)
-        .map(|k| {
-            let name = format!("paper-test{k}");
-            let p = Preset::load(&root.join(format!("presets/{name}.ron")))
-                .unwrap_or_else(|e| panic!("{e}"));
-            (name, p)
-        })
-        .collect();
+    let presets = paper_presets(1..=4);
     let run = |navigators: Vec<NavigatorKind>, model: Option<Arc<anfis_osl::anfis::Model>>| {
         let sweep = Sweep {
             presets: presets.clone(),

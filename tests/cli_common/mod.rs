@@ -1,5 +1,5 @@
-//! Helpers for the tests that run the real binary: a command in the repository's root, and
-//! the stdout of a run that must succeed.
+//! Helpers for the tests that run the real binary: a command in the repository's root, the
+//! stdout of a run that must succeed and the stderr of one that must fail.
 
 use std::process::{Command, Output};
 
@@ -19,4 +19,16 @@ pub fn ok(out: Output) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).expect("utf-8")
+}
+
+/// The stderr of a run, which must have failed (its stdout is shown when it did not).
+// Not every test crate that includes this module checks a refusal.
+#[allow(dead_code)]
+pub fn refused(out: Output) -> String {
+    assert!(
+        !out.status.success(),
+        "succeeded: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    String::from_utf8_lossy(&out.stderr).into_owned()
 }
