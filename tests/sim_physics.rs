@@ -2,7 +2,7 @@
 
 use anfis_osl::base::{Checked, Validate};
 use anfis_osl::experiment::Preset;
-use anfis_osl::experiment::transect::{TransectSpec, transect};
+use anfis_osl::experiment::measure::transect::{TransectSpec, transect};
 use anfis_osl::sim::{Picture, PictureGrid, Point2, Vector2, Weighting, World};
 
 /// The world these checks were written for: U0 = (1, 0), zeta 3, gain 0.5, sigma 0.5.

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::experiment::speed::measure;
+use anfis_osl::experiment::measure::speed::measure;
 
 use super::common::load_preset;
 

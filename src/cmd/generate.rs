@@ -4,9 +4,11 @@
 use std::path::{Path, PathBuf};
 
 use anfis_osl::base::write_atomic;
-use anfis_osl::experiment::generate::{GenerateSpec, Generated};
-use anfis_osl::experiment::navigators::model_fingerprint;
-use anfis_osl::experiment::shard_file::{ShardHeader, ShardKind, SweepId, write_generate_shard};
+use anfis_osl::experiment::cluster::shard_file::{
+    ShardHeader, ShardKind, SweepId, write_generate_shard,
+};
+use anfis_osl::experiment::core::generate::{GenerateSpec, Generated};
+use anfis_osl::experiment::core::navigators::model_fingerprint;
 use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::nav::InputRow;
 use anfis_osl::sim::Point2;

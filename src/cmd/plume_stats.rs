@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::experiment::transect::{TransectSpec, summarize, transect};
+use anfis_osl::experiment::measure::transect::{TransectSpec, summarize, transect};
 
 use super::common::{field_errors, load_preset};
 

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::experiment::wind_stats::wind_stats;
+use anfis_osl::experiment::measure::wind_stats::wind_stats;
 
 use super::common::{field_errors, load_preset};
 

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use super::preset::PresetError;
+use super::core::preset::PresetError;
 use crate::base::FieldErrors;
 use crate::nav::NavError;
 

@@ -1,36 +1,22 @@
-//! Experiments on top of the simulator and the navigators: presets, single episodes with their
-//! traces, sweeps of presets x navigators x starts x seeds run as batches or as training-data
-//! generation, plume and wind statistics and speed measurements.
+//! Experiments on top of the simulator and the navigators, in three groups:
+//! - [`core`]: presets, single episodes with their traces, shared worlds, sweeps of presets x
+//!   navigators x starts x seeds run as batches or as training-data generation;
+//! - [`cluster`]: a sweep cut into shards, the shard files, their merge and parameter grids;
+//! - [`measure`]: plume transects, wind statistics and speed measurements.
 
-pub mod batch;
-pub mod episode;
+pub mod cluster;
+pub mod core;
 mod error;
-pub mod generate;
-pub mod grid;
-pub mod layout;
-mod locate;
-pub mod merge;
-pub mod navigators;
-pub mod preset;
-mod search;
-pub mod shape;
-pub mod shard;
-pub mod shard_file;
-mod shared;
-pub mod speed;
-pub mod sweep;
-pub mod trace;
-pub mod transect;
-pub mod wind_stats;
+pub mod measure;
 
-pub use episode::{Episode, EpisodeResult, Outcome, run_episode};
-pub use error::ExperimentError;
-pub use layout::{Layout, LayoutConfig};
-pub use navigators::{
+pub use cluster::shard::Shard;
+pub use core::episode::{Episode, EpisodeResult, Outcome, run_episode};
+pub use core::layout::{Layout, LayoutConfig};
+pub use core::navigators::{
     BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
 };
-pub use preset::{EpisodeConfig, LocatedError, Preset, PresetError};
-pub use shape::Shape;
-pub use shard::Shard;
-pub use sweep::{Job, Prepared, RunOptions, Sweep};
-pub use trace::{TRACE_COLUMNS, TraceRow, write_trace};
+pub use core::preset::{EpisodeConfig, LocatedError, Preset, PresetError};
+pub use core::shape::Shape;
+pub use core::sweep::{Job, Prepared, RunOptions, Sweep};
+pub use core::trace::{TRACE_COLUMNS, TraceRow, write_trace};
+pub use error::ExperimentError;

@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
 use crate::base::Validate;
-use crate::experiment::preset::MAX_MAP_CELLS;
+use crate::experiment::core::preset::MAX_MAP_CELLS;
 use crate::experiment::{NavigatorKind, Preset, build_navigator};
 use crate::sim::{Point2, Vector2, World, WorldCost};
 

@@ -6,7 +6,7 @@
 //! unit takes on the 2-core machine of docs/benchmarks.md (`anfis-osl bench sim` on presets
 //! built to load one term each), rounded up.
 
-use crate::experiment::preset::MAX_MAP_CELLS;
+use crate::experiment::core::preset::MAX_MAP_CELLS;
 use crate::experiment::{NavigatorKind, Preset};
 
 /// Wall time of one wind-node update in one sub-step (s): 3.2 ns measured on a 302 x 302 grid.

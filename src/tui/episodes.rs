@@ -4,7 +4,7 @@
 //! speed would push the news out of the log). A reset that cannot start pauses the simulation
 //! and says why; nothing here loops on a failure.
 
-use crate::experiment::batch::EpisodeRecord;
+use crate::experiment::core::batch::EpisodeRecord;
 use crate::experiment::{Episode, EpisodeResult, NavigatorKind, Outcome};
 
 use super::app::{App, LastResult};

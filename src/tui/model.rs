@@ -9,7 +9,7 @@ use nalgebra::Point2;
 
 use crate::anfis::{self, Control, Mf, TrainData};
 use crate::base::Checked;
-use crate::experiment::generate::{GenerateSpec, Generated};
+use crate::experiment::core::generate::{GenerateSpec, Generated};
 use crate::experiment::{NavigatorKind, Preset, Sweep};
 use crate::nav::{Input, InputRow};
 use crate::sim::Readings;

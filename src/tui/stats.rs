@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use crate::experiment::batch::{EpisodeRecord, Summary, summarize, write_records_csv};
+use crate::experiment::core::batch::{EpisodeRecord, Summary, summarize, write_records_csv};
 
 /// Every ended episode and the summary of their groups.
 #[derive(Debug, Clone, Default)]

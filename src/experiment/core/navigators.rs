@@ -8,9 +8,9 @@ use std::str::FromStr;
 use std::sync::Arc;
 
 use super::preset::Preset;
-use super::shard_file::fingerprint;
 use crate::anfis::Model;
 use crate::base::Checked;
+use crate::experiment::cluster::shard_file::fingerprint;
 use crate::nav::{AnfisNav, Bayes, Infotaxis, Moth, NavError, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.

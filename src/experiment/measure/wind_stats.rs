@@ -4,8 +4,8 @@ use serde::Serialize;
 
 use nalgebra::{Point2, Vector2};
 
-use super::preset::Preset;
 use crate::base::{Checked, FieldErrors};
+use crate::experiment::core::preset::Preset;
 use crate::sim::World;
 use crate::sim::angle::wrap;
 use crate::sim::geom::{angle_of, length};

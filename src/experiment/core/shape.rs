@@ -5,8 +5,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::ExperimentError;
-use super::shard::Shard;
+use crate::experiment::cluster::shard::Shard;
+use crate::experiment::error::ExperimentError;
 
 /// The most episodes one run holds the results of (about 2 GB of them); a larger sweep runs
 /// in shards.

@@ -7,12 +7,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::batch::EpisodeRecord;
-use super::error::ExperimentError;
-use super::generate::{Generated, Kept, Tally};
-use super::shape::{MAX_RUN_EPISODES, checked_product};
 use super::shard::Shard;
 use super::shard_file::{ShardContents, ShardKind, ShardRows, SweepId, read_shard};
+use crate::experiment::core::batch::EpisodeRecord;
+use crate::experiment::core::generate::{Generated, Kept, Tally};
+use crate::experiment::core::shape::{MAX_RUN_EPISODES, checked_product};
+use crate::experiment::error::ExperimentError;
 use crate::nav::InputRow;
 
 /// What merged shards give.

@@ -3,7 +3,7 @@
 //! draw from their own random streams), so every such search steps in lockstep against one
 //! environment: warmed up once, advanced once per control step for all. Each robot senses for
 //! itself; each search ends on its own and the environment runs until the last has ended.
-//! Every search's result is bit for bit the one its own [`Episode`](super::Episode) gives: at
+//! Every search's result is bit for bit the one its own [`Episode`](crate::experiment::Episode) gives: at
 //! its k-th step it reads the environment after k steps, as it would in its own world.
 
 use super::episode::EpisodeResult;
@@ -117,8 +117,8 @@ fn same_world(a: &Preset, b: &Preset) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiment::episode::{Outcome, run_episode};
-    use crate::experiment::navigators::{NavigatorKind, build_navigator};
+    use crate::experiment::core::episode::{Outcome, run_episode};
+    use crate::experiment::core::navigators::{NavigatorKind, build_navigator};
     use crate::nav::{Decision, Phase};
     use crate::sim::Readings;
     use nalgebra::Point2;

@@ -8,8 +8,8 @@ use nalgebra::Point2;
 use serde::Serialize;
 
 use super::episode::{EpisodeResult, Outcome};
-use super::error::ExperimentError;
 use super::sweep::{RunOptions, Sweep};
+use crate::experiment::error::ExperimentError;
 
 /// One episode of a batch (a row of `eval --csv`).
 #[derive(Debug, Clone, Serialize)]

@@ -11,13 +11,13 @@ use nalgebra::Point2;
 use rayon::prelude::*;
 
 use super::episode::{EpisodeResult, run_episode};
-use super::error::ExperimentError;
 use super::navigators::NavigatorFactory;
 use super::preset::Preset;
 use super::shape::{Place, Shape};
-use super::shard::Shard;
 use super::shared::{Entrant, run_shared};
 use crate::base::Checked;
+use crate::experiment::cluster::shard::Shard;
+use crate::experiment::error::ExperimentError;
 use crate::nav::Navigator;
 
 /// How a sweep's episodes run.
@@ -42,7 +42,7 @@ impl Default for RunOptions {
 /// What to run: every combination of the lists.
 ///
 /// ```
-/// use anfis_osl::experiment::batch::summarize;
+/// use anfis_osl::experiment::core::batch::summarize;
 /// use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
 ///
 /// // The paper's Test 2 wind, a short warm-up; moth and Bayes, three seeds each.

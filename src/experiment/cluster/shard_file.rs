@@ -17,13 +17,13 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::batch::{EpisodeRecord, RECORD_COLUMNS};
-use super::episode::{EpisodeResult, Outcome};
-use super::error::ExperimentError;
-use super::generate::{Kept, Tally};
-use super::shape::Shape;
 use super::shard::Shard;
-use super::sweep::Sweep;
+use crate::experiment::core::batch::{EpisodeRecord, RECORD_COLUMNS};
+use crate::experiment::core::episode::{EpisodeResult, Outcome};
+use crate::experiment::core::generate::{Kept, Tally};
+use crate::experiment::core::shape::Shape;
+use crate::experiment::core::sweep::Sweep;
+use crate::experiment::error::ExperimentError;
 use crate::nav::InputRow;
 
 /// The shard file format this build writes and reads.

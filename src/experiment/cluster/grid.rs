@@ -14,10 +14,10 @@ use std::path::{Path, PathBuf};
 use ron::{Number, Value};
 use serde::Deserialize;
 
-use super::error::ExperimentError;
-use super::preset::{Preset, PresetError};
-use super::shape::checked_product;
 use crate::base::{Checked, Validate};
+use crate::experiment::core::preset::{Preset, PresetError};
+use crate::experiment::core::shape::checked_product;
+use crate::experiment::error::ExperimentError;
 
 /// The most presets a grid may expand into (each is held in memory, about 2 KB).
 pub const MAX_GRID_PRESETS: usize = 100_000;

@@ -20,11 +20,11 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::error::ExperimentError;
 use super::navigators::{NavigatorKind, build_navigator};
 use super::shape::Shape;
 use super::sweep::{Prepared, RunOptions, Sweep};
 use crate::anfis::{Model, TrainData};
+use crate::experiment::error::ExperimentError;
 use crate::nav::{InputRow, RowBuilder, Shadowed};
 use crate::sim::Robot;
 

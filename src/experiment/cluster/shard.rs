@@ -7,7 +7,7 @@
 use std::fmt;
 use std::str::FromStr;
 
-use super::error::ExperimentError;
+use crate::experiment::error::ExperimentError;
 
 /// Shard `index` of `count`, both 1-based as in `--shard K/N` and Slurm's array task ids.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

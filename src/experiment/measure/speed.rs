@@ -4,8 +4,8 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use super::preset::Preset;
 use crate::base::Checked;
+use crate::experiment::core::preset::Preset;
 use crate::sim::{Picture, PictureGrid, Weighting, World};
 
 /// What `bench sim` measures.

@@ -5,8 +5,8 @@
 
 use nalgebra::Point2;
 
-use super::preset::Preset;
 use crate::base::{Checked, FieldErrors};
+use crate::experiment::core::preset::Preset;
 use crate::sim::{World, WorldCost};
 
 /// The most sample points a transect may have.

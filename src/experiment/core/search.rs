@@ -1,6 +1,6 @@
 //! One robot's search, apart from the world it searches in: its navigator, its counters, its
 //! trace and how it ended. The robot and the environment are the caller's, so the same rules
-//! serve an [`Episode`](super::Episode) (one robot in its own world) and the lockstep runs of
+//! serve an [`Episode`](crate::experiment::Episode) (one robot in its own world) and the lockstep runs of
 //! [`shared`](super::shared) (many robots in one environment).
 
 use nalgebra::Point2;

@@ -1,0 +1,16 @@
+//! The experiment's core: presets, episodes and the searches inside them, one world shared by
+//! many searches, sweeps, the navigators by name, batches with their statistics, training-data
+//! generation, traces, source layouts and a sweep's shape.
+
+pub mod batch;
+pub mod episode;
+pub mod generate;
+pub mod layout;
+mod locate;
+pub mod navigators;
+pub mod preset;
+mod search;
+pub mod shape;
+mod shared;
+pub mod sweep;
+pub mod trace;
