@@ -1,10 +1,12 @@
 //! The foundation under every layer, with no knowledge of odor, wind or fuzzy logic: the
-//! field-error vocabulary and checked parameters ([`check`]), and files written so that a
-//! reader never sees half of one ([`fs`]). Every other module may import this one; it imports
-//! nothing of the crate.
+//! field-error vocabulary and checked parameters ([`check`]), files written so that a reader
+//! never sees half of one ([`fs`]), and the [`fingerprint`] of a text's contents. Every other
+//! module may import this one; it imports nothing of the crate.
 
 pub mod check;
+mod fingerprint;
 pub mod fs;
 
 pub use check::{Checked, FieldError, FieldErrors, Validate};
+pub use fingerprint::fingerprint;
 pub use fs::{OutputError, check_output, same_file, write_atomic, write_atomic_bytes};

@@ -54,7 +54,7 @@ pub fn place_sources(
     sources: &[Point2<f64>],
     random_layout: bool,
 ) -> anyhow::Result<Vec<(String, Checked<Preset>)>> {
-    use anfis_osl::experiment::core::layout::{with_random_layouts, with_sources};
+    use anfis_osl::experiment::core::placement::{with_random_layouts, with_sources};
     anyhow::ensure!(
         sources.is_empty() || !random_layout,
         "--source and --random-layout exclude each other: a random layout draws the source"

@@ -10,11 +10,12 @@ mod error;
 pub mod measure;
 
 pub use cluster::shard::Shard;
-pub use core::episode::{Episode, EpisodeResult, Outcome, run_episode};
+pub use core::episode::{Episode, run_episode};
 pub use core::layout::{Layout, LayoutConfig};
 pub use core::navigators::{
     BuiltIn, NavigatorFactory, NavigatorKind, UnknownNavigator, build_navigator, navigator_fn,
 };
+pub use core::outcome::{EpisodeResult, Outcome};
 pub use core::preset::{EpisodeConfig, LocatedError, Preset, PresetError};
 pub use core::shape::Shape;
 pub use core::sweep::{Job, Prepared, RunOptions, Sweep};

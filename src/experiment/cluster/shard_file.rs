@@ -18,9 +18,10 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::shard::Shard;
+use crate::base::fingerprint;
 use crate::experiment::core::batch::{EpisodeRecord, RECORD_COLUMNS};
-use crate::experiment::core::episode::{EpisodeResult, Outcome};
 use crate::experiment::core::generate::{Kept, Tally};
+use crate::experiment::core::outcome::{EpisodeResult, Outcome};
 use crate::experiment::core::shape::Shape;
 use crate::experiment::core::sweep::Sweep;
 use crate::experiment::error::ExperimentError;
@@ -28,16 +29,6 @@ use crate::nav::InputRow;
 
 /// The shard file format this build writes and reads.
 pub const SHARD_FORMAT: u32 = 1;
-
-/// A 64-bit FNV-1a hash of `text` in hex: tells two presets or models apart.
-pub fn fingerprint(text: &str) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{h:016x}")
-}
 
 /// Which command a shard is of.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -68,7 +59,7 @@ pub struct PresetId {
     pub base: String,
     /// The swept values (empty without a parameter sweep).
     pub values: Vec<String>,
-    /// [`fingerprint`] of the preset's RON text.
+    /// [`fingerprint`](crate::base::fingerprint) of the preset's RON text.
     pub fingerprint: String,
 }
 

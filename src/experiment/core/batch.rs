@@ -7,7 +7,7 @@ use std::io::Write;
 use nalgebra::Point2;
 use serde::Serialize;
 
-use super::episode::{EpisodeResult, Outcome};
+use super::outcome::{EpisodeResult, Outcome};
 use super::sweep::{RunOptions, Sweep};
 use crate::experiment::error::ExperimentError;
 

@@ -9,8 +9,7 @@ use std::sync::Arc;
 
 use super::preset::Preset;
 use crate::anfis::Model;
-use crate::base::Checked;
-use crate::experiment::cluster::shard_file::fingerprint;
+use crate::base::{Checked, fingerprint};
 use crate::nav::{AnfisNav, Bayes, Infotaxis, Moth, NavError, Navigator, Zigzag};
 
 /// The navigators the command line and the dashboard can choose.
@@ -138,7 +137,7 @@ impl NavigatorFactory for BuiltIn {
     }
 }
 
-/// The [`fingerprint`] of a model's RON text.
+/// The [`fingerprint`](crate::base::fingerprint) of a model's RON text.
 pub fn model_fingerprint(model: &Model) -> String {
     crate::anfis::file::to_ron(model)
         .map_or_else(|e| format!("unwritable ({e})"), |t| fingerprint(&t))

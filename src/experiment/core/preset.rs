@@ -5,12 +5,11 @@
 
 use std::path::Path;
 
-use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
 use super::layout::LayoutConfig;
 use super::locate::locate;
-use crate::base::{Checked, FieldError, FieldErrors, Validate};
+use crate::base::{Checked, FieldError, Validate};
 use crate::nav::{BayesParams, InfotaxisParams, MothParams, NavContext, ZigzagParams};
 use crate::sim::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
@@ -165,72 +164,6 @@ pub const MAX_MAP_CELLS: f64 = 4e6;
 /// The most belief-cell visits an infotaxis search may take (a few minutes of work).
 pub const MAX_BELIEF_WORK: f64 = 2e10;
 
-impl Validate for Preset {
-    fn validate(&self, e: &mut FieldErrors) {
-        for f in self.world_config().errors() {
-            // The world's control step is the episode's.
-            let path = if f.path == "dt" {
-                "episode.dt".to_string()
-            } else {
-                f.path
-            };
-            e.push(path, f.message);
-        }
-        let ep = &self.episode;
-        let t = ep.time_limit_s;
-        e.need(t.is_finite() && t > 0.0, "episode.time_limit_s", "> 0 s", t);
-        let r = ep.success_radius_m;
-        e.need(
-            r.is_finite() && r > 0.0,
-            "episode.success_radius_m",
-            "> 0 m",
-            r,
-        );
-        let w = ep.warmup_s;
-        e.need(w.is_finite() && w >= 0.0, "episode.warmup_s", ">= 0 s", w);
-        e.nested("zigzag", &self.zigzag);
-        e.nested("moth", &self.moth);
-        e.nested("bayes", &self.bayes);
-        e.nested("infotaxis", &self.infotaxis);
-        super::layout::validate_in_preset(self, e);
-        e.at_most("episode.time_limit_s", t, 1e6, "s, eleven days of search");
-        e.at_most("episode.success_radius_m", r, 1e4, "m, the largest area");
-        e.at_most(
-            "episode.warmup_s",
-            w,
-            1e5,
-            "s, a day of plume before the search",
-        );
-        // What an episode costs, once every value is in range (the estimate needs them).
-        if e.is_empty() {
-            if let Some(why) = self.world_config().cost(w + t).excess() {
-                e.push(
-                    "episode",
-                    format!("an episode (warm-up and search) costs {why}"),
-                );
-            }
-            let cells = self.infotaxis.cells(&self.area);
-            e.require(cells <= MAX_MAP_CELLS, "infotaxis.cell_m", || {
-                format!(
-                    "the infotaxis belief would have {cells:.3e} cells over the area, more than {MAX_MAP_CELLS:.0e}: use larger cells"
-                )
-            });
-            let work = self.infotaxis.work(&self.area, t, self.episode.dt);
-            e.require(work <= MAX_BELIEF_WORK, "infotaxis", || {
-                format!(
-                    "a search would visit {work:.3e} belief cells (cells x (decisions x (headings + 2) + steps)), more than {MAX_BELIEF_WORK:.0e}: use larger cells, fewer headings or a longer decide_every_s"
-                )
-            });
-            let cells = self.bayes.map_cells(&self.area);
-            e.require(cells <= MAX_MAP_CELLS, "bayes.cell_m", || {
-                format!(
-                    "the Bayesian map would have {cells:.3e} cells over the area, more than {MAX_MAP_CELLS:.0e}: use larger cells"
-                )
-            });
-        }
-    }
-}
-
 impl Preset {
     /// Reads and checks a preset file.
     pub fn load(path: &Path) -> Result<Checked<Preset>, PresetError> {
@@ -326,15 +259,6 @@ impl Checked<Preset> {
     /// The infotaxis parameters, checked with the whole.
     pub fn infotaxis_params(&self) -> Checked<InfotaxisParams> {
         self.part(|p| &p.infotaxis)
-    }
-
-    /// The same preset with the robot starting at `start` (m); refused outside the area, and
-    /// for a preset that draws its layout per seed.
-    pub fn with_start(&self, start: Point2<f64>) -> Result<Checked<Preset>, FieldErrors> {
-        super::layout::refuse_with_layout(self, "start")?;
-        let mut p = (**self).clone();
-        p.robot.start = start;
-        p.check()
     }
 }
 

@@ -5,7 +5,7 @@
 
 use nalgebra::Point2;
 
-use super::episode::{EpisodeResult, Outcome};
+use super::outcome::{EpisodeResult, Outcome};
 use super::preset::Preset;
 use super::trace::TraceRow;
 use crate::base::Checked;

@@ -6,7 +6,7 @@
 //! Every search's result is bit for bit the one its own [`Episode`](crate::experiment::Episode) gives: at
 //! its k-th step it reads the environment after k steps, as it would in its own world.
 
-use super::episode::EpisodeResult;
+use super::outcome::EpisodeResult;
 use super::preset::Preset;
 use super::search::Search;
 use crate::base::Checked;
@@ -117,8 +117,9 @@ fn same_world(a: &Preset, b: &Preset) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiment::core::episode::{Outcome, run_episode};
+    use crate::experiment::core::episode::run_episode;
     use crate::experiment::core::navigators::{NavigatorKind, build_navigator};
+    use crate::experiment::core::outcome::Outcome;
     use crate::nav::{Decision, Phase};
     use crate::sim::Readings;
     use nalgebra::Point2;

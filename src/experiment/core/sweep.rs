@@ -10,8 +10,9 @@ use std::sync::Arc;
 use nalgebra::Point2;
 use rayon::prelude::*;
 
-use super::episode::{EpisodeResult, run_episode};
+use super::episode::run_episode;
 use super::navigators::NavigatorFactory;
+use super::outcome::EpisodeResult;
 use super::preset::Preset;
 use super::shape::{Place, Shape};
 use super::shared::{Entrant, run_shared};
