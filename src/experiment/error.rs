@@ -1,4 +1,5 @@
-//! Why an experiment could not run.
+//! Why an experiment could not run. A wrapped cause is the error's `source`, never also pasted
+//! into its message: the binary prints the chain (`outer: cause`), so the cause reads once.
 
 use std::path::PathBuf;
 
@@ -20,8 +21,8 @@ pub enum ExperimentError {
         /// Every range error.
         errors: FieldErrors,
     },
-    /// A navigator cannot be built for a preset.
-    #[error("{preset}: navigator {navigator}: {source}")]
+    /// A navigator cannot be built for a preset (why is the source, not in the message).
+    #[error("{preset}: navigator {navigator}")]
     Navigator {
         /// The preset's name.
         preset: String,
@@ -66,8 +67,8 @@ pub enum ExperimentError {
         /// What is wrong, naming the shards.
         what: String,
     },
-    /// A file could not be written or read.
-    #[error("{}: {source}", .path.display())]
+    /// A file could not be written or read (why is the source, not in the message).
+    #[error("{}", .path.display())]
     Io {
         /// The file.
         path: PathBuf,
@@ -83,5 +84,41 @@ impl ExperimentError {
             name: name.into(),
             errors,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::error::Error as _;
+
+    /// The message with every cause after it, as the binary prints an error.
+    fn chain(e: &dyn std::error::Error) -> String {
+        let mut s = e.to_string();
+        let mut at = e.source();
+        while let Some(c) = at {
+            s.push_str(&format!(": {c}"));
+            at = c.source();
+        }
+        s
+    }
+
+    #[test]
+    fn a_wrapped_cause_reads_once_in_the_chain() {
+        let io = ExperimentError::Io {
+            path: PathBuf::from("shard.csv"),
+            source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+        };
+        let nav = ExperimentError::Navigator {
+            preset: "p".into(),
+            navigator: "anfis".into(),
+            source: NavError::NoModel,
+        };
+        for (e, cause) in [(&io, "no such file"), (&nav, "needs a trained model")] {
+            let text = chain(e);
+            assert_eq!(text.matches(cause).count(), 1, "{text}");
+            assert!(e.source().is_some(), "{text}");
+        }
+        assert_eq!(chain(&io), "shard.csv: no such file");
     }
 }
