@@ -1,11 +1,11 @@
 //! One robot's search, apart from the world it searches in: its navigator, its counters, its
 //! trace and how it ended. The robot and the environment are the caller's, so the same rules
-//! serve an [`Episode`](super::Episode) (one robot in its own world) and the lockstep runs of
+//! serve an [`Episode`](crate::experiment::Episode) (one robot in its own world) and the lockstep runs of
 //! [`shared`](super::shared) (many robots in one environment).
 
 use nalgebra::Point2;
 
-use super::episode::{EpisodeResult, Outcome};
+use super::outcome::{EpisodeResult, Outcome};
 use super::preset::Preset;
 use super::trace::TraceRow;
 use crate::base::Checked;
