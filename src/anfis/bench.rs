@@ -7,8 +7,8 @@
 //! runs each phase of an epoch alone, for a benchmark harness to repeat.
 
 use super::chunks::CHUNK_ROWS;
-use super::data::TrainData;
-use super::error::{AnfisError, Result};
+use super::dataset::Dataset;
+use super::error::Result;
 use super::grad;
 use super::lsq::{NormalEq, normal_equations};
 use super::mf::MfKind;
@@ -17,6 +17,7 @@ use super::params::{TrainParams, ValidParams};
 use super::report::{Control, TrainOutcome};
 use super::solve::{least_squares, solve_cholesky};
 use super::synth;
+use super::train_data::TrainData;
 use std::path::Path;
 use std::time::Instant;
 
@@ -35,25 +36,8 @@ pub fn fused_like(rows: usize, inputs: usize, seed: u64) -> TrainData {
 /// name, then one row per sample in shortest round-trip form (what `read_csv` reads and
 /// `anfis-osl train --data` takes).
 pub fn write_csv(data: &TrainData, path: &Path) -> Result<()> {
-    let io = |source| AnfisError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
     data.validate()?;
-    crate::base::write_atomic(path, |w| {
-        let mut out = csv::Writer::from_writer(w);
-        let header = data
-            .input_names
-            .iter()
-            .chain(std::iter::once(&data.output_name));
-        out.write_record(header)?;
-        for (row, y) in data.x.chunks_exact(data.n_inputs()).zip(&data.y) {
-            let fields = row.iter().chain(std::iter::once(y)).map(f64::to_string);
-            out.write_record(fields)?;
-        }
-        out.flush()
-    })
-    .map_err(io)
+    Dataset::from_train_data(data).save_csv(path)
 }
 
 /// The figures of one [`measure`] run (seconds are wall-clock seconds).

@@ -70,6 +70,18 @@ pub enum AnfisError {
     /// Data does not fit the model or the training request.
     #[error("invalid data: {0}")]
     InvalidData(String),
+    /// Data sets to join have different columns.
+    #[error("{set}: columns {columns} differ from {first}'s {expected}")]
+    ColumnsDiffer {
+        /// The set refused (a file, or a label).
+        set: String,
+        /// Its column names, comma-separated.
+        columns: String,
+        /// The set it was to join.
+        first: String,
+        /// That set's column names, comma-separated.
+        expected: String,
+    },
     /// An input column is constant, so no grid partition can cover it.
     #[error("input column {column} ('{name}') is constant ({value}): it cannot be partitioned")]
     DegenerateInput {

@@ -51,6 +51,7 @@
 pub mod bench;
 mod chunks;
 mod data;
+mod dataset;
 mod error;
 mod eval;
 pub mod file;
@@ -70,11 +71,13 @@ mod solve;
 mod step;
 mod synth;
 mod train;
+mod train_data;
 
 #[cfg(test)]
 mod tests;
 
-pub use data::{Dataset, TrainData, parse_csv, read_csv};
+pub use data::{parse_csv, read_csv};
+pub use dataset::Dataset;
 pub use error::{AnfisError, Result};
 pub use eval::Evaluator;
 pub use file::{load_model, save_model};
@@ -84,3 +87,4 @@ pub use model::{InputVar, Model, TrainingMeta};
 pub use params::{MAX_CONSEQUENTS, MAX_RULES, Method, TrainParams, ValidParams};
 pub use report::{Control, EpochReport, PhaseTimes, StopReason, TrainOutcome, channel_callback};
 pub use step::{StepChange, StepSize};
+pub use train_data::TrainData;

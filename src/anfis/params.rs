@@ -1,10 +1,10 @@
 //! Training parameters and their check, in the manner of linfa: [`TrainParams`] ->
 //! [`TrainParams::check`] -> [`ValidParams`], whose `fit` trains (`train.rs`).
 
-use super::data::TrainData;
 use super::error::{AnfisError, Result, invalid_param};
 use super::mf::MfKind;
 use super::model::{Model, checked_rules};
+use super::train_data::TrainData;
 
 /// Largest number of consequent parameters trained (A^T A is this squared, in f64,
 /// with copies for the ridge and the Cholesky factor: 3 MFs on 6 inputs, 5103

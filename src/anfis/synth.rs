@@ -1,7 +1,7 @@
 //! Deterministic synthetic data sets for benchmarks (`bench.rs`): shaped like the paper's
 //! fused set (6 inputs u_x, u_y, rho, x, y, psi; output a heading command in rad).
 
-use super::data::TrainData;
+use super::train_data::TrainData;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 

@@ -3,7 +3,6 @@
 //! step-size rules) and backprop-only; every epoch reported, with its model, through a
 //! callback that can cancel between epochs.
 
-use super::data::TrainData;
 use super::error::{AnfisError, Result, invalid_param};
 use super::grad;
 use super::lsq;
@@ -12,6 +11,7 @@ use super::params::{MAX_CONSEQUENTS, Method, ValidParams};
 use super::report::{Control, EpochReport, PhaseTimes, StopReason, TrainOutcome};
 use super::solve;
 use super::step::StepSize;
+use super::train_data::TrainData;
 use std::time::Instant;
 
 impl ValidParams {

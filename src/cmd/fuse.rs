@@ -3,8 +3,7 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::anfis::read_csv;
-use anfis_osl::base::write_atomic;
+use anfis_osl::anfis::{Dataset, read_csv};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -21,37 +20,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     super::common::check_outputs(&[&args.out], &inputs)?;
     let mut sets = Vec::new();
     for path in &args.inputs {
-        sets.push((path, read_csv(path)?));
+        sets.push((path.display(), read_csv(path)?));
     }
-    let (first_path, first) = &sets[0];
-    for (path, d) in &sets[1..] {
-        anyhow::ensure!(
-            d.names == first.names,
-            "{}: columns {} differ from {}'s {}",
-            path.display(),
-            d.names.join(","),
-            first_path.display(),
-            first.names.join(",")
-        );
-    }
-    let cols = first.cols;
-    let mut rows = 0;
-    write_atomic(&args.out, |w| {
-        let mut out = csv::Writer::from_writer(w);
-        out.write_record(&first.names)?;
-        for (_, d) in &sets {
-            for row in d.values.chunks_exact(cols) {
-                out.write_record(row.iter().map(|v| v.to_string()))?;
-                rows += 1;
-            }
-        }
-        out.flush()
-    })
-    .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
+    let files = sets.len();
+    let fused = Dataset::concat(sets)?;
+    fused
+        .save_csv(&args.out)
+        .map_err(super::train::cannot_write)?;
     outln!(
-        "{}: {rows} rows x {cols} columns from {} files",
+        "{}: {} rows x {} columns from {files} files",
         args.out.display(),
-        sets.len()
+        fused.rows(),
+        fused.cols
     )?;
     Ok(())
 }

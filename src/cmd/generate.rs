@@ -148,7 +148,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// merge of its shards print); an empty set is refused.
 pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyhow::Result<()> {
     anyhow::ensure!(
-        !data.is_empty(),
+        !data.data.is_empty(),
         "no rows: no search detected the plume{}",
         if include_failures {
             ""
@@ -156,19 +156,20 @@ pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyho
             " and succeeded"
         }
     );
-    write_atomic(out, |w| data.write_csv(w))
-        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", out.display()))?;
-    let columns = data.inputs.columns();
+    data.data
+        .save_csv(out)
+        .map_err(super::train::cannot_write)?;
+    let columns = &data.data.names;
     outln!(
         "{}: {} rows x {} columns from {} of {} searches ({} successful)",
         out.display(),
-        data.len(),
+        data.data.rows(),
         columns.len(),
         data.used,
         data.episodes,
         data.successes
     )?;
-    for (name, (lo, hi)) in columns.iter().zip(data.column_ranges()) {
+    for (name, [lo, hi]) in columns.iter().zip(data.data.column_ranges()) {
         outln!("  {name:<6} [{lo:.2}, {hi:.2}]")?;
     }
     Ok(())

@@ -15,7 +15,6 @@
 //! no more than any full-rate turn. `raw_command` keeps the commands as issued (the paper's
 //! Table II range [-pi, 3.03]).
 
-use std::io::Write;
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
@@ -24,7 +23,7 @@ use super::error::ExperimentError;
 use super::navigators::{NavigatorKind, build_navigator};
 use super::shape::Shape;
 use super::sweep::{Prepared, RunOptions, Sweep};
-use crate::anfis::{Model, TrainData};
+use crate::anfis::{Dataset, Model, TrainData};
 use crate::nav::{InputRow, RowBuilder, Shadowed};
 use crate::sim::Robot;
 
@@ -54,8 +53,8 @@ pub struct GenerateSpec {
 pub struct Generated {
     /// The inputs of each row (then psi_c).
     pub inputs: InputRow,
-    /// Rows of `inputs.len() + 1` values, row-major.
-    pub values: Vec<f64>,
+    /// The rows: columns `inputs.columns()` (the inputs, then psi_c).
+    pub data: Dataset,
     /// Searches run.
     pub episodes: usize,
     /// Searches that found the source.
@@ -246,9 +245,20 @@ impl Kept {
 
     /// The data set.
     pub fn into_generated(self) -> Generated {
+        let names: Vec<String> = self
+            .inputs
+            .columns()
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
         Generated {
             inputs: self.inputs,
-            values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
+            data: Dataset {
+                cols: names.len(),
+                names,
+                had_header: true,
+                values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
+            },
             episodes: self.tally.episodes,
             successes: self.tally.successes,
             used: self.tally.used,
@@ -264,60 +274,8 @@ pub fn data_rank(shape: &Shape, job: usize) -> usize {
 }
 
 impl Generated {
-    /// Values per row: the inputs, then psi_c.
-    pub fn width(&self) -> usize {
-        self.inputs.len() + 1
-    }
-
-    /// Rows generated.
-    pub fn len(&self) -> usize {
-        self.values.len() / self.width()
-    }
-
-    /// Whether no row was generated.
-    pub fn is_empty(&self) -> bool {
-        self.values.is_empty()
-    }
-
-    /// The rows, each the inputs then psi_c.
-    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
-        self.values.chunks_exact(self.width())
-    }
-
-    /// (min, max) of every column: the paper's Table II "discourse of universe".
-    pub fn column_ranges(&self) -> Vec<(f64, f64)> {
-        let mut r = vec![(f64::INFINITY, f64::NEG_INFINITY); self.width()];
-        for row in self.rows() {
-            for (c, &v) in row.iter().enumerate() {
-                r[c].0 = r[c].0.min(v);
-                r[c].1 = r[c].1.max(v);
-            }
-        }
-        r
-    }
-
-    /// Writes the rows as CSV with a header of the column names.
-    pub fn write_csv<W: Write>(&self, w: W) -> std::io::Result<()> {
-        let mut out = csv::Writer::from_writer(w);
-        out.write_record(self.inputs.columns())?;
-        for row in self.rows() {
-            out.write_record(row.iter().map(|v| v.to_string()))?;
-        }
-        out.flush()
-    }
-
     /// The rows as ANFIS training data, the columns named.
     pub fn train_data(&self) -> crate::anfis::Result<TrainData> {
-        let n = self.inputs.len();
-        let mut x = Vec::with_capacity(self.len() * n);
-        let mut y = Vec::with_capacity(self.len());
-        for row in self.rows() {
-            x.extend_from_slice(&row[..n]);
-            y.push(row[n]);
-        }
-        let mut d = TrainData::new(x, y, n)?;
-        d.input_names = self.inputs.names().iter().map(|s| s.to_string()).collect();
-        d.output_name = crate::nav::inputs::OUTPUT.to_string();
-        Ok(d)
+        self.data.clone().into_train_data()
     }
 }

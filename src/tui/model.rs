@@ -7,7 +7,7 @@ use std::path::Path;
 
 use nalgebra::Point2;
 
-use crate::anfis::{self, Control, Mf, TrainData};
+use crate::anfis::{self, Control, Dataset, Mf, TrainData};
 use crate::base::Checked;
 use crate::experiment::generate::{GenerateSpec, Generated};
 use crate::experiment::{NavigatorKind, Preset, Sweep};
@@ -131,12 +131,12 @@ pub fn train_seed(seed: u64, k: u64) -> u64 {
 }
 
 /// Reads a CSV data set, refusing what is not a regular file or is too large to hold.
-fn read_data(path: &Path) -> Result<TrainData, TuiError> {
+fn read_data(path: &Path) -> Result<Dataset, TuiError> {
     let text = read_text(path, MAX_DATA_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
         source,
     })?;
-    Ok(anfis::parse_csv(&text, path)?.into_train_data()?)
+    Ok(anfis::parse_csv(&text, path)?)
 }
 
 /// Rows generated now: `instructor`'s searches on the preset at each start, seeds from
@@ -148,7 +148,7 @@ fn generate(
     starts: &[Point2<f64>],
     seed: u64,
     p: &Progress<Model>,
-) -> Result<TrainData, TuiError> {
+) -> Result<Dataset, TuiError> {
     let total = searches * starts.len().max(1);
     let chunk = rayon::current_num_threads().max(2);
     let mut all: Option<Generated> = None;
@@ -178,7 +178,7 @@ fn generate(
         match &mut all {
             None => all = Some(got),
             Some(a) => {
-                a.values.extend_from_slice(&got.values);
+                a.data.append(&got.data)?;
                 a.episodes += got.episodes;
                 a.successes += got.successes;
                 a.used += got.used;
@@ -186,7 +186,7 @@ fn generate(
         }
     }
     let got = all.ok_or_else(|| TuiError::Refused("no searches to run".into()))?;
-    if got.is_empty() {
+    if got.data.is_empty() {
         return Err(TuiError::Refused(format!(
             "{instructor} found the source in none of {} searches: no rows to learn from",
             got.episodes
@@ -196,29 +196,7 @@ fn generate(
         "generated: {} of {} searches found the source",
         got.successes, got.episodes
     ));
-    Ok(got.train_data()?)
-}
-
-/// Every `k`-th row goes to the checking set, the rest to training.
-fn split(d: &TrainData, k: usize) -> Result<(TrainData, TrainData), TuiError> {
-    let n = d.n_inputs();
-    let (mut tx, mut ty, mut cx, mut cy) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for (i, (row, &y)) in d.x.chunks_exact(n).zip(&d.y).enumerate() {
-        if i % k == k - 1 {
-            cx.extend_from_slice(row);
-            cy.push(y);
-        } else {
-            tx.extend_from_slice(row);
-            ty.push(y);
-        }
-    }
-    let named = |x, y| -> Result<TrainData, TuiError> {
-        let mut t = TrainData::new(x, y, n)?;
-        t.input_names = d.input_names.clone();
-        t.output_name = d.output_name.clone();
-        Ok(t)
-    };
-    Ok((named(tx, ty)?, named(cx, cy)?))
+    Ok(got.data)
 }
 
 /// Starts training in the background as `spec` says, on `preset` (generated searches from
@@ -243,11 +221,12 @@ pub fn start_training(
         };
         let (train, check) = match &spec.checking {
             CheckSpec::Split(k) => {
-                let (t, c) = split(&all, *k)?;
-                (t, Some(c))
+                let (t, c) = all.split_every(*k)?;
+                (t.into_train_data()?, Some(c.into_train_data()?))
             }
             CheckSpec::File(path) => {
-                let c = read_data(path)?;
+                let all = all.into_train_data()?;
+                let c = read_data(path)?.into_train_data()?;
                 if c.n_inputs() != all.n_inputs() {
                     return Err(TuiError::Refused(format!(
                         "{}: {} columns, the training data has {}",
@@ -258,7 +237,7 @@ pub fn start_training(
                 }
                 (all, Some(c))
             }
-            CheckSpec::None => (all, None),
+            CheckSpec::None => (all.into_train_data()?, None),
         };
         p.rows(train.rows(), check.as_ref().map_or(0, TrainData::rows));
         let params = spec.params.clone().check()?;
