@@ -131,8 +131,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     write_atomic(&args.out, |w| write_generate_shard(w, &header, &kept))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
-    let rows: usize =
-        kept.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / (kept.inputs.len() + 1);
+    let rows = kept.row_count();
     outln!(
         "{}: shard {shard}: {rows} rows from {} of {} searches ({} successful); join the shards \
          with `anfis-osl merge`",
@@ -165,9 +164,9 @@ pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyho
         out.display(),
         data.data.rows(),
         columns.len(),
-        data.used,
-        data.episodes,
-        data.successes
+        data.tally.used,
+        data.tally.episodes,
+        data.tally.successes
     )?;
     for (name, [lo, hi]) in columns.iter().zip(data.data.column_ranges()) {
         outln!("  {name:<6} [{lo:.2}, {hi:.2}]")?;

@@ -55,12 +55,8 @@ pub struct Generated {
     pub inputs: InputRow,
     /// The rows: columns `inputs.columns()` (the inputs, then psi_c).
     pub data: Dataset,
-    /// Searches run.
-    pub episodes: usize,
-    /// Searches that found the source.
-    pub successes: usize,
-    /// Searches whose rows were kept.
-    pub used: usize,
+    /// The searches behind them.
+    pub tally: Tally,
 }
 
 /// The rows one search gave.
@@ -106,14 +102,10 @@ impl GenerateSpec {
     ) -> Result<Kept, ExperimentError> {
         let prepared = self.sweep.prepare()?;
         let searches = self.searches(&prepared, opts, tick)?;
-        let tally = Tally {
-            episodes: searches.len(),
-            successes: searches.iter().filter(|s| s.success).count(),
-            used: searches
-                .iter()
-                .filter(|s| s.success || self.include_failures)
-                .count(),
-        };
+        let tally = searches
+            .iter()
+            .map(|s| Tally::of(s.success, s.success || self.include_failures))
+            .sum();
         let rows = searches
             .into_iter()
             .filter(|s| s.success || self.include_failures)
@@ -216,6 +208,39 @@ pub struct Tally {
     pub used: usize,
 }
 
+impl Tally {
+    /// One search: whether it found the source and whether its rows were kept.
+    pub fn of(success: bool, used: bool) -> Tally {
+        Tally {
+            episodes: 1,
+            successes: usize::from(success),
+            used: usize::from(used),
+        }
+    }
+}
+
+impl std::ops::AddAssign for Tally {
+    fn add_assign(&mut self, other: Tally) {
+        self.episodes += other.episodes;
+        self.successes += other.successes;
+        self.used += other.used;
+    }
+}
+
+impl std::ops::Add for Tally {
+    type Output = Tally;
+    fn add(mut self, other: Tally) -> Tally {
+        self += other;
+        self
+    }
+}
+
+impl std::iter::Sum for Tally {
+    fn sum<I: Iterator<Item = Tally>>(iter: I) -> Tally {
+        iter.fold(Tally::default(), |a, b| a + b)
+    }
+}
+
 /// The rows some searches kept, by search in the data's order, and their tally.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Kept {
@@ -243,6 +268,12 @@ impl Kept {
         }
     }
 
+    /// Rows kept, over every search.
+    pub fn row_count(&self) -> usize {
+        let width = self.inputs.len() + 1;
+        self.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / width
+    }
+
     /// The data set.
     pub fn into_generated(self) -> Generated {
         let names: Vec<String> = self
@@ -259,9 +290,7 @@ impl Kept {
                 had_header: true,
                 values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
             },
-            episodes: self.tally.episodes,
-            successes: self.tally.successes,
-            used: self.tally.used,
+            tally: self.tally,
         }
     }
 }
@@ -274,6 +303,13 @@ pub fn data_rank(shape: &Shape, job: usize) -> usize {
 }
 
 impl Generated {
+    /// Appends `other`'s rows and adds its tally; refused unless it has the same columns.
+    pub fn append(&mut self, other: &Generated) -> crate::anfis::Result<()> {
+        self.data.append(&other.data)?;
+        self.tally += other.tally;
+        Ok(())
+    }
+
     /// The rows as ANFIS training data, the columns named.
     pub fn train_data(&self) -> crate::anfis::Result<TrainData> {
         self.data.clone().into_train_data()

@@ -200,9 +200,7 @@ fn merge_generate(
                 ),
             ));
         }
-        tally.episodes += t.episodes;
-        tally.successes += t.successes;
-        tally.used += t.used;
+        tally += t;
         for (job, row) in rows {
             check_job(path, shard, of, *job)?;
             by_job.entry(*job).or_default().extend_from_slice(row);

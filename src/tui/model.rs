@@ -177,24 +177,19 @@ fn generate(
         let got = spec.run(&|| {})?;
         match &mut all {
             None => all = Some(got),
-            Some(a) => {
-                a.data.append(&got.data)?;
-                a.episodes += got.episodes;
-                a.successes += got.successes;
-                a.used += got.used;
-            }
+            Some(a) => a.append(&got)?,
         }
     }
     let got = all.ok_or_else(|| TuiError::Refused("no searches to run".into()))?;
     if got.data.is_empty() {
         return Err(TuiError::Refused(format!(
             "{instructor} found the source in none of {} searches: no rows to learn from",
-            got.episodes
+            got.tally.episodes
         )));
     }
     p.status(format!(
         "generated: {} of {} searches found the source",
-        got.successes, got.episodes
+        got.tally.successes, got.tally.episodes
     ));
     Ok(got.data)
 }
