@@ -13,6 +13,17 @@ pub enum MfKind {
 }
 
 impl MfKind {
+    /// Every family, in the order the command line and the dashboard list them.
+    pub const ALL: [MfKind; 2] = [MfKind::Gauss, MfKind::GBell];
+
+    /// The short name on the command line and in the dashboard: `gauss` or `gbell`.
+    pub fn name(self) -> &'static str {
+        match self {
+            MfKind::Gauss => "gauss",
+            MfKind::GBell => "gbell",
+        }
+    }
+
     /// MATLAB's name of the family.
     pub fn matlab_name(self) -> &'static str {
         match self {

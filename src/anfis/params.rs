@@ -24,6 +24,9 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method, in the order the command line and the dashboard list them.
+    pub const ALL: [Method; 2] = [Method::Hybrid, Method::Backprop];
+
     /// The name stored in model files: `hybrid` or `backprop`.
     pub fn name(self) -> &'static str {
         match self {

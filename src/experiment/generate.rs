@@ -71,6 +71,14 @@ pub struct SearchRows {
 }
 
 impl GenerateSpec {
+    /// The instructors whose commands make training data (`generate --instructor`, the
+    /// dashboard's training dialog): the moth, the Bayesian instructor and infotaxis.
+    pub const INSTRUCTORS: [NavigatorKind; 3] = [
+        NavigatorKind::Moth,
+        NavigatorKind::Bayes,
+        NavigatorKind::Infotaxis,
+    ];
+
     /// Searches to run.
     pub fn episodes(&self) -> usize {
         self.sweep.len()

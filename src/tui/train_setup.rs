@@ -7,6 +7,9 @@
 use super::complete::complete;
 use super::keys::{Key, KeyCode};
 use super::lineedit::LineEdit;
+use crate::anfis::{Method, MfKind};
+use crate::experiment::NavigatorKind;
+use crate::experiment::generate::GenerateSpec;
 
 /// The rows of the dialog.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -46,6 +49,31 @@ const ROWS: [Row; 15] = [
     Row::Method,
 ];
 
+/// Where the rows come from: [`Data::Generate`] or [`Data::Csv`], by index.
+const DATA: [&str; 2] = ["generate now", "CSV file"];
+/// Where the checking rows come from, by index: a split, a file, none.
+const CHECKING: [&str; 3] = ["split", "CSV file", "none"];
+
+/// Where the dialog's rows come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Data {
+    /// Generated now by an instructor.
+    Generate,
+    /// Read from a CSV file.
+    Csv,
+}
+
+/// Where the dialog's checking rows come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Checking {
+    /// Every k-th row of the data.
+    Split,
+    /// A second CSV file.
+    File,
+    /// No checking data.
+    None,
+}
+
 impl Row {
     /// The row's label.
     pub fn label(self) -> &'static str {
@@ -67,15 +95,16 @@ impl Row {
             Row::Method => "method",
         }
     }
-    /// The choices of a choice row.
-    pub fn choices(self) -> &'static [&'static str] {
+    /// The choices of a choice row: the instructors, MF families and methods from their
+    /// enums, in their order.
+    pub fn choices(self) -> Vec<&'static str> {
         match self {
-            Row::Data => &["generate now", "CSV file"],
-            Row::Instructor => &["moth", "bayes"],
-            Row::Checking => &["split", "CSV file", "none"],
-            Row::MfType => &["gauss", "gbell"],
-            Row::Method => &["hybrid", "backprop"],
-            _ => &[],
+            Row::Data => DATA.to_vec(),
+            Row::Instructor => GenerateSpec::INSTRUCTORS.map(NavigatorKind::name).to_vec(),
+            Row::Checking => CHECKING.to_vec(),
+            Row::MfType => MfKind::ALL.map(MfKind::name).to_vec(),
+            Row::Method => Method::ALL.map(Method::name).to_vec(),
+            _ => Vec::new(),
         }
     }
     fn is_path(self) -> bool {
@@ -125,14 +154,14 @@ fn at(r: Row) -> usize {
 impl TrainSetup {
     /// The rows shown with the current choices, in order.
     pub fn rows(&self) -> Vec<Row> {
-        let generate = self.choice(Row::Data) == 0;
-        let checking = self.choice(Row::Checking);
+        let generate = self.data() == Data::Generate;
+        let checking = self.checking();
         ROWS.into_iter()
             .filter(|r| match r {
                 Row::Instructor | Row::Searches | Row::Starts => generate,
                 Row::CsvFile => !generate,
-                Row::SplitEvery => checking == 0,
-                Row::CheckFile => checking == 1,
+                Row::SplitEvery => checking == Checking::Split,
+                Row::CheckFile => checking == Checking::File,
                 _ => true,
             })
             .collect()
@@ -140,6 +169,28 @@ impl TrainSetup {
     /// The chosen index of a choice row.
     pub fn choice(&self, r: Row) -> usize {
         self.choices[at(r)]
+    }
+    /// Where the rows come from.
+    pub fn data(&self) -> Data {
+        [Data::Generate, Data::Csv][self.choice(Row::Data) % DATA.len()]
+    }
+    /// Where the checking rows come from.
+    pub fn checking(&self) -> Checking {
+        [Checking::Split, Checking::File, Checking::None]
+            [self.choice(Row::Checking) % CHECKING.len()]
+    }
+    /// The chosen instructor.
+    pub fn instructor(&self) -> NavigatorKind {
+        let all = GenerateSpec::INSTRUCTORS;
+        all[self.choice(Row::Instructor) % all.len()]
+    }
+    /// The chosen MF family.
+    pub fn mf_kind(&self) -> MfKind {
+        MfKind::ALL[self.choice(Row::MfType) % MfKind::ALL.len()]
+    }
+    /// The chosen learning method.
+    pub fn method(&self) -> Method {
+        Method::ALL[self.choice(Row::Method) % Method::ALL.len()]
     }
     /// The text of a text row.
     pub fn text(&self, r: Row) -> String {
@@ -203,5 +254,38 @@ impl TrainSetup {
         }
         self.candidates.clear();
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_dialog_offers_every_instructor_mf_family_and_method() {
+        assert_eq!(Row::Instructor.choices(), ["moth", "bayes", "infotaxis"]);
+        assert_eq!(Row::MfType.choices(), ["gauss", "gbell"]);
+        assert_eq!(Row::Method.choices(), ["hybrid", "backprop"]);
+        let mut s = TrainSetup::default();
+        assert_eq!(s.instructor(), NavigatorKind::Moth);
+        for (label, kind) in [
+            ("bayes", NavigatorKind::Bayes),
+            ("infotaxis", NavigatorKind::Infotaxis),
+        ] {
+            assert!(s.set_choice(Row::Instructor, label));
+            assert_eq!(s.instructor(), kind);
+        }
+        // Right arrow on the instructor row cycles moth -> bayes -> infotaxis -> moth.
+        s.set_choice(Row::Instructor, "moth");
+        s.selected = s.rows().iter().position(|&r| r == Row::Instructor).unwrap();
+        let mut seen = Vec::new();
+        for _ in 0..3 {
+            seen.push(s.instructor());
+            assert!(s.handle(Key::plain(KeyCode::Right)));
+        }
+        assert_eq!(seen, GenerateSpec::INSTRUCTORS);
+        assert_eq!(s.instructor(), NavigatorKind::Moth);
+        assert!(s.set_choice(Row::MfType, "gbell"));
+        assert_eq!((s.mf_kind(), s.method()), (MfKind::GBell, Method::Hybrid));
     }
 }

@@ -6,8 +6,8 @@ use std::path::PathBuf;
 
 use nalgebra::Point2;
 
-use super::train_setup::{Row, TrainSetup};
-use crate::anfis::{Method, MfKind, TrainParams};
+use super::train_setup::{Checking, Data, Row, TrainSetup};
+use crate::anfis::TrainParams;
 use crate::experiment::{NavigatorKind, Preset};
 
 /// Most searches one training run may generate (per start).
@@ -98,7 +98,7 @@ impl TrainSetup {
                 vec![2]
             }
         };
-        let generate = self.choice(Row::Data) == 0;
+        let generate = self.data() == Data::Generate;
         let mut starts = Vec::new();
         if generate {
             for part in self
@@ -131,28 +131,27 @@ impl TrainSetup {
         };
         let data = if generate {
             DataSpec::Generate {
-                instructor: [NavigatorKind::Moth, NavigatorKind::Bayes]
-                    [self.choice(Row::Instructor)],
+                instructor: self.instructor(),
                 searches,
                 starts,
             }
         } else {
             DataSpec::Csv(path(Row::CsvFile))
         };
-        let checking = match self.choice(Row::Checking) {
-            0 => CheckSpec::Split(split),
-            1 => CheckSpec::File(path(Row::CheckFile)),
-            _ => CheckSpec::None,
+        let checking = match self.checking() {
+            Checking::Split => CheckSpec::Split(split),
+            Checking::File => CheckSpec::File(path(Row::CheckFile)),
+            Checking::None => CheckSpec::None,
         };
         let params = TrainParams {
             mfs,
-            mf_kind: [MfKind::Gauss, MfKind::GBell][self.choice(Row::MfType)],
+            mf_kind: self.mf_kind(),
             epochs,
             error_goal: 0.0,
             initial_step: step,
             step_decrease: dec,
             step_increase: inc,
-            method: [Method::Hybrid, Method::Backprop][self.choice(Row::Method)],
+            method: self.method(),
         };
         if errors.is_empty()
             && let Err(e) = params.clone().check()
