@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+use crate::base::{FieldError, FieldErrors};
+
 /// Everything the ANFIS engine can refuse or fail at.
 #[derive(Debug, thiserror::Error)]
 pub enum AnfisError {
@@ -59,13 +61,16 @@ pub enum AnfisError {
         /// What is wrong.
         message: String,
     },
-    /// A training parameter is out of range.
-    #[error("invalid training parameter {field}: {message}")]
+    /// Training parameters are out of range: `field` and `message` are the first field at
+    /// fault, `errors` every one (one line each in the message).
+    #[error("invalid training parameter {field}: {message}{}", further(errors))]
     InvalidParam {
-        /// The field of [`TrainParams`](super::TrainParams) at fault.
+        /// The field of [`TrainParams`](super::TrainParams) at fault (the first).
         field: String,
-        /// What is wrong.
+        /// What is wrong with it.
         message: String,
+        /// Every field at fault, the first included.
+        errors: FieldErrors,
     },
     /// Data does not fit the model or the training request.
     #[error("invalid data: {0}")]
@@ -101,10 +106,21 @@ pub enum AnfisError {
 pub type Result<T> = std::result::Result<T, AnfisError>;
 
 pub(crate) fn invalid_param(field: &str, message: impl Into<String>) -> AnfisError {
+    let message = message.into();
     AnfisError::InvalidParam {
         field: field.to_string(),
-        message: message.into(),
+        errors: FieldErrors::from(FieldError::new(field, message.clone())),
+        message,
     }
+}
+
+/// The lines of every parameter error after the first.
+fn further(errors: &FieldErrors) -> String {
+    errors
+        .iter()
+        .skip(1)
+        .map(|e| format!("\ninvalid training parameter {}: {}", e.path, e.message))
+        .collect()
 }
 
 pub(crate) fn invalid_model(field: impl Into<String>, message: impl Into<String>) -> AnfisError {

@@ -5,6 +5,7 @@ use super::error::{AnfisError, Result, invalid_param};
 use super::mf::MfKind;
 use super::model::{Model, checked_rules};
 use super::train_data::TrainData;
+use crate::base::{FieldErrors, Validate};
 
 /// Largest number of consequent parameters trained (A^T A is this squared, in f64,
 /// with copies for the ridge and the Cholesky factor: 3 MFs on 6 inputs, 5103
@@ -78,31 +79,52 @@ impl Default for TrainParams {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValidParams(TrainParams);
 
+impl Validate for TrainParams {
+    fn validate(&self, e: &mut FieldErrors) {
+        let mfs_given = !(self.mfs.is_empty() || self.mfs.contains(&0));
+        e.require(mfs_given, "mfs", || "need at least 1 MF per input".into());
+        e.require(
+            !mfs_given || checked_rules(&self.mfs).is_some_and(|r| r <= MAX_RULES),
+            "mfs",
+            || "more than 65536 rules".into(),
+        );
+        e.require(self.epochs > 0, "epochs", || "must be at least 1".into());
+        e.require(
+            self.error_goal >= 0.0 && self.error_goal.is_finite(),
+            "error_goal",
+            || "must be finite and >= 0".into(),
+        );
+        e.require(
+            self.initial_step > 0.0 && self.initial_step.is_finite(),
+            "initial_step",
+            || "must be finite and > 0".into(),
+        );
+        e.require(
+            self.step_decrease > 0.0 && self.step_decrease < 1.0,
+            "step_decrease",
+            || "must be in (0, 1)".into(),
+        );
+        e.require(
+            self.step_increase > 1.0 && self.step_increase.is_finite(),
+            "step_increase",
+            || "must be finite and > 1".into(),
+        );
+    }
+}
+
 impl TrainParams {
-    /// Validate every field; the error ([`AnfisError::InvalidParam`]) names the field.
+    /// Validate every field ([`Validate`]): the error ([`AnfisError::InvalidParam`]) names the
+    /// first field at fault and holds every one.
     pub fn check(self) -> Result<ValidParams> {
-        if self.mfs.is_empty() || self.mfs.contains(&0) {
-            return Err(invalid_param("mfs", "need at least 1 MF per input"));
+        let errors = self.errors();
+        match errors.iter().next() {
+            Some(first) => Err(AnfisError::InvalidParam {
+                field: first.path.clone(),
+                message: first.message.clone(),
+                errors: errors.clone(),
+            }),
+            None => Ok(ValidParams(self)),
         }
-        if checked_rules(&self.mfs).is_none_or(|r| r > MAX_RULES) {
-            return Err(invalid_param("mfs", "more than 65536 rules"));
-        }
-        if self.epochs == 0 {
-            return Err(invalid_param("epochs", "must be at least 1"));
-        }
-        if !(self.error_goal >= 0.0 && self.error_goal.is_finite()) {
-            return Err(invalid_param("error_goal", "must be finite and >= 0"));
-        }
-        if !(self.initial_step > 0.0 && self.initial_step.is_finite()) {
-            return Err(invalid_param("initial_step", "must be finite and > 0"));
-        }
-        if !(self.step_decrease > 0.0 && self.step_decrease < 1.0) {
-            return Err(invalid_param("step_decrease", "must be in (0, 1)"));
-        }
-        if !(self.step_increase > 1.0 && self.step_increase.is_finite()) {
-            return Err(invalid_param("step_increase", "must be finite and > 1"));
-        }
-        Ok(ValidParams(self))
     }
 }
 

@@ -8,6 +8,7 @@ use nalgebra::Point2;
 
 use super::train_setup::{Checking, Data, Row, TrainSetup};
 use crate::anfis::TrainParams;
+use crate::base::Validate;
 use crate::experiment::{NavigatorKind, Preset};
 
 /// Most searches one training run may generate (per start).
@@ -153,10 +154,13 @@ impl TrainSetup {
             step_increase: inc,
             method: self.method(),
         };
-        if errors.is_empty()
-            && let Err(e) = params.clone().check()
-        {
-            errors.push(e.to_string());
+        // Every parameter out of range, named by its row, unless that row is already
+        // refused (a value that did not parse).
+        for e in params.errors() {
+            let row = param_row(&e.path);
+            if !errors.iter().any(|x| x.starts_with(row)) {
+                errors.push(format!("{row} ({}): {}", e.path, e.message));
+            }
         }
         if errors.is_empty() {
             Ok(TrainSpec {
@@ -167,6 +171,18 @@ impl TrainSetup {
         } else {
             Err(errors)
         }
+    }
+}
+
+/// The dialog row of a `TrainParams` field (the error goal has none: it is 0).
+fn param_row(field: &str) -> &'static str {
+    match field {
+        "mfs" => Row::Mfs.label(),
+        "epochs" => Row::Epochs.label(),
+        "initial_step" => Row::Step.label(),
+        "step_decrease" => Row::StepDecrease.label(),
+        "step_increase" => Row::StepIncrease.label(),
+        _ => "error goal",
     }
 }
 
@@ -206,5 +222,10 @@ mod tests {
         s.set_text(Row::Starts, "60,-40; 80,30");
         let e = s.spec(&p).unwrap_err();
         assert!(e[0].contains("step_decrease"), "{e:?}");
+        // Every parameter out of range is reported, each naming its row.
+        s.set_text(Row::StepIncrease, "0.5");
+        let e = s.spec(&p).unwrap_err();
+        assert_eq!(e.len(), 2, "{e:?}");
+        assert!(e[1].starts_with("step increase (step_increase)"), "{e:?}");
     }
 }
