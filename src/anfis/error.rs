@@ -87,6 +87,16 @@ pub enum AnfisError {
         /// That set's column names, comma-separated.
         expected: String,
     },
+    /// A checking set whose number of columns is not the training set's.
+    #[error("{set}: {columns} columns, the training data has {expected}")]
+    ColumnCount {
+        /// The checking set (its file).
+        set: String,
+        /// Its number of columns (inputs and the output).
+        columns: usize,
+        /// The training set's.
+        expected: usize,
+    },
     /// An input column is constant, so no grid partition can cover it.
     #[error("input column {column} ('{name}') is constant ({value}): it cannot be partitioned")]
     DegenerateInput {

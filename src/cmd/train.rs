@@ -1,7 +1,8 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
 use anfis_osl::anfis::{
-    self, AnfisError, Control, EpochReport, Method, MfKind, Model, TrainParams, read_csv,
+    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, Recipe, TrainParams,
+    read_csv,
 };
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -89,20 +90,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(f) = &args.finder {
         anfis_osl::nav::Finder::from_name(f).map_err(|e| anyhow::anyhow!("--finder: {e}"))?;
     }
-    let train = read_csv(&args.data)?.into_train_data()?;
-    let check = match &args.checking {
-        Some(p) => {
-            let c = read_csv(p)?.into_train_data()?;
-            anyhow::ensure!(
-                c.n_inputs() == train.n_inputs(),
-                "{}: {} columns, the training data has {}",
-                p.display(),
-                c.n_inputs() + 1,
-                train.n_inputs() + 1
-            );
-            Some(c)
-        }
-        None => None,
+    let data = read_csv(&args.data)?;
+    let checking = match &args.checking {
+        Some(p) => Checking::Set {
+            name: p.display().to_string(),
+            data: read_csv(p)?,
+        },
+        None => Checking::None,
     };
     let params = TrainParams {
         mfs: args.mfs.clone(),
@@ -119,8 +113,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             MethodArg::Hybrid => Method::Hybrid,
             MethodArg::Backprop => Method::Backprop,
         },
+    };
+    let prepared = Recipe {
+        data,
+        checking,
+        params,
     }
-    .check()?;
+    .prepare()?;
     let mut log = match &args.log {
         Some(p) => Some(anfis::log::LogWriter::create(p).map_err(cannot_write)?),
         None => None,
@@ -128,8 +127,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut log_error = None;
     let bar = progress_bar(args.epochs as u64);
     let started = Instant::now();
-    let mut outcome = params
-        .fit(&train, check.as_ref(), |r: &EpochReport, _: &Model| {
+    let mut outcome = prepared
+        .fit(|r: &EpochReport, _: &Model| {
             if let Some(Err(e)) = log.as_mut().map(|w| w.append(r)) {
                 log_error = Some(e);
                 return Control::Cancel;
@@ -184,10 +183,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     } else {
         outln!(
             "{} rows, {} inputs, {} rules; {epochs_run} epochs in {seconds:.3} s ({}), stop: {}",
-            train.rows(),
-            train.n_inputs(),
+            prepared.train.rows(),
+            prepared.train.n_inputs(),
             outcome.model.n_rules(),
-            params.params().method.name(),
+            prepared.params.params().method.name(),
             outcome.stop.name()
         )?;
         outln!(

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use nalgebra::Point2;
 
-use crate::anfis::{self, Control, Dataset, Mf, TrainData};
+use crate::anfis::{self, Checking, Control, Dataset, Mf, Recipe};
 use crate::base::Checked;
 use crate::experiment::generate::{GenerateSpec, Generated};
 use crate::experiment::{NavigatorKind, Preset, Sweep};
@@ -203,7 +203,7 @@ pub fn start_training(
 ) -> Result<Job<Model>, TuiError> {
     let preset = preset.clone();
     Job::spawn("anfis-train", move |p: &Progress<Model>| {
-        let all = match &spec.data {
+        let data = match &spec.data {
             DataSpec::Generate {
                 instructor,
                 searches,
@@ -214,31 +214,24 @@ pub fn start_training(
                 read_data(path)?
             }
         };
-        let (train, check) = match &spec.checking {
-            CheckSpec::Split(k) => {
-                let (t, c) = all.split_every(*k)?;
-                (t.into_train_data()?, Some(c.into_train_data()?))
-            }
-            CheckSpec::File(path) => {
-                let all = all.into_train_data()?;
-                let c = read_data(path)?.into_train_data()?;
-                if c.n_inputs() != all.n_inputs() {
-                    return Err(TuiError::Refused(format!(
-                        "{}: {} columns, the training data has {}",
-                        path.display(),
-                        c.n_inputs() + 1,
-                        all.n_inputs() + 1
-                    )));
-                }
-                (all, Some(c))
-            }
-            CheckSpec::None => (all.into_train_data()?, None),
+        let checking = match &spec.checking {
+            CheckSpec::Split(k) => Checking::EveryKth(*k),
+            CheckSpec::File(path) => Checking::Set {
+                name: path.display().to_string(),
+                data: read_data(path)?,
+            },
+            CheckSpec::None => Checking::None,
         };
-        p.rows(train.rows(), check.as_ref().map_or(0, TrainData::rows));
-        let params = spec.params.clone().check()?;
+        let prepared = Recipe {
+            data,
+            checking,
+            params: spec.params.clone(),
+        }
+        .prepare()?;
+        p.rows(prepared.train.rows(), prepared.check_rows());
         // Each epoch's model goes with its report: the MF panel draws it, and it is kept for
         // the autosave on SIGHUP.
-        let outcome = params.fit(&train, check.as_ref(), |r, m| {
+        let outcome = prepared.fit(|r, m| {
             if p.report(r.clone(), Some(m.clone())) {
                 Control::Continue
             } else {
