@@ -25,7 +25,7 @@ struct ModelFile {
     /// Per rule, `[a_1 .. a_n, const]`.
     consequents: Vec<Vec<f64>>,
     training: Option<TrainingMeta>,
-    /// The navigator's plume finder before the first detection (absent: the paper's zigzag).
+    /// [`Model::navigator`], the navigation layer's tag (its field name is the file format's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     finder: Option<String>,
 }
@@ -90,7 +90,7 @@ pub fn to_ron(model: &Model) -> Result<String> {
             .map(<[f64]>::to_vec)
             .collect(),
         training: model.training.clone(),
-        finder: model.finder.clone(),
+        finder: model.navigator.clone(),
     };
     let cfg = ron::ser::PrettyConfig::new().compact_arrays(true);
     ron::ser::to_string_pretty(&file, cfg)
@@ -165,7 +165,7 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
         output_range: [file.output.range.0, file.output.range.1],
         consequents: Vec::new(),
         training: file.training,
-        finder: file.finder,
+        navigator: file.finder,
     };
     if n == 0 {
         return Err(bad("inputs", "no inputs".into()));

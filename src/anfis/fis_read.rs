@@ -171,7 +171,7 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
         output_range,
         consequents,
         training: None,
-        finder: None,
+        navigator: None,
     };
     model
         .validate()

@@ -60,10 +60,10 @@ pub struct Model {
     pub(crate) consequents: Vec<f64>,
     /// How the model was trained; `None` for a model not (yet) trained or imported.
     pub training: Option<TrainingMeta>,
-    /// The name of the plume finder the model's navigator runs before the first detection
-    /// (`nav::Finder`; this layer stores it and does not interpret it); `None`: the paper's
-    /// zigzag.
-    pub finder: Option<String>,
+    /// Navigation metadata: a tag the navigation layer gives the model's navigator (what it
+    /// runs besides the model) and interprets (`nav::anfis`); the engine only stores it, in
+    /// the model file's `finder` field. `None`: no tag.
+    pub navigator: Option<String>,
 }
 
 /// Per-row work buffers for evaluation (reused to avoid allocation per row).
@@ -159,7 +159,7 @@ impl Model {
             output_range,
             consequents: vec![0.0; n_cons],
             training: None,
-            finder: None,
+            navigator: None,
         })
     }
 

@@ -4,6 +4,7 @@ use anfis_osl::anfis::{
     self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, Recipe, TrainParams,
     read_csv,
 };
+use anfis_osl::nav::Finder;
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
@@ -87,9 +88,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut inputs = vec![args.data.as_path()];
     inputs.extend(args.checking.as_deref());
     super::common::check_outputs(&outputs, &inputs)?;
-    if let Some(f) = &args.finder {
-        anfis_osl::nav::Finder::from_name(f).map_err(|e| anyhow::anyhow!("--finder: {e}"))?;
-    }
+    let finder = match &args.finder {
+        Some(f) => Some(Finder::from_name(f).map_err(|e| anyhow::anyhow!("--finder: {e}"))?),
+        None => None,
+    };
     let data = read_csv(&args.data)?;
     let checking = match &args.checking {
         Some(p) => Checking::Set {
@@ -143,9 +145,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .with_context(|| format!("training on {}", args.data.display()))?;
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    outcome.model.finder = args.finder.clone();
-    if let Some(m) = outcome.best_check.as_mut() {
-        m.finder = args.finder.clone();
+    if let Some(f) = finder {
+        f.record(&mut outcome.model);
+        if let Some(m) = outcome.best_check.as_mut() {
+            f.record(m);
+        }
     }
     anfis::save_model(&outcome.model, &args.out)?;
     if let (Some(path), Some(m)) = (&args.out_check, &outcome.best_check) {

@@ -52,12 +52,18 @@ impl Finder {
             .ok_or_else(|| NavError::UnknownFinder(name.to_string()))
     }
 
-    /// The finder a model's file names (the zigzag if it names none).
+    /// The finder a model's file names (the zigzag if it names none): the model's
+    /// navigation tag ([`Model::navigator`]) is a finder's name.
     pub fn for_model(model: &Model) -> Result<Finder, NavError> {
         model
-            .finder
+            .navigator
             .as_deref()
             .map_or(Ok(Finder::Zigzag), Self::from_name)
+    }
+
+    /// Records this finder in `model` (its file names it from then on).
+    pub fn record(self, model: &mut Model) {
+        model.navigator = Some(self.name().to_string());
     }
 }
 
@@ -274,12 +280,12 @@ mod tests {
     #[test]
     fn the_infotaxis_finder_searches_first_and_again_when_the_plume_is_lost() {
         let mut m = model(&INPUTS);
-        m.finder = Some("spiral".into());
+        m.navigator = Some("spiral".into());
         let e = AnfisNav::new(Arc::new(m.clone()), zz(), it(), ctx())
             .err()
             .expect("refused");
         assert_eq!(e, NavError::UnknownFinder("spiral".into()));
-        m.finder = Some("infotaxis".into());
+        m.navigator = Some("infotaxis".into());
         let mut nav = AnfisNav::new(Arc::new(m), zz(), it(), ctx()).expect("valid");
         assert!(nav.map().is_some(), "the finder's belief is drawn");
         let mut r = Readings::at(0.0, 60.0, -40.0, 0.0, 1.0, 0.0);

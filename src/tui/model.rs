@@ -355,7 +355,7 @@ mod tests {
         assert_eq!(shown, row);
         assert_eq!(shown[1], 3.0);
         let mut bad = model.clone();
-        bad.finder = Some("spiral".into());
+        bad.navigator = Some("spiral".into());
         assert!(can_drive(&bad).unwrap_err().contains("spiral"));
     }
 }
