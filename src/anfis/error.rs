@@ -29,6 +29,20 @@ pub enum AnfisError {
         /// What is wrong.
         message: String,
     },
+    /// A value of a training log (`log`) that is not a number (or, in column 1, not an
+    /// epoch); `line` and `column` are 1-based, `column` one of
+    /// [`log::COLUMNS`](super::log::COLUMNS).
+    #[error("{}: line {line}, column {column}: '{value}' is not {}", path.display(), if *column == 1 { "an epoch" } else { "a number" })]
+    LogValue {
+        /// The log (or the name given to parsed text).
+        path: PathBuf,
+        /// 1-based line.
+        line: u64,
+        /// 1-based column.
+        column: usize,
+        /// The field as found.
+        value: String,
+    },
     /// A model file is malformed or holds an invalid value; `field` is a path such as
     /// `inputs[2].mfs[0].params[0]`.
     #[error("{}: {field}: {message}", path.display())]

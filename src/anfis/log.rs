@@ -143,11 +143,7 @@ pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
         })?;
         let line = rec.position().map_or(k as u64 + 1, |p| p.line());
         if k == 0 {
-            if rec.iter().ne(COLUMNS) {
-                let got: Vec<&str> = rec.iter().collect();
-                let message = format!("header {}, expected {}", got.join(","), COLUMNS.join(","));
-                return Err(err(line, None, message));
-            }
+            check_header(&rec, line, path)?;
             continue;
         }
         rows.push(row_from_record(&rec, line, path)?);
@@ -158,23 +154,36 @@ pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
     Ok(rows)
 }
 
+/// The header record (at `line` of `path`): it must be [`COLUMNS`].
+fn check_header(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<()> {
+    if rec.iter().eq(COLUMNS) {
+        return Ok(());
+    }
+    let got: Vec<&str> = rec.iter().collect();
+    let message = format!("header {}, expected {}", got.join(","), COLUMNS.join(","));
+    Err(csv_error(path, line, None, message))
+}
+
 /// One data row of a log (the record at `line` of `path`).
 fn row_from_record(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<LogRow> {
-    let err = |column, message| csv_error(path, line, column, message);
     if rec.len() != COLUMNS.len() {
         let message = format!("{} fields, expected {}", rec.len(), COLUMNS.len());
-        return Err(err(None, message));
+        return Err(csv_error(path, line, None, message));
     }
+    let bad = |c: usize| AnfisError::LogValue {
+        path: path.to_path_buf(),
+        line,
+        column: c + 1,
+        value: rec[c].to_string(),
+    };
     let number = |c: usize| -> Result<f64> {
         rec[c]
             .parse::<f64>()
             .ok()
             .filter(|v| v.is_finite())
-            .ok_or_else(|| err(Some(c + 1), format!("'{}' is not a number", &rec[c])))
+            .ok_or_else(|| bad(c))
     };
-    let epoch = rec[0]
-        .parse::<usize>()
-        .map_err(|_| err(Some(1), format!("'{}' is not an epoch", &rec[0])))?;
+    let epoch = rec[0].parse::<usize>().map_err(|_| bad(0))?;
     Ok(LogRow {
         epoch,
         rmse_train: number(1)?,

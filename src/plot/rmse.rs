@@ -2,11 +2,11 @@
 //! `anfis-osl train --log` files or from the training record stored in a model file, several
 //! series in one figure with a legend.
 
-use crate::anfis::log::COLUMNS;
+use crate::anfis::{AnfisError, log};
 use std::path::Path;
 
 use super::axes::{Frame, nice_ceil};
-use super::input::{Table, read_text};
+use super::input::read_text;
 use super::item::{Anchor, Stroke};
 use super::legend::{SERIES, Swatch, legend};
 use super::svg::Svg;
@@ -23,37 +23,51 @@ pub struct RmseSeries {
     pub check: Vec<(f64, f64)>,
 }
 
-/// Parses a training log (`epoch,rmse_train,rmse_check,step`; `rmse_check` may be empty);
-/// `file` names it in errors, `label` is the series' legend label.
+/// Parses a training log with the log's own reader ([`log::parse_log`]: the header
+/// `epoch,rmse_train,rmse_check,step`, `rmse_check` may be empty); `file` names it in errors,
+/// worded as the figures' other inputs word theirs (`file:line: what`); `label` is the
+/// series' legend label.
 pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
-    let table = Table::parse(text, file)?;
-    let (ce, ct, cc) = (
-        // The columns `train --log` writes (anfis::log owns the format).
-        table.column(COLUMNS[0])?,
-        table.column(COLUMNS[1])?,
-        table.column(COLUMNS[2])?,
-    );
+    let rows = log::parse_log(text, Path::new(file)).map_err(|e| located(e, file))?;
     let mut s = RmseSeries {
         label: label.to_string(),
         train: Vec::new(),
         check: Vec::new(),
     };
-    // The step size is not drawn, but a log with a NaN there is not one `train` wrote.
-    let step = table.optional_column(COLUMNS[3]);
-    for row in table.rows() {
-        if let Some(c) = step.filter(|&c| !row.text(c).is_empty()) {
-            row.number(c)?;
+    for r in rows {
+        let epoch = r.epoch as f64;
+        s.train.push((epoch, r.rmse_train));
+        if let Some(c) = r.rmse_check {
+            s.check.push((epoch, c));
         }
-        let epoch = row.number(ce)?;
-        s.train.push((epoch, row.number(ct)?));
-        if !row.text(cc).is_empty() {
-            s.check.push((epoch, row.number(cc)?));
-        }
-    }
-    if s.train.is_empty() {
-        return Err(invalid(file, "the log has no epochs"));
     }
     Ok(s)
+}
+
+/// A log reader's error as a located figure-input error.
+fn located(e: AnfisError, file: &str) -> PlotError {
+    let parse = |line, message| PlotError::Parse {
+        file: file.to_string(),
+        line,
+        message,
+    };
+    match e {
+        AnfisError::LogValue {
+            line,
+            column,
+            value,
+            ..
+        } => {
+            let name = column
+                .checked_sub(1)
+                .and_then(|c| log::COLUMNS.get(c))
+                .copied()
+                .unwrap_or("?");
+            parse(line, format!("`{name}` is not a finite number: `{value}`"))
+        }
+        AnfisError::Csv { line, message, .. } => parse(line, message),
+        other => PlotError::Model(other),
+    }
 }
 
 /// Reads a training log file.

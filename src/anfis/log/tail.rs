@@ -8,7 +8,7 @@
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
 
-use super::{COLUMNS, LogRow, row_from_record};
+use super::{LogRow, check_header, row_from_record};
 use crate::anfis::data::{csv_error, csv_reader};
 
 /// Longest line kept (bytes); a longer one is reported and skipped.
@@ -206,10 +206,8 @@ impl LogTail {
             None => return,
         };
         if line == 1 {
-            if rec.iter().ne(COLUMNS) {
-                let got: Vec<&str> = rec.iter().collect();
-                let msg = format!("header {}, expected {}", got.join(","), COLUMNS.join(","));
-                self.bad(line, msg);
+            if let Err(e) = check_header(&rec, line, &self.path) {
+                self.keep_malformed(e.to_string());
             }
             return;
         }
