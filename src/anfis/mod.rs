@@ -5,8 +5,11 @@
 //! Typical use: [`read_csv`] -> [`Dataset::into_train_data`] -> [`TrainParams::check`]
 //! -> [`ValidParams::fit`] (a callback per epoch gets the [`EpochReport`] and that
 //! epoch's [`Model`]) -> [`save_model`]; later [`load_model`] -> [`Model::eval`] or an
-//! [`Evaluator`]. [`bench`](mod@bench) measures the engine's speed; [`log`] owns the
-//! training-log format; [`file`](mod@file) the RON text of model files.
+//! [`Evaluator`]. A [`Dataset`] is a data file's table (read, written, concatenated, split);
+//! a [`Recipe`] (a data set, its checking rows, the parameters) is what `anfis-osl train` and
+//! the dashboard follow: [`Recipe::prepare`] -> [`Prepared::fit`]. [`bench`](mod@bench)
+//! measures the engine's speed; [`log`] owns the training-log format and its one reader;
+//! [`file`](mod@file) the RON text of model files.
 //!
 //! ```
 //! use anfis_osl::anfis::{self, Control, TrainData, TrainParams};
