@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+use crate::base::{FieldError, FieldErrors};
+
 /// Everything the ANFIS engine can refuse or fail at.
 #[derive(Debug, thiserror::Error)]
 pub enum AnfisError {
@@ -26,6 +28,20 @@ pub enum AnfisError {
         column: Option<usize>,
         /// What is wrong.
         message: String,
+    },
+    /// A value of a training log (`log`) that is not a number (or, in column 1, not an
+    /// epoch); `line` and `column` are 1-based, `column` one of
+    /// [`log::COLUMNS`](super::log::COLUMNS).
+    #[error("{}: line {line}, column {column}: '{value}' is not {}", path.display(), if *column == 1 { "an epoch" } else { "a number" })]
+    LogValue {
+        /// The log (or the name given to parsed text).
+        path: PathBuf,
+        /// 1-based line.
+        line: u64,
+        /// 1-based column.
+        column: usize,
+        /// The field as found.
+        value: String,
     },
     /// A model file is malformed or holds an invalid value; `field` is a path such as
     /// `inputs[2].mfs[0].params[0]`.
@@ -59,17 +75,42 @@ pub enum AnfisError {
         /// What is wrong.
         message: String,
     },
-    /// A training parameter is out of range.
-    #[error("invalid training parameter {field}: {message}")]
+    /// Training parameters are out of range: `field` and `message` are the first field at
+    /// fault, `errors` every one (one line each in the message).
+    #[error("invalid training parameter {field}: {message}{}", further(errors))]
     InvalidParam {
-        /// The field of [`TrainParams`](super::TrainParams) at fault.
+        /// The field of [`TrainParams`](super::TrainParams) at fault (the first).
         field: String,
-        /// What is wrong.
+        /// What is wrong with it.
         message: String,
+        /// Every field at fault, the first included.
+        errors: FieldErrors,
     },
     /// Data does not fit the model or the training request.
     #[error("invalid data: {0}")]
     InvalidData(String),
+    /// Data sets to join have different columns.
+    #[error("{set}: columns {columns} differ from {first}'s {expected}")]
+    ColumnsDiffer {
+        /// The set refused (a file, or a label).
+        set: String,
+        /// Its column names, comma-separated.
+        columns: String,
+        /// The set it was to join.
+        first: String,
+        /// That set's column names, comma-separated.
+        expected: String,
+    },
+    /// A checking set whose number of columns is not the training set's.
+    #[error("{set}: {columns} columns, the training data has {expected}")]
+    ColumnCount {
+        /// The checking set (its file).
+        set: String,
+        /// Its number of columns (inputs and the output).
+        columns: usize,
+        /// The training set's.
+        expected: usize,
+    },
     /// An input column is constant, so no grid partition can cover it.
     #[error("input column {column} ('{name}') is constant ({value}): it cannot be partitioned")]
     DegenerateInput {
@@ -89,10 +130,21 @@ pub enum AnfisError {
 pub type Result<T> = std::result::Result<T, AnfisError>;
 
 pub(crate) fn invalid_param(field: &str, message: impl Into<String>) -> AnfisError {
+    let message = message.into();
     AnfisError::InvalidParam {
         field: field.to_string(),
-        message: message.into(),
+        errors: FieldErrors::from(FieldError::new(field, message.clone())),
+        message,
     }
+}
+
+/// The lines of every parameter error after the first.
+fn further(errors: &FieldErrors) -> String {
+    errors
+        .iter()
+        .skip(1)
+        .map(|e| format!("\ninvalid training parameter {}: {}", e.path, e.message))
+        .collect()
 }
 
 pub(crate) fn invalid_model(field: impl Into<String>, message: impl Into<String>) -> AnfisError {

@@ -5,8 +5,11 @@
 //! Typical use: [`read_csv`] -> [`Dataset::into_train_data`] -> [`TrainParams::check`]
 //! -> [`ValidParams::fit`] (a callback per epoch gets the [`EpochReport`] and that
 //! epoch's [`Model`]) -> [`save_model`]; later [`load_model`] -> [`Model::eval`] or an
-//! [`Evaluator`]. [`bench`](mod@bench) measures the engine's speed; [`log`] owns the
-//! training-log format; [`file`](mod@file) the RON text of model files.
+//! [`Evaluator`]. A [`Dataset`] is a data file's table (read, written, concatenated, split);
+//! a [`Recipe`] (a data set, its checking rows, the parameters) is what `anfis-osl train` and
+//! the dashboard follow: [`Recipe::prepare`] -> [`Prepared::fit`]. [`bench`](mod@bench)
+//! measures the engine's speed; [`log`] owns the training-log format and its one reader;
+//! [`file`](mod@file) the RON text of model files.
 //!
 //! ```
 //! use anfis_osl::anfis::{self, Control, TrainData, TrainParams};
@@ -51,6 +54,7 @@
 pub mod bench;
 mod chunks;
 mod data;
+mod dataset;
 mod error;
 mod eval;
 pub mod file;
@@ -64,17 +68,20 @@ mod lsq;
 mod mf;
 mod model;
 mod params;
+mod recipe;
 mod report;
 mod simd;
 mod solve;
 mod step;
 mod synth;
 mod train;
+mod train_data;
 
 #[cfg(test)]
 mod tests;
 
-pub use data::{Dataset, TrainData, parse_csv, read_csv};
+pub use data::{parse_csv, read_csv};
+pub use dataset::Dataset;
 pub use error::{AnfisError, Result};
 pub use eval::Evaluator;
 pub use file::{load_model, save_model};
@@ -82,5 +89,7 @@ pub use fis::{parse_fis, read_fis, to_fis};
 pub use mf::{MIN_WIDTH, Mf, MfKind};
 pub use model::{InputVar, Model, TrainingMeta};
 pub use params::{MAX_CONSEQUENTS, MAX_RULES, Method, TrainParams, ValidParams};
+pub use recipe::{Checking, Prepared, Recipe};
 pub use report::{Control, EpochReport, PhaseTimes, StopReason, TrainOutcome, channel_callback};
 pub use step::{StepChange, StepSize};
+pub use train_data::TrainData;

@@ -133,8 +133,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     write_atomic(&args.out, |w| write_generate_shard(w, &header, &kept))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
-    let rows: usize =
-        kept.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / (kept.inputs.len() + 1);
+    let rows = kept.row_count();
     outln!(
         "{}: shard {shard}: {rows} rows from {} of {} searches ({} successful); join the shards \
          with `anfis-osl merge`",
@@ -150,7 +149,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// merge of its shards print); an empty set is refused.
 pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyhow::Result<()> {
     anyhow::ensure!(
-        !data.is_empty(),
+        !data.data.is_empty(),
         "no rows: no search detected the plume{}",
         if include_failures {
             ""
@@ -158,19 +157,20 @@ pub fn write_data(out: &Path, data: &Generated, include_failures: bool) -> anyho
             " and succeeded"
         }
     );
-    write_atomic(out, |w| data.write_csv(w))
-        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", out.display()))?;
-    let columns = data.inputs.columns();
+    data.data
+        .save_csv(out)
+        .map_err(super::train::cannot_write)?;
+    let columns = &data.data.names;
     outln!(
         "{}: {} rows x {} columns from {} of {} searches ({} successful)",
         out.display(),
-        data.len(),
+        data.data.rows(),
         columns.len(),
-        data.used,
-        data.episodes,
-        data.successes
+        data.tally.used,
+        data.tally.episodes,
+        data.tally.successes
     )?;
-    for (name, (lo, hi)) in columns.iter().zip(data.column_ranges()) {
+    for (name, [lo, hi]) in columns.iter().zip(data.data.column_ranges()) {
         outln!("  {name:<6} [{lo:.2}, {hi:.2}]")?;
     }
     Ok(())

@@ -1,8 +1,10 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
 use anfis_osl::anfis::{
-    self, AnfisError, Control, EpochReport, Method, MfKind, Model, TrainParams, read_csv,
+    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, Recipe, TrainParams,
+    read_csv,
 };
+use anfis_osl::nav::Finder;
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
@@ -86,23 +88,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut inputs = vec![args.data.as_path()];
     inputs.extend(args.checking.as_deref());
     super::common::check_outputs(&outputs, &inputs)?;
-    if let Some(f) = &args.finder {
-        anfis_osl::nav::Finder::from_name(f).map_err(|e| anyhow::anyhow!("--finder: {e}"))?;
-    }
-    let train = read_csv(&args.data)?.into_train_data()?;
-    let check = match &args.checking {
-        Some(p) => {
-            let c = read_csv(p)?.into_train_data()?;
-            anyhow::ensure!(
-                c.n_inputs() == train.n_inputs(),
-                "{}: {} columns, the training data has {}",
-                p.display(),
-                c.n_inputs() + 1,
-                train.n_inputs() + 1
-            );
-            Some(c)
-        }
+    let finder = match &args.finder {
+        Some(f) => Some(Finder::from_name(f).map_err(|e| anyhow::anyhow!("--finder: {e}"))?),
         None => None,
+    };
+    let data = read_csv(&args.data)?;
+    let checking = match &args.checking {
+        Some(p) => Checking::Set {
+            name: p.display().to_string(),
+            data: read_csv(p)?,
+        },
+        None => Checking::None,
     };
     let params = TrainParams {
         mfs: args.mfs.clone(),
@@ -119,8 +115,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             MethodArg::Hybrid => Method::Hybrid,
             MethodArg::Backprop => Method::Backprop,
         },
+    };
+    let prepared = Recipe {
+        data,
+        checking,
+        params,
     }
-    .check()?;
+    .prepare()?;
     let mut log = match &args.log {
         Some(p) => Some(anfis::log::LogWriter::create(p).map_err(cannot_write)?),
         None => None,
@@ -128,8 +129,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut log_error = None;
     let bar = progress_bar(args.epochs as u64);
     let started = Instant::now();
-    let mut outcome = params
-        .fit(&train, check.as_ref(), |r: &EpochReport, _: &Model| {
+    let mut outcome = prepared
+        .fit(|r: &EpochReport, _: &Model| {
             if let Some(Err(e)) = log.as_mut().map(|w| w.append(r)) {
                 log_error = Some(e);
                 return Control::Cancel;
@@ -144,9 +145,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .with_context(|| format!("training on {}", args.data.display()))?;
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    outcome.model.finder = args.finder.clone();
-    if let Some(m) = outcome.best_check.as_mut() {
-        m.finder = args.finder.clone();
+    if let Some(f) = finder {
+        f.record(&mut outcome.model);
+        if let Some(m) = outcome.best_check.as_mut() {
+            f.record(m);
+        }
     }
     anfis::save_model(&outcome.model, &args.out)?;
     if let (Some(path), Some(m)) = (&args.out_check, &outcome.best_check) {
@@ -184,10 +187,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     } else {
         outln!(
             "{} rows, {} inputs, {} rules; {epochs_run} epochs in {seconds:.3} s ({}), stop: {}",
-            train.rows(),
-            train.n_inputs(),
+            prepared.train.rows(),
+            prepared.train.n_inputs(),
             outcome.model.n_rules(),
-            params.params().method.name(),
+            prepared.params.params().method.name(),
             outcome.stop.name()
         )?;
         outln!(

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use nalgebra::Point2;
 
-use crate::anfis::{self, Control, Mf, TrainData};
+use crate::anfis::{self, Checking, Control, Dataset, Mf, Recipe};
 use crate::base::Checked;
 use crate::experiment::core::generate::{GenerateSpec, Generated};
 use crate::experiment::{NavigatorKind, Preset, Sweep};
@@ -131,12 +131,12 @@ pub fn train_seed(seed: u64, k: u64) -> u64 {
 }
 
 /// Reads a CSV data set, refusing what is not a regular file or is too large to hold.
-fn read_data(path: &Path) -> Result<TrainData, TuiError> {
+fn read_data(path: &Path) -> Result<Dataset, TuiError> {
     let text = read_text(path, MAX_DATA_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
         source,
     })?;
-    Ok(anfis::parse_csv(&text, path)?.into_train_data()?)
+    Ok(anfis::parse_csv(&text, path)?)
 }
 
 /// Rows generated now: `instructor`'s searches on the preset at each start, seeds from
@@ -148,7 +148,7 @@ fn generate(
     starts: &[Point2<f64>],
     seed: u64,
     p: &Progress<Model>,
-) -> Result<TrainData, TuiError> {
+) -> Result<Dataset, TuiError> {
     let total = searches * starts.len().max(1);
     let chunk = rayon::current_num_threads().max(2);
     let mut all: Option<Generated> = None;
@@ -177,48 +177,21 @@ fn generate(
         let got = spec.run(&|| {})?;
         match &mut all {
             None => all = Some(got),
-            Some(a) => {
-                a.values.extend_from_slice(&got.values);
-                a.episodes += got.episodes;
-                a.successes += got.successes;
-                a.used += got.used;
-            }
+            Some(a) => a.append(&got)?,
         }
     }
     let got = all.ok_or_else(|| TuiError::Refused("no searches to run".into()))?;
-    if got.is_empty() {
+    if got.data.is_empty() {
         return Err(TuiError::Refused(format!(
             "{instructor} found the source in none of {} searches: no rows to learn from",
-            got.episodes
+            got.tally.episodes
         )));
     }
     p.status(format!(
         "generated: {} of {} searches found the source",
-        got.successes, got.episodes
+        got.tally.successes, got.tally.episodes
     ));
-    Ok(got.train_data()?)
-}
-
-/// Every `k`-th row goes to the checking set, the rest to training.
-fn split(d: &TrainData, k: usize) -> Result<(TrainData, TrainData), TuiError> {
-    let n = d.n_inputs();
-    let (mut tx, mut ty, mut cx, mut cy) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for (i, (row, &y)) in d.x.chunks_exact(n).zip(&d.y).enumerate() {
-        if i % k == k - 1 {
-            cx.extend_from_slice(row);
-            cy.push(y);
-        } else {
-            tx.extend_from_slice(row);
-            ty.push(y);
-        }
-    }
-    let named = |x, y| -> Result<TrainData, TuiError> {
-        let mut t = TrainData::new(x, y, n)?;
-        t.input_names = d.input_names.clone();
-        t.output_name = d.output_name.clone();
-        Ok(t)
-    };
-    Ok((named(tx, ty)?, named(cx, cy)?))
+    Ok(got.data)
 }
 
 /// Starts training in the background as `spec` says, on `preset` (generated searches from
@@ -230,7 +203,7 @@ pub fn start_training(
 ) -> Result<Job<Model>, TuiError> {
     let preset = preset.clone();
     Job::spawn("anfis-train", move |p: &Progress<Model>| {
-        let all = match &spec.data {
+        let data = match &spec.data {
             DataSpec::Generate {
                 instructor,
                 searches,
@@ -241,30 +214,24 @@ pub fn start_training(
                 read_data(path)?
             }
         };
-        let (train, check) = match &spec.checking {
-            CheckSpec::Split(k) => {
-                let (t, c) = split(&all, *k)?;
-                (t, Some(c))
-            }
-            CheckSpec::File(path) => {
-                let c = read_data(path)?;
-                if c.n_inputs() != all.n_inputs() {
-                    return Err(TuiError::Refused(format!(
-                        "{}: {} columns, the training data has {}",
-                        path.display(),
-                        c.n_inputs() + 1,
-                        all.n_inputs() + 1
-                    )));
-                }
-                (all, Some(c))
-            }
-            CheckSpec::None => (all, None),
+        let checking = match &spec.checking {
+            CheckSpec::Split(k) => Checking::EveryKth(*k),
+            CheckSpec::File(path) => Checking::Set {
+                name: path.display().to_string(),
+                data: read_data(path)?,
+            },
+            CheckSpec::None => Checking::None,
         };
-        p.rows(train.rows(), check.as_ref().map_or(0, TrainData::rows));
-        let params = spec.params.clone().check()?;
+        let prepared = Recipe {
+            data,
+            checking,
+            params: spec.params.clone(),
+        }
+        .prepare()?;
+        p.rows(prepared.train.rows(), prepared.check_rows());
         // Each epoch's model goes with its report: the MF panel draws it, and it is kept for
         // the autosave on SIGHUP.
-        let outcome = params.fit(&train, check.as_ref(), |r, m| {
+        let outcome = prepared.fit(|r, m| {
             if p.report(r.clone(), Some(m.clone())) {
                 Control::Continue
             } else {
@@ -388,7 +355,7 @@ mod tests {
         assert_eq!(shown, row);
         assert_eq!(shown[1], 3.0);
         let mut bad = model.clone();
-        bad.finder = Some("spiral".into());
+        bad.navigator = Some("spiral".into());
         assert!(can_drive(&bad).unwrap_err().contains("spiral"));
     }
 }

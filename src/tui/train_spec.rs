@@ -6,8 +6,9 @@ use std::path::PathBuf;
 
 use nalgebra::Point2;
 
-use super::train_setup::{Row, TrainSetup};
-use crate::anfis::{Method, MfKind, TrainParams};
+use super::train_setup::{Checking, Data, Row, TrainSetup};
+use crate::anfis::TrainParams;
+use crate::base::Validate;
 use crate::experiment::{NavigatorKind, Preset};
 
 /// Most searches one training run may generate (per start).
@@ -98,7 +99,7 @@ impl TrainSetup {
                 vec![2]
             }
         };
-        let generate = self.choice(Row::Data) == 0;
+        let generate = self.data() == Data::Generate;
         let mut starts = Vec::new();
         if generate {
             for part in self
@@ -131,33 +132,35 @@ impl TrainSetup {
         };
         let data = if generate {
             DataSpec::Generate {
-                instructor: [NavigatorKind::Moth, NavigatorKind::Bayes]
-                    [self.choice(Row::Instructor)],
+                instructor: self.instructor(),
                 searches,
                 starts,
             }
         } else {
             DataSpec::Csv(path(Row::CsvFile))
         };
-        let checking = match self.choice(Row::Checking) {
-            0 => CheckSpec::Split(split),
-            1 => CheckSpec::File(path(Row::CheckFile)),
-            _ => CheckSpec::None,
+        let checking = match self.checking() {
+            Checking::Split => CheckSpec::Split(split),
+            Checking::File => CheckSpec::File(path(Row::CheckFile)),
+            Checking::None => CheckSpec::None,
         };
         let params = TrainParams {
             mfs,
-            mf_kind: [MfKind::Gauss, MfKind::GBell][self.choice(Row::MfType)],
+            mf_kind: self.mf_kind(),
             epochs,
             error_goal: 0.0,
             initial_step: step,
             step_decrease: dec,
             step_increase: inc,
-            method: [Method::Hybrid, Method::Backprop][self.choice(Row::Method)],
+            method: self.method(),
         };
-        if errors.is_empty()
-            && let Err(e) = params.clone().check()
-        {
-            errors.push(e.to_string());
+        // Every parameter out of range, named by its row, unless that row is already
+        // refused (a value that did not parse).
+        for e in params.errors() {
+            let row = param_row(&e.path);
+            if !errors.iter().any(|x| x.starts_with(row)) {
+                errors.push(format!("{row} ({}): {}", e.path, e.message));
+            }
         }
         if errors.is_empty() {
             Ok(TrainSpec {
@@ -168,6 +171,18 @@ impl TrainSetup {
         } else {
             Err(errors)
         }
+    }
+}
+
+/// The dialog row of a `TrainParams` field (the error goal has none: it is 0).
+fn param_row(field: &str) -> &'static str {
+    match field {
+        "mfs" => Row::Mfs.label(),
+        "epochs" => Row::Epochs.label(),
+        "initial_step" => Row::Step.label(),
+        "step_decrease" => Row::StepDecrease.label(),
+        "step_increase" => Row::StepIncrease.label(),
+        _ => "error goal",
     }
 }
 
@@ -207,5 +222,10 @@ mod tests {
         s.set_text(Row::Starts, "60,-40; 80,30");
         let e = s.spec(&p).unwrap_err();
         assert!(e[0].contains("step_decrease"), "{e:?}");
+        // Every parameter out of range is reported, each naming its row.
+        s.set_text(Row::StepIncrease, "0.5");
+        let e = s.spec(&p).unwrap_err();
+        assert_eq!(e.len(), 2, "{e:?}");
+        assert!(e[1].starts_with("step increase (step_increase)"), "{e:?}");
     }
 }

@@ -15,7 +15,6 @@
 //! no more than any full-rate turn. `raw_command` keeps the commands as issued (the paper's
 //! Table II range [-pi, 3.03]).
 
-use std::io::Write;
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
@@ -23,7 +22,7 @@ use serde::{Deserialize, Serialize};
 use super::navigators::{NavigatorKind, build_navigator};
 use super::shape::Shape;
 use super::sweep::{Prepared, RunOptions, Sweep};
-use crate::anfis::{Model, TrainData};
+use crate::anfis::{Dataset, Model, TrainData};
 use crate::experiment::error::ExperimentError;
 use crate::nav::{InputRow, RowBuilder, Shadowed};
 use crate::sim::Robot;
@@ -54,14 +53,10 @@ pub struct GenerateSpec {
 pub struct Generated {
     /// The inputs of each row (then psi_c).
     pub inputs: InputRow,
-    /// Rows of `inputs.len() + 1` values, row-major.
-    pub values: Vec<f64>,
-    /// Searches run.
-    pub episodes: usize,
-    /// Searches that found the source.
-    pub successes: usize,
-    /// Searches whose rows were kept.
-    pub used: usize,
+    /// The rows: columns `inputs.columns()` (the inputs, then psi_c).
+    pub data: Dataset,
+    /// The searches behind them.
+    pub tally: Tally,
 }
 
 /// The rows one search gave.
@@ -76,6 +71,14 @@ pub struct SearchRows {
 }
 
 impl GenerateSpec {
+    /// The instructors whose commands make training data (`generate --instructor`, the
+    /// dashboard's training dialog): the moth, the Bayesian instructor and infotaxis.
+    pub const INSTRUCTORS: [NavigatorKind; 3] = [
+        NavigatorKind::Moth,
+        NavigatorKind::Bayes,
+        NavigatorKind::Infotaxis,
+    ];
+
     /// Searches to run.
     pub fn episodes(&self) -> usize {
         self.sweep.len()
@@ -107,14 +110,10 @@ impl GenerateSpec {
     ) -> Result<Kept, ExperimentError> {
         let prepared = self.sweep.prepare()?;
         let searches = self.searches(&prepared, opts, tick)?;
-        let tally = Tally {
-            episodes: searches.len(),
-            successes: searches.iter().filter(|s| s.success).count(),
-            used: searches
-                .iter()
-                .filter(|s| s.success || self.include_failures)
-                .count(),
-        };
+        let tally = searches
+            .iter()
+            .map(|s| Tally::of(s.success, s.success || self.include_failures))
+            .sum();
         let rows = searches
             .into_iter()
             .filter(|s| s.success || self.include_failures)
@@ -217,6 +216,39 @@ pub struct Tally {
     pub used: usize,
 }
 
+impl Tally {
+    /// One search: whether it found the source and whether its rows were kept.
+    pub fn of(success: bool, used: bool) -> Tally {
+        Tally {
+            episodes: 1,
+            successes: usize::from(success),
+            used: usize::from(used),
+        }
+    }
+}
+
+impl std::ops::AddAssign for Tally {
+    fn add_assign(&mut self, other: Tally) {
+        self.episodes += other.episodes;
+        self.successes += other.successes;
+        self.used += other.used;
+    }
+}
+
+impl std::ops::Add for Tally {
+    type Output = Tally;
+    fn add(mut self, other: Tally) -> Tally {
+        self += other;
+        self
+    }
+}
+
+impl std::iter::Sum for Tally {
+    fn sum<I: Iterator<Item = Tally>>(iter: I) -> Tally {
+        iter.fold(Tally::default(), |a, b| a + b)
+    }
+}
+
 /// The rows some searches kept, by search in the data's order, and their tally.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Kept {
@@ -244,14 +276,29 @@ impl Kept {
         }
     }
 
+    /// Rows kept, over every search.
+    pub fn row_count(&self) -> usize {
+        let width = self.inputs.len() + 1;
+        self.rows.iter().map(|(_, v)| v.len()).sum::<usize>() / width
+    }
+
     /// The data set.
     pub fn into_generated(self) -> Generated {
+        let names: Vec<String> = self
+            .inputs
+            .columns()
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
         Generated {
             inputs: self.inputs,
-            values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
-            episodes: self.tally.episodes,
-            successes: self.tally.successes,
-            used: self.tally.used,
+            data: Dataset {
+                cols: names.len(),
+                names,
+                had_header: true,
+                values: self.rows.into_iter().flat_map(|(_, v)| v).collect(),
+            },
+            tally: self.tally,
         }
     }
 }
@@ -264,60 +311,15 @@ pub fn data_rank(shape: &Shape, job: usize) -> usize {
 }
 
 impl Generated {
-    /// Values per row: the inputs, then psi_c.
-    pub fn width(&self) -> usize {
-        self.inputs.len() + 1
-    }
-
-    /// Rows generated.
-    pub fn len(&self) -> usize {
-        self.values.len() / self.width()
-    }
-
-    /// Whether no row was generated.
-    pub fn is_empty(&self) -> bool {
-        self.values.is_empty()
-    }
-
-    /// The rows, each the inputs then psi_c.
-    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
-        self.values.chunks_exact(self.width())
-    }
-
-    /// (min, max) of every column: the paper's Table II "discourse of universe".
-    pub fn column_ranges(&self) -> Vec<(f64, f64)> {
-        let mut r = vec![(f64::INFINITY, f64::NEG_INFINITY); self.width()];
-        for row in self.rows() {
-            for (c, &v) in row.iter().enumerate() {
-                r[c].0 = r[c].0.min(v);
-                r[c].1 = r[c].1.max(v);
-            }
-        }
-        r
-    }
-
-    /// Writes the rows as CSV with a header of the column names.
-    pub fn write_csv<W: Write>(&self, w: W) -> std::io::Result<()> {
-        let mut out = csv::Writer::from_writer(w);
-        out.write_record(self.inputs.columns())?;
-        for row in self.rows() {
-            out.write_record(row.iter().map(|v| v.to_string()))?;
-        }
-        out.flush()
+    /// Appends `other`'s rows and adds its tally; refused unless it has the same columns.
+    pub fn append(&mut self, other: &Generated) -> crate::anfis::Result<()> {
+        self.data.append(&other.data)?;
+        self.tally += other.tally;
+        Ok(())
     }
 
     /// The rows as ANFIS training data, the columns named.
     pub fn train_data(&self) -> crate::anfis::Result<TrainData> {
-        let n = self.inputs.len();
-        let mut x = Vec::with_capacity(self.len() * n);
-        let mut y = Vec::with_capacity(self.len());
-        for row in self.rows() {
-            x.extend_from_slice(&row[..n]);
-            y.push(row[n]);
-        }
-        let mut d = TrainData::new(x, y, n)?;
-        d.input_names = self.inputs.names().iter().map(|s| s.to_string()).collect();
-        d.output_name = crate::nav::inputs::OUTPUT.to_string();
-        Ok(d)
+        self.data.clone().into_train_data()
     }
 }
