@@ -8,7 +8,7 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::path::Path;
 
-use anfis_osl::experiment::core::batch::summarize;
+use anfis_osl::experiment::summarize;
 use anfis_osl::experiment::{NavigatorKind, Preset, Sweep, navigator_fn};
 use anfis_osl::nav::{Decision, NavContext, Navigator, Phase, command_toward};
 use anfis_osl::sim::Readings;

@@ -16,7 +16,7 @@ use std::sync::Arc;
 mod paper_common;
 
 use anfis_osl::anfis::load_model;
-use anfis_osl::experiment::core::placement::with_random_layouts;
+use anfis_osl::experiment::with_random_layouts;
 use anfis_osl::experiment::{NavigatorKind, Sweep};
 use anfis_osl::nav::{Finder, InputRow};
 use paper_common::paper_presets;

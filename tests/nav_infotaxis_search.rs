@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use anfis_osl::experiment::core::placement::with_random_layouts;
+use anfis_osl::experiment::with_random_layouts;
 use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
 
 fn preset(name: &str) -> (String, anfis_osl::base::Checked<Preset>) {

@@ -35,8 +35,8 @@ fn shipped_models_are_64_rule_osl_models_trained_500_epochs() {
 /// time no worse than the slower instructor's.
 #[test]
 fn fu_anfis_meets_the_papers_bar_in_tests_1_to_4() {
-    use anfis_osl::experiment::core::batch::{Summary, summarize};
     use anfis_osl::experiment::{NavigatorKind, Sweep};
+    use anfis_osl::experiment::{Summary, summarize};
     use paper_common::paper_presets;
     use std::sync::Arc;
 

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anfis_osl::base::{Checked, FieldErrors};
 use anfis_osl::experiment::cluster::grid::{Axis, Grid, load_sweep_file};
-use anfis_osl::experiment::core::shape::{MAX_RUN_EPISODES, checked_product};
+use anfis_osl::experiment::{MAX_RUN_EPISODES, checked_product};
 use anfis_osl::experiment::{Preset, Shard};
 use anfis_osl::sim::Point2;
 
@@ -54,7 +54,7 @@ pub fn place_sources(
     sources: &[Point2<f64>],
     random_layout: bool,
 ) -> anyhow::Result<Vec<(String, Checked<Preset>)>> {
-    use anfis_osl::experiment::core::placement::{with_random_layouts, with_sources};
+    use anfis_osl::experiment::{with_random_layouts, with_sources};
     anyhow::ensure!(
         sources.is_empty() || !random_layout,
         "--source and --random-layout exclude each other: a random layout draws the source"

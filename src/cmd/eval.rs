@@ -7,8 +7,8 @@ use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::cluster::shard_file::{
     ShardHeader, ShardKind, SweepId, write_eval_shard,
 };
-use anfis_osl::experiment::core::batch::{summarize, write_records_csv};
 use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
+use anfis_osl::experiment::{summarize, write_records_csv};
 use anfis_osl::sim::Point2;
 
 use super::common::{

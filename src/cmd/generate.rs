@@ -7,8 +7,8 @@ use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::cluster::shard_file::{
     ShardHeader, ShardKind, SweepId, write_generate_shard,
 };
-use anfis_osl::experiment::core::generate::{GenerateSpec, Generated};
-use anfis_osl::experiment::core::navigators::model_fingerprint;
+use anfis_osl::experiment::model_fingerprint;
+use anfis_osl::experiment::{GenerateSpec, Generated};
 use anfis_osl::experiment::{NavigatorKind, RunOptions, Shard, Sweep};
 use anfis_osl::nav::InputRow;
 use anfis_osl::sim::Point2;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::cluster::merge::{Merged, merge};
 use anfis_osl::experiment::cluster::shard_file::ShardKind;
-use anfis_osl::experiment::core::batch::{summarize, write_records_csv};
+use anfis_osl::experiment::{summarize, write_records_csv};
 
 use super::generate::write_data;
 use super::summary::{Swept, print_summary};

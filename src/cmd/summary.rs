@@ -4,8 +4,8 @@
 
 use std::collections::HashMap;
 
+use anfis_osl::experiment::Summary;
 use anfis_osl::experiment::cluster::shard_file::SweepId;
-use anfis_osl::experiment::core::batch::Summary;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
 /// What a parameter sweep swept, to group the summary by.

@@ -59,7 +59,7 @@ pub struct PresetId {
     pub base: String,
     /// The swept values (empty without a parameter sweep).
     pub values: Vec<String>,
-    /// [`fingerprint`](crate::base::fingerprint) of the preset's RON text.
+    /// [`fingerprint`] of the preset's RON text.
     pub fingerprint: String,
 }
 

@@ -137,7 +137,7 @@ impl NavigatorFactory for BuiltIn {
     }
 }
 
-/// The [`fingerprint`](crate::base::fingerprint) of a model's RON text.
+/// The [`fingerprint`] of a model's RON text.
 pub fn model_fingerprint(model: &Model) -> String {
     crate::anfis::file::to_ron(model)
         .map_or_else(|e| format!("unwritable ({e})"), |t| fingerprint(&t))

@@ -43,7 +43,7 @@ impl Default for RunOptions {
 /// What to run: every combination of the lists.
 ///
 /// ```
-/// use anfis_osl::experiment::core::batch::summarize;
+/// use anfis_osl::experiment::summarize;
 /// use anfis_osl::experiment::{NavigatorKind, Preset, Sweep};
 ///
 /// // The paper's Test 2 wind, a short warm-up; moth and Bayes, three seeds each.
