@@ -18,6 +18,7 @@ pub use core::batch::{
     EpisodeRecord, RECORD_COLUMNS, Summary, summarize, wilson, write_records_csv,
 };
 pub use core::episode::{Episode, run_episode};
+pub use core::field_path::PresetField;
 pub use core::generate::{GenerateSpec, Generated};
 pub use core::layout::{Layout, LayoutConfig};
 pub use core::navigators::{

@@ -1,128 +1,16 @@
-//! The preset as the form's fields and back, through the preset's own RON: the preset is
-//! written with `ron`, split into one field per leaf (`wind.u0`, `robot.max_turn_rate`, ...)
-//! in the file's order, and the edited leaves are joined into preset text again, one field a
-//! line, and parsed by `Preset::parse`: the same validation, located errors and defaults as a
-//! preset file. Every field of the preset is covered, whatever fields it gains.
+//! The preset as the form's fields and back, through the preset's own RON: the preset's
+//! leaves (`wind.u0`, `robot.max_turn_rate`, ...) in the file's order are listed by the
+//! experiment's dotted-path module (`Preset::fields`), and the edited leaves are
+//! joined into preset text again, one field a line, and parsed by `Preset::parse`: the same
+//! validation, located errors and defaults as a preset file. Every field of the preset is
+//! covered, whatever fields it gains.
 
 use crate::experiment::Preset;
-
-/// One leaf of the preset.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Leaf {
-    /// The group (`wind`), or empty for a top-level field (`description`).
-    pub group: String,
-    /// The field's name in its group (`u0`).
-    pub name: String,
-    /// Its RON text (`(0.4, 0.0)`, `Some(1.0)`, `"text"`).
-    pub text: String,
-}
-
-impl Leaf {
-    /// The dotted path preset errors name (`wind.u0`).
-    pub fn path(&self) -> String {
-        if self.group.is_empty() {
-            self.name.clone()
-        } else {
-            format!("{}.{}", self.group, self.name)
-        }
-    }
-}
+pub use crate::experiment::PresetField as Leaf;
 
 /// The preset's leaves in the order of its file.
 pub fn leaves(preset: &Preset) -> Vec<Leaf> {
-    let text = ron::to_string(preset).unwrap_or_default();
-    let chars: Vec<char> = text.chars().collect();
-    let mut out = Vec::new();
-    let mut i = 0;
-    walk(&chars, &mut i, "", &mut out);
-    out
-}
-
-/// Reads `(name: value, ...)` at `i`; structs inside are walked, anything else is a leaf.
-fn walk(s: &[char], i: &mut usize, group: &str, out: &mut Vec<Leaf>) {
-    if s.get(*i) != Some(&'(') {
-        return;
-    }
-    *i += 1;
-    while *i < s.len() && s[*i] != ')' {
-        let start = *i;
-        while *i < s.len() && s[*i] != ':' {
-            *i += 1;
-        }
-        let name: String = s[start..*i].iter().collect::<String>().trim().to_string();
-        *i += 1;
-        if group.is_empty() && is_struct(s, *i) {
-            walk(s, i, &name, out);
-            *i += 1; // the struct's ')'
-        } else {
-            let v = *i;
-            skip_value(s, i);
-            out.push(Leaf {
-                group: group.to_string(),
-                name,
-                text: spaced(&s[v..*i]),
-            });
-        }
-        if s.get(*i) == Some(&',') {
-            *i += 1;
-        }
-    }
-}
-
-/// Whether the value at `i` is a struct: `(` then an identifier and `:`.
-fn is_struct(s: &[char], i: usize) -> bool {
-    if s.get(i) != Some(&'(') {
-        return false;
-    }
-    let rest = s[i + 1..]
-        .iter()
-        .take_while(|c| c.is_alphanumeric() || **c == '_');
-    let n = rest.count();
-    n > 0 && s.get(i + 1 + n) == Some(&':')
-}
-
-/// Moves `i` past one value: to the `,` or `)` that ends it at depth 0, minding strings.
-fn skip_value(s: &[char], i: &mut usize) {
-    let (mut depth, mut in_str, mut escaped) = (0usize, false, false);
-    while *i < s.len() {
-        let c = s[*i];
-        if in_str {
-            match c {
-                _ if escaped => escaped = false,
-                '\\' => escaped = true,
-                '"' => in_str = false,
-                _ => {}
-            }
-        } else {
-            match c {
-                '"' => in_str = true,
-                '(' | '[' => depth += 1,
-                ')' | ']' if depth == 0 => return,
-                ')' | ']' => depth -= 1,
-                ',' if depth == 0 => return,
-                _ => {}
-            }
-        }
-        *i += 1;
-    }
-}
-
-/// `(0.4,0.0)` as people write it: `(0.4, 0.0)` (strings untouched).
-fn spaced(v: &[char]) -> String {
-    let mut out = String::new();
-    let mut in_str = false;
-    let mut prev = ' ';
-    for &c in v {
-        if c == '"' && prev != '\\' {
-            in_str = !in_str;
-        }
-        out.push(c);
-        if c == ',' && !in_str {
-            out.push(' ');
-        }
-        prev = c;
-    }
-    out
+    preset.fields()
 }
 
 /// Preset text from the leaves, one leaf a line; returns the text and each leaf's 1-based

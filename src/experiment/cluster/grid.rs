@@ -11,10 +11,11 @@
 
 use std::path::{Path, PathBuf};
 
-use ron::{Number, Value};
+use ron::Value;
 use serde::Deserialize;
 
 use crate::base::{Checked, Validate};
+use crate::experiment::core::field_path::{set_field, value_text};
 use crate::experiment::core::preset::{Preset, PresetError};
 use crate::experiment::core::shape::checked_product;
 use crate::experiment::error::ExperimentError;
@@ -241,45 +242,6 @@ fn split_top_level(s: &str) -> Vec<&str> {
     parts
 }
 
-/// A value's canonical text: numbers as Rust prints them (`1`, `0.5`), tuples and lists as
-/// `(a,b)`, options as `Some(v)` / `None`.
-pub fn value_text(v: &Value) -> String {
-    let list = |items: Vec<String>| format!("({})", items.join(","));
-    match v {
-        Value::Bool(b) => b.to_string(),
-        Value::Char(c) => format!("{c:?}"),
-        Value::String(s) => format!("{s:?}"),
-        Value::Bytes(b) => format!("{b:?}"),
-        Value::Unit => "()".to_string(),
-        Value::Option(None) => "None".to_string(),
-        Value::Option(Some(v)) => format!("Some({})", value_text(v)),
-        Value::Seq(items) => list(items.iter().map(value_text).collect()),
-        Value::Map(m) => list(
-            m.iter()
-                .map(|(k, v)| format!("{}:{}", key_text(k), value_text(v)))
-                .collect(),
-        ),
-        Value::Number(n) => match *n {
-            Number::I8(i) => i.to_string(),
-            Number::I16(i) => i.to_string(),
-            Number::I32(i) => i.to_string(),
-            Number::I64(i) => i.to_string(),
-            Number::U8(i) => i.to_string(),
-            Number::U16(i) => i.to_string(),
-            Number::U32(i) => i.to_string(),
-            Number::U64(i) => i.to_string(),
-            other => other.into_f64().to_string(),
-        },
-    }
-}
-
-fn key_text(k: &Value) -> String {
-    match k {
-        Value::String(s) => s.clone(),
-        other => value_text(other),
-    }
-}
-
 fn to_value(preset: &Preset, name: &str) -> Result<Value, ExperimentError> {
     let bad = |what: String| ExperimentError::BadSweep {
         what: format!("{name}: {what}"),
@@ -295,60 +257,6 @@ fn from_value(value: Value, name: &str) -> Result<Checked<Preset>, ExperimentErr
     preset
         .check()
         .map_err(|errors| ExperimentError::invalid(name, errors))
-}
-
-/// Replaces the field at dotted `path` with `new`; the error says what is wrong with the path
-/// or the value's shape.
-fn set_field(root: &mut Value, path: &str, new: &Value) -> Result<(), String> {
-    let mut at = root;
-    let mut walked = String::new();
-    for seg in path.split('.') {
-        let here = if walked.is_empty() {
-            "the preset".to_string()
-        } else {
-            format!("`{walked}`")
-        };
-        at = match at {
-            Value::Map(m) => {
-                let names: Vec<String> = m.keys().map(key_text).collect();
-                m.get_mut(&Value::String(seg.to_string())).ok_or_else(|| {
-                    format!("{here} has no field `{seg}` (it has: {})", names.join(", "))
-                })?
-            }
-            Value::Seq(items) => {
-                let n = items.len();
-                seg.parse::<usize>()
-                    .ok()
-                    .and_then(|i| items.get_mut(i))
-                    .ok_or_else(|| format!("{here} is a tuple: pick a component 0 to {}", n - 1))?
-            }
-            Value::Option(Some(inner)) => match inner.as_mut() {
-                Value::Map(_) | Value::Seq(_) => {
-                    return Err(format!("{here} is optional: set it whole"));
-                }
-                _ => return Err(format!("{here} is a value, it has no field `{seg}`")),
-            },
-            _ => return Err(format!("{here} is a value, it has no field `{seg}`")),
-        };
-        if !walked.is_empty() {
-            walked.push('.');
-        }
-        walked.push_str(seg);
-    }
-    *at = match (&*at, new) {
-        (Value::Seq(old), v) if !matches!(v, Value::Seq(_)) => {
-            let example = value_text(&Value::Seq(old.clone()));
-            return Err(format!(
-                "`{walked}` is a tuple like {example}: give tuples, or set one component as \
-                 `{walked}.0`"
-            ));
-        }
-        (Value::Option(_), v) if !matches!(v, Value::Option(_)) => {
-            Value::Option(Some(Box::new(v.clone())))
-        }
-        _ => new.clone(),
-    };
-    Ok(())
 }
 
 #[cfg(test)]

@@ -4,9 +4,9 @@
 
 pub mod batch;
 pub mod episode;
+pub mod field_path;
 pub mod generate;
 pub mod layout;
-mod locate;
 pub mod navigators;
 pub mod outcome;
 pub mod placement;

@@ -7,8 +7,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use super::field_path::{PresetField, fields_in, locate};
 use super::layout::LayoutConfig;
-use super::locate::locate;
 use crate::base::{Checked, FieldError, Validate};
 use crate::nav::{BayesParams, InfotaxisParams, MothParams, NavContext, ZigzagParams};
 use crate::sim::{
@@ -218,6 +218,12 @@ impl Preset {
         }
     }
 
+    /// Every field (leaf) of the preset with its RON text, in the file's order, each named by
+    /// its dotted path ([`PresetField::path`]).
+    pub fn fields(&self) -> Vec<PresetField> {
+        fields_in(&ron::to_string(self).unwrap_or_default())
+    }
+
     /// The preset as RON text (every field written out).
     pub fn to_ron(&self) -> String {
         let cfg = ron::ser::PrettyConfig::new()
@@ -295,6 +301,26 @@ fn spanned(file: &str, e: ron::error::SpannedError, prefix: &str) -> PresetError
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::experiment::core::field_path::set_field;
+    use ron::Value;
+
+    #[test]
+    fn every_listed_field_is_located_and_set_by_its_path() {
+        let p = Preset::default();
+        let text = p.to_ron();
+        let mut value: Value = ron::from_str(&text).unwrap();
+        for f in p.fields() {
+            assert!(
+                locate(&text, &f.path()).is_some(),
+                "{} in\n{text}",
+                f.path()
+            );
+            let same: Value = ron::from_str(&f.text).unwrap();
+            set_field(&mut value, &f.path(), &same).unwrap_or_else(|e| panic!("{e}"));
+        }
+        let back: Preset = value.into_rust().unwrap();
+        assert_eq!(back, p);
+    }
 
     #[test]
     fn the_default_is_presets_default_ron() {
