@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use anfis_osl::experiment::measure::transect::{TransectSpec, summarize, transect};
+use anfis_osl::experiment::measure::transect::{
+    TransectSpec, summarize, summary_line, transect, write_transect_csv,
+};
 
 use super::common::{field_errors, load_preset};
 
@@ -58,50 +60,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         window_s: args.window_s,
     };
     let points = transect(&preset, &spec, seed).map_err(|e| field_errors("plume-stats", e))?;
+    let windows = args.window_s.is_some();
     if args.summary {
-        match summarize(&points) {
-            Some(s) if args.window_s.is_some() => errln!(
-                "x = {} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}, of windows with a detection {:.2}",
-                args.x,
-                s.centre_y,
-                s.rms_width,
-                s.peak_mean,
-                s.frac_above_at_centre,
-                s.frac_windows_at_centre
-            ),
-            Some(s) => errln!(
-                "x = {} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}",
-                args.x,
-                s.centre_y,
-                s.rms_width,
-                s.peak_mean,
-                s.frac_above_at_centre
-            ),
-            None => errln!("x = {} m: no odor reached the transect", args.x),
-        }
+        errln!(
+            "{}",
+            summary_line(args.x, summarize(&points).as_ref(), windows)
+        );
     }
     // The standard output's errors, named as such (a full disk, say).
-    (|| -> std::io::Result<()> {
-        let mut out = csv::Writer::from_writer(std::io::stdout().lock());
-        let mut header = vec!["y", "mean_concentration", "frac_above_threshold"];
-        if args.window_s.is_some() {
-            header.push("frac_windows_detected");
-        }
-        out.write_record(&header)?;
-        for p in &points {
-            let mut row = vec![
-                p.y.to_string(),
-                p.mean.to_string(),
-                p.frac_above.to_string(),
-            ];
-            if args.window_s.is_some() {
-                row.push(p.frac_windows.to_string());
-            }
-            out.write_record(&row)?;
-        }
-        out.flush()?;
-        Ok(())
-    })()
-    .map_err(super::stdout_error)?;
+    write_transect_csv(std::io::stdout().lock(), &points, windows).map_err(super::stdout_error)?;
     Ok(())
 }

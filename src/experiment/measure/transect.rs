@@ -188,3 +188,49 @@ pub fn summarize(points: &[TransectPoint]) -> Option<TransectSummary> {
         frac_windows_at_centre: nearest.frac_windows,
     })
 }
+
+/// The columns of `plume-stats`' CSV, without and with the window column.
+pub const TRANSECT_COLUMNS: [&str; 4] = [
+    "y",
+    "mean_concentration",
+    "frac_above_threshold",
+    "frac_windows_detected",
+];
+
+/// Writes the transect as CSV, one row per sample point; `windows` adds the fraction of
+/// windows with a detection as a last column (asked for with a window length).
+pub fn write_transect_csv<W: std::io::Write>(
+    w: W,
+    points: &[TransectPoint],
+    windows: bool,
+) -> std::io::Result<()> {
+    let n = if windows { 4 } else { 3 };
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(&TRANSECT_COLUMNS[..n])?;
+    for p in points {
+        let row = [p.y, p.mean, p.frac_above, p.frac_windows];
+        out.write_record(row[..n].iter().map(f64::to_string))?;
+    }
+    out.flush()
+}
+
+/// The transect at `x` (m) in one line: its [`summarize`] numbers, the window fraction with
+/// `windows`, or that no odor reached it.
+pub fn summary_line(x: f64, summary: Option<&TransectSummary>, windows: bool) -> String {
+    match summary {
+        Some(s) => {
+            let mut line = format!(
+                "x = {x} m: centre y {:.2} m, rms width {:.2} m, peak mean {:.3}, fraction above threshold at centre {:.2}",
+                s.centre_y, s.rms_width, s.peak_mean, s.frac_above_at_centre
+            );
+            if windows {
+                line.push_str(&format!(
+                    ", of windows with a detection {:.2}",
+                    s.frac_windows_at_centre
+                ));
+            }
+            line
+        }
+        None => format!("x = {x} m: no odor reached the transect"),
+    }
+}
