@@ -29,7 +29,7 @@
 //! The last-detection inputs are 0 before any detection; models see rows only after the first.
 
 use super::NavError;
-use super::features::Memory;
+use super::memory::Memory;
 use crate::anfis::Model;
 use crate::sim::Readings;
 use crate::sim::angle::wrap;
@@ -192,6 +192,11 @@ pub fn anfis_heading(psi: f64) -> f64 {
     psi.rem_euclid(std::f64::consts::TAU)
 }
 
+/// Whether any of `inputs` remembers (needs a [`super::RowBuilder`] fed every step).
+pub fn remembers(inputs: &[Input]) -> bool {
+    inputs.iter().any(|i| i.remembers())
+}
+
 /// The most inputs a row may have (a grid partition of 2 MFs per input has 2^n rules).
 pub const MAX_INPUTS: usize = 12;
 
@@ -306,7 +311,7 @@ impl InputRow {
 
     /// Whether some input remembers earlier readings.
     pub fn remembers(&self) -> bool {
-        super::features::remembers(self.inputs())
+        remembers(self.inputs())
     }
 
     /// The input names, in order.

@@ -32,6 +32,7 @@ pub mod features;
 mod infotaxis;
 mod infotaxis_belief;
 pub mod inputs;
+mod memory;
 mod moth;
 mod shadow;
 mod zigzag;

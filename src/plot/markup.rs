@@ -5,24 +5,32 @@
 use std::fmt::{self, Display, Formatter, Write};
 
 use super::item::{Item, LEGEND_BORDER, LEGEND_OPACITY, Stroke};
-use super::svg::Svg;
 
-/// The whole SVG document of `svg`.
-pub(crate) fn document(svg: &Svg) -> String {
-    Document(svg).to_string()
+/// The whole SVG document of a `width` x `height` pixel canvas with `items` drawn on it.
+pub(crate) fn document(width: f64, height: f64, items: &[Item]) -> String {
+    Document {
+        width,
+        height,
+        items,
+    }
+    .to_string()
 }
 
-struct Document<'a>(&'a Svg);
+struct Document<'a> {
+    width: f64,
+    height: f64,
+    items: &'a [Item],
+}
 
 impl Display for Document<'_> {
     fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
-        let (w, h) = (self.0.width(), self.0.height());
+        let (w, h) = (self.width, self.height);
         writeln!(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>")?;
         writeln!(
             f,
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w:.0}\" height=\"{h:.0}\" viewBox=\"0 0 {w:.0} {h:.0}\">"
         )?;
-        items(f, self.0.items())?;
+        items(f, self.items)?;
         writeln!(f, "</svg>")
     }
 }

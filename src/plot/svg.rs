@@ -44,7 +44,7 @@ impl Svg {
     /// The SVG document of the figure: every number with a fixed number of decimals, so the
     /// same drawing gives the same bytes.
     pub fn finish(&self) -> String {
-        super::markup::document(self)
+        super::markup::document(self.width, self.height, &self.items)
     }
 
     /// A filled rectangle.

@@ -9,7 +9,6 @@ use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::geom::{point_tuple, vector_tuple};
-use super::wind::{substeps, substeps_per_s};
 use crate::base::{FieldErrors, Validate};
 
 /// The rectangular search area (m).
@@ -176,6 +175,11 @@ impl Default for NoiseConfig {
 }
 
 impl NoiseConfig {
+    /// Whether the corners' noise can move at all (`zeta` and `gain` both above 0).
+    pub fn is_on(&self) -> bool {
+        self.zeta > 0.0 && self.gain > 0.0
+    }
+
     /// Stationary standard deviation of one corner channel (m/s).
     pub fn corner_std(&self) -> f64 {
         if self.zeta == 0.0 || self.gain == 0.0 {
@@ -374,7 +378,7 @@ impl Validate for WorldConfig {
         );
         non_negative(e, "wind.k_x", w.k_x);
         non_negative(e, "wind.k_y", w.k_y);
-        let noisy = self.noise.zeta > 0.0 && self.noise.gain > 0.0;
+        let noisy = self.noise.is_on();
         for (path, k) in [("wind.k_x", w.k_x), ("wind.k_y", w.k_y)] {
             e.require(!noisy || k != 0.0, path, || {
                 "must be > 0 while the boundary noise is on (noise.zeta and noise.gain > 0): \
@@ -460,77 +464,5 @@ impl Validate for WorldConfig {
             "dt",
             || format!("must be in (0, 10] s, got {}", self.dt),
         );
-    }
-}
-
-/// What simulating a world for some time costs, counted before it runs: the quantities its
-/// work is proportional to. Upper bounds (live puffs are bounded by both the cap and what the
-/// source can have released).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WorldCost {
-    /// Control steps.
-    pub steps: f64,
-    /// Wind sub-steps per control step (the explicit scheme's stability).
-    pub substeps_per_step: f64,
-    /// Wind grid node updates (steps x sub-steps x nodes).
-    pub wind_node_updates: f64,
-    /// Puff updates (steps x live puffs, at most).
-    pub puff_updates: f64,
-}
-
-/// Beyond `max`, or not a number (a cost that overflowed or was undefined).
-fn over(v: f64, max: f64) -> bool {
-    v.is_nan() || v > max
-}
-
-impl WorldCost {
-    /// The most control steps one run may take.
-    pub const MAX_STEPS: f64 = 1e8;
-    /// The most wind-node updates one run may take (a few minutes of work).
-    pub const MAX_WIND_NODE_UPDATES: f64 = 5e10;
-    /// The most puff updates one run may take (a few minutes of work).
-    pub const MAX_PUFF_UPDATES: f64 = 2e10;
-
-    /// What is over the limits, in words; `None` when the run is affordable.
-    pub fn excess(&self) -> Option<String> {
-        if over(self.steps, Self::MAX_STEPS) {
-            return Some(format!(
-                "{:.3e} control steps, more than the {:.0e} one run may take: shorten it or raise dt",
-                self.steps,
-                Self::MAX_STEPS
-            ));
-        }
-        if over(self.wind_node_updates, Self::MAX_WIND_NODE_UPDATES) {
-            return Some(format!(
-                "{:.3e} wind-grid updates ({:.3e} sub-steps per control step), more than the {:.0e} one run may take: bring wind.k_x and wind.k_y nearer 10, lower |wind.u0|, the noise or wind.nodes, or shorten the run",
-                self.wind_node_updates,
-                self.substeps_per_step,
-                Self::MAX_WIND_NODE_UPDATES
-            ));
-        }
-        if over(self.puff_updates, Self::MAX_PUFF_UPDATES) {
-            return Some(format!(
-                "{:.3e} puff updates, more than the {:.0e} one run may take: lower plume.max_puffs, source.release_rate or the run's length",
-                self.puff_updates,
-                Self::MAX_PUFF_UPDATES
-            ));
-        }
-        None
-    }
-}
-
-impl WorldConfig {
-    /// What `seconds` (s) of this world cost (meaningful for a valid configuration).
-    pub fn cost(&self, seconds: f64) -> WorldCost {
-        let steps = (seconds.max(0.0) / self.dt).ceil();
-        let per_step = substeps(self.dt, substeps_per_s(&self.area, &self.wind, &self.noise));
-        let nodes = ((self.wind.nodes.0 + 2) * (self.wind.nodes.1 + 2)) as f64;
-        let live = (self.plume.max_puffs as f64).min(self.source.release_rate * seconds + 1.0);
-        WorldCost {
-            steps,
-            substeps_per_step: per_step,
-            wind_node_updates: steps * per_step * nodes,
-            puff_updates: steps * live,
-        }
     }
 }

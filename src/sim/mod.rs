@@ -8,20 +8,24 @@
 
 pub mod angle;
 mod config;
+mod cost;
 mod environment;
 pub mod geom;
+mod kernel;
 mod noise;
 mod picture;
 mod plume;
 mod puff_index;
 mod robot;
+mod substeps;
 mod wind;
 mod world;
 
 pub use config::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
-    WorldConfig, WorldCost,
+    WorldConfig,
 };
+pub use cost::WorldCost;
 pub use environment::Environment;
 pub use nalgebra::{Point2, Vector2};
 pub use picture::{Picture, PictureGrid, Weighting};

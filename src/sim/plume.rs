@@ -7,6 +7,7 @@ use rand::Rng;
 use rand_distr::{Distribution, Poisson, StandardNormal};
 
 use super::config::{Area, PlumeConfig, SourceConfig};
+use super::kernel::{TWO_PI_POW_1_5, contribution};
 use super::puff_index::{Drift, IndexCache, PuffIndex};
 use super::wind::WindField;
 
@@ -29,23 +30,6 @@ impl PlumeIndex {
             * plume.cfg.q
             / TWO_PI_POW_1_5
     }
-}
-
-/// (2 pi)^(3/2).
-const TWO_PI_POW_1_5: f64 = 15.749_609_945_722_419;
-
-/// Contributions beyond this many squared radii are below exp(-25) of a puff's peak and are
-/// skipped.
-pub(super) const CUTOFF_R2: f64 = 50.0;
-
-/// The contribution of the puff at (px, py) with squared radius r2 to the concentration at
-/// (x, y), before the factor Q / (2 pi)^(3/2); `None` beyond its reach. The direct sum and
-/// the index sum these same terms.
-#[inline]
-pub(super) fn contribution(x: f64, y: f64, px: f64, py: f64, r2: f64) -> Option<f64> {
-    let (dx, dy) = (x - px, y - py);
-    let d2 = dx * dx + dy * dy;
-    (d2 < CUTOFF_R2 * r2).then(|| (-0.5 * d2 / r2).exp() / (r2 * r2.sqrt()))
 }
 
 /// The live puffs, stored as columns for speed (m, m, m^2).
