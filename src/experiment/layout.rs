@@ -4,7 +4,7 @@
 //! shares.
 //!
 //! A layout ([`LayoutConfig`], the preset's `layout` section) is drawn per episode seed from
-//! its own random stream (the seed mixed with a constant), independent of the wind and plume
+//! its own random stream ([`Stream::Layout`](crate::base::Stream)), independent of the wind and plume
 //! streams: the same seed gives the same layout whatever the navigator, and seeds 1001..
 //! (training) never give the layouts of seeds 1..100 (evaluation). The draw:
 //!
@@ -21,16 +21,12 @@
 use std::borrow::Cow;
 
 use nalgebra::{Point2, Vector2};
-use rand::{RngExt, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
+use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 use super::preset::Preset;
-use crate::base::{Checked, FieldErrors, Validate};
+use crate::base::{Checked, FieldErrors, Stream, Validate};
 use crate::sim::Area;
-
-/// Mixed into the episode seed for the layout's stream (ASCII "layout").
-const STREAM: u64 = 0x6c61_796f_7574;
 
 /// Draws tried before a seed's layout falls back to the region's first fitting layout.
 const TRIES: usize = 10_000;
@@ -120,7 +116,7 @@ impl LayoutConfig {
     /// documentation. A region where no draw fits gives its last draw clamped into the area
     /// (preset checks refuse such regions first: [`LayoutConfig::fits`]).
     pub fn draw(&self, area: &Area, u0: Vector2<f64>, seed: u64) -> Layout {
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ STREAM);
+        let mut rng = Stream::Layout.of(seed);
         let mut uniform = |(lo, hi): (f64, f64)| lo + (hi - lo) * rng.random::<f64>();
         let u0 = if self.wind_speed_m_s.is_none() && self.wind_direction_deg.is_none() {
             u0

@@ -5,15 +5,13 @@
 //! environment with one robot.
 
 use nalgebra::Point2;
-use rand::SeedableRng;
-use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::config::WorldConfig;
 use super::picture::{Picture, Weighting};
 use super::plume::Plume;
 use super::robot::{Readings, Robot};
 use super::wind::WindField;
-use crate::base::Checked;
+use crate::base::{Checked, Stream, StreamRng};
 
 /// Wind and plume of one seed.
 ///
@@ -38,17 +36,15 @@ pub struct Environment {
     cfg: WorldConfig,
     wind: WindField,
     plume: Plume,
-    wind_rng: Xoshiro256PlusPlus,
-    plume_rng: Xoshiro256PlusPlus,
+    wind_rng: StreamRng,
+    plume_rng: StreamRng,
 }
 
 impl Environment {
     /// An environment at rest (wind at U0 everywhere, no puffs).
     pub fn new(cfg: Checked<WorldConfig>, seed: u64) -> Self {
         let cfg = cfg.into_inner();
-        let wind_rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-        let mut plume_rng = wind_rng.clone();
-        plume_rng.jump();
+        let (wind_rng, plume_rng) = (Stream::Wind.of(seed), Stream::Plume.of(seed));
         Self {
             wind: WindField::new(&cfg.area, &cfg.wind, &cfg.noise),
             plume: Plume::new(&cfg.plume, &cfg.source),
