@@ -32,19 +32,9 @@ pub fn field_errors(context: &str, errs: FieldErrors) -> anyhow::Error {
     anyhow::anyhow!(errs.with_context(context))
 }
 
-/// Parses `X,Y` (m).
+/// Parses `X,Y` (m), for clap: [`anfis_osl::sim::geom::parse_point`].
 pub fn parse_point(s: &str) -> Result<Point2<f64>, String> {
-    let (x, y) = s
-        .split_once(',')
-        .ok_or_else(|| format!("expected X,Y, got `{s}`"))?;
-    let num = |t: &str| {
-        t.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("`{t}` is not a finite number"))
-    };
-    Ok(Point2::new(num(x)?, num(y)?))
+    anfis_osl::sim::geom::parse_point(s).map_err(|e| e.to_string())
 }
 
 /// The presets with `--source` applied (each preset crossed with every source) and, with

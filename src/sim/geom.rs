@@ -36,6 +36,42 @@ pub fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
     angle_of(&(to - from))
 }
 
+/// Why a text is not a point `X,Y`: it names the part at fault.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum PointError {
+    /// No comma between the two numbers.
+    #[error("expected X,Y, got `{0}`")]
+    NotAPair(String),
+    /// One side is not a finite number.
+    #[error("`{0}` is not a finite number")]
+    NotFinite(String),
+}
+
+/// Parses `X,Y`, two finite numbers around a comma (spaces allowed around each): a point (m)
+/// on the command line (`--source`, `--start`) and in the dashboard's start list.
+///
+/// ```
+/// use anfis_osl::sim::geom::{PointError, parse_point};
+///
+/// assert_eq!(parse_point(" 20, -5.5")?, anfis_osl::sim::Point2::new(20.0, -5.5));
+/// assert_eq!(parse_point("20"), Err(PointError::NotAPair("20".into())));
+/// assert_eq!(parse_point("20,inf"), Err(PointError::NotFinite("inf".into())));
+/// # Ok::<(), PointError>(())
+/// ```
+pub fn parse_point(s: &str) -> Result<Point2<f64>, PointError> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| PointError::NotAPair(s.to_string()))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| PointError::NotFinite(t.to_string()))
+    };
+    Ok(Point2::new(num(x)?, num(y)?))
+}
+
 /// Serde for a `Point2<f64>` written as an `(x, y)` tuple, as preset files have it.
 pub mod point_tuple {
     use nalgebra::Point2;

@@ -9,6 +9,7 @@ use nalgebra::Point2;
 use super::train_setup::{Row, TrainSetup};
 use crate::anfis::{Method, MfKind, TrainParams};
 use crate::experiment::{NavigatorKind, Preset};
+use crate::sim::geom::parse_point;
 
 /// Most searches one training run may generate (per start).
 pub const MAX_SEARCHES: usize = 500;
@@ -107,15 +108,15 @@ impl TrainSetup {
                 .filter(|s| !s.trim().is_empty())
             {
                 match parse_point(part) {
-                    Some(p) if preset.area.contains(&p) => starts.push(p),
-                    Some(p) => errors.push(format!(
+                    Ok(p) if preset.area.contains(&p) => starts.push(p),
+                    Ok(p) => errors.push(format!(
                         "{}: ({}, {}) lies outside the area",
                         Row::Starts.label(),
                         p.x,
                         p.y
                     )),
-                    None => errors.push(format!(
-                        "{}: `{}` is not x,y",
+                    Err(e) => errors.push(format!(
+                        "{}: `{}` is not x,y: {e}",
                         Row::Starts.label(),
                         part.trim()
                     )),
@@ -169,12 +170,6 @@ impl TrainSetup {
             Err(errors)
         }
     }
-}
-
-fn parse_point(s: &str) -> Option<Point2<f64>> {
-    let (x, y) = s.split_once(',')?;
-    let (x, y): (f64, f64) = (x.trim().parse().ok()?, y.trim().parse().ok()?);
-    (x.is_finite() && y.is_finite()).then(|| Point2::new(x, y))
 }
 
 #[cfg(test)]
