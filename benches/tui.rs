@@ -2,15 +2,18 @@
 //! 3000 puffs (paper-test1 after a 300 s warm-up), for each marker; and a key press handled
 //! and drawn (the loop's work between a key arriving and the screen changing, less the
 //! terminal's own write); the frame with a model and a training run in their panels; and the
-//! same at 80 x 24, the SSH size. Run: `cargo bench --bench tui`.
+//! same at 80 x 24, the SSH size; and the dashboard's statistics counting an episode with
+//! none and with 9,900 counted before it. Run: `cargo bench --bench tui`.
 
 use std::path::Path;
+use std::time::{Duration, Instant};
 
 use anfis_osl::anfis::{EpochReport, MfKind, Model};
 use anfis_osl::base::Validate;
-use anfis_osl::experiment::Preset;
+use anfis_osl::experiment::batch::{EpisodeRecord, Summaries};
+use anfis_osl::experiment::{EpisodeResult, Outcome, Preset};
 use anfis_osl::tui::{Headless, Marker};
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn dashboard(marker: Marker) -> Headless {
     sized(marker, 200, 60)
@@ -109,5 +112,68 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// Episode `i` of a dashboard session: three (preset, navigator) groups, four in five found
+/// the source, at times spread over 10-290 s in 0.1 s steps, one in twenty a wrong declaration.
+fn episode(i: usize) -> EpisodeRecord {
+    let success = !i.is_multiple_of(5);
+    let outcome = match (success, i % 20) {
+        (true, _) => Outcome::Found,
+        (false, 0) => Outcome::WrongDeclaration,
+        (false, _) => Outcome::TimeLimit,
+    };
+    let navigator = ["moth", "bayes", "anfis:fu-anfis.ron"][i % 3].to_string();
+    EpisodeRecord {
+        preset: "default.ron".to_string(),
+        navigator: navigator.clone(),
+        start_x: 60.0,
+        start_y: -40.0,
+        result: EpisodeResult {
+            navigator,
+            seed: i as u64,
+            success,
+            outcome,
+            time_s: ((i * 7919) % 2800 + 100) as f64 * 0.1,
+            first_detection_s: Some(5.0),
+            path_length_m: 100.0,
+            final_x: 20.0,
+            final_y: 0.0,
+            steps: 1000,
+            trace: Vec::new(),
+        },
+    }
+}
+
+/// The dashboard counts each ended episode once into its statistics (`Summaries::add`, what
+/// its `Stats::push` calls): 100 episodes counted after none (the first 100 of 10,000) and
+/// after 9,900 (the last 100), per episode side by side.
+fn stats(c: &mut Criterion) {
+    let records: Vec<EpisodeRecord> = (0..10_000).map(episode).collect();
+    let mut g = c.benchmark_group("tui stats");
+    g.throughput(Throughput::Elements(100));
+    for (name, before) in [("first 100 of 10000", 0), ("last 100 of 10000", 9_900)] {
+        let mut counted = Summaries::default();
+        for r in &records[..before] {
+            counted.add(r);
+        }
+        let batch = &records[before..before + 100];
+        g.bench_function(format!("count an episode, {name}"), |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let mut table = counted.clone();
+                    let t = Instant::now();
+                    for r in batch {
+                        table.add(r);
+                    }
+                    total += t.elapsed();
+                    std::hint::black_box(&table);
+                }
+                total
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, stats);
 criterion_main!(benches);

@@ -2,6 +2,8 @@
 //! run in parallel (rayon) and summarised as in the paper's Table III. Each episode depends only
 //! on its own (preset, navigator, start, seed), so results do not depend on the thread count.
 
+use std::cmp::Ordering;
+use std::collections::{BTreeMap, HashMap};
 use std::io::Write;
 
 use nalgebra::Point2;
@@ -146,56 +148,150 @@ pub struct Summary {
     pub wrong_declarations: usize,
 }
 
-/// Groups records by (preset, navigator, start) in first-seen order and summarises each.
+/// Groups records by (preset, navigator, start) in first-seen order and summarises each: a
+/// fold over [`Summaries`].
 pub fn summarize(records: &[EpisodeRecord]) -> Vec<Summary> {
-    let mut keys: Vec<(String, String, f64, f64)> = Vec::new();
+    let mut table = Summaries::default();
     for r in records {
-        let k = (r.preset.clone(), r.navigator.clone(), r.start_x, r.start_y);
-        if !keys.contains(&k) {
-            keys.push(k);
+        table.add(r);
+    }
+    table.rows()
+}
+
+/// Table III statistics kept up to date as episodes end: [`Summaries::add`] costs O(log n)
+/// whatever was counted before (the dashboard adds each episode once), and [`Summaries::rows`]
+/// equals [`summarize`] of the records added, to the bit. The mean and the standard deviation
+/// are sums over the sorted success times, so a row is computed from them when asked
+/// (O(successes of that group)); [`Summaries::row`] asks for one group only.
+#[derive(Debug, Clone, Default)]
+pub struct Summaries {
+    /// The groups in first-seen order.
+    groups: Vec<Group>,
+    /// Each group's index in `groups`, by (preset, navigator, start x and y as bits, -0 as 0).
+    index: HashMap<(String, String, u64, u64), usize>,
+}
+
+/// The counts of one (preset, navigator, start) group.
+#[derive(Debug, Clone)]
+struct Group {
+    preset: String,
+    navigator: String,
+    start_x: f64,
+    start_y: f64,
+    episodes: usize,
+    wrong_declarations: usize,
+    /// The successes' times (s), sorted, each with how often it occurred.
+    times: BTreeMap<Time, usize>,
+    successes: usize,
+}
+
+/// A time ordered by [`f64::total_cmp`], the order `summarize` sorts in.
+#[derive(Debug, Clone, Copy)]
+struct Time(f64);
+
+impl PartialEq for Time {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Time {}
+impl PartialOrd for Time {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Time {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// The bits of a start coordinate as a group key: equal coordinates (0 and -0 too) give equal
+/// keys, as `==` groups them. Starts lie in the area, so none is NaN.
+fn key_bits(v: f64) -> u64 {
+    (v + 0.0).to_bits()
+}
+
+impl Summaries {
+    /// Counts one episode into its group (a new group after the others).
+    pub fn add(&mut self, r: &EpisodeRecord) {
+        let key = (
+            r.preset.clone(),
+            r.navigator.clone(),
+            key_bits(r.start_x),
+            key_bits(r.start_y),
+        );
+        let groups = &mut self.groups;
+        let at = *self.index.entry(key).or_insert_with(|| {
+            groups.push(Group {
+                preset: r.preset.clone(),
+                navigator: r.navigator.clone(),
+                start_x: r.start_x,
+                start_y: r.start_y,
+                episodes: 0,
+                wrong_declarations: 0,
+                times: BTreeMap::new(),
+                successes: 0,
+            });
+            groups.len() - 1
+        });
+        let g = &mut self.groups[at];
+        g.episodes += 1;
+        if r.result.success {
+            g.successes += 1;
+            *g.times.entry(Time(r.result.time_s)).or_insert(0) += 1;
+        }
+        if r.result.outcome == Outcome::WrongDeclaration {
+            g.wrong_declarations += 1;
         }
     }
-    keys.into_iter()
-        .map(|(preset, navigator, sx, sy)| {
-            let group: Vec<&EpisodeRecord> = records
-                .iter()
-                .filter(|r| {
-                    r.preset == preset
-                        && r.navigator == navigator
-                        && r.start_x == sx
-                        && r.start_y == sy
-                })
-                .collect();
-            let n = group.len();
-            let mut times: Vec<f64> = group
-                .iter()
-                .filter(|r| r.result.success)
-                .map(|r| r.result.time_s)
-                .collect();
-            times.sort_by(f64::total_cmp);
-            let k = times.len();
-            let (lo, hi) = wilson(k, n);
-            let wrong = group
-                .iter()
-                .filter(|r| r.result.outcome == Outcome::WrongDeclaration)
-                .count();
-            Summary {
-                preset,
-                navigator,
-                start_x: sx,
-                start_y: sy,
-                episodes: n,
-                successes: k,
-                success_rate: if n > 0 { k as f64 / n as f64 } else { 0.0 },
-                success_ci_low: lo,
-                success_ci_high: hi,
-                mean_time_s: mean(&times),
-                median_time_s: median(&times),
-                std_time_s: std_dev(&times),
-                wrong_declarations: wrong,
-            }
-        })
-        .collect()
+
+    /// How many groups there are.
+    pub fn len(&self) -> usize {
+        self.groups.len()
+    }
+
+    /// Whether no episode was added.
+    pub fn is_empty(&self) -> bool {
+        self.groups.is_empty()
+    }
+
+    /// The summary of group `i` (first-seen order); `None` past the last.
+    pub fn row(&self, i: usize) -> Option<Summary> {
+        self.groups.get(i).map(Group::summary)
+    }
+
+    /// Every group's summary, in first-seen order.
+    pub fn rows(&self) -> Vec<Summary> {
+        self.groups.iter().map(Group::summary).collect()
+    }
+}
+
+impl Group {
+    fn summary(&self) -> Summary {
+        let times: Vec<f64> = self
+            .times
+            .iter()
+            .flat_map(|(t, &count)| std::iter::repeat_n(t.0, count))
+            .collect();
+        let (n, k) = (self.episodes, self.successes);
+        let (lo, hi) = wilson(k, n);
+        Summary {
+            preset: self.preset.clone(),
+            navigator: self.navigator.clone(),
+            start_x: self.start_x,
+            start_y: self.start_y,
+            episodes: n,
+            successes: k,
+            success_rate: if n > 0 { k as f64 / n as f64 } else { 0.0 },
+            success_ci_low: lo,
+            success_ci_high: hi,
+            mean_time_s: mean(&times),
+            median_time_s: median(&times),
+            std_time_s: std_dev(&times),
+            wrong_declarations: self.wrong_declarations,
+        }
+    }
 }
 
 fn mean(v: &[f64]) -> Option<f64> {

@@ -4,30 +4,37 @@
 //! records and Table III summary as `anfis-osl eval` (`experiment::batch`), so the CSV export
 //! reads like `eval --csv`.
 
+use std::cell::OnceCell;
 use std::path::Path;
 
-use crate::experiment::batch::{EpisodeRecord, Summary, summarize, write_records_csv};
+use crate::experiment::batch::{EpisodeRecord, Summaries, Summary, write_records_csv};
 
-/// Every ended episode and the summary of their groups.
+/// Every ended episode and the running statistics of their groups.
 #[derive(Debug, Clone, Default)]
 pub struct Stats {
     records: Vec<EpisodeRecord>,
-    summary: Vec<Summary>,
+    table: Summaries,
+    /// The table's rows since the last episode, made when first asked for (a frame).
+    rows: OnceCell<Vec<Summary>>,
 }
 
 impl Stats {
-    /// Adds an ended episode and updates the summary.
+    /// Adds an ended episode, counted once into its group: O(log n), the same with 10 or
+    /// 10,000 episodes before it.
     pub fn push(&mut self, record: EpisodeRecord) {
+        self.table.add(&record);
         self.records.push(record);
-        self.summary = summarize(&self.records);
+        self.rows.take();
     }
     /// Every ended episode, in order.
     pub fn records(&self) -> &[EpisodeRecord] {
         &self.records
     }
-    /// One row per (preset, navigator, start) group, in first-seen order.
+    /// One row per (preset, navigator, start) group, in first-seen order: what
+    /// `summarize(records())` gives, made from the counts once per new episode, when the
+    /// next frame asks (O(successes)).
     pub fn summary(&self) -> &[Summary] {
-        &self.summary
+        self.rows.get_or_init(|| self.table.rows())
     }
     /// Writes the episodes as `eval --csv` does, atomically.
     pub fn export(&self, path: &Path) -> std::io::Result<()> {
