@@ -13,6 +13,10 @@ pub struct WorldCost {
     pub steps: f64,
     /// Wind sub-steps per control step (the explicit scheme's stability).
     pub substeps_per_step: f64,
+    /// Wind grid nodes, borders included.
+    pub wind_nodes: f64,
+    /// Live puffs at most: the cap, or every puff the source can have released.
+    pub live_puffs: f64,
     /// Wind grid node updates (steps x sub-steps x nodes).
     pub wind_node_updates: f64,
     /// Puff updates (steps x live puffs, at most).
@@ -70,6 +74,8 @@ impl WorldConfig {
         WorldCost {
             steps,
             substeps_per_step: per_step,
+            wind_nodes: nodes,
+            live_puffs: live,
             wind_node_updates: steps * per_step * nodes,
             puff_updates: steps * live,
         }

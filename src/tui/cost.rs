@@ -1,8 +1,8 @@
 //! What a preset costs the dashboard, checked before it is applied: a valid preset can still
 //! ask for work no frame can hold (U0 east 1e7 m/s needs 10^12 wind sub-steps per control step;
 //! a warm-up of hours; a plume of millions of puffs). The estimate multiplies counts known
-//! from the parameters alone (wind sub-steps from `sim::WorldConfig::cost`, puffs from
-//! the release rate and the cap, picture cells from the puffs' largest size) by the time each
+//! from the parameters alone (steps, wind sub-steps, grid nodes and live puffs from
+//! `sim::WorldConfig::cost`, picture cells from the puffs' largest size) by the time each
 //! unit takes on the 2-core machine of docs/benchmarks.md (`anfis-osl bench sim` on presets
 //! built to load one term each), rounded up.
 
@@ -71,17 +71,15 @@ fn within(v: f64, max: f64) -> bool {
     v <= max
 }
 
-/// The cost of running `p` in the dashboard.
+/// The cost of running `p` in the dashboard: the counts are `sim::WorldConfig::cost`'s.
 pub fn estimate(p: &Preset) -> Cost {
     let ep = &p.episode;
-    let dt = ep.dt;
-    let (ix, iy) = p.wind.nodes;
-    let wind_nodes = (ix as f64 + 2.0) * (iy as f64 + 2.0);
-    let wind_substeps = p.world_config().cost(dt).substeps_per_step;
+    let world = p.world_config();
     let lifetime = ep.warmup_s + ep.time_limit_s;
-    let puffs = (p.source.release_rate * lifetime).min(p.plume.max_puffs as f64);
+    let life = world.cost(lifetime);
+    let (wind_substeps, wind_nodes, puffs) =
+        (life.substeps_per_step, life.wind_nodes, life.live_puffs);
     let step_s = wind_substeps * wind_nodes * WIND_CELL_S + puffs * PUFF_S;
-    let steps_warm = (ep.warmup_s / dt).ceil();
     // The largest puff covers 6 radii of picture cells each way, at most the whole picture.
     let r = (p.plume.r0_sq + p.plume.growth * lifetime).sqrt();
     let (w, h) = (p.area.width(), p.area.height());
@@ -92,9 +90,9 @@ pub fn estimate(p: &Preset) -> Cost {
         wind_nodes,
         puffs,
         step_s,
-        warmup_s: steps_warm * step_s,
+        warmup_s: world.cost(ep.warmup_s).steps * step_s,
         frame_s: puffs * across * down * SPLAT_CELL_S,
-        steps: (ep.time_limit_s / dt).round(),
+        steps: world.cost(ep.time_limit_s).steps,
         map_cells: p.bayes.map_cells(&p.area),
     }
 }
