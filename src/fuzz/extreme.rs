@@ -10,7 +10,9 @@ use proptest::test_runner::RngSeed;
 use crate::base::Validate;
 use crate::experiment::preset::MAX_MAP_CELLS;
 use crate::experiment::{NavigatorKind, Preset, build_navigator};
-use crate::sim::{Point2, Vector2, World, WorldCost};
+use crate::sim::{
+    Area, NoiseConfig, PlumeConfig, Point2, SourceConfig, Vector2, WindConfig, World, WorldCost,
+};
 
 /// A value in [lo, hi] (log-uniform when the range spans decades), its default, or now and
 /// then one at the edges of f64: most presets are in range (and their cost is what is
@@ -53,24 +55,17 @@ prop_compose! {
         (r0, growth, sigma, max_puffs) in (num(0.001, 1e-6, 100.0), num(0.001, 0.0, 100.0),
             num(0.5, 0.0, 100.0), count(20_000, 1, 1_000_000)),
     ) -> Preset {
-        let mut p = Preset::default();
-        p.area.x_max = x_max;
-        p.area.y_min = -y_half;
-        p.area.y_max = y_half;
-        p.source.release_rate = rate;
-        p.source.position = Point2::new((x_max * 0.2).min(20.0), 0.0);
-        p.wind.u0 = Vector2::new(u, v);
-        p.wind.nodes = (nodes, nodes);
-        p.wind.k_x = k_x;
-        p.wind.k_y = k_y;
-        p.noise.zeta = zeta;
-        p.noise.gain = gain;
-        p.noise.damping = damping;
-        p.noise.bandwidth = bw;
-        p.plume.r0_sq = r0;
-        p.plume.growth = growth;
-        p.plume.sigma = sigma;
-        p.plume.max_puffs = max_puffs;
+        let mut p = Preset {
+            area: Area { x_max, y_min: -y_half, y_max: y_half, ..Area::default() },
+            source: SourceConfig {
+                position: Point2::new((x_max * 0.2).min(20.0), 0.0),
+                release_rate: rate,
+            },
+            wind: WindConfig { u0: Vector2::new(u, v), nodes: (nodes, nodes), k_x, k_y },
+            noise: NoiseConfig { zeta, gain, damping, bandwidth: bw },
+            plume: PlumeConfig { r0_sq: r0, growth, sigma, max_puffs, ..PlumeConfig::default() },
+            ..Preset::default()
+        };
         p.robot.start = Point2::new(x_max * 0.6, 0.0);
         p
     }
@@ -165,8 +160,7 @@ proptest! {
         let mut world = World::new(p.world(), 5);
         let mut nav = build_navigator(NavigatorKind::Bayes, &p, None)
             .map_err(|e| TestCaseError::fail(e.to_string()))?;
-        let nodes = ((p.wind.nodes.0 + 2) * (p.wind.nodes.1 + 2)) as f64;
-        let per_step = cost.substeps_per_step * nodes + p.plume.max_puffs as f64;
+        let per_step = cost.substeps_per_step * cost.wind_nodes + p.plume.max_puffs as f64;
         let steps = ((2e7 / per_step) as usize).clamp(1, 40);
         for _ in 0..steps {
             world.step(nav.decide(&world.sense()).psi_c);

@@ -225,24 +225,19 @@ pub struct InputRow {
 pub const OUTPUT: &str = "psi_c";
 
 impl InputRow {
-    /// The paper's six inputs: u_x, u_y, rho, x, y, psi.
-    pub const PAPER: InputRow = InputRow {
-        inputs: [
-            Input::Ux,
-            Input::Uy,
-            Input::Rho,
-            Input::X,
-            Input::Y,
-            Input::Psi,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-        ],
-        len: 6,
-    };
+    /// The paper's six inputs: u_x, u_y, rho, x, y, psi (the first six of [`Input::ALL`]).
+    pub const PAPER: InputRow = InputRow::first_of_all(6);
+
+    /// The first `len` inputs of [`Input::ALL`] (`len` at most [`MAX_INPUTS`]).
+    const fn first_of_all(len: usize) -> InputRow {
+        let mut inputs = [Input::Ux; MAX_INPUTS];
+        let mut k = 0;
+        while k < len {
+            inputs[k] = Input::ALL[k];
+            k += 1;
+        }
+        InputRow { inputs, len }
+    }
 
     /// A row of these inputs, in this order (1 to [`MAX_INPUTS`], none twice).
     pub fn new(inputs: &[Input]) -> Result<Self, NavError> {

@@ -320,6 +320,36 @@ fn finite(e: &mut FieldErrors, path: &str, v: f64) {
     e.need(v.is_finite(), path, "a finite number", v);
 }
 
+/// A position (m) that must lie in the area.
+fn inside(e: &mut FieldErrors, area: &Area, path: &str, p: &Point2<f64>) {
+    e.require(area.contains(p), path, || {
+        format!("({}, {}) lies outside the area", p.x, p.y)
+    });
+}
+
+/// A field's lower bound.
+#[derive(Clone, Copy)]
+enum Floor {
+    /// A finite number > 0.
+    Positive,
+    /// A finite number >= 0.
+    NonNegative,
+}
+
+/// Checks each field's floor, then each field's ceiling (`max`, with its reason in words), in
+/// that order: (path, value, floor, max, reason).
+fn bounded(e: &mut FieldErrors, fields: &[(&str, f64, Floor, f64, &str)]) {
+    for &(path, v, floor, _, _) in fields {
+        match floor {
+            Floor::Positive => positive(e, path, v),
+            Floor::NonNegative => non_negative(e, path, v),
+        }
+    }
+    for &(path, v, _, max, why) in fields {
+        e.at_most(path, v, max, why);
+    }
+}
+
 impl Validate for WorldConfig {
     fn validate(&self, e: &mut FieldErrors) {
         let a = &self.area;
@@ -356,9 +386,7 @@ impl Validate for WorldConfig {
             format!("must exceed area.y_min ({})", a.y_min)
         });
         let s = &self.source;
-        e.require(a.contains(&s.position), "source", || {
-            format!("({}, {}) lies outside the area", s.position.x, s.position.y)
-        });
+        inside(e, a, "source", &s.position);
         non_negative(e, "source.release_rate", s.release_rate);
         e.at_most(
             "source.release_rate",
@@ -390,34 +418,59 @@ impl Validate for WorldConfig {
         e.at_most("wind.k_x", w.k_x, 1e3, k);
         e.at_most("wind.k_y", w.k_y, 1e3, k);
         let n = &self.noise;
-        non_negative(e, "noise.zeta", n.zeta);
-        non_negative(e, "noise.gain", n.gain);
-        positive(e, "noise.damping", n.damping);
-        positive(e, "noise.bandwidth", n.bandwidth);
-        e.at_most("noise.zeta", n.zeta, 100.0, "the paper uses 3 and 5");
-        e.at_most("noise.gain", n.gain, 50.0, "m/s per unit noise");
-        e.at_most("noise.damping", n.damping, 100.0, "a damping ratio");
-        e.at_most("noise.bandwidth", n.bandwidth, 100.0, "rad/s");
+        use Floor::{NonNegative, Positive};
+        bounded(
+            e,
+            &[
+                (
+                    "noise.zeta",
+                    n.zeta,
+                    NonNegative,
+                    100.0,
+                    "the paper uses 3 and 5",
+                ),
+                (
+                    "noise.gain",
+                    n.gain,
+                    NonNegative,
+                    50.0,
+                    "m/s per unit noise",
+                ),
+                (
+                    "noise.damping",
+                    n.damping,
+                    Positive,
+                    100.0,
+                    "a damping ratio",
+                ),
+                ("noise.bandwidth", n.bandwidth, Positive, 100.0, "rad/s"),
+            ],
+        );
         let std = "m/s, the corners' wind std gain sqrt(zeta) sqrt(bandwidth / (4 damping))";
         e.at_most("noise.gain", n.corner_std(), 10.0, std);
         let p = &self.plume;
-        positive(e, "plume.r0_sq", p.r0_sq);
-        non_negative(e, "plume.growth", p.growth);
-        non_negative(e, "plume.sigma", p.sigma);
-        positive(e, "plume.q", p.q);
-        e.at_most("plume.r0_sq", p.r0_sq, 100.0, "m^2: a release 20 m across");
-        e.at_most("plume.growth", p.growth, 100.0, "m^2/s");
-        e.at_most("plume.sigma", p.sigma, 100.0, "m/s^0.5");
-        e.at_most("plume.q", p.q, 1e9, "concentration units x m^3");
+        bounded(
+            e,
+            &[
+                (
+                    "plume.r0_sq",
+                    p.r0_sq,
+                    Positive,
+                    100.0,
+                    "m^2: a release 20 m across",
+                ),
+                ("plume.growth", p.growth, NonNegative, 100.0, "m^2/s"),
+                ("plume.sigma", p.sigma, NonNegative, 100.0, "m/s^0.5"),
+                ("plume.q", p.q, Positive, 1e9, "concentration units x m^3"),
+            ],
+        );
         e.require(
             p.max_puffs >= 1 && p.max_puffs <= 10_000_000,
             "plume.max_puffs",
             || format!("must be 1 to 10000000, got {}", p.max_puffs),
         );
         let r = &self.robot;
-        e.require(a.contains(&r.start), "robot.start", || {
-            format!("({}, {}) lies outside the area", r.start.x, r.start.y)
-        });
+        inside(e, a, "robot.start", &r.start);
         finite(e, "robot.heading", r.heading);
         e.at_most(
             "robot.heading",
