@@ -15,7 +15,7 @@ pub mod measure;
 
 pub use cluster::shard::Shard;
 pub use core::batch::{
-    EpisodeRecord, RECORD_COLUMNS, Summary, summarize, wilson, write_records_csv,
+    EpisodeRecord, RECORD_COLUMNS, Summaries, Summary, summarize, wilson, write_records_csv,
 };
 pub use core::episode::{Episode, run_episode};
 pub use core::field_path::PresetField;

@@ -29,7 +29,7 @@
 //! The last-detection inputs are 0 before any detection; models see rows only after the first.
 
 use super::NavError;
-use super::features::Memory;
+use super::memory::Memory;
 use crate::anfis::Model;
 use crate::sim::Readings;
 use crate::sim::angle::wrap;
@@ -192,6 +192,11 @@ pub fn anfis_heading(psi: f64) -> f64 {
     psi.rem_euclid(std::f64::consts::TAU)
 }
 
+/// Whether any of `inputs` remembers (needs a [`super::RowBuilder`] fed every step).
+pub fn remembers(inputs: &[Input]) -> bool {
+    inputs.iter().any(|i| i.remembers())
+}
+
 /// The most inputs a row may have (a grid partition of 2 MFs per input has 2^n rules).
 pub const MAX_INPUTS: usize = 12;
 
@@ -220,24 +225,19 @@ pub struct InputRow {
 pub const OUTPUT: &str = "psi_c";
 
 impl InputRow {
-    /// The paper's six inputs: u_x, u_y, rho, x, y, psi.
-    pub const PAPER: InputRow = InputRow {
-        inputs: [
-            Input::Ux,
-            Input::Uy,
-            Input::Rho,
-            Input::X,
-            Input::Y,
-            Input::Psi,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-            Input::Ux,
-        ],
-        len: 6,
-    };
+    /// The paper's six inputs: u_x, u_y, rho, x, y, psi (the first six of [`Input::ALL`]).
+    pub const PAPER: InputRow = InputRow::first_of_all(6);
+
+    /// The first `len` inputs of [`Input::ALL`] (`len` at most [`MAX_INPUTS`]).
+    const fn first_of_all(len: usize) -> InputRow {
+        let mut inputs = [Input::Ux; MAX_INPUTS];
+        let mut k = 0;
+        while k < len {
+            inputs[k] = Input::ALL[k];
+            k += 1;
+        }
+        InputRow { inputs, len }
+    }
 
     /// A row of these inputs, in this order (1 to [`MAX_INPUTS`], none twice).
     pub fn new(inputs: &[Input]) -> Result<Self, NavError> {
@@ -306,7 +306,7 @@ impl InputRow {
 
     /// Whether some input remembers earlier readings.
     pub fn remembers(&self) -> bool {
-        super::features::remembers(self.inputs())
+        remembers(self.inputs())
     }
 
     /// The input names, in order.

@@ -9,7 +9,6 @@ use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::geom::{point_tuple, vector_tuple};
-use super::wind::{substeps, substeps_per_s};
 use crate::base::{FieldErrors, Validate};
 
 /// The rectangular search area (m).
@@ -176,6 +175,11 @@ impl Default for NoiseConfig {
 }
 
 impl NoiseConfig {
+    /// Whether the corners' noise can move at all (`zeta` and `gain` both above 0).
+    pub fn is_on(&self) -> bool {
+        self.zeta > 0.0 && self.gain > 0.0
+    }
+
     /// Stationary standard deviation of one corner channel (m/s).
     pub fn corner_std(&self) -> f64 {
         if self.zeta == 0.0 || self.gain == 0.0 {
@@ -316,6 +320,36 @@ fn finite(e: &mut FieldErrors, path: &str, v: f64) {
     e.need(v.is_finite(), path, "a finite number", v);
 }
 
+/// A position (m) that must lie in the area.
+fn inside(e: &mut FieldErrors, area: &Area, path: &str, p: &Point2<f64>) {
+    e.require(area.contains(p), path, || {
+        format!("({}, {}) lies outside the area", p.x, p.y)
+    });
+}
+
+/// A field's lower bound.
+#[derive(Clone, Copy)]
+enum Floor {
+    /// A finite number > 0.
+    Positive,
+    /// A finite number >= 0.
+    NonNegative,
+}
+
+/// Checks each field's floor, then each field's ceiling (`max`, with its reason in words), in
+/// that order: (path, value, floor, max, reason).
+fn bounded(e: &mut FieldErrors, fields: &[(&str, f64, Floor, f64, &str)]) {
+    for &(path, v, floor, _, _) in fields {
+        match floor {
+            Floor::Positive => positive(e, path, v),
+            Floor::NonNegative => non_negative(e, path, v),
+        }
+    }
+    for &(path, v, _, max, why) in fields {
+        e.at_most(path, v, max, why);
+    }
+}
+
 impl Validate for WorldConfig {
     fn validate(&self, e: &mut FieldErrors) {
         let a = &self.area;
@@ -352,9 +386,7 @@ impl Validate for WorldConfig {
             format!("must exceed area.y_min ({})", a.y_min)
         });
         let s = &self.source;
-        e.require(a.contains(&s.position), "source", || {
-            format!("({}, {}) lies outside the area", s.position.x, s.position.y)
-        });
+        inside(e, a, "source", &s.position);
         non_negative(e, "source.release_rate", s.release_rate);
         e.at_most(
             "source.release_rate",
@@ -374,7 +406,7 @@ impl Validate for WorldConfig {
         );
         non_negative(e, "wind.k_x", w.k_x);
         non_negative(e, "wind.k_y", w.k_y);
-        let noisy = self.noise.zeta > 0.0 && self.noise.gain > 0.0;
+        let noisy = self.noise.is_on();
         for (path, k) in [("wind.k_x", w.k_x), ("wind.k_y", w.k_y)] {
             e.require(!noisy || k != 0.0, path, || {
                 "must be > 0 while the boundary noise is on (noise.zeta and noise.gain > 0): \
@@ -386,34 +418,59 @@ impl Validate for WorldConfig {
         e.at_most("wind.k_x", w.k_x, 1e3, k);
         e.at_most("wind.k_y", w.k_y, 1e3, k);
         let n = &self.noise;
-        non_negative(e, "noise.zeta", n.zeta);
-        non_negative(e, "noise.gain", n.gain);
-        positive(e, "noise.damping", n.damping);
-        positive(e, "noise.bandwidth", n.bandwidth);
-        e.at_most("noise.zeta", n.zeta, 100.0, "the paper uses 3 and 5");
-        e.at_most("noise.gain", n.gain, 50.0, "m/s per unit noise");
-        e.at_most("noise.damping", n.damping, 100.0, "a damping ratio");
-        e.at_most("noise.bandwidth", n.bandwidth, 100.0, "rad/s");
+        use Floor::{NonNegative, Positive};
+        bounded(
+            e,
+            &[
+                (
+                    "noise.zeta",
+                    n.zeta,
+                    NonNegative,
+                    100.0,
+                    "the paper uses 3 and 5",
+                ),
+                (
+                    "noise.gain",
+                    n.gain,
+                    NonNegative,
+                    50.0,
+                    "m/s per unit noise",
+                ),
+                (
+                    "noise.damping",
+                    n.damping,
+                    Positive,
+                    100.0,
+                    "a damping ratio",
+                ),
+                ("noise.bandwidth", n.bandwidth, Positive, 100.0, "rad/s"),
+            ],
+        );
         let std = "m/s, the corners' wind std gain sqrt(zeta) sqrt(bandwidth / (4 damping))";
         e.at_most("noise.gain", n.corner_std(), 10.0, std);
         let p = &self.plume;
-        positive(e, "plume.r0_sq", p.r0_sq);
-        non_negative(e, "plume.growth", p.growth);
-        non_negative(e, "plume.sigma", p.sigma);
-        positive(e, "plume.q", p.q);
-        e.at_most("plume.r0_sq", p.r0_sq, 100.0, "m^2: a release 20 m across");
-        e.at_most("plume.growth", p.growth, 100.0, "m^2/s");
-        e.at_most("plume.sigma", p.sigma, 100.0, "m/s^0.5");
-        e.at_most("plume.q", p.q, 1e9, "concentration units x m^3");
+        bounded(
+            e,
+            &[
+                (
+                    "plume.r0_sq",
+                    p.r0_sq,
+                    Positive,
+                    100.0,
+                    "m^2: a release 20 m across",
+                ),
+                ("plume.growth", p.growth, NonNegative, 100.0, "m^2/s"),
+                ("plume.sigma", p.sigma, NonNegative, 100.0, "m/s^0.5"),
+                ("plume.q", p.q, Positive, 1e9, "concentration units x m^3"),
+            ],
+        );
         e.require(
             p.max_puffs >= 1 && p.max_puffs <= 10_000_000,
             "plume.max_puffs",
             || format!("must be 1 to 10000000, got {}", p.max_puffs),
         );
         let r = &self.robot;
-        e.require(a.contains(&r.start), "robot.start", || {
-            format!("({}, {}) lies outside the area", r.start.x, r.start.y)
-        });
+        inside(e, a, "robot.start", &r.start);
         finite(e, "robot.heading", r.heading);
         e.at_most(
             "robot.heading",
@@ -460,77 +517,5 @@ impl Validate for WorldConfig {
             "dt",
             || format!("must be in (0, 10] s, got {}", self.dt),
         );
-    }
-}
-
-/// What simulating a world for some time costs, counted before it runs: the quantities its
-/// work is proportional to. Upper bounds (live puffs are bounded by both the cap and what the
-/// source can have released).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WorldCost {
-    /// Control steps.
-    pub steps: f64,
-    /// Wind sub-steps per control step (the explicit scheme's stability).
-    pub substeps_per_step: f64,
-    /// Wind grid node updates (steps x sub-steps x nodes).
-    pub wind_node_updates: f64,
-    /// Puff updates (steps x live puffs, at most).
-    pub puff_updates: f64,
-}
-
-/// Beyond `max`, or not a number (a cost that overflowed or was undefined).
-fn over(v: f64, max: f64) -> bool {
-    v.is_nan() || v > max
-}
-
-impl WorldCost {
-    /// The most control steps one run may take.
-    pub const MAX_STEPS: f64 = 1e8;
-    /// The most wind-node updates one run may take (a few minutes of work).
-    pub const MAX_WIND_NODE_UPDATES: f64 = 5e10;
-    /// The most puff updates one run may take (a few minutes of work).
-    pub const MAX_PUFF_UPDATES: f64 = 2e10;
-
-    /// What is over the limits, in words; `None` when the run is affordable.
-    pub fn excess(&self) -> Option<String> {
-        if over(self.steps, Self::MAX_STEPS) {
-            return Some(format!(
-                "{:.3e} control steps, more than the {:.0e} one run may take: shorten it or raise dt",
-                self.steps,
-                Self::MAX_STEPS
-            ));
-        }
-        if over(self.wind_node_updates, Self::MAX_WIND_NODE_UPDATES) {
-            return Some(format!(
-                "{:.3e} wind-grid updates ({:.3e} sub-steps per control step), more than the {:.0e} one run may take: bring wind.k_x and wind.k_y nearer 10, lower |wind.u0|, the noise or wind.nodes, or shorten the run",
-                self.wind_node_updates,
-                self.substeps_per_step,
-                Self::MAX_WIND_NODE_UPDATES
-            ));
-        }
-        if over(self.puff_updates, Self::MAX_PUFF_UPDATES) {
-            return Some(format!(
-                "{:.3e} puff updates, more than the {:.0e} one run may take: lower plume.max_puffs, source.release_rate or the run's length",
-                self.puff_updates,
-                Self::MAX_PUFF_UPDATES
-            ));
-        }
-        None
-    }
-}
-
-impl WorldConfig {
-    /// What `seconds` (s) of this world cost (meaningful for a valid configuration).
-    pub fn cost(&self, seconds: f64) -> WorldCost {
-        let steps = (seconds.max(0.0) / self.dt).ceil();
-        let per_step = substeps(self.dt, substeps_per_s(&self.area, &self.wind, &self.noise));
-        let nodes = ((self.wind.nodes.0 + 2) * (self.wind.nodes.1 + 2)) as f64;
-        let live = (self.plume.max_puffs as f64).min(self.source.release_rate * seconds + 1.0);
-        WorldCost {
-            steps,
-            substeps_per_step: per_step,
-            wind_node_updates: steps * per_step * nodes,
-            puff_updates: steps * live,
-        }
     }
 }

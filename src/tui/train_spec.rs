@@ -10,6 +10,7 @@ use super::train_setup::{Checking, Data, Row, TrainSetup};
 use crate::anfis::TrainParams;
 use crate::base::Validate;
 use crate::experiment::{NavigatorKind, Preset};
+use crate::sim::geom::parse_point;
 
 /// Most searches one training run may generate (per start).
 pub const MAX_SEARCHES: usize = 500;
@@ -108,15 +109,15 @@ impl TrainSetup {
                 .filter(|s| !s.trim().is_empty())
             {
                 match parse_point(part) {
-                    Some(p) if preset.area.contains(&p) => starts.push(p),
-                    Some(p) => errors.push(format!(
+                    Ok(p) if preset.area.contains(&p) => starts.push(p),
+                    Ok(p) => errors.push(format!(
                         "{}: ({}, {}) lies outside the area",
                         Row::Starts.label(),
                         p.x,
                         p.y
                     )),
-                    None => errors.push(format!(
-                        "{}: `{}` is not x,y",
+                    Err(e) => errors.push(format!(
+                        "{}: `{}` is not x,y: {e}",
                         Row::Starts.label(),
                         part.trim()
                     )),
@@ -184,12 +185,6 @@ fn param_row(field: &str) -> &'static str {
         "step_increase" => Row::StepIncrease.label(),
         _ => "error goal",
     }
-}
-
-fn parse_point(s: &str) -> Option<Point2<f64>> {
-    let (x, y) = s.split_once(',')?;
-    let (x, y): (f64, f64) = (x.trim().parse().ok()?, y.trim().parse().ok()?);
-    (x.is_finite() && y.is_finite()).then(|| Point2::new(x, y))
 }
 
 #[cfg(test)]
