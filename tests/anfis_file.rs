@@ -138,3 +138,20 @@ fn a_grid_too_large_to_count_is_refused_naming_inputs() {
         "{e}"
     );
 }
+
+#[test]
+fn shipped_models_load_and_save_to_the_same_bytes() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "ron") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let model = from_ron(&text, &path).unwrap();
+        assert_eq!(to_ron(&model).unwrap(), text, "{}", path.display());
+        seen += 1;
+    }
+    assert!(seen >= 5, "{seen} shipped models");
+}
