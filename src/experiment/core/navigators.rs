@@ -10,47 +10,63 @@ use std::sync::Arc;
 use super::preset::Preset;
 use crate::anfis::Model;
 use crate::base::{Checked, fingerprint};
-use crate::nav::{AnfisNav, Bayes, Infotaxis, Moth, NavError, Navigator, Zigzag};
+use crate::nav::{AnfisNav, Bayes, Infotaxis, Moth, NavError, Navigator, Phase, Zigzag};
 
-/// The navigators the command line and the dashboard can choose.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum NavigatorKind {
+/// The table of built-in navigators: each line gives the variant, its name on the command
+/// line and in reports, and the phases its path is drawn in (the dashboard's legend). Adding
+/// a navigator is one line here, then the compiler points to its arm in [`build_navigator`]
+/// (docs/architecture.md, "Adding a navigator").
+macro_rules! navigator_table {
+    ($($(#[$doc:meta])* $kind:ident => $name:literal, [$($phase:ident),*];)*) => {
+        /// The navigators the command line and the dashboard can choose.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum NavigatorKind {
+            $($(#[$doc])* $kind,)*
+        }
+
+        impl NavigatorKind {
+            /// Every built-in navigator, in the table's order.
+            pub const ALL: [NavigatorKind; [$($name),*].len()] = [$(NavigatorKind::$kind),*];
+
+            /// The name on the command line and in reports.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(NavigatorKind::$kind => $name,)*
+                }
+            }
+
+            /// The phases this navigator's path can be in, in the order a legend lists them.
+            pub fn phases(self) -> &'static [Phase] {
+                match self {
+                    $(NavigatorKind::$kind => &[$(Phase::$phase),*],)*
+                }
+            }
+        }
+    };
+}
+
+navigator_table! {
     /// Zigzag plume finding only.
-    Zigzag,
+    Zigzag => "zigzag", [Zigzag];
     /// The moth-inspired instructor.
-    Moth,
+    Moth => "moth", [Zigzag, Surge, Cast];
     /// The Bayesian instructor.
-    Bayes,
+    Bayes => "bayes", [Zigzag, Bayes];
     /// Infotaxis: the entropy-minimising search over a belief of source cells.
-    Infotaxis,
+    Infotaxis => "infotaxis", [Zigzag, Infotaxis];
     /// Needs a trained model (the inputs its file names; the paper's six by default).
-    Anfis,
+    Anfis => "anfis", [Zigzag, Anfis];
 }
 
 /// A navigator name that is none of [`NavigatorKind::ALL`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown navigator `{0}` (choose from: zigzag, moth, bayes, infotaxis, anfis)")]
+#[error("unknown navigator `{0}` (choose from: {names})", names = NavigatorKind::names())]
 pub struct UnknownNavigator(pub String);
 
 impl NavigatorKind {
-    /// Every built-in navigator.
-    pub const ALL: [NavigatorKind; 5] = [
-        NavigatorKind::Zigzag,
-        NavigatorKind::Moth,
-        NavigatorKind::Bayes,
-        NavigatorKind::Infotaxis,
-        NavigatorKind::Anfis,
-    ];
-
-    /// The name on the command line and in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            NavigatorKind::Zigzag => "zigzag",
-            NavigatorKind::Moth => "moth",
-            NavigatorKind::Bayes => "bayes",
-            NavigatorKind::Anfis => "anfis",
-            NavigatorKind::Infotaxis => "infotaxis",
-        }
+    /// Every name, comma-separated, in [`NavigatorKind::ALL`]'s order.
+    pub fn names() -> String {
+        Self::ALL.map(Self::name).join(", ")
     }
 
     /// A factory of this navigator; `model` drives the ANFIS navigator.
@@ -168,5 +184,26 @@ where
     }
     fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> {
         (self.build)(preset)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_names_every_navigator_once() {
+        assert_eq!(
+            UnknownNavigator("x".into()).to_string(),
+            "unknown navigator `x` (choose from: zigzag, moth, bayes, infotaxis, anfis)"
+        );
+        for k in NavigatorKind::ALL {
+            assert_eq!(k.name().parse::<NavigatorKind>(), Ok(k));
+            assert_eq!(
+                k.phases()[0],
+                Phase::Zigzag,
+                "{k}: every search starts finding"
+            );
+        }
     }
 }
