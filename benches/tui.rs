@@ -172,6 +172,13 @@ fn stats(c: &mut Criterion) {
             })
         });
     }
+    // What the next frame then pays once: every group's row made from the counts.
+    let mut all = Summaries::default();
+    for r in &records {
+        all.add(r);
+    }
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("rows of 10000 episodes", |b| b.iter(|| all.rows()));
     g.finish();
 }
 
