@@ -194,7 +194,7 @@ impl WindField {
 
     /// [`WindField::at`] on scalars: the puffs' hot loop calls it once per puff and step, and
     /// a pair of floats travels in registers where a nalgebra vector would not.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn at_xy(&self, x: f64, y: f64) -> (f64, f64) {
         let fx = ((x - self.x0) / self.dx).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
