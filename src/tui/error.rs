@@ -39,7 +39,7 @@ pub enum TuiError {
         /// The file.
         path: PathBuf,
         /// Why.
-        source: super::files::ReadError,
+        source: super::read::ReadError,
     },
     /// What the user asked for cannot be done now (the message says why).
     #[error("{0}")]

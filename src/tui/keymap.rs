@@ -120,12 +120,11 @@ impl Keymap {
     /// Reads an override file.
     pub fn load(path: &Path) -> Result<Keymap, KeymapError> {
         let file = path.display().to_string();
-        let src = super::files::read_text(path, super::files::MAX_SMALL_FILE).map_err(|e| {
-            KeymapError {
+        let src =
+            super::read::read_text(path, super::read::MAX_SMALL_FILE).map_err(|e| KeymapError {
                 file: file.clone(),
                 message: format!("cannot read the keymap: {e}"),
-            }
-        })?;
+            })?;
         Self::with_overrides(&src, &file)
     }
 

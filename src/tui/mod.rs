@@ -12,12 +12,13 @@
 //!   suspend; `run`: the event loop;
 //! - `clock`: speed levels and the step accumulator; `cost`: what a preset costs;
 //! - `lineedit`, `complete`, `prompt`, `form` (+ `form_ron`), `train_setup`: editing state;
-//! - `files`: capped reads, fresh save paths, what the file prompts do; `save`: saves
-//!   confined to `models/` and `presets/`, numbered backups and autosaves; `builtin`: the
-//!   shipped preset and model built in;
+//! - `read`: capped reads (the lowest file); `files`: fresh save paths, what the file prompts
+//!   do; `save`: saves confined to `models/` and `presets/`, numbered backups and autosaves;
+//!   `builtin`: the shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
 //! - `train`: background jobs; `model`: the seam to the ANFIS engine; `watch`: the log view;
+//!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //! - `render`: one file per panel.
 
 pub(crate) mod action;
@@ -42,6 +43,7 @@ pub(crate) mod messages;
 pub(crate) mod model;
 pub(crate) mod prefetch;
 pub(crate) mod prompt;
+pub(crate) mod read;
 pub(crate) mod render;
 pub(crate) mod run;
 pub(crate) mod save;
@@ -55,6 +57,7 @@ pub(crate) mod train_setup;
 pub(crate) mod train_spec;
 pub(crate) mod trainer;
 pub(crate) mod watch;
+mod watch_screen;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -64,14 +67,14 @@ use crate::experiment::NavigatorKind;
 pub(crate) use app::App;
 pub use bench::Headless;
 pub use error::TuiError;
-pub use files::ReadError;
 pub(crate) use keymap::Keymap;
 pub use keymap::KeymapError;
 use messages::Level;
+pub use read::ReadError;
 pub(crate) use render::Ui;
 pub(crate) use theme::Theme;
 pub use theme::{Colors, Marker, UnknownColors, UnknownMarker};
-pub use watch::{WatchOptions, run as watch};
+pub use watch_screen::{WatchOptions, run as watch};
 
 /// How the dashboard is opened.
 #[derive(Debug, Clone, Default)]

@@ -15,8 +15,8 @@ use crate::nav::{Input, InputRow};
 use crate::sim::Readings;
 
 use super::error::TuiError;
-use super::files::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 use super::form::SEED_LIMIT;
+use super::read::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 use super::train::{Job, Progress};
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
 

@@ -5,9 +5,9 @@
 
 use super::app::{App, Mode, TrainStatus, Training};
 use super::cost;
-use super::files::{MAX_DATA_FILE, check_readable};
 use super::messages::Level;
 use super::model::{self, Model};
+use super::read::{MAX_DATA_FILE, check_readable};
 use super::train::{Job, JobMsg};
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
 use crate::experiment::NavigatorKind;
