@@ -9,7 +9,8 @@
 //!   for; `trainer`: training runs; `input`: keys to transitions;
 //! - `action`, `keys`, `keymap`: actions, key names, default keys, the RON override file;
 //! - `theme`: colours, markers; `backend`: 16-colour codes; `terminal`: set-up, restore,
-//!   suspend; `run`: the event loop;
+//!   suspend; `event_loop`: the one event loop (signals, keys, frames); `run`: the dashboard
+//!   on it;
 //! - `clock`: speed levels and the step accumulator; `cost`: what a preset costs;
 //! - `lineedit`, `complete`, `prompt`, `form` (+ `form_ron`), `train_setup`: editing state;
 //! - `read`: capped reads (the lowest file); `files`: fresh save paths, what the file prompts
@@ -32,6 +33,7 @@ pub(crate) mod complete;
 pub(crate) mod cost;
 pub(crate) mod episodes;
 mod error;
+mod event_loop;
 pub(crate) mod files;
 pub(crate) mod form;
 pub(crate) mod form_ron;
@@ -195,22 +197,18 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
         return Err(TuiError::NoTerminal);
     }
     let mut ui = Ui::new(Theme::new(opts.colors), opts.marker);
-    let rt = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()?;
-    let mut guard = terminal::setup(opts.mouse)?;
-    // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.
-    if std::env::var_os("ANFIS_OSL_TUI_TEST_PANIC").is_some_and(|v| v == "worker") {
-        std::thread::spawn(|| {
-            std::thread::sleep(std::time::Duration::from_secs(1));
-            panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
-        });
-    }
     // (The dashboard's folder is the working one: `app.root` is `.`.)
     let autosave_dir = Path::new(AUTOSAVE_DIR);
-    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, autosave_dir));
-    drop(guard);
-    let ending = result?;
+    let ending = event_loop::on_terminal(opts.mouse, async |guard| {
+        // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.
+        if std::env::var_os("ANFIS_OSL_TUI_TEST_PANIC").is_some_and(|v| v == "worker") {
+            std::thread::spawn(|| {
+                std::thread::sleep(std::time::Duration::from_secs(1));
+                panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
+            });
+        }
+        run::run(guard, &mut app, &mut ui, autosave_dir).await
+    })?;
     // The terminal is restored: say on the normal screen what was saved (a hung-up
     // terminal may take no more output: errors writing it are ignored).
     let mut err = std::io::stderr();
@@ -227,11 +225,5 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
         }
         None => {}
     }
-    match ending.signal {
-        Some(s) if s.exit_code() != 0 => Err(TuiError::Signal {
-            name: s.name(),
-            code: s.exit_code(),
-        }),
-        _ => Ok(()),
-    }
+    event_loop::Stop::outcome(ending.signal)
 }

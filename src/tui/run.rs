@@ -1,32 +1,29 @@
-//! The dashboard's loop: one task owns the terminal and selects over the crossterm event
-//! stream, the fixed-step simulation clock, the training channel, the frame deadline (about
-//! 30 fps), a watched log's polls, a background warm-up's end, and the signals: SIGTERM,
-//! SIGHUP and SIGINT end it with the training run autosaved (when one runs or ran unsaved),
-//! SIGQUIT ends it at once, SIGTSTP suspends. It draws only when something changed and drains
-//! every pending training message before drawing. The simulation's share of a frame is bounded by wall time, checked after every
-//! step. Paused and idle, nothing wakes it but events.
+//! The dashboard on the shared event loop (`event_loop.rs`, which also runs `watch`): its
+//! own wake-ups are the fixed-step simulation clock, the training channel, a watched log's
+//! polls and a background warm-up's end. SIGTERM, SIGHUP and SIGINT end it with the training
+//! run autosaved (when one runs or ran unsaved), SIGQUIT ends it at once. Every pending
+//! training message is drained before drawing. The simulation's share of a frame is bounded
+//! by wall time, checked after every step. Paused and idle, nothing wakes it but events.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use crossterm::event::{Event, EventStream, KeyEventKind};
-use futures_util::StreamExt;
-use tokio::signal::unix::{SignalKind, signal};
+use crossterm::event::MouseEvent;
+use ratatui::Frame;
 use tokio::time::sleep_until;
 
 use super::app::{App, Mode};
 use super::error::TuiError;
+use super::event_loop::{self, FRAME, Screen, Stop};
 use super::input::{handle_key, handle_mouse};
 use super::keymap::Key;
 use super::model::Model;
 use super::render::Ui;
 use super::save;
-use super::terminal::{self, Guard};
+use super::terminal::Guard;
 use super::train::{Job, JobMsg};
 use super::watch::POLL;
 
-/// Frame period: the screen is redrawn at most this often.
-pub const FRAME: Duration = Duration::from_millis(33);
 /// Wall time the simulation may use per frame; the rest is for drawing and keys.
 pub const SIM_BUDGET: Duration = Duration::from_millis(12);
 /// At "max" the simulation runs in slices this long, 1 ms apart, so keys and frames get in
@@ -59,40 +56,6 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
         }
     }
     moved
-}
-
-/// A signal that ended the dashboard.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Stop {
-    Term,
-    Hangup,
-    Interrupt,
-    Quit,
-}
-
-impl Stop {
-    /// Its name, `SIGTERM`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Stop::Term => "SIGTERM",
-            Stop::Hangup => "SIGHUP",
-            Stop::Interrupt => "SIGINT",
-            Stop::Quit => "SIGQUIT",
-        }
-    }
-    /// The exit status it ends the process with: SIGTERM and SIGHUP are asked-for ends (0);
-    /// SIGINT and SIGQUIT interrupt, 128 + the signal's number as a shell reports it.
-    pub fn exit_code(self) -> i32 {
-        match self {
-            Stop::Term | Stop::Hangup => 0,
-            Stop::Interrupt => 128 + libc::SIGINT,
-            Stop::Quit => 128 + libc::SIGQUIT,
-        }
-    }
-    /// Whether the training run is autosaved first (SIGQUIT asks to stop at once).
-    fn saves(self) -> bool {
-        self != Stop::Quit
-    }
 }
 
 /// How the loop ended: the signal, if one, and the autosave, if one was made (its path, or
@@ -152,129 +115,131 @@ pub async fn autosave(app: &mut App, dir: &Path) -> Option<Result<PathBuf, TuiEr
     }))
 }
 
-/// Runs until the user quits, the input ends or a signal arrives.
+/// The dashboard as the event loop's screen: the app, its drawing, and the loop's timers.
+struct Dashboard<'a> {
+    app: &'a mut App,
+    ui: &'a mut Ui,
+    /// When the simulation last advanced (or was last not running).
+    last_sim: Instant,
+    next_tick: Instant,
+    next_second: Instant,
+    next_poll: Instant,
+    train_started: Option<Instant>,
+}
+
+impl Screen for Dashboard<'_> {
+    fn settle(&mut self) -> bool {
+        let mut changed = false;
+        while let Some(msg) = self.app.job.as_mut().and_then(|j| j.try_recv()) {
+            self.app.on_job_msg(msg);
+            changed = true;
+        }
+        changed
+    }
+
+    fn done(&self) -> bool {
+        self.app.quit
+    }
+
+    fn take_suspend(&mut self) -> bool {
+        std::mem::take(&mut self.app.suspend)
+    }
+
+    fn resumed(&mut self) {
+        self.last_sim = Instant::now();
+    }
+
+    fn draw(&mut self, frame: &mut Frame<'_>) {
+        self.ui.draw(frame, self.app);
+    }
+
+    fn key(&mut self, key: Key) {
+        handle_key(self.app, key);
+    }
+
+    fn mouse(&mut self, ev: &MouseEvent) -> bool {
+        handle_mouse(self.app, ev);
+        true
+    }
+
+    /// The simulation's tick, the training channel and its clock, a watched log's polls and a
+    /// background warm-up.
+    async fn wake(&mut self) -> bool {
+        let now = Instant::now();
+        let running = self.app.running();
+        if !running {
+            self.last_sim = now;
+        }
+        let training = self.app.job.is_some();
+        if training {
+            self.train_started.get_or_insert(now);
+        } else {
+            self.train_started = None;
+        }
+        // A watched log is polled, a background warm-up looked at, while there is one.
+        let polling = matches!(self.app.mode, Mode::Watch(_)) || self.app.building.is_some();
+        tokio::select! {
+            msg = next_job_msg(&mut self.app.job) => {
+                match msg {
+                    Some(m) => self.app.on_job_msg(m),
+                    None => self.app.job = None,
+                }
+                true
+            }
+            _ = sleep_until(self.next_tick.into()), if running => {
+                let now = Instant::now();
+                let wall = now.duration_since(self.last_sim).as_secs_f64();
+                self.last_sim = now;
+                let max = self.app.clock.factor().is_none();
+                let (budget, period) = if max {
+                    (MAX_SLICE, Duration::from_millis(1))
+                } else {
+                    (SIM_BUDGET, FRAME)
+                };
+                let moved = advance_by_clock(self.app, wall, budget);
+                self.next_tick = (self.next_tick + period).max(Instant::now());
+                moved
+            }
+            _ = sleep_until(self.next_poll.into()), if polling => {
+                let app = &mut *self.app;
+                self.next_poll = Instant::now() + if app.building.is_some() { FRAME } else { POLL };
+                let mut changed = false;
+                if let Mode::Watch(v) = &mut app.mode {
+                    changed |= v.poll() || v.idle_s().is_some();
+                }
+                changed | app.poll_building()
+            }
+            _ = sleep_until(self.next_second.into()), if training => {
+                self.next_second = Instant::now() + Duration::from_secs(1);
+                if let (Some(t), Some(s)) = (&mut self.app.training, self.train_started) {
+                    t.elapsed_s = t.elapsed_s.max(s.elapsed().as_secs_f64());
+                }
+                true
+            }
+        }
+    }
+}
+
+/// Runs until the user quits, the input ends or a signal arrives (the shared loop,
+/// `event_loop.rs`); then autosaves the training run when the quit dialog or the signal asks.
 pub async fn run(
     guard: &mut Guard,
     app: &mut App,
     ui: &mut Ui,
     autosave_dir: &Path,
 ) -> Result<Ending, TuiError> {
-    let mut events = EventStream::new();
-    let mut sigterm = signal(SignalKind::terminate())?;
-    let mut sighup = signal(SignalKind::hangup())?;
-    // Raw mode turns ctrl-c into a key; these come from another shell (kill -INT, -QUIT).
-    let mut sigint = signal(SignalKind::interrupt())?;
-    let mut sigquit = signal(SignalKind::quit())?;
-    let mut stop = None;
-    // Caught, so the terminal is restored before the process stops (see terminal::suspend).
-    let mut sigtstp = signal(SignalKind::from_raw(libc::SIGTSTP))?;
-    let mut dirty = true;
-    // A key press is drawn at once, past the frame cap: keys are rare, latency matters.
-    let mut urgent = false;
-    let mut next_frame = Instant::now();
-    let mut last_sim = Instant::now();
-    let mut next_tick = Instant::now() + FRAME;
-    let mut next_second = Instant::now() + Duration::from_secs(1);
-    let mut next_poll = Instant::now() + POLL;
-    let mut train_started: Option<Instant> = None;
-    loop {
-        while let Some(msg) = app.job.as_mut().and_then(|j| j.try_recv()) {
-            app.on_job_msg(msg);
-            dirty = true;
-        }
-        if app.quit {
-            break;
-        }
-        if std::mem::take(&mut app.suspend) {
-            terminal::suspend(guard)?;
-            dirty = true;
-            urgent = true;
-            last_sim = Instant::now();
-        }
-        let now = Instant::now();
-        if dirty && (urgent || now >= next_frame) {
-            guard.terminal.draw(|f| ui.draw(f, app))?;
-            dirty = false;
-            urgent = false;
-            next_frame = now + FRAME;
-        }
-        let running = app.running();
-        if !running {
-            last_sim = now;
-        }
-        let training = app.job.is_some();
-        if training {
-            train_started.get_or_insert(now);
-        } else {
-            train_started = None;
-        }
-        // A watched log is polled, a background warm-up looked at, while there is one.
-        let polling = matches!(app.mode, Mode::Watch(_)) || app.building.is_some();
-        tokio::select! {
-            ev = events.next() => match ev {
-                Some(Ok(Event::Key(k))) if k.kind != KeyEventKind::Release => {
-                    handle_key(app, Key::from_event(&k));
-                    dirty = true;
-                    urgent = true;
-                }
-                Some(Ok(Event::Mouse(m))) => {
-                    handle_mouse(app, &m);
-                    dirty = true;
-                    urgent = true;
-                }
-                Some(Ok(Event::Resize(..))) => {
-                    guard.terminal.autoresize()?;
-                    dirty = true;
-                }
-                Some(Ok(_)) => {}
-                Some(Err(e)) => return Err(TuiError::Terminal(e)),
-                None => break,
-            },
-            msg = next_job_msg(&mut app.job) => {
-                match msg {
-                    Some(m) => app.on_job_msg(m),
-                    None => app.job = None,
-                }
-                dirty = true;
-            }
-            _ = sleep_until(next_tick.into()), if running => {
-                let now = Instant::now();
-                let wall = now.duration_since(last_sim).as_secs_f64();
-                last_sim = now;
-                let max = app.clock.factor().is_none();
-                let (budget, period) = if max {
-                    (MAX_SLICE, Duration::from_millis(1))
-                } else {
-                    (SIM_BUDGET, FRAME)
-                };
-                dirty |= advance_by_clock(app, wall, budget);
-                next_tick = (next_tick + period).max(Instant::now());
-            }
-            _ = sleep_until(next_frame.into()), if dirty => {}
-            _ = sleep_until(next_poll.into()), if polling => {
-                next_poll = Instant::now() + if app.building.is_some() { FRAME } else { POLL };
-                if let Mode::Watch(v) = &mut app.mode {
-                    dirty |= v.poll() || v.idle_s().is_some();
-                }
-                dirty |= app.poll_building();
-            }
-            _ = sleep_until(next_second.into()), if training => {
-                next_second = Instant::now() + Duration::from_secs(1);
-                if let (Some(t), Some(s)) = (&mut app.training, train_started) {
-                    t.elapsed_s = t.elapsed_s.max(s.elapsed().as_secs_f64());
-                }
-                dirty = true;
-            }
-            _ = sigtstp.recv() => app.suspend = true,
-            _ = sigterm.recv() => stop = Some(Stop::Term),
-            _ = sighup.recv() => stop = Some(Stop::Hangup),
-            _ = sigint.recv() => stop = Some(Stop::Interrupt),
-            _ = sigquit.recv() => stop = Some(Stop::Quit),
-        }
-        if stop.is_some() {
-            break;
-        }
-    }
+    let now = Instant::now();
+    let mut screen = Dashboard {
+        app,
+        ui,
+        last_sim: now,
+        next_tick: now + FRAME,
+        next_second: now + Duration::from_secs(1),
+        next_poll: now + POLL,
+        train_started: None,
+    };
+    let stop = event_loop::run(guard, &mut screen).await?;
+    let app = screen.app;
     let save = match stop {
         Some(s) => s.saves(),
         None => app.save_on_quit,
