@@ -10,7 +10,7 @@ use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
 
 use super::clock::Clock;
 use super::cost;
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 use super::form::Form;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
@@ -168,7 +168,7 @@ impl App {
     pub fn new(preset: Checked<Preset>, keymap: Keymap) -> Result<App, TuiError> {
         let seed = preset.episode.seed % super::form::SEED_LIMIT;
         let nav = NavigatorKind::ALL[0];
-        cost::check(&preset, nav).map_err(TuiError::Refused)?;
+        cost::check(&preset, nav).map_err(Refusal::CannotRun)?;
         let episode = prefetch::build(&preset, nav, None, seed)?;
         Ok(App {
             preset,

@@ -6,7 +6,7 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
 use super::app::{App, TrainStatus, Training};
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 use super::input::handle_key;
 use super::keymap::{Key, Keymap};
 use super::render::Ui;
@@ -35,7 +35,7 @@ impl Headless {
         let mut app = App::new(preset, Keymap::default())?;
         app.paused = true;
         let terminal = Terminal::new(TestBackend::new(width, height))
-            .map_err(|e| TuiError::Refused(format!("test terminal: {e}")))?;
+            .map_err(|e| Refusal::TestTerminal(e.to_string()))?;
         Ok(Self {
             app,
             ui: Ui::new(
@@ -53,7 +53,7 @@ impl Headless {
 
     /// Presses a key named as in keymap files (`q`, `?`, `ctrl-c`, `space`, `enter`).
     pub fn press(&mut self, key: &str) -> Result<(), TuiError> {
-        let key = Key::parse(key).map_err(|e| TuiError::Refused(e.to_string()))?;
+        let key = Key::parse(key).map_err(Refusal::UnknownKey)?;
         handle_key(&mut self.app, key);
         Ok(())
     }
@@ -83,7 +83,7 @@ impl Headless {
         let (ui, app) = (&mut self.ui, &self.app);
         self.terminal
             .draw(|f| ui.draw(f, app))
-            .map_err(|e| TuiError::Refused(format!("test terminal: {e}")))?;
+            .map_err(|e| Refusal::TestTerminal(e.to_string()))?;
         Ok(())
     }
 

@@ -1,10 +1,13 @@
 //! Why the dashboard could not open, or an action in it failed. The message of each is what
 //! the user reads: on the normal screen before the dashboard opens, in the status panel after.
+//! A cause is either in the message or in the chain ([`std::error::Error::source`]), never
+//! both: the status panel shows only messages, so the causes of the dashboard's own variants
+//! are in their messages and not chained; wrapped errors (`transparent`) keep their own.
 
 use std::path::PathBuf;
 
 use crate::anfis::AnfisError;
-use crate::experiment::{ExperimentError, PresetError};
+use crate::experiment::{ExperimentError, NavigatorKind, PresetError};
 use crate::nav::NavError;
 
 /// A dashboard error.
@@ -16,9 +19,10 @@ pub enum TuiError {
     /// The keymap file could not be used.
     #[error(transparent)]
     Keymap(#[from] super::keymap::KeymapError),
-    /// A model file could not be read or written, or training failed.
+    /// A model file could not be read or written, or training failed (its causes in the
+    /// message).
     #[error("{}", describe(.0))]
-    Anfis(#[from] AnfisError),
+    Anfis(AnfisError),
     /// A navigator could not be built.
     #[error(transparent)]
     Navigator(#[from] NavError),
@@ -26,24 +30,24 @@ pub enum TuiError {
     #[error(transparent)]
     Experiment(#[from] ExperimentError),
     /// A file could not be written or its folder made.
-    #[error("{}: {source}", .path.display())]
+    #[error("{}: {cause}", .path.display())]
     File {
         /// The file or folder.
         path: PathBuf,
-        /// Why.
-        source: std::io::Error,
+        /// Why (in the message, not chained).
+        cause: std::io::Error,
     },
     /// A file could not be read: missing, not a regular file, too large, not text.
-    #[error("{}: {source}", .path.display())]
+    #[error("{}: {cause}", .path.display())]
     Read {
         /// The file.
         path: PathBuf,
-        /// Why.
-        source: super::read::ReadError,
+        /// Why (in the message, not chained).
+        cause: super::read::ReadError,
     },
     /// What the user asked for cannot be done now (the message says why).
-    #[error("{0}")]
-    Refused(String),
+    #[error(transparent)]
+    Refused(#[from] Refusal),
     /// Standard input or output is not a terminal (`ssh host anfis-osl` without `-t`).
     #[error("the dashboard needs a terminal: use ssh -t (or a subcommand: anfis-osl --help)")]
     NoTerminal,
@@ -55,9 +59,86 @@ pub enum TuiError {
         /// The exit status (128 + the signal's number).
         code: i32,
     },
-    /// The terminal could not be set up or drawn to.
+    /// The terminal could not be set up or drawn to (the cause in the message).
     #[error("terminal: {0}")]
-    Terminal(#[from] std::io::Error),
+    Terminal(std::io::Error),
+}
+
+impl From<AnfisError> for TuiError {
+    fn from(e: AnfisError) -> Self {
+        TuiError::Anfis(e)
+    }
+}
+
+impl From<std::io::Error> for TuiError {
+    fn from(e: std::io::Error) -> Self {
+        TuiError::Terminal(e)
+    }
+}
+
+/// What the dashboard refuses to do, and why.
+#[derive(Debug, thiserror::Error)]
+pub enum Refusal {
+    /// The preset costs more than the dashboard can bear with the navigator (`cost.rs`'s
+    /// words), or cannot run with it.
+    #[error("{0}")]
+    CannotRun(String),
+    /// `--seed` at or above 2^63.
+    #[error("--seed {0}: the dashboard's seeds are below 2^63 (training searches use those above)")]
+    SeedTooLarge(u64),
+    /// `--navigator` names one that cannot run now.
+    #[error("--navigator {kind}: {why}")]
+    Navigator {
+        /// The navigator asked for.
+        kind: NavigatorKind,
+        /// Why it cannot run.
+        why: String,
+    },
+    /// A training run was cancelled before its data was made.
+    #[error("cancelled while generating the data")]
+    CancelledGenerating,
+    /// A training set-up with no searches.
+    #[error("no searches to run")]
+    NoSearches,
+    /// The instructor never found the source: nothing to learn from.
+    #[error("{instructor} found the source in none of {searches} searches: no rows to learn from")]
+    NoRows {
+        /// The instructor navigator.
+        instructor: NavigatorKind,
+        /// Searches run.
+        searches: usize,
+    },
+    /// A checking file whose columns differ from the training data's.
+    #[error("{}: {got} columns, the training data has {want}", .path.display())]
+    CheckColumns {
+        /// The checking file.
+        path: PathBuf,
+        /// Its columns.
+        got: usize,
+        /// The training data's columns.
+        want: usize,
+    },
+    /// The training thread could not be started (the cause in the message).
+    #[error("cannot start the training thread: {0}")]
+    NoThread(std::io::Error),
+    /// Saving a model with none loaded.
+    #[error("no model to save")]
+    NoModel,
+    /// The worker building the next episode is gone.
+    #[error("the episode builder stopped")]
+    BuilderStopped,
+    /// Every backup number of the file is taken.
+    #[error("{}: no free backup number", .0.display())]
+    NoBackupNumber(PathBuf),
+    /// Every autosave number of the folder is taken.
+    #[error("{}: no free autosave number", .0.display())]
+    NoAutosaveNumber(PathBuf),
+    /// A key name that is not one ([`super::Headless::press`]).
+    #[error("{0}")]
+    UnknownKey(super::keys::UnknownKey),
+    /// The test terminal of [`super::Headless`] failed (the cause in the message).
+    #[error("test terminal: {0}")]
+    TestTerminal(String),
 }
 
 /// An engine error with its causes (an I/O error's own message names only the file).

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use super::app::{App, Mode};
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 use super::messages::Level;
 use super::model;
 use super::prompt::{Prompt, Purpose};
@@ -31,7 +31,7 @@ pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), TuiError> {
     crate::base::write_atomic_bytes(path, preset.to_ron().as_bytes()).map_err(|source| {
         TuiError::File {
             path: path.to_path_buf(),
-            source,
+            cause: source,
         }
     })
 }
@@ -40,7 +40,7 @@ pub fn save_preset(preset: &Preset, path: &Path) -> Result<(), TuiError> {
 pub fn load_preset(path: &Path) -> Result<crate::base::Checked<Preset>, TuiError> {
     let text = read_text(path, MAX_SMALL_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
-        source,
+        cause: source,
     })?;
     Ok(Preset::parse(&text, &path.display().to_string())?)
 }
@@ -79,10 +79,7 @@ impl App {
                 save::write_file(path, |p| save_preset(&self.preset, p))?,
             ),
             Purpose::SaveModel => {
-                let m = self
-                    .model
-                    .as_ref()
-                    .ok_or_else(|| TuiError::Refused("no model to save".into()))?;
+                let m = self.model.as_ref().ok_or(Refusal::NoModel)?;
                 (
                     "model saved".into(),
                     save::write_file(path, |p| model::save(m, p))?,
@@ -92,7 +89,7 @@ impl App {
                 let kept = save::write_file(path, |p| {
                     self.stats.export(p).map_err(|source| TuiError::File {
                         path: p.to_path_buf(),
-                        source,
+                        cause: source,
                     })
                 })?;
                 (
@@ -151,7 +148,7 @@ impl App {
         );
         let seed = preset.episode.seed;
         self.switch_preset(preset, name, seed)
-            .map_err(TuiError::Refused)?;
+            .map_err(Refusal::CannotRun)?;
         self.preset_path = Some(path.to_path_buf());
         Ok("preset opened".into())
     }

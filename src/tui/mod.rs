@@ -68,7 +68,7 @@ use crate::experiment::NavigatorKind;
 
 pub(crate) use app::App;
 pub use bench::Headless;
-pub use error::TuiError;
+pub use error::{Refusal, TuiError};
 pub(crate) use keymap::Keymap;
 pub use keymap::KeymapError;
 use messages::Level;
@@ -169,15 +169,13 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     }
     if let Some(seed) = opts.seed {
         if seed >= form::SEED_LIMIT {
-            return Err(TuiError::Refused(format!(
-                "--seed {seed}: the dashboard's seeds are below 2^63 (training searches use those above)"
-            )));
+            return Err(Refusal::SeedTooLarge(seed).into());
         }
         app.seed = seed;
     }
     if let Some(k) = opts.navigator {
         if let Some(why) = app.cannot_run(k) {
-            return Err(TuiError::Refused(format!("--navigator {k}: {why}")));
+            return Err(Refusal::Navigator { kind: k, why }.into());
         }
         app.next_nav = k;
     }

@@ -14,7 +14,7 @@ use crate::experiment::{NavigatorKind, Preset, Sweep};
 use crate::nav::{Input, InputRow};
 use crate::sim::Readings;
 
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 use super::form::SEED_LIMIT;
 use super::read::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 use super::train::{Job, Progress};
@@ -49,7 +49,7 @@ pub struct MfView {
 pub fn load(path: &Path) -> Result<Model, TuiError> {
     let text = read_text(path, MAX_MODEL_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
-        source,
+        cause: source,
     })?;
     Ok(anfis::file::from_ron(&text, path)?)
 }
@@ -134,7 +134,7 @@ pub fn train_seed(seed: u64, k: u64) -> u64 {
 fn read_data(path: &Path) -> Result<TrainData, TuiError> {
     let text = read_text(path, MAX_DATA_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
-        source,
+        cause: source,
     })?;
     Ok(anfis::parse_csv(&text, path)?.into_train_data()?)
 }
@@ -154,9 +154,7 @@ fn generate(
     let mut all: Option<Generated> = None;
     for first in (0..searches).step_by(chunk) {
         if p.cancelled() {
-            return Err(TuiError::Refused(
-                "cancelled while generating the data".into(),
-            ));
+            return Err(Refusal::CancelledGenerating.into());
         }
         let done = first * starts.len().max(1);
         p.status(format!("generating: {done}/{total} {instructor} searches"));
@@ -185,12 +183,13 @@ fn generate(
             }
         }
     }
-    let got = all.ok_or_else(|| TuiError::Refused("no searches to run".into()))?;
+    let got = all.ok_or(Refusal::NoSearches)?;
     if got.is_empty() {
-        return Err(TuiError::Refused(format!(
-            "{instructor} found the source in none of {} searches: no rows to learn from",
-            got.episodes
-        )));
+        return Err(Refusal::NoRows {
+            instructor,
+            searches: got.episodes,
+        }
+        .into());
     }
     p.status(format!(
         "generated: {} of {} searches found the source",
@@ -249,12 +248,12 @@ pub fn start_training(
             CheckSpec::File(path) => {
                 let c = read_data(path)?;
                 if c.n_inputs() != all.n_inputs() {
-                    return Err(TuiError::Refused(format!(
-                        "{}: {} columns, the training data has {}",
-                        path.display(),
-                        c.n_inputs() + 1,
-                        all.n_inputs() + 1
-                    )));
+                    return Err(Refusal::CheckColumns {
+                        path: path.to_path_buf(),
+                        got: c.n_inputs() + 1,
+                        want: all.n_inputs() + 1,
+                    }
+                    .into());
                 }
                 (all, Some(c))
             }
@@ -273,7 +272,7 @@ pub fn start_training(
         })?;
         Ok(outcome.best_check.unwrap_or(outcome.model))
     })
-    .map_err(|e| TuiError::Refused(format!("cannot start the training thread: {e}")))
+    .map_err(|e| Refusal::NoThread(e).into())
 }
 
 #[cfg(test)]

@@ -7,7 +7,7 @@
 
 use std::sync::{Arc, mpsc};
 
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 use crate::anfis::Model;
 use crate::base::Checked;
 use crate::experiment::{Episode, NavigatorKind, Preset, build_navigator};
@@ -88,7 +88,7 @@ impl Prefetch {
     pub fn wait(self) -> Result<Episode, TuiError> {
         self.rx
             .recv()
-            .unwrap_or_else(|_| Err(TuiError::Refused("the episode builder stopped".into())))
+            .unwrap_or_else(|_| Err(Refusal::BuilderStopped.into()))
     }
 
     /// The episode if it is built, without waiting.
@@ -96,9 +96,7 @@ impl Prefetch {
         match self.rx.try_recv() {
             Ok(r) => Some(r),
             Err(mpsc::TryRecvError::Empty) => None,
-            Err(mpsc::TryRecvError::Disconnected) => {
-                Some(Err(TuiError::Refused("the episode builder stopped".into())))
-            }
+            Err(mpsc::TryRecvError::Disconnected) => Some(Err(Refusal::BuilderStopped.into())),
         }
     }
 }

@@ -8,7 +8,7 @@
 
 use std::path::{Component, Path, PathBuf};
 
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 
 /// The folders of the dashboard's folder that saves are confined to.
 pub const FOLDERS: [&str; 2] = ["models", "presets"];
@@ -112,7 +112,7 @@ fn highest(dir: &Path, prefix: &str, suffix: &str) -> u32 {
 fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> TuiError + '_ {
     move |source| TuiError::File {
         path: path.to_path_buf(),
-        source,
+        cause: source,
     }
 }
 
@@ -139,10 +139,7 @@ pub fn backup(path: &Path) -> Result<PathBuf, TuiError> {
             }
         }
     }
-    Err(TuiError::Refused(format!(
-        "{}: no free backup number",
-        path.display()
-    )))
+    Err(Refusal::NoBackupNumber(path.to_path_buf()).into())
 }
 
 /// Creates `path` empty, failing if it exists (`O_EXCL`): the name is taken before the file
@@ -185,10 +182,7 @@ pub fn reserve_autosave(dir: &Path) -> Result<PathBuf, TuiError> {
             Err(e) => return Err(io_error(&path)(e)),
         }
     }
-    Err(TuiError::Refused(format!(
-        "{}: no free autosave number",
-        dir.display()
-    )))
+    Err(Refusal::NoAutosaveNumber(dir.to_path_buf()).into())
 }
 
 /// What the message line says after a save: `model saved` and, when a file was replaced,

@@ -170,7 +170,7 @@ fn a_replaced_file_is_kept_as_the_next_numbered_backup() {
             crate::base::write_atomic_bytes(p, text.as_bytes()).map_err(|source| {
                 crate::tui::TuiError::File {
                     path: p.to_path_buf(),
-                    source,
+                    cause: source,
                 }
             })
         })

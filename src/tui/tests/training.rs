@@ -33,7 +33,9 @@ fn training_messages_fill_the_panel_state() {
         for e in 1..=3 {
             p.report(epoch(e), None);
         }
-        Err(TuiError::Refused("stand-in job: no engine".to_string()))
+        Err(TuiError::Terminal(std::io::Error::other(
+            "stand-in job: no engine",
+        )))
     })
     .unwrap();
     a.begin_job(job);
