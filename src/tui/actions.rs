@@ -99,7 +99,7 @@ impl App {
             }
             Action::Watch => self.open_prompt(Purpose::Watch),
             Action::SaveModel => {
-                if self.model.is_some() {
+                if self.model.get().is_some() {
                     self.open_prompt(Purpose::SaveModel);
                 } else {
                     self.say(Level::Warn, "no model to save");

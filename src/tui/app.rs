@@ -15,6 +15,7 @@ use super::form::Form;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
 use super::model::{self, Model};
+use super::model_slot::ModelSlot;
 use super::prefetch::{self, Prefetch};
 use super::prompt::Prompt;
 use super::stats::Stats;
@@ -125,12 +126,9 @@ pub struct App {
     pub last_result: Option<LastResult>,
     pub messages: Messages,
     pub stats: Stats,
-    /// The ANFIS model: shown in the MF panel, driving the anfis navigator.
-    pub model: Option<Arc<Model>>,
-    /// The model's name in titles (`models/fu-anfis.ron`, `builtin:fu-anfis.ron`).
-    pub model_name: Option<String>,
-    /// The file it came from or was saved to.
-    pub model_path: Option<PathBuf>,
+    /// The ANFIS model (shown in the MF panel, driving the anfis navigator), its name and
+    /// file, and whether it is a training run's unsaved model.
+    pub model: ModelSlot,
     pub training: Option<Training>,
     /// The last training set-up, offered again by `t`.
     pub last_setup: Option<TrainSetup>,
@@ -144,8 +142,6 @@ pub struct App {
     pub quit: bool,
     /// Autosave the training run on the way out (the quit dialog's `s`).
     pub save_on_quit: bool,
-    /// The model is a training run's (finished or cancelled, kept) and has not been saved.
-    pub unsaved_run: bool,
     /// The folder whose `models/` and `presets/` saves are confined to (`.`).
     pub root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
@@ -191,9 +187,7 @@ impl App {
             last_result: None,
             messages: Messages::default(),
             stats: Stats::default(),
-            model: None,
-            model_name: None,
-            model_path: None,
+            model: ModelSlot::default(),
             training: None,
             last_setup: None,
             job: None,
@@ -202,7 +196,6 @@ impl App {
             runs: 0,
             quit: false,
             save_on_quit: false,
-            unsaved_run: false,
             root: PathBuf::from("."),
             suspend: false,
             scroll_max: std::cell::Cell::new(0),
@@ -216,7 +209,7 @@ impl App {
     /// Whether a training run is running, or ran and its model is not saved: what quitting
     /// or a signal autosaves.
     pub fn run_to_save(&self) -> bool {
-        self.job.is_some() || self.unsaved_run
+        self.job.is_some() || self.model.unsaved_run()
     }
 
     /// Whether the simulation should be advancing by the clock.
@@ -262,10 +255,7 @@ impl App {
                 ))
             }
         };
-        self.model = Some(m);
-        self.unsaved_run = false;
-        self.model_name = Some(name);
-        self.model_path = path;
+        self.model.set(m, name, path);
         self.prefetch = None;
         cannot
     }
@@ -278,23 +268,12 @@ impl App {
         }
     }
 
-    /// The stem a saved copy of the model is named after.
-    pub fn model_stem(&self) -> String {
-        match (&self.model_path, &self.model_name) {
-            (Some(p), _) => p
-                .file_stem()
-                .map_or("model".into(), |s| s.to_string_lossy().into_owned()),
-            (None, Some(n)) if n == super::builtin::MODEL_NAME => "fu-anfis".into(),
-            _ => "trained".into(),
-        }
-    }
-
     /// The navigator after `k` that can run now: the anfis navigator only with a model it can
     /// drive.
     pub fn next_usable(&self, k: NavigatorKind) -> NavigatorKind {
         let drives = self
             .model
-            .as_ref()
+            .get()
             .is_some_and(|m| model::can_drive(m).is_ok());
         let mut n = next_kind(k);
         while n == NavigatorKind::Anfis && !drives && n != k {

@@ -25,7 +25,7 @@ impl App {
     /// drives, or the preset too costly for it.
     pub fn cannot_run(&self, nav: NavigatorKind) -> Option<String> {
         if nav == NavigatorKind::Anfis {
-            match &self.model {
+            match self.model.get() {
                 None => {
                     return Some(
                         "the anfis navigator needs a model: l loads one, t trains one".into(),
@@ -61,15 +61,15 @@ impl App {
         let ready = self
             .prefetch
             .take()
-            .filter(|p| p.is_for(&self.preset, nav, self.model.as_ref(), seed));
+            .filter(|p| p.is_for(&self.preset, nav, self.model.get(), seed));
         let pending = match ready {
             Some(p) if !background => return self.install(p.wait(), nav, seed),
             Some(p) => Some(p),
             None if !background => {
-                let built = prefetch::build(&self.preset, nav, self.model.as_ref(), seed);
+                let built = prefetch::build(&self.preset, nav, self.model.get(), seed);
                 return self.install(built, nav, seed);
             }
-            None => Prefetch::start(&self.preset, nav, self.model.as_ref(), seed),
+            None => Prefetch::start(&self.preset, nav, self.model.get(), seed),
         };
         match pending {
             Some(p) => {
@@ -77,7 +77,7 @@ impl App {
                 self.poll_building();
             }
             None => {
-                let built = prefetch::build(&self.preset, nav, self.model.as_ref(), seed);
+                let built = prefetch::build(&self.preset, nav, self.model.get(), seed);
                 self.install(built, nav, seed);
             }
         }
@@ -103,7 +103,7 @@ impl App {
                 self.episode = e;
                 self.nav = nav;
                 // The model by its file name, or its name without what is in parentheses.
-                self.nav_label = match (nav, &self.model_name) {
+                self.nav_label = match (nav, self.model.name()) {
                     (NavigatorKind::Anfis, Some(name)) => {
                         let file = name.rsplit('/').next().unwrap_or(name);
                         format!("anfis:{}", file.split(" (").next().unwrap_or(file))
@@ -123,7 +123,7 @@ impl App {
             self.prefetch = Prefetch::start(
                 &self.preset,
                 self.next_nav,
-                self.model.as_ref(),
+                self.model.get(),
                 next_seed(self.seed),
             );
         }

@@ -50,10 +50,10 @@ impl App {
     fn default_path(&self, purpose: Purpose) -> PathBuf {
         match purpose {
             Purpose::LoadModel => self
-                .model_path
-                .clone()
-                .unwrap_or_else(|| PathBuf::from("models/")),
-            Purpose::SaveModel => fresh_path(Path::new("models"), &self.model_stem(), "ron"),
+                .model
+                .path()
+                .map_or_else(|| PathBuf::from("models/"), Path::to_path_buf),
+            Purpose::SaveModel => fresh_path(Path::new("models"), &self.model.stem(), "ron"),
             Purpose::OpenPreset => PathBuf::from("presets/"),
             Purpose::SavePreset => fresh_path(Path::new("presets"), "custom", "ron"),
             Purpose::ExportStats => fresh_path(Path::new("presets"), "dashboard-episodes", "csv"),
@@ -79,7 +79,7 @@ impl App {
                 save::write_file(path, |p| save_preset(&self.preset, p))?,
             ),
             Purpose::SaveModel => {
-                let m = self.model.as_ref().ok_or(Refusal::NoModel)?;
+                let m = self.model.get().ok_or(Refusal::NoModel)?;
                 (
                     "model saved".into(),
                     save::write_file(path, |p| model::save(m, p))?,
@@ -123,9 +123,7 @@ impl App {
         match result {
             Ok(done) => {
                 if purpose == Purpose::SaveModel {
-                    self.model_path = Some(path.clone());
-                    self.model_name = Some(path.display().to_string());
-                    self.unsaved_run = false;
+                    self.model.saved(Some(path.clone()));
                 }
                 self.mode = Mode::Normal;
                 self.say(Level::Info, format!("{}: {done}", path.display()));

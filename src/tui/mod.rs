@@ -18,7 +18,8 @@
 //!   `builtin`: the shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
-//! - `train`: background jobs; `model`: the seam to the ANFIS engine; `watch`: the log view;
+//! - `train`: background jobs; `model`: the seam to the ANFIS engine; `model_slot`: the model
+//!   in use, its name, file and unsaved state; `watch`: the log view;
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //! - `render`: one file per panel.
 
@@ -43,6 +44,7 @@ pub(crate) mod keys;
 pub(crate) mod lineedit;
 pub(crate) mod messages;
 pub(crate) mod model;
+pub(crate) mod model_slot;
 pub(crate) mod prefetch;
 pub(crate) mod prompt;
 pub(crate) mod read;

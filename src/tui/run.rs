@@ -72,8 +72,9 @@ pub struct Ending {
 async fn run_model(app: &mut App) -> Option<Model> {
     let Some(job) = app.job.as_mut() else {
         return app
-            .unsaved_run
-            .then(|| app.model.as_deref().cloned())
+            .model
+            .unsaved_run()
+            .then(|| app.model.get().map(|m| Model::clone(m)))
             .flatten();
     };
     job.cancel();
@@ -103,7 +104,7 @@ pub async fn autosave(app: &mut App, dir: &Path) -> Option<Result<PathBuf, TuiEr
     Some(save::reserve_autosave(dir).and_then(|path| {
         match super::model::save(&model, &path) {
             Ok(()) => {
-                app.unsaved_run = false;
+                app.model.saved(None);
                 Ok(path)
             }
             Err(e) => {

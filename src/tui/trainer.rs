@@ -178,7 +178,7 @@ impl App {
                             t.status = TrainStatus::Done;
                         }
                         let cannot = self.take_model(m, name, None);
-                        self.unsaved_run = true;
+                        self.model.mark_unsaved_run();
                         self.finished_model(cancelled, best, cannot);
                     }
                     Err(e) if cancelled => {

@@ -22,8 +22,8 @@ fn shown(app: &App) -> Option<(MfView, String)> {
             format!("training, epoch {epoch}"),
         ));
     }
-    let m = app.model.as_ref()?;
-    let name = app.model_name.clone().unwrap_or_else(|| "model".into());
+    let m = app.model.get()?;
+    let name = app.model.name().unwrap_or("model").to_string();
     // The model driving the episode: the navigator's own row, its memory included.
     if let Some((driving, row)) = app.episode.navigator().model_row()
         && (std::ptr::eq(driving, &**m) || driving == &**m)

@@ -121,10 +121,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
             ),
         ]));
     }
-    let model = app
-        .model_name
-        .clone()
-        .unwrap_or_else(|| "none (l loads)".into());
+    let model = app.model.name().unwrap_or("none (l loads)").to_string();
     out.push(Line::from(vec![
         Span::styled("model ", l),
         Span::styled(model, v),

@@ -75,7 +75,7 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     });
     // The model was taken (the MF panel shows it) but cannot drive: the dashboard says so
     // and goes on with a navigator that can run.
-    assert_eq!(a.model.as_ref().unwrap().n_inputs(), 2);
+    assert_eq!(a.model.get().unwrap().n_inputs(), 2);
     let ended = a.stats.records().len();
     assert!(ended >= 1, "episodes go on: {ended}");
     assert_ne!(a.nav, NavigatorKind::Anfis);

@@ -223,7 +223,7 @@ fn quitting_with_an_unsaved_run_asks_and_autosave_writes_the_next_file() {
     assert!(a.quit, "nothing to save: q quits at once");
     let mut a = app();
     a.set_model(six_input_model());
-    a.unsaved_run = true;
+    a.model.mark_unsaved_run();
     press(&mut a, 'q');
     assert_eq!(a.mode, Mode::QuitSave);
     assert!(!a.quit);
@@ -234,8 +234,9 @@ fn quitting_with_an_unsaved_run_asks_and_autosave_writes_the_next_file() {
     crate::tui::input::handle_key(&mut a, Key::ctrl('c'));
     assert!(a.quit && !a.save_on_quit, "a second quit key quits unsaved");
     let mut a = app();
-    a.model = Some(Arc::new(six_input_model()));
-    a.unsaved_run = true;
+    a.model
+        .set(Arc::new(six_input_model()), "the model".into(), None);
+    a.model.mark_unsaved_run();
     press(&mut a, 'q');
     press(&mut a, 's');
     assert!(a.quit && a.save_on_quit);
@@ -247,7 +248,7 @@ fn quitting_with_an_unsaved_run_asks_and_autosave_writes_the_next_file() {
     let saved = rt.block_on(crate::tui::run::autosave(&mut a, &dir));
     assert_eq!(saved.map(|r| r.unwrap()), Some(dir.join("autosave-1.ron")));
     crate::anfis::load_model(&dir.join("autosave-1.ron")).expect("the autosave loads");
-    assert!(!a.unsaved_run);
+    assert!(!a.model.unsaved_run());
     assert!(
         rt.block_on(crate::tui::run::autosave(&mut a, &dir))
             .is_none(),

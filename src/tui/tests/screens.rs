@@ -222,7 +222,7 @@ fn s80x24_cancel_dialog_and_prompt() {
 #[test]
 fn s80x24_quit_question_and_a_save_outside_asked_first() {
     let mut a = training_app(12, 100, TrainStatus::Done);
-    a.unsaved_run = true;
+    a.model.mark_unsaved_run();
     handle_key(&mut a, Key::ch('q'));
     let s = at80(&a);
     assert!(

@@ -80,7 +80,7 @@ fn cancel_discards_or_keeps_the_best_so_far() {
     press(&mut a, 'x');
     press(&mut a, 'd');
     drain(&mut a);
-    assert!(a.model.is_none(), "discarded: no model taken");
+    assert!(a.model.get().is_none(), "discarded: no model taken");
     assert_eq!(
         a.training.as_ref().unwrap().status,
         TrainStatus::Cancelled { kept: None }
@@ -89,7 +89,7 @@ fn cancel_discards_or_keeps_the_best_so_far() {
     press(&mut a, 'x');
     press(&mut a, 'k');
     drain(&mut a);
-    assert!(a.model.is_some(), "kept");
+    assert!(a.model.get().is_some(), "kept");
     assert!(matches!(
         a.training.as_ref().unwrap().status,
         TrainStatus::Cancelled { kept: Some(_) }
@@ -124,7 +124,7 @@ fn a_run_on_a_csv_file_from_the_dialog_to_done_then_saved_under_a_fresh_name() {
     assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message());
     assert_eq!(t.history.len(), 20);
     assert_eq!(t.rows, Some((91, 30)), "every 4th row checks");
-    let m = a.model.as_ref().unwrap();
+    let m = a.model.get().unwrap();
     assert_eq!(m.n_rules(), 9, "3 MFs on 2 inputs");
     assert_ne!(
         a.next_nav,
