@@ -107,7 +107,7 @@ impl App {
             }
             Action::LoadModel => self.open_prompt(Purpose::LoadModel),
             Action::EditPreset => {
-                self.mode = Mode::Form(Form::from_preset(&self.preset, self.seed))
+                self.mode = Mode::Form(Form::from_preset(self.preset.get(), self.seed))
             }
             Action::OpenPreset => self.open_prompt(Purpose::OpenPreset),
             Action::SavePreset => self.open_prompt(Purpose::SavePreset),
@@ -130,12 +130,12 @@ impl App {
         name: String,
         seed: u64,
     ) -> Result<(), String> {
-        let old = std::mem::replace(&mut self.preset, preset);
+        let old = self.preset.swap(preset);
         if let Some(why) = self.cannot_run(self.next_nav) {
-            self.preset = old;
+            self.preset.swap(old);
             return Err(why);
         }
-        self.preset_name = name;
+        self.preset.rename(name);
         self.seed = seed % super::form::SEED_LIMIT;
         self.prefetch = None;
         self.reset();
@@ -155,19 +155,13 @@ impl App {
                 return;
             }
         };
-        let base = self
-            .preset_name
-            .split('*')
-            .next()
-            .unwrap_or("preset")
-            .to_string();
         let seed = preset.episode.seed;
-        let name = format!("{base}*{}", self.edits + 1);
+        let name = self.preset.next_edit_name();
         let mode = std::mem::replace(&mut self.mode, Mode::Normal);
         match self.switch_preset(preset, name, seed) {
             Ok(()) => {
-                self.edits += 1;
-                let mut text = format!("preset applied as {}", self.preset_name);
+                self.preset.count_edit();
+                let mut text = format!("preset applied as {}", self.preset.name());
                 for n in notes {
                     text.push_str("; ");
                     text.push_str(&n);

@@ -17,6 +17,7 @@ use super::messages::{Level, Messages};
 use super::model::{self, Model};
 use super::model_slot::ModelSlot;
 use super::prefetch::{self, Prefetch};
+use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
 use super::stats::Stats;
 use super::train::Job;
@@ -98,13 +99,8 @@ pub struct LastResult {
 
 /// The dashboard's state.
 pub struct App {
-    pub preset: Checked<Preset>,
-    /// The preset's name in titles and statistics (`default.ron`, `default.ron*2` once edited).
-    pub preset_name: String,
-    /// The file it came from (`None`: built in).
-    pub preset_path: Option<PathBuf>,
-    /// Form applies so far (each edited preset is a new group in the statistics).
-    pub edits: usize,
+    /// The preset, its name and file, and the form edits applied.
+    pub preset: PresetSlot,
     pub keymap: Keymap,
     pub seed: u64,
     /// The navigator of the running episode.
@@ -167,10 +163,7 @@ impl App {
         cost::check(&preset, nav).map_err(Refusal::CannotRun)?;
         let episode = prefetch::build(&preset, nav, None, seed)?;
         Ok(App {
-            preset,
-            preset_name: "preset".into(),
-            preset_path: None,
-            edits: 0,
+            preset: PresetSlot::new(preset),
             keymap,
             seed,
             nav,

@@ -38,7 +38,7 @@ impl App {
                 }
             }
         }
-        cost::check(&self.preset, nav).err()
+        cost::check(self.preset.get(), nav).err()
     }
 
     /// Pauses with an error message.
@@ -56,20 +56,20 @@ impl App {
             self.halt(format!("cannot start {nav} on seed {seed}: {why}"));
             return;
         }
-        let background = cost::estimate(&self.preset).warmup_s > cost::BACKGROUND_WARMUP_S;
+        let background = cost::estimate(self.preset.get()).warmup_s > cost::BACKGROUND_WARMUP_S;
         self.building = None;
         let ready = self
             .prefetch
             .take()
-            .filter(|p| p.is_for(&self.preset, nav, self.model.get(), seed));
+            .filter(|p| p.is_for(self.preset.get(), nav, self.model.get(), seed));
         let pending = match ready {
             Some(p) if !background => return self.install(p.wait(), nav, seed),
             Some(p) => Some(p),
             None if !background => {
-                let built = prefetch::build(&self.preset, nav, self.model.get(), seed);
+                let built = prefetch::build(self.preset.get(), nav, self.model.get(), seed);
                 return self.install(built, nav, seed);
             }
-            None => Prefetch::start(&self.preset, nav, self.model.get(), seed),
+            None => Prefetch::start(self.preset.get(), nav, self.model.get(), seed),
         };
         match pending {
             Some(p) => {
@@ -77,7 +77,7 @@ impl App {
                 self.poll_building();
             }
             None => {
-                let built = prefetch::build(&self.preset, nav, self.model.get(), seed);
+                let built = prefetch::build(self.preset.get(), nav, self.model.get(), seed);
                 self.install(built, nav, seed);
             }
         }
@@ -121,7 +121,7 @@ impl App {
     fn prefetch_next(&mut self) {
         if self.prefetch.is_none() && self.cannot_run(self.next_nav).is_none() {
             self.prefetch = Prefetch::start(
-                &self.preset,
+                self.preset.get(),
                 self.next_nav,
                 self.model.get(),
                 next_seed(self.seed),
@@ -173,7 +173,7 @@ impl App {
         let ep = &self.episode;
         let world = ep.world();
         let at = world.robot().position;
-        let start = self.preset.robot.start;
+        let start = self.preset.get().robot.start;
         let result = EpisodeResult {
             navigator: self.nav_label.clone(),
             seed: self.seed,
@@ -193,7 +193,7 @@ impl App {
             seed: self.seed,
         });
         self.stats.push(EpisodeRecord {
-            preset: self.preset_name.clone(),
+            preset: self.preset.name().to_string(),
             navigator: self.nav_label.clone(),
             start_x: start.x,
             start_y: start.y,

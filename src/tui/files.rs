@@ -76,7 +76,7 @@ impl App {
         let (what, kept) = match purpose {
             Purpose::SavePreset => (
                 "preset saved".to_string(),
-                save::write_file(path, |p| save_preset(&self.preset, p))?,
+                save::write_file(path, |p| save_preset(self.preset.get(), p))?,
             ),
             Purpose::SaveModel => {
                 let m = self.model.get().ok_or(Refusal::NoModel)?;
@@ -147,7 +147,7 @@ impl App {
         let seed = preset.episode.seed;
         self.switch_preset(preset, name, seed)
             .map_err(Refusal::CannotRun)?;
-        self.preset_path = Some(path.to_path_buf());
+        self.preset.set_path(Some(path.to_path_buf()));
         Ok("preset opened".into())
     }
 }

@@ -19,7 +19,8 @@
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
 //! - `train`: background jobs; `model`: the seam to the ANFIS engine; `model_slot`: the model
-//!   in use, its name, file and unsaved state; `watch`: the log view;
+//!   in use, its name, file and unsaved state; `preset_slot`: the preset in use, its name,
+//!   file and edits; `watch`: the log view;
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //! - `render`: one file per panel.
 
@@ -46,6 +47,7 @@ pub(crate) mod messages;
 pub(crate) mod model;
 pub(crate) mod model_slot;
 pub(crate) mod prefetch;
+pub(crate) mod preset_slot;
 pub(crate) mod prompt;
 pub(crate) mod read;
 pub(crate) mod render;
@@ -135,11 +137,11 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         None => Keymap::default(),
     };
     let mut app = App::new(preset, keymap)?;
-    app.preset_name = name;
-    app.preset_path = path;
+    app.preset.rename(name);
+    app.preset.set_path(path);
     app.paused = opts.paused;
     let mut built_in = Vec::new();
-    if app.preset_path.is_none() {
+    if app.preset.path().is_none() {
         built_in.push(SHIPPED_PRESET);
     }
     match &opts.model {

@@ -41,7 +41,7 @@ async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
 /// `budget` of wall time (checked after every step: a step's cost is bounded by the preset's
 /// cost check). Returns whether anything moved.
 pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
-    let dt = app.preset.episode.dt;
+    let dt = app.preset.get().episode.dt;
     let owed = app.clock.owed_steps(wall, dt, 100_000);
     let start = Instant::now();
     let mut left = owed;

@@ -43,7 +43,7 @@ impl App {
                 if let Some(why) = self.cannot_run_instructor(*instructor) {
                     out.push(why);
                 } else {
-                    let c = cost::estimate(&self.preset);
+                    let c = cost::estimate(self.preset.get());
                     let n = (searches * starts.len().max(1)) as f64;
                     let cores = rayon::current_num_threads().max(1) as f64;
                     let s = n * (c.warmup_s + c.steps * c.step_s) / cores;
@@ -63,7 +63,7 @@ impl App {
     }
 
     fn cannot_run_instructor(&self, k: NavigatorKind) -> Option<String> {
-        cost::check(&self.preset, k)
+        cost::check(self.preset.get(), k)
             .err()
             .map(|why| format!("the {k} instructor on this preset: {why}"))
     }
@@ -74,7 +74,7 @@ impl App {
             return;
         };
         let setup = setup.clone();
-        let result = setup.spec(&self.preset).and_then(|spec| {
+        let result = setup.spec(self.preset.get()).and_then(|spec| {
             let problems = self.spec_problems(&spec);
             if problems.is_empty() {
                 Ok(spec)
@@ -96,7 +96,7 @@ impl App {
                 DataSpec::Csv(p) => p.display().to_string(),
             };
             let epochs = spec.params.epochs;
-            model::start_training(spec, &self.preset, self.seed)
+            model::start_training(spec, self.preset.get(), self.seed)
                 .map(|job| (job, format!("training started: {epochs} epochs on {what}")))
                 .map_err(|e| vec![e.to_string()])
         });

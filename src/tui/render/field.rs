@@ -104,7 +104,9 @@ pub fn render(
 ) {
     let title = format!(
         "plume · {} · {} · seed {}",
-        app.preset_name, app.nav, app.seed
+        app.preset.name(),
+        app.nav,
+        app.seed
     );
     let block = super::block(title, focused, theme).title_bottom(legend(theme, app.nav));
     let inner = block.inner(area);

@@ -82,7 +82,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     }
     out.push(Line::from(nav_line));
     let state = if let Some(b) = &app.building {
-        let s = cost::estimate(&app.preset).warmup_s;
+        let s = cost::estimate(app.preset.get()).warmup_s;
         (
             format!("warming up seed {} (~{s:.0} s)...", b.seed()),
             theme.title,

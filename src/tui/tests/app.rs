@@ -80,7 +80,7 @@ fn navigator_choice_cycles_over_all_kinds() {
 #[test]
 fn ended_episodes_are_counted_per_preset_and_navigator() {
     let mut a = App::new(preset_with(20.0, 2.0), Keymap::default()).unwrap();
-    a.preset_name = "short".into();
+    a.preset.rename("short".into());
     a.advance(25);
     assert_eq!(a.stats.records().len(), 1);
     assert_eq!(a.seed, 2);

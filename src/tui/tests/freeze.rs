@@ -115,7 +115,7 @@ fn an_exploding_u0_in_the_form_is_refused_before_any_work() {
         m => panic!("the form stays open with the reason, got {m:?}"),
     }
     assert_eq!(
-        a.preset.wind.u0.x,
+        a.preset.get().wind.u0.x,
         preset_with(10.0, 300.0).wind.u0.x,
         "the preset is kept"
     );

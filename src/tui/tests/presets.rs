@@ -24,10 +24,14 @@ fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
     }
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
-    assert_eq!(a.preset.wind.u0.x, 1.5);
-    assert_eq!(a.preset.noise.gain, 0.9, "the turbulence rule: 0.6 |U0|");
+    assert_eq!(a.preset.get().wind.u0.x, 1.5);
+    assert_eq!(
+        a.preset.get().noise.gain,
+        0.9,
+        "the turbulence rule: 0.6 |U0|"
+    );
     assert_eq!(a.episode.world().time_s(), 0.0, "applying resets");
-    assert!(a.preset_name.ends_with("*1"), "{}", a.preset_name);
+    assert!(a.preset.name().ends_with("*1"), "{}", a.preset.name());
 
     press(&mut a, 'e');
     let Mode::Form(f) = &mut a.mode else {
@@ -46,7 +50,7 @@ fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
     }
     code(&mut a, KeyCode::Esc);
     assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.preset.noise.zeta, preset().noise.zeta);
+    assert_eq!(a.preset.get().noise.zeta, preset().noise.zeta);
 }
 
 #[test]
@@ -60,8 +64,8 @@ fn another_preset_file_opens_while_running() {
     p.set_text("presets/paper-test2.ron");
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
-    assert_eq!(a.preset.wind.u0.x, 1.0);
-    assert_eq!(a.preset_name, "paper-test2.ron");
+    assert_eq!(a.preset.get().wind.u0.x, 1.0);
+    assert_eq!(a.preset.name(), "paper-test2.ron");
     assert_eq!(a.episode.world().time_s(), 0.0);
     // A preset that parses but costs too much is refused in the prompt.
     let dir = tempfile::tempdir().unwrap();
@@ -88,7 +92,7 @@ fn another_preset_file_opens_while_running() {
         }
         m => panic!("the prompt stays with the reason, got {m:?}"),
     }
-    assert_eq!(a.preset.wind.u0.x, 1.0, "the preset is kept");
+    assert_eq!(a.preset.get().wind.u0.x, 1.0, "the preset is kept");
 }
 
 #[test]
@@ -106,7 +110,7 @@ fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal);
     let saved = crate::experiment::Preset::load(&file).expect("saved preset loads");
-    assert_eq!(saved, a.preset);
+    assert_eq!(&saved, a.preset.get());
 
     press(&mut a, 'W');
     let Mode::Prompt(p) = &mut a.mode else {

@@ -19,7 +19,7 @@ use super::common::{preset_with, six_input_model};
 /// dashboard names the shipped file.
 pub fn app(steps: usize) -> App {
     let mut a = App::new(preset_with(60.0, 300.0), Keymap::default()).expect("app");
-    a.preset_name = "default.ron".into();
+    a.preset.rename("default.ron".into());
     a.advance(steps);
     a.paused = true;
     a

@@ -96,7 +96,7 @@ fn s80x24_training_done() {
 #[test]
 fn s80x24_statistics_and_concentration() {
     let mut a = App::new(preset_with(60.0, 3.0), Default::default()).unwrap();
-    a.preset_name = "default.ron".into();
+    a.preset.rename("default.ron".into());
     a.advance(95);
     a.paused = true;
     assert!(a.stats.records().len() >= 3);
