@@ -58,8 +58,11 @@ impl App {
                 self.reset();
             }
             Action::ToggleMap => {
-                self.show_map = !self.show_map;
-                let state = if self.show_map { "shown" } else { "hidden" };
+                let state = if self.view.toggle_map() {
+                    "shown"
+                } else {
+                    "hidden"
+                };
                 let note = if self.nav == NavigatorKind::Bayes {
                     ""
                 } else {
@@ -80,15 +83,15 @@ impl App {
             }
             Action::FocusNext | Action::FocusPrev => {
                 let c = Panel::CYCLE;
-                let i = c.iter().position(|&p| p == self.focus).unwrap_or(0);
+                let i = c.iter().position(|&p| p == self.view.focus()).unwrap_or(0);
                 let j = if action == Action::FocusNext {
                     (i + 1) % c.len()
                 } else {
                     (i + c.len() - 1) % c.len()
                 };
-                self.focus_on(c[j]);
+                self.view.focus_on(c[j]);
             }
-            Action::Zoom => self.zoom = !self.zoom,
+            Action::Zoom => self.view.set_zoom(!self.view.zoomed()),
             Action::Train => self.open_train_setup(),
             Action::CancelTrain => {
                 if self.job.is_some() {

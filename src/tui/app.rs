@@ -23,6 +23,7 @@ use super::stats::Stats;
 use super::train::Job;
 pub use super::train::{TrainStatus, Training};
 use super::train_setup::TrainSetup;
+pub use super::view::{Panel, View};
 use super::watch::WatchView;
 
 /// What has the keyboard.
@@ -48,47 +49,6 @@ pub enum Mode {
     Watch(Box<WatchView>),
 }
 
-/// A panel of the screen; the focused one is shown in the right column and zoomed by `z`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Panel {
-    Field,
-    Status,
-    Mfs,
-    Training,
-    Stats,
-    Series,
-}
-
-impl Panel {
-    /// The order `tab` visits them in.
-    pub const CYCLE: [Panel; 6] = [
-        Panel::Mfs,
-        Panel::Training,
-        Panel::Stats,
-        Panel::Series,
-        Panel::Field,
-        Panel::Status,
-    ];
-    /// The panels that take turns below the status panel.
-    pub fn is_lower(self) -> bool {
-        matches!(
-            self,
-            Panel::Mfs | Panel::Training | Panel::Stats | Panel::Series
-        )
-    }
-    /// Its short name in hints.
-    pub fn name(self) -> &'static str {
-        match self {
-            Panel::Field => "plume",
-            Panel::Status => "status",
-            Panel::Mfs => "MFs",
-            Panel::Training => "train",
-            Panel::Stats => "stats",
-            Panel::Series => "rho(t)",
-        }
-    }
-}
-
 /// How an episode ended, for the status panel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LastResult {
@@ -110,15 +70,11 @@ pub struct App {
     pub episode: Episode,
     pub paused: bool,
     pub clock: Clock,
-    pub show_map: bool,
     /// Start the next episode (next seed) when one ends.
     pub auto_next: bool,
     pub mode: Mode,
-    /// The focused panel, and the last focused of those below the status panel.
-    pub focus: Panel,
-    pub lower: Panel,
-    /// The focused panel fills the screen.
-    pub zoom: bool,
+    /// The panels: focus, zoom, the map, the scroll limit.
+    pub view: View,
     pub last_result: Option<LastResult>,
     pub messages: Messages,
     pub stats: Stats,
@@ -142,8 +98,6 @@ pub struct App {
     pub root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     pub suspend: bool,
-    /// How far the help or the log drawn last can scroll (drawing sets it, keys clamp to it).
-    pub scroll_max: std::cell::Cell<usize>,
     pub(crate) recorded: bool,
     /// The running episode's navigator as the statistics name it (the anfis navigator with
     /// its model: `anfis:fu-anfis.ron`).
@@ -171,12 +125,9 @@ impl App {
             episode,
             paused: false,
             clock: Clock::default(),
-            show_map: true,
             auto_next: true,
             mode: Mode::Normal,
-            focus: Panel::Mfs,
-            lower: Panel::Mfs,
-            zoom: false,
+            view: View::default(),
             last_result: None,
             messages: Messages::default(),
             stats: Stats::default(),
@@ -191,7 +142,6 @@ impl App {
             save_on_quit: false,
             root: PathBuf::from("."),
             suspend: false,
-            scroll_max: std::cell::Cell::new(0),
             recorded: false,
             nav_label: nav.to_string(),
             prefetch: None,
@@ -273,14 +223,6 @@ impl App {
             n = next_kind(n);
         }
         n
-    }
-
-    /// Focuses `p` (the lower panels remember the last one focused).
-    pub fn focus_on(&mut self, p: Panel) {
-        self.focus = p;
-        if p.is_lower() {
-            self.lower = p;
-        }
     }
 }
 

@@ -31,11 +31,11 @@ pub fn handle_key(app: &mut App, key: Key) {
     match &mut app.mode {
         Mode::Normal => match action {
             Some(a) => app.apply(a),
-            None if key.code == KeyCode::Esc && app.zoom => app.zoom = false,
+            None if key.code == KeyCode::Esc && app.view.zoomed() => app.view.set_zoom(false),
             None => {}
         },
         Mode::Help { scroll } | Mode::Log { scroll } => {
-            let max = app.scroll_max.get();
+            let max = app.view.scroll_max();
             if let Some(s) = scrolled((*scroll).min(max), key) {
                 *scroll = s.min(max);
             } else if action == Some(Action::Quit) {

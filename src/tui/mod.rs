@@ -5,7 +5,8 @@
 //! Its public surface is [`run`] with its [`Options`], [`watch`] (a training log followed
 //! full screen) with its [`WatchOptions`], and [`Headless`], the same dashboard drawn without a
 //! terminal (benchmarks, screenshots). Inside:
-//! - `app`: the state; `episodes`: resets, stepping, ended episodes; `actions`: what keys ask
+//! - `app`: the state (owners: `preset_slot`, `model_slot`, `view`); `episodes`: resets,
+//!   stepping, ended episodes; `actions`: what keys ask
 //!   for; `trainer`: training runs; `input`: keys to transitions;
 //! - `action`, `keys`, `keymap`: actions, key names, default keys, the RON override file;
 //! - `theme`: colours, markers; `backend`: 16-colour codes; `terminal`: set-up, restore,
@@ -62,6 +63,7 @@ pub(crate) mod train;
 pub(crate) mod train_setup;
 pub(crate) mod train_spec;
 pub(crate) mod trainer;
+pub(crate) mod view;
 pub(crate) mod watch;
 mod watch_screen;
 

@@ -44,7 +44,7 @@ fn boxed(lines: Vec<Line<'_>>, title: String, rect: Rect, theme: &Theme, buf: &m
 }
 
 /// `lines` in a box over `rect` from line `scroll` on (clamped; how far it can scroll is left
-/// in `app.scroll_max` for the keys); `title` gets the first and last line shown (1-based)
+/// in `app.view` for the keys); `title` gets the first and last line shown (1-based)
 /// and how many lines there are.
 pub fn scrolled(
     app: &App,
@@ -57,7 +57,7 @@ pub fn scrolled(
 ) {
     let h = rect.height.saturating_sub(2) as usize;
     let max = lines.len().saturating_sub(h);
-    app.scroll_max.set(max);
+    app.view.set_scroll_max(max);
     let start = scroll.min(max);
     let end = (start + h).min(lines.len());
     let title = title(start + 1, end, lines.len());

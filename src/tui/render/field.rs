@@ -141,7 +141,7 @@ pub fn render(
     };
 
     // Map overlay: the background of each cell by the map's value relative to its maximum.
-    let map = if app.show_map {
+    let map = if app.view.show_map() {
         app.episode.navigator().map()
     } else {
         None

@@ -103,7 +103,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
         Span::styled("auto ", l),
         Span::styled(format!("{} ", on(app.auto_next)), v),
         Span::styled("map ", l),
-        Span::styled(format!("{} ", on(app.show_map)), v),
+        Span::styled(format!("{} ", on(app.view.show_map())), v),
         Span::styled("puffs ", l),
         Span::styled(world.plume().len().to_string(), v),
     ]));

@@ -155,7 +155,7 @@ fn help_scrolls_and_closes() {
     let mut a = app();
     press(&mut a, '?');
     assert_eq!(a.mode, Mode::Help { scroll: 0 });
-    a.scroll_max.set(5);
+    a.view.set_scroll_max(5);
     code(&mut a, KeyCode::Down);
     code(&mut a, KeyCode::End);
     assert_eq!(
@@ -173,24 +173,27 @@ fn help_scrolls_and_closes() {
 #[test]
 fn panels_take_turns_and_zoom() {
     let mut a = app();
-    assert_eq!((a.focus, a.lower), (Panel::Mfs, Panel::Mfs));
+    assert_eq!((a.view.focus(), a.view.lower()), (Panel::Mfs, Panel::Mfs));
     code(&mut a, KeyCode::Tab);
-    assert_eq!((a.focus, a.lower), (Panel::Training, Panel::Training));
+    assert_eq!(
+        (a.view.focus(), a.view.lower()),
+        (Panel::Training, Panel::Training)
+    );
     for _ in 0..3 {
         code(&mut a, KeyCode::Tab);
     }
-    assert_eq!(a.focus, Panel::Field);
+    assert_eq!(a.view.focus(), Panel::Field);
     assert_eq!(
-        a.lower,
+        a.view.lower(),
         Panel::Series,
         "the lower panels remember the last one"
     );
     code(&mut a, KeyCode::BackTab);
-    assert_eq!(a.focus, Panel::Series);
+    assert_eq!(a.view.focus(), Panel::Series);
     press(&mut a, 'z');
-    assert!(a.zoom);
+    assert!(a.view.zoomed());
     code(&mut a, KeyCode::Esc);
-    assert!(!a.zoom, "esc unzooms");
+    assert!(!a.view.zoomed(), "esc unzooms");
 }
 
 #[test]

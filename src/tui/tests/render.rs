@@ -185,7 +185,7 @@ fn snapshot_160x48_model_and_training() {
         ..Training::default()
     });
     insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
-    a.focus_on(crate::tui::app::Panel::Training);
+    a.view.focus_on(crate::tui::app::Panel::Training);
     let small = screen(&a, 80, 24, Marker::Braille, true);
     assert!(small.contains("epoch 30/50"), "{small}");
 }

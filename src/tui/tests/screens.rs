@@ -57,7 +57,7 @@ fn s80x24_model_panel_says_which_model_and_hides_nothing_unsaid() {
     assert!(s.contains("MFs · grid.ron"), "{s}");
     assert!(s.contains("psi"), "all six inputs are listed:\n{s}");
     insta::assert_snapshot!(s);
-    a.zoom = true;
+    a.view.set_zoom(true);
     insta::assert_snapshot!("s80x24_model_zoomed", at80(&a));
 }
 
@@ -65,7 +65,7 @@ fn s80x24_model_panel_says_which_model_and_hides_nothing_unsaid() {
 fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
     let mut a = training_app(30, 100, TrainStatus::Running);
     a.snapshot = Some(six_input_model());
-    a.focus_on(Panel::Training);
+    a.view.focus_on(Panel::Training);
     let s = at80(&a);
     for want in [
         "epoch 30/100 · running",
@@ -78,7 +78,7 @@ fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
         assert!(s.contains(want), "{want}:\n{s}");
     }
     insta::assert_snapshot!(s);
-    a.zoom = true;
+    a.view.set_zoom(true);
     let z = at80(&a);
     assert!(z.contains("rows 4512 train, 1504 check"), "{z}");
     insta::assert_snapshot!("s80x24_training_zoomed", z);
@@ -87,7 +87,7 @@ fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
 #[test]
 fn s80x24_training_done() {
     let mut a = training_app(100, 100, TrainStatus::Done);
-    a.focus_on(Panel::Training);
+    a.view.focus_on(Panel::Training);
     let s = at80(&a);
     assert!(s.contains("epoch 100/100 · done"), "{s}");
     insta::assert_snapshot!(s);
@@ -100,14 +100,14 @@ fn s80x24_statistics_and_concentration() {
     a.advance(95);
     a.paused = true;
     assert!(a.stats.records().len() >= 3);
-    a.focus_on(Panel::Stats);
+    a.view.focus_on(Panel::Stats);
     let s = at80(&a);
     assert!(
         s.contains("default.ron · zigzag") && s.contains("found 0%"),
         "{s}"
     );
     insta::assert_snapshot!(s);
-    a.focus_on(Panel::Series);
+    a.view.focus_on(Panel::Series);
     let s = at80(&a);
     assert!(s.contains("rho(t) · last") && s.contains("thr 0.1"), "{s}");
     insta::assert_snapshot!("s80x24_concentration", s);
@@ -116,10 +116,10 @@ fn s80x24_statistics_and_concentration() {
 #[test]
 fn s80x24_zoomed_field_and_status() {
     let mut a = app(300);
-    a.zoom = true;
-    a.focus_on(Panel::Field);
+    a.view.set_zoom(true);
+    a.view.focus_on(Panel::Field);
     insta::assert_snapshot!("s80x24_field_zoomed", at80(&a));
-    a.focus_on(Panel::Status);
+    a.view.focus_on(Panel::Status);
     insta::assert_snapshot!("s80x24_status_zoomed", at80(&a));
 }
 
@@ -280,6 +280,6 @@ fn s80x24_watch_view_with_a_partial_and_a_malformed_line() {
 #[test]
 fn s80x24_no_colour_block_marker() {
     let mut a = training_app(30, 100, TrainStatus::Running);
-    a.focus_on(Panel::Training);
+    a.view.focus_on(Panel::Training);
     insta::assert_snapshot!(screen(&a, 80, 24, Marker::Block, false));
 }
