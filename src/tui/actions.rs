@@ -58,8 +58,11 @@ impl App {
                 self.reset();
             }
             Action::ToggleMap => {
-                self.show_map = !self.show_map;
-                let state = if self.show_map { "shown" } else { "hidden" };
+                let state = if self.view.toggle_map() {
+                    "shown"
+                } else {
+                    "hidden"
+                };
                 let note = if self.nav == NavigatorKind::Bayes {
                     ""
                 } else {
@@ -80,15 +83,15 @@ impl App {
             }
             Action::FocusNext | Action::FocusPrev => {
                 let c = Panel::CYCLE;
-                let i = c.iter().position(|&p| p == self.focus).unwrap_or(0);
+                let i = c.iter().position(|&p| p == self.view.focus()).unwrap_or(0);
                 let j = if action == Action::FocusNext {
                     (i + 1) % c.len()
                 } else {
                     (i + c.len() - 1) % c.len()
                 };
-                self.focus_on(c[j]);
+                self.view.focus_on(c[j]);
             }
-            Action::Zoom => self.zoom = !self.zoom,
+            Action::Zoom => self.view.set_zoom(!self.view.zoomed()),
             Action::Train => self.open_train_setup(),
             Action::CancelTrain => {
                 if self.job.is_some() {
@@ -99,7 +102,7 @@ impl App {
             }
             Action::Watch => self.open_prompt(Purpose::Watch),
             Action::SaveModel => {
-                if self.model.is_some() {
+                if self.model.get().is_some() {
                     self.open_prompt(Purpose::SaveModel);
                 } else {
                     self.say(Level::Warn, "no model to save");
@@ -107,7 +110,7 @@ impl App {
             }
             Action::LoadModel => self.open_prompt(Purpose::LoadModel),
             Action::EditPreset => {
-                self.mode = Mode::Form(Form::from_preset(&self.preset, self.seed))
+                self.mode = Mode::Form(Form::from_preset(self.preset.get(), self.seed))
             }
             Action::OpenPreset => self.open_prompt(Purpose::OpenPreset),
             Action::SavePreset => self.open_prompt(Purpose::SavePreset),
@@ -130,12 +133,12 @@ impl App {
         name: String,
         seed: u64,
     ) -> Result<(), String> {
-        let old = std::mem::replace(&mut self.preset, preset);
+        let old = self.preset.swap(preset);
         if let Some(why) = self.cannot_run(self.next_nav) {
-            self.preset = old;
+            self.preset.swap(old);
             return Err(why);
         }
-        self.preset_name = name;
+        self.preset.rename(name);
         self.seed = seed % super::form::SEED_LIMIT;
         self.prefetch = None;
         self.reset();
@@ -155,19 +158,13 @@ impl App {
                 return;
             }
         };
-        let base = self
-            .preset_name
-            .split('*')
-            .next()
-            .unwrap_or("preset")
-            .to_string();
         let seed = preset.episode.seed;
-        let name = format!("{base}*{}", self.edits + 1);
+        let name = self.preset.next_edit_name();
         let mode = std::mem::replace(&mut self.mode, Mode::Normal);
         match self.switch_preset(preset, name, seed) {
             Ok(()) => {
-                self.edits += 1;
-                let mut text = format!("preset applied as {}", self.preset_name);
+                self.preset.count_edit();
+                let mut text = format!("preset applied as {}", self.preset.name());
                 for n in notes {
                     text.push_str("; ");
                     text.push_str(&n);

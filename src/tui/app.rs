@@ -10,17 +10,20 @@ use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
 
 use super::clock::Clock;
 use super::cost;
-use super::error::TuiError;
+use super::error::{Refusal, TuiError};
 use super::form::Form;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
 use super::model::{self, Model};
+use super::model_slot::ModelSlot;
 use super::prefetch::{self, Prefetch};
+use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
 use super::stats::Stats;
 use super::train::Job;
 pub use super::train::{TrainStatus, Training};
 use super::train_setup::TrainSetup;
+pub use super::view::{Panel, View};
 use super::watch::WatchView;
 
 /// What has the keyboard.
@@ -46,47 +49,6 @@ pub enum Mode {
     Watch(Box<WatchView>),
 }
 
-/// A panel of the screen; the focused one is shown in the right column and zoomed by `z`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Panel {
-    Field,
-    Status,
-    Mfs,
-    Training,
-    Stats,
-    Series,
-}
-
-impl Panel {
-    /// The order `tab` visits them in.
-    pub const CYCLE: [Panel; 6] = [
-        Panel::Mfs,
-        Panel::Training,
-        Panel::Stats,
-        Panel::Series,
-        Panel::Field,
-        Panel::Status,
-    ];
-    /// The panels that take turns below the status panel.
-    pub fn is_lower(self) -> bool {
-        matches!(
-            self,
-            Panel::Mfs | Panel::Training | Panel::Stats | Panel::Series
-        )
-    }
-    /// Its short name in hints.
-    pub fn name(self) -> &'static str {
-        match self {
-            Panel::Field => "plume",
-            Panel::Status => "status",
-            Panel::Mfs => "MFs",
-            Panel::Training => "train",
-            Panel::Stats => "stats",
-            Panel::Series => "rho(t)",
-        }
-    }
-}
-
 /// How an episode ended, for the status panel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LastResult {
@@ -97,13 +59,8 @@ pub struct LastResult {
 
 /// The dashboard's state.
 pub struct App {
-    pub preset: Checked<Preset>,
-    /// The preset's name in titles and statistics (`default.ron`, `default.ron*2` once edited).
-    pub preset_name: String,
-    /// The file it came from (`None`: built in).
-    pub preset_path: Option<PathBuf>,
-    /// Form applies so far (each edited preset is a new group in the statistics).
-    pub edits: usize,
+    /// The preset, its name and file, and the form edits applied.
+    pub preset: PresetSlot,
     pub keymap: Keymap,
     pub seed: u64,
     /// The navigator of the running episode.
@@ -113,24 +70,17 @@ pub struct App {
     pub episode: Episode,
     pub paused: bool,
     pub clock: Clock,
-    pub show_map: bool,
     /// Start the next episode (next seed) when one ends.
     pub auto_next: bool,
     pub mode: Mode,
-    /// The focused panel, and the last focused of those below the status panel.
-    pub focus: Panel,
-    pub lower: Panel,
-    /// The focused panel fills the screen.
-    pub zoom: bool,
+    /// The panels: focus, zoom, the map, the scroll limit.
+    pub view: View,
     pub last_result: Option<LastResult>,
     pub messages: Messages,
     pub stats: Stats,
-    /// The ANFIS model: shown in the MF panel, driving the anfis navigator.
-    pub model: Option<Arc<Model>>,
-    /// The model's name in titles (`models/fu-anfis.ron`, `builtin:fu-anfis.ron`).
-    pub model_name: Option<String>,
-    /// The file it came from or was saved to.
-    pub model_path: Option<PathBuf>,
+    /// The ANFIS model (shown in the MF panel, driving the anfis navigator), its name and
+    /// file, and whether it is a training run's unsaved model.
+    pub model: ModelSlot,
     pub training: Option<Training>,
     /// The last training set-up, offered again by `t`.
     pub last_setup: Option<TrainSetup>,
@@ -144,14 +94,10 @@ pub struct App {
     pub quit: bool,
     /// Autosave the training run on the way out (the quit dialog's `s`).
     pub save_on_quit: bool,
-    /// The model is a training run's (finished or cancelled, kept) and has not been saved.
-    pub unsaved_run: bool,
     /// The folder whose `models/` and `presets/` saves are confined to (`.`).
     pub root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     pub suspend: bool,
-    /// How far the help or the log drawn last can scroll (drawing sets it, keys clamp to it).
-    pub scroll_max: std::cell::Cell<usize>,
     pub(crate) recorded: bool,
     /// The running episode's navigator as the statistics name it (the anfis navigator with
     /// its model: `anfis:fu-anfis.ron`).
@@ -168,13 +114,10 @@ impl App {
     pub fn new(preset: Checked<Preset>, keymap: Keymap) -> Result<App, TuiError> {
         let seed = preset.episode.seed % super::form::SEED_LIMIT;
         let nav = NavigatorKind::ALL[0];
-        cost::check(&preset, nav).map_err(TuiError::Refused)?;
+        cost::check(&preset, nav).map_err(Refusal::CannotRun)?;
         let episode = prefetch::build(&preset, nav, None, seed)?;
         Ok(App {
-            preset,
-            preset_name: "preset".into(),
-            preset_path: None,
-            edits: 0,
+            preset: PresetSlot::new(preset),
             keymap,
             seed,
             nav,
@@ -182,18 +125,13 @@ impl App {
             episode,
             paused: false,
             clock: Clock::default(),
-            show_map: true,
             auto_next: true,
             mode: Mode::Normal,
-            focus: Panel::Mfs,
-            lower: Panel::Mfs,
-            zoom: false,
+            view: View::default(),
             last_result: None,
             messages: Messages::default(),
             stats: Stats::default(),
-            model: None,
-            model_name: None,
-            model_path: None,
+            model: ModelSlot::default(),
             training: None,
             last_setup: None,
             job: None,
@@ -202,10 +140,8 @@ impl App {
             runs: 0,
             quit: false,
             save_on_quit: false,
-            unsaved_run: false,
             root: PathBuf::from("."),
             suspend: false,
-            scroll_max: std::cell::Cell::new(0),
             recorded: false,
             nav_label: nav.to_string(),
             prefetch: None,
@@ -216,7 +152,7 @@ impl App {
     /// Whether a training run is running, or ran and its model is not saved: what quitting
     /// or a signal autosaves.
     pub fn run_to_save(&self) -> bool {
-        self.job.is_some() || self.unsaved_run
+        self.job.is_some() || self.model.unsaved_run()
     }
 
     /// Whether the simulation should be advancing by the clock.
@@ -262,10 +198,7 @@ impl App {
                 ))
             }
         };
-        self.model = Some(m);
-        self.unsaved_run = false;
-        self.model_name = Some(name);
-        self.model_path = path;
+        self.model.set(m, name, path);
         self.prefetch = None;
         cannot
     }
@@ -278,37 +211,18 @@ impl App {
         }
     }
 
-    /// The stem a saved copy of the model is named after.
-    pub fn model_stem(&self) -> String {
-        match (&self.model_path, &self.model_name) {
-            (Some(p), _) => p
-                .file_stem()
-                .map_or("model".into(), |s| s.to_string_lossy().into_owned()),
-            (None, Some(n)) if n == super::builtin::MODEL_NAME => "fu-anfis".into(),
-            _ => "trained".into(),
-        }
-    }
-
     /// The navigator after `k` that can run now: the anfis navigator only with a model it can
     /// drive.
     pub fn next_usable(&self, k: NavigatorKind) -> NavigatorKind {
         let drives = self
             .model
-            .as_ref()
+            .get()
             .is_some_and(|m| model::can_drive(m).is_ok());
         let mut n = next_kind(k);
         while n == NavigatorKind::Anfis && !drives && n != k {
             n = next_kind(n);
         }
         n
-    }
-
-    /// Focuses `p` (the lower panels remember the last one focused).
-    pub fn focus_on(&mut self, p: Panel) {
-        self.focus = p;
-        if p.is_lower() {
-            self.lower = p;
-        }
     }
 }
 

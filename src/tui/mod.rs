@@ -5,19 +5,24 @@
 //! Its public surface is [`run`] with its [`Options`], [`watch`] (a training log followed
 //! full screen) with its [`WatchOptions`], and [`Headless`], the same dashboard drawn without a
 //! terminal (benchmarks, screenshots). Inside:
-//! - `app`: the state; `episodes`: resets, stepping, ended episodes; `actions`: what keys ask
+//! - `app`: the state (owners: `preset_slot`, `model_slot`, `view`); `episodes`: resets,
+//!   stepping, ended episodes; `actions`: what keys ask
 //!   for; `trainer`: training runs; `input`: keys to transitions;
 //! - `action`, `keys`, `keymap`: actions, key names, default keys, the RON override file;
 //! - `theme`: colours, markers; `backend`: 16-colour codes; `terminal`: set-up, restore,
-//!   suspend; `run`: the event loop;
+//!   suspend; `event_loop`: the one event loop (signals, keys, frames); `run`: the dashboard
+//!   on it;
 //! - `clock`: speed levels and the step accumulator; `cost`: what a preset costs;
 //! - `lineedit`, `complete`, `prompt`, `form` (+ `form_ron`), `train_setup`: editing state;
-//! - `files`: capped reads, fresh save paths, what the file prompts do; `save`: saves
-//!   confined to `models/` and `presets/`, numbered backups and autosaves; `builtin`: the
-//!   shipped preset and model built in;
+//! - `read`: capped reads (the lowest file); `files`: fresh save paths, what the file prompts
+//!   do; `save`: saves confined to `models/` and `presets/`, numbered backups and autosaves;
+//!   `builtin`: the shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
-//! - `train`: background jobs; `model`: the seam to the ANFIS engine; `watch`: the log view;
+//! - `train`: background jobs; `model`: the seam to the ANFIS engine; `model_slot`: the model
+//!   in use, its name, file and unsaved state; `preset_slot`: the preset in use, its name,
+//!   file and edits; `watch`: the log view;
+//!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //! - `render`: one file per panel.
 
 pub(crate) mod action;
@@ -31,6 +36,7 @@ pub(crate) mod complete;
 pub(crate) mod cost;
 pub(crate) mod episodes;
 mod error;
+mod event_loop;
 pub(crate) mod files;
 pub(crate) mod form;
 pub(crate) mod form_ron;
@@ -40,8 +46,11 @@ pub(crate) mod keys;
 pub(crate) mod lineedit;
 pub(crate) mod messages;
 pub(crate) mod model;
+pub(crate) mod model_slot;
 pub(crate) mod prefetch;
+pub(crate) mod preset_slot;
 pub(crate) mod prompt;
+pub(crate) mod read;
 pub(crate) mod render;
 pub(crate) mod run;
 pub(crate) mod save;
@@ -54,7 +63,9 @@ pub(crate) mod train;
 pub(crate) mod train_setup;
 pub(crate) mod train_spec;
 pub(crate) mod trainer;
+pub(crate) mod view;
 pub(crate) mod watch;
+mod watch_screen;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -63,15 +74,15 @@ use crate::experiment::NavigatorKind;
 
 pub(crate) use app::App;
 pub use bench::Headless;
-pub use error::TuiError;
-pub use files::ReadError;
+pub use error::{Refusal, TuiError};
 pub(crate) use keymap::Keymap;
 pub use keymap::KeymapError;
 use messages::Level;
+pub use read::ReadError;
 pub(crate) use render::Ui;
 pub(crate) use theme::Theme;
 pub use theme::{Colors, Marker, UnknownColors, UnknownMarker};
-pub use watch::{WatchOptions, run as watch};
+pub use watch_screen::{WatchOptions, run as watch};
 
 /// How the dashboard is opened.
 #[derive(Debug, Clone, Default)]
@@ -128,11 +139,11 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         None => Keymap::default(),
     };
     let mut app = App::new(preset, keymap)?;
-    app.preset_name = name;
-    app.preset_path = path;
+    app.preset.rename(name);
+    app.preset.set_path(path);
     app.paused = opts.paused;
     let mut built_in = Vec::new();
-    if app.preset_path.is_none() {
+    if app.preset.path().is_none() {
         built_in.push(SHIPPED_PRESET);
     }
     match &opts.model {
@@ -164,15 +175,13 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     }
     if let Some(seed) = opts.seed {
         if seed >= form::SEED_LIMIT {
-            return Err(TuiError::Refused(format!(
-                "--seed {seed}: the dashboard's seeds are below 2^63 (training searches use those above)"
-            )));
+            return Err(Refusal::SeedTooLarge(seed).into());
         }
         app.seed = seed;
     }
     if let Some(k) = opts.navigator {
         if let Some(why) = app.cannot_run(k) {
-            return Err(TuiError::Refused(format!("--navigator {k}: {why}")));
+            return Err(Refusal::Navigator { kind: k, why }.into());
         }
         app.next_nav = k;
     }
@@ -192,22 +201,18 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
         return Err(TuiError::NoTerminal);
     }
     let mut ui = Ui::new(Theme::new(opts.colors), opts.marker);
-    let rt = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()?;
-    let mut guard = terminal::setup(opts.mouse)?;
-    // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.
-    if std::env::var_os("ANFIS_OSL_TUI_TEST_PANIC").is_some_and(|v| v == "worker") {
-        std::thread::spawn(|| {
-            std::thread::sleep(std::time::Duration::from_secs(1));
-            panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
-        });
-    }
     // (The dashboard's folder is the working one: `app.root` is `.`.)
     let autosave_dir = Path::new(AUTOSAVE_DIR);
-    let result = rt.block_on(run::run(&mut guard, &mut app, &mut ui, autosave_dir));
-    drop(guard);
-    let ending = result?;
+    let ending = event_loop::on_terminal(opts.mouse, async |guard| {
+        // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.
+        if std::env::var_os("ANFIS_OSL_TUI_TEST_PANIC").is_some_and(|v| v == "worker") {
+            std::thread::spawn(|| {
+                std::thread::sleep(std::time::Duration::from_secs(1));
+                panic!("test panic in a worker thread (ANFIS_OSL_TUI_TEST_PANIC)");
+            });
+        }
+        run::run(guard, &mut app, &mut ui, autosave_dir).await
+    })?;
     // The terminal is restored: say on the normal screen what was saved (a hung-up
     // terminal may take no more output: errors writing it are ignored).
     let mut err = std::io::stderr();
@@ -224,11 +229,5 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
         }
         None => {}
     }
-    match ending.signal {
-        Some(s) if s.exit_code() != 0 => Err(TuiError::Signal {
-            name: s.name(),
-            code: s.exit_code(),
-        }),
-        _ => Ok(()),
-    }
+    event_loop::Stop::outcome(ending.signal)
 }

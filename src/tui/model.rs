@@ -14,9 +14,9 @@ use crate::experiment::{NavigatorKind, Preset, Sweep};
 use crate::nav::{Input, InputRow};
 use crate::sim::Readings;
 
-use super::error::TuiError;
-use super::files::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
+use super::error::{Refusal, TuiError};
 use super::form::SEED_LIMIT;
+use super::read::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 use super::train::{Job, Progress};
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
 
@@ -49,7 +49,7 @@ pub struct MfView {
 pub fn load(path: &Path) -> Result<Model, TuiError> {
     let text = read_text(path, MAX_MODEL_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
-        source,
+        cause: source,
     })?;
     Ok(anfis::file::from_ron(&text, path)?)
 }
@@ -134,7 +134,7 @@ pub fn train_seed(seed: u64, k: u64) -> u64 {
 fn read_data(path: &Path) -> Result<Dataset, TuiError> {
     let text = read_text(path, MAX_DATA_FILE).map_err(|source| TuiError::Read {
         path: path.to_path_buf(),
-        source,
+        cause: source,
     })?;
     Ok(anfis::parse_csv(&text, path)?)
 }
@@ -154,9 +154,7 @@ fn generate(
     let mut all: Option<Generated> = None;
     for first in (0..searches).step_by(chunk) {
         if p.cancelled() {
-            return Err(TuiError::Refused(
-                "cancelled while generating the data".into(),
-            ));
+            return Err(Refusal::CancelledGenerating.into());
         }
         let done = first * starts.len().max(1);
         p.status(format!("generating: {done}/{total} {instructor} searches"));
@@ -180,12 +178,13 @@ fn generate(
             Some(a) => a.append(&got)?,
         }
     }
-    let got = all.ok_or_else(|| TuiError::Refused("no searches to run".into()))?;
+    let got = all.ok_or(Refusal::NoSearches)?;
     if got.data.is_empty() {
-        return Err(TuiError::Refused(format!(
-            "{instructor} found the source in none of {} searches: no rows to learn from",
-            got.tally.episodes
-        )));
+        return Err(Refusal::NoRows {
+            instructor,
+            searches: got.tally.episodes,
+        }
+        .into());
     }
     p.status(format!(
         "generated: {} of {} searches found the source",
@@ -240,7 +239,7 @@ pub fn start_training(
         })?;
         Ok(outcome.best_check.unwrap_or(outcome.model))
     })
-    .map_err(|e| TuiError::Refused(format!("cannot start the training thread: {e}")))
+    .map_err(|e| Refusal::NoThread(e).into())
 }
 
 #[cfg(test)]

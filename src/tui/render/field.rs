@@ -104,7 +104,9 @@ pub fn render(
 ) {
     let title = format!(
         "plume · {} · {} · seed {}",
-        app.preset_name, app.nav, app.seed
+        app.preset.name(),
+        app.nav,
+        app.seed
     );
     let block = super::block(title, focused, theme).title_bottom(legend(theme, app.nav));
     let inner = block.inner(area);
@@ -139,7 +141,7 @@ pub fn render(
     };
 
     // Map overlay: the background of each cell by the map's value relative to its maximum.
-    let map = if app.show_map {
+    let map = if app.view.show_map() {
         app.episode.navigator().map()
     } else {
         None

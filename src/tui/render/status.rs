@@ -82,7 +82,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     }
     out.push(Line::from(nav_line));
     let state = if let Some(b) = &app.building {
-        let s = cost::estimate(&app.preset).warmup_s;
+        let s = cost::estimate(app.preset.get()).warmup_s;
         (
             format!("warming up seed {} (~{s:.0} s)...", b.seed()),
             theme.title,
@@ -103,7 +103,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
         Span::styled("auto ", l),
         Span::styled(format!("{} ", on(app.auto_next)), v),
         Span::styled("map ", l),
-        Span::styled(format!("{} ", on(app.show_map)), v),
+        Span::styled(format!("{} ", on(app.view.show_map())), v),
         Span::styled("puffs ", l),
         Span::styled(world.plume().len().to_string(), v),
     ]));
@@ -121,10 +121,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
             ),
         ]));
     }
-    let model = app
-        .model_name
-        .clone()
-        .unwrap_or_else(|| "none (l loads)".into());
+    let model = app.model.name().unwrap_or("none (l loads)").to_string();
     out.push(Line::from(vec![
         Span::styled("model ", l),
         Span::styled(model, v),

@@ -75,7 +75,7 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     });
     // The model was taken (the MF panel shows it) but cannot drive: the dashboard says so
     // and goes on with a navigator that can run.
-    assert_eq!(a.model.as_ref().unwrap().n_inputs(), 2);
+    assert_eq!(a.model.get().unwrap().n_inputs(), 2);
     let ended = a.stats.records().len();
     assert!(ended >= 1, "episodes go on: {ended}");
     assert_ne!(a.nav, NavigatorKind::Anfis);
@@ -115,7 +115,7 @@ fn an_exploding_u0_in_the_form_is_refused_before_any_work() {
         m => panic!("the form stays open with the reason, got {m:?}"),
     }
     assert_eq!(
-        a.preset.wind.u0.x,
+        a.preset.get().wind.u0.x,
         preset_with(10.0, 300.0).wind.u0.x,
         "the preset is kept"
     );

@@ -19,7 +19,7 @@ use super::common::{preset_with, six_input_model};
 /// dashboard names the shipped file.
 pub fn app(steps: usize) -> App {
     let mut a = App::new(preset_with(60.0, 300.0), Keymap::default()).expect("app");
-    a.preset_name = "default.ron".into();
+    a.preset.rename("default.ron".into());
     a.advance(steps);
     a.paused = true;
     a
@@ -185,7 +185,7 @@ fn snapshot_160x48_model_and_training() {
         ..Training::default()
     });
     insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
-    a.focus_on(crate::tui::app::Panel::Training);
+    a.view.focus_on(crate::tui::app::Panel::Training);
     let small = screen(&a, 80, 24, Marker::Braille, true);
     assert!(small.contains("epoch 30/50"), "{small}");
 }
