@@ -64,8 +64,8 @@ pub use anfis::{Dataset, Model, TrainParams};
 pub use base::{Checked, Validate};
 pub use experiment::{
     Episode, EpisodeRecord, EpisodeResult, ExperimentError, GenerateSpec, Generated,
-    NavigatorFactory, NavigatorKind, Outcome, Preset, RunOptions, Summary, Sweep, navigator_fn,
-    summarize,
+    NavigatorFactory, NavigatorKind, Outcome, Preset, RunOptions, Summaries, Summary, Sweep,
+    navigator_fn, summarize,
 };
 pub use nav::Navigator;
 pub use sim::World;

@@ -1,5 +1,5 @@
 //! Speed of the ANFIS engine, measured the same way by `anfis-osl bench anfis` and the
-//! criterion bench (`benches/anfis.rs`), as `experiment::speed` is for the simulator.
+//! criterion bench (`benches/anfis.rs`), as `experiment::measure::speed` is for the simulator.
 //!
 //! The data set is synthetic and deterministic ([`fused_like`]): shaped like the paper's
 //! fused training set (16823 rows of u_x, u_y, rho, x, y, psi and a heading command in

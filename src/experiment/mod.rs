@@ -13,7 +13,6 @@ pub(crate) mod core;
 mod error;
 pub mod measure;
 
-pub use cluster::shard::Shard;
 pub use core::batch::{
     EpisodeRecord, RECORD_COLUMNS, Summaries, Summary, summarize, wilson, write_records_csv,
 };
@@ -29,6 +28,7 @@ pub use core::outcome::{EpisodeResult, Outcome};
 pub use core::placement::{with_random_layouts, with_sources};
 pub use core::preset::{EpisodeConfig, LocatedError, Preset, PresetError};
 pub use core::shape::{MAX_RUN_EPISODES, Shape, checked_product};
+pub use core::shard::Shard;
 pub use core::sweep::{Job, Prepared, RunOptions, Sweep};
 pub use core::trace::{TRACE_COLUMNS, TraceRow, write_trace};
 pub use error::ExperimentError;

@@ -55,7 +55,7 @@ pub(crate) fn phase_color(p: Phase) -> &'static str {
 pub fn parse_trace(text: &str, file: &str) -> Result<Vec<TracePoint>> {
     let table = Table::parse(text, file)?;
     let (ct, cx, cy, cp) = (
-        // The columns `run --trace` writes (experiment::trace owns the format).
+        // The columns `run --trace` writes (experiment::core::trace owns the format).
         table.column(TRACE_COLUMNS[0])?,
         table.column(TRACE_COLUMNS[1])?,
         table.column(TRACE_COLUMNS[2])?,

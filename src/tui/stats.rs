@@ -1,7 +1,7 @@
 //! Statistics of the episodes the dashboard ran, per (preset, navigator, start), the anfis
 //! navigator named with its model (`anfis:fu-anfis.ron`), an edited preset with its edit
 //! (`default.ron*2`), so no row mixes two of them: the same
-//! records and Table III summary as `anfis-osl eval` (`experiment::batch`), so the CSV export
+//! records and Table III summary as `anfis-osl eval` (`experiment::core::batch`), so the CSV export
 //! reads like `eval --csv`.
 
 use std::cell::OnceCell;

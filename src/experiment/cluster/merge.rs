@@ -7,11 +7,11 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::shard::Shard;
 use super::shard_file::{ShardContents, ShardKind, ShardRows, SweepId, read_shard};
 use crate::experiment::core::batch::EpisodeRecord;
 use crate::experiment::core::generate::{Generated, Kept, Tally};
 use crate::experiment::core::shape::{MAX_RUN_EPISODES, checked_product};
+use crate::experiment::core::shard::Shard;
 use crate::experiment::error::ExperimentError;
 use crate::nav::InputRow;
 

@@ -1,7 +1,7 @@
-//! A sweep spread over machines: which jobs a shard runs, the shard file, the merge of shard
-//! files, and parameter grids (`--set`, sweep files).
+//! A sweep spread over machines: the shard file, the merge of shard files, and parameter
+//! grids (`--set`, sweep files). Which jobs a shard runs ([`Shard`](super::Shard)) is core's:
+//! a sweep needs it.
 
 pub mod grid;
 pub mod merge;
-pub mod shard;
 pub mod shard_file;

@@ -17,12 +17,12 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::shard::Shard;
 use crate::base::fingerprint;
 use crate::experiment::core::batch::{EpisodeRecord, RECORD_COLUMNS};
 use crate::experiment::core::generate::{Kept, Tally};
 use crate::experiment::core::outcome::{EpisodeResult, Outcome};
 use crate::experiment::core::shape::Shape;
+use crate::experiment::core::shard::Shard;
 use crate::experiment::core::sweep::Sweep;
 use crate::experiment::error::ExperimentError;
 use crate::nav::InputRow;

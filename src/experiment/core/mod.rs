@@ -14,6 +14,7 @@ pub mod preset;
 mod preset_check;
 mod search;
 pub mod shape;
+pub mod shard;
 mod shared;
 pub mod sweep;
 pub mod trace;

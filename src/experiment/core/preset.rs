@@ -75,7 +75,7 @@ pub struct Preset {
     /// The infotaxis navigator.
     pub infotaxis: InfotaxisParams,
     /// Random layouts: when present, each episode seed draws the source, the start (and
-    /// optionally the mean wind) from this region (`experiment::layout`).
+    /// optionally the mean wind) from this region (`experiment::core::layout`).
     pub layout: Option<LayoutConfig>,
 }
 

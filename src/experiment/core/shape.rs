@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::experiment::cluster::shard::Shard;
+use super::shard::Shard;
 use crate::experiment::error::ExperimentError;
 
 /// The most episodes one run holds the results of (about 2 GB of them); a larger sweep runs

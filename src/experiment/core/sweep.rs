@@ -15,9 +15,9 @@ use super::navigators::NavigatorFactory;
 use super::outcome::EpisodeResult;
 use super::preset::Preset;
 use super::shape::{Place, Shape};
+use super::shard::Shard;
 use super::shared::{Entrant, run_shared};
 use crate::base::Checked;
-use crate::experiment::cluster::shard::Shard;
 use crate::experiment::error::ExperimentError;
 use crate::nav::Navigator;
 
