@@ -2,10 +2,10 @@
 //! imports it back, directly or around a loop (docs/architecture.md, "Rooms").
 //!
 //! The check reads the sources as text: every `use` path and every `crate::`, `super::` or
-//! `self::` path in code (comments, strings and `#[cfg(test)]` modules left out) is resolved to
-//! the file of the same folder that defines it, through the folder's `mod.rs` re-exports where
-//! the path names an item of the folder's module. Bare paths (`foo::bar` relative to a
-//! `mod.rs`) are not followed.
+//! `self::` path in code (comments and strings left out; `#[cfg(test)]` modules in the second
+//! test only) is resolved to the file of the same folder that defines it, through the folder's
+//! `mod.rs` re-exports where the path names an item of the folder's module. Bare paths
+//! (`foo::bar` relative to a `mod.rs`) are not followed.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -337,6 +337,16 @@ fn reexports(folder_module: &str) -> BTreeMap<String, String> {
 
 #[test]
 fn no_import_circle_inside_a_folder() {
+    check_folders(false);
+}
+
+/// Test modules too (`#[cfg(test)] mod tests` beside the code, `src/tui/tests/`).
+#[test]
+fn no_import_circle_inside_a_folder_with_the_tests() {
+    check_folders(true);
+}
+
+fn check_folders(with_tests: bool) {
     // ARCHITECTURE_SRC checks another tree (a branch's worktree) with the same rules.
     let root = std::env::var_os("ARCHITECTURE_SRC")
         .map(PathBuf::from)
@@ -356,7 +366,12 @@ fn no_import_circle_inside_a_folder() {
 
     let mut edges: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); files.len()];
     for (i, f) in files.iter().enumerate() {
-        let code = drop_test_modules(&strip(&sources[i]));
+        let code = strip(&sources[i]);
+        let code = if with_tests {
+            code
+        } else {
+            drop_test_modules(&code)
+        };
         let folder_module: Vec<String> = if f.is_folder_module {
             f.module.clone()
         } else {

@@ -8,6 +8,7 @@
 
 pub mod angle;
 mod config;
+mod config_check;
 mod cost;
 mod environment;
 pub mod geom;
