@@ -32,29 +32,26 @@ impl App {
                 }
             }
             Action::Pause => {
-                self.paused = !self.paused;
-                self.clock.clear();
+                self.episode.toggle_pause();
             }
             Action::Step => {
-                self.paused = true;
+                self.episode.set_paused(true);
                 self.advance(1);
             }
-            Action::SpeedDown => self.clock.slower(),
-            Action::SpeedUp => self.clock.faster(),
+            Action::SpeedDown => self.episode.clock_mut().slower(),
+            Action::SpeedUp => self.episode.clock_mut().faster(),
             Action::Reset => self.reset(),
             Action::NewSeed => {
-                self.seed = next_seed(self.seed);
+                self.episode.set_seed(next_seed(self.episode.seed()));
                 self.reset();
             }
             Action::NextNavigator => {
-                self.next_nav = self.next_usable(self.next_nav);
-                self.say(
-                    Level::Info,
-                    format!("next navigator: {} (r starts it)", self.next_nav),
-                );
+                let nav = self.next_usable(self.episode.next_nav());
+                self.episode.choose(nav);
+                self.say(Level::Info, format!("next navigator: {nav} (r starts it)"));
             }
             Action::SwitchNavigator => {
-                self.next_nav = self.next_usable(self.nav);
+                self.episode.choose(self.next_usable(self.episode.nav()));
                 self.reset();
             }
             Action::ToggleMap => {
@@ -63,7 +60,7 @@ impl App {
                 } else {
                     "hidden"
                 };
-                let note = if self.nav == NavigatorKind::Bayes {
+                let note = if self.episode.nav() == NavigatorKind::Bayes {
                     ""
                 } else {
                     " (only the bayes navigator has one)"
@@ -71,10 +68,11 @@ impl App {
                 self.say(Level::Info, format!("probability map: {state}{note}"));
             }
             Action::ToggleAuto => {
-                self.auto_next = !self.auto_next;
+                let on = !self.episode.auto_next();
+                self.episode.set_auto_next(on);
                 self.say(
                     Level::Info,
-                    if self.auto_next {
+                    if on {
                         "auto: on, the next seed starts when an episode ends"
                     } else {
                         "auto: off, an ended episode pauses"
@@ -110,7 +108,7 @@ impl App {
             }
             Action::LoadModel => self.open_prompt(Purpose::LoadModel),
             Action::EditPreset => {
-                self.mode = Mode::Form(Form::from_preset(self.preset.get(), self.seed))
+                self.mode = Mode::Form(Form::from_preset(self.preset.get(), self.episode.seed()))
             }
             Action::OpenPreset => self.open_prompt(Purpose::OpenPreset),
             Action::SavePreset => self.open_prompt(Purpose::SavePreset),
@@ -134,13 +132,13 @@ impl App {
         seed: u64,
     ) -> Result<(), String> {
         let old = self.preset.swap(preset);
-        if let Some(why) = self.cannot_run(self.next_nav) {
+        if let Some(why) = self.cannot_run(self.episode.next_nav()) {
             self.preset.swap(old);
             return Err(why);
         }
         self.preset.rename(name);
-        self.seed = seed % super::form::SEED_LIMIT;
-        self.prefetch = None;
+        self.episode.set_seed(seed % super::form::SEED_LIMIT);
+        self.episode.drop_prefetch();
         self.reset();
         Ok(())
     }

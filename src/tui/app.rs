@@ -6,17 +6,17 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::base::Checked;
-use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
+use crate::experiment::{NavigatorKind, Preset};
 
-use super::clock::Clock;
 use super::cost;
+pub use super::episode_slot::{EpisodeSlot, LastResult};
 use super::error::{Refusal, TuiError};
 use super::form::Form;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
 use super::model::{self, Model};
 use super::model_slot::ModelSlot;
-use super::prefetch::{self, Prefetch};
+use super::prefetch;
 use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
 use super::stats::Stats;
@@ -49,33 +49,16 @@ pub enum Mode {
     Watch(Box<WatchView>),
 }
 
-/// How an episode ended, for the status panel.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LastResult {
-    pub outcome: Outcome,
-    pub time_s: f64,
-    pub seed: u64,
-}
-
 /// The dashboard's state.
 pub struct App {
     /// The preset, its name and file, and the form edits applied.
     pub preset: PresetSlot,
     pub keymap: Keymap,
-    pub seed: u64,
-    /// The navigator of the running episode.
-    pub nav: NavigatorKind,
-    /// The navigator the next reset uses.
-    pub next_nav: NavigatorKind,
-    pub episode: Episode,
-    pub paused: bool,
-    pub clock: Clock,
-    /// Start the next episode (next seed) when one ends.
-    pub auto_next: bool,
+    /// The episode, its seed and navigator, the ones being built, and the playback.
+    pub episode: EpisodeSlot,
     pub mode: Mode,
     /// The panels: focus, zoom, the map, the scroll limit.
     pub view: View,
-    pub last_result: Option<LastResult>,
     pub messages: Messages,
     pub stats: Stats,
     /// The ANFIS model (shown in the MF panel, driving the anfis navigator), its name and
@@ -98,14 +81,6 @@ pub struct App {
     pub root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     pub suspend: bool,
-    pub(crate) recorded: bool,
-    /// The running episode's navigator as the statistics name it (the anfis navigator with
-    /// its model: `anfis:fu-anfis.ron`).
-    pub(crate) nav_label: String,
-    /// The next seed's episode, being built.
-    pub(crate) prefetch: Option<Prefetch>,
-    /// The episode a reset asked for, being built in the background (a costly warm-up).
-    pub(crate) building: Option<Prefetch>,
 }
 
 impl App {
@@ -119,16 +94,9 @@ impl App {
         Ok(App {
             preset: PresetSlot::new(preset),
             keymap,
-            seed,
-            nav,
-            next_nav: nav,
-            episode,
-            paused: false,
-            clock: Clock::default(),
-            auto_next: true,
+            episode: EpisodeSlot::new(episode, nav, seed),
             mode: Mode::Normal,
             view: View::default(),
-            last_result: None,
             messages: Messages::default(),
             stats: Stats::default(),
             model: ModelSlot::default(),
@@ -142,10 +110,6 @@ impl App {
             save_on_quit: false,
             root: PathBuf::from("."),
             suspend: false,
-            recorded: false,
-            nav_label: nav.to_string(),
-            prefetch: None,
-            building: None,
         })
     }
 
@@ -157,7 +121,7 @@ impl App {
 
     /// Whether the simulation should be advancing by the clock.
     pub fn running(&self) -> bool {
-        !self.paused && !self.quit && self.building.is_none()
+        !self.episode.paused() && !self.quit && self.episode.building().is_none()
     }
 
     /// Adds a message to the log (the message line shows it).
@@ -179,13 +143,13 @@ impl App {
         let m = Arc::new(m);
         let cannot = match model::can_drive(&m) {
             Ok(()) => {
-                self.next_nav = NavigatorKind::Anfis;
+                self.episode.choose(NavigatorKind::Anfis);
                 None
             }
             Err(why) => {
-                let fallback = self.next_nav == NavigatorKind::Anfis;
+                let fallback = self.episode.next_nav() == NavigatorKind::Anfis;
                 if fallback {
-                    self.next_nav = NavigatorKind::Moth;
+                    self.episode.choose(NavigatorKind::Moth);
                 }
                 let then = if fallback {
                     "; the next episode runs moth"
@@ -199,7 +163,7 @@ impl App {
             }
         };
         self.model.set(m, name, path);
-        self.prefetch = None;
+        self.episode.drop_prefetch();
         cannot
     }
 

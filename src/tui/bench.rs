@@ -33,7 +33,7 @@ impl Headless {
         color: bool,
     ) -> Result<Self, TuiError> {
         let mut app = App::new(preset, Keymap::default())?;
-        app.paused = true;
+        app.episode.set_paused(true);
         let terminal = Terminal::new(TestBackend::new(width, height))
             .map_err(|e| Refusal::TestTerminal(e.to_string()))?;
         Ok(Self {
@@ -94,7 +94,7 @@ impl Headless {
 
     /// Live puffs in the current episode's world.
     pub fn puffs(&self) -> usize {
-        self.app.episode.world().plume().len()
+        self.app.episode.get().world().plume().len()
     }
 
     /// Whether the user has asked to quit.

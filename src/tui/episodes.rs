@@ -43,7 +43,7 @@ impl App {
 
     /// Pauses with an error message.
     fn halt(&mut self, why: String) {
-        self.paused = true;
+        self.episode.set_paused(true);
         self.say(Level::Error, why);
     }
 
@@ -51,16 +51,16 @@ impl App {
     /// episode is used when it is the one asked for; a warm-up estimated above
     /// [`cost::BACKGROUND_WARMUP_S`] is built in the background.
     pub fn reset(&mut self) {
-        let (nav, seed) = (self.next_nav, self.seed);
+        let (nav, seed) = (self.episode.next_nav(), self.episode.seed());
         if let Some(why) = self.cannot_run(nav) {
             self.halt(format!("cannot start {nav} on seed {seed}: {why}"));
             return;
         }
         let background = cost::estimate(self.preset.get()).warmup_s > cost::BACKGROUND_WARMUP_S;
-        self.building = None;
+        self.episode.set_building(None);
         let ready = self
-            .prefetch
-            .take()
+            .episode
+            .take_prefetch()
             .filter(|p| p.is_for(self.preset.get(), nav, self.model.get(), seed));
         let pending = match ready {
             Some(p) if !background => return self.install(p.wait(), nav, seed),
@@ -73,7 +73,7 @@ impl App {
         };
         match pending {
             Some(p) => {
-                self.building = Some(p);
+                self.episode.set_building(Some(p));
                 self.poll_building();
             }
             None => {
@@ -85,14 +85,9 @@ impl App {
 
     /// Takes the background episode once it is built; true when it was.
     pub fn poll_building(&mut self) -> bool {
-        let Some(p) = &mut self.building else {
+        let Some((result, nav, seed)) = self.episode.take_built() else {
             return false;
         };
-        let Some(result) = p.try_take() else {
-            return false;
-        };
-        let (nav, seed) = (p.nav(), p.seed());
-        self.building = None;
         self.install(result, nav, seed);
         true
     }
@@ -100,18 +95,15 @@ impl App {
     fn install(&mut self, built: Result<Episode, TuiError>, nav: NavigatorKind, seed: u64) {
         match built {
             Ok(e) => {
-                self.episode = e;
-                self.nav = nav;
                 // The model by its file name, or its name without what is in parentheses.
-                self.nav_label = match (nav, self.model.name()) {
+                let label = match (nav, self.model.name()) {
                     (NavigatorKind::Anfis, Some(name)) => {
                         let file = name.rsplit('/').next().unwrap_or(name);
                         format!("anfis:{}", file.split(" (").next().unwrap_or(file))
                     }
                     _ => nav.to_string(),
                 };
-                self.recorded = false;
-                self.clock.clear();
+                self.episode.install(e, nav, label);
             }
             Err(e) => self.halt(format!("cannot start {nav} on seed {seed}: {e}")),
         }
@@ -119,13 +111,11 @@ impl App {
 
     /// Starts building the next seed's episode in the background, unless that is under way.
     fn prefetch_next(&mut self) {
-        if self.prefetch.is_none() && self.cannot_run(self.next_nav).is_none() {
-            self.prefetch = Prefetch::start(
-                self.preset.get(),
-                self.next_nav,
-                self.model.get(),
-                next_seed(self.seed),
-            );
+        let nav = self.episode.next_nav();
+        if !self.episode.prefetching() && self.cannot_run(nav).is_none() {
+            let seed = next_seed(self.episode.seed());
+            let p = Prefetch::start(self.preset.get(), nav, self.model.get(), seed);
+            self.episode.set_prefetch(p);
         }
     }
 
@@ -133,7 +123,7 @@ impl App {
     /// is counted, and with `auto_next` the next seed starts at once; when it cannot start (or
     /// is still warming up) stepping stops here.
     pub fn advance(&mut self, steps: usize) -> usize {
-        if self.building.is_some() && !self.poll_building() {
+        if self.episode.building().is_some() && !self.poll_building() {
             return 0;
         }
         if steps > 0 {
@@ -141,19 +131,18 @@ impl App {
         }
         let mut taken = 0;
         while taken < steps {
-            if self.episode.outcome().is_none() {
-                self.episode.step();
+            if self.episode.step() {
                 taken += 1;
             }
-            if self.episode.outcome().is_some() {
+            if self.episode.get().outcome().is_some() {
                 self.record_end();
-                if !self.auto_next {
-                    self.paused = true;
+                if !self.episode.auto_next() {
+                    self.episode.set_paused(true);
                     break;
                 }
-                self.seed = next_seed(self.seed);
+                self.episode.set_seed(next_seed(self.episode.seed()));
                 self.reset();
-                if self.building.is_some() || self.episode.outcome().is_some() {
+                if self.episode.building().is_some() || self.episode.get().outcome().is_some() {
                     break;
                 }
             }
@@ -163,20 +152,17 @@ impl App {
 
     /// Counts an ended episode (once): the statistics, the status panel, the message line.
     fn record_end(&mut self) {
-        if self.recorded {
-            return;
-        }
-        let Some(outcome) = self.episode.outcome() else {
+        let Some(outcome) = self.episode.take_end() else {
             return;
         };
-        self.recorded = true;
-        let ep = &self.episode;
+        let (seed, navigator) = (self.episode.seed(), self.episode.nav_label().to_string());
+        let ep = self.episode.get();
         let world = ep.world();
         let at = world.robot().position;
         let start = self.preset.get().robot.start;
         let result = EpisodeResult {
-            navigator: self.nav_label.clone(),
-            seed: self.seed,
+            navigator: navigator.clone(),
+            seed,
             success: outcome == Outcome::Found,
             outcome,
             time_s: world.time_s(),
@@ -187,14 +173,14 @@ impl App {
             steps: ep.trace().len(),
             trace: Vec::new(),
         };
-        self.last_result = Some(LastResult {
+        self.episode.set_last_result(LastResult {
             outcome,
             time_s: result.time_s,
-            seed: self.seed,
+            seed,
         });
         self.stats.push(EpisodeRecord {
             preset: self.preset.name().to_string(),
-            navigator: self.nav_label.clone(),
+            navigator,
             start_x: start.x,
             start_y: start.y,
             result,

@@ -19,6 +19,7 @@
 //!   `builtin`: the shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
+//! - `episode_slot`: the episode in use, its seed and navigator, and the playback;
 //! - `train`: background jobs; `model`: the seam to the ANFIS engine; `model_slot`: the model
 //!   in use, its name, file and unsaved state; `preset_slot`: the preset in use, its name,
 //!   file and edits; `watch`: the log view;
@@ -34,6 +35,7 @@ pub(crate) mod builtin;
 pub(crate) mod clock;
 pub(crate) mod complete;
 pub(crate) mod cost;
+pub(crate) mod episode_slot;
 pub(crate) mod episodes;
 mod error;
 mod event_loop;
@@ -141,7 +143,7 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     let mut app = App::new(preset, keymap)?;
     app.preset.rename(name);
     app.preset.set_path(path);
-    app.paused = opts.paused;
+    app.episode.set_paused(opts.paused);
     let mut built_in = Vec::new();
     if app.preset.path().is_none() {
         built_in.push(SHIPPED_PRESET);
@@ -177,16 +179,16 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         if seed >= form::SEED_LIMIT {
             return Err(Refusal::SeedTooLarge(seed).into());
         }
-        app.seed = seed;
+        app.episode.set_seed(seed);
     }
     if let Some(k) = opts.navigator {
         if let Some(why) = app.cannot_run(k) {
             return Err(Refusal::Navigator { kind: k, why }.into());
         }
-        app.next_nav = k;
+        app.episode.choose(k);
     }
     // With a model that can drive, the dashboard opens on the anfis navigator.
-    if app.next_nav != app.nav || opts.seed.is_some() {
+    if app.episode.next_nav() != app.episode.nav() || opts.seed.is_some() {
         app.reset();
     }
     Ok(app)

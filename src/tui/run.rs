@@ -42,7 +42,7 @@ async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
 /// cost check). Returns whether anything moved.
 pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     let dt = app.preset.get().episode.dt;
-    let owed = app.clock.owed_steps(wall, dt, 100_000);
+    let owed = app.episode.clock_mut().owed_steps(wall, dt, 100_000);
     let start = Instant::now();
     let mut left = owed;
     let mut moved = false;
@@ -51,7 +51,7 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
         moved |= n > 0;
         left = left.saturating_sub(n.max(1));
         if start.elapsed() >= budget {
-            app.clock.clear();
+            app.episode.clock_mut().clear();
             break;
         }
     }
@@ -178,7 +178,8 @@ impl Screen for Dashboard<'_> {
             self.train_started = None;
         }
         // A watched log is polled, a background warm-up looked at, while there is one.
-        let polling = matches!(self.app.mode, Mode::Watch(_)) || self.app.building.is_some();
+        let polling =
+            matches!(self.app.mode, Mode::Watch(_)) || self.app.episode.building().is_some();
         tokio::select! {
             msg = next_job_msg(&mut self.app.job) => {
                 match msg {
@@ -191,7 +192,7 @@ impl Screen for Dashboard<'_> {
                 let now = Instant::now();
                 let wall = now.duration_since(self.last_sim).as_secs_f64();
                 self.last_sim = now;
-                let max = self.app.clock.factor().is_none();
+                let max = self.app.episode.clock().factor().is_none();
                 let (budget, period) = if max {
                     (MAX_SLICE, Duration::from_millis(1))
                 } else {
@@ -203,7 +204,7 @@ impl Screen for Dashboard<'_> {
             }
             _ = sleep_until(self.next_poll.into()), if polling => {
                 let app = &mut *self.app;
-                self.next_poll = Instant::now() + if app.building.is_some() { FRAME } else { POLL };
+                self.next_poll = Instant::now() + if app.episode.building().is_some() { FRAME } else { POLL };
                 let mut changed = false;
                 if let Mode::Watch(v) = &mut app.mode {
                     changed |= v.poll() || v.idle_s().is_some();

@@ -91,12 +91,12 @@ impl App {
                 } => format!(
                     "{} {instructor} searches (seeds from {})",
                     searches * starts.len().max(1),
-                    model::train_seed(self.seed, 0)
+                    model::train_seed(self.episode.seed(), 0)
                 ),
                 DataSpec::Csv(p) => p.display().to_string(),
             };
             let epochs = spec.params.epochs;
-            model::start_training(spec, self.preset.get(), self.seed)
+            model::start_training(spec, self.preset.get(), self.episode.seed())
                 .map(|job| (job, format!("training started: {epochs} epochs on {what}")))
                 .map_err(|e| vec![e.to_string()])
         });
@@ -206,7 +206,10 @@ impl App {
                 self.reset();
                 self.say(
                     Level::Info,
-                    format!("{how} and drives now (seed {}); w saves it", self.seed),
+                    format!(
+                        "{how} and drives now (seed {}); w saves it",
+                        self.episode.seed()
+                    ),
                 );
             }
             Some(why) => self.say(Level::Warn, format!("{how}; {why}; w saves it")),

@@ -105,10 +105,10 @@ pub fn render(
     let title = format!(
         "plume · {} · {} · seed {}",
         app.preset.name(),
-        app.nav,
-        app.seed
+        app.episode.nav(),
+        app.episode.seed()
     );
-    let block = super::block(title, focused, theme).title_bottom(legend(theme, app.nav));
+    let block = super::block(title, focused, theme).title_bottom(legend(theme, app.episode.nav()));
     let inner = block.inner(area);
     block.render(area, buf);
     if inner.width <= Y_LABEL_W + 2 || inner.height < 3 {
@@ -120,7 +120,7 @@ pub fn render(
         width: inner.width - Y_LABEL_W,
         height: inner.height - 1,
     };
-    let world = app.episode.world();
+    let world = app.episode.get().world();
     let a = &world.config().area;
     let (sx, sy) = match marker {
         Marker::Braille => (2, 4),
@@ -142,7 +142,7 @@ pub fn render(
 
     // Map overlay: the background of each cell by the map's value relative to its maximum.
     let map = if app.view.show_map() {
-        app.episode.navigator().map()
+        app.episode.get().navigator().map()
     } else {
         None
     };
@@ -259,14 +259,14 @@ pub fn render(
             cell.set_char(ch).set_style(style);
         }
     };
-    for row in app.episode.trace() {
+    for row in app.episode.get().trace() {
         put(
             &row.readings.position,
             theme.phase_char(row.phase),
             theme.phase(row.phase),
         );
     }
-    if let Some(est) = app.episode.navigator().estimate() {
+    if let Some(est) = app.episode.get().navigator().estimate() {
         put(&est, '×', theme.estimate);
     }
     put(&world.config().source.position, '◎', theme.source);

@@ -15,7 +15,7 @@ const WINDOW_S: f64 = 120.0;
 
 pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: bool) {
     let sensor = &app.preset.get().sensor;
-    let trace = app.episode.trace();
+    let trace = app.episode.get().trace();
     let dt = app.preset.get().episode.dt;
     let steps = ((WINDOW_S / dt).round() as usize).max(1);
     let shown = &trace[trace.len().saturating_sub(steps)..];

@@ -15,11 +15,11 @@ use super::common::{app, code, preset_with, press, six_input_model};
 #[test]
 fn advancing_moves_the_clock_and_the_robot() {
     let mut a = app();
-    assert_eq!(a.episode.world().time_s(), 0.0);
+    assert_eq!(a.episode.get().world().time_s(), 0.0);
     assert_eq!(a.advance(50), 50);
-    assert!((a.episode.world().time_s() - 5.0).abs() < 1e-9);
-    assert_eq!(a.episode.trace().len(), 50);
-    assert!(a.episode.last().is_some());
+    assert!((a.episode.get().world().time_s() - 5.0).abs() < 1e-9);
+    assert_eq!(a.episode.get().trace().len(), 50);
+    assert!(a.episode.get().last().is_some());
 }
 
 #[test]
@@ -31,19 +31,19 @@ fn pause_step_and_speed_keys() {
     press(&mut a, ' ');
     assert!(a.running());
     press(&mut a, '.');
-    assert!(a.paused, "single step pauses");
-    assert_eq!(a.episode.trace().len(), 1);
-    let before = a.clock.label();
+    assert!(a.episode.paused(), "single step pauses");
+    assert_eq!(a.episode.get().trace().len(), 1);
+    let before = a.episode.clock().label();
     press(&mut a, '+');
-    assert_ne!(a.clock.label(), before);
+    assert_ne!(a.episode.clock().label(), before);
     for _ in 0..20 {
         press(&mut a, '+');
     }
-    assert_eq!(a.clock.label(), "max");
+    assert_eq!(a.episode.clock().label(), "max");
     for _ in 0..20 {
         press(&mut a, '-');
     }
-    assert_eq!(a.clock.label(), "x0.25");
+    assert_eq!(a.episode.clock().label(), "x0.25");
 }
 
 #[test]
@@ -51,30 +51,34 @@ fn reset_and_new_seed() {
     let mut a = app();
     a.advance(30);
     press(&mut a, 'r');
-    assert_eq!(a.episode.world().time_s(), 0.0);
-    assert_eq!(a.seed, 1);
+    assert_eq!(a.episode.get().world().time_s(), 0.0);
+    assert_eq!(a.episode.seed(), 1);
     press(&mut a, 's');
-    assert_eq!(a.seed, 2);
-    assert_eq!(a.episode.trace().len(), 0);
+    assert_eq!(a.episode.seed(), 2);
+    assert_eq!(a.episode.get().trace().len(), 0);
 }
 
 #[test]
 fn navigator_choice_cycles_over_all_kinds() {
     let mut a = app();
-    let first = a.nav;
+    let first = a.episode.nav();
     press(&mut a, 'n');
-    assert_eq!(a.next_nav, next_kind(first));
-    assert_eq!(a.nav, first, "n only chooses; the next reset switches");
+    assert_eq!(a.episode.next_nav(), next_kind(first));
+    assert_eq!(
+        a.episode.nav(),
+        first,
+        "n only chooses; the next reset switches"
+    );
     assert!(a.message().unwrap_or("").contains("next navigator"));
     press(&mut a, 'r');
-    assert_eq!(a.nav, a.next_nav);
+    assert_eq!(a.episode.nav(), a.episode.next_nav());
     let mut k = first;
     for _ in 0..NavigatorKind::ALL.len() {
         k = next_kind(k);
     }
     assert_eq!(k, first, "cycling visits every kind and comes back");
     press(&mut a, 'N');
-    assert_eq!(a.nav, next_kind(next_kind(first)));
+    assert_eq!(a.episode.nav(), next_kind(next_kind(first)));
 }
 
 #[test]
@@ -83,9 +87,9 @@ fn ended_episodes_are_counted_per_preset_and_navigator() {
     a.preset.rename("short".into());
     a.advance(25);
     assert_eq!(a.stats.records().len(), 1);
-    assert_eq!(a.seed, 2);
-    assert_eq!(a.last_result.map(|r| r.seed), Some(1));
-    a.next_nav = NavigatorKind::Moth;
+    assert_eq!(a.episode.seed(), 2);
+    assert_eq!(a.episode.last_result().map(|r| r.seed), Some(1));
+    a.episode.choose(NavigatorKind::Moth);
     a.reset();
     a.advance(25);
     let s = a.stats.summary();
@@ -96,9 +100,9 @@ fn ended_episodes_are_counted_per_preset_and_navigator() {
     );
     assert!(s.iter().all(|r| r.preset == "short" && r.episodes == 1));
     assert!(s[0].success_ci_high > s[0].success_ci_low);
-    a.auto_next = false;
+    a.episode.set_auto_next(false);
     a.advance(100);
-    assert!(a.paused, "without auto, an ended episode pauses");
+    assert!(a.episode.paused(), "without auto, an ended episode pauses");
     let n = a.stats.records().len();
     a.advance(100);
     assert_eq!(
@@ -200,7 +204,7 @@ fn panels_take_turns_and_zoom() {
 fn toggles_say_what_they_did_and_the_log_keeps_it() {
     let mut a = app();
     press(&mut a, 'a');
-    assert!(!a.auto_next);
+    assert!(!a.episode.auto_next());
     assert!(a.message().unwrap_or("").contains("auto: off"));
     press(&mut a, 'm');
     assert!(
@@ -250,16 +254,20 @@ fn the_anfis_navigator_needs_a_model_that_drives() {
     let mut seen = Vec::new();
     for _ in 0..NavigatorKind::ALL.len() * 2 {
         press(&mut a, 'n');
-        seen.push(a.next_nav);
+        seen.push(a.episode.next_nav());
     }
     assert!(!seen.contains(&NavigatorKind::Anfis), "{seen:?}");
     a.set_model(six_input_model());
-    assert_eq!(a.next_nav, NavigatorKind::Anfis, "a new model is chosen");
+    assert_eq!(
+        a.episode.next_nav(),
+        NavigatorKind::Anfis,
+        "a new model is chosen"
+    );
     press(&mut a, 'r');
-    assert_eq!(a.nav, NavigatorKind::Anfis, "{:?}", a.message());
-    assert_eq!(a.episode.navigator().name(), "anfis");
+    assert_eq!(a.episode.nav(), NavigatorKind::Anfis, "{:?}", a.message());
+    assert_eq!(a.episode.get().navigator().name(), "anfis");
     a.advance(20);
-    assert_eq!(a.episode.trace().len(), 20);
+    assert_eq!(a.episode.get().trace().len(), 20);
 }
 
 #[test]
@@ -302,24 +310,28 @@ fn keymap_overrides_and_their_errors() {
 fn the_clock_turns_wall_time_into_steps() {
     use crate::tui::run::{SIM_BUDGET, advance_by_clock};
     let mut a = app();
-    while a.clock.label() != "x1" {
+    while a.episode.clock().label() != "x1" {
         press(&mut a, '-');
     }
     assert!(advance_by_clock(&mut a, 1.0, SIM_BUDGET));
-    assert_eq!(a.episode.trace().len(), 10, "1 s at x1 with dt = 0.1 s");
+    assert_eq!(
+        a.episode.get().trace().len(),
+        10,
+        "1 s at x1 with dt = 0.1 s"
+    );
     press(&mut a, ' ');
     assert!(
         !advance_by_clock(&mut a, 1.0, SIM_BUDGET),
         "paused: nothing moves"
     );
     press(&mut a, ' ');
-    while a.clock.label() != "max" {
+    while a.episode.clock().label() != "max" {
         press(&mut a, '+');
     }
-    let before = a.episode.trace().len();
+    let before = a.episode.get().trace().len();
     advance_by_clock(&mut a, 0.0, std::time::Duration::from_millis(5));
     assert!(
-        a.episode.trace().len() > before,
+        a.episode.get().trace().len() > before,
         "max steps as far as the budget allows"
     );
 }
@@ -335,16 +347,16 @@ fn the_mouse_wheel_sets_the_speed_and_a_click_pauses() {
         modifiers: KeyModifiers::NONE,
     };
     let mut a = app();
-    let before = a.clock.label();
+    let before = a.episode.clock().label();
     handle_mouse(&mut a, &ev(MouseEventKind::ScrollUp));
-    assert_ne!(a.clock.label(), before);
+    assert_ne!(a.episode.clock().label(), before);
     handle_mouse(&mut a, &ev(MouseEventKind::ScrollDown));
-    assert_eq!(a.clock.label(), before);
+    assert_eq!(a.episode.clock().label(), before);
     handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
-    assert!(a.paused);
+    assert!(a.episode.paused());
     press(&mut a, '?');
     handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
-    assert!(a.paused, "the mouse does nothing over the help");
+    assert!(a.episode.paused(), "the mouse does nothing over the help");
 }
 
 #[test]

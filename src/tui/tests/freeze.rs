@@ -61,11 +61,11 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
         let mut a = App::new(preset_with(10.0, 2.0), Keymap::default()).unwrap();
         a.set_model(six_input_model());
         a.reset();
-        assert_eq!(a.nav, NavigatorKind::Anfis);
+        assert_eq!(a.episode.nav(), NavigatorKind::Anfis);
         for _ in 0..12 {
             handle_key(&mut a, Key::ch('+'));
         }
-        assert_eq!(a.clock.label(), "max");
+        assert_eq!(a.episode.clock().label(), "max");
         handle_key(&mut a, Key::ch('l'));
         type_path(&mut a, &file);
         for _ in 0..100 {
@@ -78,7 +78,7 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     assert_eq!(a.model.get().unwrap().n_inputs(), 2);
     let ended = a.stats.records().len();
     assert!(ended >= 1, "episodes go on: {ended}");
-    assert_ne!(a.nav, NavigatorKind::Anfis);
+    assert_ne!(a.episode.nav(), NavigatorKind::Anfis);
     assert!(
         a.messages.any("cannot drive the anfis navigator"),
         "{:?}",
@@ -172,7 +172,7 @@ fn a_costly_warm_up_is_built_in_the_background_while_keys_work() {
     });
     handle_key(&mut a, Key::ch('s'));
     assert!(
-        a.building.is_some(),
+        a.episode.building().is_some(),
         "the next seed warms up in the background"
     );
     assert!(!a.running(), "the simulation waits for it");
@@ -186,6 +186,9 @@ fn a_costly_warm_up_is_built_in_the_background_while_keys_work() {
         }
         a
     });
-    assert!(a.building.is_none() && a.running());
-    assert_eq!((a.seed, a.episode.world().time_s()), (2, 0.0));
+    assert!(a.episode.building().is_none() && a.running());
+    assert_eq!(
+        (a.episode.seed(), a.episode.get().world().time_s()),
+        (2, 0.0)
+    );
 }

@@ -30,7 +30,7 @@ fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
         0.9,
         "the turbulence rule: 0.6 |U0|"
     );
-    assert_eq!(a.episode.world().time_s(), 0.0, "applying resets");
+    assert_eq!(a.episode.get().world().time_s(), 0.0, "applying resets");
     assert!(a.preset.name().ends_with("*1"), "{}", a.preset.name());
 
     press(&mut a, 'e');
@@ -66,7 +66,7 @@ fn another_preset_file_opens_while_running() {
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
     assert_eq!(a.preset.get().wind.u0.x, 1.0);
     assert_eq!(a.preset.name(), "paper-test2.ron");
-    assert_eq!(a.episode.world().time_s(), 0.0);
+    assert_eq!(a.episode.get().world().time_s(), 0.0);
     // A preset that parses but costs too much is refused in the prompt.
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("fast.ron");

@@ -21,7 +21,7 @@ pub fn app(steps: usize) -> App {
     let mut a = App::new(preset_with(60.0, 300.0), Keymap::default()).expect("app");
     a.preset.rename("default.ron".into());
     a.advance(steps);
-    a.paused = true;
+    a.episode.set_paused(true);
     a
 }
 
@@ -106,10 +106,10 @@ fn nav_app(name: &str, steps: usize) -> Option<App> {
         .into_iter()
         .find(|k| k.name() == name)?;
     let mut a = app(0);
-    a.next_nav = kind;
+    a.episode.choose(kind);
     a.reset();
     a.advance(steps);
-    a.paused = true;
+    a.episode.set_paused(true);
     Some(a)
 }
 
@@ -139,7 +139,7 @@ fn map_overlay_toggles(name: &str) {
         return;
     };
     assert!(
-        a.episode.navigator().map().is_some(),
+        a.episode.get().navigator().map().is_some(),
         "{name} exposes a map"
     );
     let theme = Theme::new(Colors::Ansi16);

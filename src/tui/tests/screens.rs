@@ -98,7 +98,7 @@ fn s80x24_statistics_and_concentration() {
     let mut a = App::new(preset_with(60.0, 3.0), Default::default()).unwrap();
     a.preset.rename("default.ron".into());
     a.advance(95);
-    a.paused = true;
+    a.episode.set_paused(true);
     assert!(a.stats.records().len() >= 3);
     a.view.focus_on(Panel::Stats);
     let s = at80(&a);

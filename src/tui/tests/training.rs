@@ -100,7 +100,7 @@ fn cancel_discards_or_keeps_the_best_so_far() {
         a.message()
     );
     // The kept model drives at once.
-    assert_eq!(a.nav, NavigatorKind::Anfis);
+    assert_eq!(a.episode.nav(), NavigatorKind::Anfis);
 }
 
 #[test]
@@ -127,7 +127,7 @@ fn a_run_on_a_csv_file_from_the_dialog_to_done_then_saved_under_a_fresh_name() {
     let m = a.model.get().unwrap();
     assert_eq!(m.n_rules(), 9, "3 MFs on 2 inputs");
     assert_ne!(
-        a.next_nav,
+        a.episode.next_nav(),
         NavigatorKind::Anfis,
         "a 2-input model cannot drive"
     );
@@ -203,7 +203,7 @@ fn the_dialog_refuses_what_cannot_start_and_names_it() {
 #[test]
 fn generated_training_data_uses_seeds_no_episode_uses() {
     let mut a = app();
-    a.seed = 5;
+    a.episode.set_seed(5);
     press(&mut a, 't');
     let Mode::TrainSetup(s) = &mut a.mode else {
         panic!("t opens the set-up dialog")
