@@ -92,7 +92,7 @@ impl App {
             Action::Zoom => self.view.set_zoom(!self.view.zoomed()),
             Action::Train => self.open_train_setup(),
             Action::CancelTrain => {
-                if self.job.is_some() {
+                if self.training.running() {
                     self.mode = Mode::CancelTrain;
                 } else {
                     self.say(Level::Warn, "no training is running");

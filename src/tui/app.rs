@@ -20,8 +20,8 @@ use super::prefetch;
 use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
 use super::stats::Stats;
-use super::train::Job;
 pub use super::train::{TrainStatus, Training};
+use super::train_run::TrainRun;
 use super::train_setup::TrainSetup;
 pub use super::view::{Panel, View};
 use super::watch::WatchView;
@@ -64,16 +64,8 @@ pub struct App {
     /// The ANFIS model (shown in the MF panel, driving the anfis navigator), its name and
     /// file, and whether it is a training run's unsaved model.
     pub model: ModelSlot,
-    pub training: Option<Training>,
-    /// The last training set-up, offered again by `t`.
-    pub last_setup: Option<TrainSetup>,
-    pub job: Option<Job<Model>>,
-    /// The latest epoch's model of the running job (drawn, and saved on SIGHUP).
-    pub snapshot: Option<Model>,
-    /// A cancelled job keeps its best model so far.
-    pub keep_on_cancel: bool,
-    /// Training runs started so far (a trained model is named by its run's number).
-    pub runs: usize,
+    /// The training run: its job, progress, latest model and last set-up.
+    pub training: TrainRun,
     pub quit: bool,
     /// Autosave the training run on the way out (the quit dialog's `s`).
     pub save_on_quit: bool,
@@ -100,12 +92,7 @@ impl App {
             messages: Messages::default(),
             stats: Stats::default(),
             model: ModelSlot::default(),
-            training: None,
-            last_setup: None,
-            job: None,
-            snapshot: None,
-            keep_on_cancel: false,
-            runs: 0,
+            training: TrainRun::default(),
             quit: false,
             save_on_quit: false,
             root: PathBuf::from("."),
@@ -116,7 +103,7 @@ impl App {
     /// Whether a training run is running, or ran and its model is not saved: what quitting
     /// or a signal autosaves.
     pub fn run_to_save(&self) -> bool {
-        self.job.is_some() || self.model.unsaved_run()
+        self.training.running() || self.model.unsaved_run()
     }
 
     /// Whether the simulation should be advancing by the clock.

@@ -66,7 +66,7 @@ impl Headless {
     /// Shows a training run's curves as if it had run (running, or done when `finished`).
     pub fn show_training(&mut self, history: Vec<EpochReport>, finished: bool) {
         let elapsed_s = history.iter().map(|r| r.seconds).sum();
-        self.app.training = Some(Training {
+        self.app.training.show(Training {
             history,
             status: if finished {
                 TrainStatus::Done

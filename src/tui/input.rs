@@ -73,7 +73,7 @@ pub fn handle_key(app: &mut App, key: Key) {
         },
         Mode::TrainSetup(setup) => match key.code {
             _ if cancelled(key) => {
-                app.last_setup = Some(setup.clone());
+                app.training.remember(setup.clone());
                 app.mode = Mode::Normal;
             }
             KeyCode::Enter => app.finish_train_setup(),

@@ -22,7 +22,8 @@
 //! - `episode_slot`: the episode in use, its seed and navigator, and the playback;
 //! - `train`: background jobs; `model`: the seam to the ANFIS engine; `model_slot`: the model
 //!   in use, its name, file and unsaved state; `preset_slot`: the preset in use, its name,
-//!   file and edits; `watch`: the log view;
+//!   file and edits; `train_run`: the training run, its job, progress and last set-up;
+//!   `watch`: the log view;
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //! - `render`: one file per panel.
 
@@ -62,6 +63,7 @@ pub(crate) mod terminal;
 mod tests;
 pub(crate) mod theme;
 pub(crate) mod train;
+pub(crate) mod train_run;
 pub(crate) mod train_setup;
 pub(crate) mod train_spec;
 pub(crate) mod trainer;

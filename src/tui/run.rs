@@ -21,7 +21,6 @@ use super::model::Model;
 use super::render::Ui;
 use super::save;
 use super::terminal::Guard;
-use super::train::{Job, JobMsg};
 use super::watch::POLL;
 
 /// Wall time the simulation may use per frame; the rest is for drawing and keys.
@@ -29,13 +28,6 @@ pub const SIM_BUDGET: Duration = Duration::from_millis(12);
 /// At "max" the simulation runs in slices this long, 1 ms apart, so keys and frames get in
 /// between.
 pub const MAX_SLICE: Duration = Duration::from_millis(4);
-
-async fn next_job_msg(job: &mut Option<Job<Model>>) -> Option<JobMsg<Model>> {
-    match job {
-        Some(j) => j.recv().await,
-        None => std::future::pending().await,
-    }
-}
 
 /// Steps the simulation for `wall` seconds of wall time at the clock's speed, within
 /// `budget` of wall time (checked after every step: a step's cost is bounded by the preset's
@@ -70,31 +62,13 @@ pub struct Ending {
 /// taken (waiting up to 5 s for the current epoch to end; else the latest epoch's); a run
 /// that ended unsaved gives the dashboard's model.
 async fn run_model(app: &mut App) -> Option<Model> {
-    let Some(job) = app.job.as_mut() else {
-        return app
-            .model
-            .unsaved_run()
-            .then(|| app.model.get().map(|m| Model::clone(m)))
-            .flatten();
-    };
-    job.cancel();
-    let deadline = tokio::time::sleep(Duration::from_secs(5));
-    tokio::pin!(deadline);
-    loop {
-        tokio::select! {
-            msg = job.recv() => match msg {
-                Some(JobMsg::Finished(Ok(m))) => break Some(m),
-                Some(JobMsg::Finished(Err(_))) | None => break app.snapshot.take(),
-                Some(JobMsg::Epoch(_, snapshot)) => {
-                    if snapshot.is_some() {
-                        app.snapshot = snapshot;
-                    }
-                }
-                Some(JobMsg::Status(_) | JobMsg::Rows { .. }) => {}
-            },
-            _ = &mut deadline => break app.snapshot.take(),
-        }
+    if app.training.running() {
+        return app.training.stop_for_model().await;
     }
+    app.model
+        .unsaved_run()
+        .then(|| app.model.get().map(|m| Model::clone(m)))
+        .flatten()
 }
 
 /// Saves the training run's model (see [`run_model`]) to the next free
@@ -131,7 +105,7 @@ struct Dashboard<'a> {
 impl Screen for Dashboard<'_> {
     fn settle(&mut self) -> bool {
         let mut changed = false;
-        while let Some(msg) = self.app.job.as_mut().and_then(|j| j.try_recv()) {
+        while let Some(msg) = self.app.training.job_mut().and_then(|j| j.try_recv()) {
             self.app.on_job_msg(msg);
             changed = true;
         }
@@ -171,7 +145,7 @@ impl Screen for Dashboard<'_> {
         if !running {
             self.last_sim = now;
         }
-        let training = self.app.job.is_some();
+        let training = self.app.training.running();
         if training {
             self.train_started.get_or_insert(now);
         } else {
@@ -181,10 +155,10 @@ impl Screen for Dashboard<'_> {
         let polling =
             matches!(self.app.mode, Mode::Watch(_)) || self.app.episode.building().is_some();
         tokio::select! {
-            msg = next_job_msg(&mut self.app.job) => {
+            msg = self.app.training.next_msg() => {
                 match msg {
                     Some(m) => self.app.on_job_msg(m),
-                    None => self.app.job = None,
+                    None => self.app.training.lost(),
                 }
                 true
             }
@@ -213,8 +187,8 @@ impl Screen for Dashboard<'_> {
             }
             _ = sleep_until(self.next_second.into()), if training => {
                 self.next_second = Instant::now() + Duration::from_secs(1);
-                if let (Some(t), Some(s)) = (&mut self.app.training, self.train_started) {
-                    t.elapsed_s = t.elapsed_s.max(s.elapsed().as_secs_f64());
+                if let Some(s) = self.train_started {
+                    self.app.training.elapsed_at_least(s.elapsed().as_secs_f64());
                 }
                 true
             }
@@ -253,8 +227,6 @@ pub async fn run(
     if save {
         ending.autosave = autosave(app, autosave_dir).await;
     }
-    if let Some(job) = &app.job {
-        job.cancel();
-    }
+    app.training.stop();
     Ok(ending)
 }

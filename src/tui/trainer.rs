@@ -3,12 +3,13 @@
 //! at once when it can), cancelled (discarded, or its best model so far kept, as the user
 //! chose) or failed.
 
-use super::app::{App, Mode, TrainStatus, Training};
+use super::app::{App, Mode};
 use super::cost;
 use super::messages::Level;
 use super::model::{self, Model};
 use super::read::{MAX_DATA_FILE, check_readable};
 use super::train::{Job, JobMsg};
+use super::train_run::RunEnd;
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
 use crate::experiment::NavigatorKind;
 
@@ -18,11 +19,11 @@ pub const MAX_GENERATE_S: f64 = 600.0;
 impl App {
     /// Opens the set-up dialog (with the last set-up), unless a run is under way.
     pub fn open_train_setup(&mut self) {
-        if self.job.is_some() {
+        if self.training.running() {
             self.say(Level::Warn, "training is already running (x cancels it)");
             return;
         }
-        self.mode = Mode::TrainSetup(self.last_setup.clone().unwrap_or_default());
+        self.mode = Mode::TrainSetup(self.training.last_setup().cloned().unwrap_or_default());
     }
 
     /// Why the spec cannot start: files that cannot be read, a generation too costly.
@@ -102,7 +103,7 @@ impl App {
         });
         match started {
             Ok((job, text)) => {
-                self.last_setup = Some(setup);
+                self.training.remember(setup);
                 self.mode = Mode::Normal;
                 self.begin_job(job);
                 self.say(Level::Info, text);
@@ -117,22 +118,16 @@ impl App {
 
     /// Takes over a started training job.
     pub fn begin_job(&mut self, job: Job<Model>) {
-        self.runs += 1;
-        self.job = Some(job);
-        self.snapshot = None;
-        self.keep_on_cancel = false;
-        self.training = Some(Training::default());
+        self.training.begin(job);
     }
 
     /// The answer of the cancel dialog: stop after the current epoch, keeping the best
     /// model so far or not.
     pub fn cancel_training(&mut self, keep: bool) {
         self.mode = Mode::Normal;
-        let Some(job) = &self.job else {
+        if !self.training.cancel(keep) {
             return;
-        };
-        job.cancel();
-        self.keep_on_cancel = keep;
+        }
         let then = if keep {
             "its best model so far is kept"
         } else {
@@ -146,50 +141,18 @@ impl App {
 
     /// One message from the training job.
     pub fn on_job_msg(&mut self, msg: JobMsg<Model>) {
-        let Some(t) = &mut self.training else {
-            return;
-        };
-        match msg {
-            JobMsg::Epoch(info, snapshot) => {
-                t.elapsed_s = t.elapsed_s.max(info.seconds);
-                t.phase = None;
-                t.history.push(info);
-                if snapshot.is_some() {
-                    self.snapshot = snapshot;
-                }
-            }
-            JobMsg::Status(text) => t.phase = Some(text),
-            JobMsg::Rows { train, check } => t.rows = Some((train, check)),
-            JobMsg::Finished(result) => {
-                let cancelled = self.job.as_ref().is_some_and(|j| j.is_cancelled());
-                self.job = None;
-                self.snapshot = None;
-                match result {
-                    Ok(_) if cancelled && !self.keep_on_cancel => {
-                        t.status = TrainStatus::Cancelled { kept: None };
-                        self.say(Level::Info, "training cancelled: its model is discarded");
-                    }
-                    Ok(m) => {
-                        let best = m.training.as_ref().map_or(0, |x| x.best_epoch);
-                        let name = format!("trained #{} (not saved)", self.runs);
-                        if cancelled {
-                            t.status = TrainStatus::Cancelled { kept: Some(best) };
-                        } else {
-                            t.status = TrainStatus::Done;
-                        }
-                        let cannot = self.take_model(m, name, None);
-                        self.model.mark_unsaved_run();
-                        self.finished_model(cancelled, best, cannot);
-                    }
-                    Err(e) if cancelled => {
-                        t.status = TrainStatus::Cancelled { kept: None };
-                        self.say(Level::Info, format!("training cancelled: {e}"));
-                    }
-                    Err(e) => {
-                        t.status = TrainStatus::Failed(e.to_string());
-                        self.say(Level::Error, format!("training failed: {e}"));
-                    }
-                }
+        match self.training.on_msg(msg) {
+            None => {}
+            Some(RunEnd::Said(level, text)) => self.say(level, text),
+            Some(RunEnd::Model {
+                model,
+                name,
+                cancelled,
+                best,
+            }) => {
+                let cannot = self.take_model(*model, name, None);
+                self.model.mark_unsaved_run();
+                self.finished_model(cancelled, best, cannot);
             }
         }
     }

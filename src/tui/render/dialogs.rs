@@ -244,7 +244,7 @@ pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer)
 pub fn render_cancel(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let best = app
         .training
-        .as_ref()
+        .progress()
         .and_then(|t| t.best_check().or(t.best_train()));
     let keep = match best {
         Some((e, v)) => format!("k  keep the best model so far (epoch {e}, rmse {v:.4})"),
@@ -270,7 +270,7 @@ pub fn render_cancel(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
 
 /// The question on quitting with a training run not saved; the quit keys from the keymap.
 pub fn render_quit(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let what = if app.job.is_some() {
+    let what = if app.training.running() {
         "a training run is in progress"
     } else {
         "the trained model is not saved"

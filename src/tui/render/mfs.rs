@@ -15,7 +15,7 @@ use crate::tui::theme::Theme;
 /// The model drawn and its title: the running training's latest epoch, else the model in use.
 fn shown(app: &App) -> Option<(MfView, String)> {
     let readings = app.episode.get().last().map(|(r, _)| r);
-    if let (Some(m), Some(t)) = (&app.snapshot, &app.training) {
+    if let (Some(m), Some(t)) = (app.training.snapshot(), app.training.progress()) {
         let epoch = t.history.last().map_or(0, |r| r.epoch);
         return Some((
             model::mf_view(m, readings),

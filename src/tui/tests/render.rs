@@ -177,7 +177,7 @@ fn snapshot_160x48_model_and_training() {
             seconds: 0.1,
         })
         .collect();
-    a.training = Some(Training {
+    a.training.show(Training {
         history,
         status: TrainStatus::Running,
         elapsed_s: 3.0,

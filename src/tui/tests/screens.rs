@@ -39,7 +39,7 @@ fn history(n: usize, of: usize) -> Vec<EpochReport> {
 fn training_app(n: usize, of: usize, status: TrainStatus) -> App {
     let mut a = app(300);
     a.take_model(six_input_model(), "grid.ron".into(), None);
-    a.training = Some(Training {
+    a.training.show(Training {
         history: history(n, of),
         status,
         elapsed_s: 0.25 * n as f64,
@@ -64,7 +64,7 @@ fn s80x24_model_panel_says_which_model_and_hides_nothing_unsaid() {
 #[test]
 fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
     let mut a = training_app(30, 100, TrainStatus::Running);
-    a.snapshot = Some(six_input_model());
+    a.training.set_snapshot(six_input_model());
     a.view.focus_on(Panel::Training);
     let s = at80(&a);
     for want in [

@@ -42,7 +42,7 @@ fn training_messages_fill_the_panel_state() {
     press(&mut a, 't');
     assert!(a.message().unwrap_or("").contains("already"));
     drain(&mut a);
-    let t = a.training.as_ref().unwrap();
+    let t = a.training.progress().unwrap();
     assert_eq!(t.history.len(), 3);
     assert_eq!(t.rows, Some((30, 10)));
     let (best_epoch, best) = t.best_check().unwrap();
@@ -52,7 +52,7 @@ fn training_messages_fill_the_panel_state() {
     );
     assert!((t.rate().unwrap() - 10.0).abs() < 1e-9, "3 epochs in 0.3 s");
     assert!(matches!(&t.status, TrainStatus::Failed(e) if e.contains("stand-in")));
-    assert!(a.job.is_none());
+    assert!(!a.training.running());
 }
 
 /// A stand-in job that runs epochs until cancelled, then returns its "best model".
@@ -76,13 +76,13 @@ fn cancel_discards_or_keeps_the_best_so_far() {
     press(&mut a, 'x');
     assert_eq!(a.mode, Mode::CancelTrain);
     code(&mut a, KeyCode::Esc);
-    assert!(a.job.is_some(), "esc goes on training");
+    assert!(a.training.running(), "esc goes on training");
     press(&mut a, 'x');
     press(&mut a, 'd');
     drain(&mut a);
     assert!(a.model.get().is_none(), "discarded: no model taken");
     assert_eq!(
-        a.training.as_ref().unwrap().status,
+        a.training.progress().unwrap().status,
         TrainStatus::Cancelled { kept: None }
     );
     endless(&mut a);
@@ -91,7 +91,7 @@ fn cancel_discards_or_keeps_the_best_so_far() {
     drain(&mut a);
     assert!(a.model.get().is_some(), "kept");
     assert!(matches!(
-        a.training.as_ref().unwrap().status,
+        a.training.progress().unwrap().status,
         TrainStatus::Cancelled { kept: Some(_) }
     ));
     assert!(
@@ -120,7 +120,7 @@ fn a_run_on_a_csv_file_from_the_dialog_to_done_then_saved_under_a_fresh_name() {
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
     drain(&mut a);
-    let t = a.training.as_ref().unwrap();
+    let t = a.training.progress().unwrap();
     assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message());
     assert_eq!(t.history.len(), 20);
     assert_eq!(t.rows, Some((91, 30)), "every 4th row checks");
@@ -197,7 +197,7 @@ fn the_dialog_refuses_what_cannot_start_and_names_it() {
         "{:?}",
         s.errors
     );
-    assert!(a.job.is_none());
+    assert!(!a.training.running());
 }
 
 #[test]
@@ -211,13 +211,13 @@ fn generated_training_data_uses_seeds_no_episode_uses() {
     s.set_text(Row::Searches, "2");
     s.set_text(Row::Epochs, "3");
     code(&mut a, KeyCode::Enter);
-    assert!(a.job.is_some(), "{:?}", a.message());
+    assert!(a.training.running(), "{:?}", a.message());
     let said = a.message().unwrap_or("").to_string();
     let from = model::train_seed(5, 0);
     assert!(said.contains(&format!("seeds from {from}")), "{said}");
     drain(&mut a);
     // Done, or refused because neither search found the source: either is said.
-    let t = a.training.as_ref().unwrap();
+    let t = a.training.progress().unwrap();
     assert!(
         matches!(t.status, TrainStatus::Done | TrainStatus::Failed(_)),
         "{:?}",
