@@ -18,7 +18,7 @@ impl App {
             Action::Quit if self.run_to_save() && self.mode != Mode::QuitSave => {
                 self.mode = Mode::QuitSave;
             }
-            Action::Quit => self.quit = true,
+            Action::Quit => self.request_quit(false),
             Action::Help => {
                 self.mode = match self.mode {
                     Mode::Help { .. } => Mode::Normal,
@@ -32,35 +32,37 @@ impl App {
                 }
             }
             Action::Pause => {
-                self.episode.toggle_pause();
+                self.episode_mut().toggle_pause();
             }
             Action::Step => {
-                self.episode.set_paused(true);
+                self.episode_mut().set_paused(true);
                 self.advance(1);
             }
-            Action::SpeedDown => self.episode.clock_mut().slower(),
-            Action::SpeedUp => self.episode.clock_mut().faster(),
+            Action::SpeedDown => self.episode_mut().clock_mut().slower(),
+            Action::SpeedUp => self.episode_mut().clock_mut().faster(),
             Action::Reset => self.reset(),
             Action::NewSeed => {
-                self.episode.set_seed(next_seed(self.episode.seed()));
+                let seed = next_seed(self.episode().seed());
+                self.episode_mut().set_seed(seed);
                 self.reset();
             }
             Action::NextNavigator => {
-                let nav = self.next_usable(self.episode.next_nav());
-                self.episode.choose(nav);
+                let nav = self.next_usable(self.episode().next_nav());
+                self.episode_mut().choose(nav);
                 self.say(Level::Info, format!("next navigator: {nav} (r starts it)"));
             }
             Action::SwitchNavigator => {
-                self.episode.choose(self.next_usable(self.episode.nav()));
+                let nav = self.next_usable(self.episode().nav());
+                self.episode_mut().choose(nav);
                 self.reset();
             }
             Action::ToggleMap => {
-                let state = if self.view.toggle_map() {
+                let state = if self.view_mut().toggle_map() {
                     "shown"
                 } else {
                     "hidden"
                 };
-                let note = if self.episode.nav() == NavigatorKind::Bayes {
+                let note = if self.episode().nav() == NavigatorKind::Bayes {
                     ""
                 } else {
                     " (only the bayes navigator has one)"
@@ -68,8 +70,8 @@ impl App {
                 self.say(Level::Info, format!("probability map: {state}{note}"));
             }
             Action::ToggleAuto => {
-                let on = !self.episode.auto_next();
-                self.episode.set_auto_next(on);
+                let on = !self.episode().auto_next();
+                self.episode_mut().set_auto_next(on);
                 self.say(
                     Level::Info,
                     if on {
@@ -81,18 +83,24 @@ impl App {
             }
             Action::FocusNext | Action::FocusPrev => {
                 let c = Panel::CYCLE;
-                let i = c.iter().position(|&p| p == self.view.focus()).unwrap_or(0);
+                let i = c
+                    .iter()
+                    .position(|&p| p == self.view().focus())
+                    .unwrap_or(0);
                 let j = if action == Action::FocusNext {
                     (i + 1) % c.len()
                 } else {
                     (i + c.len() - 1) % c.len()
                 };
-                self.view.focus_on(c[j]);
+                self.view_mut().focus_on(c[j]);
             }
-            Action::Zoom => self.view.set_zoom(!self.view.zoomed()),
+            Action::Zoom => {
+                let zoom = !self.view().zoomed();
+                self.view_mut().set_zoom(zoom);
+            }
             Action::Train => self.open_train_setup(),
             Action::CancelTrain => {
-                if self.training.running() {
+                if self.training().running() {
                     self.mode = Mode::CancelTrain;
                 } else {
                     self.say(Level::Warn, "no training is running");
@@ -100,7 +108,7 @@ impl App {
             }
             Action::Watch => self.open_prompt(Purpose::Watch),
             Action::SaveModel => {
-                if self.model.get().is_some() {
+                if self.model().get().is_some() {
                     self.open_prompt(Purpose::SaveModel);
                 } else {
                     self.say(Level::Warn, "no model to save");
@@ -108,18 +116,21 @@ impl App {
             }
             Action::LoadModel => self.open_prompt(Purpose::LoadModel),
             Action::EditPreset => {
-                self.mode = Mode::Form(Form::from_preset(self.preset.get(), self.episode.seed()))
+                self.mode = Mode::Form(Form::from_preset(
+                    self.preset().get(),
+                    self.episode().seed(),
+                ))
             }
             Action::OpenPreset => self.open_prompt(Purpose::OpenPreset),
             Action::SavePreset => self.open_prompt(Purpose::SavePreset),
             Action::ExportStats => {
-                if self.stats.records().is_empty() {
+                if self.stats().records().is_empty() {
                     self.say(Level::Warn, "no episode has ended yet: nothing to export");
                 } else {
                     self.open_prompt(Purpose::ExportStats);
                 }
             }
-            Action::Suspend => self.suspend = true,
+            Action::Suspend => self.request_suspend(),
         }
     }
 
@@ -131,14 +142,14 @@ impl App {
         name: String,
         seed: u64,
     ) -> Result<(), String> {
-        let old = self.preset.swap(preset);
-        if let Some(why) = self.cannot_run(self.episode.next_nav()) {
-            self.preset.swap(old);
+        let old = self.preset_mut().swap(preset);
+        if let Some(why) = self.cannot_run(self.episode().next_nav()) {
+            self.preset_mut().swap(old);
             return Err(why);
         }
-        self.preset.rename(name);
-        self.episode.set_seed(seed % super::form::SEED_LIMIT);
-        self.episode.drop_prefetch();
+        self.preset_mut().rename(name);
+        self.episode_mut().set_seed(seed % super::form::SEED_LIMIT);
+        self.episode_mut().drop_prefetch();
         self.reset();
         Ok(())
     }
@@ -157,12 +168,12 @@ impl App {
             }
         };
         let seed = preset.episode.seed;
-        let name = self.preset.next_edit_name();
+        let name = self.preset().next_edit_name();
         let mode = std::mem::replace(&mut self.mode, Mode::Normal);
         match self.switch_preset(preset, name, seed) {
             Ok(()) => {
-                self.preset.count_edit();
-                let mut text = format!("preset applied as {}", self.preset.name());
+                self.preset_mut().count_edit();
+                let mut text = format!("preset applied as {}", self.preset().name());
                 for n in notes {
                     text.push_str("; ");
                     text.push_str(&n);

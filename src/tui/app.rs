@@ -2,7 +2,7 @@
 //! transition is tested directly (`tests/app.rs`). The episode lifecycle is `episodes.rs`,
 //! what keys ask for `actions.rs`, training `trainer.rs`, file prompts `files.rs`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::base::Checked;
@@ -49,30 +49,109 @@ pub enum Mode {
     Watch(Box<WatchView>),
 }
 
-/// The dashboard's state.
+/// The dashboard's state: a few owners, each changed through its own methods, reached by
+/// accessors; the quit and suspend requests; and the mode (what has the keyboard).
 pub struct App {
     /// The preset, its name and file, and the form edits applied.
-    pub preset: PresetSlot,
-    pub keymap: Keymap,
+    preset: PresetSlot,
+    keymap: Keymap,
     /// The episode, its seed and navigator, the ones being built, and the playback.
-    pub episode: EpisodeSlot,
+    episode: EpisodeSlot,
     pub mode: Mode,
     /// The panels: focus, zoom, the map, the scroll limit.
-    pub view: View,
-    pub messages: Messages,
-    pub stats: Stats,
+    view: View,
+    messages: Messages,
+    stats: Stats,
     /// The ANFIS model (shown in the MF panel, driving the anfis navigator), its name and
     /// file, and whether it is a training run's unsaved model.
-    pub model: ModelSlot,
+    model: ModelSlot,
     /// The training run: its job, progress, latest model and last set-up.
-    pub training: TrainRun,
-    pub quit: bool,
+    training: TrainRun,
+    quit: bool,
     /// Autosave the training run on the way out (the quit dialog's `s`).
-    pub save_on_quit: bool,
+    save_on_quit: bool,
     /// The folder whose `models/` and `presets/` saves are confined to (`.`).
-    pub root: PathBuf,
+    root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
-    pub suspend: bool,
+    suspend: bool,
+}
+
+/// The owners, read and changed through their own methods.
+impl App {
+    pub fn preset(&self) -> &PresetSlot {
+        &self.preset
+    }
+    pub fn preset_mut(&mut self) -> &mut PresetSlot {
+        &mut self.preset
+    }
+    pub fn keymap(&self) -> &Keymap {
+        &self.keymap
+    }
+    pub fn episode(&self) -> &EpisodeSlot {
+        &self.episode
+    }
+    pub fn episode_mut(&mut self) -> &mut EpisodeSlot {
+        &mut self.episode
+    }
+    pub fn view(&self) -> &View {
+        &self.view
+    }
+    pub fn view_mut(&mut self) -> &mut View {
+        &mut self.view
+    }
+    /// The message log ([`App::say`] adds to it).
+    pub fn messages(&self) -> &Messages {
+        &self.messages
+    }
+    pub fn stats(&self) -> &Stats {
+        &self.stats
+    }
+    pub fn stats_mut(&mut self) -> &mut Stats {
+        &mut self.stats
+    }
+    pub fn model(&self) -> &ModelSlot {
+        &self.model
+    }
+    pub fn model_mut(&mut self) -> &mut ModelSlot {
+        &mut self.model
+    }
+    pub fn training(&self) -> &TrainRun {
+        &self.training
+    }
+    pub fn training_mut(&mut self) -> &mut TrainRun {
+        &mut self.training
+    }
+
+    /// Whether the user asked to quit.
+    pub fn quit(&self) -> bool {
+        self.quit
+    }
+    /// Whether quitting autosaves the training run.
+    pub fn save_on_quit(&self) -> bool {
+        self.save_on_quit
+    }
+    /// Asks to quit at the loop's next turn, autosaving the training run or not.
+    pub fn request_quit(&mut self, save: bool) {
+        self.quit = true;
+        self.save_on_quit |= save;
+    }
+    /// Asks to suspend to the shell at the loop's next turn.
+    pub fn request_suspend(&mut self) {
+        self.suspend = true;
+    }
+    /// Whether a suspend was asked for, clearing the request.
+    pub fn take_suspend(&mut self) -> bool {
+        std::mem::take(&mut self.suspend)
+    }
+    /// The folder saves are confined to.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+    /// Confines saves to `root` (tests).
+    #[cfg(test)]
+    pub fn set_root(&mut self, root: PathBuf) {
+        self.root = root;
+    }
 }
 
 impl App {

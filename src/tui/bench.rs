@@ -33,7 +33,7 @@ impl Headless {
         color: bool,
     ) -> Result<Self, TuiError> {
         let mut app = App::new(preset, Keymap::default())?;
-        app.episode.set_paused(true);
+        app.episode_mut().set_paused(true);
         let terminal = Terminal::new(TestBackend::new(width, height))
             .map_err(|e| Refusal::TestTerminal(e.to_string()))?;
         Ok(Self {
@@ -66,7 +66,7 @@ impl Headless {
     /// Shows a training run's curves as if it had run (running, or done when `finished`).
     pub fn show_training(&mut self, history: Vec<EpochReport>, finished: bool) {
         let elapsed_s = history.iter().map(|r| r.seconds).sum();
-        self.app.training.show(Training {
+        self.app.training_mut().show(Training {
             history,
             status: if finished {
                 TrainStatus::Done
@@ -94,11 +94,11 @@ impl Headless {
 
     /// Live puffs in the current episode's world.
     pub fn puffs(&self) -> usize {
-        self.app.episode.get().world().plume().len()
+        self.app.episode().get().world().plume().len()
     }
 
     /// Whether the user has asked to quit.
     pub fn quit(&self) -> bool {
-        self.app.quit
+        self.app.quit()
     }
 }

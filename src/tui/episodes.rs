@@ -25,7 +25,7 @@ impl App {
     /// drives, or the preset too costly for it.
     pub fn cannot_run(&self, nav: NavigatorKind) -> Option<String> {
         if nav == NavigatorKind::Anfis {
-            match self.model.get() {
+            match self.model().get() {
                 None => {
                     return Some(
                         "the anfis navigator needs a model: l loads one, t trains one".into(),
@@ -38,12 +38,12 @@ impl App {
                 }
             }
         }
-        cost::check(self.preset.get(), nav).err()
+        cost::check(self.preset().get(), nav).err()
     }
 
     /// Pauses with an error message.
     fn halt(&mut self, why: String) {
-        self.episode.set_paused(true);
+        self.episode_mut().set_paused(true);
         self.say(Level::Error, why);
     }
 
@@ -51,33 +51,31 @@ impl App {
     /// episode is used when it is the one asked for; a warm-up estimated above
     /// [`cost::BACKGROUND_WARMUP_S`] is built in the background.
     pub fn reset(&mut self) {
-        let (nav, seed) = (self.episode.next_nav(), self.episode.seed());
+        let (nav, seed) = (self.episode().next_nav(), self.episode().seed());
         if let Some(why) = self.cannot_run(nav) {
             self.halt(format!("cannot start {nav} on seed {seed}: {why}"));
             return;
         }
-        let background = cost::estimate(self.preset.get()).warmup_s > cost::BACKGROUND_WARMUP_S;
-        self.episode.set_building(None);
-        let ready = self
-            .episode
-            .take_prefetch()
-            .filter(|p| p.is_for(self.preset.get(), nav, self.model.get(), seed));
+        let background = cost::estimate(self.preset().get()).warmup_s > cost::BACKGROUND_WARMUP_S;
+        self.episode_mut().set_building(None);
+        let ready = self.episode_mut().take_prefetch();
+        let ready = ready.filter(|p| p.is_for(self.preset().get(), nav, self.model().get(), seed));
         let pending = match ready {
             Some(p) if !background => return self.install(p.wait(), nav, seed),
             Some(p) => Some(p),
             None if !background => {
-                let built = prefetch::build(self.preset.get(), nav, self.model.get(), seed);
+                let built = prefetch::build(self.preset().get(), nav, self.model().get(), seed);
                 return self.install(built, nav, seed);
             }
-            None => Prefetch::start(self.preset.get(), nav, self.model.get(), seed),
+            None => Prefetch::start(self.preset().get(), nav, self.model().get(), seed),
         };
         match pending {
             Some(p) => {
-                self.episode.set_building(Some(p));
+                self.episode_mut().set_building(Some(p));
                 self.poll_building();
             }
             None => {
-                let built = prefetch::build(self.preset.get(), nav, self.model.get(), seed);
+                let built = prefetch::build(self.preset().get(), nav, self.model().get(), seed);
                 self.install(built, nav, seed);
             }
         }
@@ -85,7 +83,7 @@ impl App {
 
     /// Takes the background episode once it is built; true when it was.
     pub fn poll_building(&mut self) -> bool {
-        let Some((result, nav, seed)) = self.episode.take_built() else {
+        let Some((result, nav, seed)) = self.episode_mut().take_built() else {
             return false;
         };
         self.install(result, nav, seed);
@@ -96,14 +94,14 @@ impl App {
         match built {
             Ok(e) => {
                 // The model by its file name, or its name without what is in parentheses.
-                let label = match (nav, self.model.name()) {
+                let label = match (nav, self.model().name()) {
                     (NavigatorKind::Anfis, Some(name)) => {
                         let file = name.rsplit('/').next().unwrap_or(name);
                         format!("anfis:{}", file.split(" (").next().unwrap_or(file))
                     }
                     _ => nav.to_string(),
                 };
-                self.episode.install(e, nav, label);
+                self.episode_mut().install(e, nav, label);
             }
             Err(e) => self.halt(format!("cannot start {nav} on seed {seed}: {e}")),
         }
@@ -111,11 +109,11 @@ impl App {
 
     /// Starts building the next seed's episode in the background, unless that is under way.
     fn prefetch_next(&mut self) {
-        let nav = self.episode.next_nav();
-        if !self.episode.prefetching() && self.cannot_run(nav).is_none() {
-            let seed = next_seed(self.episode.seed());
-            let p = Prefetch::start(self.preset.get(), nav, self.model.get(), seed);
-            self.episode.set_prefetch(p);
+        let nav = self.episode().next_nav();
+        if !self.episode().prefetching() && self.cannot_run(nav).is_none() {
+            let seed = next_seed(self.episode().seed());
+            let p = Prefetch::start(self.preset().get(), nav, self.model().get(), seed);
+            self.episode_mut().set_prefetch(p);
         }
     }
 
@@ -123,7 +121,7 @@ impl App {
     /// is counted, and with `auto_next` the next seed starts at once; when it cannot start (or
     /// is still warming up) stepping stops here.
     pub fn advance(&mut self, steps: usize) -> usize {
-        if self.episode.building().is_some() && !self.poll_building() {
+        if self.episode().building().is_some() && !self.poll_building() {
             return 0;
         }
         if steps > 0 {
@@ -131,18 +129,19 @@ impl App {
         }
         let mut taken = 0;
         while taken < steps {
-            if self.episode.step() {
+            if self.episode_mut().step() {
                 taken += 1;
             }
-            if self.episode.get().outcome().is_some() {
+            if self.episode().get().outcome().is_some() {
                 self.record_end();
-                if !self.episode.auto_next() {
-                    self.episode.set_paused(true);
+                if !self.episode().auto_next() {
+                    self.episode_mut().set_paused(true);
                     break;
                 }
-                self.episode.set_seed(next_seed(self.episode.seed()));
+                let seed = next_seed(self.episode().seed());
+                self.episode_mut().set_seed(seed);
                 self.reset();
-                if self.episode.building().is_some() || self.episode.get().outcome().is_some() {
+                if self.episode().building().is_some() || self.episode().get().outcome().is_some() {
                     break;
                 }
             }
@@ -152,14 +151,17 @@ impl App {
 
     /// Counts an ended episode (once): the statistics, the status panel, the message line.
     fn record_end(&mut self) {
-        let Some(outcome) = self.episode.take_end() else {
+        let Some(outcome) = self.episode_mut().take_end() else {
             return;
         };
-        let (seed, navigator) = (self.episode.seed(), self.episode.nav_label().to_string());
-        let ep = self.episode.get();
+        let (seed, navigator) = (
+            self.episode().seed(),
+            self.episode().nav_label().to_string(),
+        );
+        let ep = self.episode().get();
         let world = ep.world();
         let at = world.robot().position;
-        let start = self.preset.get().robot.start;
+        let start = self.preset().get().robot.start;
         let result = EpisodeResult {
             navigator: navigator.clone(),
             seed,
@@ -173,13 +175,14 @@ impl App {
             steps: ep.trace().len(),
             trace: Vec::new(),
         };
-        self.episode.set_last_result(LastResult {
+        self.episode_mut().set_last_result(LastResult {
             outcome,
             time_s: result.time_s,
             seed,
         });
-        self.stats.push(EpisodeRecord {
-            preset: self.preset.name().to_string(),
+        let preset = self.preset().name().to_string();
+        self.stats_mut().push(EpisodeRecord {
+            preset,
             navigator,
             start_x: start.x,
             start_y: start.y,

@@ -50,10 +50,10 @@ impl App {
     fn default_path(&self, purpose: Purpose) -> PathBuf {
         match purpose {
             Purpose::LoadModel => self
-                .model
+                .model()
                 .path()
                 .map_or_else(|| PathBuf::from("models/"), Path::to_path_buf),
-            Purpose::SaveModel => fresh_path(Path::new("models"), &self.model.stem(), "ron"),
+            Purpose::SaveModel => fresh_path(Path::new("models"), &self.model().stem(), "ron"),
             Purpose::OpenPreset => PathBuf::from("presets/"),
             Purpose::SavePreset => fresh_path(Path::new("presets"), "custom", "ron"),
             Purpose::ExportStats => fresh_path(Path::new("presets"), "dashboard-episodes", "csv"),
@@ -65,21 +65,21 @@ impl App {
     pub fn open_prompt(&mut self, purpose: Purpose) {
         let default = self.default_path(purpose);
         let mut prompt = Prompt::new(purpose, &default);
-        prompt.root = self.root.clone();
+        prompt.root = self.root().to_path_buf();
         self.mode = Mode::Prompt(prompt);
     }
 
     /// Writes the file of a save prompt (see `save::write_file`); what the message line says.
     fn save_to(&self, purpose: Purpose, path: &Path) -> Result<String, TuiError> {
         // A relative path is in the dashboard's folder (`.` but in tests).
-        let path = &self.root.join(path);
+        let path = &self.root().join(path);
         let (what, kept) = match purpose {
             Purpose::SavePreset => (
                 "preset saved".to_string(),
-                save::write_file(path, |p| save_preset(self.preset.get(), p))?,
+                save::write_file(path, |p| save_preset(self.preset().get(), p))?,
             ),
             Purpose::SaveModel => {
-                let m = self.model.get().ok_or(Refusal::NoModel)?;
+                let m = self.model().get().ok_or(Refusal::NoModel)?;
                 (
                     "model saved".into(),
                     save::write_file(path, |p| model::save(m, p))?,
@@ -87,13 +87,13 @@ impl App {
             }
             _ => {
                 let kept = save::write_file(path, |p| {
-                    self.stats.export(p).map_err(|source| TuiError::File {
+                    self.stats().export(p).map_err(|source| TuiError::File {
                         path: p.to_path_buf(),
                         cause: source,
                     })
                 })?;
                 (
-                    format!("{} episodes exported", self.stats.records().len()),
+                    format!("{} episodes exported", self.stats().records().len()),
                     kept,
                 )
             }
@@ -123,7 +123,7 @@ impl App {
         match result {
             Ok(done) => {
                 if purpose == Purpose::SaveModel {
-                    self.model.saved(Some(path.clone()));
+                    self.model_mut().saved(Some(path.clone()));
                 }
                 self.mode = Mode::Normal;
                 self.say(Level::Info, format!("{}: {done}", path.display()));
@@ -147,7 +147,7 @@ impl App {
         let seed = preset.episode.seed;
         self.switch_preset(preset, name, seed)
             .map_err(Refusal::CannotRun)?;
-        self.preset.set_path(Some(path.to_path_buf()));
+        self.preset_mut().set_path(Some(path.to_path_buf()));
         Ok("preset opened".into())
     }
 }

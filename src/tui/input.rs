@@ -27,15 +27,17 @@ fn cancelled(key: Key) -> bool {
 
 /// Handles one key press.
 pub fn handle_key(app: &mut App, key: Key) {
-    let action = app.keymap.action(key);
+    let action = app.keymap().action(key);
+    let max = app.view().scroll_max();
     match &mut app.mode {
         Mode::Normal => match action {
             Some(a) => app.apply(a),
-            None if key.code == KeyCode::Esc && app.view.zoomed() => app.view.set_zoom(false),
+            None if key.code == KeyCode::Esc && app.view().zoomed() => {
+                app.view_mut().set_zoom(false)
+            }
             None => {}
         },
         Mode::Help { scroll } | Mode::Log { scroll } => {
-            let max = app.view.scroll_max();
             if let Some(s) = scrolled((*scroll).min(max), key) {
                 *scroll = s.min(max);
             } else if action == Some(Action::Quit) {
@@ -73,7 +75,8 @@ pub fn handle_key(app: &mut App, key: Key) {
         },
         Mode::TrainSetup(setup) => match key.code {
             _ if cancelled(key) => {
-                app.training.remember(setup.clone());
+                let setup = setup.clone();
+                app.training_mut().remember(setup);
                 app.mode = Mode::Normal;
             }
             KeyCode::Enter => app.finish_train_setup(),
@@ -83,8 +86,7 @@ pub fn handle_key(app: &mut App, key: Key) {
         },
         Mode::QuitSave => match key.code {
             KeyCode::Char('s') => {
-                app.save_on_quit = true;
-                app.quit = true;
+                app.request_quit(true);
             }
             _ if action == Some(Action::Quit) => app.apply(Action::Quit),
             _ => app.mode = Mode::Normal,

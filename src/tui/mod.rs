@@ -143,11 +143,11 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         None => Keymap::default(),
     };
     let mut app = App::new(preset, keymap)?;
-    app.preset.rename(name);
-    app.preset.set_path(path);
-    app.episode.set_paused(opts.paused);
+    app.preset_mut().rename(name);
+    app.preset_mut().set_path(path);
+    app.episode_mut().set_paused(opts.paused);
     let mut built_in = Vec::new();
-    if app.preset.path().is_none() {
+    if app.preset().path().is_none() {
         built_in.push(SHIPPED_PRESET);
     }
     match &opts.model {
@@ -181,16 +181,16 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         if seed >= form::SEED_LIMIT {
             return Err(Refusal::SeedTooLarge(seed).into());
         }
-        app.episode.set_seed(seed);
+        app.episode_mut().set_seed(seed);
     }
     if let Some(k) = opts.navigator {
         if let Some(why) = app.cannot_run(k) {
             return Err(Refusal::Navigator { kind: k, why }.into());
         }
-        app.episode.choose(k);
+        app.episode_mut().choose(k);
     }
     // With a model that can drive, the dashboard opens on the anfis navigator.
-    if app.episode.next_nav() != app.episode.nav() || opts.seed.is_some() {
+    if app.episode().next_nav() != app.episode().nav() || opts.seed.is_some() {
         app.reset();
     }
     Ok(app)
@@ -205,7 +205,7 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
         return Err(TuiError::NoTerminal);
     }
     let mut ui = Ui::new(Theme::new(opts.colors), opts.marker);
-    // (The dashboard's folder is the working one: `app.root` is `.`.)
+    // (The dashboard's folder is the working one: `app.root()` is `.`.)
     let autosave_dir = Path::new(AUTOSAVE_DIR);
     let ending = event_loop::on_terminal(opts.mouse, async |guard| {
         // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.

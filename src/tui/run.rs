@@ -33,8 +33,8 @@ pub const MAX_SLICE: Duration = Duration::from_millis(4);
 /// `budget` of wall time (checked after every step: a step's cost is bounded by the preset's
 /// cost check). Returns whether anything moved.
 pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
-    let dt = app.preset.get().episode.dt;
-    let owed = app.episode.clock_mut().owed_steps(wall, dt, 100_000);
+    let dt = app.preset().get().episode.dt;
+    let owed = app.episode_mut().clock_mut().owed_steps(wall, dt, 100_000);
     let start = Instant::now();
     let mut left = owed;
     let mut moved = false;
@@ -43,7 +43,7 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
         moved |= n > 0;
         left = left.saturating_sub(n.max(1));
         if start.elapsed() >= budget {
-            app.episode.clock_mut().clear();
+            app.episode_mut().clock_mut().clear();
             break;
         }
     }
@@ -62,12 +62,12 @@ pub struct Ending {
 /// taken (waiting up to 5 s for the current epoch to end; else the latest epoch's); a run
 /// that ended unsaved gives the dashboard's model.
 async fn run_model(app: &mut App) -> Option<Model> {
-    if app.training.running() {
-        return app.training.stop_for_model().await;
+    if app.training().running() {
+        return app.training_mut().stop_for_model().await;
     }
-    app.model
+    app.model()
         .unsaved_run()
-        .then(|| app.model.get().map(|m| Model::clone(m)))
+        .then(|| app.model().get().map(|m| Model::clone(m)))
         .flatten()
 }
 
@@ -78,7 +78,7 @@ pub async fn autosave(app: &mut App, dir: &Path) -> Option<Result<PathBuf, TuiEr
     Some(save::reserve_autosave(dir).and_then(|path| {
         match super::model::save(&model, &path) {
             Ok(()) => {
-                app.model.saved(None);
+                app.model_mut().saved(None);
                 Ok(path)
             }
             Err(e) => {
@@ -105,7 +105,7 @@ struct Dashboard<'a> {
 impl Screen for Dashboard<'_> {
     fn settle(&mut self) -> bool {
         let mut changed = false;
-        while let Some(msg) = self.app.training.job_mut().and_then(|j| j.try_recv()) {
+        while let Some(msg) = self.app.training_mut().job_mut().and_then(|j| j.try_recv()) {
             self.app.on_job_msg(msg);
             changed = true;
         }
@@ -113,11 +113,11 @@ impl Screen for Dashboard<'_> {
     }
 
     fn done(&self) -> bool {
-        self.app.quit
+        self.app.quit()
     }
 
     fn take_suspend(&mut self) -> bool {
-        std::mem::take(&mut self.app.suspend)
+        self.app.take_suspend()
     }
 
     fn resumed(&mut self) {
@@ -145,7 +145,7 @@ impl Screen for Dashboard<'_> {
         if !running {
             self.last_sim = now;
         }
-        let training = self.app.training.running();
+        let training = self.app.training().running();
         if training {
             self.train_started.get_or_insert(now);
         } else {
@@ -153,12 +153,12 @@ impl Screen for Dashboard<'_> {
         }
         // A watched log is polled, a background warm-up looked at, while there is one.
         let polling =
-            matches!(self.app.mode, Mode::Watch(_)) || self.app.episode.building().is_some();
+            matches!(self.app.mode, Mode::Watch(_)) || self.app.episode().building().is_some();
         tokio::select! {
-            msg = self.app.training.next_msg() => {
+            msg = self.app.training_mut().next_msg() => {
                 match msg {
                     Some(m) => self.app.on_job_msg(m),
-                    None => self.app.training.lost(),
+                    None => self.app.training_mut().lost(),
                 }
                 true
             }
@@ -166,7 +166,7 @@ impl Screen for Dashboard<'_> {
                 let now = Instant::now();
                 let wall = now.duration_since(self.last_sim).as_secs_f64();
                 self.last_sim = now;
-                let max = self.app.episode.clock().factor().is_none();
+                let max = self.app.episode().clock().factor().is_none();
                 let (budget, period) = if max {
                     (MAX_SLICE, Duration::from_millis(1))
                 } else {
@@ -178,7 +178,7 @@ impl Screen for Dashboard<'_> {
             }
             _ = sleep_until(self.next_poll.into()), if polling => {
                 let app = &mut *self.app;
-                self.next_poll = Instant::now() + if app.episode.building().is_some() { FRAME } else { POLL };
+                self.next_poll = Instant::now() + if app.episode().building().is_some() { FRAME } else { POLL };
                 let mut changed = false;
                 if let Mode::Watch(v) = &mut app.mode {
                     changed |= v.poll() || v.idle_s().is_some();
@@ -188,7 +188,7 @@ impl Screen for Dashboard<'_> {
             _ = sleep_until(self.next_second.into()), if training => {
                 self.next_second = Instant::now() + Duration::from_secs(1);
                 if let Some(s) = self.train_started {
-                    self.app.training.elapsed_at_least(s.elapsed().as_secs_f64());
+                    self.app.training_mut().elapsed_at_least(s.elapsed().as_secs_f64());
                 }
                 true
             }
@@ -218,7 +218,7 @@ pub async fn run(
     let app = screen.app;
     let save = match stop {
         Some(s) => s.saves(),
-        None => app.save_on_quit,
+        None => app.save_on_quit(),
     };
     let mut ending = Ending {
         signal: stop,
@@ -227,6 +227,6 @@ pub async fn run(
     if save {
         ending.autosave = autosave(app, autosave_dir).await;
     }
-    app.training.stop();
+    app.training().stop();
     Ok(ending)
 }

@@ -19,11 +19,11 @@ pub const MAX_GENERATE_S: f64 = 600.0;
 impl App {
     /// Opens the set-up dialog (with the last set-up), unless a run is under way.
     pub fn open_train_setup(&mut self) {
-        if self.training.running() {
+        if self.training().running() {
             self.say(Level::Warn, "training is already running (x cancels it)");
             return;
         }
-        self.mode = Mode::TrainSetup(self.training.last_setup().cloned().unwrap_or_default());
+        self.mode = Mode::TrainSetup(self.training().last_setup().cloned().unwrap_or_default());
     }
 
     /// Why the spec cannot start: files that cannot be read, a generation too costly.
@@ -44,7 +44,7 @@ impl App {
                 if let Some(why) = self.cannot_run_instructor(*instructor) {
                     out.push(why);
                 } else {
-                    let c = cost::estimate(self.preset.get());
+                    let c = cost::estimate(self.preset().get());
                     let n = (searches * starts.len().max(1)) as f64;
                     let cores = rayon::current_num_threads().max(1) as f64;
                     let s = n * (c.warmup_s + c.steps * c.step_s) / cores;
@@ -64,7 +64,7 @@ impl App {
     }
 
     fn cannot_run_instructor(&self, k: NavigatorKind) -> Option<String> {
-        cost::check(self.preset.get(), k)
+        cost::check(self.preset().get(), k)
             .err()
             .map(|why| format!("the {k} instructor on this preset: {why}"))
     }
@@ -75,7 +75,7 @@ impl App {
             return;
         };
         let setup = setup.clone();
-        let result = setup.spec(self.preset.get()).and_then(|spec| {
+        let result = setup.spec(self.preset().get()).and_then(|spec| {
             let problems = self.spec_problems(&spec);
             if problems.is_empty() {
                 Ok(spec)
@@ -92,18 +92,18 @@ impl App {
                 } => format!(
                     "{} {instructor} searches (seeds from {})",
                     searches * starts.len().max(1),
-                    model::train_seed(self.episode.seed(), 0)
+                    model::train_seed(self.episode().seed(), 0)
                 ),
                 DataSpec::Csv(p) => p.display().to_string(),
             };
             let epochs = spec.params.epochs;
-            model::start_training(spec, self.preset.get(), self.episode.seed())
+            model::start_training(spec, self.preset().get(), self.episode().seed())
                 .map(|job| (job, format!("training started: {epochs} epochs on {what}")))
                 .map_err(|e| vec![e.to_string()])
         });
         match started {
             Ok((job, text)) => {
-                self.training.remember(setup);
+                self.training_mut().remember(setup);
                 self.mode = Mode::Normal;
                 self.begin_job(job);
                 self.say(Level::Info, text);
@@ -118,14 +118,14 @@ impl App {
 
     /// Takes over a started training job.
     pub fn begin_job(&mut self, job: Job<Model>) {
-        self.training.begin(job);
+        self.training_mut().begin(job);
     }
 
     /// The answer of the cancel dialog: stop after the current epoch, keeping the best
     /// model so far or not.
     pub fn cancel_training(&mut self, keep: bool) {
         self.mode = Mode::Normal;
-        if !self.training.cancel(keep) {
+        if !self.training_mut().cancel(keep) {
             return;
         }
         let then = if keep {
@@ -141,7 +141,7 @@ impl App {
 
     /// One message from the training job.
     pub fn on_job_msg(&mut self, msg: JobMsg<Model>) {
-        match self.training.on_msg(msg) {
+        match self.training_mut().on_msg(msg) {
             None => {}
             Some(RunEnd::Said(level, text)) => self.say(level, text),
             Some(RunEnd::Model {
@@ -151,7 +151,7 @@ impl App {
                 best,
             }) => {
                 let cannot = self.take_model(*model, name, None);
-                self.model.mark_unsaved_run();
+                self.model_mut().mark_unsaved_run();
                 self.finished_model(cancelled, best, cannot);
             }
         }
@@ -171,7 +171,7 @@ impl App {
                     Level::Info,
                     format!(
                         "{how} and drives now (seed {}); w saves it",
-                        self.episode.seed()
+                        self.episode().seed()
                     ),
                 );
             }

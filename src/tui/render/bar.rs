@@ -20,7 +20,7 @@ pub fn spans<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Span<'a>> {
         Mode::Normal | Mode::Help { .. } | Mode::Log { .. } => Action::BAR
             .iter()
             .filter_map(|&a| {
-                let k = app.keymap.keys(a).first()?;
+                let k = app.keymap().keys(a).first()?;
                 Some((k.to_string(), a.label().to_string()))
             })
             .collect(),
@@ -45,7 +45,10 @@ pub fn spans<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Span<'a>> {
         Mode::CancelTrain => pairs(&[("d", "discard"), ("k", "keep best"), ("esc", "go on")]),
         Mode::QuitSave => vec![
             ("s".into(), "save and quit".into()),
-            (app.keymap.keys_text(Action::Quit), "quit, not saved".into()),
+            (
+                app.keymap().keys_text(Action::Quit),
+                "quit, not saved".into(),
+            ),
             ("esc".into(), "stay".into()),
         ],
         Mode::Watch(_) => pairs(&[("q/esc", "back")]),

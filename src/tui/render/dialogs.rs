@@ -44,7 +44,7 @@ fn boxed(lines: Vec<Line<'_>>, title: String, rect: Rect, theme: &Theme, buf: &m
 }
 
 /// `lines` in a box over `rect` from line `scroll` on (clamped; how far it can scroll is left
-/// in `app.view` for the keys); `title` gets the first and last line shown (1-based)
+/// in `app.view()` for the keys); `title` gets the first and last line shown (1-based)
 /// and how many lines there are.
 pub fn scrolled(
     app: &App,
@@ -57,7 +57,7 @@ pub fn scrolled(
 ) {
     let h = rect.height.saturating_sub(2) as usize;
     let max = lines.len().saturating_sub(h);
-    app.view.set_scroll_max(max);
+    app.view().set_scroll_max(max);
     let start = scroll.min(max);
     let end = (start + h).min(lines.len());
     let title = title(start + 1, end, lines.len());
@@ -243,7 +243,7 @@ pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer)
 
 pub fn render_cancel(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let best = app
-        .training
+        .training()
         .progress()
         .and_then(|t| t.best_check().or(t.best_train()));
     let keep = match best {
@@ -270,7 +270,7 @@ pub fn render_cancel(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
 
 /// The question on quitting with a training run not saved; the quit keys from the keymap.
 pub fn render_quit(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let what = if app.training.running() {
+    let what = if app.training().running() {
         "a training run is in progress"
     } else {
         "the trained model is not saved"
@@ -288,7 +288,7 @@ pub fn render_quit(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         Line::styled(
             format!(
                 "{}  quit without saving",
-                app.keymap.keys_text(Action::Quit)
+                app.keymap().keys_text(Action::Quit)
             ),
             theme.value,
         ),

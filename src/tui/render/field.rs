@@ -104,11 +104,12 @@ pub fn render(
 ) {
     let title = format!(
         "plume · {} · {} · seed {}",
-        app.preset.name(),
-        app.episode.nav(),
-        app.episode.seed()
+        app.preset().name(),
+        app.episode().nav(),
+        app.episode().seed()
     );
-    let block = super::block(title, focused, theme).title_bottom(legend(theme, app.episode.nav()));
+    let block =
+        super::block(title, focused, theme).title_bottom(legend(theme, app.episode().nav()));
     let inner = block.inner(area);
     block.render(area, buf);
     if inner.width <= Y_LABEL_W + 2 || inner.height < 3 {
@@ -120,7 +121,7 @@ pub fn render(
         width: inner.width - Y_LABEL_W,
         height: inner.height - 1,
     };
-    let world = app.episode.get().world();
+    let world = app.episode().get().world();
     let a = &world.config().area;
     let (sx, sy) = match marker {
         Marker::Braille => (2, 4),
@@ -141,8 +142,8 @@ pub fn render(
     };
 
     // Map overlay: the background of each cell by the map's value relative to its maximum.
-    let map = if app.view.show_map() {
-        app.episode.get().navigator().map()
+    let map = if app.view().show_map() {
+        app.episode().get().navigator().map()
     } else {
         None
     };
@@ -259,14 +260,14 @@ pub fn render(
             cell.set_char(ch).set_style(style);
         }
     };
-    for row in app.episode.get().trace() {
+    for row in app.episode().get().trace() {
         put(
             &row.readings.position,
             theme.phase_char(row.phase),
             theme.phase(row.phase),
         );
     }
-    if let Some(est) = app.episode.get().navigator().estimate() {
+    if let Some(est) = app.episode().get().navigator().estimate() {
         put(&est, '×', theme.estimate);
     }
     put(&world.config().source.position, '◎', theme.source);

@@ -39,7 +39,7 @@ pub fn lines<'a>(keymap: &Keymap, theme: &Theme) -> Vec<Line<'a>> {
 }
 
 pub fn render(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let lines = lines(&app.keymap, theme);
+    let lines = lines(app.keymap(), theme);
     let popup = centered(area, 92, lines.len() as u16 + 2);
     let title = |first: usize, last: usize, n: usize| match (first - 1, n - last) {
         (0, 0) => " help: keys ".to_string(),

@@ -65,14 +65,14 @@ pub fn rows_of(s: &str, width: usize) -> Vec<String> {
 /// Rows the message line takes at `width`: the latest message whole, up to three rows.
 pub fn rows(app: &App, width: u16) -> u16 {
     let n = app
-        .messages
+        .messages()
         .last()
         .map_or(1, |m| rows_of(&text(m), width as usize).len());
     (n as u16).clamp(1, MAX_ROWS)
 }
 
 pub fn render_line(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let Some(m) = app.messages.last() else {
+    let Some(m) = app.messages().last() else {
         buf.set_stringn(
             area.x,
             area.y,
@@ -110,7 +110,7 @@ pub fn render_log(app: &App, scroll: usize, theme: &Theme, area: Rect, buf: &mut
     );
     let inner_w = popup.width.saturating_sub(2) as usize;
     let mut lines: Vec<Line<'_>> = Vec::new();
-    for m in app.messages.iter() {
+    for m in app.messages().iter() {
         for r in rows_of(&text(m), inner_w) {
             lines.push(Line::from(Span::styled(r, style(m, theme))));
         }

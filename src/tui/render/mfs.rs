@@ -14,20 +14,20 @@ use crate::tui::theme::Theme;
 
 /// The model drawn and its title: the running training's latest epoch, else the model in use.
 fn shown(app: &App) -> Option<(MfView, String)> {
-    let readings = app.episode.get().last().map(|(r, _)| r);
-    if let (Some(m), Some(t)) = (app.training.snapshot(), app.training.progress()) {
+    let readings = app.episode().get().last().map(|(r, _)| r);
+    if let (Some(m), Some(t)) = (app.training().snapshot(), app.training().progress()) {
         let epoch = t.history.last().map_or(0, |r| r.epoch);
         return Some((
             model::mf_view(m, readings),
             format!("training, epoch {epoch}"),
         ));
     }
-    let m = app.model.get()?;
-    let name = app.model.name().unwrap_or("model").to_string();
+    let m = app.model().get()?;
+    let name = app.model().name().unwrap_or("model").to_string();
     // The model driving the episode: the navigator's own row, its memory included.
-    if let Some((driving, row)) = app.episode.get().navigator().model_row()
+    if let Some((driving, row)) = app.episode().get().navigator().model_row()
         && (std::ptr::eq(driving, &**m) || driving == &**m)
-        && app.episode.get().last().is_some()
+        && app.episode().get().last().is_some()
     {
         return Some((model::mf_view_row(m, row), name));
     }

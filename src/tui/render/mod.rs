@@ -87,7 +87,7 @@ impl Ui {
     /// Draws one panel into `area`.
     fn panel(&mut self, p: Panel, app: &App, area: Rect, buf: &mut Buffer) {
         let t = &self.theme;
-        let focused = app.view.focus() == p;
+        let focused = app.view().focus() == p;
         match p {
             Panel::Field => field::render(app, t, self.marker, &mut self.field, area, buf, focused),
             Panel::Status => status::render(app, t, area, buf, focused),
@@ -124,8 +124,8 @@ impl Ui {
         .areas(area);
         messages::render_line(app, t, msg_area, buf);
         bar::render(app, t, bar_area, buf);
-        if app.view.zoomed() {
-            self.panel(app.view.focus(), app, main, buf);
+        if app.view().zoomed() {
+            self.panel(app.view().focus(), app, main, buf);
         } else {
             self.panels(app, main, buf);
         }
@@ -168,7 +168,7 @@ impl Ui {
         let k = ((rest.height / LOWER_MIN_H) as usize).clamp(1, lower.len());
         let at = lower
             .iter()
-            .position(|p| *p == app.view.lower())
+            .position(|p| *p == app.view().lower())
             .unwrap_or(0);
         let start = at.min(lower.len() - k);
         let shown = &lower[start..start + k];

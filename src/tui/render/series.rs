@@ -14,9 +14,9 @@ use crate::tui::theme::Theme;
 const WINDOW_S: f64 = 120.0;
 
 pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: bool) {
-    let sensor = &app.preset.get().sensor;
-    let trace = app.episode.get().trace();
-    let dt = app.preset.get().episode.dt;
+    let sensor = &app.preset().get().sensor;
+    let trace = app.episode().get().trace();
+    let dt = app.preset().get().episode.dt;
     let steps = ((WINDOW_S / dt).round() as usize).max(1);
     let shown = &trace[trace.len().saturating_sub(steps)..];
     let secs = shown.len() as f64 * dt;

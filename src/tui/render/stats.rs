@@ -14,14 +14,14 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
     let block = super::block("stats · c exports CSV".into(), focused, theme);
     let inner = block.inner(area);
     let mut lines: Vec<Line<'_>> = Vec::new();
-    if app.stats.summary().is_empty() {
+    if app.stats().summary().is_empty() {
         lines.push(Line::styled(
             "no episode has ended yet: each ended episode is counted here, per preset and navigator",
             theme.dim,
         ));
     }
     // The newest groups first: the one running now is the one wanted.
-    for s in app.stats.summary().iter().rev() {
+    for s in app.stats().summary().iter().rev() {
         let [group, rate, times] = describe(s);
         lines.push(Line::styled(group, theme.title));
         lines.push(Line::styled(rate, theme.value));

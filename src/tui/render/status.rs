@@ -23,7 +23,7 @@ fn on(b: bool) -> &'static str {
 
 /// The panel's lines (also what the tests read).
 pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
-    let ep = app.episode.get();
+    let ep = app.episode().get();
     let world = ep.world();
     let (l, v) = (theme.label, theme.value);
     let pair = |a: &str, x: String, b: &str, y: String| {
@@ -34,7 +34,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
             Span::styled(y, v),
         ])
     };
-    let run = if app.episode.paused() {
+    let run = if app.episode().paused() {
         "paused"
     } else {
         "running"
@@ -42,7 +42,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     let mut out = vec![Line::from(vec![
         Span::styled("time ", l),
         Span::styled(format!("{:<10}", format!("{:.1} s", world.time_s())), v),
-        Span::styled(format!("{} {run}", app.episode.clock().label()), v),
+        Span::styled(format!("{} {run}", app.episode().clock().label()), v),
     ])];
     match ep.last() {
         Some((r, d)) => {
@@ -70,10 +70,10 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
         }
     }
     // The navigator (then the one the next reset starts) and its phase.
-    let nav = if app.episode.next_nav() == app.episode.nav() {
-        app.episode.nav().to_string()
+    let nav = if app.episode().next_nav() == app.episode().nav() {
+        app.episode().nav().to_string()
     } else {
-        format!("{}→{}", app.episode.nav(), app.episode.next_nav())
+        format!("{}→{}", app.episode().nav(), app.episode().next_nav())
     };
     let mut nav_line = vec![Span::styled("nav  ", l), Span::styled(nav, v)];
     if let Some((_, d)) = ep.last() {
@@ -85,8 +85,8 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
         nav_line.push(Span::styled(")", l));
     }
     out.push(Line::from(nav_line));
-    let state = if let Some(b) = app.episode.building() {
-        let s = cost::estimate(app.preset.get()).warmup_s;
+    let state = if let Some(b) = app.episode().building() {
+        let s = cost::estimate(app.preset().get()).warmup_s;
         (
             format!("warming up seed {} (~{s:.0} s)...", b.seed()),
             theme.title,
@@ -105,13 +105,13 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     out.push(Line::styled(state.0, state.1));
     out.push(Line::from(vec![
         Span::styled("auto ", l),
-        Span::styled(format!("{} ", on(app.episode.auto_next())), v),
+        Span::styled(format!("{} ", on(app.episode().auto_next())), v),
         Span::styled("map ", l),
-        Span::styled(format!("{} ", on(app.view.show_map())), v),
+        Span::styled(format!("{} ", on(app.view().show_map())), v),
         Span::styled("puffs ", l),
         Span::styled(world.plume().len().to_string(), v),
     ]));
-    if let Some(last) = app.episode.last_result() {
+    if let Some(last) = app.episode().last_result() {
         let what = match last.outcome {
             Outcome::Found => "found",
             Outcome::TimeLimit => "time limit",
@@ -125,7 +125,7 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
             ),
         ]));
     }
-    let model = app.model.name().unwrap_or("none (l loads)").to_string();
+    let model = app.model().name().unwrap_or("none (l loads)").to_string();
     out.push(Line::from(vec![
         Span::styled("model ", l),
         Span::styled(model, v),
@@ -136,12 +136,12 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
 /// Rows the panel takes in a column `avail` rows high: all its lines (as [`lines`] makes
 /// them) and its borders when they fit, leaving a lower panel its rows.
 pub fn height(app: &App, avail: u16) -> u16 {
-    let readings = if app.episode.get().last().is_some() {
+    let readings = if app.episode().get().last().is_some() {
         3
     } else {
         2
     };
-    let want = 2 + 1 + readings + 3 + u16::from(app.episode.last_result().is_some()) + 1;
+    let want = 2 + 1 + readings + 3 + u16::from(app.episode().last_result().is_some()) + 1;
     want.min(avail.saturating_sub(super::LOWER_MIN_H)).max(6)
 }
 

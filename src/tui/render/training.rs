@@ -72,7 +72,7 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
     let block = super::block("training (rmse)".into(), focused, theme);
     let inner = block.inner(area);
     block.render(area, buf);
-    let Some(t) = app.training.progress() else {
+    let Some(t) = app.training().progress() else {
         Paragraph::new("no training yet: t sets one up")
             .style(theme.dim)
             .wrap(Wrap { trim: true })

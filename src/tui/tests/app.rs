@@ -15,11 +15,11 @@ use super::common::{app, code, preset_with, press, six_input_model};
 #[test]
 fn advancing_moves_the_clock_and_the_robot() {
     let mut a = app();
-    assert_eq!(a.episode.get().world().time_s(), 0.0);
+    assert_eq!(a.episode().get().world().time_s(), 0.0);
     assert_eq!(a.advance(50), 50);
-    assert!((a.episode.get().world().time_s() - 5.0).abs() < 1e-9);
-    assert_eq!(a.episode.get().trace().len(), 50);
-    assert!(a.episode.get().last().is_some());
+    assert!((a.episode().get().world().time_s() - 5.0).abs() < 1e-9);
+    assert_eq!(a.episode().get().trace().len(), 50);
+    assert!(a.episode().get().last().is_some());
 }
 
 #[test]
@@ -31,19 +31,19 @@ fn pause_step_and_speed_keys() {
     press(&mut a, ' ');
     assert!(a.running());
     press(&mut a, '.');
-    assert!(a.episode.paused(), "single step pauses");
-    assert_eq!(a.episode.get().trace().len(), 1);
-    let before = a.episode.clock().label();
+    assert!(a.episode().paused(), "single step pauses");
+    assert_eq!(a.episode().get().trace().len(), 1);
+    let before = a.episode().clock().label();
     press(&mut a, '+');
-    assert_ne!(a.episode.clock().label(), before);
+    assert_ne!(a.episode().clock().label(), before);
     for _ in 0..20 {
         press(&mut a, '+');
     }
-    assert_eq!(a.episode.clock().label(), "max");
+    assert_eq!(a.episode().clock().label(), "max");
     for _ in 0..20 {
         press(&mut a, '-');
     }
-    assert_eq!(a.episode.clock().label(), "x0.25");
+    assert_eq!(a.episode().clock().label(), "x0.25");
 }
 
 #[test]
@@ -51,48 +51,48 @@ fn reset_and_new_seed() {
     let mut a = app();
     a.advance(30);
     press(&mut a, 'r');
-    assert_eq!(a.episode.get().world().time_s(), 0.0);
-    assert_eq!(a.episode.seed(), 1);
+    assert_eq!(a.episode().get().world().time_s(), 0.0);
+    assert_eq!(a.episode().seed(), 1);
     press(&mut a, 's');
-    assert_eq!(a.episode.seed(), 2);
-    assert_eq!(a.episode.get().trace().len(), 0);
+    assert_eq!(a.episode().seed(), 2);
+    assert_eq!(a.episode().get().trace().len(), 0);
 }
 
 #[test]
 fn navigator_choice_cycles_over_all_kinds() {
     let mut a = app();
-    let first = a.episode.nav();
+    let first = a.episode().nav();
     press(&mut a, 'n');
-    assert_eq!(a.episode.next_nav(), next_kind(first));
+    assert_eq!(a.episode().next_nav(), next_kind(first));
     assert_eq!(
-        a.episode.nav(),
+        a.episode().nav(),
         first,
         "n only chooses; the next reset switches"
     );
     assert!(a.message().unwrap_or("").contains("next navigator"));
     press(&mut a, 'r');
-    assert_eq!(a.episode.nav(), a.episode.next_nav());
+    assert_eq!(a.episode().nav(), a.episode().next_nav());
     let mut k = first;
     for _ in 0..NavigatorKind::ALL.len() {
         k = next_kind(k);
     }
     assert_eq!(k, first, "cycling visits every kind and comes back");
     press(&mut a, 'N');
-    assert_eq!(a.episode.nav(), next_kind(next_kind(first)));
+    assert_eq!(a.episode().nav(), next_kind(next_kind(first)));
 }
 
 #[test]
 fn ended_episodes_are_counted_per_preset_and_navigator() {
     let mut a = App::new(preset_with(20.0, 2.0), Keymap::default()).unwrap();
-    a.preset.rename("short".into());
+    a.preset_mut().rename("short".into());
     a.advance(25);
-    assert_eq!(a.stats.records().len(), 1);
-    assert_eq!(a.episode.seed(), 2);
-    assert_eq!(a.episode.last_result().map(|r| r.seed), Some(1));
-    a.episode.choose(NavigatorKind::Moth);
+    assert_eq!(a.stats().records().len(), 1);
+    assert_eq!(a.episode().seed(), 2);
+    assert_eq!(a.episode().last_result().map(|r| r.seed), Some(1));
+    a.episode_mut().choose(NavigatorKind::Moth);
     a.reset();
     a.advance(25);
-    let s = a.stats.summary();
+    let s = a.stats().summary();
     assert_eq!(s.len(), 2, "one row per navigator");
     assert_eq!(
         (s[0].navigator.as_str(), s[1].navigator.as_str()),
@@ -100,20 +100,23 @@ fn ended_episodes_are_counted_per_preset_and_navigator() {
     );
     assert!(s.iter().all(|r| r.preset == "short" && r.episodes == 1));
     assert!(s[0].success_ci_high > s[0].success_ci_low);
-    a.episode.set_auto_next(false);
+    a.episode_mut().set_auto_next(false);
     a.advance(100);
-    assert!(a.episode.paused(), "without auto, an ended episode pauses");
-    let n = a.stats.records().len();
+    assert!(
+        a.episode().paused(),
+        "without auto, an ended episode pauses"
+    );
+    let n = a.stats().records().len();
     a.advance(100);
     assert_eq!(
-        a.stats.records().len(),
+        a.stats().records().len(),
         n,
         "an ended episode is counted once"
     );
     // Exported as `eval --csv` writes them.
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("presets").join("eps.csv");
-    a.root = dir.path().to_path_buf();
+    a.set_root(dir.path().to_path_buf());
     press(&mut a, 'c');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("c opens the export prompt")
@@ -134,7 +137,7 @@ fn the_anfis_navigator_is_counted_per_model() {
         a.advance(21);
     }
     let navs: Vec<&str> = a
-        .stats
+        .stats()
         .summary()
         .iter()
         .map(|s| s.navigator.as_str())
@@ -159,7 +162,7 @@ fn help_scrolls_and_closes() {
     let mut a = app();
     press(&mut a, '?');
     assert_eq!(a.mode, Mode::Help { scroll: 0 });
-    a.view.set_scroll_max(5);
+    a.view().set_scroll_max(5);
     code(&mut a, KeyCode::Down);
     code(&mut a, KeyCode::End);
     assert_eq!(
@@ -171,40 +174,43 @@ fn help_scrolls_and_closes() {
     assert_eq!(a.mode, Mode::Normal);
     press(&mut a, '?');
     press(&mut a, 'q');
-    assert!(a.quit, "quit works from the help");
+    assert!(a.quit(), "quit works from the help");
 }
 
 #[test]
 fn panels_take_turns_and_zoom() {
     let mut a = app();
-    assert_eq!((a.view.focus(), a.view.lower()), (Panel::Mfs, Panel::Mfs));
+    assert_eq!(
+        (a.view().focus(), a.view().lower()),
+        (Panel::Mfs, Panel::Mfs)
+    );
     code(&mut a, KeyCode::Tab);
     assert_eq!(
-        (a.view.focus(), a.view.lower()),
+        (a.view().focus(), a.view().lower()),
         (Panel::Training, Panel::Training)
     );
     for _ in 0..3 {
         code(&mut a, KeyCode::Tab);
     }
-    assert_eq!(a.view.focus(), Panel::Field);
+    assert_eq!(a.view().focus(), Panel::Field);
     assert_eq!(
-        a.view.lower(),
+        a.view().lower(),
         Panel::Series,
         "the lower panels remember the last one"
     );
     code(&mut a, KeyCode::BackTab);
-    assert_eq!(a.view.focus(), Panel::Series);
+    assert_eq!(a.view().focus(), Panel::Series);
     press(&mut a, 'z');
-    assert!(a.view.zoomed());
+    assert!(a.view().zoomed());
     code(&mut a, KeyCode::Esc);
-    assert!(!a.view.zoomed(), "esc unzooms");
+    assert!(!a.view().zoomed(), "esc unzooms");
 }
 
 #[test]
 fn toggles_say_what_they_did_and_the_log_keeps_it() {
     let mut a = app();
     press(&mut a, 'a');
-    assert!(!a.episode.auto_next());
+    assert!(!a.episode().auto_next());
     assert!(a.message().unwrap_or("").contains("auto: off"));
     press(&mut a, 'm');
     assert!(
@@ -214,7 +220,7 @@ fn toggles_say_what_they_did_and_the_log_keeps_it() {
     );
     press(&mut a, 'L');
     assert!(matches!(a.mode, Mode::Log { .. }));
-    assert_eq!(a.messages.iter().count(), 2);
+    assert_eq!(a.messages().iter().count(), 2);
     press(&mut a, 'x');
     assert_eq!(
         a.mode,
@@ -254,20 +260,20 @@ fn the_anfis_navigator_needs_a_model_that_drives() {
     let mut seen = Vec::new();
     for _ in 0..NavigatorKind::ALL.len() * 2 {
         press(&mut a, 'n');
-        seen.push(a.episode.next_nav());
+        seen.push(a.episode().next_nav());
     }
     assert!(!seen.contains(&NavigatorKind::Anfis), "{seen:?}");
     a.set_model(six_input_model());
     assert_eq!(
-        a.episode.next_nav(),
+        a.episode().next_nav(),
         NavigatorKind::Anfis,
         "a new model is chosen"
     );
     press(&mut a, 'r');
-    assert_eq!(a.episode.nav(), NavigatorKind::Anfis, "{:?}", a.message());
-    assert_eq!(a.episode.get().navigator().name(), "anfis");
+    assert_eq!(a.episode().nav(), NavigatorKind::Anfis, "{:?}", a.message());
+    assert_eq!(a.episode().get().navigator().name(), "anfis");
     a.advance(20);
-    assert_eq!(a.episode.get().trace().len(), 20);
+    assert_eq!(a.episode().get().trace().len(), 20);
 }
 
 #[test]
@@ -310,12 +316,12 @@ fn keymap_overrides_and_their_errors() {
 fn the_clock_turns_wall_time_into_steps() {
     use crate::tui::run::{SIM_BUDGET, advance_by_clock};
     let mut a = app();
-    while a.episode.clock().label() != "x1" {
+    while a.episode().clock().label() != "x1" {
         press(&mut a, '-');
     }
     assert!(advance_by_clock(&mut a, 1.0, SIM_BUDGET));
     assert_eq!(
-        a.episode.get().trace().len(),
+        a.episode().get().trace().len(),
         10,
         "1 s at x1 with dt = 0.1 s"
     );
@@ -325,13 +331,13 @@ fn the_clock_turns_wall_time_into_steps() {
         "paused: nothing moves"
     );
     press(&mut a, ' ');
-    while a.episode.clock().label() != "max" {
+    while a.episode().clock().label() != "max" {
         press(&mut a, '+');
     }
-    let before = a.episode.get().trace().len();
+    let before = a.episode().get().trace().len();
     advance_by_clock(&mut a, 0.0, std::time::Duration::from_millis(5));
     assert!(
-        a.episode.get().trace().len() > before,
+        a.episode().get().trace().len() > before,
         "max steps as far as the budget allows"
     );
 }
@@ -347,23 +353,23 @@ fn the_mouse_wheel_sets_the_speed_and_a_click_pauses() {
         modifiers: KeyModifiers::NONE,
     };
     let mut a = app();
-    let before = a.episode.clock().label();
+    let before = a.episode().clock().label();
     handle_mouse(&mut a, &ev(MouseEventKind::ScrollUp));
-    assert_ne!(a.episode.clock().label(), before);
+    assert_ne!(a.episode().clock().label(), before);
     handle_mouse(&mut a, &ev(MouseEventKind::ScrollDown));
-    assert_eq!(a.episode.clock().label(), before);
+    assert_eq!(a.episode().clock().label(), before);
     handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
-    assert!(a.episode.paused());
+    assert!(a.episode().paused());
     press(&mut a, '?');
     handle_mouse(&mut a, &ev(MouseEventKind::Down(MouseButton::Left)));
-    assert!(a.episode.paused(), "the mouse does nothing over the help");
+    assert!(a.episode().paused(), "the mouse does nothing over the help");
 }
 
 #[test]
 fn ctrl_z_asks_the_loop_to_suspend() {
     let mut a = app();
     handle_key(&mut a, Key::ctrl('z'));
-    assert!(a.suspend);
+    assert!(a.take_suspend());
 }
 
 #[test]
@@ -384,5 +390,5 @@ fn the_watch_view_opens_from_the_dashboard_and_q_goes_back() {
     assert_eq!(v.rows().len(), 1);
     press(&mut a, 'q');
     assert_eq!(a.mode, Mode::Normal);
-    assert!(!a.quit, "q leaves the view, not the dashboard");
+    assert!(!a.quit(), "q leaves the view, not the dashboard");
 }

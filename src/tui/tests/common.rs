@@ -66,7 +66,7 @@ pub fn six_input_model() -> Model {
 
 /// Drains the running job into the app the way the loop does, until it ends.
 pub fn drain(a: &mut App) {
-    while let Some(job) = a.training.job_mut() {
+    while let Some(job) = a.training_mut().job_mut() {
         match job.try_recv() {
             Some(m) => a.on_job_msg(m),
             None => std::thread::sleep(std::time::Duration::from_millis(1)),

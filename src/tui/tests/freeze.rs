@@ -61,11 +61,11 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
         let mut a = App::new(preset_with(10.0, 2.0), Keymap::default()).unwrap();
         a.set_model(six_input_model());
         a.reset();
-        assert_eq!(a.episode.nav(), NavigatorKind::Anfis);
+        assert_eq!(a.episode().nav(), NavigatorKind::Anfis);
         for _ in 0..12 {
             handle_key(&mut a, Key::ch('+'));
         }
-        assert_eq!(a.episode.clock().label(), "max");
+        assert_eq!(a.episode().clock().label(), "max");
         handle_key(&mut a, Key::ch('l'));
         type_path(&mut a, &file);
         for _ in 0..100 {
@@ -75,18 +75,18 @@ fn a_model_with_the_wrong_inputs_loaded_while_anfis_runs_at_max_does_not_freeze(
     });
     // The model was taken (the MF panel shows it) but cannot drive: the dashboard says so
     // and goes on with a navigator that can run.
-    assert_eq!(a.model.get().unwrap().n_inputs(), 2);
-    let ended = a.stats.records().len();
+    assert_eq!(a.model().get().unwrap().n_inputs(), 2);
+    let ended = a.stats().records().len();
     assert!(ended >= 1, "episodes go on: {ended}");
-    assert_ne!(a.episode.nav(), NavigatorKind::Anfis);
+    assert_ne!(a.episode().nav(), NavigatorKind::Anfis);
     assert!(
-        a.messages.any("cannot drive the anfis navigator"),
+        a.messages().any("cannot drive the anfis navigator"),
         "{:?}",
         a.message()
     );
     let mut a = a;
     handle_key(&mut a, Key::ch('q'));
-    assert!(a.quit, "q quits at once");
+    assert!(a.quit(), "q quits at once");
 }
 
 #[test]
@@ -115,7 +115,7 @@ fn an_exploding_u0_in_the_form_is_refused_before_any_work() {
         m => panic!("the form stays open with the reason, got {m:?}"),
     }
     assert_eq!(
-        a.preset.get().wind.u0.x,
+        a.preset().get().wind.u0.x,
         preset_with(10.0, 300.0).wind.u0.x,
         "the preset is kept"
     );
@@ -172,7 +172,7 @@ fn a_costly_warm_up_is_built_in_the_background_while_keys_work() {
     });
     handle_key(&mut a, Key::ch('s'));
     assert!(
-        a.episode.building().is_some(),
+        a.episode().building().is_some(),
         "the next seed warms up in the background"
     );
     assert!(!a.running(), "the simulation waits for it");
@@ -186,9 +186,9 @@ fn a_costly_warm_up_is_built_in_the_background_while_keys_work() {
         }
         a
     });
-    assert!(a.episode.building().is_none() && a.running());
+    assert!(a.episode().building().is_none() && a.running());
     assert_eq!(
-        (a.episode.seed(), a.episode.get().world().time_s()),
+        (a.episode().seed(), a.episode().get().world().time_s()),
         (2, 0.0)
     );
 }

@@ -24,14 +24,14 @@ fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
     }
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
-    assert_eq!(a.preset.get().wind.u0.x, 1.5);
+    assert_eq!(a.preset().get().wind.u0.x, 1.5);
     assert_eq!(
-        a.preset.get().noise.gain,
+        a.preset().get().noise.gain,
         0.9,
         "the turbulence rule: 0.6 |U0|"
     );
-    assert_eq!(a.episode.get().world().time_s(), 0.0, "applying resets");
-    assert!(a.preset.name().ends_with("*1"), "{}", a.preset.name());
+    assert_eq!(a.episode().get().world().time_s(), 0.0, "applying resets");
+    assert!(a.preset().name().ends_with("*1"), "{}", a.preset().name());
 
     press(&mut a, 'e');
     let Mode::Form(f) = &mut a.mode else {
@@ -50,7 +50,7 @@ fn the_form_applies_a_valid_preset_and_rejects_a_bad_one() {
     }
     code(&mut a, KeyCode::Esc);
     assert_eq!(a.mode, Mode::Normal);
-    assert_eq!(a.preset.get().noise.zeta, preset().noise.zeta);
+    assert_eq!(a.preset().get().noise.zeta, preset().noise.zeta);
 }
 
 #[test]
@@ -64,9 +64,9 @@ fn another_preset_file_opens_while_running() {
     p.set_text("presets/paper-test2.ron");
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
-    assert_eq!(a.preset.get().wind.u0.x, 1.0);
-    assert_eq!(a.preset.name(), "paper-test2.ron");
-    assert_eq!(a.episode.get().world().time_s(), 0.0);
+    assert_eq!(a.preset().get().wind.u0.x, 1.0);
+    assert_eq!(a.preset().name(), "paper-test2.ron");
+    assert_eq!(a.episode().get().world().time_s(), 0.0);
     // A preset that parses but costs too much is refused in the prompt.
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("fast.ron");
@@ -92,7 +92,7 @@ fn another_preset_file_opens_while_running() {
         }
         m => panic!("the prompt stays with the reason, got {m:?}"),
     }
-    assert_eq!(a.preset.get().wind.u0.x, 1.0, "the preset is kept");
+    assert_eq!(a.preset().get().wind.u0.x, 1.0, "the preset is kept");
 }
 
 #[test]
@@ -100,7 +100,7 @@ fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("presets").join("sub").join("p.ron");
     let mut a = app();
-    a.root = dir.path().to_path_buf();
+    a.set_root(dir.path().to_path_buf());
     press(&mut a, 'W');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("prompt expected")
@@ -110,7 +110,7 @@ fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal);
     let saved = crate::experiment::Preset::load(&file).expect("saved preset loads");
-    assert_eq!(&saved, a.preset.get());
+    assert_eq!(&saved, a.preset().get());
 
     press(&mut a, 'W');
     let Mode::Prompt(p) = &mut a.mode else {

@@ -19,9 +19,9 @@ use super::common::{preset_with, six_input_model};
 /// dashboard names the shipped file.
 pub fn app(steps: usize) -> App {
     let mut a = App::new(preset_with(60.0, 300.0), Keymap::default()).expect("app");
-    a.preset.rename("default.ron".into());
+    a.preset_mut().rename("default.ron".into());
     a.advance(steps);
-    a.episode.set_paused(true);
+    a.episode_mut().set_paused(true);
     a
 }
 
@@ -106,10 +106,10 @@ fn nav_app(name: &str, steps: usize) -> Option<App> {
         .into_iter()
         .find(|k| k.name() == name)?;
     let mut a = app(0);
-    a.episode.choose(kind);
+    a.episode_mut().choose(kind);
     a.reset();
     a.advance(steps);
-    a.episode.set_paused(true);
+    a.episode_mut().set_paused(true);
     Some(a)
 }
 
@@ -139,7 +139,7 @@ fn map_overlay_toggles(name: &str) {
         return;
     };
     assert!(
-        a.episode.get().navigator().map().is_some(),
+        a.episode().get().navigator().map().is_some(),
         "{name} exposes a map"
     );
     let theme = Theme::new(Colors::Ansi16);
@@ -177,7 +177,7 @@ fn snapshot_160x48_model_and_training() {
             seconds: 0.1,
         })
         .collect();
-    a.training.show(Training {
+    a.training_mut().show(Training {
         history,
         status: TrainStatus::Running,
         elapsed_s: 3.0,
@@ -185,7 +185,7 @@ fn snapshot_160x48_model_and_training() {
         ..Training::default()
     });
     insta::assert_snapshot!(screen(&a, 160, 48, Marker::Braille, true));
-    a.view.focus_on(crate::tui::app::Panel::Training);
+    a.view_mut().focus_on(crate::tui::app::Panel::Training);
     let small = screen(&a, 80, 24, Marker::Braille, true);
     assert!(small.contains("epoch 30/50"), "{small}");
 }

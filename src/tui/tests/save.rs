@@ -134,7 +134,7 @@ fn outside_needs_a_second_enter_and_an_edit_asks_again() {
 fn the_app_writes_outside_only_once_confirmed() {
     let (_t, root, other) = folders();
     let mut a = app();
-    a.root = root.clone();
+    a.set_root(root.clone());
     a.set_model(six_input_model());
     press(&mut a, 'w');
     let Mode::Prompt(p) = &mut a.mode else {
@@ -220,26 +220,29 @@ fn quitting_with_an_unsaved_run_asks_and_autosave_writes_the_next_file() {
     let (_t, root, _) = folders();
     let mut a = app();
     press(&mut a, 'q');
-    assert!(a.quit, "nothing to save: q quits at once");
+    assert!(a.quit(), "nothing to save: q quits at once");
     let mut a = app();
     a.set_model(six_input_model());
-    a.model.mark_unsaved_run();
+    a.model_mut().mark_unsaved_run();
     press(&mut a, 'q');
     assert_eq!(a.mode, Mode::QuitSave);
-    assert!(!a.quit);
+    assert!(!a.quit());
     code(&mut a, KeyCode::Esc);
     assert_eq!(a.mode, Mode::Normal, "esc stays");
     crate::tui::input::handle_key(&mut a, Key::ctrl('c'));
     assert_eq!(a.mode, Mode::QuitSave, "ctrl-c asks too");
     crate::tui::input::handle_key(&mut a, Key::ctrl('c'));
-    assert!(a.quit && !a.save_on_quit, "a second quit key quits unsaved");
+    assert!(
+        a.quit() && !a.save_on_quit(),
+        "a second quit key quits unsaved"
+    );
     let mut a = app();
-    a.model
+    a.model_mut()
         .set(Arc::new(six_input_model()), "the model".into(), None);
-    a.model.mark_unsaved_run();
+    a.model_mut().mark_unsaved_run();
     press(&mut a, 'q');
     press(&mut a, 's');
-    assert!(a.quit && a.save_on_quit);
+    assert!(a.quit() && a.save_on_quit());
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
@@ -248,7 +251,7 @@ fn quitting_with_an_unsaved_run_asks_and_autosave_writes_the_next_file() {
     let saved = rt.block_on(crate::tui::run::autosave(&mut a, &dir));
     assert_eq!(saved.map(|r| r.unwrap()), Some(dir.join("autosave-1.ron")));
     crate::anfis::load_model(&dir.join("autosave-1.ron")).expect("the autosave loads");
-    assert!(!a.model.unsaved_run());
+    assert!(!a.model().unsaved_run());
     assert!(
         rt.block_on(crate::tui::run::autosave(&mut a, &dir))
             .is_none(),

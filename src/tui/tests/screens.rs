@@ -39,7 +39,7 @@ fn history(n: usize, of: usize) -> Vec<EpochReport> {
 fn training_app(n: usize, of: usize, status: TrainStatus) -> App {
     let mut a = app(300);
     a.take_model(six_input_model(), "grid.ron".into(), None);
-    a.training.show(Training {
+    a.training_mut().show(Training {
         history: history(n, of),
         status,
         elapsed_s: 0.25 * n as f64,
@@ -57,15 +57,15 @@ fn s80x24_model_panel_says_which_model_and_hides_nothing_unsaid() {
     assert!(s.contains("MFs · grid.ron"), "{s}");
     assert!(s.contains("psi"), "all six inputs are listed:\n{s}");
     insta::assert_snapshot!(s);
-    a.view.set_zoom(true);
+    a.view_mut().set_zoom(true);
     insta::assert_snapshot!("s80x24_model_zoomed", at80(&a));
 }
 
 #[test]
 fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
     let mut a = training_app(30, 100, TrainStatus::Running);
-    a.training.set_snapshot(six_input_model());
-    a.view.focus_on(Panel::Training);
+    a.training_mut().set_snapshot(six_input_model());
+    a.view_mut().focus_on(Panel::Training);
     let s = at80(&a);
     for want in [
         "epoch 30/100 · running",
@@ -78,7 +78,7 @@ fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
         assert!(s.contains(want), "{want}:\n{s}");
     }
     insta::assert_snapshot!(s);
-    a.view.set_zoom(true);
+    a.view_mut().set_zoom(true);
     let z = at80(&a);
     assert!(z.contains("rows 4512 train, 1504 check"), "{z}");
     insta::assert_snapshot!("s80x24_training_zoomed", z);
@@ -87,7 +87,7 @@ fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
 #[test]
 fn s80x24_training_done() {
     let mut a = training_app(100, 100, TrainStatus::Done);
-    a.view.focus_on(Panel::Training);
+    a.view_mut().focus_on(Panel::Training);
     let s = at80(&a);
     assert!(s.contains("epoch 100/100 · done"), "{s}");
     insta::assert_snapshot!(s);
@@ -96,18 +96,18 @@ fn s80x24_training_done() {
 #[test]
 fn s80x24_statistics_and_concentration() {
     let mut a = App::new(preset_with(60.0, 3.0), Default::default()).unwrap();
-    a.preset.rename("default.ron".into());
+    a.preset_mut().rename("default.ron".into());
     a.advance(95);
-    a.episode.set_paused(true);
-    assert!(a.stats.records().len() >= 3);
-    a.view.focus_on(Panel::Stats);
+    a.episode_mut().set_paused(true);
+    assert!(a.stats().records().len() >= 3);
+    a.view_mut().focus_on(Panel::Stats);
     let s = at80(&a);
     assert!(
         s.contains("default.ron · zigzag") && s.contains("found 0%"),
         "{s}"
     );
     insta::assert_snapshot!(s);
-    a.view.focus_on(Panel::Series);
+    a.view_mut().focus_on(Panel::Series);
     let s = at80(&a);
     assert!(s.contains("rho(t) · last") && s.contains("thr 0.1"), "{s}");
     insta::assert_snapshot!("s80x24_concentration", s);
@@ -116,10 +116,10 @@ fn s80x24_statistics_and_concentration() {
 #[test]
 fn s80x24_zoomed_field_and_status() {
     let mut a = app(300);
-    a.view.set_zoom(true);
-    a.view.focus_on(Panel::Field);
+    a.view_mut().set_zoom(true);
+    a.view_mut().focus_on(Panel::Field);
     insta::assert_snapshot!("s80x24_field_zoomed", at80(&a));
-    a.view.focus_on(Panel::Status);
+    a.view_mut().focus_on(Panel::Status);
     insta::assert_snapshot!("s80x24_status_zoomed", at80(&a));
 }
 
@@ -222,7 +222,7 @@ fn s80x24_cancel_dialog_and_prompt() {
 #[test]
 fn s80x24_quit_question_and_a_save_outside_asked_first() {
     let mut a = training_app(12, 100, TrainStatus::Done);
-    a.model.mark_unsaved_run();
+    a.model_mut().mark_unsaved_run();
     handle_key(&mut a, Key::ch('q'));
     let s = at80(&a);
     assert!(
@@ -280,6 +280,6 @@ fn s80x24_watch_view_with_a_partial_and_a_malformed_line() {
 #[test]
 fn s80x24_no_colour_block_marker() {
     let mut a = training_app(30, 100, TrainStatus::Running);
-    a.view.focus_on(Panel::Training);
+    a.view_mut().focus_on(Panel::Training);
     insta::assert_snapshot!(screen(&a, 80, 24, Marker::Block, false));
 }

@@ -42,7 +42,7 @@ fn training_messages_fill_the_panel_state() {
     press(&mut a, 't');
     assert!(a.message().unwrap_or("").contains("already"));
     drain(&mut a);
-    let t = a.training.progress().unwrap();
+    let t = a.training().progress().unwrap();
     assert_eq!(t.history.len(), 3);
     assert_eq!(t.rows, Some((30, 10)));
     let (best_epoch, best) = t.best_check().unwrap();
@@ -52,7 +52,7 @@ fn training_messages_fill_the_panel_state() {
     );
     assert!((t.rate().unwrap() - 10.0).abs() < 1e-9, "3 epochs in 0.3 s");
     assert!(matches!(&t.status, TrainStatus::Failed(e) if e.contains("stand-in")));
-    assert!(!a.training.running());
+    assert!(!a.training().running());
 }
 
 /// A stand-in job that runs epochs until cancelled, then returns its "best model".
@@ -76,22 +76,22 @@ fn cancel_discards_or_keeps_the_best_so_far() {
     press(&mut a, 'x');
     assert_eq!(a.mode, Mode::CancelTrain);
     code(&mut a, KeyCode::Esc);
-    assert!(a.training.running(), "esc goes on training");
+    assert!(a.training().running(), "esc goes on training");
     press(&mut a, 'x');
     press(&mut a, 'd');
     drain(&mut a);
-    assert!(a.model.get().is_none(), "discarded: no model taken");
+    assert!(a.model().get().is_none(), "discarded: no model taken");
     assert_eq!(
-        a.training.progress().unwrap().status,
+        a.training().progress().unwrap().status,
         TrainStatus::Cancelled { kept: None }
     );
     endless(&mut a);
     press(&mut a, 'x');
     press(&mut a, 'k');
     drain(&mut a);
-    assert!(a.model.get().is_some(), "kept");
+    assert!(a.model().get().is_some(), "kept");
     assert!(matches!(
-        a.training.progress().unwrap().status,
+        a.training().progress().unwrap().status,
         TrainStatus::Cancelled { kept: Some(_) }
     ));
     assert!(
@@ -100,7 +100,7 @@ fn cancel_discards_or_keeps_the_best_so_far() {
         a.message()
     );
     // The kept model drives at once.
-    assert_eq!(a.episode.nav(), NavigatorKind::Anfis);
+    assert_eq!(a.episode().nav(), NavigatorKind::Anfis);
 }
 
 #[test]
@@ -120,22 +120,22 @@ fn a_run_on_a_csv_file_from_the_dialog_to_done_then_saved_under_a_fresh_name() {
     code(&mut a, KeyCode::Enter);
     assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
     drain(&mut a);
-    let t = a.training.progress().unwrap();
+    let t = a.training().progress().unwrap();
     assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message());
     assert_eq!(t.history.len(), 20);
     assert_eq!(t.rows, Some((91, 30)), "every 4th row checks");
-    let m = a.model.get().unwrap();
+    let m = a.model().get().unwrap();
     assert_eq!(m.n_rules(), 9, "3 MFs on 2 inputs");
     assert_ne!(
-        a.episode.next_nav(),
+        a.episode().next_nav(),
         NavigatorKind::Anfis,
         "a 2-input model cannot drive"
     );
-    assert!(a.messages.any("cannot drive"), "{:?}", a.message());
+    assert!(a.messages().any("cannot drive"), "{:?}", a.message());
     let view = model::mf_view(m, None);
     assert_eq!(view.inputs[0].name, "a");
     // The save prompt offers a fresh name, never an existing (or shipped) file.
-    a.root = dir.path().to_path_buf();
+    a.set_root(dir.path().to_path_buf());
     press(&mut a, 'w');
     let Mode::Prompt(p) = &mut a.mode else {
         panic!("w opens the save prompt")
@@ -197,13 +197,13 @@ fn the_dialog_refuses_what_cannot_start_and_names_it() {
         "{:?}",
         s.errors
     );
-    assert!(!a.training.running());
+    assert!(!a.training().running());
 }
 
 #[test]
 fn generated_training_data_uses_seeds_no_episode_uses() {
     let mut a = app();
-    a.episode.set_seed(5);
+    a.episode_mut().set_seed(5);
     press(&mut a, 't');
     let Mode::TrainSetup(s) = &mut a.mode else {
         panic!("t opens the set-up dialog")
@@ -211,13 +211,13 @@ fn generated_training_data_uses_seeds_no_episode_uses() {
     s.set_text(Row::Searches, "2");
     s.set_text(Row::Epochs, "3");
     code(&mut a, KeyCode::Enter);
-    assert!(a.training.running(), "{:?}", a.message());
+    assert!(a.training().running(), "{:?}", a.message());
     let said = a.message().unwrap_or("").to_string();
     let from = model::train_seed(5, 0);
     assert!(said.contains(&format!("seeds from {from}")), "{said}");
     drain(&mut a);
     // Done, or refused because neither search found the source: either is said.
-    let t = a.training.progress().unwrap();
+    let t = a.training().progress().unwrap();
     assert!(
         matches!(t.status, TrainStatus::Done | TrainStatus::Failed(_)),
         "{:?}",
