@@ -12,7 +12,6 @@ use ratatui::widgets::Widget;
 
 use super::dots::braille_bit;
 use crate::experiment::NavigatorKind;
-use crate::nav::Phase;
 use crate::tui::app::App;
 use crate::tui::theme::{LEVELS, Marker, Theme};
 
@@ -61,7 +60,7 @@ fn shade(level: usize) -> char {
 }
 
 /// The legend: the symbols, and the path's colours (letters without colour) in the phases
-/// of the running navigator.
+/// of the running navigator ([`NavigatorKind::phases`], so a new navigator needs nothing here).
 fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
     let mut spans = vec![
         Span::styled(" ◎", theme.source),
@@ -69,16 +68,9 @@ fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
         Span::styled("●", theme.robot),
         Span::raw(" robot "),
     ];
-    let phases: &[Phase] = match nav {
-        NavigatorKind::Zigzag => &[Phase::Zigzag],
-        NavigatorKind::Moth => &[Phase::Zigzag, Phase::Surge, Phase::Cast],
-        NavigatorKind::Bayes => &[Phase::Zigzag, Phase::Bayes],
-        NavigatorKind::Anfis => &[Phase::Zigzag, Phase::Anfis],
-        NavigatorKind::Infotaxis => &[Phase::Zigzag, Phase::Infotaxis],
-    };
     // Without colour the path is the phase's letter: `z=zigzag`.
     let eq = if theme.color { "" } else { "=" };
-    for &ph in phases {
+    for &ph in nav.phases() {
         spans.push(Span::styled(
             theme.phase_char(ph).to_string(),
             theme.phase(ph),
