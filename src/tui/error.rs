@@ -1,8 +1,10 @@
 //! Why the dashboard could not open, or an action in it failed. The message of each is what
 //! the user reads: on the normal screen before the dashboard opens, in the status panel after.
 //! A cause is either in the message or in the chain ([`std::error::Error::source`]), never
-//! both: the status panel shows only messages, so the causes of the dashboard's own variants
-//! are in their messages and not chained; wrapped errors (`transparent`) keep their own.
+//! both: the status panel and the message log show only messages, so the causes of the
+//! dashboard's own variants are in their messages and not chained, and so are those of the
+//! wrapped errors that chain theirs (the engine's, the experiment's: [`chain`] writes them
+//! into the message once); the other wrapped errors (`transparent`) have no chain.
 
 use std::path::PathBuf;
 
@@ -21,14 +23,16 @@ pub enum TuiError {
     Keymap(#[from] super::keymap::KeymapError),
     /// A model file could not be read or written, or training failed (its causes in the
     /// message).
-    #[error("{}", describe(.0))]
+    #[error("{}", chain(.0))]
     Anfis(AnfisError),
     /// A navigator could not be built.
     #[error(transparent)]
     Navigator(#[from] NavError),
-    /// An experiment (generating training data) could not run.
-    #[error(transparent)]
-    Experiment(#[from] ExperimentError),
+    /// An experiment (generating training data, building an episode) could not run (its
+    /// causes in the message: a navigator's or a file's reason is chained by
+    /// [`ExperimentError`]).
+    #[error("{}", chain(.0))]
+    Experiment(ExperimentError),
     /// A file could not be written or its folder made.
     #[error("{}: {cause}", .path.display())]
     File {
@@ -67,6 +71,12 @@ pub enum TuiError {
 impl From<AnfisError> for TuiError {
     fn from(e: AnfisError) -> Self {
         TuiError::Anfis(e)
+    }
+}
+
+impl From<ExperimentError> for TuiError {
+    fn from(e: ExperimentError) -> Self {
+        TuiError::Experiment(e)
     }
 }
 
@@ -131,13 +141,75 @@ pub enum Refusal {
     TestTerminal(String),
 }
 
-/// An engine error with its causes (an I/O error's own message names only the file).
-fn describe(e: &AnfisError) -> String {
+/// An error with its causes, each once (a chained I/O error's own message names only the
+/// file, a chained navigator error's only the navigator).
+fn chain(e: &dyn std::error::Error) -> String {
     let mut s = e.to_string();
-    let mut src = std::error::Error::source(e);
+    let mut src = e.source();
     while let Some(c) = src {
-        s.push_str(&format!(": {c}"));
+        // A wrapper that shows its cause and chains it too (`#[error("{0}")]` with
+        // `#[from]`) has it written already.
+        let text = c.to_string();
+        if !s.ends_with(&text) {
+            s.push_str(&format!(": {text}"));
+        }
         src = c.source();
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use std::error::Error as _;
+
+    use super::*;
+
+    /// What the message log shows of `e`, and what a printer walking the chain shows.
+    fn shown(e: &TuiError) -> (String, String) {
+        let mut walked = e.to_string();
+        let mut at = e.source();
+        while let Some(c) = at {
+            walked.push_str(&format!(": {c}"));
+            at = c.source();
+        }
+        (format!("training failed: {e}"), walked)
+    }
+
+    #[test]
+    fn an_experiment_error_shows_its_whole_chain_once() {
+        let io = ExperimentError::Io {
+            path: PathBuf::from("data.csv"),
+            source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+        };
+        let nav = ExperimentError::Navigator {
+            preset: "p".into(),
+            navigator: "anfis".into(),
+            source: NavError::NoModel,
+        };
+        for (e, cause) in [(io, "no such file"), (nav, "needs a trained model")] {
+            let e = TuiError::from(e);
+            let (log, walked) = shown(&e);
+            assert_eq!(log.matches(cause).count(), 1, "{log}");
+            assert_eq!(walked.matches(cause).count(), 1, "{walked}");
+        }
+        let e = TuiError::from(ExperimentError::Io {
+            path: PathBuf::from("data.csv"),
+            source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+        });
+        assert_eq!(e.to_string(), "data.csv: no such file");
+    }
+
+    #[test]
+    fn a_cause_its_wrapper_shows_and_chains_is_shown_once() {
+        let mut fields = crate::base::FieldErrors::new();
+        fields.push("moth.surge_s", "must be positive");
+        let e = TuiError::from(ExperimentError::Navigator {
+            preset: "p".into(),
+            navigator: "moth".into(),
+            source: NavError::Params(fields),
+        });
+        let text = e.to_string();
+        assert_eq!(text.matches("must be positive").count(), 1, "{text}");
+        assert!(text.starts_with("p: navigator moth: "), "{text}");
+    }
 }
