@@ -2,26 +2,26 @@
 //! transition is tested directly (`tests/app.rs`). The episode lifecycle is `episodes.rs`,
 //! what keys ask for `actions.rs`, training `trainer.rs`, file prompts `files.rs`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::base::Checked;
-use crate::experiment::{Episode, NavigatorKind, Outcome, Preset};
+use crate::experiment::{NavigatorKind, Preset};
 
-use super::clock::Clock;
 use super::cost;
+pub use super::episode_slot::{EpisodeSlot, LastResult};
 use super::error::{Refusal, TuiError};
 use super::form::Form;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
 use super::model::{self, Model};
 use super::model_slot::ModelSlot;
-use super::prefetch::{self, Prefetch};
+use super::prefetch;
 use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
 use super::stats::Stats;
-use super::train::Job;
 pub use super::train::{TrainStatus, Training};
+use super::train_run::TrainRun;
 use super::train_setup::TrainSetup;
 pub use super::view::{Panel, View};
 use super::watch::WatchView;
@@ -49,63 +49,109 @@ pub enum Mode {
     Watch(Box<WatchView>),
 }
 
-/// How an episode ended, for the status panel.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LastResult {
-    pub outcome: Outcome,
-    pub time_s: f64,
-    pub seed: u64,
-}
-
-/// The dashboard's state.
+/// The dashboard's state: a few owners, each changed through its own methods, reached by
+/// accessors; the quit and suspend requests; and the mode (what has the keyboard).
 pub struct App {
     /// The preset, its name and file, and the form edits applied.
-    pub preset: PresetSlot,
-    pub keymap: Keymap,
-    pub seed: u64,
-    /// The navigator of the running episode.
-    pub nav: NavigatorKind,
-    /// The navigator the next reset uses.
-    pub next_nav: NavigatorKind,
-    pub episode: Episode,
-    pub paused: bool,
-    pub clock: Clock,
-    /// Start the next episode (next seed) when one ends.
-    pub auto_next: bool,
+    preset: PresetSlot,
+    keymap: Keymap,
+    /// The episode, its seed and navigator, the ones being built, and the playback.
+    episode: EpisodeSlot,
     pub mode: Mode,
     /// The panels: focus, zoom, the map, the scroll limit.
-    pub view: View,
-    pub last_result: Option<LastResult>,
-    pub messages: Messages,
-    pub stats: Stats,
+    view: View,
+    messages: Messages,
+    stats: Stats,
     /// The ANFIS model (shown in the MF panel, driving the anfis navigator), its name and
     /// file, and whether it is a training run's unsaved model.
-    pub model: ModelSlot,
-    pub training: Option<Training>,
-    /// The last training set-up, offered again by `t`.
-    pub last_setup: Option<TrainSetup>,
-    pub job: Option<Job<Model>>,
-    /// The latest epoch's model of the running job (drawn, and saved on SIGHUP).
-    pub snapshot: Option<Model>,
-    /// A cancelled job keeps its best model so far.
-    pub keep_on_cancel: bool,
-    /// Training runs started so far (a trained model is named by its run's number).
-    pub runs: usize,
-    pub quit: bool,
+    model: ModelSlot,
+    /// The training run: its job, progress, latest model and last set-up.
+    training: TrainRun,
+    quit: bool,
     /// Autosave the training run on the way out (the quit dialog's `s`).
-    pub save_on_quit: bool,
+    save_on_quit: bool,
     /// The folder whose `models/` and `presets/` saves are confined to (`.`).
-    pub root: PathBuf,
+    root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
-    pub suspend: bool,
-    pub(crate) recorded: bool,
-    /// The running episode's navigator as the statistics name it (the anfis navigator with
-    /// its model: `anfis:fu-anfis.ron`).
-    pub(crate) nav_label: String,
-    /// The next seed's episode, being built.
-    pub(crate) prefetch: Option<Prefetch>,
-    /// The episode a reset asked for, being built in the background (a costly warm-up).
-    pub(crate) building: Option<Prefetch>,
+    suspend: bool,
+}
+
+/// The owners, read and changed through their own methods.
+impl App {
+    pub fn preset(&self) -> &PresetSlot {
+        &self.preset
+    }
+    pub fn preset_mut(&mut self) -> &mut PresetSlot {
+        &mut self.preset
+    }
+    pub fn keymap(&self) -> &Keymap {
+        &self.keymap
+    }
+    pub fn episode(&self) -> &EpisodeSlot {
+        &self.episode
+    }
+    pub fn episode_mut(&mut self) -> &mut EpisodeSlot {
+        &mut self.episode
+    }
+    pub fn view(&self) -> &View {
+        &self.view
+    }
+    pub fn view_mut(&mut self) -> &mut View {
+        &mut self.view
+    }
+    /// The message log ([`App::say`] adds to it).
+    pub fn messages(&self) -> &Messages {
+        &self.messages
+    }
+    pub fn stats(&self) -> &Stats {
+        &self.stats
+    }
+    pub fn stats_mut(&mut self) -> &mut Stats {
+        &mut self.stats
+    }
+    pub fn model(&self) -> &ModelSlot {
+        &self.model
+    }
+    pub fn model_mut(&mut self) -> &mut ModelSlot {
+        &mut self.model
+    }
+    pub fn training(&self) -> &TrainRun {
+        &self.training
+    }
+    pub fn training_mut(&mut self) -> &mut TrainRun {
+        &mut self.training
+    }
+
+    /// Whether the user asked to quit.
+    pub fn quit(&self) -> bool {
+        self.quit
+    }
+    /// Whether quitting autosaves the training run.
+    pub fn save_on_quit(&self) -> bool {
+        self.save_on_quit
+    }
+    /// Asks to quit at the loop's next turn, autosaving the training run or not.
+    pub fn request_quit(&mut self, save: bool) {
+        self.quit = true;
+        self.save_on_quit |= save;
+    }
+    /// Asks to suspend to the shell at the loop's next turn.
+    pub fn request_suspend(&mut self) {
+        self.suspend = true;
+    }
+    /// Whether a suspend was asked for, clearing the request.
+    pub fn take_suspend(&mut self) -> bool {
+        std::mem::take(&mut self.suspend)
+    }
+    /// The folder saves are confined to.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+    /// Confines saves to `root` (tests).
+    #[cfg(test)]
+    pub fn set_root(&mut self, root: PathBuf) {
+        self.root = root;
+    }
 }
 
 impl App {
@@ -119,45 +165,29 @@ impl App {
         Ok(App {
             preset: PresetSlot::new(preset),
             keymap,
-            seed,
-            nav,
-            next_nav: nav,
-            episode,
-            paused: false,
-            clock: Clock::default(),
-            auto_next: true,
+            episode: EpisodeSlot::new(episode, nav, seed),
             mode: Mode::Normal,
             view: View::default(),
-            last_result: None,
             messages: Messages::default(),
             stats: Stats::default(),
             model: ModelSlot::default(),
-            training: None,
-            last_setup: None,
-            job: None,
-            snapshot: None,
-            keep_on_cancel: false,
-            runs: 0,
+            training: TrainRun::default(),
             quit: false,
             save_on_quit: false,
             root: PathBuf::from("."),
             suspend: false,
-            recorded: false,
-            nav_label: nav.to_string(),
-            prefetch: None,
-            building: None,
         })
     }
 
     /// Whether a training run is running, or ran and its model is not saved: what quitting
     /// or a signal autosaves.
     pub fn run_to_save(&self) -> bool {
-        self.job.is_some() || self.model.unsaved_run()
+        self.training.running() || self.model.unsaved_run()
     }
 
     /// Whether the simulation should be advancing by the clock.
     pub fn running(&self) -> bool {
-        !self.paused && !self.quit && self.building.is_none()
+        !self.episode.paused() && !self.quit && self.episode.building().is_none()
     }
 
     /// Adds a message to the log (the message line shows it).
@@ -179,13 +209,13 @@ impl App {
         let m = Arc::new(m);
         let cannot = match model::can_drive(&m) {
             Ok(()) => {
-                self.next_nav = NavigatorKind::Anfis;
+                self.episode.choose(NavigatorKind::Anfis);
                 None
             }
             Err(why) => {
-                let fallback = self.next_nav == NavigatorKind::Anfis;
+                let fallback = self.episode.next_nav() == NavigatorKind::Anfis;
                 if fallback {
-                    self.next_nav = NavigatorKind::Moth;
+                    self.episode.choose(NavigatorKind::Moth);
                 }
                 let then = if fallback {
                     "; the next episode runs moth"
@@ -199,7 +229,7 @@ impl App {
             }
         };
         self.model.set(m, name, path);
-        self.prefetch = None;
+        self.episode.drop_prefetch();
         cannot
     }
 

@@ -19,9 +19,11 @@
 //!   `builtin`: the shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
 //! - `prefetch`: the next episode warmed up on a worker thread;
+//! - `episode_slot`: the episode in use, its seed and navigator, and the playback;
 //! - `train`: background jobs; `model`: the seam to the ANFIS engine; `model_slot`: the model
 //!   in use, its name, file and unsaved state; `preset_slot`: the preset in use, its name,
-//!   file and edits; `watch`: the log view;
+//!   file and edits; `train_run`: the training run, its job, progress and last set-up;
+//!   `watch`: the log view;
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //! - `render`: one file per panel.
 
@@ -34,6 +36,7 @@ pub(crate) mod builtin;
 pub(crate) mod clock;
 pub(crate) mod complete;
 pub(crate) mod cost;
+pub(crate) mod episode_slot;
 pub(crate) mod episodes;
 mod error;
 mod event_loop;
@@ -60,6 +63,7 @@ pub(crate) mod terminal;
 mod tests;
 pub(crate) mod theme;
 pub(crate) mod train;
+pub(crate) mod train_run;
 pub(crate) mod train_setup;
 pub(crate) mod train_spec;
 pub(crate) mod trainer;
@@ -139,11 +143,11 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         None => Keymap::default(),
     };
     let mut app = App::new(preset, keymap)?;
-    app.preset.rename(name);
-    app.preset.set_path(path);
-    app.paused = opts.paused;
+    app.preset_mut().rename(name);
+    app.preset_mut().set_path(path);
+    app.episode_mut().set_paused(opts.paused);
     let mut built_in = Vec::new();
-    if app.preset.path().is_none() {
+    if app.preset().path().is_none() {
         built_in.push(SHIPPED_PRESET);
     }
     match &opts.model {
@@ -177,16 +181,16 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         if seed >= form::SEED_LIMIT {
             return Err(Refusal::SeedTooLarge(seed).into());
         }
-        app.seed = seed;
+        app.episode_mut().set_seed(seed);
     }
     if let Some(k) = opts.navigator {
         if let Some(why) = app.cannot_run(k) {
             return Err(Refusal::Navigator { kind: k, why }.into());
         }
-        app.next_nav = k;
+        app.episode_mut().choose(k);
     }
     // With a model that can drive, the dashboard opens on the anfis navigator.
-    if app.next_nav != app.nav || opts.seed.is_some() {
+    if app.episode().next_nav() != app.episode().nav() || opts.seed.is_some() {
         app.reset();
     }
     Ok(app)
@@ -201,7 +205,7 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
         return Err(TuiError::NoTerminal);
     }
     let mut ui = Ui::new(Theme::new(opts.colors), opts.marker);
-    // (The dashboard's folder is the working one: `app.root` is `.`.)
+    // (The dashboard's folder is the working one: `app.root()` is `.`.)
     let autosave_dir = Path::new(AUTOSAVE_DIR);
     let ending = event_loop::on_terminal(opts.mouse, async |guard| {
         // For the end-to-end test of the panic hook: a worker thread that panics after 1 s.

@@ -12,7 +12,6 @@ use ratatui::widgets::Widget;
 
 use super::dots::braille_bit;
 use crate::experiment::NavigatorKind;
-use crate::nav::Phase;
 use crate::tui::app::App;
 use crate::tui::theme::{LEVELS, Marker, Theme};
 
@@ -61,7 +60,7 @@ fn shade(level: usize) -> char {
 }
 
 /// The legend: the symbols, and the path's colours (letters without colour) in the phases
-/// of the running navigator.
+/// of the running navigator ([`NavigatorKind::phases`], so a new navigator needs nothing here).
 fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
     let mut spans = vec![
         Span::styled(" ◎", theme.source),
@@ -69,16 +68,9 @@ fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
         Span::styled("●", theme.robot),
         Span::raw(" robot "),
     ];
-    let phases: &[Phase] = match nav {
-        NavigatorKind::Zigzag => &[Phase::Zigzag],
-        NavigatorKind::Moth => &[Phase::Zigzag, Phase::Surge, Phase::Cast],
-        NavigatorKind::Bayes => &[Phase::Zigzag, Phase::Bayes],
-        NavigatorKind::Anfis => &[Phase::Zigzag, Phase::Anfis],
-        NavigatorKind::Infotaxis => &[Phase::Zigzag, Phase::Infotaxis],
-    };
     // Without colour the path is the phase's letter: `z=zigzag`.
     let eq = if theme.color { "" } else { "=" };
-    for &ph in phases {
+    for &ph in nav.phases() {
         spans.push(Span::styled(
             theme.phase_char(ph).to_string(),
             theme.phase(ph),
@@ -104,11 +96,12 @@ pub fn render(
 ) {
     let title = format!(
         "plume · {} · {} · seed {}",
-        app.preset.name(),
-        app.nav,
-        app.seed
+        app.preset().name(),
+        app.episode().nav(),
+        app.episode().seed()
     );
-    let block = super::block(title, focused, theme).title_bottom(legend(theme, app.nav));
+    let block =
+        super::block(title, focused, theme).title_bottom(legend(theme, app.episode().nav()));
     let inner = block.inner(area);
     block.render(area, buf);
     if inner.width <= Y_LABEL_W + 2 || inner.height < 3 {
@@ -120,7 +113,7 @@ pub fn render(
         width: inner.width - Y_LABEL_W,
         height: inner.height - 1,
     };
-    let world = app.episode.world();
+    let world = app.episode().get().world();
     let a = &world.config().area;
     let (sx, sy) = match marker {
         Marker::Braille => (2, 4),
@@ -141,8 +134,8 @@ pub fn render(
     };
 
     // Map overlay: the background of each cell by the map's value relative to its maximum.
-    let map = if app.view.show_map() {
-        app.episode.navigator().map()
+    let map = if app.view().show_map() {
+        app.episode().get().navigator().map()
     } else {
         None
     };
@@ -259,14 +252,14 @@ pub fn render(
             cell.set_char(ch).set_style(style);
         }
     };
-    for row in app.episode.trace() {
+    for row in app.episode().get().trace() {
         put(
             &row.readings.position,
             theme.phase_char(row.phase),
             theme.phase(row.phase),
         );
     }
-    if let Some(est) = app.episode.navigator().estimate() {
+    if let Some(est) = app.episode().get().navigator().estimate() {
         put(&est, '×', theme.estimate);
     }
     put(&world.config().source.position, '◎', theme.source);
