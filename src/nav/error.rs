@@ -5,8 +5,9 @@ use crate::base::FieldErrors;
 /// A navigator that cannot be built: its parameters or its model do not fit.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum NavError {
-    /// Parameters out of range, each field named.
-    #[error("{0}")]
+    /// Parameters out of range, each field named (shown as the field errors themselves, not
+    /// chained again).
+    #[error(transparent)]
     Params(#[from] FieldErrors),
     /// The model takes another number of inputs than the navigator gives it.
     #[error(

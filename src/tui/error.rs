@@ -147,12 +147,7 @@ fn chain(e: &dyn std::error::Error) -> String {
     let mut s = e.to_string();
     let mut src = e.source();
     while let Some(c) = src {
-        // A wrapper that shows its cause and chains it too (`#[error("{0}")]` with
-        // `#[from]`) has it written already.
-        let text = c.to_string();
-        if !s.ends_with(&text) {
-            s.push_str(&format!(": {text}"));
-        }
+        s.push_str(&format!(": {c}"));
         src = c.source();
     }
     s
