@@ -16,6 +16,7 @@ pub mod measure;
 pub use core::batch::{
     EpisodeRecord, RECORD_COLUMNS, Summaries, Summary, summarize, wilson, write_records_csv,
 };
+pub use core::builtin;
 pub use core::episode::{Episode, run_episode};
 pub use core::field_path::PresetField;
 pub use core::generate::{GenerateSpec, Generated};

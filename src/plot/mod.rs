@@ -26,6 +26,7 @@ mod png;
 use std::path::Path;
 
 pub use error::{PlotError, Result};
+pub use png::rgb;
 pub use svg::Svg;
 
 /// Output formats, chosen by the output file's extension.

@@ -62,11 +62,11 @@ fn skia_stroke(s: &Stroke) -> tiny_skia::Stroke {
     }
 }
 
-/// Rasterises the figure and encodes it as PNG.
-pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
+/// Rasterises the figure at `scale` output pixels per SVG pixel, on white.
+fn raster(svg: &Svg, scale: f32) -> Result<Pixmap> {
     let (w, h) = (
-        (svg.width() as f32 * SCALE).ceil() as u32,
-        (svg.height() as f32 * SCALE).ceil() as u32,
+        (svg.width() as f32 * scale).ceil() as u32,
+        (svg.height() as f32 * scale).ceil() as u32,
     );
     let mut pixmap = Pixmap::new(w, h).ok_or(PlotError::Canvas {
         width: w,
@@ -76,11 +76,30 @@ pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
     draw_items(
         &mut pixmap,
         svg.items(),
-        Transform::from_scale(SCALE, SCALE),
+        Transform::from_scale(scale, scale),
     );
-    pixmap
+    Ok(pixmap)
+}
+
+/// Rasterises the figure and encodes it as PNG.
+pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
+    raster(svg, SCALE)?
         .encode_png()
         .map_err(|e| PlotError::Encode(Box::new(e)))
+}
+
+/// The figure as an RGB image at `scale` output pixels per SVG pixel: (width, height, the
+/// pixels row by row from the top, 3 bytes each). The background is opaque white, so no
+/// pixel is transparent.
+pub fn rgb(svg: &Svg, scale: f32) -> Result<(usize, usize, Vec<u8>)> {
+    let pixmap = raster(svg, scale)?;
+    let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
+    let mut out = Vec::with_capacity(w * h * 3);
+    for p in pixmap.pixels() {
+        let c = p.demultiply();
+        out.extend_from_slice(&[c.red(), c.green(), c.blue()]);
+    }
+    Ok((w, h, out))
 }
 
 /// Draws the items in order; groups are drawn as their contents.

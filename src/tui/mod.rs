@@ -25,6 +25,7 @@
 //!   file and edits; `train_run`: the training run, its job, progress and last set-up;
 //!   `watch`: the log view;
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
+//! - `field_text`: the field panel as plain text, for drawing a world outside the dashboard;
 //! - `render`: one file per panel.
 
 pub(crate) mod action;
@@ -40,6 +41,7 @@ pub(crate) mod episode_slot;
 pub(crate) mod episodes;
 mod error;
 mod event_loop;
+mod field_text;
 pub(crate) mod files;
 pub(crate) mod form;
 pub(crate) mod form_ron;
@@ -79,11 +81,13 @@ use crate::experiment::NavigatorKind;
 pub(crate) use app::App;
 pub use bench::Headless;
 pub use error::{Refusal, TuiError};
+pub use field_text::field_text;
 pub(crate) use keymap::Keymap;
 pub use keymap::KeymapError;
 use messages::Level;
 pub use read::ReadError;
 pub(crate) use render::Ui;
+pub use render::field::Scene;
 pub(crate) use theme::Theme;
 pub use theme::{Colors, Marker, UnknownColors, UnknownMarker};
 pub use watch_screen::{WatchOptions, run as watch};

@@ -8,7 +8,7 @@ use super::search::Search;
 use super::trace::TraceRow;
 use crate::base::Checked;
 use crate::nav::{Decision, Navigator};
-use crate::sim::{Readings, World};
+use crate::sim::{Point2, Readings, World};
 
 /// An episode in progress: the world, the navigator and what has happened so far.
 pub struct Episode {
@@ -72,6 +72,35 @@ impl Episode {
             self.search.moved(moved, self.world.distance_to_source());
         }
         self.search.outcome()
+    }
+
+    /// One control step with a decision made outside the episode (a learning agent's): the
+    /// robot turns by `d.psi_c` (rad, positive clockwise) and moves, as if the navigator had
+    /// decided `d` on [`Episode::readings`]; a `d` in phase [`Phase::Declared`] with an
+    /// `estimate` (m) declares the source there instead, ending the episode. The navigator
+    /// is not asked. Does nothing once the episode has ended; returns the outcome when it has.
+    ///
+    /// [`Phase::Declared`]: crate::nav::Phase::Declared
+    pub fn step_with(&mut self, d: Decision, estimate: Option<Point2<f64>>) -> Option<Outcome> {
+        if self.search.outcome().is_none()
+            && let Some(psi_c) = self.search.apply(self.world.sense(), d, estimate)
+        {
+            let moved = self.world.step(psi_c);
+            self.search.moved(moved, self.world.distance_to_source());
+        }
+        self.search.outcome()
+    }
+
+    /// What the sensors read now: the readings the next step decides on.
+    pub fn readings(&self) -> Readings {
+        self.world.sense()
+    }
+
+    /// The result so far, without the trace: what [`Episode::finish`] gives once the episode
+    /// has ended (its JSON form is `run --json`'s).
+    pub fn result(&self) -> EpisodeResult {
+        self.search
+            .result(self.world.robot().position, self.world.time_s())
     }
 
     /// Runs to the end and returns the result.

@@ -3,6 +3,7 @@
 //! generation, traces, source layouts and a sweep's shape.
 
 pub mod batch;
+pub mod builtin;
 pub mod episode;
 pub mod field_path;
 pub mod generate;

@@ -93,21 +93,34 @@ impl Search {
     /// with, or `None` when the navigator declared the source (the search has then ended).
     /// Only called while the search has not ended.
     pub fn decide(&mut self, r: Readings) -> Option<f64> {
+        let d = self.nav.decide(&r);
+        let estimate = self.nav.estimate();
+        self.apply(r, d, estimate)
+    }
+
+    /// Records decision `d` (with the source `estimate` it declares, if any) on readings `r`,
+    /// whoever made it: the navigator ([`Search::decide`]) or a caller stepping the episode
+    /// from outside (a learning agent). Returns what [`Search::decide`] returns.
+    pub fn apply(
+        &mut self,
+        r: Readings,
+        d: Decision,
+        estimate: Option<Point2<f64>>,
+    ) -> Option<f64> {
         if r.detected && self.first_detection_s.is_none() {
             self.first_detection_s = Some(r.t);
         }
-        let d = self.nav.decide(&r);
         if self.keep_trace {
             self.trace.push(TraceRow {
                 readings: r,
                 psi_c: d.psi_c,
                 phase: d.phase,
-                estimate: self.nav.estimate(),
+                estimate,
             });
         }
         self.last = Some((r, d));
         if d.phase == Phase::Declared
-            && let Some(at) = self.nav.estimate()
+            && let Some(at) = estimate
         {
             let hit = distance(&at, &self.source) <= self.success_radius_m;
             self.outcome = Some(if hit {
@@ -127,6 +140,25 @@ impl Search {
         self.check_end(distance_to_source_m);
     }
 
+    /// The result so far, without the trace, the robot at `at` (m) after `time_s` (s): what
+    /// [`Search::finish`] would give were the search to end now.
+    pub fn result(&self, at: Point2<f64>, time_s: f64) -> EpisodeResult {
+        let outcome = self.outcome.unwrap_or(Outcome::TimeLimit);
+        EpisodeResult {
+            navigator: self.nav.name().to_string(),
+            seed: self.seed,
+            success: outcome == Outcome::Found,
+            outcome,
+            time_s,
+            first_detection_s: self.first_detection_s,
+            path_length_m: self.path_length_m,
+            final_x: at.x,
+            final_y: at.y,
+            steps: self.steps,
+            trace: Vec::new(),
+        }
+    }
+
     /// The result, the robot at `at` (m) after `time_s` (s); `final_readings` (read only when
     /// the trace is kept) are the sensors' at the end.
     pub fn finish(
@@ -144,19 +176,10 @@ impl Search {
                 estimate: self.nav.estimate(),
             });
         }
-        let outcome = self.outcome.unwrap_or(Outcome::TimeLimit);
+        let trace = std::mem::take(&mut self.trace);
         EpisodeResult {
-            navigator: self.nav.name().to_string(),
-            seed: self.seed,
-            success: outcome == Outcome::Found,
-            outcome,
-            time_s,
-            first_detection_s: self.first_detection_s,
-            path_length_m: self.path_length_m,
-            final_x: at.x,
-            final_y: at.y,
-            steps: self.steps,
-            trace: self.trace,
+            trace,
+            ..self.result(at, time_s)
         }
     }
 }

@@ -11,9 +11,57 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
 use super::dots::braille_bit;
-use crate::experiment::NavigatorKind;
+use crate::experiment::{NavigatorKind, TraceRow};
+use crate::nav::{MapView, Phase};
+use crate::sim::World;
 use crate::tui::app::App;
 use crate::tui::theme::{LEVELS, Marker, Theme};
+
+/// What the field draws: a world, the path so far and what the navigator shows of itself.
+/// The dashboard draws its episode ([`Scene::of_app`]); the Python environment's `"ansi"`
+/// rendering draws its own.
+pub struct Scene<'a> {
+    /// The panel's title.
+    pub title: String,
+    /// The phases the legend lists (the navigator's, [`NavigatorKind::phases`]).
+    pub phases: &'a [Phase],
+    /// Whether the legend names the estimate's mark (the Bayesian navigator's).
+    pub estimate_legend: bool,
+    /// The world.
+    pub world: &'a World,
+    /// The path so far, each step in its phase.
+    pub trace: &'a [TraceRow],
+    /// The navigator's map, drawn as the background.
+    pub map: Option<MapView<'a>>,
+    /// The navigator's source estimate (m).
+    pub estimate: Option<Point2<f64>>,
+}
+
+impl<'a> Scene<'a> {
+    /// The dashboard's episode.
+    pub fn of_app(app: &'a App) -> Self {
+        let ep = app.episode().get();
+        let nav = app.episode().nav();
+        Scene {
+            title: format!(
+                "plume · {} · {} · seed {}",
+                app.preset().name(),
+                nav,
+                app.episode().seed()
+            ),
+            phases: nav.phases(),
+            estimate_legend: nav == NavigatorKind::Bayes,
+            world: ep.world(),
+            trace: ep.trace(),
+            map: if app.view().show_map() {
+                ep.navigator().map()
+            } else {
+                None
+            },
+            estimate: ep.navigator().estimate(),
+        }
+    }
+}
 
 /// Wind arrows across and down the field.
 const ARROWS_X: usize = 8;
@@ -61,7 +109,7 @@ fn shade(level: usize) -> char {
 
 /// The legend: the symbols, and the path's colours (letters without colour) in the phases
 /// of the running navigator ([`NavigatorKind::phases`], so a new navigator needs nothing here).
-fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
+fn legend(theme: &Theme, phases: &[Phase], estimate: bool) -> Line<'static> {
     let mut spans = vec![
         Span::styled(" ◎", theme.source),
         Span::raw(" source "),
@@ -70,14 +118,14 @@ fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
     ];
     // Without colour the path is the phase's letter: `z=zigzag`.
     let eq = if theme.color { "" } else { "=" };
-    for &ph in nav.phases() {
+    for &ph in phases {
         spans.push(Span::styled(
             theme.phase_char(ph).to_string(),
             theme.phase(ph),
         ));
         spans.push(Span::raw(format!("{eq}{} ", ph.name())));
     }
-    if nav == NavigatorKind::Bayes {
+    if estimate {
         spans.push(Span::styled("×", theme.estimate));
         spans.push(Span::raw(" estimate "));
     }
@@ -86,7 +134,7 @@ fn legend(theme: &Theme, nav: NavigatorKind) -> Line<'static> {
 
 /// Draws the field panel into `area`.
 pub fn render(
-    app: &App,
+    scene: &Scene<'_>,
     theme: &Theme,
     marker: Marker,
     scratch: &mut FieldScratch,
@@ -94,14 +142,11 @@ pub fn render(
     buf: &mut Buffer,
     focused: bool,
 ) {
-    let title = format!(
-        "plume · {} · {} · seed {}",
-        app.preset().name(),
-        app.episode().nav(),
-        app.episode().seed()
-    );
-    let block =
-        super::block(title, focused, theme).title_bottom(legend(theme, app.episode().nav()));
+    let block = super::block(scene.title.clone(), focused, theme).title_bottom(legend(
+        theme,
+        scene.phases,
+        scene.estimate_legend,
+    ));
     let inner = block.inner(area);
     block.render(area, buf);
     if inner.width <= Y_LABEL_W + 2 || inner.height < 3 {
@@ -113,7 +158,7 @@ pub fn render(
         width: inner.width - Y_LABEL_W,
         height: inner.height - 1,
     };
-    let world = app.episode().get().world();
+    let world = scene.world;
     let a = &world.config().area;
     let (sx, sy) = match marker {
         Marker::Braille => (2, 4),
@@ -134,11 +179,7 @@ pub fn render(
     };
 
     // Map overlay: the background of each cell by the map's value relative to its maximum.
-    let map = if app.view().show_map() {
-        app.episode().get().navigator().map()
-    } else {
-        None
-    };
+    let map = scene.map;
     let map_max = map.map_or(0.0, |m| m.values.iter().copied().fold(0.0, f64::max));
     let to_world = |cx: u16, cy: u16| -> Point2<f64> {
         let x = a.x_min + (cx as f64 + 0.5) / plot.width as f64 * a.width();
@@ -252,14 +293,14 @@ pub fn render(
             cell.set_char(ch).set_style(style);
         }
     };
-    for row in app.episode().get().trace() {
+    for row in scene.trace {
         put(
             &row.readings.position,
             theme.phase_char(row.phase),
             theme.phase(row.phase),
         );
     }
-    if let Some(est) = app.episode().get().navigator().estimate() {
+    if let Some(est) = scene.estimate {
         put(&est, '×', theme.estimate);
     }
     put(&world.config().source.position, '◎', theme.source);

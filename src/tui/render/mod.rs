@@ -89,7 +89,15 @@ impl Ui {
         let t = &self.theme;
         let focused = app.view().focus() == p;
         match p {
-            Panel::Field => field::render(app, t, self.marker, &mut self.field, area, buf, focused),
+            Panel::Field => field::render(
+                &field::Scene::of_app(app),
+                t,
+                self.marker,
+                &mut self.field,
+                area,
+                buf,
+                focused,
+            ),
             Panel::Status => status::render(app, t, area, buf, focused),
             Panel::Mfs => mfs::render(app, t, area, buf, focused),
             Panel::Training => training::render(app, t, area, buf, focused),
