@@ -122,4 +122,4 @@ def evaluate(
     return (rows, json.loads(recs)) if records else rows
 
 
-from . import gym, navigators  # noqa: E402  (they use the names above)
+from . import anfis, gym, navigators  # noqa: E402  (they use the names above)

@@ -16,9 +16,6 @@ use crate::error::{IntoPy, value_error};
 /// Background cells of the RGB picture along its longer side.
 const CELLS: usize = 120;
 
-/// Output pixels per figure pixel: about 800 x 600 pixels.
-const SCALE: f32 = 1.0;
-
 /// The episode's world drawn as an RGB image (height x width x 3).
 pub fn rgb<'py>(
     py: Python<'py>,
@@ -66,7 +63,7 @@ pub fn rgb<'py>(
     };
     let title = format!("t = {:.1} s", now.t);
     let svg = draw(&shown, &picture, &[trace], Some(&title));
-    let (w, h, pixels) = anfis_osl::plot::rgb(&svg, SCALE).py()?;
+    let (w, h, pixels) = anfis_osl::plot::rgb(&svg).py()?;
     let image =
         Array3::from_shape_vec((h, w, 3), pixels).map_err(|e| value_error(e.to_string()))?;
     Ok(PyArray3::from_owned_array(py, image))

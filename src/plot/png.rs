@@ -88,11 +88,10 @@ pub(crate) fn render(svg: &Svg) -> Result<Vec<u8>> {
         .map_err(|e| PlotError::Encode(Box::new(e)))
 }
 
-/// The figure as an RGB image at `scale` output pixels per SVG pixel: (width, height, the
-/// pixels row by row from the top, 3 bytes each). The background is opaque white, so no
-/// pixel is transparent.
-pub fn rgb(svg: &Svg, scale: f32) -> Result<(usize, usize, Vec<u8>)> {
-    let pixmap = raster(svg, scale)?;
+/// The figure as an RGB image, the PNG's pixels: (width, height, the pixels row by row from
+/// the top, 3 bytes each). The background is opaque white, so no pixel is transparent.
+pub fn rgb(svg: &Svg) -> Result<(usize, usize, Vec<u8>)> {
+    let pixmap = raster(svg, SCALE)?;
     let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
     let mut out = Vec::with_capacity(w * h * 3);
     for p in pixmap.pixels() {

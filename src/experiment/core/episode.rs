@@ -14,6 +14,8 @@ use crate::sim::{Point2, Readings, World};
 pub struct Episode {
     world: World,
     search: Search,
+    /// What the sensors read now (sensing sums over the puffs, so it is done once a step).
+    readings: Readings,
 }
 
 impl Episode {
@@ -30,7 +32,12 @@ impl Episode {
         let mut world = World::new(preset.world(), seed);
         world.warm_up(preset.episode.warmup_s);
         let search = Search::new(&preset, nav, seed, keep_trace, world.distance_to_source());
-        Self { world, search }
+        let readings = world.sense();
+        Self {
+            world,
+            search,
+            readings,
+        }
     }
 
     /// The world.
@@ -66,12 +73,18 @@ impl Episode {
     /// returns the outcome when it has.
     pub fn step(&mut self) -> Option<Outcome> {
         if self.search.outcome().is_none()
-            && let Some(psi_c) = self.search.decide(self.world.sense())
+            && let Some(psi_c) = self.search.decide(self.readings)
         {
-            let moved = self.world.step(psi_c);
-            self.search.moved(moved, self.world.distance_to_source());
+            self.advance(psi_c);
         }
         self.search.outcome()
+    }
+
+    /// The robot turns by `psi_c` (rad) and moves; the world advances and is sensed.
+    fn advance(&mut self, psi_c: f64) {
+        let moved = self.world.step(psi_c);
+        self.search.moved(moved, self.world.distance_to_source());
+        self.readings = self.world.sense();
     }
 
     /// One control step with a decision made outside the episode (a learning agent's): the
@@ -83,17 +96,16 @@ impl Episode {
     /// [`Phase::Declared`]: crate::nav::Phase::Declared
     pub fn step_with(&mut self, d: Decision, estimate: Option<Point2<f64>>) -> Option<Outcome> {
         if self.search.outcome().is_none()
-            && let Some(psi_c) = self.search.apply(self.world.sense(), d, estimate)
+            && let Some(psi_c) = self.search.apply(self.readings, d, estimate)
         {
-            let moved = self.world.step(psi_c);
-            self.search.moved(moved, self.world.distance_to_source());
+            self.advance(psi_c);
         }
         self.search.outcome()
     }
 
     /// What the sensors read now: the readings the next step decides on.
     pub fn readings(&self) -> Readings {
-        self.world.sense()
+        self.readings
     }
 
     /// The result so far, without the trace: what [`Episode::finish`] gives once the episode
@@ -106,9 +118,9 @@ impl Episode {
     /// Runs to the end and returns the result.
     pub fn finish(mut self) -> EpisodeResult {
         while self.step().is_none() {}
-        let world = &self.world;
+        let (world, now) = (&self.world, self.readings);
         self.search
-            .finish(|| world.sense(), world.robot().position, world.time_s())
+            .finish(|| now, world.robot().position, world.time_s())
     }
 }
 
