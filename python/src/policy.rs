@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use crate::error::{IntoPy, value_error};
 use crate::model::PyModel;
 use crate::preset::PyPreset;
-use crate::worlds::{ActionKind, OBS, readings};
+use crate::world::{ActionKind, OBS, readings};
 
 /// A navigator as a policy: `act(obs)` gives the action for `PlumeSearch-v0`.
 #[pyclass(module = "anfis_osl._native")]

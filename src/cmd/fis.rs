@@ -4,17 +4,6 @@ use std::path::PathBuf;
 
 use anfis_osl::anfis::{load_model, read_fis, save_model, to_fis};
 use anfis_osl::base::write_atomic;
-use anfis_osl::nav::InputRow;
-
-/// The paper's Table I fuzzy-set labels for the six OSL inputs.
-const OSL_LABELS: [[&str; 2]; 6] = [
-    ["Slow", "Fast"],
-    ["Slow", "Fast"],
-    ["Low", "High"],
-    ["Small", "Large"],
-    ["Small", "Large"],
-    ["Little", "Big"],
-];
 
 #[derive(clap::Args)]
 pub struct ExportArgs {
@@ -42,21 +31,8 @@ pub fn export(args: ExportArgs) -> anyhow::Result<()> {
     if let Some(stem) = args.model.file_stem() {
         model.name = stem.to_string_lossy().into_owned();
     }
-    // A model of the six OSL inputs with 2 MFs each and MATLAB's default labels gets the
-    // paper's fuzzy-set names (Table I).
-    let osl = model.inputs.len() == 6
-        && model
-            .inputs
-            .iter()
-            .zip(InputRow::PAPER.names())
-            .all(|(v, n)| v.name == n && v.mfs.len() == 2);
-    if osl {
-        for (i, (v, labels)) in model.inputs.iter_mut().zip(OSL_LABELS).enumerate() {
-            if v.labels == [format!("in{}mf1", i + 1), format!("in{}mf2", i + 1)] {
-                v.labels = labels.iter().map(|s| s.to_string()).collect();
-            }
-        }
-    }
+    // A model of the paper's six inputs gets its fuzzy-set names (Table I).
+    anfis_osl::nav::name_paper_sets(&mut model);
     let text = to_fis(&model);
     write_atomic(&args.fis, |w| std::io::Write::write_all(w, text.as_bytes()))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.fis.display()))?;
