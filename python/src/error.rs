@@ -50,9 +50,12 @@ pub fn to_py(e: &(dyn Error + 'static)) -> PyErr {
         Some(ErrorKind::NotFound) => PyFileNotFoundError::new_err(text),
         Some(ErrorKind::PermissionDenied) => PyPermissionError::new_err(text),
         Some(ErrorKind::IsADirectory) => PyIsADirectoryError::new_err(text),
-        Some(ErrorKind::InvalidData | ErrorKind::InvalidInput | ErrorKind::UnexpectedEof) => {
-            PyValueError::new_err(text)
-        }
+        Some(
+            ErrorKind::InvalidData
+            | ErrorKind::InvalidInput
+            | ErrorKind::UnexpectedEof
+            | ErrorKind::FileTooLarge,
+        ) => PyValueError::new_err(text),
         Some(_) => PyOSError::new_err(text),
         None => PyValueError::new_err(text),
     }

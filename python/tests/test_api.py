@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
 
 import anfis_osl
@@ -79,8 +81,14 @@ def test_errors_name_the_file_and_what_is_wrong(tmp_path, cli):
         anfis_osl.run("paper-test2", "anfis", model="missing.ron")
     with pytest.raises(ValueError, match="source"):
         anfis_osl.run("paper-test2", "moth", source=(1e6, 0.0))
-    with pytest.raises(IsADirectoryError):
+    with pytest.raises(IsADirectoryError, match="not a regular file"):
         Preset(str(tmp_path) + "/")
+    fifo = tmp_path / "fifo.ron"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError, match=r"not a regular file \(a FIFO\)"):
+        Preset(fifo)  # refused, not read: reading would block
+    with pytest.raises(ValueError, match="a device"):
+        anfis_osl.Model.load("/dev/zero")
     bad = tmp_path / "bad.ron"
     bad.write_text("(\n  wind: (k_x: -1.0),\n)\n")
     with pytest.raises(ValueError) as e:

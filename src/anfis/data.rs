@@ -10,12 +10,13 @@ use std::path::{Path, PathBuf};
 /// Read a numeric CSV file. The first row is a header if none of its fields is a
 /// number; a first row mixing numbers and text is an error. Empty lines are skipped.
 pub fn read_csv(path: &Path) -> Result<Dataset> {
-    parse_csv(&read_text(path)?, path)
+    parse_csv(&read_text(path, crate::base::read::MAX_DATA_FILE)?, path)
 }
 
-/// The whole text of `path`, or the I/O error naming it.
-pub(crate) fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| AnfisError::Io {
+/// The whole text of `path` if it is a regular file of at most `cap` bytes, or the I/O error
+/// naming it.
+pub(crate) fn read_text(path: &Path, cap: u64) -> Result<String> {
+    crate::base::read_text(path, cap).map_err(|source| AnfisError::Io {
         path: path.to_path_buf(),
         source,
     })

@@ -267,7 +267,7 @@ fn validate_meta(t: &TrainingMeta) -> std::result::Result<(), (&'static str, Str
 
 /// Load and validate a model file (`anfis-osl train` writes them).
 pub fn load_model(path: &Path) -> Result<Model> {
-    let text = super::data::read_text(path)?;
+    let text = super::data::read_text(path, crate::base::read::MAX_MODEL_FILE)?;
     from_ron(&text, path)
 }
 

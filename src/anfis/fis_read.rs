@@ -12,7 +12,7 @@ use super::model::{InputVar, Model, checked_rules};
 /// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
 /// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
 pub fn read_fis(path: &Path) -> Result<Model> {
-    let text = super::data::read_text(path)?;
+    let text = super::data::read_text(path, crate::base::read::MAX_MODEL_FILE)?;
     parse_fis(&text, path)
 }
 

@@ -127,7 +127,7 @@ pub fn save_log(path: &Path, history: &[EpochReport]) -> Result<()> {
 
 /// Reads a training log file.
 pub fn read_log(path: &Path) -> Result<Vec<LogRow>> {
-    parse_log(&read_text(path)?, path)
+    parse_log(&read_text(path, crate::base::read::MAX_DATA_FILE)?, path)
 }
 
 /// Parses training-log text: the header must be [`COLUMNS`]; `path` only names the

@@ -10,9 +10,11 @@ use super::{PlotError, Result};
 
 /// Reads a whole text file, naming it in the error.
 pub(crate) fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| PlotError::Read {
-        path: path.to_path_buf(),
-        source,
+    crate::base::read_text(path, crate::base::read::MAX_DATA_FILE).map_err(|source| {
+        PlotError::Read {
+            path: path.to_path_buf(),
+            source,
+        }
     })
 }
 

@@ -47,7 +47,7 @@ pub enum TuiError {
         /// The file.
         path: PathBuf,
         /// Why (in the message, not chained).
-        cause: super::read::ReadError,
+        cause: std::io::Error,
     },
     /// What the user asked for cannot be done now (the message says why).
     #[error(transparent)]

@@ -10,8 +10,8 @@ use super::error::{Refusal, TuiError};
 use super::messages::Level;
 use super::model;
 use super::prompt::{Prompt, Purpose};
-use super::read::{MAX_SMALL_FILE, read_text};
 use super::save;
+use crate::base::read::{MAX_SMALL_FILE, read_text};
 use crate::experiment::Preset;
 
 /// `dir/stem.ext`, or `dir/stem-2.ext`, `-3`, ... : the first that does not exist.

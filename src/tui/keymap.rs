@@ -121,9 +121,11 @@ impl Keymap {
     pub fn load(path: &Path) -> Result<Keymap, KeymapError> {
         let file = path.display().to_string();
         let src =
-            super::read::read_text(path, super::read::MAX_SMALL_FILE).map_err(|e| KeymapError {
-                file: file.clone(),
-                message: format!("cannot read the keymap: {e}"),
+            crate::base::read::read_text(path, crate::base::read::MAX_SMALL_FILE).map_err(|e| {
+                KeymapError {
+                    file: file.clone(),
+                    message: format!("cannot read the keymap: {e}"),
+                }
             })?;
         Self::with_overrides(&src, &file)
     }

@@ -14,7 +14,7 @@
 //!   on it;
 //! - `clock`: speed levels and the step accumulator; `cost`: what a preset costs;
 //! - `lineedit`, `complete`, `prompt`, `form` (+ `form_ron`), `train_setup`: editing state;
-//! - `read`: capped reads (the lowest file); `files`: fresh save paths, what the file prompts
+//! - `files`: fresh save paths, what the file prompts (reads go through `base::read`)
 //!   do; `save`: saves confined to `models/` and `presets/`, numbered backups and autosaves;
 //!   `builtin`: the shipped preset and model built in;
 //! - `messages`: the message log; `stats`: statistics per preset and navigator;
@@ -55,7 +55,6 @@ pub(crate) mod model_slot;
 pub(crate) mod prefetch;
 pub(crate) mod preset_slot;
 pub(crate) mod prompt;
-pub(crate) mod read;
 pub(crate) mod render;
 pub(crate) mod run;
 pub(crate) mod save;
@@ -85,7 +84,6 @@ pub use field_text::field_text;
 pub(crate) use keymap::Keymap;
 pub use keymap::KeymapError;
 use messages::Level;
-pub use read::ReadError;
 pub(crate) use render::Ui;
 pub use render::field::Scene;
 pub(crate) use theme::Theme;

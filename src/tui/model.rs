@@ -16,9 +16,9 @@ use crate::sim::Readings;
 
 use super::error::{Refusal, TuiError};
 use super::form::SEED_LIMIT;
-use super::read::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 use super::train::{Job, Progress};
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
+use crate::base::read::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 
 /// A trained ANFIS model.
 pub type Model = anfis::Model;

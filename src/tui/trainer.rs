@@ -7,10 +7,10 @@ use super::app::{App, Mode};
 use super::cost;
 use super::messages::Level;
 use super::model::{self, Model};
-use super::read::{MAX_DATA_FILE, check_readable};
 use super::train::{Job, JobMsg};
 use super::train_run::RunEnd;
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
+use crate::base::read::{MAX_DATA_FILE, check_readable};
 use crate::experiment::NavigatorKind;
 
 /// Most wall time the data generation of one run may take, estimated (s).
@@ -30,7 +30,7 @@ impl App {
     fn spec_problems(&self, spec: &TrainSpec) -> Vec<String> {
         let mut out = Vec::new();
         let file = |label: &str, p: &std::path::Path| {
-            check_readable(p, MAX_DATA_FILE)
+            check_readable(p, Some(MAX_DATA_FILE))
                 .err()
                 .map(|e| format!("{label}: {}: {e}", p.display()))
         };

@@ -196,10 +196,13 @@ struct SweepFile {
 /// Reads a sweep file: its base presets (relative to the file) and its grid.
 pub fn load_sweep_file(path: &Path) -> Result<(Vec<PathBuf>, Grid), ExperimentError> {
     let file = path.display().to_string();
-    let src = std::fs::read_to_string(path).map_err(|source| ExperimentError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let src =
+        crate::base::read_text(path, crate::base::read::MAX_SMALL_FILE).map_err(|source| {
+            ExperimentError::Io {
+                path: path.to_path_buf(),
+                source,
+            }
+        })?;
     let parsed: SweepFile = ron::from_str(&src).map_err(|e| {
         ExperimentError::Preset(PresetError::Parse {
             file: file.clone(),

@@ -275,7 +275,7 @@ fn bad(file: &Path, line: Option<usize>, what: impl Into<String>) -> ExperimentE
 
 /// Reads a shard file; an error names the file, the line and what is wrong.
 pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
-    let f = std::fs::File::open(path).map_err(|source| ExperimentError::Io {
+    let f = crate::base::read::open_regular(path).map_err(|source| ExperimentError::Io {
         path: path.to_path_buf(),
         source,
     })?;

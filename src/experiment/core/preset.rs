@@ -168,10 +168,13 @@ impl Preset {
     /// Reads and checks a preset file.
     pub fn load(path: &Path) -> Result<Checked<Preset>, PresetError> {
         let file = path.display().to_string();
-        let src = std::fs::read_to_string(path).map_err(|error| PresetError::Io {
-            file: file.clone(),
-            error,
-        })?;
+        let src =
+            crate::base::read_text(path, crate::base::read::MAX_SMALL_FILE).map_err(|error| {
+                PresetError::Io {
+                    file: file.clone(),
+                    error,
+                }
+            })?;
         Self::parse(&src, &file)
     }
 
