@@ -51,3 +51,101 @@ fn special_files_are_refused_not_read() {
         );
     }
 }
+
+/// A search counted twice would narrow the interval of a summary row: the same preset file,
+/// navigator or seed given twice is refused, and two presets of the same file name in two
+/// folders are two rows, named by their paths.
+#[test]
+fn repeats_are_refused_and_same_named_presets_stay_apart() {
+    let p2 = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron");
+    let p3 = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test3.ron");
+    let eval = |args: &[&str]| bin().arg("eval").args(args).output().expect("run");
+    let err = refused(eval(&[
+        "--preset",
+        p2,
+        "--preset",
+        p2,
+        "--navigator",
+        "moth",
+        "--seeds",
+        "1",
+    ]));
+    assert!(err.contains("the same preset given twice"), "{err}");
+    let err = refused(eval(&[
+        "--preset",
+        p2,
+        "--navigator",
+        "moth",
+        "--navigator",
+        "moth",
+        "--seeds",
+        "1",
+    ]));
+    assert!(err.contains("navigator `moth` is given twice"), "{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    std::fs::create_dir_all(&a).unwrap();
+    std::fs::create_dir_all(&b).unwrap();
+    std::fs::copy(p2, a.join("x.ron")).unwrap();
+    std::fs::copy(p3, b.join("x.ron")).unwrap();
+    let (ax, bx) = (a.join("x.ron"), b.join("x.ron"));
+    let out = eval(&[
+        "--preset",
+        ax.to_str().unwrap(),
+        "--preset",
+        bx.to_str().unwrap(),
+        "--navigator",
+        "moth",
+        "--seeds",
+        "1",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains(&format!("\"preset\": \"{}\"", ax.display())),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("\"preset\": \"{}\"", bx.display())),
+        "{text}"
+    );
+}
+
+/// Outputs onto a device node or a FIFO are refused (the atomic writer would replace them),
+/// and a thread count far beyond the cores is refused before any work.
+#[test]
+fn outputs_onto_special_files_and_absurd_thread_counts_are_refused() {
+    let p2 = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron");
+    let err = refused(
+        bin()
+            .args(["run", "--preset", p2, "--trace", "/dev/null"])
+            .output()
+            .expect("run"),
+    );
+    assert!(
+        err.contains("/dev/null: is a device, not a regular file"),
+        "{err}"
+    );
+    let err = refused(
+        bin()
+            .args([
+                "eval",
+                "--preset",
+                p2,
+                "--navigator",
+                "moth",
+                "--seeds",
+                "1",
+                "--threads",
+                "100000",
+            ])
+            .output()
+            .expect("run"),
+    );
+    assert!(err.contains("--threads 100000: at most"), "{err}");
+}

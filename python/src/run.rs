@@ -101,8 +101,10 @@ pub fn evaluate(
         seeds,
     };
     sweep.shape().shard_len(Shard::WHOLE).py()?;
+    let threads = anfis_osl::base::check_threads(threads)
+        .map_err(|e| value_error(format!("threads: {e}")))?;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
+        .num_threads(threads)
         .build()
         .map_err(|e| value_error(format!("threads: {e}")))?;
     let records = py

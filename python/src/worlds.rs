@@ -136,7 +136,11 @@ impl Worlds {
                 )));
             }
         }
-        let threads = threads.unwrap_or_else(rayon::current_num_threads);
+        let threads = match anfis_osl::base::check_threads(threads) {
+            Ok(0) => rayon::current_num_threads(),
+            Ok(t) => t,
+            Err(e) => return Err(value_error(format!("threads: {e}"))),
+        };
         let pool = if n > 1 && threads > 1 {
             Some(
                 rayon::ThreadPoolBuilder::new()

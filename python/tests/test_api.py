@@ -98,6 +98,10 @@ def test_errors_name_the_file_and_what_is_wrong(tmp_path, cli):
         anfis_osl.evaluate("paper-test2", "moth", 0)
     with pytest.raises(ValueError, match="at least one"):
         anfis_osl.evaluate([], "moth", 1)
+    with pytest.raises(ValueError, match="navigator `moth` is given twice"):
+        anfis_osl.evaluate("paper-test2", ["moth", "moth"], 1)
+    with pytest.raises(ValueError, match="threads"):
+        anfis_osl.evaluate("paper-test2", "moth", 1, threads=100_000)
 
 
 def test_built_in_names():

@@ -71,6 +71,14 @@ pub enum OutputError {
         /// The output asked for.
         output: PathBuf,
     },
+    /// The output names a device, a FIFO or a socket: writing would replace it.
+    #[error("{}: is {what}, not a regular file: not written over", .output.display())]
+    Special {
+        /// The output asked for.
+        output: PathBuf,
+        /// What it is (`a device`).
+        what: &'static str,
+    },
 }
 
 /// Checks, before any work, that `output` can be written: its folder exists and takes a new
@@ -81,6 +89,16 @@ pub fn check_output(output: &Path, inputs: &[&Path]) -> Result<(), OutputError> 
     if output.is_dir() {
         return Err(OutputError::IsFolder {
             output: output.to_path_buf(),
+        });
+    }
+    // The atomic writer renames a new file over the target: a device node or a FIFO there
+    // would be replaced (as root, /dev/null itself).
+    if let Ok(m) = std::fs::metadata(output)
+        && !m.is_file()
+    {
+        return Err(OutputError::Special {
+            output: output.to_path_buf(),
+            what: super::read::kind(m.file_type()),
         });
     }
     for input in inputs {
@@ -323,6 +341,28 @@ mod tests {
             listing(dir.path()).len(),
             2,
             "the probe leaves nothing behind"
+        );
+    }
+
+    #[test]
+    fn outputs_onto_devices_and_fifos_are_refused() {
+        let e = check_output(Path::new("/dev/null"), &[]).expect_err("a device");
+        assert!(
+            e.to_string().contains("is a device, not a regular file"),
+            "{e}"
+        );
+        let dir = tempfile::tempdir().expect("temp dir");
+        let fifo = dir.path().join("out.csv");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        assert!(made.expect("mkfifo").success());
+        let e = check_output(&fifo, &[]).expect_err("a FIFO");
+        assert!(e.to_string().contains("is a FIFO"), "{e}");
+        use std::os::unix::fs::FileTypeExt;
+        assert!(
+            std::fs::metadata(&fifo)
+                .expect("still there")
+                .file_type()
+                .is_fifo()
         );
     }
 }

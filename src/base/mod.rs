@@ -10,9 +10,11 @@ mod fingerprint;
 pub mod fs;
 pub mod read;
 mod stream;
+pub mod threads;
 
 pub use check::{Checked, FieldError, FieldErrors, Validate};
 pub use fingerprint::fingerprint;
 pub use fs::{OutputError, check_output, same_file, write_atomic, write_atomic_bytes};
 pub use read::read_text;
 pub use stream::{Stream, StreamRng};
+pub use threads::{TooManyThreads, check_threads};

@@ -15,7 +15,8 @@ pub const MAX_MODEL_FILE: u64 = 32 << 20;
 /// Largest CSV file read whole (bytes): data sets, traces, training logs, eval results.
 pub const MAX_DATA_FILE: u64 = 512 << 20;
 
-fn kind(t: std::fs::FileType) -> &'static str {
+/// What a file that is not a regular file is, in words (`a FIFO`).
+pub(crate) fn kind(t: std::fs::FileType) -> &'static str {
     use std::os::unix::fs::FileTypeExt;
     if t.is_dir() {
         "a folder"

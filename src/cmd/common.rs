@@ -76,15 +76,41 @@ pub fn parse_inputs(s: &str) -> Result<anfis_osl::nav::InputRow, String> {
     anfis_osl::nav::InputRow::from_names(&names).map_err(|e| e.to_string())
 }
 
-/// Presets named by their file stems, for reports.
+/// Presets named by their file stems for reports, or by their paths as given where two
+/// stems are the same (`a/x.ron` and `b/x.ron` are two presets, not one `x`); the same file
+/// given twice is refused (its searches would be counted twice).
 pub fn load_named_presets(paths: &[PathBuf]) -> anyhow::Result<Vec<(String, Checked<Preset>)>> {
+    use std::collections::HashMap;
+    use std::os::unix::fs::MetadataExt;
+    let stem = |p: &PathBuf| {
+        p.file_stem().map_or_else(
+            || p.display().to_string(),
+            |s| s.to_string_lossy().into_owned(),
+        )
+    };
+    let mut stems: HashMap<String, usize> = HashMap::new();
+    let mut files: HashMap<(u64, u64), &PathBuf> = HashMap::new();
+    for p in paths {
+        *stems.entry(stem(p)).or_default() += 1;
+        // A file that cannot be read is reported by its load below.
+        if let Ok(m) = std::fs::metadata(p)
+            && let Some(first) = files.insert((m.dev(), m.ino()), p)
+        {
+            anyhow::bail!(
+                "{} and {}: the same preset given twice (its searches would be counted twice)",
+                first.display(),
+                p.display()
+            );
+        }
+    }
     paths
         .iter()
         .map(|path| {
-            let name = path.file_stem().map_or_else(
-                || path.display().to_string(),
-                |s| s.to_string_lossy().into_owned(),
-            );
+            let name = if stems.get(&stem(path)).is_some_and(|&n| n > 1) {
+                path.display().to_string()
+            } else {
+                stem(path)
+            };
             Ok((name, load_preset(path)?))
         })
         .collect()
@@ -106,8 +132,10 @@ where
     bar.set_style(ProgressStyle::with_template(&format!(
         "{{bar:40}} {{pos}}/{{len}} {unit}, {{elapsed}} elapsed, eta {{eta}}"
     ))?);
+    let threads =
+        anfis_osl::base::check_threads(threads).map_err(|e| anyhow::anyhow!("--threads {e}"))?;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
+        .num_threads(threads)
         .build()?;
     let out = pool.install(|| job(&|| bar.inc(1)));
     bar.finish_and_clear();

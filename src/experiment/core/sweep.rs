@@ -144,6 +144,17 @@ impl Sweep {
     pub fn prepare(&self) -> Result<Prepared<'_>, ExperimentError> {
         let shape = self.shape();
         shape.checked_len()?;
+        // Statistics group by these names: a repeat would count the same searches twice.
+        once("preset", self.presets.iter().map(|(n, _)| n.clone()))?;
+        once(
+            "navigator",
+            self.navigators.iter().map(|n| n.name().to_string()),
+        )?;
+        once(
+            "start",
+            self.starts.iter().map(|s| format!("({}, {})", s.x, s.y)),
+        )?;
+        once("seed", self.seeds.iter().map(u64::to_string))?;
         let mut variants = Vec::new();
         for (name, preset) in &self.presets {
             for nav in &self.navigators {
@@ -301,4 +312,19 @@ impl Prepared<'_> {
             .map(|i| f(self.job(i)))
             .collect()
     }
+}
+
+/// Refuses a `what` given twice in `names` (the summaries would count its searches twice).
+fn once(what: &str, names: impl Iterator<Item = String>) -> Result<(), ExperimentError> {
+    let mut seen = std::collections::HashSet::new();
+    for n in names {
+        if !seen.insert(n.clone()) {
+            return Err(ExperimentError::BadSweep {
+                what: format!(
+                    "{what} `{n}` is given twice: its searches would be counted twice in the summary"
+                ),
+            });
+        }
+    }
+    Ok(())
 }
