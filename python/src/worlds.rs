@@ -294,14 +294,24 @@ impl Worlds {
             )));
         }
         let a: Vec<f64> = view.iter().copied().collect();
-        // Refuse a bad action before any world moves.
+        // Refuse a bad action, or a world that cannot step, before any world moves.
         for (i, (s, row)) in slots.iter().zip(a.chunks(width)).enumerate() {
-            let resetting = autoreset && s.ended;
-            if let (Some(ep), false) = (&s.episode, resetting) {
-                self.kind
-                    .decision(row, &ep.readings())
-                    .map_err(|e| value_error(format!("world {i}: {e}")))?;
+            if autoreset && s.ended {
+                continue;
             }
+            let Some(ep) = &s.episode else {
+                return Err(value_error(format!(
+                    "world {i} has not been reset: call reset() first"
+                )));
+            };
+            if s.ended {
+                return Err(value_error(format!(
+                    "world {i}: the episode has ended: call reset() before stepping again"
+                )));
+            }
+            self.kind
+                .decision(row, &ep.readings())
+                .map_err(|e| value_error(format!("world {i}: {e}")))?;
         }
         let (kind, reward, keep) = (self.kind, self.reward, self.keep_trace);
         let preset = &self.preset.preset;
