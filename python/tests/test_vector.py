@@ -115,9 +115,6 @@ def test_stepping_worlds_that_cannot_step_raises_before_any_moves():
     w = _native.Worlds(PRESET, 2)
     with pytest.raises(ValueError, match="world 0 has not been reset"):
         w.step(np.zeros((2, 1)), True)
-    w.reset(0, 1)
-    w.reset(1, 2)
-    before = w.observe()
     declare = _native.Worlds(PRESET, 2, action="declare")
     declare.reset(0, 1)
     declare.reset(1, 2)
@@ -126,4 +123,3 @@ def test_stepping_worlds_that_cannot_step_raises_before_any_moves():
     with pytest.raises(ValueError, match="world 0: the episode has ended"):
         declare.step(np.zeros((2, 4)), False)
     assert np.array_equal(declare.observe(), stepped), "world 1 did not move either"
-    assert np.array_equal(w.observe(), before)
