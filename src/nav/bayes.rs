@@ -147,6 +147,31 @@ impl BayesParams {
         let side = |extent: f64| (extent / self.cell_m).ceil().max(1.0);
         side(area.width()) * side(area.height())
     }
+
+    /// Cell visits of a search of `seconds` (s) in control steps of `dt` (s): each update
+    /// passes over the map a few times (the detection's scaling, the sum, the best cell) and
+    /// adds every back-traced release point's window (3 sigma each way, sigma growing with
+    /// the travel) after walking the wind history; updates x (3 x cells + release points x
+    /// touched cells + history steps).
+    pub fn work(&self, area: &Area, seconds: f64, dt: f64) -> f64 {
+        let every = (self.update_every_s / dt).round().max(1.0) * dt;
+        let updates = (seconds / every).ceil() + 1.0;
+        let cells = self.map_cells(area);
+        let releases = (self.history_m / self.release_every_m).floor().max(1.0);
+        // The windows of releases spread evenly along the history, in at most 64 groups.
+        let groups = releases.min(64.0);
+        let touched: f64 = (0..groups as usize)
+            .map(|g| {
+                let travel = self.history_m * (g as f64 + 0.5) / groups;
+                let sigma = (self.sigma0_m * self.sigma0_m + self.spread_m * travel).sqrt();
+                let side = 6.0 * sigma / self.cell_m + 2.0;
+                (side * side).min(cells)
+            })
+            .sum::<f64>()
+            * (releases / groups);
+        let history = (self.max_history_s / dt).ceil();
+        updates * (3.0 * cells + touched + history)
+    }
 }
 
 /// The Bayesian source-likelihood instructor.

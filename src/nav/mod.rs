@@ -27,6 +27,7 @@ pub mod anfis;
 mod bayes;
 mod bayes_map;
 pub mod cells;
+pub mod cost;
 mod error;
 pub mod features;
 mod infotaxis;

@@ -1,5 +1,10 @@
-//! What simulating a world costs, counted before it runs ([`WorldCost`]), and the limits one
-//! run may take: preset validation, `wind-stats`, `plume-stats` and the dashboard ask here.
+//! What simulating a world costs, counted before it runs ([`WorldCost`]), the limits one
+//! run may take (preset validation, `wind-stats`, `plume-stats` and the dashboard ask here),
+//! and the simulator's unit costs that turn the counts into seconds and bytes for the cost
+//! model (`base::cost`). Each unit cost is measured by the command named beside it in
+//! docs/benchmarks.md ("Unit costs"), on the project's 2-core machine, rounded up.
+
+use crate::base::Estimate;
 
 use super::config::WorldConfig;
 use super::substeps::{substeps, substeps_per_s};
@@ -21,7 +26,31 @@ pub struct WorldCost {
     pub wind_node_updates: f64,
     /// Puff updates (steps x live puffs, at most).
     pub puff_updates: f64,
+    /// Live puffs expected on average: the cap, or what the source releases while a puff
+    /// crosses the area to its farthest corner at the mean wind (all it releases in a calm).
+    /// The cost model's count; `live_puffs` is the bound the limits use.
+    pub mean_puffs: f64,
 }
+
+/// One wind-grid node in one sub-step (s): `bench sim` on a preset of 300 x 300 nodes, less
+/// the puffs' share (3.2 ns measured).
+pub const WIND_NODE_S: f64 = 3.5e-9;
+/// One live puff in one control step: moved, grown, sensed by one robot (s): `bench sim` on
+/// paper-test2 and paper-test1 (21 ns and 19 ns per puff measured).
+pub const PUFF_STEP_S: f64 = 30e-9;
+/// One control step's fixed work besides the wind grid and the puffs (s): the robot, the
+/// release draw, the bookkeeping.
+pub const STEP_S: f64 = 1e-6;
+/// One puff's concentration at one point (s): `cargo bench --bench sim -- concentration`,
+/// the direct sum (0.9 ns per puff per point measured at 3000 puffs; the index is faster).
+pub const PUFF_EVAL_S: f64 = 1e-9;
+/// One picture cell one puff touches (s): `cargo bench --bench sim -- picture` (0.1-0.3 ns
+/// measured).
+pub const SPLAT_CELL_S: f64 = 0.5e-9;
+/// Memory of one live puff, with its share of the puff index (bytes).
+pub const PUFF_BYTES: f64 = 96.0;
+/// Memory of one wind-grid node, its scratch copies included (bytes).
+pub const NODE_BYTES: f64 = 64.0;
 
 /// Beyond `max`, or not a number (a cost that overflowed or was undefined).
 fn over(v: f64, max: f64) -> bool {
@@ -64,13 +93,47 @@ impl WorldCost {
     }
 }
 
+impl WorldCost {
+    /// The estimated CPU time (s) and memory (bytes) of simulating the world: steps x (wind
+    /// sub-steps x nodes, expected puffs, fixed work) at the unit costs above.
+    pub fn estimate(&self) -> Estimate {
+        let per_step = self.substeps_per_step * self.wind_nodes * WIND_NODE_S
+            + self.mean_puffs * PUFF_STEP_S
+            + STEP_S;
+        Estimate::new(
+            self.steps * per_step,
+            self.live_puffs * PUFF_BYTES + self.wind_nodes * NODE_BYTES,
+        )
+    }
+}
+
 impl WorldConfig {
+    /// The CPU time (s) of one concentration picture of `nx` x `ny` cells over the area
+    /// after `seconds` (s) of this world: every expected puff splats the cells within 6 of
+    /// its radii each way (its radius grown for `seconds`), then every cell is visited once.
+    pub fn picture_s(&self, seconds: f64, nx: f64, ny: f64) -> f64 {
+        let c = self.cost(seconds);
+        let r = (self.plume.r0_sq + self.plume.growth * seconds.max(0.0)).sqrt();
+        let across = (6.0 * r / (self.area.width() / nx) + 2.0).min(nx);
+        let down = (6.0 * r / (self.area.height() / ny) + 2.0).min(ny);
+        c.mean_puffs * across * down * SPLAT_CELL_S + nx * ny * SPLAT_CELL_S
+    }
+
     /// What `seconds` (s) of this world cost (meaningful for a valid configuration).
     pub fn cost(&self, seconds: f64) -> WorldCost {
         let steps = (seconds.max(0.0) / self.dt).ceil();
         let per_step = substeps(self.dt, substeps_per_s(&self.area, &self.wind, &self.noise));
         let nodes = ((self.wind.nodes.0 + 2) * (self.wind.nodes.1 + 2)) as f64;
-        let live = (self.plume.max_puffs as f64).min(self.source.release_rate * seconds + 1.0);
+        let cap = self.plume.max_puffs as f64;
+        let live = cap.min(self.source.release_rate * seconds + 1.0);
+        // The farthest corner of the area from the source, crossed at the mean wind.
+        let (a, s) = (&self.area, &self.source.position);
+        let far = (s.x - a.x_min)
+            .abs()
+            .max((a.x_max - s.x).abs())
+            .hypot((s.y - a.y_min).abs().max((a.y_max - s.y).abs()));
+        let crossing = far / self.wind.u0.norm();
+        let mean = cap.min(self.source.release_rate * seconds.min(crossing) + 1.0);
         WorldCost {
             steps,
             substeps_per_step: per_step,
@@ -78,6 +141,7 @@ impl WorldConfig {
             live_puffs: live,
             wind_node_updates: steps * per_step * nodes,
             puff_updates: steps * live,
+            mean_puffs: mean,
         }
     }
 }

@@ -9,7 +9,7 @@
 pub mod angle;
 mod config;
 mod config_check;
-mod cost;
+pub mod cost;
 mod environment;
 pub mod geom;
 mod kernel;
