@@ -17,6 +17,7 @@ pub use core::batch::{
     EpisodeRecord, RECORD_COLUMNS, Summaries, Summary, summarize, wilson, write_records_csv,
 };
 pub use core::builtin;
+pub use core::cost;
 pub use core::episode::{Episode, run_episode};
 pub use core::field_path::PresetField;
 pub use core::generate::{GenerateSpec, Generated};
@@ -31,5 +32,5 @@ pub use core::preset::{EpisodeConfig, LocatedError, Preset, PresetError};
 pub use core::shape::{MAX_RUN_EPISODES, Shape, checked_product};
 pub use core::shard::Shard;
 pub use core::sweep::{Job, Prepared, RunOptions, Sweep};
-pub use core::trace::{TRACE_COLUMNS, TraceRow, write_trace};
+pub use core::trace::{TRACE_COLUMNS, TraceRow, TraceWriter, write_trace};
 pub use error::ExperimentError;

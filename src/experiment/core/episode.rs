@@ -52,9 +52,14 @@ impl Episode {
     pub fn last(&self) -> Option<&(Readings, Decision)> {
         self.search.last()
     }
-    /// Every step so far, when the trace is kept.
+    /// Every step so far, when the trace is kept (since the last [`Episode::take_trace`]).
     pub fn trace(&self) -> &[TraceRow] {
         self.search.trace()
+    }
+    /// The steps kept so far, removed from the episode: a caller that writes them as they
+    /// come holds only the latest ones. The result's trace then starts after them.
+    pub fn take_trace(&mut self) -> Vec<TraceRow> {
+        self.search.take_trace()
     }
     /// `Some` once the episode has ended.
     pub fn outcome(&self) -> Option<Outcome> {
@@ -133,4 +138,36 @@ pub fn run_episode(
     keep_trace: bool,
 ) -> EpisodeResult {
     Episode::new(preset, nav, seed, keep_trace).finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::navigators::{NavigatorKind, build_navigator};
+    use super::super::trace::{TraceWriter, write_trace};
+    use super::*;
+
+    /// A trace written in chunks as the episode runs (`run --trace`) is the file of the
+    /// whole trace, byte for byte, and the result is the same.
+    #[test]
+    fn a_trace_taken_in_chunks_writes_the_same_file() {
+        let p = Preset::parse("(episode: (warmup_s: 20.0, time_limit_s: 60.0))", "t").unwrap();
+        let nav = || build_navigator(NavigatorKind::Bayes, &p, None).unwrap();
+        let whole = run_episode(&p, nav(), 3, true);
+        let mut expected = Vec::new();
+        write_trace(&mut expected, &whole.trace).unwrap();
+        let mut streamed = Vec::new();
+        let mut out = TraceWriter::new(&mut streamed).unwrap();
+        let mut e = Episode::new(&p, nav(), 3, true);
+        while e.step().is_none() {
+            if e.trace().len() >= 7 {
+                out.rows(&e.take_trace()).unwrap();
+            }
+        }
+        let mut result = e.finish();
+        out.rows(&std::mem::take(&mut result.trace)).unwrap();
+        out.finish().unwrap();
+        assert_eq!(streamed, expected);
+        assert_eq!(result.time_s, whole.time_s);
+        assert_eq!(result.steps, whole.steps);
+    }
 }

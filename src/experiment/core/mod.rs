@@ -4,6 +4,7 @@
 
 pub mod batch;
 pub mod builtin;
+pub mod cost;
 pub mod episode;
 pub mod field_path;
 pub mod generate;

@@ -67,6 +67,11 @@ impl Search {
     pub fn trace(&self) -> &[TraceRow] {
         &self.trace
     }
+
+    /// The steps kept so far, removed (see `Episode::take_trace`).
+    pub fn take_trace(&mut self) -> Vec<TraceRow> {
+        std::mem::take(&mut self.trace)
+    }
     pub fn outcome(&self) -> Option<Outcome> {
         self.outcome
     }

@@ -28,26 +28,52 @@ pub const TRACE_COLUMNS: [&str; 11] = [
 
 /// Writes the trace as CSV to `w` (time to 0.1 s, every other number in full).
 pub fn write_trace<W: Write>(w: W, rows: &[TraceRow]) -> std::io::Result<()> {
-    let mut out = csv::Writer::from_writer(w);
-    out.write_record(TRACE_COLUMNS)?;
-    for row in rows {
-        let r = &row.readings;
-        let (ex, ey) = row.estimate.map_or((String::new(), String::new()), |p| {
-            (p.x.to_string(), p.y.to_string())
-        });
-        out.write_record([
-            format!("{:.1}", r.t),
-            r.position.x.to_string(),
-            r.position.y.to_string(),
-            r.psi.to_string(),
-            r.rho.to_string(),
-            r.wind.x.to_string(),
-            r.wind.y.to_string(),
-            row.phase.name().to_string(),
-            row.psi_c.to_string(),
-            ex,
-            ey,
-        ])?;
+    let mut out = TraceWriter::new(w)?;
+    out.rows(rows)?;
+    out.finish()
+}
+
+/// A trace written as it is made: the header first, then rows as they come, the same bytes
+/// as [`write_trace`] of the whole (`run --trace` streams a long episode to disk this way).
+pub struct TraceWriter<W: Write> {
+    out: csv::Writer<W>,
+}
+
+impl<W: Write> TraceWriter<W> {
+    /// Writes the header.
+    pub fn new(w: W) -> std::io::Result<Self> {
+        let mut out = csv::Writer::from_writer(w);
+        out.write_record(TRACE_COLUMNS)?;
+        Ok(Self { out })
     }
-    out.flush()
+
+    /// Flushes what is written.
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.out.flush()
+    }
+
+    /// Writes `rows`.
+    pub fn rows(&mut self, rows: &[TraceRow]) -> std::io::Result<()> {
+        let out = &mut self.out;
+        for row in rows {
+            let r = &row.readings;
+            let (ex, ey) = row.estimate.map_or((String::new(), String::new()), |p| {
+                (p.x.to_string(), p.y.to_string())
+            });
+            out.write_record([
+                format!("{:.1}", r.t),
+                r.position.x.to_string(),
+                r.position.y.to_string(),
+                r.psi.to_string(),
+                r.rho.to_string(),
+                r.wind.x.to_string(),
+                r.wind.y.to_string(),
+                row.phase.name().to_string(),
+                row.psi_c.to_string(),
+                ex,
+                ey,
+            ])?;
+        }
+        Ok(())
+    }
 }
