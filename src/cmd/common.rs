@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use anfis_osl::base::{Checked, FieldErrors};
-use anfis_osl::experiment::cluster::grid::{Axis, Grid, load_sweep_file};
+use anfis_osl::experiment::cluster::grid::{Axis, Grid, MAX_GRID_PRESETS, load_sweep_file};
 use anfis_osl::experiment::{MAX_RUN_EPISODES, checked_product};
 use anfis_osl::experiment::{Preset, Shard};
 use anfis_osl::sim::Point2;
@@ -203,6 +203,19 @@ impl PresetArgs {
         for arg in &self.set {
             grid.push(Axis::parse(arg)?)?;
         }
+        // Counted before any preset is placed or expanded: 2,000 presets x 2,000 sources
+        // would build gigabytes before the grid's own count refused them.
+        let mut factors = vec![
+            (paths.len(), "presets (--preset, --sweep)".to_string()),
+            (self.sources.len().max(1), "--source".to_string()),
+        ];
+        factors.extend(
+            grid.axes
+                .iter()
+                .map(|a| (a.values.len(), format!("values of {} (--set)", a.field))),
+        );
+        let named: Vec<(usize, &str)> = factors.iter().map(|(n, w)| (*n, w.as_str())).collect();
+        checked_product(&named, MAX_GRID_PRESETS)?;
         let bases = place_sources(
             load_named_presets(&paths)?,
             &self.sources,

@@ -45,10 +45,12 @@ impl Axis {
         if values.is_empty() {
             return Err(bad("no values".into()));
         }
+        // A set of the texts seen: an axis of 100,001 values is checked in linear time.
+        let mut seen = std::collections::HashSet::with_capacity(values.len());
         let mut named: Vec<(String, Value)> = Vec::with_capacity(values.len());
         for v in values {
             let text = value_text(&v);
-            if named.iter().any(|(t, _)| *t == text) {
+            if !seen.insert(text.clone()) {
                 return Err(bad(format!("value {text} given twice")));
             }
             named.push((text, v));
