@@ -53,7 +53,8 @@ fn steady_plume_matches_closed_form() {
             y_range: Some((-half, half)),
             window_s: None,
         };
-        let pts = transect(&p, &spec, 11).expect("valid transect");
+        let pts =
+            transect(&p, &spec, 11, anfis_osl::base::Allow::flag(false)).expect("valid transect");
         let total: f64 = pts.iter().map(|q| q.mean).sum();
         let mean_y: f64 = pts.iter().map(|q| q.mean * q.y).sum::<f64>() / total;
         let var: f64 = pts

@@ -30,6 +30,8 @@ pub struct Args {
     /// e.g. to time `anfis-osl train` on it.
     #[arg(long)]
     write_csv: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    cost: super::cost::AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -46,6 +48,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.rows,
         args.inputs
     );
+    // The epochs timed, and the phases timed alone (a forward pass five times, the gemms
+    // three: about two epochs more).
+    anfis_osl::anfis::cost::check_training(
+        args.rows,
+        &vec![args.mfs; args.inputs],
+        anfis_osl::anfis::MfKind::Gauss,
+        args.epochs.saturating_add(2),
+        ["--epochs", "--mfs", "--rows"],
+        args.cost.allow(),
+    )?;
     let data = bench::fused_like(args.rows, args.inputs, args.seed);
     if let Some(path) = &args.write_csv {
         bench::write_csv(&data, path).map_err(cannot_write)?;

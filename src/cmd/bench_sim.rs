@@ -22,6 +22,8 @@ pub struct Args {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub cost: super::cost::AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -34,6 +36,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.warmup >= 0.0 && args.warmup.is_finite(),
         "--warmup must be >= 0"
     );
+    let world = preset.world_config().cost(args.warmup + args.seconds);
+    if let Some(why) = world.excess() {
+        anyhow::bail!(
+            "--warmup {} + --seconds {}: {why}",
+            num(args.warmup),
+            num(args.seconds)
+        );
+    }
+    anfis_osl::base::cost::check(
+        format!("bench sim of {} s", num(args.warmup + args.seconds)),
+        world.estimate(),
+        || {
+            format!(
+                "--warmup {} s + --seconds {} s in steps of episode.dt = {} s of {}",
+                num(args.warmup),
+                num(args.seconds),
+                preset.episode.dt,
+                args.preset.display()
+            )
+        },
+        args.cost.allow(),
+    )?;
     let s = measure(&preset, args.seed, args.warmup, args.seconds);
     if args.json {
         outln!("{}", serde_json::to_string(&s)?)?;
@@ -63,4 +87,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         )?;
     }
     Ok(())
+}
+
+/// A number as typed: e-notation from a million on.
+fn num(v: f64) -> String {
+    if v.abs() >= 1e6 {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }

@@ -15,6 +15,7 @@ use super::common::{
     PresetArgs, SweepCounts, check_outputs, check_sweep_size, load_model_arg, parse_point,
     seed_range, with_progress,
 };
+use super::cost::{AllowLong, BatchArgs, check_batch};
 use super::summary::{Swept, print_summary};
 
 #[derive(clap::Args)]
@@ -53,6 +54,8 @@ pub struct Args {
     /// Also write one row per episode to this CSV file (with --shard: the shard file).
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
+    #[command(flatten)]
+    pub cost: AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -74,6 +77,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         shard,
     )?;
     let model = load_model_arg(args.model.as_deref())?;
+    check_batch(
+        &BatchArgs {
+            presets: &loaded.presets,
+            navigators: &args.navigators,
+            model: model.as_deref(),
+            starts: args.starts.len().max(1),
+            seeds: usize::try_from(args.seeds)?,
+            shard,
+            share_world: !args.no_share_world,
+            threads: args.threads,
+            bytes_per_step: 0.0,
+            keep_trace: false,
+        },
+        "eval",
+        [
+            "--preset, --set, --sweep, --source",
+            "--navigator",
+            "--start",
+            "--seeds",
+        ],
+        args.cost,
+    )?;
     let sweep = Sweep {
         presets: loaded.presets,
         navigators: args

@@ -17,6 +17,7 @@ use super::common::{
     PresetArgs, SweepCounts, check_outputs, check_sweep_size, load_model_arg, parse_point,
     seed_range, with_progress,
 };
+use super::cost::{AllowLong, BatchArgs, check_batch};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -70,6 +71,8 @@ pub struct Args {
     /// per recorded step (with --shard: the shard file).
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub cost: AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -90,6 +93,29 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         shard,
     )?;
     let driver = load_model_arg(args.driver.as_deref())?;
+    check_batch(
+        &BatchArgs {
+            presets: &loaded.presets,
+            navigators: &args.instructors,
+            model: None,
+            starts: args.starts.len().max(1),
+            seeds: usize::try_from(args.episodes)?,
+            shard,
+            share_world: !args.no_share_world,
+            threads: args.threads,
+            // Each recorded step keeps a row of the inputs and psi_c (f64 each).
+            bytes_per_step: 8.0 * (args.inputs.names().len() + 1) as f64 / args.every as f64,
+            keep_trace: true,
+        },
+        "generate",
+        [
+            "--preset, --set, --sweep, --source",
+            "--instructor",
+            "--start",
+            "--episodes",
+        ],
+        args.cost,
+    )?;
     let spec = GenerateSpec {
         sweep: Sweep {
             presets: loaded.presets,

@@ -22,6 +22,7 @@ macro_rules! errln {
 pub mod bench_anfis;
 pub mod bench_sim;
 pub mod common;
+pub mod cost;
 pub mod eval;
 pub mod fis;
 pub mod fuse;

@@ -48,6 +48,8 @@ pub struct TrajectoryArgs {
     /// Output figure (.svg, or .png: a raster of the same drawing with a bitmap font).
     #[arg(long, value_name = "FIG.svg")]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub cost: super::cost::AllowLong,
 }
 
 #[derive(clap::Args)]
@@ -176,6 +178,7 @@ fn trajectory_fig(a: TrajectoryArgs) -> anyhow::Result<()> {
         // A search never outlasts the time limit; a stray time in a trace must not make the
         // background take hours.
         .min(preset.episode.time_limit_s);
+    trajectory::check_mean_picture(&preset, span, a.sample_s, a.grid, a.cost.allow())?;
     let picture = trajectory::mean_picture(&preset, seed, span, a.sample_s, a.grid, a.grid)
         .with_context(|| a.preset.display().to_string())?;
     let doc = trajectory::draw(&preset, &picture, &traces, a.title.as_deref());

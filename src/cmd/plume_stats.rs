@@ -42,6 +42,8 @@ pub struct Args {
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
+    #[command(flatten)]
+    pub cost: super::cost::AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -59,7 +61,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         y_range,
         window_s: args.window_s,
     };
-    let points = transect(&preset, &spec, seed).map_err(|e| field_errors("plume-stats", e))?;
+    let points = transect(&preset, &spec, seed, args.cost.allow())
+        .map_err(|e| field_errors("plume-stats", e))?;
     let windows = args.window_s.is_some();
     if args.summary {
         errln!(

@@ -3,7 +3,8 @@
 use std::path::PathBuf;
 
 use anfis_osl::base::write_atomic;
-use anfis_osl::experiment::{NavigatorKind, build_navigator, run_episode, write_trace};
+use anfis_osl::experiment::cost::{NavCost, check_episode, trace_file};
+use anfis_osl::experiment::{Episode, EpisodeResult, NavigatorKind, TraceWriter, build_navigator};
 
 use super::common::load_preset;
 
@@ -34,7 +35,12 @@ pub struct Args {
     /// Write every control step to this CSV file (t, x, y, psi, rho, u_x, u_y, phase, psi_c, est_x, est_y).
     #[arg(long, value_name = "FILE.csv")]
     pub trace: Option<PathBuf>,
+    #[command(flatten)]
+    pub cost: super::cost::AllowLong,
 }
+
+/// Trace rows buffered between writes: the trace streams to its file as the episode runs.
+const TRACE_CHUNK_ROWS: usize = 4096;
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(trace) = &args.trace {
@@ -53,12 +59,51 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let seed = args.seed.unwrap_or(preset.episode.seed);
     let model = super::common::load_model_arg(args.model.as_deref())?;
-    let nav = build_navigator(args.navigator, &preset, model.as_ref())?;
-    let result = run_episode(&preset, nav, seed, args.trace.is_some());
-    if let Some(path) = &args.trace {
-        write_atomic(path, |w| write_trace(w, &result.trace))
-            .map_err(|e| anyhow::anyhow!("{}: cannot write the trace: {e}", path.display()))?;
+    let nav_cost = NavCost {
+        kind: args.navigator,
+        model: model.as_deref(),
+    };
+    let mut estimate = check_episode(
+        &preset,
+        &args.preset.display().to_string(),
+        nav_cost,
+        false,
+        args.cost.allow(),
+    )?;
+    if args.trace.is_some() {
+        // Streamed to its file: CPU time to format it, and the file's bytes.
+        estimate = estimate.plus(trace_file(&preset));
+        anfis_osl::base::cost::check(
+            format!(
+                "{} on {} with --trace",
+                args.navigator,
+                args.preset.display()
+            ),
+            estimate,
+            || {
+                format!(
+                    "the trace's rows (episode.time_limit_s / episode.dt = {} s / {} s, {:.0} bytes each)",
+                    preset.episode.time_limit_s,
+                    preset.episode.dt,
+                    anfis_osl::experiment::cost::TRACE_ROW_BYTES
+                )
+            },
+            args.cost.allow(),
+        )?;
     }
+    let nav = build_navigator(args.navigator, &preset, model.as_ref())?;
+    let result = match &args.trace {
+        None => Episode::new(&preset, nav, seed, false).finish(),
+        Some(path) => {
+            let mut result = None;
+            write_atomic(path, |w| {
+                result = Some(run_streaming(Episode::new(&preset, nav, seed, true), w)?);
+                Ok(())
+            })
+            .map_err(|e| anyhow::anyhow!("{}: cannot write the trace: {e}", path.display()))?;
+            result.ok_or_else(|| anyhow::anyhow!("the episode did not run"))?
+        }
+    };
     if args.json {
         outln!("{}", serde_json::to_string(&result)?)?;
     } else {
@@ -90,4 +135,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         )?;
     }
     Ok(())
+}
+
+/// Runs `episode` (keeping its trace) to the end, writing its trace rows to `w` every
+/// [`TRACE_CHUNK_ROWS`] steps: the file is the one `write_trace` writes of the whole trace,
+/// and the memory held stays one chunk whatever the episode's length.
+fn run_streaming(mut episode: Episode, w: impl std::io::Write) -> std::io::Result<EpisodeResult> {
+    let mut out = TraceWriter::new(w)?;
+    while episode.step().is_none() {
+        if episode.trace().len() >= TRACE_CHUNK_ROWS {
+            out.rows(&episode.take_trace())?;
+        }
+    }
+    let mut result = episode.finish();
+    out.rows(&std::mem::take(&mut result.trace))?;
+    out.finish()?;
+    Ok(result)
 }

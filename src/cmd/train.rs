@@ -75,6 +75,8 @@ pub struct Args {
     /// Print a JSON summary on stdout.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    cost: super::cost::AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -122,6 +124,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         params,
     }
     .prepare()?;
+    prepared.check_cost(["--epochs", "--mfs", "--data"], args.cost.allow())?;
     let mut log = match &args.log {
         Some(p) => Some(anfis::log::LogWriter::create(p).map_err(cannot_write)?),
         None => None,

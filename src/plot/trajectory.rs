@@ -146,6 +146,37 @@ pub fn mean_picture(
     Ok(mean)
 }
 
+/// What [`mean_picture`] costs: the world warmed up and run for `span_s` (s), a picture of
+/// `grid` x `grid` cells every `sample_s` (s), checked against the ceilings before it runs.
+pub fn check_mean_picture(
+    preset: &Preset,
+    span_s: f64,
+    sample_s: f64,
+    grid: usize,
+    allow: crate::base::Allow,
+) -> std::result::Result<crate::base::Estimate, crate::base::TooCostly> {
+    let world = preset.world_config();
+    let lifetime = preset.episode.warmup_s + span_s.max(0.0);
+    let samples = (span_s.max(0.0) / sample_s.max(preset.episode.dt)).floor() + 1.0;
+    let g = grid.max(1) as f64;
+    let pictures = samples * world.picture_s(lifetime, g, g);
+    let e = world
+        .cost(lifetime)
+        .estimate()
+        .plus(crate::base::Estimate::new(pictures, 2.0 * g * g * 8.0));
+    crate::base::cost::check(
+        "the trajectory's mean picture",
+        e,
+        || {
+            format!(
+                "{samples:.0} pictures (the traces' span {span_s:.0} s over --sample-s {sample_s}) of {grid} x {grid} cells (--grid), after episode.warmup_s = {} s",
+                preset.episode.warmup_s
+            )
+        },
+        allow,
+    )
+}
+
 /// Grey levels of the background.
 const LEVELS: usize = 24;
 

@@ -5,9 +5,11 @@
 
 use nalgebra::Point2;
 
+use crate::base::cost::{Allow, Estimate, check};
 use crate::base::{Checked, FieldErrors};
 use crate::experiment::core::preset::Preset;
-use crate::sim::{World, WorldCost};
+use crate::sim::World;
+use crate::sim::cost::PUFF_EVAL_S;
 
 /// The most sample points a transect may have.
 pub const MAX_POINTS: f64 = 1e5;
@@ -42,11 +44,14 @@ pub struct TransectPoint {
     pub frac_windows: f64,
 }
 
-/// Runs the preset's world (no robot influence) and samples the transect every control step.
+/// Runs the preset's world (no robot influence) and samples the transect every control step,
+/// once its estimate (the world's, and every sample's sum over the expected puffs) is under
+/// the ceilings or `allow` lifts them.
 pub fn transect(
     preset: &Checked<Preset>,
     spec: &TransectSpec,
     seed: u64,
+    allow: Allow,
 ) -> Result<Vec<TransectPoint>, FieldErrors> {
     let mut e = FieldErrors::new();
     let a = &preset.area;
@@ -88,16 +93,23 @@ pub fn transect(
                 spec.dy
             )
         });
-        // Each sample sums over the live puffs.
+        // Each sample sums over the live puffs: the cost model's expected count, not the cap.
         let sampled = ((spec.to_s - spec.from_s) / preset.episode.dt).ceil();
-        let live = cost.puff_updates / cost.steps.max(1.0);
-        let work = points * sampled * live;
-        e.require(work <= WorldCost::MAX_PUFF_UPDATES, "to", || {
-            format!(
-                "{points:.0} points x {sampled:.0} steps x up to {live:.0} puffs is {work:.3e} puff evaluations, more than {:.0e}: sample fewer points or a shorter window",
-                WorldCost::MAX_PUFF_UPDATES
-            )
-        });
+        let live = cost.mean_puffs;
+        let sampling = Estimate::new(points * sampled * live * PUFF_EVAL_S, points * 32.0);
+        let refused = check(
+            "the transect",
+            cost.estimate().plus(sampling),
+            || {
+                format!(
+                    "{points:.0} points (dy, y range) x {sampled:.0} steps (from, to over episode.dt) x about {live:.0} puffs (source.release_rate, the wind's crossing time, plume.max_puffs)"
+                )
+            },
+            allow,
+        );
+        if let Err(why) = refused {
+            e.push("to", why.to_string());
+        }
     }
     e.into_result(())?;
     let mut world = World::new(preset.world(), seed);
