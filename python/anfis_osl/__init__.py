@@ -55,6 +55,8 @@ def run(
     model: Optional[ModelLike] = None,
     source: Optional[tuple[float, float]] = None,
     start: Optional[tuple[float, float]] = None,
+    *,
+    allow_long: bool = False,
 ) -> dict[str, Any]:
     """Runs one episode and returns what ``anfis-osl run --json`` prints.
 
@@ -65,13 +67,18 @@ def run(
         model: the model driving ``"anfis"``: a ``Model``, a file or a built-in name.
         source: the source position (x, y) in m instead of the preset's.
         start: the robot's start (x, y) in m instead of the preset's.
+        allow_long: run even when the cost model estimates more than an hour of CPU or
+            8 GB (``run --allow-long``); otherwise such an episode raises ``ValueError``
+            naming the estimate and the preset fields that drive it.
 
     Returns:
         ``navigator``, ``seed``, ``success``, ``outcome`` (``found``, ``time_limit``,
         ``wrong_declaration``), ``time_s``, ``first_detection_s`` (None without a detection),
         ``path_length_m``, ``final_x``, ``final_y`` (m) and ``steps``.
     """
-    return json.loads(_native.run(preset, navigator, seed, model, source, start))
+    return json.loads(
+        _native.run(preset, navigator, seed, model, source, start, allow_long)
+    )
 
 
 def evaluate(
@@ -84,6 +91,7 @@ def evaluate(
     starts: Optional[Sequence[tuple[float, float]]] = None,
     threads: Optional[int] = None,
     records: bool = False,
+    allow_long: bool = False,
 ) -> Any:
     """Runs every (preset, navigator, start, seed) episode in parallel and summarises them as
     the paper's Table III: the rows of ``anfis-osl eval --json``.
@@ -98,6 +106,9 @@ def evaluate(
         threads: worker threads (default one per core); the results do not depend on it.
         records: also return one record per episode (``eval --csv``'s rows), as dicts that
             ``pandas.DataFrame`` takes as they are.
+        allow_long: run even when the cost model estimates more than an hour of CPU or
+            8 GB (``eval --allow-long``); otherwise the batch raises ``ValueError`` before
+            any episode runs, naming the estimate and the counts that drive it.
 
     Returns:
         The summary rows (one dict per preset, navigator and start), or ``(rows, records)``.
@@ -117,6 +128,7 @@ def evaluate(
         model,
         None if starts is None else [tuple(s) for s in starts],
         threads,
+        allow_long,
     )
     rows = json.loads(rows)
     return (rows, json.loads(recs)) if records else rows

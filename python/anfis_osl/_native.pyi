@@ -60,6 +60,7 @@ class Worlds:
         time_penalty_per_s: float = 0.01,
         threads: Optional[int] = None,
         keep_trace: bool = False,
+        allow_long: bool = False,
     ) -> None: ...
     @property
     def n(self) -> int: ...
@@ -107,6 +108,7 @@ def run(
     model: Optional[ModelLike] = None,
     source: Optional[tuple[float, float]] = None,
     start: Optional[tuple[float, float]] = None,
+    allow_long: bool = False,
 ) -> str: ...
 def evaluate(
     presets: Sequence[PresetLike],
@@ -115,6 +117,7 @@ def evaluate(
     model: Optional[ModelLike] = None,
     starts: Optional[Sequence[tuple[float, float]]] = None,
     threads: Optional[int] = None,
+    allow_long: bool = False,
 ) -> tuple[str, str]: ...
 def builtin_presets() -> list[str]: ...
 def builtin_models() -> list[str]: ...
@@ -176,4 +179,5 @@ def train(
     output_name: Optional[str] = None,
     finder: Optional[str] = None,
     callback: Optional[Callable[[dict[str, Any]], Optional[bool]]] = None,
+    allow_long: bool = False,
 ) -> Model: ...

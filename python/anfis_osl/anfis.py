@@ -73,6 +73,7 @@ def train(
     output_name: Optional[str] = None,
     finder: Optional[str] = None,
     callback: Optional[Callable[[dict[str, Any]], Optional[bool]]] = None,
+    allow_long: bool = False,
 ) -> Model:
     """Trains an ANFIS on rows ``X`` and outputs ``y``, as ``anfis-osl train`` does.
 
@@ -104,6 +105,9 @@ def train(
             ``rmse_check``, ``step`` and ``seconds``; returning False stops training (the
             model then says ``stop_reason == "cancelled"``). An exception it raises stops
             training and is raised from ``train``.
+        allow_long: train even when the cost model (``anfis::cost``: rows x rules x
+            consequents per epoch, times the epochs) estimates more than an hour of CPU or
+            8 GB (``train --allow-long``); otherwise ``ValueError`` names the estimate.
 
     Returns:
         The model of the lowest training RMSE (``anfis-osl train --out``), with its
@@ -130,6 +134,7 @@ def train(
         output_name=output_name,
         finder=finder,
         callback=callback,
+        allow_long=allow_long,
     )
 
 

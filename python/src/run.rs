@@ -4,6 +4,8 @@
 
 use std::sync::Arc;
 
+use anfis_osl::base::Allow;
+use anfis_osl::experiment::cost::{Batch, NavCost, check_episode};
 use anfis_osl::experiment::{
     NavigatorKind, RunOptions, Shard, Sweep, build_navigator, run_episode,
 };
@@ -42,7 +44,8 @@ fn placed(
 /// One episode of `navigator` in `preset` with `seed` (default: the preset's own): the JSON
 /// object `anfis-osl run --json` prints.
 #[pyfunction]
-#[pyo3(signature = (preset, navigator, seed = None, model = None, source = None, start = None))]
+#[pyo3(signature = (preset, navigator, seed = None, model = None, source = None, start = None, allow_long = false))]
+#[allow(clippy::too_many_arguments)]
 pub fn run(
     py: Python<'_>,
     preset: &Bound<'_, PyAny>,
@@ -51,12 +54,25 @@ pub fn run(
     model: Option<&Bound<'_, PyAny>>,
     source: Option<(f64, f64)>,
     start: Option<(f64, f64)>,
+    allow_long: bool,
 ) -> PyResult<String> {
     let p = PyPreset::resolve(preset)?;
     let kind: NavigatorKind = navigator.parse().py()?;
     let model = model_of(model)?;
     let preset = placed(&p, source, start)?;
     let seed = seed.unwrap_or(preset.episode.seed);
+    let nav_cost = NavCost {
+        kind,
+        model: model.as_deref(),
+    };
+    check_episode(
+        &preset,
+        &p.name,
+        nav_cost,
+        false,
+        Allow::keyword(allow_long),
+    )
+    .map_err(|e| value_error(e.to_string()))?;
     let nav = build_navigator(kind, &preset, model.as_ref()).py()?;
     let result = py.detach(|| run_episode(&preset, nav, seed, false));
     serde_json::to_string(&result).map_err(|e| value_error(e.to_string()))
@@ -66,7 +82,8 @@ pub fn run(
 /// core; the results do not depend on it): the JSON of `eval --json`'s summary rows and of
 /// the per-episode records, in the sweep's order.
 #[pyfunction]
-#[pyo3(signature = (presets, navigators, seeds, model = None, starts = None, threads = None))]
+#[pyo3(signature = (presets, navigators, seeds, model = None, starts = None, threads = None, allow_long = false))]
+#[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     py: Python<'_>,
     presets: Vec<Bound<'_, PyAny>>,
@@ -75,6 +92,7 @@ pub fn evaluate(
     model: Option<&Bound<'_, PyAny>>,
     starts: Option<Vec<(f64, f64)>>,
     threads: Option<usize>,
+    allow_long: bool,
 ) -> PyResult<(String, String)> {
     if presets.is_empty() || navigators.is_empty() || seeds.is_empty() {
         return Err(value_error(
@@ -90,14 +108,35 @@ pub fn evaluate(
         .iter()
         .map(|n| n.parse::<NavigatorKind>().py())
         .collect::<PyResult<Vec<_>>>()?;
+    let starts = starts.unwrap_or_default();
+    // The cost model's estimate, before anything is built (`eval --allow-long`'s check).
+    Batch {
+        presets: presets.iter().map(|(_, p)| &**p).collect(),
+        navigators: kinds
+            .iter()
+            .map(|&kind| NavCost {
+                kind,
+                model: model.as_deref(),
+            })
+            .collect(),
+        starts: starts.len().max(1),
+        seeds: seeds.len(),
+        share: 1.0,
+        share_world: true,
+        threads: threads.unwrap_or(0),
+        bytes_per_step: 0.0,
+        keep_trace: false,
+    }
+    .check(
+        "evaluate",
+        ["presets", "navigators", "starts", "seeds"],
+        Allow::keyword(allow_long),
+    )
+    .map_err(|e| value_error(e.to_string()))?;
     let sweep = Sweep {
         presets,
         navigators: kinds.iter().map(|k| k.factory(model.clone())).collect(),
-        starts: starts
-            .unwrap_or_default()
-            .into_iter()
-            .map(|(x, y)| Point2::new(x, y))
-            .collect(),
+        starts: starts.into_iter().map(|(x, y)| Point2::new(x, y)).collect(),
         seeds,
     };
     sweep.shape().shard_len(Shard::WHOLE).py()?;

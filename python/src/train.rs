@@ -130,7 +130,7 @@ pub fn report_dict<'py>(py: Python<'py>, r: &EpochReport) -> PyResult<Bound<'py,
 #[pyo3(signature = (
     x, y, *, mfs = None, mf = "gauss", epochs = 10, step = 0.01, step_dec = 0.9,
     step_inc = 1.1, error_goal = 0.0, method = "hybrid", check = None, input_names = None,
-    output_name = None, finder = None, callback = None,
+    output_name = None, finder = None, callback = None, allow_long = false,
 ))]
 #[allow(clippy::too_many_arguments)]
 fn train(
@@ -150,6 +150,7 @@ fn train(
     output_name: Option<String>,
     finder: Option<&str>,
     callback: Option<Py<PyAny>>,
+    allow_long: bool,
 ) -> PyResult<PyModel> {
     let params = TrainParams {
         mfs: match mfs {
@@ -229,6 +230,13 @@ fn train(
         AnfisError::InvalidData(_) => to_py(&InSet("training data", e)),
         e => to_py(&e),
     })?;
+    // The cost model's estimate, before any epoch (`train --allow-long`'s check).
+    prepared
+        .check_cost(
+            ["epochs", "mfs", "X"],
+            anfis_osl::base::Allow::keyword(allow_long),
+        )
+        .map_err(|e| value_error(e.to_string()))?;
 
     // Signals are handled on the main thread only: elsewhere, without a callback, an epoch
     // need not wait for the GIL at all.

@@ -92,7 +92,7 @@ impl Worlds {
     /// `n_headings`); `threads` worker threads step them (default: one per core; results do
     /// not depend on it). `keep_trace` keeps every step for rendering.
     #[new]
-    #[pyo3(signature = (preset, n, *, action = "heading", n_headings = 8, success_bonus = 1.0, time_penalty_per_s = 0.01, threads = None, keep_trace = false))]
+    #[pyo3(signature = (preset, n, *, action = "heading", n_headings = 8, success_bonus = 1.0, time_penalty_per_s = 0.01, threads = None, keep_trace = false, allow_long = false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         preset: &Bound<'_, PyAny>,
@@ -103,6 +103,7 @@ impl Worlds {
         time_penalty_per_s: f64,
         threads: Option<usize>,
         keep_trace: bool,
+        allow_long: bool,
     ) -> PyResult<Self> {
         let preset = PyPreset::resolve(preset)?;
         const MAX_WORLDS: usize = 4096;
@@ -111,6 +112,28 @@ impl Worlds {
                 "num_envs: {n}: expected 1 to {MAX_WORLDS} worlds"
             )));
         }
+        // An episode in every world, with its trace when kept: the cost model's estimate.
+        let one = anfis_osl::experiment::cost::episode(
+            &preset.preset,
+            anfis_osl::experiment::cost::NavCost {
+                kind: anfis_osl::experiment::NavigatorKind::Zigzag,
+                model: None,
+            },
+            keep_trace,
+        );
+        let all = anfis_osl::base::Estimate::new(one.cpu_s * n as f64, one.bytes * n as f64);
+        anfis_osl::base::cost::check(
+            format!("{n} worlds of {}", preset.name),
+            all,
+            || {
+                format!(
+                    "an episode of each (episode.warmup_s + episode.time_limit_s over episode.dt, the wind grid, the puffs){}",
+                    if keep_trace { ", its trace kept (keep_trace)" } else { "" }
+                )
+            },
+            anfis_osl::base::Allow::keyword(allow_long),
+        )
+        .map_err(|e| value_error(e.to_string()))?;
         let kind = match action {
             "heading" => ActionKind::Heading,
             "declare" => ActionKind::Declare,
