@@ -2,20 +2,14 @@
 //! ask for work no frame can hold (U0 east 1e7 m/s needs 10^12 wind sub-steps per control step;
 //! a warm-up of hours; a plume of millions of puffs). The estimate multiplies counts known
 //! from the parameters alone (steps, wind sub-steps, grid nodes and live puffs from
-//! `sim::WorldConfig::cost`, picture cells from the puffs' largest size) by the time each
-//! unit takes on the 2-core machine of docs/benchmarks.md (`anfis-osl bench sim` on presets
-//! built to load one term each), rounded up.
+//! `sim::WorldConfig::cost`, picture cells from the puffs' largest size) by the simulator's
+//! unit costs (`sim::cost`, measured as docs/benchmarks.md's "Unit costs" says): the
+//! dashboard's bounds are per frame and per step, the worst case of the same model every
+//! command consults.
 
 use crate::experiment::core::preset::MAX_MAP_CELLS;
 use crate::experiment::{NavigatorKind, Preset};
-
-/// Wall time of one wind-node update in one sub-step (s): 3.2 ns measured on a 302 x 302 grid.
-const WIND_CELL_S: f64 = 3.5e-9;
-/// Wall time of one puff in one control step, moved and sensed (s): 19 ns measured for the
-/// move with 20000 puffs, plus the sensor's sum.
-const PUFF_S: f64 = 30e-9;
-/// Wall time of one picture cell one puff touches (s): 0.1-0.3 ns measured, rounded up.
-const SPLAT_CELL_S: f64 = 0.5e-9;
+use crate::sim::cost::{PUFF_STEP_S as PUFF_S, SPLAT_CELL_S, WIND_NODE_S as WIND_CELL_S};
 /// The picture a 200 x 60 terminal draws in braille (pixels across and down).
 const PICTURE_PX: (f64, f64) = (270.0, 230.0);
 

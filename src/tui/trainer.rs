@@ -44,10 +44,24 @@ impl App {
                 if let Some(why) = self.cannot_run_instructor(*instructor) {
                     out.push(why);
                 } else {
-                    let c = cost::estimate(self.preset().get());
-                    let n = (searches * starts.len().max(1)) as f64;
+                    // The cost model `generate` consults: the instructor's work included.
+                    let batch = crate::experiment::cost::Batch {
+                        presets: vec![self.preset().get()],
+                        navigators: vec![crate::experiment::cost::NavCost {
+                            kind: *instructor,
+                            model: None,
+                        }],
+                        starts: starts.len().max(1),
+                        seeds: *searches,
+                        share: 1.0,
+                        share_world: true,
+                        threads: 0,
+                        bytes_per_step: 56.0,
+                        keep_trace: true,
+                    };
+                    let n = batch.episodes();
                     let cores = rayon::current_num_threads().max(1) as f64;
-                    let s = n * (c.warmup_s + c.steps * c.step_s) / cores;
+                    let s = batch.estimate().cpu_s / cores;
                     if s > MAX_GENERATE_S {
                         out.push(format!(
                             "generating {n} searches would take about {s:.0} s (at most \
