@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
 import pytest
 
 import anfis_osl
@@ -109,3 +110,30 @@ def test_built_in_names():
     assert "fu-anfis" in anfis_osl.builtin_models()
     assert anfis_osl.navigator_names() == ["zigzag", "moth", "bayes", "infotaxis", "anfis"]
     assert anfis_osl.navigators.NAMES == tuple(anfis_osl.navigator_names())
+
+
+def test_costly_jobs_raise_naming_the_estimate_and_allow_long():
+    """The cost model the commands consult (docs/reliability.md, "The cost model")."""
+    from anfis_osl import _native
+
+    hours = Preset.from_ron(
+        "(bayes: (cell_m: 0.1, history_m: 1000.0, release_every_m: 0.1, update_every_s: 0.1))",
+        "map.ron",
+    )
+    with pytest.raises(ValueError, match=r"estimated at .* h of CPU.*bayes\.cell_m.*allow_long=True"):
+        anfis_osl.run(hours, "bayes")
+    fine = Preset.from_ron("(bayes: (cell_m: 0.1))", "fine.ron")
+    with pytest.raises(ValueError, match=r"1000 seeds \(seeds\).*allow_long=True"):
+        anfis_osl.evaluate(fine, "bayes", 1000)
+    with pytest.raises(ValueError, match=r"1000000000 epochs \(epochs\).*allow_long=True"):
+        rng = np.random.default_rng(0)
+        anfis_osl.anfis.train(rng.random((20, 2)), rng.random(20), epochs=1_000_000_000)
+    long = Preset.from_ron(
+        "(wind: (nodes: (3, 3)), plume: (max_puffs: 100), infotaxis: (cell_m: 10.0),"
+        " episode: (dt: 0.01, time_limit_s: 999000.0, warmup_s: 0.0))",
+        "long.ron",
+    )
+    with pytest.raises(ValueError, match=r"4096 worlds of long\.ron.*keep_trace"):
+        _native.Worlds(long, 4096, keep_trace=True)
+    # Ordinary jobs pass.
+    assert anfis_osl.run("paper-test2", "moth", seed=1)["steps"] > 0

@@ -19,10 +19,11 @@ pub const FORM_MAC_S: f64 = 55e-12;
 /// One distinct MF-pair product of V, built per row (s): `bench anfis`'s form time less its
 /// gemms, over rows x Q.
 pub const KRON_S: f64 = 1.2e-9;
-/// One entry of the P x P system scattered from G, and its share of the ridge (s).
+/// One entry of the P x P system scattered from G, and its share of the ridge (s): `bench
+/// anfis --rows 20 --mfs 3` (the form phase, 617 ms for 2.6e7 entries under load).
 pub const SCATTER_S: f64 = 15e-9;
 /// One multiply-add of the Cholesky factorisation (s): `bench anfis --rows 20 --mfs 3`
-/// (P = 5103), the solve's time over P^3 / 3.
+/// (P = 5103), the solve's time over P^3 / 3 (3.03 s for 4.4e10, 68 ps, under load).
 pub const SOLVE_MAC_S: f64 = 80e-12;
 /// One rule-input term of the forward pass, error and gradient, per row (s): `bench anfis`'s
 /// gradient phase on one thread (9.9 ms for 16823 x 64 x 7 terms).

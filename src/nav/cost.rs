@@ -11,14 +11,18 @@ use crate::sim::Area;
 
 /// One decision of a navigator without a map (zigzag, moth), its bookkeeping included (s).
 pub const DECIDE_S: f64 = 0.5e-6;
-/// One visit of a Bayesian map cell (s): `time anfis-osl run --navigator bayes` on the
-/// default preset with `bayes.cell_m: 0.1`, over `BayesParams::work`'s count.
+/// One visit of a Bayesian map cell (s): `time anfis-osl run --navigator bayes --seed 1` on
+/// the default preset with `bayes.cell_m: 0.1` (3.8 s of CPU for 214 s of search, about
+/// 2.3 ns per visit of `BayesParams::work`'s count), rounded up.
 pub const MAP_CELL_S: f64 = 3e-9;
-/// One visit of an infotaxis belief cell (s): `cargo bench --bench nav -- "infotaxis
-/// decision"` (25 ns per cell per candidate measured).
+/// One visit of an infotaxis belief cell as `InfotaxisParams::work` counts them (s): `time
+/// anfis-osl run --preset presets/paper-test4.ron --navigator infotaxis --seed 2` (0.51 s of
+/// CPU for 246 s of search; `cargo bench --bench nav -- "infotaxis decision"` gives 28 ns
+/// per cell per candidate, but the count's per-step passes are mostly skipped).
 pub const BELIEF_CELL_S: f64 = 12e-9;
 /// One term of an ANFIS model's evaluation, a rule times an input plus one (s): `cargo
-/// bench --bench nav -- fu-anfis`, less the moth's episode.
+/// bench --bench nav -- fu-anfis`, less the moth's episode (not remeasured: the engine's
+/// forward pass, 10 ns per row of 64 rules x 7 terms, bounds it).
 pub const MODEL_TERM_S: f64 = 3e-9;
 /// Memory per map or belief cell, its scratch arrays included (bytes).
 pub const CELL_BYTES: f64 = 24.0;
