@@ -209,6 +209,12 @@ fn an_incompatible_model_at_max_speed_and_q_quits_at_once() {
     s.expect(10.0, "plume · short.ron · moth");
     s.keys("?");
     s.expect(5.0, "help: keys");
+    // q closes the help (the dashboard stays), a second q quits.
+    s.keys("q");
+    s.wait_for(5.0, |t| {
+        !t.contains("help: keys") && t.contains("plume · short")
+    })
+    .unwrap_or_else(|t| panic!("q did not close the help:\n{t}"));
     let t0 = Instant::now();
     s.keys("q");
     expect_clean_exit(&s, 5.0);

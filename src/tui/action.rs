@@ -131,7 +131,7 @@ impl Action {
     /// What the action does, for the help overlay and the docs.
     pub fn describe(self) -> &'static str {
         match self {
-            Action::Quit => "Quit (the terminal is restored)",
+            Action::Quit => "Quit (q in help, the log or a zoom closes it)",
             Action::Help => "Show or hide this help (up/down scroll it)",
             Action::Pause => "Pause or run the simulation",
             Action::Step => "Advance one control step (pauses)",

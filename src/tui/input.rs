@@ -25,12 +25,19 @@ fn cancelled(key: Key) -> bool {
     key.code == KeyCode::Esc || (key.ctrl && key.code == KeyCode::Char('c'))
 }
 
+/// Whether a key closes the view it is pressed in (help, the log, a zoom) rather than quit:
+/// a quit key without ctrl (`q`). A ctrl quit key (`ctrl-c`) quits from anywhere.
+fn closes_view(key: Key, action: Option<Action>) -> bool {
+    action == Some(Action::Quit) && !key.ctrl
+}
+
 /// Handles one key press.
 pub fn handle_key(app: &mut App, key: Key) {
     let action = app.keymap().action(key);
     let max = app.view().scroll_max();
     match &mut app.mode {
         Mode::Normal => match action {
+            _ if app.view().zoomed() && closes_view(key, action) => app.view_mut().set_zoom(false),
             Some(a) => app.apply(a),
             None if key.code == KeyCode::Esc && app.view().zoomed() => {
                 app.view_mut().set_zoom(false)
@@ -40,7 +47,7 @@ pub fn handle_key(app: &mut App, key: Key) {
         Mode::Help { scroll } | Mode::Log { scroll } => {
             if let Some(s) = scrolled((*scroll).min(max), key) {
                 *scroll = s.min(max);
-            } else if action == Some(Action::Quit) {
+            } else if action == Some(Action::Quit) && !closes_view(key, action) {
                 app.apply(Action::Quit);
             } else if action == Some(Action::MessageLog) && matches!(app.mode, Mode::Help { .. }) {
                 app.apply(Action::MessageLog);

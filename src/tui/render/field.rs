@@ -6,7 +6,7 @@
 use crate::sim::{Picture, PictureGrid, Point2, Weighting};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Color, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
@@ -87,6 +87,21 @@ fn level_bounds(threshold: f64) -> [f64; LEVELS] {
     [t / 100.0, t / (10.0 * s), t / 10.0, t / s, t, t * s]
 }
 
+/// How many times the average cell a map's cell must hold to be shaded at levels 1, 2, 3.
+const MAP_TIMES: [f64; 3] = [2.0, 8.0, 32.0];
+
+/// The average of a map's values (what every cell of a uniform map holds), when it is a
+/// positive finite number.
+fn map_mean(values: &[f64]) -> Option<f64> {
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    (mean.is_finite() && mean > 0.0).then_some(mean)
+}
+
+/// The shade (0 none .. 3) of a map's value `v` against the map's average.
+fn map_level(v: f64, mean: f64) -> usize {
+    MAP_TIMES.iter().take_while(|&&t| v >= t * mean).count()
+}
+
 /// Dots of a braille cell lit from `level`: an ordered dither, so faint plume is sparse.
 const DITHER: [[usize; 2]; 4] = [[1, 4], [5, 2], [3, 6], [6, 3]];
 
@@ -142,7 +157,10 @@ pub fn render(
     buf: &mut Buffer,
     focused: bool,
 ) {
-    let block = super::block(scene.title.clone(), focused, theme).title_bottom(legend(
+    // The title's room: the width less the corners, the spaces around it and the focus mark.
+    let room = usize::from(area.width).saturating_sub(4 + usize::from(focused));
+    let title = super::title::fit(&scene.title, room);
+    let block = super::block(title, focused, theme).title_bottom(legend(
         theme,
         scene.phases,
         scene.estimate_legend,
@@ -178,9 +196,11 @@ pub fn render(
         level(pic.values[j * grid.nx + px], &bounds)
     };
 
-    // Map overlay: the background of each cell by the map's value relative to its maximum.
+    // Map overlay: the background of each cell by how many times the average cell it holds
+    // (MAP_TIMES), so a uniform map (the prior before a detection), or one that has only ruled
+    // out the cells searched, shades nothing and the plume under it stays visible.
     let map = scene.map;
-    let map_max = map.map_or(0.0, |m| m.values.iter().copied().fold(0.0, f64::max));
+    let average = map.and_then(|m| map_mean(m.values));
     let to_world = |cx: u16, cy: u16| -> Point2<f64> {
         let x = a.x_min + (cx as f64 + 0.5) / plot.width as f64 * a.width();
         let y = a.y_max - (cy as f64 + 0.5) / plot.height as f64 * a.height();
@@ -229,7 +249,7 @@ pub fn render(
                     }
                 }
             }
-            if let Some(m) = map.filter(|_| map_max > 0.0) {
+            if let (Some(m), Some(mean)) = (map, average) {
                 let (p, g) = (to_world(cx, cy), &m.grid);
                 let i = ((p.x - g.x_min) / (g.x_max - g.x_min) * g.nx as f64) as usize;
                 let j = ((p.y - g.y_min) / (g.y_max - g.y_min) * g.ny as f64) as usize;
@@ -237,16 +257,7 @@ pub fn render(
                     .values
                     .get(j.min(g.ny.saturating_sub(1)) * g.nx + i.min(g.nx.saturating_sub(1)))
                 {
-                    let r = v / map_max;
-                    let k = if r > 0.6 {
-                        3
-                    } else if r > 0.25 {
-                        2
-                    } else if r > 0.05 {
-                        1
-                    } else {
-                        0
-                    };
+                    let k = map_level(v, mean);
                     if k > 0 {
                         if theme.color {
                             cell.set_bg(theme.map[k]);
@@ -290,7 +301,8 @@ pub fn render(
         if let Some(pos) = to_cell(p)
             && let Some(cell) = buf.cell_mut(pos)
         {
-            cell.set_char(ch).set_style(style);
+            // (Without the map's background, so a marker never sits colour on colour.)
+            cell.set_char(ch).set_bg(Color::Reset).set_style(style);
         }
     };
     for row in scene.trace {

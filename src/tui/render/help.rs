@@ -18,8 +18,8 @@ pub const DIALOG_KEYS: [&str; 8] = [
     "  left/right or space change a choice, enter applies, esc leaves as it was.",
     "Cancel (x): d discards the run, k keeps its best model so far, esc goes on.",
     "Watch view (v): q or esc goes back to the dashboard.",
-    "Help and message log: up/down, pgup/pgdn, home/end scroll; other keys close.",
-    "Zoomed (z): esc or z goes back.",
+    "Help, message log: up/down, pgup/pgdn, home/end scroll; q or other keys close.",
+    "Zoomed (z): esc, z or q goes back. ctrl-c quits from every view.",
 ];
 
 pub fn lines<'a>(keymap: &Keymap, theme: &Theme) -> Vec<Line<'a>> {

@@ -16,6 +16,7 @@ pub mod mfs;
 pub mod series;
 pub mod stats;
 pub mod status;
+pub mod title;
 pub mod training;
 pub mod watch;
 

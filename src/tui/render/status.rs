@@ -21,8 +21,20 @@ fn on(b: bool) -> &'static str {
     if b { "on" } else { "off" }
 }
 
-/// The panel's lines (also what the tests read).
-pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
+/// The first of `forms` (longest first) that fits in `room` characters, else the last.
+fn fitting(forms: Vec<String>, room: usize) -> String {
+    let n = forms.len();
+    forms
+        .into_iter()
+        .enumerate()
+        .find(|(i, f)| f.chars().count() <= room || i + 1 == n)
+        .map_or(String::new(), |(_, f)| f)
+}
+
+/// The panel's lines for an inner width of `width` columns (also what the tests read): the
+/// lines with a seed shorten their words, never the seed.
+pub fn lines<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Line<'a>> {
+    let room = usize::from(width);
     let ep = app.episode().get();
     let world = ep.world();
     let (l, v) = (theme.label, theme.value);
@@ -87,10 +99,13 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
     out.push(Line::from(nav_line));
     let state = if let Some(b) = app.episode().building() {
         let s = cost::estimate(app.preset().get()).warmup_s;
-        (
-            format!("warming up seed {} (~{s:.0} s)...", b.seed()),
-            theme.title,
-        )
+        let seed = b.seed();
+        let forms = vec![
+            format!("warming up seed {seed} (~{s:.0} s)..."),
+            format!("warming up seed {seed}"),
+            format!("seed {seed}"),
+        ];
+        (fitting(forms, room), theme.title)
     } else {
         match ep.outcome() {
             None => (
@@ -112,17 +127,22 @@ pub fn lines<'a>(app: &App, theme: &Theme) -> Vec<Line<'a>> {
         Span::styled(world.plume().len().to_string(), v),
     ]));
     if let Some(last) = app.episode().last_result() {
-        let what = match last.outcome {
-            Outcome::Found => "found",
-            Outcome::TimeLimit => "time limit",
-            Outcome::WrongDeclaration => "wrong place",
+        let (what, short) = match last.outcome {
+            Outcome::Found => ("found", "found"),
+            Outcome::TimeLimit => ("time limit", "timeout"),
+            Outcome::WrongDeclaration => ("wrong place", "wrong"),
         };
+        let (t, seed) = (last.time_s, last.seed);
+        let forms = vec![
+            format!("{what} {t:.1} s, seed {seed}"),
+            format!("{short} {t:.1} s, seed {seed}"),
+            format!("{short} {t:.0} s, seed {seed}"),
+            format!("{short}, seed {seed}"),
+            format!("seed {seed}"),
+        ];
         out.push(Line::from(vec![
             Span::styled("last  ", l),
-            Span::styled(
-                format!("{what} {:.1} s, seed {}", last.time_s, last.seed),
-                v,
-            ),
+            Span::styled(fitting(forms, room.saturating_sub(6)), v),
         ]));
     }
     let model = app.model().name().unwrap_or("none (l loads)").to_string();
@@ -148,6 +168,6 @@ pub fn height(app: &App, avail: u16) -> u16 {
 pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: bool) {
     let block = super::block("status".into(), focused, theme);
     let inner = block.inner(area);
-    let lines = super::fit(lines(app, theme), inner.height as usize, theme);
+    let lines = super::fit(lines(app, theme, inner.width), inner.height as usize, theme);
     Paragraph::new(lines).block(block).render(area, buf);
 }

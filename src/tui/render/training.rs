@@ -24,10 +24,30 @@ fn status(t: &Training) -> (&'static str, Option<String>) {
     }
 }
 
-/// The lines above the chart, each short enough for the 30 columns of an 80 x 24 panel:
-/// epoch and status (or what the run does before its epochs), rate, ETA and rows, the latest
-/// RMSEs, and the legend with the best checking RMSE.
-pub fn lines<'a>(t: &Training, theme: &Theme) -> Vec<Line<'a>> {
+/// `parts` joined by ` · ` into rows of at most `room` characters where they allow it (a part
+/// longer than the room has a row of its own); no part is split. At least one row.
+fn wrap_parts(parts: &[String], room: usize) -> Vec<String> {
+    let mut rows: Vec<String> = Vec::new();
+    for p in parts {
+        match rows.last_mut() {
+            Some(r) if r.chars().count() + 3 + p.chars().count() <= room => {
+                r.push_str(" · ");
+                r.push_str(p);
+            }
+            _ => rows.push(p.clone()),
+        }
+    }
+    if rows.is_empty() {
+        rows.push(String::new());
+    }
+    rows
+}
+
+/// The lines above the chart for an inner width of `width` columns (the 30 of an 80 x 24
+/// panel): epoch and status (or what the run does before its epochs), rate, ETA and rows, the
+/// latest RMSEs and the best checking RMSE (on a line of its own when they do not fit one),
+/// and the legend.
+pub fn lines<'a>(t: &Training, theme: &Theme, width: u16) -> Vec<Line<'a>> {
     let (word, more) = status(t);
     let Some(e) = t.history.last() else {
         let doing = more
@@ -49,21 +69,31 @@ pub fn lines<'a>(t: &Training, theme: &Theme) -> Vec<Line<'a>> {
     if let Some(s) = t.estimate_s() {
         pace.push(format!("ETA {s:.0} s"));
     }
-    out.push(Line::styled(pace.join(" · "), theme.label));
+    for row in wrap_parts(&pace, usize::from(width)) {
+        out.push(Line::styled(row, theme.label));
+    }
     if let Some((train, check)) = t.rows {
         out.push(Line::styled(
             format!("rows {train} train, {check} check"),
             theme.label,
         ));
     }
-    let best = t
-        .best_check()
-        .map_or(String::new(), |(_, v)| format!(" · best check {v:.4}"));
+    let best = t.best_check().map(|(_, v)| format!("best check {v:.4}"));
     let now = match e.rmse_check {
-        Some(c) => format!("train {:.4} check {c:.4}{best}", e.rmse_train),
+        Some(c) => format!("train {:.4} check {c:.4}", e.rmse_train),
         None => format!("train {:.4} (no checking data)", e.rmse_train),
     };
-    out.push(Line::styled(now, theme.value));
+    // The best on the same line when it fits, else on its own: never cut at the border.
+    match best {
+        Some(b) if now.chars().count() + 3 + b.chars().count() <= usize::from(width) => {
+            out.push(Line::styled(format!("{now} · {b}"), theme.value));
+        }
+        Some(b) => {
+            out.push(Line::styled(now, theme.value));
+            out.push(Line::styled(b, theme.value));
+        }
+        None => out.push(Line::styled(now, theme.value)),
+    }
     out.push(chart::legend(theme, t.best_check()));
     out
 }
@@ -79,7 +109,7 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
             .render(inner, buf);
         return;
     };
-    let head = lines(t, theme);
+    let head = lines(t, theme, inner.width);
     let n = (head.len() as u16).min(inner.height);
     Paragraph::new(head).render(Rect { height: n, ..inner }, buf);
     let plot = Rect {

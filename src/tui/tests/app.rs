@@ -174,7 +174,8 @@ fn help_scrolls_and_closes() {
     assert_eq!(a.mode, Mode::Normal);
     press(&mut a, '?');
     press(&mut a, 'q');
-    assert!(a.quit(), "quit works from the help");
+    assert_eq!(a.mode, Mode::Normal, "q closes the help");
+    assert!(!a.quit(), "q in the help does not quit (tests/close.rs)");
 }
 
 #[test]

@@ -1,12 +1,17 @@
 //! The dashboard's tests without a terminal: state transitions ([`app`], [`training`],
-//! [`presets`]), saves, backups and autosaves ([`save`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
-//! insta snapshots ([`render`], [`screens`]), and the keymap table of docs/dashboard.md
-//! ([`docs`]). The end-to-end tests in tmux are `tests/tui_e2e.rs`.
+//! [`presets`]), what a quit key closes ([`close`]), saves, backups and autosaves
+//! ([`save`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
+//! insta snapshots ([`render`], [`screens`]), the maps over the plume ([`map`]), nothing
+//! cut at 80 x 24 ([`fit80`]), and the keymap table of docs/dashboard.md ([`docs`]). The
+//! end-to-end tests in tmux are `tests/tui_e2e.rs`.
 
 mod app;
+mod close;
 mod common;
 mod docs;
+mod fit80;
 mod freeze;
+mod map;
 mod presets;
 mod render;
 mod save;

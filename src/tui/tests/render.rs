@@ -132,12 +132,22 @@ fn the_infotaxis_belief_overlay_toggles() {
     map_overlay_toggles("infotaxis");
 }
 
-/// The navigator `name`'s map is drawn as cell backgrounds, and `m` hides it.
+/// The navigator `name`'s map is drawn as cell backgrounds once it says more than its prior
+/// (seed 2 detects before step 400; `tests/map.rs` has the shading rule), and `m` hides it.
 fn map_overlay_toggles(name: &str) {
-    let Some(mut a) = nav_app(name, 400) else {
+    let Some(kind) = crate::experiment::NavigatorKind::ALL
+        .into_iter()
+        .find(|k| k.name() == name)
+    else {
         eprintln!("SKIPPED: no {name} navigator in this build");
         return;
     };
+    let mut a = app(0);
+    a.episode_mut().choose(kind);
+    a.episode_mut().set_seed(2);
+    a.reset();
+    a.advance(500);
+    a.episode_mut().set_paused(true);
     assert!(
         a.episode().get().navigator().map().is_some(),
         "{name} exposes a map"
