@@ -23,6 +23,9 @@ use crate::base::read::{MAX_DATA_FILE, MAX_MODEL_FILE, read_text};
 /// A trained ANFIS model.
 pub type Model = anfis::Model;
 
+/// The strongest rules the panel's view lists (the panel shows as many as fit).
+pub const RULES_LISTED: usize = 12;
+
 /// One input as the panel shows it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputView {
@@ -112,7 +115,7 @@ fn mf_view_of(model: &Model, values: Vec<Option<f64>>) -> MfView {
     if let Some(w) = row.and_then(|x| model.firing_strengths(&x).ok()) {
         let mut order: Vec<usize> = (0..w.len()).collect();
         order.sort_by(|&a, &b| w[b].total_cmp(&w[a]));
-        for r in order.into_iter().take(3).filter(|&r| w[r] > 0.0) {
+        for r in order.into_iter().take(RULES_LISTED).filter(|&r| w[r] > 0.0) {
             let mfs: Vec<String> = model.rule(r).iter().map(|k| (k + 1).to_string()).collect();
             rules.push((format!("rule {} (mf {})", r + 1, mfs.join(" ")), w[r]));
         }

@@ -109,6 +109,9 @@ pub struct Theme {
     pub highlight: Style,
     pub train: Style,
     pub check: Style,
+    /// One style per membership function of an input, in order (the MF panel): six of the
+    /// 16 colours, none of them the reading marker's.
+    pub mf: [Style; 6],
 }
 
 impl Theme {
@@ -177,6 +180,15 @@ impl Theme {
                 highlight: Style::new().fg(Color::Black).bg(Color::Cyan),
                 train: Style::new().fg(Color::LightCyan),
                 check: Style::new().fg(Color::LightYellow),
+                mf: [
+                    Color::LightCyan,
+                    Color::LightYellow,
+                    Color::LightGreen,
+                    Color::LightMagenta,
+                    Color::LightBlue,
+                    Color::LightRed,
+                ]
+                .map(|c| Style::new().fg(c)),
             }
         } else {
             let plain = Style::new();
@@ -200,6 +212,7 @@ impl Theme {
                 highlight: plain.add_modifier(Modifier::REVERSED),
                 train: plain,
                 check: plain,
+                mf: [plain; 6],
             }
         }
     }

@@ -49,6 +49,18 @@ impl Dots {
     /// Plots `f` over the pixel columns: value 0..=1 maps to bottom..top, and consecutive
     /// columns are joined so steep parts stay connected.
     pub fn plot(&mut self, f: impl Fn(f64) -> Option<f64>, style: Style) {
+        self.plot_stroke(f, style, |_| true);
+    }
+
+    /// As [`Dots::plot`], drawing only the pixel columns `on` accepts (a dotted or dashed
+    /// stroke, so curves tell apart without colour); columns are joined only where both are
+    /// drawn.
+    pub fn plot_stroke(
+        &mut self,
+        f: impl Fn(f64) -> Option<f64>,
+        style: Style,
+        on: impl Fn(usize) -> bool,
+    ) {
         let (pw, ph) = (self.px_w(), self.px_h());
         if pw == 0 || ph == 0 {
             return;
@@ -61,7 +73,7 @@ impl Dots {
             } else {
                 0.0
             };
-            let Some(v) = f(t).filter(|v| v.is_finite()) else {
+            let Some(v) = f(t).filter(|v| v.is_finite() && on(x)) else {
                 prev = None;
                 continue;
             };

@@ -1,16 +1,29 @@
-//! The membership-function panel: for each ANFIS input its MF curves over the input's range,
-//! the current value marked with its grades, and the strongest rules firing now. While a
-//! training run goes, it draws that run's latest epoch's model; its title names the model,
-//! and when inputs do not fit it says how many are hidden.
+//! The membership-function panel: for each ANFIS input its MF curves over the input's range
+//! (`mf_input.rs` draws one input), the current reading marked with its grades, and the
+//! strongest rules firing now. While a training run goes, it draws that run's latest epoch's
+//! model; its title names the model, and when inputs do not fit it says how many are hidden.
+//!
+//! Layout: every input gets the same rows, as many as the panel allows (up to
+//! [`MAX_ROWS`]); from two rows on, an input is a block (label column and curves over its
+//! rows), else one row. The rules go beside the curves when the panel is wide enough
+//! ([`rules_width`] plus curves of [`MIN_CURVE_W`]), else below them (up to 3).
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
-use super::dots::Dots;
+use super::mf_input::{self, draw_block, draw_row};
 use crate::tui::app::App;
 use crate::tui::model::{self, MfView};
 use crate::tui::theme::Theme;
+
+/// Most text rows one input's curves get.
+pub const MAX_ROWS: u16 = 10;
+/// Fewest columns of curves beside the rules column.
+const MIN_CURVE_W: u16 = 24;
+/// Rules listed below the curves at most.
+const RULES_BELOW: u16 = 3;
+const RULES_TITLE: &str = "rules firing now";
 
 /// The model drawn and its title: the running training's latest epoch, else the model in use.
 fn shown(app: &App) -> Option<(MfView, String)> {
@@ -40,7 +53,8 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
         Some((_, name)) => format!("MFs · {name}"),
         None => "membership functions".into(),
     };
-    let block = super::block(title, focused, theme);
+    let room = usize::from(area.width).saturating_sub(4 + usize::from(focused));
+    let block = super::block(super::title::fit(&title, room), focused, theme);
     let inner = block.inner(area);
     block.render(area, buf);
     let Some((view, _)) = got.filter(|(v, _)| !v.inputs.is_empty()) else {
@@ -53,120 +67,130 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
     draw_view(&view, theme, inner, buf);
 }
 
-fn draw_view(view: &MfView, theme: &Theme, inner: Rect, buf: &mut Buffer) {
-    let n = view.inputs.len() as u16;
-    // Every input gets a line; with room, a label line and up to 4 rows of curves each,
-    // otherwise the label and the curves share one line. Rules get what is left (up to 3).
-    let two_line = inner.height >= 2 * n;
-    let curve_h = if two_line {
-        (inner.height.saturating_sub(3) / n)
-            .saturating_sub(1)
-            .clamp(1, 4)
+/// The rules column's width: its widest line.
+fn rules_width(view: &MfView) -> u16 {
+    let widest = view
+        .rules
+        .iter()
+        .map(|(label, _)| label.chars().count() + 5)
+        .max()
+        .unwrap_or(0);
+    widest.max(RULES_TITLE.len()) as u16
+}
+
+/// The label column of a block: the widest name and reading, and the grades on one row
+/// where a third of the panel holds them (else they wrap).
+fn label_width(view: &MfView, inner: Rect) -> u16 {
+    let widest = view
+        .inputs
+        .iter()
+        .map(|i| {
+            mf_input::head(i)
+                .chars()
+                .count()
+                .max(mf_input::grades_width(i))
+        })
+        .max()
+        .unwrap_or(0) as u16;
+    widest.clamp(4, (inner.width / 3).max(9))
+}
+
+/// How the panel is laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Plan {
+    /// Text rows per input.
+    pub rows: u16,
+    /// The label column of a block, or the name column of one-row inputs.
+    pub label_w: u16,
+    /// The rules column's width when the rules are beside the curves.
+    pub rules_beside: Option<u16>,
+}
+
+/// The layout of `view` in `inner`.
+pub fn plan(view: &MfView, inner: Rect) -> Plan {
+    let n = (view.inputs.len() as u16).max(1);
+    let label_w = label_width(view, inner);
+    let rules_w = rules_width(view);
+    let beside = (!view.rules.is_empty() && inner.width >= label_w + 1 + MIN_CURVE_W + 1 + rules_w)
+        .then_some(rules_w);
+    let below = if beside.is_some() {
+        0
     } else {
-        1
+        RULES_BELOW.min(view.rules.len() as u16)
     };
-    let used = if two_line { n * (1 + curve_h) } else { n };
-    let rule_rows = inner
-        .height
-        .saturating_sub(used)
-        .min(3)
-        .min(view.rules.len() as u16);
-    // When not every input fits, the last row says how many are hidden.
-    let fits = if two_line { n * 2 } else { n };
-    let hint = u16::from(inner.height < fits);
-    let avail = inner.height.saturating_sub(rule_rows).saturating_sub(hint);
-    let styles = [theme.train, theme.check, theme.good, theme.bad];
-    let mut y = inner.y;
-    let mut drawn = 0usize;
-    for input in &view.inputs {
-        if y + 1 > inner.y + avail {
-            break;
-        }
-        drawn += 1;
-        let [lo, hi] = input.range;
-        let grades: Vec<String> = match input.value {
-            Some(x) => input
-                .mfs
-                .iter()
-                .map(|m| format!("{:.2}", m.eval(x)))
-                .collect(),
-            None => Vec::new(),
-        };
-        let head = match (input.value, two_line) {
-            (Some(x), true) => format!(
-                "{} = {x:.3} [{lo:.3}, {hi:.3}] mu {}",
-                input.name,
-                grades.join(" ")
-            ),
-            (None, true) => format!("{} [{lo:.3}, {hi:.3}]", input.name),
-            (Some(x), false) => format!("{} {x:.2} {}", input.name, grades.join(" ")),
-            (None, false) => input.name.clone(),
-        };
-        let text_w = if two_line {
-            inner.width
-        } else {
-            (inner.width / 2).min(24)
-        };
-        buf.set_stringn(inner.x, y, &head, text_w as usize, theme.label);
-        let (x0, h) = if two_line {
-            y += 1;
-            (inner.x, curve_h.min((inner.y + avail).saturating_sub(y)))
-        } else {
-            (inner.x + text_w, 1)
-        };
-        if h == 0 {
-            continue;
-        }
-        let w = inner.width - (x0 - inner.x);
-        let mut dots = Dots::new(w as usize, h as usize);
-        for (k, mf) in input.mfs.iter().enumerate() {
-            dots.plot(
-                |t| Some(mf.eval(lo + t * (hi - lo))),
-                styles[k % styles.len()],
-            );
-        }
-        let plot = Rect {
-            x: x0,
-            y,
-            width: w,
-            height: h,
-        };
-        dots.write(plot, buf);
-        if let Some(x) = input.value.filter(|_| hi > lo && w > 0) {
-            let f = ((x - lo) / (hi - lo)).clamp(0.0, 1.0);
-            let col = plot.x + (f * (w - 1) as f64).round() as u16;
-            for r in 0..h {
-                if let Some(c) = buf.cell_mut((col, y + r)) {
-                    if c.symbol() == " " {
-                        c.set_char('│');
-                    }
-                    c.set_style(theme.highlight);
-                }
-            }
-        }
-        y += h;
+    // The curves before the rules: two rows an input where the panel has them.
+    let mut rows = inner.height.saturating_sub(below) / n;
+    if rows < 2 {
+        rows = inner.height / n;
     }
-    if drawn < view.inputs.len() && inner.height > 0 {
-        let msg = format!(
-            "▾ {} of {} inputs shown (z zooms)",
-            drawn,
-            view.inputs.len()
-        );
-        let row = inner.y + inner.height - 1;
-        buf.set_stringn(inner.x, row, msg, inner.width as usize, theme.dim);
+    let rows = rows.clamp(1, MAX_ROWS);
+    let label_w = if rows >= 2 {
+        label_w
+    } else {
+        view.inputs
+            .iter()
+            .map(|i| i.name.chars().count() as u16)
+            .max()
+            .unwrap_or(1)
+    };
+    Plan {
+        rows,
+        label_w,
+        rules_beside: beside,
+    }
+}
+
+fn draw_view(view: &MfView, theme: &Theme, inner: Rect, buf: &mut Buffer) {
+    let p = plan(view, inner);
+    let mut curves = inner;
+    if let Some(w) = p.rules_beside {
+        curves.width = inner.width.saturating_sub(w + 1);
+        let x = inner.x + inner.width - w;
+        buf.set_stringn(x, inner.y, RULES_TITLE, usize::from(w), theme.dim);
+        for (k, (label, s)) in view.rules.iter().enumerate() {
+            let y = inner.y + 1 + k as u16;
+            if y >= inner.y + inner.height {
+                break;
+            }
+            let line = format!("{s:.2} {label}");
+            buf.set_stringn(x, y, line, usize::from(w), theme.value);
+        }
+    }
+    let n = view.inputs.len() as u16;
+    // When not every input fits, the last row says how many are hidden.
+    let hint = u16::from(inner.height < n * p.rows);
+    let avail = inner.height.saturating_sub(hint);
+    let fits = (avail / p.rows) as usize;
+    let mut y = inner.y;
+    for input in view.inputs.iter().take(fits) {
+        let rect = Rect {
+            x: curves.x,
+            y,
+            width: curves.width,
+            height: p.rows,
+        };
+        if p.rows >= 2 {
+            draw_block(input, theme, rect, p.label_w, buf);
+        } else {
+            draw_row(input, theme, rect, p.label_w, buf);
+        }
+        y += p.rows;
+    }
+    if fits < view.inputs.len() {
+        let msg = format!("▾ {} of {} inputs shown (z zooms)", fits, view.inputs.len());
+        let row = inner.y + inner.height.saturating_sub(1);
+        buf.set_stringn(inner.x, row, msg, usize::from(inner.width), theme.dim);
         return;
     }
-    for (label, w) in view.rules.iter().take(rule_rows as usize) {
+    if p.rules_beside.is_some() {
+        return;
+    }
+    for (label, s) in view.rules.iter().take(usize::from(RULES_BELOW)) {
         if y >= inner.y + inner.height {
             break;
         }
-        buf.set_stringn(
-            inner.x,
-            y,
-            format!("{w:.2} {label}"),
-            inner.width as usize,
-            theme.value,
-        );
+        let line = format!("{s:.2} {label}");
+        buf.set_stringn(inner.x, y, line, usize::from(inner.width), theme.value);
         y += 1;
     }
 }

@@ -12,6 +12,7 @@ pub mod field;
 pub mod form;
 pub mod help;
 pub mod messages;
+pub mod mf_input;
 pub mod mfs;
 pub mod series;
 pub mod stats;

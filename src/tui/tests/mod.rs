@@ -12,6 +12,7 @@ mod docs;
 mod fit80;
 mod freeze;
 mod map;
+mod mfs;
 mod presets;
 mod render;
 mod save;
