@@ -53,6 +53,7 @@
 
 pub mod bench;
 mod chunks;
+mod cost;
 mod data;
 mod dataset;
 mod error;
@@ -80,6 +81,7 @@ mod train_data;
 #[cfg(test)]
 mod tests;
 
+pub use cost::{EpochCost, epoch_cost};
 pub use data::{parse_csv, read_csv};
 pub use dataset::Dataset;
 pub use error::{AnfisError, Result};

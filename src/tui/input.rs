@@ -89,6 +89,7 @@ pub fn handle_key(app: &mut App, key: Key) {
             KeyCode::Enter => app.finish_train_setup(),
             _ => {
                 setup.handle(key);
+                app.refresh_train_preview();
             }
         },
         Mode::QuitSave => match key.code {

@@ -64,6 +64,7 @@ pub(crate) mod terminal;
 mod tests;
 pub(crate) mod theme;
 pub(crate) mod train;
+pub(crate) mod train_cost;
 pub(crate) mod train_run;
 pub(crate) mod train_setup;
 pub(crate) mod train_spec;

@@ -8,7 +8,9 @@ use std::time::Duration;
 use super::messages::Level;
 use super::model::Model;
 use super::train::{Job, JobMsg, TrainStatus, Training};
+use super::train_cost::{Measured, unit_seconds};
 use super::train_setup::TrainSetup;
+use crate::anfis::{TrainParams, epoch_cost};
 
 /// What an ended run leaves for the dashboard.
 pub enum RunEnd {
@@ -38,6 +40,8 @@ pub struct TrainRun {
     keep_on_cancel: bool,
     /// Runs started so far (a trained model is named by its run's number).
     runs: usize,
+    /// The inputs and parameters of the latest run, to weigh its epochs' times.
+    plan: Option<(usize, TrainParams)>,
 }
 
 impl TrainRun {
@@ -60,6 +64,28 @@ impl TrainRun {
     /// The latest epoch's model of the running job.
     pub fn snapshot(&self) -> Option<&Model> {
         self.snapshot.as_ref()
+    }
+
+    /// Keeps the latest run's inputs and parameters, for [`TrainRun::measured`].
+    pub fn set_plan(&mut self, inputs: usize, params: TrainParams) {
+        self.plan = Some((inputs, params));
+    }
+    /// The mean wall time of the latest run's last 20 epochs on this machine, and what the
+    /// unit costs estimate for that run (its rows as trained), once it has epochs.
+    pub fn measured(&self) -> Option<Measured> {
+        let t = self.progress.as_ref()?;
+        let (inputs, p) = self.plan.as_ref()?;
+        let (rows, _) = t.rows?;
+        let recent = &t.history[t.history.len().saturating_sub(20)..];
+        if recent.is_empty() {
+            return None;
+        }
+        let epoch_s = recent.iter().map(|r| r.seconds).sum::<f64>() / recent.len() as f64;
+        let cost = epoch_cost(rows, *inputs, &p.mfs, p.mf_kind, p.method).ok()?;
+        Some(Measured {
+            epoch_s,
+            estimated_s: unit_seconds(&cost),
+        })
     }
 
     /// Shows `t` in the training panel (the job aside: tests, [`super::Headless`]).

@@ -7,6 +7,7 @@
 use super::complete::complete;
 use super::keys::{Key, KeyCode};
 use super::lineedit::LineEdit;
+use super::train_cost::Preview;
 use crate::anfis::{Method, MfKind};
 use crate::experiment::NavigatorKind;
 use crate::experiment::core::generate::GenerateSpec;
@@ -75,6 +76,16 @@ pub enum Checking {
 }
 
 impl Row {
+    /// The row's group (what pgup/pgdn jump between): the data, the checking data, the
+    /// MFs, the learning.
+    pub fn group(self) -> usize {
+        match self {
+            Row::Data | Row::Instructor | Row::Searches | Row::Starts | Row::CsvFile => 0,
+            Row::Checking | Row::SplitEvery | Row::CheckFile => 1,
+            Row::Mfs | Row::MfType => 2,
+            _ => 3,
+        }
+    }
     /// The row's label.
     pub fn label(self) -> &'static str {
         match self {
@@ -123,6 +134,11 @@ pub struct TrainSetup {
     pub errors: Vec<String>,
     /// Names matching the last tab in a file row.
     pub candidates: Vec<String>,
+    /// What the set-up will cost (`train_cost.rs`), or why the engine would refuse its
+    /// grid; `None` while a row it needs does not parse.
+    pub preview: Option<Result<Preview, String>>,
+    /// Enter was pressed once on a set-up above `train_cost::CONFIRM_S`: the next starts it.
+    pub confirm: bool,
 }
 
 impl Default for TrainSetup {
@@ -143,6 +159,8 @@ impl Default for TrainSetup {
             selected: 0,
             errors: Vec::new(),
             candidates: Vec::new(),
+            preview: None,
+            confirm: false,
         }
     }
 }
@@ -222,6 +240,25 @@ impl TrainSetup {
         rows[self.selected.min(rows.len() - 1)]
     }
 
+    /// Moves to the first row of the next group (`down`), or of this group, or of the one
+    /// before when already there.
+    pub fn jump_group(&mut self, down: bool) {
+        let rows = self.rows();
+        let at = self.selected.min(rows.len() - 1);
+        let g = rows[at].group();
+        let first = |g: usize| rows.iter().position(|r| r.group() == g);
+        self.selected = if down {
+            rows.iter()
+                .position(|r| r.group() > g)
+                .unwrap_or(rows.len() - 1)
+        } else {
+            match first(g) {
+                Some(f) if f < at => f,
+                _ => (0..g).rev().find_map(first).unwrap_or(0),
+            }
+        };
+    }
+
     /// Handles a key other than enter and esc; false when it is not the dialog's.
     pub fn handle(&mut self, key: Key) -> bool {
         let n = self.rows().len();
@@ -234,8 +271,10 @@ impl TrainSetup {
                 self.candidates = c.candidates;
                 return true;
             }
-            KeyCode::Down | KeyCode::Tab => self.selected = (self.selected + 1) % n,
-            KeyCode::Up | KeyCode::BackTab => self.selected = (self.selected + n - 1) % n,
+            // Up and down stop at the ends (no wrap from the last row to the first).
+            KeyCode::Down | KeyCode::Tab => self.selected = (self.selected + 1).min(n - 1),
+            KeyCode::Up | KeyCode::BackTab => self.selected = self.selected.saturating_sub(1),
+            KeyCode::PageDown | KeyCode::PageUp => self.jump_group(key.code == KeyCode::PageDown),
             KeyCode::Left | KeyCode::Right | KeyCode::Char(' ') if choices > 0 => {
                 let c = &mut self.choices[at(row)];
                 *c = if key.code == KeyCode::Left {

@@ -3,12 +3,14 @@
 //! at once when it can), cancelled (discarded, or its best model so far kept, as the user
 //! chose) or failed.
 
-use super::app::{App, Mode};
+use super::app::{App, Mode, Panel};
 use super::cost;
 use super::messages::Level;
 use super::model::{self, Model};
 use super::train::{Job, JobMsg};
+use super::train_cost::{self, ROWS_PER_SEARCH, csv_shape};
 use super::train_run::RunEnd;
+use super::train_setup::{Checking, Data, Row, TrainSetup};
 use super::train_spec::{CheckSpec, DataSpec, TrainSpec};
 use crate::base::read::{MAX_DATA_FILE, check_readable};
 use crate::experiment::NavigatorKind;
@@ -23,7 +25,23 @@ impl App {
             self.say(Level::Warn, "training is already running (x cancels it)");
             return;
         }
-        self.mode = Mode::TrainSetup(self.training().last_setup().cloned().unwrap_or_default());
+        let mut setup = self.training().last_setup().cloned().unwrap_or_default();
+        // On its first row, without the errors, matches and question of the last time.
+        setup.selected = 0;
+        setup.errors.clear();
+        setup.candidates.clear();
+        self.mode = Mode::TrainSetup(setup);
+        self.refresh_train_preview();
+    }
+
+    /// Recomputes what the open dialog's set-up will cost (after every key but enter: an
+    /// edit also withdraws a confirmation asked for).
+    pub fn refresh_train_preview(&mut self) {
+        let measured = self.training().measured();
+        if let Mode::TrainSetup(s) = &mut self.mode {
+            s.confirm = false;
+            s.preview = preview_of(s, measured);
+        }
     }
 
     /// Why the spec cannot start: files that cannot be read, a generation too costly.
@@ -75,6 +93,26 @@ impl App {
             return;
         };
         let setup = setup.clone();
+        match &setup.preview {
+            Some(Err(why)) => {
+                return self.refuse_setup(vec![format!("{}: {why}", Row::Mfs.label())]);
+            }
+            Some(Ok(p)) if p.needs_confirm() && !setup.confirm => {
+                let ask = format!(
+                    "this run is estimated at {} (over {}): enter again to start it, or \
+                     change the set-up",
+                    train_cost::duration(p.total_s),
+                    train_cost::duration(train_cost::CONFIRM_S)
+                );
+                self.refuse_setup(vec![ask]);
+                if let Mode::TrainSetup(s) = &mut self.mode {
+                    s.confirm = true;
+                }
+                return;
+            }
+            _ => {}
+        }
+        let inputs = setup_inputs(&setup);
         let result = setup.spec(self.preset().get()).and_then(|spec| {
             let problems = self.spec_problems(&spec);
             if problems.is_empty() {
@@ -97,22 +135,34 @@ impl App {
                 DataSpec::Csv(p) => p.display().to_string(),
             };
             let epochs = spec.params.epochs;
+            let params = spec.params.clone();
             model::start_training(spec, self.preset().get(), self.episode().seed())
-                .map(|job| (job, format!("training started: {epochs} epochs on {what}")))
+                .map(|job| {
+                    let text = format!("training started: {epochs} epochs on {what}");
+                    (job, text, params)
+                })
                 .map_err(|e| vec![e.to_string()])
         });
         match started {
-            Ok((job, text)) => {
+            Ok((job, text, params)) => {
                 self.training_mut().remember(setup);
                 self.mode = Mode::Normal;
                 self.begin_job(job);
+                if let Some(n) = inputs {
+                    self.training_mut().set_plan(n, params);
+                }
+                // The run's panel comes into view.
+                self.view_mut().focus_on(Panel::Training);
                 self.say(Level::Info, text);
             }
-            Err(errors) => {
-                if let Mode::TrainSetup(s) = &mut self.mode {
-                    s.errors = errors;
-                }
-            }
+            Err(errors) => self.refuse_setup(errors),
+        }
+    }
+
+    /// The dialog stays open and shows why.
+    fn refuse_setup(&mut self, errors: Vec<String>) {
+        if let Mode::TrainSetup(s) = &mut self.mode {
+            s.errors = errors;
         }
     }
 
@@ -178,4 +228,63 @@ impl App {
             Some(why) => self.say(Level::Warn, format!("{how}; {why}; w saves it")),
         }
     }
+}
+
+/// The model's inputs the set-up trains: the six a generation writes, or a CSV file's columns
+/// but the last; `None` when the file cannot be read.
+fn setup_inputs(s: &TrainSetup) -> Option<usize> {
+    match s.data() {
+        Data::Generate => Some(crate::nav::InputRow::PAPER.names().len()),
+        Data::Csv => csv_shape(std::path::Path::new(s.text(Row::CsvFile).trim()))
+            .map(|(columns, _, _)| columns.saturating_sub(1)),
+    }
+}
+
+/// What the dialog's set-up will cost; `None` while a row it needs does not parse or the
+/// data file cannot be read (the checks on enter name those).
+fn preview_of(
+    s: &TrainSetup,
+    measured: Option<train_cost::Measured>,
+) -> Option<Result<train_cost::Preview, String>> {
+    let mfs: Vec<usize> = s
+        .text(Row::Mfs)
+        .split(',')
+        .map(|t| t.trim().parse::<usize>())
+        .collect::<Result<_, _>>()
+        .ok()?;
+    let epochs = s.text(Row::Epochs).trim().parse::<usize>().ok()?;
+    let (inputs, rows, exact) = match s.data() {
+        Data::Generate => {
+            let searches = s.text(Row::Searches).trim().parse::<usize>().ok()?;
+            let starts = s
+                .text(Row::Starts)
+                .split(';')
+                .filter(|p| !p.trim().is_empty())
+                .count()
+                .max(1);
+            let inputs = crate::nav::InputRow::PAPER.names().len();
+            (inputs, searches * starts * ROWS_PER_SEARCH, false)
+        }
+        Data::Csv => {
+            let (columns, rows, exact) =
+                csv_shape(std::path::Path::new(s.text(Row::CsvFile).trim()))?;
+            (columns.saturating_sub(1), rows, exact)
+        }
+    };
+    let train_rows = match s.checking() {
+        Checking::Split => match s.text(Row::SplitEvery).trim().parse::<usize>() {
+            Ok(k) if k > 1 => rows - rows / k,
+            _ => rows,
+        },
+        _ => rows,
+    };
+    Some(train_cost::preview(
+        (train_rows, exact),
+        inputs,
+        &mfs,
+        s.mf_kind(),
+        s.method(),
+        epochs,
+        measured,
+    ))
 }

@@ -164,7 +164,7 @@ pub fn render_prompt(prompt: &Prompt, theme: &Theme, area: Rect, buf: &mut Buffe
 }
 
 /// `text` in lines of at most `width` characters, broken at spaces (a longer word is cut).
-fn wrap(text: &str, width: usize) -> Vec<String> {
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
     let width = width.max(1);
     let mut lines: Vec<String> = Vec::new();
     let mut line = String::new();
@@ -189,8 +189,16 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     lines
 }
 
+/// A dialog's width on `area`: `base` columns at 80, growing with the terminal up to `max`.
+pub fn dialog_width(area: Rect, base: u16, max: u16) -> u16 {
+    area.width
+        .saturating_sub(4)
+        .clamp(base.min(area.width), max.max(base))
+        .min(area.width)
+}
+
 pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let w = 76u16.min(area.width);
+    let w = dialog_width(area, 76, 120);
     let label_w = 20usize;
     let value_w = (w as usize).saturating_sub(label_w + 4);
     let rows = s.rows();
@@ -218,10 +226,34 @@ pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer)
         }
         lines.push(Line::from(spans));
     }
-    lines.extend(candidates(&s.candidates, w as usize - 2, theme));
-    for e in &s.errors {
-        lines.push(Line::styled(e.clone(), theme.bad));
+    let inner_w = (w as usize).saturating_sub(2);
+    lines.extend(candidates(&s.candidates, inner_w, theme));
+    // What the set-up will cost, before enter; why the engine would refuse it.
+    let mut tail: Vec<Line<'_>> = Vec::new();
+    match &s.preview {
+        Some(Ok(p)) => {
+            for l in p.lines() {
+                for chunk in wrap(&l, inner_w) {
+                    tail.push(Line::styled(chunk, theme.value));
+                }
+            }
+        }
+        Some(Err(why)) => {
+            let text = format!("{}: {why}", crate::tui::train_setup::Row::Mfs.label());
+            for chunk in wrap(&text, inner_w) {
+                tail.push(Line::styled(chunk, theme.bad));
+            }
+        }
+        None => {}
     }
+    // Errors wrap at the dialog's edge: none is cut.
+    for e in &s.errors {
+        for chunk in wrap(e, inner_w) {
+            tail.push(Line::styled(chunk, theme.bad));
+        }
+    }
+    let tail_n = tail.len();
+    lines.extend(tail);
     lines.push(Line::styled(
         "enter starts · up/down move · left/right choose · tab completes · esc",
         theme.dim,
@@ -229,7 +261,7 @@ pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer)
     let h = (lines.len() as u16 + 2).min(area.height);
     // At 80 x 24 the dialog may not fit: keep the selected row in view.
     let room = h.saturating_sub(2) as usize;
-    let skip = (selected + 1).saturating_sub(room.saturating_sub(s.errors.len() + 1));
+    let skip = (selected + 1).saturating_sub(room.saturating_sub(tail_n + 1));
     let lines = lines.into_iter().skip(skip).collect();
     popup(
         lines,

@@ -6,12 +6,12 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
-use super::dialogs::{edit_line, popup};
+use super::dialogs::{dialog_width, edit_line, popup, wrap};
 use crate::tui::form::{Form, unit};
 use crate::tui::theme::Theme;
 
 pub fn render_form(form: &Form, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let w = 76u16.min(area.width);
+    let w = dialog_width(area, 76, 120);
     let label_w = 26usize;
     let value_w = (w as usize).saturating_sub(label_w + 4);
     // Rows: a header before each group, then its fields; `at[k]` is field k's row.
@@ -48,7 +48,8 @@ pub fn render_form(form: &Form, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let mut tail: Vec<Line<'_>> = form
         .errors
         .iter()
-        .map(|e| Line::styled(e.clone(), theme.bad))
+        .flat_map(|e| wrap(e, (w as usize).saturating_sub(2)))
+        .map(|e| Line::styled(e, theme.bad))
         .collect();
     if form.turbulence_rule {
         tail.push(Line::styled(

@@ -8,6 +8,7 @@
 mod app;
 mod close;
 mod common;
+mod dialog;
 mod docs;
 mod fit80;
 mod freeze;
