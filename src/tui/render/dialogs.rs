@@ -238,13 +238,14 @@ pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer)
                 }
             }
         }
-        Some(Err(why)) => {
+        // (Once enter refused it, the error below says it.)
+        Some(Err(why)) if s.errors.is_empty() => {
             let text = format!("{}: {why}", crate::tui::train_setup::Row::Mfs.label());
             for chunk in wrap(&text, inner_w) {
                 tail.push(Line::styled(chunk, theme.bad));
             }
         }
-        None => {}
+        Some(Err(_)) | None => {}
     }
     // Errors wrap at the dialog's edge: none is cut.
     for e in &s.errors {
