@@ -9,7 +9,10 @@
 //! them (a Cholesky factorisation, P^3 / 3 multiply-adds) and takes a gradient step over
 //! every row and rule. A backprop epoch skips the first two, so the hybrid figure bounds it.
 
+use super::error::{Result as AnfisResult, invalid_param};
 use super::mf::MfKind;
+use super::model::checked_rules;
+use super::params::{MAX_CONSEQUENTS, MAX_RULES};
 use super::recipe::Prepared;
 use crate::base::cost::{Allow, Estimate, TooCostly, check, seconds_text};
 
@@ -124,6 +127,65 @@ impl Prepared {
     }
 }
 
+/// A grid's sizes and one epoch's estimated time, checked against the engine's limits before
+/// anything is allocated (the training dialog shows them before `enter`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpochCost {
+    /// Rules of the grid.
+    pub rules: usize,
+    /// Consequent parameters: rules x (inputs + 1).
+    pub consequents: usize,
+    /// Premise parameters: every MF's (2 for gauss, 3 for gbell).
+    pub premises: usize,
+    /// One hybrid epoch's CPU time on one thread (s), [`epoch_for`].
+    pub seconds: f64,
+}
+
+/// The sizes and time of an epoch on `rows` rows of `inputs` inputs with `mfs` MFs per input
+/// (one count for every input, or one per input); an error names `mfs` when the engine would
+/// refuse the grid: a count list of the wrong length, a zero, more than [`MAX_RULES`] rules
+/// or more than [`MAX_CONSEQUENTS`] consequents.
+pub fn epoch_cost(rows: usize, inputs: usize, mfs: &[usize], kind: MfKind) -> AnfisResult<EpochCost> {
+    let counts = match mfs.len() {
+        1 => vec![mfs[0]; inputs],
+        k if k == inputs => mfs.to_vec(),
+        k => {
+            return Err(invalid_param(
+                "mfs",
+                format!("{k} MF counts given for {inputs} inputs"),
+            ));
+        }
+    };
+    if counts.contains(&0) {
+        return Err(invalid_param("mfs", "need at least 1 MF per input"));
+    }
+    let rules = checked_rules(&counts)
+        .filter(|&r| r <= MAX_RULES)
+        .ok_or_else(|| {
+            invalid_param(
+                "mfs",
+                format!("{counts:?} MFs make more than {MAX_RULES} rules"),
+            )
+        })?;
+    let consequents = rules * (inputs + 1);
+    if consequents > MAX_CONSEQUENTS {
+        return Err(invalid_param(
+            "mfs",
+            format!(
+                "{rules} rules x {} = {consequents} consequents; at most {MAX_CONSEQUENTS} \
+                 are supported",
+                inputs + 1
+            ),
+        ));
+    }
+    Ok(EpochCost {
+        rules,
+        consequents,
+        premises: counts.iter().sum::<usize>() * kind.n_params(),
+        seconds: epoch_for(rows, &counts, kind),
+    })
+}
+
 /// The sizes an epoch's cost is made of, as floats (they can pass any integer).
 struct Sizes {
     rows: f64,
@@ -175,5 +237,21 @@ mod tests {
         assert!(epoch(usize::MAX, 4096, usize::MAX, MfKind::GBell).is_infinite());
         let t = training(16823, &[2; 6], MfKind::Gauss, 500);
         assert!(t.cpu_s < 60.0 && t.bytes < 200e6, "{t:?}");
+    }
+
+    #[test]
+    fn the_paper_grid_and_the_limits() {
+        let c = epoch_cost(1000, 6, &[2], MfKind::Gauss).expect("fits");
+        assert_eq!((c.rules, c.consequents, c.premises), (64, 448, 24));
+        assert_eq!(c.seconds, epoch(1000, 6, 2, MfKind::Gauss));
+        let b = epoch_cost(1000, 6, &[2], MfKind::GBell).expect("fits");
+        assert_eq!(b.premises, 36);
+        assert!(epoch_cost(10, 6, &[3], MfKind::Gauss).is_ok(), "5103");
+        let e = epoch_cost(10, 6, &[4], MfKind::Gauss).unwrap_err();
+        assert!(e.to_string().contains("28672 consequents"), "{e}");
+        let e = epoch_cost(10, 6, &[10], MfKind::Gauss).unwrap_err();
+        assert!(e.to_string().contains("more than 65536 rules"), "{e}");
+        assert!(epoch_cost(10, 6, &[2, 2], MfKind::Gauss).is_err());
+        assert!(epoch_cost(10, 2, &[2, 0], MfKind::Gauss).is_err());
     }
 }

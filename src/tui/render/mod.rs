@@ -12,10 +12,12 @@ pub mod field;
 pub mod form;
 pub mod help;
 pub mod messages;
+pub mod mf_input;
 pub mod mfs;
 pub mod series;
 pub mod stats;
 pub mod status;
+pub mod title;
 pub mod training;
 pub mod watch;
 
