@@ -1,15 +1,19 @@
 //! The foundation under every layer, with no knowledge of odor, wind or fuzzy logic: the
 //! field-error vocabulary and checked parameters ([`check`]), files written so that a reader
-//! never sees half of one ([`fs`]), input files read only when they are regular files of a
-//! capped size ([`read`]), the [`fingerprint`] of a text's contents, and the named
-//! random streams of a seed ([`Stream`]). Every other module may import this one; it imports
+//! never sees half of one ([`fs`]; [`live`] for one followed while it is written), input files read only when they are regular files of a
+//! capped size ([`read`]), the [`fingerprint`] of a text's contents, input quoted back in
+//! messages escaped and capped ([`text`]), text fields of CSV files guarded against formula
+//! injection ([`csv_text`]), and the named random streams of a seed ([`Stream`]). Every other module may import this one; it imports
 //! nothing of the crate.
 
 pub mod check;
+pub mod csv_text;
 mod fingerprint;
 pub mod fs;
+pub mod live;
 pub mod read;
 mod stream;
+pub mod text;
 pub mod threads;
 
 pub use check::{Checked, FieldError, FieldErrors, Validate};
