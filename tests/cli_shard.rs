@@ -7,7 +7,7 @@ mod cli_common;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use cli_common::{bin, ok};
+use cli_common::{bin, ok, redigested_shard};
 
 fn run(args: &[&str], extra: &[&Path]) -> Output {
     bin().args(args).args(extra).output().expect("runs")
@@ -189,17 +189,29 @@ fn missing_repeated_and_foreign_shards_are_refused_by_name() {
     // Another version of the tool, a hand-edited row, a file that is no shard.
     let text = std::fs::read_to_string(&parts[1]).expect("shard");
     let version = text.replacen("version:\"", "version:\"9.", 1);
-    std::fs::write(&other, version).expect("write");
+    std::fs::write(&other, redigested_shard(&version)).expect("write");
     fails_with(
         merge(&[&parts[0], &other, &parts[2]]),
         "the anfis-osl version differ",
     );
+    // Line 5 is the first row (after two comment lines, the digest line and the heading).
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    lines[3] = lines[3].replacen(",moth,", ",bayes,", 1);
+    lines[4] = lines[4].replacen(",moth,", ",bayes,", 1);
+    let edited = lines.join("\n") + "\n";
+    std::fs::write(&other, &edited).expect("write");
+    fails_with(
+        merge(&[&parts[0], &other, &parts[2]]),
+        "other.csv:5: job 1 is not the episode its sweep has",
+    );
+    // An edit the rows' checks cannot see (a longer search time) is the digest's.
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut fields: Vec<&str> = lines[4].split(',').collect();
+    fields[8] = "999.5";
+    lines[4] = fields.join(",");
     std::fs::write(&other, lines.join("\n") + "\n").expect("write");
     fails_with(
         merge(&[&parts[0], &other, &parts[2]]),
-        "is not the episode its sweep has",
+        "other.csv:3: the file is not what was written",
     );
     let plain = dir.path().join("plain.csv");
     ok(run(&[&EVAL[..], &["--csv"]].concat(), &[&plain]));

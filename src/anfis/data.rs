@@ -5,6 +5,7 @@
 
 use super::dataset::Dataset;
 use super::error::{AnfisError, Result};
+use crate::base::text::excerpt;
 use std::path::{Path, PathBuf};
 
 /// Read a numeric CSV file. The first row is a header if none of its fields is a
@@ -71,7 +72,9 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
             let numeric: Vec<bool> = rec.iter().map(|f| f.parse::<f64>().is_ok()).collect();
             if numeric.iter().all(|ok| !ok) {
                 had_header = true;
-                names = Some(rec.iter().map(str::to_string).collect());
+                // Names our writers guarded against formula injection read back as they were.
+                let name = |f: &str| crate::base::csv_text::unguard(f).to_string();
+                names = Some(rec.iter().map(name).collect());
                 continue;
             }
             if let Some(c) = numeric.iter().position(|ok| !ok) {
@@ -80,7 +83,7 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
                     Some(c + 1),
                     format!(
                         "'{}' is not a number (a header row must have no numbers)",
-                        &rec[c]
+                        excerpt(&rec[c])
                     ),
                 ));
             }
@@ -94,11 +97,19 @@ pub fn parse_csv(text: &str, path: &Path) -> Result<Dataset> {
             ));
         }
         for (c, f) in rec.iter().enumerate() {
-            let v: f64 = f
-                .parse()
-                .map_err(|_| err(line, Some(c + 1), format!("'{f}' is not a number")))?;
+            let v: f64 = f.parse().map_err(|_| {
+                err(
+                    line,
+                    Some(c + 1),
+                    format!("'{}' is not a number", excerpt(f)),
+                )
+            })?;
             if !v.is_finite() {
-                return Err(err(line, Some(c + 1), format!("'{f}' is not finite")));
+                return Err(err(
+                    line,
+                    Some(c + 1),
+                    format!("'{}' is not finite", excerpt(f)),
+                ));
             }
             values.push(v);
         }

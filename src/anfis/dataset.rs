@@ -100,10 +100,15 @@ impl Dataset {
     }
 
     /// Writes the set as CSV: a header of the column names (whether or not the file it came
-    /// from had one), then one line per row, each value in shortest round-trip form.
+    /// from had one; a name that begins like a formula guarded, `base::csv_text`), then one
+    /// line per row, each value in shortest round-trip form.
     pub fn write_csv<W: Write>(&self, w: W) -> std::io::Result<()> {
-        let mut out = csv::Writer::from_writer(w);
-        out.write_record(&self.names)?;
+        let mut out = crate::base::csv_text::writer(w);
+        out.write_record(
+            self.names
+                .iter()
+                .map(|n| crate::base::csv_text::guard(n).into_owned()),
+        )?;
         for row in self.iter_rows() {
             out.write_record(row.iter().map(f64::to_string))?;
         }

@@ -192,7 +192,21 @@ impl PresetArgs {
         let mut grid = Grid::default();
         if let Some(file) = &self.sweep {
             let (from_file, file_grid) = load_sweep_file(file)?;
-            paths.extend(from_file);
+            // A preset the sweep file lists that cannot be read is named with its line.
+            for (path, line) in &from_file {
+                anfis_osl::base::read::check_readable(
+                    path,
+                    Some(anfis_osl::base::read::MAX_SMALL_FILE),
+                )
+                .map_err(|e| {
+                    anyhow::anyhow!(
+                        "{}:{line}: preset {}: {e}",
+                        anfis_osl::base::text::path(file),
+                        anfis_osl::base::text::path(path)
+                    )
+                })?;
+            }
+            paths.extend(from_file.into_iter().map(|(path, _)| path));
             grid = file_grid;
         }
         paths.extend(self.presets.iter().cloned());

@@ -94,16 +94,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     })??;
     if let Some(path) = &args.csv {
         let written = if let Some(shard) = args.shard {
-            let header = ShardHeader {
-                shard: (shard.index(), shard.count()),
-                of: SweepId::new(
-                    &sweep,
-                    ShardKind::Eval,
-                    loaded.fields.clone(),
-                    loaded.labels.as_deref(),
-                ),
-                tally: None,
-            };
+            let of = SweepId::new(
+                &sweep,
+                ShardKind::Eval,
+                loaded.fields.clone(),
+                loaded.labels.as_deref(),
+            );
+            let header = ShardHeader::new(shard, of, None);
             let jobs = sweep.shape().shard_jobs(shard);
             write_atomic(path, |w| write_eval_shard(w, &header, &jobs, &records))
         } else {

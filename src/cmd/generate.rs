@@ -115,9 +115,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let data = kept.into_generated();
         return write_data(&args.out, &data, args.include_failures);
     };
-    let header = ShardHeader {
-        shard: (shard.index(), shard.count()),
-        of: SweepId::new(
+    let header = ShardHeader::new(
+        shard,
+        SweepId::new(
             &spec.sweep,
             ShardKind::Generate {
                 every: spec.every,
@@ -129,8 +129,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             loaded.fields,
             loaded.labels.as_deref(),
         ),
-        tally: Some(kept.tally),
-    };
+        Some(kept.tally),
+    );
     write_atomic(&args.out, |w| write_generate_shard(w, &header, &kept))
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", args.out.display()))?;
     let rows = kept.row_count();

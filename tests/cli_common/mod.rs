@@ -32,3 +32,19 @@ pub fn refused(out: Output) -> String {
     );
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
+
+/// A shard file's text with its digest line (`# sha256:...`, line 3) recomputed over its
+/// other lines: what a forger (or another version of the tool) writes.
+#[allow(dead_code)]
+pub fn redigested_shard(text: &str) -> String {
+    use sha2::Digest as _;
+    let mut lines = text.split_inclusive('\n');
+    let head: String = lines.by_ref().take(2).collect();
+    let _digest = lines.next();
+    let body: String = lines.collect();
+    let mut d = sha2::Sha256::new();
+    d.update(head.as_bytes());
+    d.update(body.as_bytes());
+    let hex: String = d.finalize().iter().map(|b| format!("{b:02x}")).collect();
+    format!("{head}# sha256:{hex}\n{body}")
+}

@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use ron::Value;
 use serde::Deserialize;
 
+use crate::base::text::excerpt;
 use crate::base::{Checked, Validate};
 use crate::experiment::core::field_path::{set_field, value_text};
 use crate::experiment::core::preset::{Preset, PresetError};
@@ -30,6 +31,8 @@ pub struct Axis {
     pub field: String,
     /// The values, each with its canonical text.
     pub values: Vec<(String, Value)>,
+    /// Where it was given, when in a sweep file (`sweep.ron:4`): errors about it name it.
+    pub origin: Option<String>,
 }
 
 impl Axis {
@@ -37,7 +40,7 @@ impl Axis {
     pub fn new(field: &str, values: Vec<Value>) -> Result<Self, ExperimentError> {
         let field = field.trim();
         let bad = |what: String| ExperimentError::BadSweep {
-            what: format!("`{field}`: {what}"),
+            what: format!("`{}`: {what}", excerpt(field)),
         };
         if field.is_empty() || field.split('.').any(str::is_empty) {
             return Err(bad("expected a dotted field name like noise.zeta".into()));
@@ -49,20 +52,21 @@ impl Axis {
         for v in values {
             let text = value_text(&v);
             if named.iter().any(|(t, _)| *t == text) {
-                return Err(bad(format!("value {text} given twice")));
+                return Err(bad(format!("value {} given twice", excerpt(&text))));
             }
             named.push((text, v));
         }
         Ok(Self {
             field: field.to_string(),
             values: named,
+            origin: None,
         })
     }
 
     /// Parses `field=v1,v2,...` (commas inside brackets or quotes belong to a value).
     pub fn parse(arg: &str) -> Result<Self, ExperimentError> {
         let bad = |what: &str| ExperimentError::BadSweep {
-            what: format!("`{arg}`: {what}"),
+            what: format!("`{}`: {what}", excerpt(arg)),
         };
         let (field, list) = arg
             .split_once('=')
@@ -71,7 +75,12 @@ impl Axis {
             .into_iter()
             .map(|text| {
                 ron::from_str::<Value>(text.trim()).map_err(|e| ExperimentError::BadSweep {
-                    what: format!("`{arg}`: `{}` is not a RON value: {}", text.trim(), e.code),
+                    what: format!(
+                        "`{}`: `{}` is not a RON value: {}",
+                        excerpt(arg),
+                        excerpt(text.trim()),
+                        excerpt(&e.code.to_string())
+                    ),
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -104,7 +113,7 @@ impl Grid {
     pub fn push(&mut self, axis: Axis) -> Result<(), ExperimentError> {
         if self.axes.iter().any(|a| a.field == axis.field) {
             return Err(ExperimentError::BadSweep {
-                what: format!("`{}` is swept twice", axis.field),
+                what: format!("{}`{}` is swept twice", at(&axis), excerpt(&axis.field)),
             });
         }
         self.axes.push(axis);
@@ -155,7 +164,12 @@ impl Grid {
                     name.push_str(&format!(" {}={text}", a.field));
                     set_field(&mut value, &a.field, v).map_err(|what| {
                         ExperimentError::BadSweep {
-                            what: format!("{base}: `{}={text}`: {what}", a.field),
+                            what: format!(
+                                "{}{base}: `{}={}`: {what}",
+                                at(a),
+                                excerpt(&a.field),
+                                excerpt(text)
+                            ),
                         }
                     })?;
                     values.push(text.clone());
@@ -193,9 +207,29 @@ struct SweepFile {
     set: Vec<(String, Vec<Value>)>,
 }
 
-/// Reads a sweep file: its base presets (relative to the file) and its grid.
-pub fn load_sweep_file(path: &Path) -> Result<(Vec<PathBuf>, Grid), ExperimentError> {
-    let file = path.display().to_string();
+/// `FILE:LINE: ` of an axis given in a sweep file, or nothing.
+fn at(axis: &Axis) -> String {
+    axis.origin
+        .as_ref()
+        .map_or(String::new(), |o| format!("{o}: "))
+}
+
+/// The 1-based line of the first `needle` in `src` at or after byte `from`, and the byte after
+/// it (the line of `from` when it is not there).
+fn line_of(src: &str, needle: &str, from: usize) -> (usize, usize) {
+    let from = from.min(src.len());
+    let at = src
+        .get(from..)
+        .and_then(|rest| rest.find(needle))
+        .map_or(from, |i| from + i);
+    let line = src.get(..at).map_or(1, |s| s.matches('\n').count() + 1);
+    (line, at + needle.len().min(src.len() - at))
+}
+
+/// Reads a sweep file: its base presets (relative to the file), each with the line that lists
+/// it, and its grid, each axis knowing its line; errors name the file and the line.
+pub fn load_sweep_file(path: &Path) -> Result<(Vec<(PathBuf, usize)>, Grid), ExperimentError> {
+    let file = crate::base::text::path(path);
     let src =
         crate::base::read_text(path, crate::base::read::MAX_SMALL_FILE).map_err(|source| {
             ExperimentError::Io {
@@ -208,18 +242,37 @@ pub fn load_sweep_file(path: &Path) -> Result<(Vec<PathBuf>, Grid), ExperimentEr
             file: file.clone(),
             line: e.span.start.line,
             col: e.span.start.col,
-            what: e.code.to_string(),
+            what: crate::base::text::message(&e.code.to_string()),
         })
     })?;
     let dir = path.parent().unwrap_or(Path::new(""));
-    let presets = parsed.presets.iter().map(|p| dir.join(p)).collect();
+    let (list, _) = line_of(&src, "presets", 0);
+    let mut from = 0;
+    let mut presets = Vec::with_capacity(parsed.presets.len());
+    for p in &parsed.presets {
+        // The line that names it, when it is written without escapes; else the list's.
+        let quoted = format!("{:?}", p.to_string_lossy());
+        let line = match src.get(from..).and_then(|rest| rest.find(&quoted)) {
+            Some(_) => {
+                let (line, next) = line_of(&src, &quoted, from);
+                from = next;
+                line
+            }
+            None => list,
+        };
+        presets.push((dir.join(p), line));
+    }
     let mut grid = Grid::default();
+    let mut from = 0;
     for (field, values) in parsed.set {
-        grid.push(
-            Axis::new(&field, values).map_err(|e| ExperimentError::BadSweep {
-                what: format!("{file}: {e}"),
-            })?,
-        )?;
+        let (line, next) = line_of(&src, &format!("{field:?}"), from);
+        from = next;
+        let origin = format!("{file}:{line}");
+        let mut axis = Axis::new(&field, values).map_err(|e| ExperimentError::BadSweep {
+            what: format!("{origin}: {e}"),
+        })?;
+        axis.origin = Some(origin);
+        grid.push(axis)?;
     }
     Ok((presets, grid))
 }

@@ -1,17 +1,19 @@
 //! Joining shards: the shard files of one sweep, given in any order, into exactly what one
 //! unsharded run gives (the episode records of `eval` in job order, the data of `generate` in
 //! its order). Refused, naming the file: a shard of another sweep (other presets, seeds,
-//! navigators, starts, options or anfis-osl version), a shard given twice, a missing shard, a
-//! row that does not belong to its shard.
+//! navigators, starts, options or anfis-osl version), a shard given twice, a missing shard;
+//! each file is checked as it is read (`shard_file::read_shard`: its header against itself,
+//! its rows against the header and its digest), and nothing is sized from a count a file gives
+//! before the rows present agree with it.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::shard_file::{ShardContents, ShardKind, ShardRows, SweepId, read_shard};
+use crate::base::text::path as shown;
 use crate::experiment::core::batch::EpisodeRecord;
 use crate::experiment::core::generate::{Generated, Kept, Tally};
 use crate::experiment::core::shape::{MAX_RUN_EPISODES, checked_product};
-use crate::experiment::core::shard::Shard;
 use crate::experiment::error::ExperimentError;
 use crate::nav::InputRow;
 
@@ -40,7 +42,7 @@ fn merge_error(what: String) -> ExperimentError {
 
 fn shard_error(file: &Path, what: String) -> ExperimentError {
     ExperimentError::Shard {
-        file: file.display().to_string(),
+        file: shown(file),
         line: None,
         what,
     }
@@ -65,28 +67,25 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, ExperimentError> {
                 path,
                 format!(
                     "shard {k}/{count}, but {} is shard {}/{n}",
-                    first_path.display(),
+                    shown(first_path),
                     first.header.shard.0
                 ),
             ));
-        }
-        if Shard::new(k, count).is_err() {
-            return Err(shard_error(path, format!("shard {k}/{count} is no shard")));
         }
         if let Some(what) = of.differs_in(&s.header.of) {
             return Err(shard_error(
                 path,
                 format!(
                     "a shard of another sweep than {}: {what} differ",
-                    first_path.display()
+                    shown(first_path)
                 ),
             ));
         }
         if let Some(other) = by_index.insert(k, path) {
             return Err(merge_error(format!(
                 "{} and {} are both shard {k}/{n}",
-                other.display(),
-                path.display()
+                shown(other),
+                shown(path)
             )));
         }
     }
@@ -96,10 +95,14 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, ExperimentError> {
         .map(|k| format!("{k}/{n}"))
         .collect();
     if !missing.is_empty() {
-        let given: Vec<String> = by_index
+        let mut given: Vec<String> = by_index
             .iter()
-            .map(|(k, p)| format!("{k}/{n} {}", p.display()))
+            .take(10)
+            .map(|(k, p)| format!("{k}/{n} {}", shown(p)))
             .collect();
+        if by_index.len() > given.len() {
+            given.push("...".into());
+        }
         return Err(merge_error(format!(
             "missing shard{} {}{} (given: {})",
             if missing.len() > 1 { "s" } else { "" },
@@ -112,98 +115,77 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, ExperimentError> {
             given.join(", ")
         )));
     }
-    let shape = of.shape;
-    let total = shape.checked_len()?;
+    let total = of.shape.checked_len()?;
     checked_product(&[(total, "episodes to merge")], MAX_RUN_EPISODES)?;
-    match &first.rows {
-        ShardRows::Eval(_) => merge_eval(&shards, of, total),
-        ShardRows::Generate(_) => merge_generate(&shards, of),
+    let kind = match &first.rows {
+        ShardRows::Eval(_) => Kind::Eval,
+        ShardRows::Generate(_) => Kind::Generate,
+    };
+    let of = of.clone();
+    match kind {
+        Kind::Eval => merge_eval(shards, of, total),
+        Kind::Generate => merge_generate(shards, of),
     }
 }
 
-/// Checks that `job` of `path` belongs to its shard and to the sweep.
-fn check_job(path: &Path, shard: Shard, of: &SweepId, job: usize) -> Result<(), ExperimentError> {
-    if job >= of.shape.len() || !shard.holds(of.shape.pair(job)) {
-        return Err(shard_error(
-            path,
-            format!("job {job} is not one of shard {shard}'s"),
-        ));
-    }
-    Ok(())
+enum Kind {
+    Eval,
+    Generate,
 }
 
+/// The episodes of every shard in job order. Each shard was checked as it was read (its rows
+/// are its shard's jobs, in order, as many as the header counts and its shard has); their
+/// count is checked against the sweep's before anything is sized from it.
 fn merge_eval(
-    shards: &[(&Path, ShardContents)],
-    of: &SweepId,
+    shards: Vec<(&Path, ShardContents)>,
+    of: SweepId,
     total: usize,
 ) -> Result<Merged, ExperimentError> {
-    let mut records: Vec<Option<EpisodeRecord>> = vec![None; total];
-    for (path, s) in shards {
+    let mut present = 0usize;
+    for (path, s) in &shards {
         let ShardRows::Eval(rows) = &s.rows else {
             return Err(shard_error(path, "not an eval shard".into()));
         };
-        let shard = Shard::new(s.header.shard.0, s.header.shard.1)?;
-        let expected = of.shape.shard_len(shard)?;
-        if rows.len() != expected {
-            return Err(shard_error(
-                path,
-                format!("{} episodes, shard {shard} has {expected}", rows.len()),
-            ));
-        }
-        for (job, r) in rows {
-            check_job(path, shard, of, *job)?;
-            let at = of.shape.place(*job);
-            let start = of.starts.get(at.start);
-            let fits = r.preset == of.presets[at.preset].name
-                && r.navigator == of.navigators[at.navigator].0
-                && Some(r.result.seed) == of.seed(at.seed)
-                && start.is_none_or(|&(x, y)| x == r.start_x && y == r.start_y);
-            if !fits {
-                return Err(shard_error(
-                    path,
-                    format!("job {job} is not the episode its sweep has there"),
-                ));
-            }
-            if records[*job].replace(r.clone()).is_some() {
-                return Err(shard_error(path, format!("job {job} appears twice")));
-            }
+        present = present.saturating_add(rows.len());
+    }
+    if present != total {
+        return Err(merge_error(format!(
+            "the shards hold {present} episodes, their sweep has {total}"
+        )));
+    }
+    let mut records: Vec<(usize, EpisodeRecord)> = Vec::with_capacity(present);
+    for (_, s) in shards {
+        if let ShardRows::Eval(rows) = s.rows {
+            records.extend(rows);
         }
     }
+    records.sort_unstable_by_key(|(job, _)| *job);
+    if let Some(w) = records.windows(2).find(|w| w[0].0 == w[1].0) {
+        return Err(merge_error(format!("job {} appears twice", w[0].0)));
+    }
     Ok(Merged::Eval {
-        of: of.clone(),
-        records: records.into_iter().flatten().collect(),
+        of,
+        records: records.into_iter().map(|(_, r)| r).collect(),
     })
 }
 
 fn merge_generate(
-    shards: &[(&Path, ShardContents)],
-    of: &SweepId,
+    shards: Vec<(&Path, ShardContents)>,
+    of: SweepId,
 ) -> Result<Merged, ExperimentError> {
     let mut tally = Tally::default();
     let mut by_job: BTreeMap<usize, Vec<f64>> = BTreeMap::new();
     for (path, s) in shards {
-        let ShardRows::Generate(rows) = &s.rows else {
+        let ShardRows::Generate(rows) = s.rows else {
             return Err(shard_error(path, "not a generate shard".into()));
         };
-        let shard = Shard::new(s.header.shard.0, s.header.shard.1)?;
         let t = s
             .header
             .tally
             .ok_or_else(|| shard_error(path, "no tally of its searches".into()))?;
-        let expected = of.shape.shard_len(shard)?;
-        if t.episodes != expected || t.used > t.episodes || t.successes > t.episodes {
-            return Err(shard_error(
-                path,
-                format!(
-                    "tally of {} searches, shard {shard} has {expected}",
-                    t.episodes
-                ),
-            ));
-        }
         tally += t;
         for (job, row) in rows {
-            check_job(path, shard, of, *job)?;
-            by_job.entry(*job).or_default().extend_from_slice(row);
+            by_job.entry(job).or_default().extend_from_slice(&row);
         }
     }
     let inputs = match &of.kind {
@@ -214,7 +196,7 @@ fn merge_generate(
     };
     let kept = Kept::new(inputs, &of.shape, by_job.into_iter().collect(), tally);
     Ok(Merged::Generate {
-        of: of.clone(),
+        of,
         data: kept.into_generated(),
     })
 }

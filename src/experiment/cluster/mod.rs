@@ -5,3 +5,5 @@
 pub mod grid;
 pub mod merge;
 pub mod shard_file;
+mod shard_header;
+mod shard_rows;

@@ -1,180 +1,38 @@
 //! Shard files: what `eval --shard K/N --csv FILE` and `generate --shard K/N --out FILE` write
-//! and `anfis-osl merge` joins (docs/cluster.md). Two comment lines, then CSV:
+//! and `anfis-osl merge` joins (docs/cluster.md). Three comment lines, then CSV:
 //!
 //! ```text
 //! # anfis-osl eval shard 2/3: join the shards with `anfis-osl merge`
-//! # (shard:(2,3),of:(format:1,version:"0.1.0",kind:Eval,...),tally:None)
+//! # (shard:(2,3),of:(format:2,version:"0.1.0",kind:Eval,...),tally:None,rows:14)
+//! # sha256:9f86d08...
 //! job,preset,navigator,start_x,start_y,seed,success,outcome,time_s,...
 //! ```
 //!
-//! The second line ([`ShardHeader`], RON) says what the file is a shard of: the tool's version,
-//! the presets (names, a fingerprint of their contents, swept values), navigators, starts and
-//! seeds, and for `generate` its options. The rows carry each episode's job index and its values
-//! at full precision, so that merged shards give the bytes of one unsharded run.
+//! The second line is the [`ShardHeader`] (what the file is a shard of, and how many rows
+//! follow). The third is the SHA-256 of every other byte of the file (the first two lines and
+//! everything after the third), so a truncated or edited shard is refused, naming the file.
+//! The rows carry each episode's job index and its values at full precision, so that merged
+//! shards give the bytes of one unsharded run. The digest catches accidents and edits, not a
+//! forger who recomputes it: every row is also checked against the header (its job in the
+//! shard, in order, the episode the sweep has there, finite values that agree with each
+//! other), and nothing is sized from a count the file gives.
 
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 use std::path::Path;
 
-use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 
-use crate::base::fingerprint;
+use super::shard_rows::{csv_problem, eval_row, generate_row};
+use crate::base::csv_text;
 use crate::experiment::core::batch::{EpisodeRecord, RECORD_COLUMNS};
-use crate::experiment::core::generate::{Kept, Tally};
-use crate::experiment::core::outcome::{EpisodeResult, Outcome};
-use crate::experiment::core::shape::Shape;
-use crate::experiment::core::shard::Shard;
-use crate::experiment::core::sweep::Sweep;
+use crate::experiment::core::generate::Kept;
 use crate::experiment::error::ExperimentError;
 use crate::nav::InputRow;
 
-/// The shard file format this build writes and reads.
-pub const SHARD_FORMAT: u32 = 1;
+pub use super::shard_header::{PresetId, SHARD_FORMAT, ShardHeader, ShardKind, SweepId, shard_of};
 
-/// Which command a shard is of.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ShardKind {
-    /// `eval`: one row per episode.
-    Eval,
-    /// `generate`: training rows, with the options that chose them.
-    Generate {
-        /// Every n-th step kept.
-        every: usize,
-        /// Failed searches' rows kept.
-        include_failures: bool,
-        /// Commands not saturated.
-        raw_command: bool,
-        /// Fingerprint of the driving model (DAgger), if any.
-        driver: Option<String>,
-        /// The inputs each row records, by name (then psi_c).
-        inputs: Vec<String>,
-    },
-}
-
-/// A preset of the sweep as reports name it.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct PresetId {
-    /// Its name in reports.
-    pub name: String,
-    /// The base preset's name (the name itself without a parameter sweep).
-    pub base: String,
-    /// The swept values (empty without a parameter sweep).
-    pub values: Vec<String>,
-    /// [`fingerprint`] of the preset's RON text.
-    pub fingerprint: String,
-}
-
-/// What a shard is a shard of: equal for every shard of one sweep.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SweepId {
-    /// [`SHARD_FORMAT`].
-    pub format: u32,
-    /// The anfis-osl version that ran it.
-    pub version: String,
-    /// eval or generate.
-    pub kind: ShardKind,
-    /// The sizes of the sweep's lists.
-    pub shape: Shape,
-    /// The swept fields (empty without a parameter sweep).
-    pub swept: Vec<String>,
-    /// The presets.
-    pub presets: Vec<PresetId>,
-    /// The navigators: name in reports, and what identifies it (its model's fingerprint).
-    pub navigators: Vec<(String, String)>,
-    /// The start positions (m); empty: each preset's own.
-    pub starts: Vec<(f64, f64)>,
-    /// The seeds as runs of consecutive ones: (first, count).
-    pub seeds: Vec<(u64, u64)>,
-}
-
-impl SweepId {
-    /// The identity of `sweep` run as `kind`; `labels` gives each preset's base name and swept
-    /// values (`None`: no parameter sweep), `swept` the swept fields.
-    pub fn new(
-        sweep: &Sweep,
-        kind: ShardKind,
-        swept: Vec<String>,
-        labels: Option<&[(String, Vec<String>)]>,
-    ) -> Self {
-        let presets = sweep
-            .presets
-            .iter()
-            .enumerate()
-            .map(|(i, (name, p))| {
-                let (base, values) = labels
-                    .and_then(|l| l.get(i).cloned())
-                    .unwrap_or_else(|| (name.clone(), Vec::new()));
-                PresetId {
-                    name: name.clone(),
-                    base,
-                    values,
-                    fingerprint: fingerprint(&p.to_ron()),
-                }
-            })
-            .collect();
-        let mut seeds: Vec<(u64, u64)> = Vec::new();
-        for &s in &sweep.seeds {
-            match seeds.last_mut() {
-                Some((first, n)) if first.checked_add(*n) == Some(s) => *n += 1,
-                _ => seeds.push((s, 1)),
-            }
-        }
-        Self {
-            format: SHARD_FORMAT,
-            version: env!("CARGO_PKG_VERSION").to_string(),
-            kind,
-            shape: sweep.shape(),
-            swept,
-            presets,
-            navigators: sweep
-                .navigators
-                .iter()
-                .map(|n| (n.name().to_string(), n.identity()))
-                .collect(),
-            starts: sweep.starts.iter().map(|p| (p.x, p.y)).collect(),
-            seeds,
-        }
-    }
-
-    /// The seed at index `k` of the sweep's list.
-    pub fn seed(&self, mut k: usize) -> Option<u64> {
-        for &(first, n) in &self.seeds {
-            let n = usize::try_from(n).unwrap_or(usize::MAX);
-            if k < n {
-                return first.checked_add(k as u64);
-            }
-            k -= n;
-        }
-        None
-    }
-
-    /// The first field in which `other` differs, if any.
-    pub fn differs_in(&self, other: &SweepId) -> Option<&'static str> {
-        [
-            (self.format != other.format, "the shard format"),
-            (self.version != other.version, "the anfis-osl version"),
-            (self.kind != other.kind, "the command or its options"),
-            (self.presets != other.presets, "the presets"),
-            (self.swept != other.swept, "the swept fields"),
-            (self.navigators != other.navigators, "the navigators"),
-            (self.starts != other.starts, "the start positions"),
-            (self.seeds != other.seeds, "the seeds"),
-            (self.shape != other.shape, "the sweep's size"),
-        ]
-        .into_iter()
-        .find_map(|(differs, what)| differs.then_some(what))
-    }
-}
-
-/// A shard file's second line.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ShardHeader {
-    /// (K, N).
-    pub shard: (usize, usize),
-    /// What it is a shard of.
-    pub of: SweepId,
-    /// For `generate`: the searches behind its rows.
-    pub tally: Option<Tally>,
-}
+/// The longest header line read (bytes): a sweep's header lists its presets, at most 100,000.
+const MAX_HEADER_LINE: u64 = 64 << 20;
 
 /// The columns of an `eval` shard: the job index, then the episode at full precision (the
 /// columns of `eval --csv`), then its control steps.
@@ -185,71 +43,105 @@ pub fn eval_shard_columns() -> Vec<&'static str> {
         .collect()
 }
 
-fn write_header<W: Write>(w: &mut W, what: &str, h: &ShardHeader) -> std::io::Result<()> {
-    let ron = ron::to_string(h).map_err(std::io::Error::other)?;
-    let (k, n) = h.shard;
-    writeln!(
-        w,
-        "# anfis-osl {what} shard {k}/{n}: join the shards with `anfis-osl merge`"
-    )?;
-    writeln!(w, "# {ron}")
+/// Writes a shard: its first two lines, the digest of them and of `body`, then `body` (the
+/// CSV, formatted twice: once into the digest, once into `w`, so nothing is held in memory).
+fn write_shard<W: Write>(
+    mut w: W,
+    what: &str,
+    header: &ShardHeader,
+    body: impl Fn(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let ron = ron::to_string(header).map_err(std::io::Error::other)?;
+    let (k, n) = header.shard;
+    let head = format!(
+        "# anfis-osl {what} shard {k}/{n}: join the shards with `anfis-osl merge`\n# {ron}\n"
+    );
+    let mut digest = Sha256::new();
+    digest.update(head.as_bytes());
+    body(&mut digest)?;
+    w.write_all(head.as_bytes())?;
+    writeln!(w, "# sha256:{}", hex(&digest.finalize()))?;
+    body(&mut w)
 }
 
-/// Writes an `eval` shard: `records` are those of `jobs`, in order.
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Writes an `eval` shard: `records` are those of `jobs`, in order (the header's row count is
+/// set to theirs).
 pub fn write_eval_shard<W: Write>(
-    mut w: W,
+    w: W,
     header: &ShardHeader,
     jobs: &[usize],
     records: &[EpisodeRecord],
 ) -> std::io::Result<()> {
-    write_header(&mut w, "eval", header)?;
-    let mut out = csv::Writer::from_writer(w);
-    out.write_record(eval_shard_columns())?;
-    for (job, r) in jobs.iter().zip(records) {
-        let e = &r.result;
-        out.write_record([
-            job.to_string(),
-            r.preset.clone(),
-            r.navigator.clone(),
-            r.start_x.to_string(),
-            r.start_y.to_string(),
-            e.seed.to_string(),
-            e.success.to_string(),
-            e.outcome.name().to_string(),
-            e.time_s.to_string(),
-            e.first_detection_s.map_or(String::new(), |t| t.to_string()),
-            e.path_length_m.to_string(),
-            e.final_x.to_string(),
-            e.final_y.to_string(),
-            e.steps.to_string(),
-        ])?;
+    if jobs.len() != records.len() {
+        return Err(std::io::Error::other(format!(
+            "{} episodes for {} jobs",
+            records.len(),
+            jobs.len()
+        )));
     }
-    out.flush()
+    let header = ShardHeader {
+        rows: records.len(),
+        ..header.clone()
+    };
+    write_shard(w, "eval", &header, |w| {
+        let mut out = csv_text::writer(w);
+        out.write_record(eval_shard_columns())?;
+        for (job, r) in jobs.iter().zip(records) {
+            let e = &r.result;
+            out.write_record([
+                job.to_string(),
+                csv_text::guard(&r.preset).into_owned(),
+                csv_text::guard(&r.navigator).into_owned(),
+                r.start_x.to_string(),
+                r.start_y.to_string(),
+                e.seed.to_string(),
+                e.success.to_string(),
+                e.outcome.name().to_string(),
+                e.time_s.to_string(),
+                e.first_detection_s.map_or(String::new(), |t| t.to_string()),
+                e.path_length_m.to_string(),
+                e.final_x.to_string(),
+                e.final_y.to_string(),
+                e.steps.to_string(),
+            ])?;
+        }
+        out.flush()
+    })
 }
 
-/// Writes a `generate` shard: the rows of the searches `kept`, each row led by its job.
+/// Writes a `generate` shard: the rows of the searches `kept`, each row led by its job (the
+/// header's row count is set to theirs).
 pub fn write_generate_shard<W: Write>(
-    mut w: W,
+    w: W,
     header: &ShardHeader,
     kept: &Kept,
 ) -> std::io::Result<()> {
-    write_header(&mut w, "generate", header)?;
-    let mut out = csv::Writer::from_writer(w);
-    let columns = kept.inputs.columns();
-    out.write_record(std::iter::once("job").chain(columns.iter().copied()))?;
-    for (job, values) in &kept.rows {
-        for row in values.chunks_exact(columns.len()) {
-            let job = job.to_string();
-            out.write_record(std::iter::once(job).chain(row.iter().map(|v| v.to_string())))?;
+    let header = ShardHeader {
+        rows: kept.row_count(),
+        ..header.clone()
+    };
+    write_shard(w, "generate", &header, |w| {
+        let mut out = csv_text::writer(w);
+        let columns = kept.inputs.columns();
+        out.write_record(std::iter::once("job").chain(columns.iter().copied()))?;
+        for (job, values) in &kept.rows {
+            for row in values.chunks_exact(columns.len()) {
+                let job = job.to_string();
+                out.write_record(std::iter::once(job).chain(row.iter().map(|v| v.to_string())))?;
+            }
         }
-    }
-    out.flush()
+        out.flush()
+    })
 }
 
 /// What a shard file holds.
 #[derive(Debug, Clone)]
 pub enum ShardRows {
-    /// An eval shard's episodes with their jobs.
+    /// An eval shard's episodes with their jobs, in job order.
     Eval(Vec<(usize, EpisodeRecord)>),
     /// A generate shard's rows with their jobs, in file order.
     Generate(Vec<(usize, Vec<f64>)>),
@@ -267,27 +159,61 @@ pub struct ShardContents {
 /// An error in shard `file`, at `line` (1-based) if known.
 fn bad(file: &Path, line: Option<usize>, what: impl Into<String>) -> ExperimentError {
     ExperimentError::Shard {
-        file: file.display().to_string(),
+        file: crate::base::text::path(file),
         line,
         what: what.into(),
     }
 }
 
-/// Reads a shard file; an error names the file, the line and what is wrong.
+/// A reader that adds every byte read to a digest.
+struct Digesting<R> {
+    inner: R,
+    digest: Sha256,
+}
+
+impl<R: Read> Read for Digesting<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.digest.update(&buf[..n]);
+        Ok(n)
+    }
+}
+
+/// Line `number` of `r` (at most [`MAX_HEADER_LINE`] bytes), as text.
+fn header_line<R: BufRead>(
+    r: &mut R,
+    path: &Path,
+    number: usize,
+) -> Result<String, ExperimentError> {
+    let mut bytes = Vec::new();
+    r.by_ref()
+        .take(MAX_HEADER_LINE)
+        .read_until(b'\n', &mut bytes)
+        .map_err(|source| ExperimentError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    if !bytes.ends_with(b"\n") {
+        let why = if bytes.len() as u64 >= MAX_HEADER_LINE {
+            format!("longer than {MAX_HEADER_LINE} bytes")
+        } else {
+            "the file ends here: not a whole shard file (truncated?)".to_string()
+        };
+        return Err(bad(path, Some(number), why));
+    }
+    String::from_utf8(bytes).map_err(|_| bad(path, Some(number), "not UTF-8 text"))
+}
+
+/// Reads a shard file; an error names the file, the line and what is wrong: not a shard, a
+/// header that disagrees with itself, a row that is not the sweep's, more or fewer rows than
+/// the header counts, or bytes that are not those the digest was made of.
 pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
     let f = crate::base::read::open_regular(path).map_err(|source| ExperimentError::Io {
         path: path.to_path_buf(),
         source,
     })?;
     let mut r = std::io::BufReader::new(f);
-    let mut first = String::new();
-    let mut second = String::new();
-    let io = |source| ExperimentError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    r.read_line(&mut first).map_err(io)?;
-    r.read_line(&mut second).map_err(io)?;
+    let first = header_line(&mut r, path, 1)?;
     if !first.starts_with("# anfis-osl ") {
         return Err(bad(
             path,
@@ -295,12 +221,16 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
             "not a shard file (written by `eval --shard K/N --csv` or `generate --shard K/N`)",
         ));
     }
+    let second = header_line(&mut r, path, 2)?;
     let ron_text = second.trim_end().strip_prefix("# ").unwrap_or("");
     let header: ShardHeader = ron::from_str(ron_text).map_err(|e| {
         bad(
             path,
             Some(2),
-            format!("unreadable shard header: {}", e.code),
+            format!(
+                "unreadable shard header: {}",
+                crate::base::text::message(&e.code.to_string())
+            ),
         )
     })?;
     if header.of.format != SHARD_FORMAT {
@@ -313,24 +243,62 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
             ),
         ));
     }
-    let mut csv = csv::ReaderBuilder::new().from_reader(r);
+    let (shard, _) = header.check().map_err(|what| bad(path, Some(2), what))?;
+    let third = header_line(&mut r, path, 3)?;
+    let Some(want) = third.trim_end().strip_prefix("# sha256:") else {
+        return Err(bad(path, Some(3), "no digest line (`# sha256:...`)"));
+    };
+    let want = want.to_string();
+    let mut digest = Sha256::new();
+    digest.update(first.as_bytes());
+    digest.update(second.as_bytes());
+    let mut csv = csv::ReaderBuilder::new().from_reader(Digesting { inner: r, digest });
+    // The CSV starts at line 4: its lines are numbered from the file's first.
+    let csv_bad = |e: csv::Error| {
+        let (line, what) = csv_problem(&e);
+        let line = line.map(|l| usize::try_from(l).unwrap_or(usize::MAX).saturating_add(3));
+        bad(path, line, what)
+    };
     let heading: Vec<String> = csv
         .headers()
-        .map_err(|e| bad(path, Some(3), e.to_string()))?
+        .map_err(csv_bad)?
         .iter()
         .map(str::to_string)
         .collect();
+    let line_of = |rec: &csv::StringRecord, i: usize| {
+        rec.position().map_or(i + 5, |p| {
+            usize::try_from(p.line())
+                .unwrap_or(usize::MAX)
+                .saturating_add(3)
+        })
+    };
+    let mut count = 0usize;
+    let mut more = |i: usize, line: usize| {
+        count = i + 1;
+        if count > header.rows {
+            return Err(bad(
+                path,
+                Some(line),
+                format!("more rows than the {} its header counts", header.rows),
+            ));
+        }
+        Ok(())
+    };
     let rows = match &header.of.kind {
         ShardKind::Eval => {
             let columns = eval_shard_columns();
             if heading != columns {
-                return Err(bad(path, Some(3), "not the columns of an eval shard"));
+                return Err(bad(path, Some(4), "not the columns of an eval shard"));
             }
-            let mut rows = Vec::new();
+            let mut rows: Vec<(usize, EpisodeRecord)> = Vec::new();
             for (i, rec) in csv.records().enumerate() {
-                let line = i + 4;
-                let rec = rec.map_err(|e| bad(path, Some(line), e.to_string()))?;
-                rows.push(eval_row(&rec, &columns).map_err(|what| bad(path, Some(line), what))?);
+                let rec = rec.map_err(csv_bad)?;
+                let line = line_of(&rec, i);
+                more(i, line)?;
+                let previous = rows.last().map(|(job, _)| *job);
+                let row = eval_row(&rec, &header.of, shard, previous)
+                    .map_err(|what| bad(path, Some(line), what))?;
+                rows.push(row);
             }
             ShardRows::Eval(rows)
         }
@@ -339,67 +307,44 @@ pub fn read_shard(path: &Path) -> Result<ShardContents, ExperimentError> {
                 .map_err(|e| bad(path, Some(2), e.to_string()))?
                 .columns();
             if heading.first().map(String::as_str) != Some("job") || heading[1..] != columns[..] {
-                return Err(bad(path, Some(3), "not the columns of a generate shard"));
+                return Err(bad(path, Some(4), "not the columns of a generate shard"));
             }
-            let mut rows = Vec::new();
+            let mut rows: Vec<(usize, Vec<f64>)> = Vec::new();
             for (i, rec) in csv.records().enumerate() {
-                let line = i + 4;
-                let rec = rec.map_err(|e| bad(path, Some(line), e.to_string()))?;
-                let job = number::<usize>(&rec[0], "job").map_err(|w| bad(path, Some(line), w))?;
-                let values = rec
-                    .iter()
-                    .skip(1)
-                    .zip(&columns)
-                    .map(|(v, c)| number::<f64>(v, c))
-                    .collect::<Result<Vec<f64>, String>>()
-                    .map_err(|w| bad(path, Some(line), w))?;
-                rows.push((job, values));
+                let rec = rec.map_err(csv_bad)?;
+                let line = line_of(&rec, i);
+                more(i, line)?;
+                let previous = rows.last().map(|(job, _)| *job);
+                let row = generate_row(&rec, &columns, &header.of, shard, previous)
+                    .map_err(|what| bad(path, Some(line), what))?;
+                rows.push(row);
             }
             ShardRows::Generate(rows)
         }
     };
+    if count != header.rows {
+        return Err(bad(
+            path,
+            None,
+            format!(
+                "the file ends after {count} of the {} rows its header counts: truncated",
+                header.rows
+            ),
+        ));
+    }
+    let mut rest = csv.into_inner();
+    // Nothing is left after the last record; read to the end all the same, into the digest.
+    std::io::copy(&mut rest, &mut std::io::sink()).map_err(|source| ExperimentError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    if hex(&rest.digest.finalize()) != want {
+        return Err(bad(
+            path,
+            Some(3),
+            "the file is not what was written: its digest does not match its lines (a row or \
+             the header was changed after the shard was written)",
+        ));
+    }
     Ok(ShardContents { header, rows })
-}
-
-fn number<T: std::str::FromStr>(text: &str, column: &str) -> Result<T, String> {
-    text.parse()
-        .map_err(|_| format!("`{column}`: `{text}` is not a number"))
-}
-
-/// One row of an eval shard; `columns` names its fields ([`eval_shard_columns`]).
-fn eval_row(rec: &csv::StringRecord, columns: &[&str]) -> Result<(usize, EpisodeRecord), String> {
-    let f = |i: usize| number::<f64>(&rec[i], columns[i]);
-    let outcome = Outcome::from_name(&rec[7])
-        .ok_or_else(|| format!("`outcome`: `{}` is not an outcome", &rec[7]))?;
-    let success = match &rec[6] {
-        "true" => true,
-        "false" => false,
-        other => return Err(format!("`success`: `{other}` is neither true nor false")),
-    };
-    let first_detection_s = if rec[9].is_empty() { None } else { Some(f(9)?) };
-    let record = EpisodeRecord {
-        preset: rec[1].to_string(),
-        navigator: rec[2].to_string(),
-        start_x: f(3)?,
-        start_y: f(4)?,
-        result: EpisodeResult {
-            navigator: rec[2].to_string(),
-            seed: number(&rec[5], "seed")?,
-            success,
-            outcome,
-            time_s: f(8)?,
-            first_detection_s,
-            path_length_m: f(10)?,
-            final_x: f(11)?,
-            final_y: f(12)?,
-            steps: number(&rec[13], "steps")?,
-            trace: Vec::new(),
-        },
-    };
-    Ok((number(&rec[0], "job")?, record))
-}
-
-/// The shard a header names.
-pub fn shard_of(header: &ShardHeader) -> Option<Shard> {
-    Shard::new(header.shard.0, header.shard.1).ok()
 }

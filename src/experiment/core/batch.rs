@@ -89,9 +89,9 @@ pub const RECORD_COLUMNS: [&str; 12] = [
 ];
 
 /// Writes one CSV row per episode (names quoted when they need it, so any preset name
-/// round-trips).
+/// round-trips; a name that begins like a spreadsheet formula guarded, `base::csv_text`).
 pub fn write_records_csv<W: Write>(w: W, records: &[EpisodeRecord]) -> std::io::Result<()> {
-    let mut out = csv::Writer::from_writer(w);
+    let mut out = crate::base::csv_text::writer(w);
     out.write_record(RECORD_COLUMNS)?;
     for r in records {
         let e = &r.result;
@@ -99,8 +99,8 @@ pub fn write_records_csv<W: Write>(w: W, records: &[EpisodeRecord]) -> std::io::
             .first_detection_s
             .map_or(String::new(), |t| format!("{t:.1}"));
         out.write_record([
-            r.preset.clone(),
-            r.navigator.clone(),
+            crate::base::csv_text::guard(&r.preset).into_owned(),
+            crate::base::csv_text::guard(&r.navigator).into_owned(),
             r.start_x.to_string(),
             r.start_y.to_string(),
             e.seed.to_string(),
