@@ -265,3 +265,81 @@ fn a_full_standard_output_is_a_one_line_error_not_a_panic() {
         );
     }
 }
+
+#[cfg(unix)]
+#[test]
+fn train_log_is_the_old_one_or_a_complete_new_one() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    // y = x1 x2 on a grid: trains in milliseconds per epoch.
+    let mut data = String::from("x1,x2,y\n");
+    for i in 0..20 {
+        for j in 0..20 {
+            let (a, b) = (f64::from(i) / 10.0, f64::from(j) / 10.0);
+            data.push_str(&format!("{a},{b},{}\n", a * b));
+        }
+    }
+    std::fs::write(d.join("d.csv"), &data).expect("data");
+    let train = |epochs: &str, mfs: &str| {
+        bin()
+            .current_dir(d)
+            .args([
+                "train", "--data", "d.csv", "--out", "m.ron", "--log", "rmse.csv",
+            ])
+            .args(["--epochs", epochs, "--mfs", mfs])
+            .output()
+            .expect("runs")
+    };
+    // A planted link at the log is replaced, not written through.
+    std::fs::write(d.join("victim"), "keep me").expect("victim");
+    std::os::unix::fs::symlink(d.join("victim"), d.join("rmse.csv")).expect("link");
+    ok(train("3", "2,2"));
+    assert_eq!(std::fs::read(d.join("victim")).expect("victim"), b"keep me");
+    let meta = std::fs::symlink_metadata(d.join("rmse.csv")).expect("log");
+    assert!(
+        meta.file_type().is_file(),
+        "the log is a file of its own now"
+    );
+    let old = std::fs::read_to_string(d.join("rmse.csv")).expect("log");
+    assert_eq!(old.lines().count(), 4, "{old}");
+    assert!(!d.join("rmse.csv.part").exists());
+    // A training refused once it started (too many consequents) keeps the old log.
+    let out = train("3", "60,60");
+    assert!(!out.status.success());
+    assert_eq!(
+        std::fs::read_to_string(d.join("rmse.csv")).expect("log"),
+        old
+    );
+    assert!(
+        !d.join("rmse.csv.part").exists(),
+        "its in-progress log removed"
+    );
+    // kill -9 in the middle of a long training: the old log, and the rows so far in `.part`.
+    let mut child = bin()
+        .current_dir(d)
+        .args([
+            "train", "--data", "d.csv", "--out", "m.ron", "--log", "rmse.csv",
+        ])
+        .args(["--epochs", "1000000", "--mfs", "5,5", "--error-goal", "0"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawns");
+    let part = d.join("rmse.csv.part");
+    let started = std::time::Instant::now();
+    while std::fs::read_to_string(&part).map_or(0, |t| t.lines().count()) < 3 {
+        assert!(started.elapsed().as_secs() < 60, "no epochs in a minute");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().expect("kill -9");
+    child.wait().expect("wait");
+    assert_eq!(
+        std::fs::read_to_string(d.join("rmse.csv")).expect("log"),
+        old
+    );
+    // The next training takes over the killed one's `.part` and ends with a whole log.
+    ok(train("5", "2,2"));
+    let new = std::fs::read_to_string(d.join("rmse.csv")).expect("log");
+    assert_eq!(new.lines().count(), 6, "{new}");
+    assert!(!part.exists());
+}

@@ -3,8 +3,9 @@
 //! through the `csv` crate. Numbers are in Rust's shortest round-trip form, `rmse_check`
 //! is empty without checking data. A finished log is saved atomically ([`save_log`]); a
 //! log written while training runs ([`LogWriter`], `train --log`) gets one whole row per
-//! epoch, flushed, and [`LogTail`] reads such a file as it grows (`anfis-osl watch`),
-//! keeping a partial last line until its end arrives.
+//! epoch, flushed, into its in-progress sibling `LOG.part`, renamed onto `LOG` when training
+//! ends; [`LogTail`] reads such a file as it grows (`anfis-osl watch`), the sibling while it
+//! exists, keeping a partial last line until its end arrives.
 //!
 //! ```
 //! use anfis_osl::anfis::EpochReport;
@@ -78,20 +79,25 @@ fn record(r: &EpochReport) -> [String; 4] {
 
 /// A log written while training runs: the header at once, then one row per epoch, each
 /// flushed whole, so a reader ([`LogTail`]) follows it. The bytes are those of
-/// [`write_log`] for the same epochs.
+/// [`write_log`] for the same epochs. They go to the log's in-progress sibling
+/// (`base::live`: `LOG.part`, created exclusively, never through a link); [`finish`]
+/// renames it onto the log, and a writer dropped unfinished (training refused or failed)
+/// removes it: the log is the old one or a complete new one, never a partial one.
+///
+/// [`finish`]: LogWriter::finish
 pub struct LogWriter {
-    out: csv::Writer<std::fs::File>,
+    out: csv::Writer<crate::base::live::LiveFile>,
     path: std::path::PathBuf,
 }
 
 impl LogWriter {
-    /// Creates (or truncates) `path` and writes the header.
+    /// Creates the in-progress sibling of `path` and writes the header; `path` itself is
+    /// not touched until [`finish`](Self::finish).
     pub fn create(path: &Path) -> Result<LogWriter> {
-        let io = |source| AnfisError::Io {
-            path: path.to_path_buf(),
+        let file = crate::base::live::LiveFile::create(path).map_err(|source| AnfisError::Io {
+            path: crate::base::live::live_path(path),
             source,
-        };
-        let file = std::fs::File::create(path).map_err(io)?;
+        })?;
         let mut w = LogWriter {
             out: csv::Writer::from_writer(file),
             path: path.to_path_buf(),
@@ -105,9 +111,22 @@ impl LogWriter {
         self.write(record(r))
     }
 
-    fn write(&mut self, fields: [String; 4]) -> Result<()> {
+    /// The training ended: the log, now complete, replaces `path`.
+    pub fn finish(self) -> Result<()> {
         let io = |source| AnfisError::Io {
             path: self.path.clone(),
+            source,
+        };
+        let file = self
+            .out
+            .into_inner()
+            .map_err(|e| io(std::io::Error::other(e.to_string())))?;
+        file.commit().map_err(io)
+    }
+
+    fn write(&mut self, fields: [String; 4]) -> Result<()> {
+        let io = |source| AnfisError::Io {
+            path: crate::base::live::live_path(&self.path),
             source,
         };
         self.out
@@ -174,7 +193,7 @@ fn row_from_record(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<Lo
         path: path.to_path_buf(),
         line,
         column: c + 1,
-        value: rec[c].to_string(),
+        value: crate::base::text::excerpt(&rec[c]),
     };
     let number = |c: usize| -> Result<f64> {
         rec[c]

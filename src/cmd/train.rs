@@ -144,6 +144,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         })
         .with_context(|| format!("training on {}", args.data.display()))?;
     let seconds = started.elapsed().as_secs_f64();
+    // The log, whole, replaces the old one only now (a refused or failed training, or a
+    // failed write, drops it and keeps the old log).
+    if log_error.is_none()
+        && let Some(w) = log.take()
+    {
+        w.finish().map_err(cannot_write)?;
+    }
     bar.finish_and_clear();
     if let Some(f) = finder {
         f.record(&mut outcome.model);

@@ -3,7 +3,8 @@
 //! last line until its end arrives. Malformed lines are counted and kept as located messages,
 //! never fatal; a file that does not exist yet is waited for; a path that is not a regular file
 //! (a FIFO, a device, a folder) is never opened; a file that shrinks or is replaced starts over
-//! (a new run).
+//! (a new run). While the log's in-progress sibling (`LOG.part`, `base::live`) exists, it is
+//! what is read: a training writes there and renames it onto the log when it ends.
 
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -116,7 +117,14 @@ impl LogTail {
     /// many epochs it added. Never fails: problems are in [`state`](Self::state) and
     /// [`malformed`](Self::malformed).
     pub fn poll(&mut self, max_bytes: usize) -> usize {
-        let meta = match std::fs::metadata(&self.path) {
+        // A training writing the log writes its in-progress sibling, renamed onto the log when
+        // it ends (the same file, so reading goes on): follow the sibling while it exists.
+        let live = crate::base::live::live_path(&self.path);
+        let (reading, meta) = match std::fs::symlink_metadata(&live) {
+            Ok(m) if m.is_file() => (live, Ok(m)),
+            _ => (self.path.clone(), std::fs::metadata(&self.path)),
+        };
+        let meta = match meta {
             Ok(m) => m,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 self.state = TailState::Waiting;
@@ -141,7 +149,7 @@ impl LogTail {
             return 0;
         }
         let mut buf = Vec::new();
-        let got = std::fs::File::open(&self.path).and_then(|mut f| {
+        let got = std::fs::File::open(&reading).and_then(|mut f| {
             f.seek(SeekFrom::Start(self.read))?;
             f.take(max_bytes as u64).read_to_end(&mut buf)
         });
@@ -296,8 +304,47 @@ mod tests {
             w.append(r).unwrap();
             assert_eq!(t.poll(1 << 20), 1, "each row is readable once appended");
         }
+        assert!(
+            !path.exists(),
+            "the log itself waits for the end of training"
+        );
+        w.finish().unwrap();
+        assert_eq!(
+            t.poll(1 << 20),
+            0,
+            "the renamed file is the one read: nothing new"
+        );
+        assert_eq!(t.rows().len(), 3);
+        assert_eq!(t.restarts(), 0);
         let mut whole = Vec::new();
         super::super::write_log(&mut whole, &h).unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), whole);
+    }
+
+    #[test]
+    fn an_old_log_is_kept_until_a_new_run_ends_and_is_followed_meanwhile() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("rmse.csv");
+        let old = "epoch,rmse_train,rmse_check,step\n1,0.9,,0.01\n2,0.8,,0.01\n";
+        std::fs::write(&path, old).unwrap();
+        let mut t = LogTail::new(&path);
+        assert_eq!(t.poll(1 << 20), 2);
+        let report = crate::anfis::EpochReport {
+            epoch: 1,
+            epochs: 3,
+            rmse_train: 0.5,
+            rmse_check: None,
+            step: 0.01,
+            seconds: 0.1,
+        };
+        let mut w = super::super::LogWriter::create(&path).unwrap();
+        w.append(&report).unwrap();
+        t.poll(1 << 20);
+        assert_eq!(t.rows().len(), 1, "the new run, from its sibling");
+        assert_eq!(t.rows()[0].rmse_train, 0.5);
+        drop(w); // training refused or failed
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), old);
+        t.poll(1 << 20);
+        assert_eq!(t.rows().len(), 2, "back to the old log");
     }
 }
