@@ -68,11 +68,17 @@ enum Command {
 }
 
 fn main() -> std::process::ExitCode {
-    // Die quietly on a closed pipe (`anfis-osl eval ... | head`) like other Unix tools,
-    // instead of panicking in println!.
-    // SAFETY: setting a signal's disposition to the default has no preconditions.
+    // A closed pipe is a failed write like any other (`outln!` reports it and the exit is 1),
+    // not a silent death by SIGPIPE.
+    // SAFETY: setting a signal's disposition to "ignore" has no preconditions.
     unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+        libc::signal(libc::SIGPIPE, libc::SIG_IGN);
+    }
+    // A closed standard output would swallow every line (Rust's stdout ignores a closed
+    // descriptor) and let the next file opened take its number.
+    if let Err(e) = cmd::check_standard_streams() {
+        errln!("error: {e:#}");
+        return std::process::ExitCode::FAILURE;
     }
     let cli = Cli::parse();
     let result = match cli.command {
@@ -111,6 +117,8 @@ fn main() -> std::process::ExitCode {
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(err) => {
+            // Control characters of a file name or a quoted value are escaped, not sent to
+            // the terminal (`errln!`, base::text).
             errln!("error: {err:#}");
             std::process::ExitCode::FAILURE
         }

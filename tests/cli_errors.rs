@@ -149,3 +149,118 @@ fn outputs_onto_special_files_and_absurd_thread_counts_are_refused() {
     );
     assert!(err.contains("--threads 100000: at most"), "{err}");
 }
+
+/// What the binary prints of its input is escaped (no terminal escapes, no forged lines),
+/// quoted values are capped, sweep-file errors name the file and line, and a standard output
+/// that is closed, or a pipe whose reader is gone, is an error (exit 1), not a silent exit 0.
+#[test]
+fn messages_are_escaped_capped_and_located() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // A file name holding an escape sequence (clear screen) and a newline.
+    let err = refused(
+        bin()
+            .args(["run", "--preset"])
+            .arg(d.join("p\x1b[2J\nerror: forged.ron"))
+            .output()
+            .unwrap(),
+    );
+    assert!(!err.contains('\x1b'), "a raw escape: {err:?}");
+    assert!(err.contains("p\\u{1b}[2J\\nerror: forged.ron"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    // A megabyte field in a data set, and a long sweep value.
+    let big = "x".repeat(1 << 20);
+    std::fs::write(d.join("d.csv"), format!("a,b\n1,{big}\n")).unwrap();
+    let err = refused(
+        bin()
+            .current_dir(d)
+            .args(["train", "--data", "d.csv", "--out", "m.ron"])
+            .output()
+            .unwrap(),
+    );
+    assert!(err.len() < 500, "{} bytes of error", err.len());
+    assert!(
+        err.contains("d.csv") && err.contains("line 2") && err.contains("1048576 bytes in all"),
+        "{err}"
+    );
+    let preset = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron");
+    let set = format!("noise.zeta=1,{}", "y".repeat(100_000));
+    let err = refused(
+        bin()
+            .args([
+                "eval",
+                "--navigator",
+                "moth",
+                "--preset",
+                preset,
+                "--set",
+                &set,
+            ])
+            .output()
+            .unwrap(),
+    );
+    assert!(err.len() < 1000, "{} bytes of error", err.len());
+    // A sweep file's errors name its line.
+    let sweep = d.join("sweep.ron");
+    let sweep_text = |set: &str| {
+        format!(
+            "(\n    presets: [{preset:?}],\n    set: [\n        (\"noise.zeta\", [1, 3]),\n{set}    ],\n)\n"
+        )
+    };
+    std::fs::write(&sweep, sweep_text("        (\"wind.speed\", [1, 2]),\n")).unwrap();
+    let eval = |file: &std::path::Path| {
+        bin()
+            .args(["eval", "--navigator", "moth", "--seeds", "1", "--sweep"])
+            .arg(file)
+            .output()
+            .unwrap()
+    };
+    let err = refused(eval(&sweep));
+    assert!(
+        err.contains("sweep.ron:5: ") && err.contains("speed"),
+        "{err}"
+    );
+    std::fs::write(&sweep, sweep_text("        (\"wind.k_x\", [1, 1.0]),\n")).unwrap();
+    let err = refused(eval(&sweep));
+    assert!(
+        err.contains("sweep.ron:5: ") && err.contains("given twice"),
+        "{err}"
+    );
+    std::fs::write(
+        &sweep,
+        "(presets: [\"a.ron\",\n  \"missing.ron\"], set: [(\"noise.zeta\", [1])])",
+    )
+    .unwrap();
+    std::fs::write(d.join("a.ron"), std::fs::read(preset).unwrap()).unwrap();
+    let err = refused(eval(&sweep));
+    assert!(
+        err.contains("sweep.ron:2: preset ") && err.contains("missing.ron"),
+        "{err}"
+    );
+    // A closed standard output.
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" run --preset \"$1\" --json >&-")
+        .arg(env!("CARGO_BIN_EXE_anfis-osl"))
+        .arg(preset)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("the standard output is closed"), "{err}");
+    // A pipe whose reader has gone.
+    let mut child = bin()
+        .args(["run", "--preset", preset, "--json"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("cannot write to the standard output") && err.contains("Broken pipe"),
+        "{err}"
+    );
+}

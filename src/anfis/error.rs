@@ -9,7 +9,7 @@ use crate::base::{FieldError, FieldErrors};
 #[derive(Debug, thiserror::Error)]
 pub enum AnfisError {
     /// A file could not be read or written.
-    #[error("{}", path.display())]
+    #[error("{}", crate::base::text::path(path))]
     Io {
         /// The file.
         path: PathBuf,
@@ -18,7 +18,7 @@ pub enum AnfisError {
         source: std::io::Error,
     },
     /// A CSV data file is malformed; `line` is 1-based, `column` 1-based when known.
-    #[error("{}: line {line}{}: {message}", path.display(), column.map(|c| format!(", column {c}")).unwrap_or_default())]
+    #[error("{}: line {line}{}: {message}", crate::base::text::path(path), column.map(|c| format!(", column {c}")).unwrap_or_default())]
     Csv {
         /// The file (or the name given to parsed text).
         path: PathBuf,
@@ -32,7 +32,7 @@ pub enum AnfisError {
     /// A value of a training log (`log`) that is not a number (or, in column 1, not an
     /// epoch); `line` and `column` are 1-based, `column` one of
     /// [`log::COLUMNS`](super::log::COLUMNS).
-    #[error("{}: line {line}, column {column}: '{value}' is not {}", path.display(), if *column == 1 { "an epoch" } else { "a number" })]
+    #[error("{}: line {line}, column {column}: '{value}' is not {}", crate::base::text::path(path), if *column == 1 { "an epoch" } else { "a number" })]
     LogValue {
         /// The log (or the name given to parsed text).
         path: PathBuf,
@@ -45,7 +45,7 @@ pub enum AnfisError {
     },
     /// A model file is malformed or holds an invalid value; `field` is a path such as
     /// `inputs[2].mfs[0].params[0]`.
-    #[error("{}: {field}: {message}", path.display())]
+    #[error("{}: {field}: {message}", crate::base::text::path(path))]
     ModelFile {
         /// The file (or the name given to parsed text).
         path: PathBuf,
@@ -56,7 +56,10 @@ pub enum AnfisError {
     },
     /// A MATLAB .fis file is malformed or holds what a first-order Sugeno ANFIS cannot
     /// represent; `section` is `[System]`, `[Input2]`, ...; `line` is 1-based.
-    #[error("{}: line {line} ({section}): {message}", path.display())]
+    #[error(
+        "{}: line {line} ({section}): {message}",
+        crate::base::text::path(path)
+    )]
     Fis {
         /// The file (or the name given to parsed text).
         path: PathBuf,

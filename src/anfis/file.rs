@@ -108,13 +108,16 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
     let file: ModelFile = ron::from_str(text).map_err(|e| {
         bad(
             &format!("line {}, column {}", e.span.start.line, e.span.start.col),
-            e.code.to_string(),
+            crate::base::text::message(&e.code.to_string()),
         )
     })?;
     if file.format != FORMAT {
         return Err(bad(
             "format",
-            format!("'{}', expected '{FORMAT}'", file.format),
+            format!(
+                "'{}', expected '{FORMAT}'",
+                crate::base::text::excerpt(&file.format)
+            ),
         ));
     }
     if file.version != VERSION {

@@ -50,7 +50,7 @@ pub fn write_atomic_bytes(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
     /// The output is one of the inputs (the same path, or another name of the same file).
-    #[error("{}: the output is the same file as {}: refusing to overwrite it", .output.display(), .input.display())]
+    #[error("{}: the output is the same file as {}: refusing to overwrite it", super::text::path(.output), super::text::path(.input))]
     SameAsInput {
         /// The output asked for.
         output: PathBuf,
@@ -58,7 +58,7 @@ pub enum OutputError {
         input: PathBuf,
     },
     /// The output's folder does not exist, is not a folder, or takes no new file.
-    #[error("{}: cannot write there", .output.display())]
+    #[error("{}: cannot write there", super::text::path(.output))]
     Folder {
         /// The output asked for.
         output: PathBuf,
@@ -66,13 +66,13 @@ pub enum OutputError {
         source: std::io::Error,
     },
     /// The output names a folder, not a file.
-    #[error("{}: is a folder, not a file", .output.display())]
+    #[error("{}: is a folder, not a file", super::text::path(.output))]
     IsFolder {
         /// The output asked for.
         output: PathBuf,
     },
     /// The output names a device, a FIFO or a socket: writing would replace it.
-    #[error("{}: is {what}, not a regular file: not written over", .output.display())]
+    #[error("{}: is {what}, not a regular file: not written over", super::text::path(.output))]
     Special {
         /// The output asked for.
         output: PathBuf,

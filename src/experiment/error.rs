@@ -68,7 +68,7 @@ pub enum ExperimentError {
         what: String,
     },
     /// A file could not be written or read (why is the source, not in the message).
-    #[error("{}", .path.display())]
+    #[error("{}", crate::base::text::path(.path))]
     Io {
         /// The file.
         path: PathBuf,

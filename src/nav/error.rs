@@ -43,9 +43,11 @@ pub enum NavError {
     #[error("the input `{0}` is listed twice")]
     RepeatedInput(String),
     /// A row with no inputs or too many.
-    #[error("a row takes 1 to {max} inputs, got {} ({})", .found.len(), .found.join(", "))]
+    #[error("a row takes 1 to {max} inputs, got {count} ({})", .found.join(", "))]
     RowSize {
-        /// The inputs asked for.
+        /// How many inputs were asked for.
+        count: usize,
+        /// The first of them (at most a dozen).
         found: Vec<String>,
         /// The most a row may have.
         max: usize,

@@ -241,9 +241,17 @@ impl InputRow {
 
     /// A row of these inputs, in this order (1 to [`MAX_INPUTS`], none twice).
     pub fn new(inputs: &[Input]) -> Result<Self, NavError> {
-        let names = || inputs.iter().map(|i| i.name().to_string()).collect();
+        // At most a dozen named: the count says the rest.
+        let names = || {
+            inputs
+                .iter()
+                .take(12)
+                .map(|i| i.name().to_string())
+                .collect()
+        };
         if inputs.is_empty() || inputs.len() > MAX_INPUTS {
             return Err(NavError::RowSize {
+                count: inputs.len(),
                 found: names(),
                 max: MAX_INPUTS,
             });
@@ -265,7 +273,7 @@ impl InputRow {
             .iter()
             .map(|n| {
                 Input::from_name(n.as_ref()).ok_or_else(|| NavError::UnknownInput {
-                    name: n.as_ref().to_string(),
+                    name: crate::base::text::excerpt(n.as_ref()),
                     known: Input::ALL.iter().map(|i| i.name().to_string()).collect(),
                 })
             })
@@ -346,7 +354,11 @@ impl InputRow {
     /// Checks that `model` takes these inputs, in this order. Models trained on a CSV file
     /// without a header carry MATLAB-style names (x1 .. xn) and are accepted by position.
     pub fn check_model(&self, model: &Model) -> Result<(), NavError> {
-        let found: Vec<String> = model.inputs.iter().map(|i| i.name.clone()).collect();
+        let found: Vec<String> = model
+            .inputs
+            .iter()
+            .map(|i| crate::base::text::excerpt(&i.name))
+            .collect();
         let expected: Vec<String> = self.names().iter().map(|s| s.to_string()).collect();
         if found.len() != expected.len() {
             return Err(NavError::InputCount { found, expected });

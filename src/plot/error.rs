@@ -11,7 +11,7 @@ use crate::base::FieldErrors;
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {
     /// An input file could not be read.
-    #[error("{}: cannot read", path.display())]
+    #[error("{}: cannot read", crate::base::text::path(path))]
     Read {
         /// The file.
         path: PathBuf,
@@ -20,7 +20,7 @@ pub enum PlotError {
         source: std::io::Error,
     },
     /// The figure could not be written.
-    #[error("{}: cannot write the figure", path.display())]
+    #[error("{}: cannot write the figure", crate::base::text::path(path))]
     Write {
         /// The figure's file.
         path: PathBuf,
@@ -61,7 +61,10 @@ pub enum PlotError {
         message: String,
     },
     /// The output file's extension is neither `.svg` nor `.png`.
-    #[error("{}: unknown figure format `.{extension}`; use .svg or .png", path.display())]
+    #[error(
+        "{}: unknown figure format `.{extension}`; use .svg or .png",
+        crate::base::text::path(path)
+    )]
     UnknownFormat {
         /// The output file.
         path: PathBuf,
@@ -69,7 +72,10 @@ pub enum PlotError {
         extension: String,
     },
     /// The output file has no extension to tell the format.
-    #[error("{}: no extension; name the figure FILE.svg or FILE.png", path.display())]
+    #[error(
+        "{}: no extension; name the figure FILE.svg or FILE.png",
+        crate::base::text::path(path)
+    )]
     NoExtension {
         /// The output file.
         path: PathBuf,

@@ -167,7 +167,7 @@ pub const MAX_BELIEF_WORK: f64 = 2e10;
 impl Preset {
     /// Reads and checks a preset file.
     pub fn load(path: &Path) -> Result<Checked<Preset>, PresetError> {
-        let file = path.display().to_string();
+        let file = crate::base::text::path(path);
         let src =
             crate::base::read_text(path, crate::base::read::MAX_SMALL_FILE).map_err(|error| {
                 PresetError::Io {
@@ -297,7 +297,10 @@ fn spanned(file: &str, e: ron::error::SpannedError, prefix: &str) -> PresetError
         file: file.to_string(),
         line: e.span.start.line,
         col: e.span.start.col,
-        what: format!("{prefix}{}", e.code),
+        what: format!(
+            "{prefix}{}",
+            crate::base::text::message(&e.code.to_string())
+        ),
     }
 }
 
