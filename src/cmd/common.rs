@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use anfis_osl::base::{Checked, FieldErrors};
-use anfis_osl::experiment::cluster::grid::{Axis, Grid, load_sweep_file};
+use anfis_osl::experiment::cluster::grid::{Axis, Grid};
+use anfis_osl::experiment::cluster::sweep_file::load_sweep_file;
 use anfis_osl::experiment::{MAX_RUN_EPISODES, checked_product};
 use anfis_osl::experiment::{Preset, Shard};
 use anfis_osl::sim::Point2;

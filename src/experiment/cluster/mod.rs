@@ -7,3 +7,4 @@ pub mod merge;
 pub mod shard_file;
 mod shard_header;
 mod shard_rows;
+pub mod sweep_file;
