@@ -3,6 +3,8 @@
 // User input must never reach a panic: no unwrap or expect in the library or the binary
 // (tests may: a failed unwrap is a failed test).
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The entry point is `main` below, before Rust's runtime starts (see there).
+#![no_main]
 
 #[macro_use]
 mod cmd;
@@ -67,18 +69,42 @@ enum Command {
     Bench(cmd::BenchTarget),
 }
 
-fn main() -> std::process::ExitCode {
+/// The process's entry point, called by the C runtime before Rust's own start: a standard
+/// output the caller closed (`anfis-osl run --json >&-`) is seen closed only here. Rust's
+/// start reopens a closed standard stream on `/dev/null`, read-write, where it can no longer
+/// be told from a `/dev/null` given on purpose (Python's `subprocess.DEVNULL` opens it
+/// read-write too). Everything else is Rust's as usual: on Linux the arguments reach
+/// `std::env::args` without `argv`.
+#[unsafe(no_mangle)]
+pub extern "C" fn main(_argc: libc::c_int, _argv: *const *const libc::c_char) -> libc::c_int {
+    // SAFETY: fcntl(F_GETFD) only asks whether a descriptor is open.
+    let closed = |fd: libc::c_int| unsafe { libc::fcntl(fd, libc::F_GETFD) } == -1;
+    let stdout_closed = closed(1);
+    // As Rust's start does: a closed 0, 1 or 2 is opened on /dev/null (open takes the lowest
+    // free number), so that no file the command opens later takes its number.
+    for fd in 0..3 {
+        if closed(fd) {
+            // SAFETY: a constant NUL-terminated path; the descriptor is kept for the process.
+            unsafe { libc::open(c"/dev/null".as_ptr(), libc::O_RDWR) };
+        }
+    }
+    if stdout_closed {
+        errln!(
+            "error: the standard output is closed: nothing the command prints could be read \
+             (give it a file or a pipe, or `>/dev/null` to drop it)"
+        );
+        return 1;
+    }
+    run()
+}
+
+/// The command line, parsed and run; the process's exit status.
+fn run() -> libc::c_int {
     // A closed pipe is a failed write like any other (`outln!` reports it and the exit is 1),
     // not a silent death by SIGPIPE.
     // SAFETY: setting a signal's disposition to "ignore" has no preconditions.
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_IGN);
-    }
-    // A closed standard output would swallow every line (Rust's stdout ignores a closed
-    // descriptor) and let the next file opened take its number.
-    if let Err(e) = cmd::check_standard_streams() {
-        errln!("error: {e:#}");
-        return std::process::ExitCode::FAILURE;
     }
     let cli = Cli::parse();
     let result = match cli.command {
@@ -88,7 +114,7 @@ fn main() -> std::process::ExitCode {
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();
-            return std::process::ExitCode::from(2);
+            return 2;
         }
         #[cfg(feature = "tui")]
         Some(Command::Tui(args)) => cmd::tui::run(args),
@@ -115,12 +141,12 @@ fn main() -> std::process::ExitCode {
         std::io::stdout().flush().map_err(cmd::stdout_error)
     });
     match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
+        Ok(()) => 0,
         Err(err) => {
             // Control characters of a file name or a quoted value are escaped, not sent to
             // the terminal (`errln!`, base::text).
             errln!("error: {err:#}");
-            std::process::ExitCode::FAILURE
+            1
         }
     }
 }

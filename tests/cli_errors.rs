@@ -248,6 +248,17 @@ fn messages_are_escaped_capped_and_located() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("the standard output is closed"), "{err}");
+    // A /dev/null opened read-write on purpose (as Python's subprocess.DEVNULL does) is an
+    // ordinary output.
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" run --preset \"$1\" --json 1<>/dev/null")
+        .arg(env!("CARGO_BIN_EXE_anfis-osl"))
+        .arg(preset)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
     // A pipe whose reader has gone.
     let mut child = bin()
         .args(["run", "--preset", preset, "--json"])

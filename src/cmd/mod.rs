@@ -1,7 +1,7 @@
 //! Subcommand implementations: each file turns parsed arguments into calls on the library.
 //! They print through [`outln!`], which returns a failing standard output (a full disk, a
 //! closed pipe: SIGPIPE is ignored in `main`) as an error instead of panicking as `println!`
-//! does; a standard output closed before the start is refused by [`check_standard_streams`].
+//! does; a standard output closed before the start is refused by `main` (main.rs).
 
 /// `println!` that returns an error instead of panicking when the standard output fails;
 /// control characters (of a file or preset name) are escaped (`base::text`).
@@ -74,35 +74,4 @@ pub fn bench(target: BenchTarget) -> anyhow::Result<()> {
 /// The error of a failing standard output.
 pub fn stdout_error(e: std::io::Error) -> anyhow::Error {
     anyhow::anyhow!("cannot write to the standard output: {e}")
-}
-
-/// Refuses a standard output that was closed when the command started (`>&-`): everything
-/// the command prints would be lost. Rust's runtime reopens a closed standard stream on
-/// `/dev/null` before `main` (so no file the command opens takes its number), read-write,
-/// where a shell's `>/dev/null` opens it write-only: that is how a closed one is told apart.
-pub fn check_standard_streams() -> anyhow::Result<()> {
-    // SAFETY: fcntl and fstat only read the state of descriptor 1 into a zeroed struct.
-    let (mode, st) = unsafe {
-        let mode = libc::fcntl(1, libc::F_GETFL);
-        let mut st: libc::stat = std::mem::zeroed();
-        let ok = libc::fstat(1, &mut st) == 0;
-        (mode, ok.then_some(st))
-    };
-    let null = std::fs::metadata("/dev/null").ok();
-    let reopened = match (st, null) {
-        (Some(st), Some(null)) => {
-            use std::os::unix::fs::MetadataExt;
-            (st.st_mode & libc::S_IFMT) == libc::S_IFCHR
-                && st.st_rdev == null.rdev()
-                && mode != -1
-                && (mode & libc::O_ACCMODE) == libc::O_RDWR
-        }
-        _ => false,
-    };
-    anyhow::ensure!(
-        mode != -1 && !reopened,
-        "the standard output is closed: nothing the command prints could be read (give it a \
-         file or a pipe, or `>/dev/null` to drop it)"
-    );
-    Ok(())
 }
