@@ -1,21 +1,34 @@
 //! Subcommand implementations: each file turns parsed arguments into calls on the library.
-//! They print through [`outln!`], which returns a failing standard output (a full disk) as an
-//! error instead of panicking as `println!` does; a closed pipe ends the process quietly by
-//! SIGPIPE, as `head` users expect (`main`).
+//! They print through [`outln!`], which returns a failing standard output (a full disk, a
+//! closed pipe: SIGPIPE is ignored in `main`) as an error instead of panicking as `println!`
+//! does; a standard output closed before the start is refused by `main` (main.rs).
 
-/// `println!` that returns an error instead of panicking when the standard output fails.
+/// `println!` that returns an error instead of panicking when the standard output fails;
+/// control characters (of a file or preset name) are escaped (`base::text`).
 macro_rules! outln {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        writeln!(std::io::stdout().lock(), $($arg)*).map_err($crate::cmd::stdout_error)
+        let text = format!($($arg)*);
+        writeln!(
+            std::io::stdout().lock(),
+            "{}",
+            anfis_osl::base::text::escape_message(&text)
+        )
+        .map_err($crate::cmd::stdout_error)
     }};
 }
 
-/// `eprintln!` that ignores a failing standard error: nothing is left to tell it on.
+/// `eprintln!` that ignores a failing standard error (nothing is left to tell it on) and
+/// escapes control characters as [`outln!`] does.
 macro_rules! errln {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+        let text = format!($($arg)*);
+        let _ = writeln!(
+            std::io::stderr().lock(),
+            "{}",
+            anfis_osl::base::text::escape_message(&text)
+        );
     }};
 }
 

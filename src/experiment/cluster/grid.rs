@@ -9,14 +9,12 @@
 //! `Some(2.0)`, `None`); a bare value for an optional field is taken as `Some`. Values are named
 //! in one canonical form, whatever spacing they were written with.
 
-use std::path::{Path, PathBuf};
-
 use ron::Value;
-use serde::Deserialize;
 
+use crate::base::text::excerpt;
 use crate::base::{Checked, Validate};
 use crate::experiment::core::field_path::{set_field, value_text};
-use crate::experiment::core::preset::{Preset, PresetError};
+use crate::experiment::core::preset::Preset;
 use crate::experiment::core::shape::checked_product;
 use crate::experiment::error::ExperimentError;
 
@@ -30,6 +28,8 @@ pub struct Axis {
     pub field: String,
     /// The values, each with its canonical text.
     pub values: Vec<(String, Value)>,
+    /// Where it was given, when in a sweep file (`sweep.ron:4`): errors about it name it.
+    pub origin: Option<String>,
 }
 
 impl Axis {
@@ -37,7 +37,7 @@ impl Axis {
     pub fn new(field: &str, values: Vec<Value>) -> Result<Self, ExperimentError> {
         let field = field.trim();
         let bad = |what: String| ExperimentError::BadSweep {
-            what: format!("`{field}`: {what}"),
+            what: format!("`{}`: {what}", excerpt(field)),
         };
         if field.is_empty() || field.split('.').any(str::is_empty) {
             return Err(bad("expected a dotted field name like noise.zeta".into()));
@@ -51,20 +51,21 @@ impl Axis {
         for v in values {
             let text = value_text(&v);
             if !seen.insert(text.clone()) {
-                return Err(bad(format!("value {text} given twice")));
+                return Err(bad(format!("value {} given twice", excerpt(&text))));
             }
             named.push((text, v));
         }
         Ok(Self {
             field: field.to_string(),
             values: named,
+            origin: None,
         })
     }
 
     /// Parses `field=v1,v2,...` (commas inside brackets or quotes belong to a value).
     pub fn parse(arg: &str) -> Result<Self, ExperimentError> {
         let bad = |what: &str| ExperimentError::BadSweep {
-            what: format!("`{arg}`: {what}"),
+            what: format!("`{}`: {what}", excerpt(arg)),
         };
         let (field, list) = arg
             .split_once('=')
@@ -73,7 +74,12 @@ impl Axis {
             .into_iter()
             .map(|text| {
                 ron::from_str::<Value>(text.trim()).map_err(|e| ExperimentError::BadSweep {
-                    what: format!("`{arg}`: `{}` is not a RON value: {}", text.trim(), e.code),
+                    what: format!(
+                        "`{}`: `{}` is not a RON value: {}",
+                        excerpt(arg),
+                        excerpt(text.trim()),
+                        excerpt(&e.code.to_string())
+                    ),
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -106,7 +112,7 @@ impl Grid {
     pub fn push(&mut self, axis: Axis) -> Result<(), ExperimentError> {
         if self.axes.iter().any(|a| a.field == axis.field) {
             return Err(ExperimentError::BadSweep {
-                what: format!("`{}` is swept twice", axis.field),
+                what: format!("{}`{}` is swept twice", at(&axis), excerpt(&axis.field)),
             });
         }
         self.axes.push(axis);
@@ -157,7 +163,12 @@ impl Grid {
                     name.push_str(&format!(" {}={text}", a.field));
                     set_field(&mut value, &a.field, v).map_err(|what| {
                         ExperimentError::BadSweep {
-                            what: format!("{base}: `{}={text}`: {what}", a.field),
+                            what: format!(
+                                "{}{base}: `{}={}`: {what}",
+                                at(a),
+                                excerpt(&a.field),
+                                excerpt(text)
+                            ),
                         }
                     })?;
                     values.push(text.clone());
@@ -175,55 +186,11 @@ impl Grid {
     }
 }
 
-/// A sweep file: base presets and the fields to sweep.
-///
-/// ```ron
-/// (
-///     // Paths relative to this file.
-///     presets: ["../presets/paper-test2.ron"],
-///     set: [
-///         ("wind.u0.0", [0.5, 1.0, 1.5]),
-///         ("noise.zeta", [1, 3, 5]),
-///     ],
-/// )
-/// ```
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct SweepFile {
-    #[serde(default)]
-    presets: Vec<PathBuf>,
-    set: Vec<(String, Vec<Value>)>,
-}
-
-/// Reads a sweep file: its base presets (relative to the file) and its grid.
-pub fn load_sweep_file(path: &Path) -> Result<(Vec<PathBuf>, Grid), ExperimentError> {
-    let file = path.display().to_string();
-    let src =
-        crate::base::read_text(path, crate::base::read::MAX_SMALL_FILE).map_err(|source| {
-            ExperimentError::Io {
-                path: path.to_path_buf(),
-                source,
-            }
-        })?;
-    let parsed: SweepFile = ron::from_str(&src).map_err(|e| {
-        ExperimentError::Preset(PresetError::Parse {
-            file: file.clone(),
-            line: e.span.start.line,
-            col: e.span.start.col,
-            what: e.code.to_string(),
-        })
-    })?;
-    let dir = path.parent().unwrap_or(Path::new(""));
-    let presets = parsed.presets.iter().map(|p| dir.join(p)).collect();
-    let mut grid = Grid::default();
-    for (field, values) in parsed.set {
-        grid.push(
-            Axis::new(&field, values).map_err(|e| ExperimentError::BadSweep {
-                what: format!("{file}: {e}"),
-            })?,
-        )?;
-    }
-    Ok((presets, grid))
+/// `FILE:LINE: ` of an axis given in a sweep file, or nothing.
+fn at(axis: &Axis) -> String {
+    axis.origin
+        .as_ref()
+        .map_or(String::new(), |o| format!("{o}: "))
 }
 
 /// Splits at commas outside brackets and quotes.
@@ -267,6 +234,7 @@ fn from_value(value: Value, name: &str) -> Result<Checked<Preset>, ExperimentErr
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
 
     fn base() -> Vec<(String, Checked<Preset>)> {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron");

@@ -5,3 +5,6 @@
 pub mod grid;
 pub mod merge;
 pub mod shard_file;
+mod shard_header;
+mod shard_rows;
+pub mod sweep_file;
