@@ -157,7 +157,9 @@ impl Batch<'_> {
         } else {
             self.threads
         };
-        Estimate::new(cpu, kept + peak * threads as f64)
+        // No more pairs are held at once than there are pairs to hold.
+        let pairs = (self.presets.len() as f64 * self.seeds as f64 * self.share).ceil();
+        Estimate::new(cpu, kept + peak * (threads as f64).min(pairs.max(1.0)))
     }
 
     /// The estimate, or the refusal naming `job` and the flags that drive it (`drivers`:
