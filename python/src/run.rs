@@ -109,6 +109,8 @@ pub fn evaluate(
         .map(|n| n.parse::<NavigatorKind>().py())
         .collect::<PyResult<Vec<_>>>()?;
     let starts = starts.unwrap_or_default();
+    let threads = anfis_osl::base::check_threads(threads)
+        .map_err(|e| value_error(format!("threads: {e}")))?;
     // The cost model's estimate, before anything is built (`eval --allow-long`'s check).
     Batch {
         presets: presets.iter().map(|(_, p)| &**p).collect(),
@@ -123,7 +125,7 @@ pub fn evaluate(
         seeds: seeds.len(),
         share: 1.0,
         share_world: true,
-        threads: threads.unwrap_or(0),
+        threads,
         bytes_per_step: 0.0,
         keep_trace: false,
     }
@@ -140,8 +142,6 @@ pub fn evaluate(
         seeds,
     };
     sweep.shape().shard_len(Shard::WHOLE).py()?;
-    let threads = anfis_osl::base::check_threads(threads)
-        .map_err(|e| value_error(format!("threads: {e}")))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

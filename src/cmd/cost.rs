@@ -46,6 +46,9 @@ pub fn check_batch(
     drivers: [&str; 4],
     allow: AllowLong,
 ) -> anyhow::Result<()> {
+    // A thread count is refused as such, before it multiplies the memory held.
+    let threads =
+        anfis_osl::base::check_threads(b.threads).map_err(|e| anyhow::anyhow!("--threads {e}"))?;
     let pairs = b.presets.len().saturating_mul(b.seeds).max(1);
     let share = b.shard.pairs_of(pairs) as f64 / pairs as f64;
     let batch = Batch {
@@ -62,7 +65,7 @@ pub fn check_batch(
         seeds: b.seeds,
         share,
         share_world: b.share_world,
-        threads: b.threads.unwrap_or(0),
+        threads,
         bytes_per_step: b.bytes_per_step,
         keep_trace: b.keep_trace,
     };
