@@ -32,6 +32,11 @@ pub const SOLVE_MAC_S: f64 = 80e-12;
 /// gradient phase on one thread (9.9 ms for 16823 x 64 x 7 terms).
 pub const GRAD_TERM_S: f64 = 1.5e-9;
 
+/// What every epoch costs whatever its size (s): the step's bookkeeping, the threads' hand-off
+/// and the epoch's report; `train --data D --epochs 20000` on 20 rows of 2 inputs (4 rules)
+/// took 0.768 s, 38 us an epoch, where the terms below come to 3 us.
+pub const EPOCH_FIXED_S: f64 = 40e-6;
+
 /// The CPU time (s, one thread) of one hybrid epoch on `rows` rows of `inputs` inputs with
 /// `mfs` MFs of family `kind` on each: what the training dialog's time estimate and the
 /// commands' checks multiply by the epochs. Saturates to infinity, never overflows.
@@ -45,7 +50,7 @@ pub fn epoch_for(rows: usize, mfs: &[usize], kind: MfKind) -> f64 {
     let form = s.rows * s.q * (s.z * FORM_MAC_S + KRON_S) + s.p * s.p * SCATTER_S;
     let solve = s.p * s.p * s.p / 3.0 * SOLVE_MAC_S;
     let grad = s.rows * s.rules * (s.inputs + 1.0 + s.mf_params) * GRAD_TERM_S;
-    form + solve + grad
+    EPOCH_FIXED_S + form + solve + grad
 }
 
 /// The memory (bytes) training holds: the data, the P x P system and its factor, the
