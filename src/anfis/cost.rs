@@ -145,7 +145,12 @@ pub struct EpochCost {
 /// (one count for every input, or one per input); an error names `mfs` when the engine would
 /// refuse the grid: a count list of the wrong length, a zero, more than [`MAX_RULES`] rules
 /// or more than [`MAX_CONSEQUENTS`] consequents.
-pub fn epoch_cost(rows: usize, inputs: usize, mfs: &[usize], kind: MfKind) -> AnfisResult<EpochCost> {
+pub fn epoch_cost(
+    rows: usize,
+    inputs: usize,
+    mfs: &[usize],
+    kind: MfKind,
+) -> AnfisResult<EpochCost> {
     let counts = match mfs.len() {
         1 => vec![mfs[0]; inputs],
         k if k == inputs => mfs.to_vec(),

@@ -98,6 +98,9 @@ impl App {
                 let zoom = !self.view().zoomed();
                 self.view_mut().set_zoom(zoom);
             }
+            Action::ScrollUp | Action::ScrollDown | Action::PageUp | Action::PageDown => {
+                self.scroll_stats(action)
+            }
             Action::Train => self.open_train_setup(),
             Action::CancelTrain => {
                 if self.training().running() {
@@ -134,6 +137,26 @@ impl App {
         }
     }
 
+    /// Scrolls the statistics table when its panel is focused; else says where the keys work.
+    fn scroll_stats(&mut self, action: Action) {
+        if self.view().focus() != Panel::Stats {
+            let keys = self.keymap().keys_text(action);
+            self.say(
+                Level::Info,
+                format!("{keys} scrolls the statistics: tab to them first"),
+            );
+            return;
+        }
+        let page = self.view().stats_page().max(1) as isize;
+        let rows = match action {
+            Action::ScrollUp => -1,
+            Action::ScrollDown => 1,
+            Action::PageUp => -page,
+            _ => page,
+        };
+        self.view_mut().scroll_stats(rows);
+    }
+
     /// Replaces the preset (named `name`) and restarts on `seed`, if the preset can run with
     /// the chosen navigator; else says why and keeps the old one.
     pub fn switch_preset(
@@ -147,6 +170,10 @@ impl App {
             self.preset_mut().swap(old);
             return Err(why);
         }
+        // The running episode is counted under the preset it ran on.
+        let new = self.preset_mut().swap(old);
+        self.cut_short();
+        self.preset_mut().swap(new);
         self.preset_mut().rename(name);
         self.episode_mut().set_seed(seed % super::form::SEED_LIMIT);
         self.episode_mut().drop_prefetch();

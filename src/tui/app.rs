@@ -195,10 +195,10 @@ impl App {
         self.messages.push(level, text);
     }
 
-    /// The latest message's text (tests).
+    /// The message line's text (tests).
     #[cfg(test)]
     pub fn message(&self) -> Option<&str> {
-        self.messages.last().map(|m| m.text.as_str())
+        self.messages.shown().map(|m| m.text.as_str())
     }
 
     /// Takes a new model: the MF panel shows it; when the anfis navigator can drive it

@@ -22,6 +22,8 @@ pub struct LastResult {
 pub struct EpisodeSlot {
     episode: Episode,
     seed: u64,
+    /// The running episode's seed (`seed` is the next reset's once changed).
+    running_seed: u64,
     /// The navigator of the running episode.
     nav: NavigatorKind,
     /// The navigator the next reset uses.
@@ -48,6 +50,7 @@ impl EpisodeSlot {
         Self {
             episode,
             seed,
+            running_seed: seed,
             nav,
             next_nav: nav,
             nav_label: nav.to_string(),
@@ -68,6 +71,10 @@ impl EpisodeSlot {
     /// Its seed (the next reset's, once changed).
     pub fn seed(&self) -> u64 {
         self.seed
+    }
+    /// The running episode's seed.
+    pub fn running_seed(&self) -> u64 {
+        self.running_seed
     }
     /// The navigator of the running episode.
     pub fn nav(&self) -> NavigatorKind {
@@ -158,9 +165,10 @@ impl EpisodeSlot {
         Some((result, nav, seed))
     }
 
-    /// Runs `episode`, by `nav` named `label` in the statistics, from a clean clock.
-    pub fn install(&mut self, episode: Episode, nav: NavigatorKind, label: String) {
+    /// Runs `episode` of `seed`, by `nav` named `label` in the statistics, from a clean clock.
+    pub fn install(&mut self, episode: Episode, nav: NavigatorKind, label: String, seed: u64) {
         self.episode = episode;
+        self.running_seed = seed;
         self.nav = nav;
         self.nav_label = label;
         self.recorded = false;
@@ -183,6 +191,15 @@ impl EpisodeSlot {
         let outcome = self.episode.outcome()?;
         self.recorded = true;
         Some(outcome)
+    }
+    /// Whether the running episode is cut short by what replaces it: it took a step, has
+    /// not ended and was not counted (it is then counted, once).
+    pub fn take_cut(&mut self) -> bool {
+        let cut = !self.recorded
+            && self.episode.outcome().is_none()
+            && self.episode.world().time_s() > 0.0;
+        self.recorded |= cut;
+        cut
     }
     /// The status panel's last result.
     pub fn set_last_result(&mut self, r: LastResult) {

@@ -1,7 +1,8 @@
 //! The episode lifecycle on [`App`]: resets (the next seed's episode prefetched; a costly
 //! warm-up built in the background while the screen says so), stepping, and what an ended
-//! episode leaves (the statistics and the status panel's last result; not a message, which at
-//! speed would push the news out of the log). A reset that cannot start pauses the simulation
+//! episode leaves (the statistics, the status panel's last result, a line in the message log
+//! that hides no more important message), and an episode cut short by what replaces it
+//! (counted apart, and said in the log too). A reset that cannot start pauses the simulation
 //! and says why; nothing here loops on a failure.
 
 use crate::experiment::core::batch::EpisodeRecord;
@@ -93,6 +94,8 @@ impl App {
     fn install(&mut self, built: Result<Episode, TuiError>, nav: NavigatorKind, seed: u64) {
         match built {
             Ok(e) => {
+                self.record_end();
+                self.cut_short();
                 // The model by its file name, or its name without what is in parentheses.
                 let label = match (nav, self.model().name()) {
                     (NavigatorKind::Anfis, Some(name)) => {
@@ -101,7 +104,7 @@ impl App {
                     }
                     _ => nav.to_string(),
                 };
-                self.episode_mut().install(e, nav, label);
+                self.episode_mut().install(e, nav, label, seed);
             }
             Err(e) => self.halt(format!("cannot start {nav} on seed {seed}: {e}")),
         }
@@ -149,13 +152,32 @@ impl App {
         taken
     }
 
-    /// Counts an ended episode (once): the statistics, the status panel, the message line.
+    /// Counts the running episode as cut short if it took a step and has not ended (once):
+    /// the statistics' cut column, a line in the log. Called before it is replaced, with the
+    /// preset it ran on in place.
+    pub fn cut_short(&mut self) {
+        if !self.episode_mut().take_cut() {
+            return;
+        }
+        let seed = self.episode().running_seed();
+        let nav = self.episode().nav_label().to_string();
+        let time_s = self.episode().get().world().time_s();
+        let start = self.preset().get().robot.start;
+        let preset = self.preset().name().to_string();
+        self.stats_mut().push_cut(&preset, &nav, start);
+        self.say(
+            Level::Episode,
+            format!("{nav}, seed {seed}: cut short at {time_s:.1} s (stats: cut)"),
+        );
+    }
+
+    /// Counts an ended episode (once): the statistics, the status panel, a line in the log.
     fn record_end(&mut self) {
         let Some(outcome) = self.episode_mut().take_end() else {
             return;
         };
         let (seed, navigator) = (
-            self.episode().seed(),
+            self.episode().running_seed(),
             self.episode().nav_label().to_string(),
         );
         let ep = self.episode().get();
@@ -180,6 +202,15 @@ impl App {
             time_s: result.time_s,
             seed,
         });
+        let words = match outcome {
+            Outcome::Found => "found the source in",
+            Outcome::TimeLimit => "time limit at",
+            Outcome::WrongDeclaration => "declared the wrong place at",
+        };
+        self.say(
+            Level::Episode,
+            format!("{navigator}, seed {seed}: {words} {:.1} s", result.time_s),
+        );
         let preset = self.preset().name().to_string();
         self.stats_mut().push(EpisodeRecord {
             preset,

@@ -159,15 +159,7 @@ mod tests {
 
     #[test]
     fn three_mfs_on_six_inputs_needs_a_confirmation_and_measured_times_scale() {
-        let p = preview(
-            (4000, false),
-            6,
-            &[3],
-            MfKind::Gauss,
-            2000,
-            None,
-        )
-        .expect("fits");
+        let p = preview((4000, false), 6, &[3], MfKind::Gauss, 2000, None).expect("fits");
         assert_eq!(p.cost.rules, 729);
         assert!(p.needs_confirm(), "{p:?}");
         assert!(p.lines()[0].starts_with("729 rules, 5103 + 36 parameters, ~4000 rows"));
@@ -175,15 +167,7 @@ mod tests {
             epoch_s: 2.0 * p.epoch_s,
             estimated_s: p.epoch_s,
         };
-        let q = preview(
-            (4000, false),
-            6,
-            &[3],
-            MfKind::Gauss,
-            2000,
-            Some(m),
-        )
-        .expect("fits");
+        let q = preview((4000, false), 6, &[3], MfKind::Gauss, 2000, Some(m)).expect("fits");
         assert!((q.epoch_s - 2.0 * p.epoch_s).abs() < 1e-12 && q.measured);
         assert!(q.lines()[1].ends_with("(measured here)"), "{:?}", q.lines());
         let e = preview((10, true), 6, &[10], MfKind::Gauss, 1, None);

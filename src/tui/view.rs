@@ -1,6 +1,7 @@
 //! What the screen shows of the dashboard: the focused panel (and the last focused of those
 //! below the status panel), whether it is zoomed, whether the map is drawn, and how far the
-//! help or the log drawn last can scroll. Changed only through its methods.
+//! help or the log drawn last can scroll, and where the statistics table is scrolled to.
+//! Changed only through its methods.
 
 use std::cell::Cell;
 
@@ -54,6 +55,10 @@ pub struct View {
     show_map: bool,
     /// Drawing sets it, keys clamp to it.
     scroll_max: Cell<usize>,
+    /// The statistics table's first row shown.
+    stats_scroll: usize,
+    /// How far the statistics table drawn last can scroll, and its rows shown (a page).
+    stats_limits: Cell<(usize, usize)>,
 }
 
 impl Default for View {
@@ -64,6 +69,8 @@ impl Default for View {
             zoom: false,
             show_map: true,
             scroll_max: Cell::new(0),
+            stats_scroll: 0,
+            stats_limits: Cell::new((0, 0)),
         }
     }
 }
@@ -109,5 +116,23 @@ impl View {
     /// What drawing found the scroll limit to be (drawing holds the app shared).
     pub fn set_scroll_max(&self, max: usize) {
         self.scroll_max.set(max);
+    }
+    /// The statistics table's first row shown.
+    pub fn stats_scroll(&self) -> usize {
+        self.stats_scroll
+    }
+    /// The statistics table's rows shown when drawn last (what a page scrolls).
+    pub fn stats_page(&self) -> usize {
+        self.stats_limits.get().1
+    }
+    /// What drawing found the statistics table's scroll limit and page to be.
+    pub fn set_stats_limits(&self, max: usize, page: usize) {
+        self.stats_limits.set((max, page));
+    }
+    /// Scrolls the statistics table by `rows` (negative: up), within what was drawn last.
+    pub fn scroll_stats(&mut self, rows: isize) {
+        let max = self.stats_limits.get().0;
+        let at = self.stats_scroll.min(max) as isize + rows;
+        self.stats_scroll = at.clamp(0, max as isize) as usize;
     }
 }

@@ -167,8 +167,8 @@ pub fn summarize(records: &[EpisodeRecord]) -> Vec<Summary> {
 pub struct Summaries {
     /// The groups in first-seen order.
     groups: Vec<Group>,
-    /// Each group's index in `groups`, by (preset, navigator, start x and y as bits, -0 as 0).
-    index: HashMap<(String, String, u64, u64), usize>,
+    /// Each group's index in `groups`, by [`group_key`].
+    index: HashMap<GroupKey, usize>,
 }
 
 /// The counts of one (preset, navigator, start) group.
@@ -212,15 +212,25 @@ fn key_bits(v: f64) -> u64 {
     (v + 0.0).to_bits()
 }
 
+/// What tells one (preset, navigator, start) group from another.
+pub type GroupKey = (String, String, u64, u64);
+
+/// The group of an episode of `navigator` on `preset` from `start`: (preset, navigator, start
+/// x and y as bits, -0 as 0), the one grouping of [`summarize`] and of those who count
+/// episodes beside it (the dashboard's episodes cut short).
+pub fn group_key(preset: &str, navigator: &str, start: Point2<f64>) -> GroupKey {
+    (
+        preset.to_string(),
+        navigator.to_string(),
+        key_bits(start.x),
+        key_bits(start.y),
+    )
+}
+
 impl Summaries {
     /// Counts one episode into its group (a new group after the others).
     pub fn add(&mut self, r: &EpisodeRecord) {
-        let key = (
-            r.preset.clone(),
-            r.navigator.clone(),
-            key_bits(r.start_x),
-            key_bits(r.start_y),
-        );
+        let key = group_key(&r.preset, &r.navigator, r.start());
         let groups = &mut self.groups;
         let at = *self.index.entry(key).or_insert_with(|| {
             groups.push(Group {

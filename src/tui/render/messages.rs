@@ -15,6 +15,7 @@ const MAX_ROWS: u16 = 3;
 
 fn style(m: &Message, theme: &Theme) -> Style {
     match m.level {
+        Level::Episode => theme.label,
         Level::Info => theme.value,
         Level::Warn => theme.title,
         Level::Error => theme.bad,
@@ -62,17 +63,18 @@ pub fn rows_of(s: &str, width: usize) -> Vec<String> {
     rows
 }
 
-/// Rows the message line takes at `width`: the latest message whole, up to three rows.
+/// Rows the message line takes at `width`: the message shown (`Messages::shown`) whole, up
+/// to three rows.
 pub fn rows(app: &App, width: u16) -> u16 {
     let n = app
         .messages()
-        .last()
+        .shown()
         .map_or(1, |m| rows_of(&text(m), width as usize).len());
     (n as u16).clamp(1, MAX_ROWS)
 }
 
 pub fn render_line(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let Some(m) = app.messages().last() else {
+    let Some(m) = app.messages().shown() else {
         buf.set_stringn(
             area.x,
             area.y,

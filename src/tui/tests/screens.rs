@@ -103,7 +103,7 @@ fn s80x24_statistics_and_concentration() {
     a.view_mut().focus_on(Panel::Stats);
     let s = at80(&a);
     assert!(
-        s.contains("default.ron · zigzag") && s.contains("found 0%"),
+        s.contains("│default.ron ") && s.contains("│zigzag   0/3 0 0-56    -   0"),
         "{s}"
     );
     insta::assert_snapshot!(s);
