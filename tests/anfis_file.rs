@@ -47,7 +47,12 @@ fn save_load_round_trip_is_exact() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig {
+        cases: 64,
+        // The same cases every run (determinism): a failure is the code's, not the draw's.
+        rng_seed: proptest::test_runner::RngSeed::Fixed(1),
+        ..ProptestConfig::default()
+    })]
     #[test]
     fn round_trip_of_arbitrary_values(v in proptest::collection::vec(-1e300f64..1e300, 12), w in 1e-300f64..1e300) {
         let mut m = trained(MfKind::Gauss);

@@ -51,7 +51,12 @@ fn sum(b: &Belief) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 64,
+        // The same cases every run (determinism): a failure is the code's, not the draw's.
+        rng_seed: proptest::test_runner::RngSeed::Fixed(1),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn updates_and_rule_outs_keep_a_distribution(lik in lik_strategy(), seen in windows(),

@@ -83,7 +83,12 @@ fn check_premise_gradient(m: &Model, x: &[f64], y: &[f64]) -> Result<(), TestCas
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        // The same cases every run (determinism): a failure is the code's, not the draw's.
+        rng_seed: proptest::test_runner::RngSeed::Fixed(1),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn gauss_gradient_matches_finite_differences((m, x, y) in random_case(MfKind::Gauss)) {

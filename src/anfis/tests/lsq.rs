@@ -51,7 +51,12 @@ fn case() -> impl Strategy<Value = (Vec<usize>, Vec<f64>, Vec<f64>, bool)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(ProptestConfig {
+        cases: 32,
+        // The same cases every run (determinism): a failure is the code's, not the draw's.
+        rng_seed: proptest::test_runner::RngSeed::Fixed(1),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn structured_normal_equations_equal_explicit((mfs, u, theta, bell) in case()) {
