@@ -121,6 +121,11 @@ impl Prepared {
     pub fn check_cost(&self, names: [&str; 3], allow: Allow) -> Result<Estimate, TooCostly> {
         let p = self.params.params();
         let rows = self.train.rows() + self.check.as_ref().map_or(0, |c| c.rows());
+        // A grid over the engine's limits is no cost --allow-long could lift: the engine
+        // refuses it with its own message before the first epoch.
+        if epoch_cost(rows, self.train.n_inputs(), &p.mfs, p.mf_kind).is_err() {
+            return Ok(Estimate::new(0.0, 0.0));
+        }
         check_training(
             rows,
             &self.mfs_per_input(),
