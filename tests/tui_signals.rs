@@ -76,7 +76,9 @@ fn external_sigint_and_sigquit_restore_the_terminal_and_exit_non_zero() {
 /// Trains on a small CSV data set from the dialog until the model is taken (not saved).
 fn train_to_done(s: &Session, csv: &Path) {
     s.start_csv_training(csv);
-    s.expect(120.0, "trained #1 (not saved)");
+    // A started run brings the training panel into view (at 80 x 24 the status panel then
+    // hides its model row): the run is done when the panel says so.
+    s.expect(120.0, "· done");
 }
 
 /// Polls for `path` until `secs`.
