@@ -132,8 +132,8 @@ fn resize_redraws_and_sighup_saves_the_training_run() {
     s.expect(5.0, "too small");
     tmux(&["resize-window", "-t", &s.0, "-x", "80", "-y", "24"]);
     s.expect(5.0, "status");
+    // A started run brings the training panel into view by itself.
     s.start_csv_training(&csv);
-    s.key_named("Tab");
     s.expect(60.0, "epoch 2/100");
     let pid = s.pane_pid();
     std::process::Command::new("kill")
