@@ -9,8 +9,7 @@ mod cli_common;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use cli_common::{bin, ok, refused};
-use sha2::{Digest, Sha256};
+use cli_common::{bin, ok, redigested_shard, refused};
 
 const EVAL: [&str; 10] = [
     "eval",
@@ -54,12 +53,7 @@ fn shards(dir: &Path, args: &[&str], flag: &str, n: usize) -> Vec<PathBuf> {
 
 /// `lines` as a shard file whose digest line is recomputed over them (what a forger does).
 fn redigested(lines: &[String]) -> String {
-    let body: String = lines[3..].iter().map(|l| format!("{l}\n")).collect();
-    let mut d = Sha256::new();
-    d.update(format!("{}\n{}\n", lines[0], lines[1]).as_bytes());
-    d.update(body.as_bytes());
-    let hex: String = d.finalize().iter().map(|b| format!("{b:02x}")).collect();
-    format!("{}\n{}\n# sha256:{hex}\n{body}", lines[0], lines[1])
+    redigested_shard(&lines.iter().map(|l| format!("{l}\n")).collect::<String>())
 }
 
 fn lines(path: &Path) -> Vec<String> {

@@ -20,11 +20,6 @@ pub const CONFIRM_S: f64 = 120.0;
 /// How much of a CSV file is read to count its columns and rows.
 const HEAD_BYTES: u64 = 64 << 10;
 
-/// The estimated time of an epoch of `c` (s), the cost model's.
-pub fn unit_seconds(c: &EpochCost) -> f64 {
-    c.seconds
-}
-
 /// The last run's epochs on this machine: their mean wall time and what the unit costs
 /// estimated for them.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -90,7 +85,7 @@ pub fn preview(
     measured: Option<Measured>,
 ) -> Result<Preview, String> {
     let cost = epoch_cost(rows.0, inputs, mfs, kind).map_err(|e| e.to_string())?;
-    let estimate = unit_seconds(&cost);
+    let estimate = cost.seconds;
     let (epoch_s, is_measured) = match measured.filter(|m| m.estimated_s > 0.0) {
         Some(m) => (estimate * m.epoch_s / m.estimated_s, true),
         None => (estimate, false),
@@ -152,7 +147,7 @@ mod tests {
     #[test]
     fn the_benchmark_grid_is_estimated_near_its_measured_time() {
         let c = epoch_cost(16823, 6, &[2], MfKind::Gauss).expect("fits");
-        let s = unit_seconds(&c);
+        let s = c.seconds;
         // bench anfis: 40 ms on one thread, 24-36 ms on two; within a factor of 2.
         assert!((0.02..0.08).contains(&s), "{s}");
     }

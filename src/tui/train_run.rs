@@ -8,7 +8,7 @@ use std::time::Duration;
 use super::messages::Level;
 use super::model::Model;
 use super::train::{Job, JobMsg, TrainStatus, Training};
-use super::train_cost::{Measured, unit_seconds};
+use super::train_cost::Measured;
 use super::train_setup::TrainSetup;
 use crate::anfis::{TrainParams, epoch_cost};
 
@@ -84,7 +84,7 @@ impl TrainRun {
         let cost = epoch_cost(rows, *inputs, &p.mfs, p.mf_kind).ok()?;
         Some(Measured {
             epoch_s,
-            estimated_s: unit_seconds(&cost),
+            estimated_s: cost.seconds,
         })
     }
 

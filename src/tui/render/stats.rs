@@ -10,6 +10,7 @@ use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
+use super::title::cut;
 use crate::tui::app::App;
 use crate::tui::keymap::Action;
 use crate::tui::stats::{Row, cells};
@@ -42,18 +43,6 @@ pub struct Table {
 
 fn chars(s: &str) -> usize {
     s.chars().count()
-}
-
-/// `s` in at most `w` characters, cut with `…`.
-fn cut(s: &str, w: usize) -> String {
-    if chars(s) <= w {
-        return s.to_string();
-    }
-    let mut out: String = s.chars().take(w.saturating_sub(1)).collect();
-    if w > 0 {
-        out.push('…');
-    }
-    out
 }
 
 /// A navigator's name in `w` characters: whole, then without `.ron`, then the model's name

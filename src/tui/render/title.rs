@@ -26,8 +26,8 @@ fn stem(part: &str) -> String {
     format!("{name}{edit}")
 }
 
-/// `part` cut to `n` characters, the last of them `…`.
-fn cut(part: &str, n: usize) -> String {
+/// `part` cut to `n` characters, the last of them `…` (also the statistics table's cells).
+pub(super) fn cut(part: &str, n: usize) -> String {
     if part.chars().count() <= n {
         return part.to_string();
     }
