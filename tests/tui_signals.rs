@@ -2,15 +2,17 @@
 //! binary in an interactive shell in a tmux pane at 80 x 24. `kill -INT` and `kill -QUIT`
 //! restore the terminal and exit with 130 and 131; `kill -TERM` after a training run saves its
 //! model to the next numbered autosave (an earlier one kept) and exits 0; `ctrl-c` after a
-//! run asks, and `s` saves the same way. Skipped, with a message, only when tmux is missing
-//! (CI installs it). Screens and files are polled, never slept for.
+//! run asks, and `s` saves the same way; an autosave that cannot be written says so and exits
+//! 1; `kill -TSTP` during a training run restores the terminal and `fg` brings the dashboard
+//! back with the run going on. Needs tmux (CI installs it): fails without, never skips.
+//! Screens and files are polled, never slept for.
 
 mod tui_common;
 
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use tui_common::{BIN, COOKED, REPO, Session, have_tmux, sinc_csv};
+use tui_common::{BIN, COOKED, REPO, Session, require_tmux, sinc_csv};
 
 /// The dashboard started by an interactive shell in `dir`, with `args`; and its pid (the
 /// `sh` that writes it execs the dashboard).
@@ -51,9 +53,7 @@ fn after_exit(s: &Session) -> String {
 
 #[test]
 fn external_sigint_and_sigquit_restore_the_terminal_and_exit_non_zero() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     for (signal, name, code) in [("-INT", "SIGINT", 130), ("-QUIT", "SIGQUIT", 131)] {
         let dir = tempfile::tempdir().expect("tempdir");
         let preset = format!("--paused --preset {REPO}/presets/default.ron");
@@ -92,9 +92,7 @@ fn wait_file(path: &Path, secs: f64) -> bool {
 
 #[test]
 fn sigterm_and_ctrl_c_after_a_training_run_autosave_it() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let preset = format!("--preset {REPO}/presets/default.ron");
     // SIGTERM: saved to the next free number, the earlier autosave kept, exit 0.
     let dir = tempfile::tempdir().expect("tempdir");
@@ -135,4 +133,56 @@ fn sigterm_and_ctrl_c_after_a_training_run_autosave_it() {
     let saved = dir.path().join("models/autosave-1.ron");
     assert!(wait_file(&saved, 5.0), "no {}", saved.display());
     anfis_osl::anfis::load_model(&saved).expect("the autosave loads");
+}
+
+#[test]
+fn an_autosave_that_cannot_be_written_says_so_and_exits_1() {
+    require_tmux();
+    let preset = format!("--preset {REPO}/presets/default.ron");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = sinc_csv(dir.path());
+    // `models` is a file: no autosave can be made in it.
+    std::fs::write(dir.path().join("models"), "not a folder").expect("models");
+    let (s, pid) = dashboard_in("e2e-autosave-fails", dir.path(), &preset);
+    train_to_done(&s, &csv);
+    kill("-TERM", &pid);
+    let end = after_exit(&s);
+    assert!(end.contains("autosave failed: models"), "{end}");
+    assert!(end.contains("EXITED:1"), "{end}");
+}
+
+#[test]
+fn external_sigtstp_during_training_and_fg_bring_the_run_back() {
+    require_tmux();
+    let preset = format!("--preset {REPO}/presets/default.ron");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = sinc_csv(dir.path());
+    let (s, pid) = dashboard_in("e2e-tstp", dir.path(), &preset);
+    s.start_csv_training(&csv);
+    s.expect(20.0, "training (rmse)");
+    kill("-TSTP", &pid);
+    s.wait_for_all(10.0, |t| t.contains("Stopped"))
+        .unwrap_or_else(|t| panic!("not stopped:\n{t}"));
+    assert!(!s.alternate_on(), "the terminal is restored while stopped");
+    s.keys(COOKED);
+    s.key_named("Enter");
+    s.wait_for_all(5.0, |t| t.lines().any(|l| l.trim() == "COOKED"))
+        .unwrap_or_else(|t| panic!("raw mode left on while stopped:\n{t}"));
+    s.keys("fg");
+    s.key_named("Enter");
+    // Back, drawn, and the training run goes on to its end.
+    let back = s.expect(120.0, "· done");
+    assert!(s.alternate_on() && back.contains("status"), "{back}");
+    s.key_named("C-c");
+    s.expect(5.0, "the trained model is not saved");
+    s.keys("s");
+    s.wait_for(10.0, |_| !s.alternate_on())
+        .unwrap_or_else(|t| panic!("s did not leave the dashboard:\n{t}"));
+    s.keys("echo FG:$?");
+    s.key_named("Enter");
+    let end = s
+        .wait_for_all(10.0, |t| t.contains("FG:0"))
+        .unwrap_or_else(|t| panic!("no clean exit after fg:\n{t}"));
+    assert!(!end.contains("cursor position"), "{end}");
+    assert!(dir.path().join("models/autosave-1.ron").exists(), "{end}");
 }

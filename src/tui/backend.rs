@@ -1,7 +1,8 @@
 //! The terminal backend: crossterm's, except that colours are written as the 16-colour SGR
 //! codes (30-37, 90-97 and their backgrounds) that every terminal knows. crossterm writes even
 //! the named colours as 256-colour codes (`38;5;9`), which a terminal without 256 colours
-//! misreads; here `38;5;n` appears only for the 256-colour theme's own colours.
+//! misreads; here `38;5;n` appears only for the 256-colour theme's own colours. It also never
+//! asks the terminal where its cursor is (see [`AnsiBackend::get_cursor_position`]).
 
 use std::io::{self, Write};
 
@@ -15,6 +16,8 @@ use ratatui::style::{Color, Modifier};
 /// crossterm's backend with 16-colour SGR codes.
 pub struct AnsiBackend<W: Write> {
     inner: CrosstermBackend<W>,
+    /// Where the cursor was last put (ratatui's draws and clears move it only through us).
+    cursor: Position,
 }
 
 impl<W: Write> AnsiBackend<W> {
@@ -22,6 +25,7 @@ impl<W: Write> AnsiBackend<W> {
     pub fn new(out: W) -> Self {
         Self {
             inner: CrosstermBackend::new(out),
+            cursor: Position::ORIGIN,
         }
     }
 }
@@ -111,6 +115,10 @@ impl<W: Write> Backend for AnsiBackend<W> {
             }
             out.write_all(cell.symbol().as_bytes())?;
         }
+        if let Some((x, y)) = last {
+            // (Past the last cell written; a wide symbol is ignored: the cursor is hidden.)
+            self.cursor = Position::new(x.saturating_add(1), y);
+        }
         write!(out, "\x1b[0m")
     }
 
@@ -120,11 +128,19 @@ impl<W: Write> Backend for AnsiBackend<W> {
     fn show_cursor(&mut self) -> io::Result<()> {
         self.inner.show_cursor()
     }
+    /// Where this backend last put the cursor, not asked of the terminal: the full-screen
+    /// dashboard hides its cursor and needs no answer, and asking (ratatui's `clear`, on a
+    /// resize or after a suspension) waits for a reply that crossterm's event stream, blocked
+    /// in its own read, can keep from it: after an external SIGTSTP and `fg` the dashboard
+    /// ended with "the cursor position could not be read".
     fn get_cursor_position(&mut self) -> io::Result<Position> {
-        self.inner.get_cursor_position()
+        Ok(self.cursor)
     }
     fn set_cursor_position<P: Into<Position>>(&mut self, position: P) -> io::Result<()> {
-        self.inner.set_cursor_position(position)
+        let position = position.into();
+        self.inner.set_cursor_position(position)?;
+        self.cursor = position;
+        Ok(())
     }
     fn clear(&mut self) -> io::Result<()> {
         self.inner.clear()
