@@ -63,6 +63,9 @@ pub enum TuiError {
         /// The exit status (128 + the signal's number).
         code: i32,
     },
+    /// The training run could not be autosaved on the way out (the cause in the message).
+    #[error("autosave failed: {0}")]
+    Autosave(Box<TuiError>),
     /// The terminal could not be set up or drawn to (the cause in the message).
     #[error("terminal: {0}")]
     Terminal(std::io::Error),

@@ -223,7 +223,8 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
     // The terminal is restored: say on the normal screen what was saved (a hung-up
     // terminal may take no more output: errors writing it are ignored).
     let mut err = std::io::stderr();
-    match &ending.autosave {
+    let stopped = event_loop::Stop::outcome(ending.signal);
+    match ending.autosave {
         Some(Ok(p)) => {
             let _ = writeln!(
                 err,
@@ -231,10 +232,12 @@ pub fn run(opts: Options) -> Result<(), TuiError> {
                 p.display()
             );
         }
+        // Nothing saved is a failure the exit status says: 1, or the signal's own status.
+        Some(Err(e)) if stopped.is_ok() => return Err(TuiError::Autosave(Box::new(e))),
         Some(Err(e)) => {
             let _ = writeln!(err, "anfis-osl: autosave failed: {e}");
         }
         None => {}
     }
-    event_loop::Stop::outcome(ending.signal)
+    stopped
 }

@@ -1,10 +1,11 @@
 //! Where the dashboard may write and how it writes without destroying anything: every save
 //! lands in `models/` or `presets/` of the folder it runs in (a path that leaves them through
-//! `..`, an absolute path or a symbolic link is [`Place::Outside`], written only once the
-//! user confirmed it); a file being replaced is first kept as a numbered backup
-//! (`NAME.~1~`, `~2~`, ... as `cp --backup=numbered` names them); autosaves take the next
-//! free number (`models/autosave-1.ron`, `-2`, ...) and never replace an earlier one. The
-//! writes themselves go through `base::write_atomic`.
+//! `..`, an absolute path or a symbolic link, or that goes through one of the two folders
+//! being itself a link, is [`Place::Outside`], written only once the user confirmed it); a
+//! file being replaced is first kept as a numbered backup (`NAME.~1~`, `~2~`, ... as `cp
+//! --backup=numbered` names them); autosaves take the next free number
+//! (`models/autosave-1.ron`, `-2`, ...; the lowest free one when the numbers above run out)
+//! and never replace an earlier one. The writes themselves go through `base::write_atomic`.
 
 use std::path::{Component, Path, PathBuf};
 
@@ -75,8 +76,13 @@ pub fn place(root: &Path, path: &Path) -> Place {
             creates: None,
         };
     };
+    // A folder that is itself a symbolic link leads elsewhere: what is saved through it lands
+    // outside, so it is asked about like any other place outside.
     let inside = FOLDERS.iter().any(|f| {
-        resolve(&root.join(f)).is_some_and(|(dir, _)| resolved.starts_with(&dir) && resolved != dir)
+        let folder = root.join(f);
+        !std::fs::symlink_metadata(&folder).is_ok_and(|m| m.file_type().is_symlink())
+            && resolve(&folder)
+                .is_some_and(|(dir, _)| resolved.starts_with(&dir) && resolved != dir)
     });
     if inside {
         Place::Inside
@@ -174,7 +180,10 @@ pub fn reserve_autosave(dir: &Path) -> Result<PathBuf, TuiError> {
     std::fs::create_dir_all(dir).map_err(io_error(dir))?;
     let prefix = format!("{AUTOSAVE_STEM}-");
     let first = highest(dir, &prefix, ".ron").saturating_add(1);
-    for n in first..first.saturating_add(MAX_NUMBER) {
+    // Above every existing number first; when that runs out (a stray `autosave-4294967295.ron`
+    // takes the last number), the lowest free number from 1.
+    let above = first..first.saturating_add(MAX_NUMBER);
+    for n in above.chain(1..first.min(MAX_NUMBER)) {
         let path = dir.join(format!("{prefix}{n}.ron"));
         match reserve(&path) {
             Ok(()) => return Ok(path),

@@ -92,15 +92,15 @@ fn links_that_leave_the_folders_are_outside() {
         outside(&root, "models/link.ron"),
         other_c.join("target.ron")
     );
-    // A link that stays inside is inside; models/ itself a link (a shared folder) is inside.
+    // A link that stays inside is inside; models/ itself a link leads elsewhere: outside.
     symlink(root.join("presets"), root.join("models/p")).unwrap();
     assert_eq!(place(&root, Path::new("models/p/x.ron")), Place::Inside);
     let shared = tempfile::tempdir().unwrap();
     std::fs::create_dir(shared.path().join("work")).unwrap();
     symlink(&other, shared.path().join("work/models")).unwrap();
     assert_eq!(
-        place(&shared.path().join("work"), Path::new("models/m.ron")),
-        Place::Inside
+        outside(&shared.path().join("work"), "models/m.ron"),
+        other_c.join("m.ron")
     );
 }
 
@@ -205,6 +205,14 @@ fn autosaves_take_the_next_free_number() {
     assert_eq!(
         std::fs::read_to_string(dir.join("autosave-9.ron")).unwrap(),
         "kept"
+    );
+    // The last number taken (an empty stray file): the lowest free number, nothing replaced.
+    std::fs::write(dir.join("autosave-4294967295.ron"), "").unwrap();
+    assert_eq!(reserve_autosave(&dir).unwrap(), dir.join("autosave-3.ron"));
+    assert_eq!(reserve_autosave(&dir).unwrap(), dir.join("autosave-4.ron"));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("autosave-4294967295.ron")).unwrap(),
+        ""
     );
     // A folder that is missing is made (inside models/ of a fresh folder).
     let fresh = tempfile::tempdir().unwrap();
