@@ -36,7 +36,42 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     std::fs::copy(root.join("models/mo-anfis.ron"), d.join("m.ron")).expect("model");
     std::fs::write(d.join("d.csv"), "a,b\n1,2\n3,4\n5,7\n").expect("data");
     let (p, m, data) = (d.join("p.ron"), d.join("m.ron"), d.join("d.csv"));
+    // A sweep file's presets are inputs too (named relative to the sweep file).
+    std::fs::create_dir(d.join("sw")).expect("sw/");
+    std::fs::write(
+        d.join("sw/s.ron"),
+        "(presets: [\"../p.ron\"], set: [(\"noise.zeta\", [1, 3])])",
+    )
+    .expect("sweep");
     for (args, kept) in [
+        (
+            vec![
+                "eval",
+                "--sweep",
+                "sw/s.ron",
+                "--navigator",
+                "moth",
+                "--seeds",
+                "1",
+                "--csv",
+                "p.ron",
+            ],
+            &p,
+        ),
+        (
+            vec![
+                "generate",
+                "--sweep",
+                "sw/s.ron",
+                "--instructor",
+                "moth",
+                "--episodes",
+                "1",
+                "--out",
+                "./p.ron",
+            ],
+            &p,
+        ),
         (vec!["train", "--data", "d.csv", "--out", "d.csv"], &data),
         (
             vec![

@@ -178,12 +178,20 @@ pub struct SweptPresets {
 }
 
 impl PresetArgs {
-    /// The files given (presets and the sweep file): what an output must not overwrite.
-    pub fn files(&self) -> Vec<&Path> {
+    /// The files given (presets, the sweep file and the presets it lists): what an output
+    /// must not overwrite. A sweep file that cannot be read lists none here; loading it says
+    /// why.
+    pub fn files(&self) -> Vec<PathBuf> {
+        let listed = self
+            .sweep
+            .as_deref()
+            .and_then(|f| load_sweep_file(f).ok())
+            .map(|(listed, _)| listed.into_iter().map(|(path, _)| path));
         self.presets
             .iter()
-            .map(PathBuf::as_path)
-            .chain(self.sweep.as_deref())
+            .chain(self.sweep.as_ref())
+            .cloned()
+            .chain(listed.into_iter().flatten())
             .collect()
     }
 

@@ -1,7 +1,7 @@
 //! `anfis-osl eval`: many episodes in parallel, summarised as in the paper's Table III; with
 //! `--shard K/N`, one share of them written as a shard file for `merge`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anfis_osl::base::write_atomic;
 use anfis_osl::experiment::cluster::shard_file::{
@@ -63,7 +63,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let seeds = seed_range(args.first_seed, args.seeds, ("--first-seed", "--seeds"))?;
     if let Some(csv) = &args.csv {
         let mut inputs = args.presets.files();
-        inputs.extend(args.model.as_deref());
+        inputs.extend(args.model.clone());
+        let inputs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
         check_outputs(&[csv], &inputs)?;
     }
     let loaded = args.presets.load()?;

@@ -80,7 +80,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let seeds = seed_range(args.seed, args.episodes, ("--seed", "--episodes"))?;
     let mut inputs = args.presets.files();
-    inputs.extend(args.driver.as_deref());
+    inputs.extend(args.driver.clone());
+    let inputs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
     check_outputs(&[&args.out], &inputs)?;
     let loaded = args.presets.load()?;
     check_sweep_size(
