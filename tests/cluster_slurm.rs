@@ -5,7 +5,7 @@
 //! slurmd (config in a temporary folder, `ProctrackType=proctrack/linuxproc`,
 //! `TaskPlugin=task/none`, running as the current user, root in CI) and stops them after.
 //! It installs Debian's slurm-wlm and munge when they are missing and it can (root with
-//! apt-get); it skips, saying so, only when they cannot be installed.
+//! apt-get); it fails, saying why, when they cannot be installed (never skips).
 
 mod cli_common;
 mod slurm_common;
@@ -13,16 +13,16 @@ mod slurm_common;
 use std::path::Path;
 
 use cli_common::{bin, ok};
-use slurm_common::{Slurm, install_or_skip};
+use slurm_common::{Slurm, install_if_missing};
 
 const PRESET: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron");
 const SCRIPTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/cluster");
 
 #[test]
 fn a_sharded_sweep_on_slurm_merges_into_the_local_run() {
-    if let Err(why) = install_or_skip() {
-        eprintln!("SKIPPED cluster_slurm: {why}");
-        return;
+    // Needs the real Slurm: fails without it, never skips.
+    if let Err(why) = install_if_missing() {
+        panic!("cluster_slurm: {why}");
     }
     let dir = tempfile::tempdir().expect("tempdir");
     let slurm = Slurm::start_or_use(dir.path()).unwrap_or_else(|e| panic!("{e}"));

@@ -12,10 +12,11 @@ fn bin() -> Command {
 
 #[test]
 fn octave_evalfis_matches_predict() {
-    if Command::new("octave").arg("--version").output().is_err() {
-        eprintln!("SKIPPED: octave is not installed (apt-get install octave-fuzzy-logic-toolkit)");
-        return;
-    }
+    // Needs the real Octave: fails without it (`bash .ci/run` installs it), never skips.
+    assert!(
+        Command::new("octave").arg("--version").output().is_ok(),
+        "octave is not installed (apt-get install octave-fuzzy-logic-toolkit)"
+    );
     let dir = tempfile::tempdir().expect("tempdir");
     let fis = dir.path().join("fu.fis");
     let out = bin()

@@ -148,8 +148,7 @@ fn a_fifo_given_as_the_preset_is_refused_without_blocking() {
         .status()
         .is_ok_and(|s| s.success())
     {
-        eprintln!("SKIPPED: mkfifo is not available");
-        return;
+        panic!("mkfifo is not available");
     }
     let (ok, err) = tui(&["--preset", fifo.to_str().unwrap()]);
     assert!(!ok);

@@ -3,15 +3,15 @@
 //! (quitting then asks about its unsaved model); a
 //! training log watched as it grows; an incompatible model loaded at full speed (q still quits
 //! at once); a start outside the repository. (The terminal's own cases, ctrl-z, signals,
-//! panics, resizes and colours, are `tui_terminal.rs`.) Skipped, with a message, only when
-//! tmux is missing (CI installs it). Screens are polled, never slept for.
+//! panics, resizes and colours, are `tui_terminal.rs`.) Needs tmux (CI installs it): fails
+//! without, never skips. Screens are polled, never slept for.
 
 mod tui_common;
 
 use std::io::Write;
 use std::time::{Duration, Instant};
 
-use tui_common::{BIN, COOKED, REPO, Session, braille_count, have_tmux, sinc_csv};
+use tui_common::{BIN, COOKED, REPO, Session, braille_count, require_tmux, sinc_csv};
 
 /// The command, then its exit status and whether the terminal is cooked again.
 fn then_report(cmd: &str) -> String {
@@ -30,9 +30,7 @@ fn expect_clean_exit(s: &Session, secs: f64) {
 
 #[test]
 fn dashboard_at_160x48_plume_help_and_form() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let s = Session::start_in(
         "e2e-big",
         REPO,
@@ -77,9 +75,7 @@ fn dashboard_at_160x48_plume_help_and_form() {
 
 #[test]
 fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let s = Session::start(
         "e2e-train",
         &then_report(&format!("{BIN} --navigator zigzag")),
@@ -130,9 +126,7 @@ fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
 
 #[test]
 fn watch_follows_a_log_that_grows_at_80x24() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let dir = tempfile::tempdir().expect("tempdir");
     let log = dir.path().join("rmse.csv");
     let cmd = format!("{BIN} watch {} --epochs 6", log.display());
@@ -171,9 +165,7 @@ fn watch_follows_a_log_that_grows_at_80x24() {
 
 #[test]
 fn an_incompatible_model_at_max_speed_and_q_quits_at_once() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let dir = tempfile::tempdir().expect("tempdir");
     let data = sinc_csv(dir.path());
     let model = dir.path().join("two-inputs.ron");
@@ -223,9 +215,7 @@ fn an_incompatible_model_at_max_speed_and_q_quits_at_once() {
 
 #[test]
 fn started_outside_the_repository_it_opens_on_the_built_in_preset_and_model() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let dir = tempfile::tempdir().expect("tempdir");
     let here = dir.path().to_str().expect("utf-8 path");
     let s = Session::start_in("e2e-outside", here, (80, 24), &then_report(BIN));

@@ -2,15 +2,14 @@
 //! to the shell and fg brings the dashboard back; SIGTERM, SIGHUP (saving the training run to
 //! the next numbered autosave), a worker thread's panic and resizes leave the terminal
 //! restored; each theme writes only the colour codes it should, as tmux captures them.
-//! (SIGINT, SIGQUIT and the autosave on SIGTERM and ctrl-c are `tui_signals.rs`.) Skipped,
-//! with a message, only when tmux is missing (CI installs it). Screens are polled, never
-//! slept for.
+//! (SIGINT, SIGQUIT and the autosave on SIGTERM and ctrl-c are `tui_signals.rs`.) Needs
+//! tmux (CI installs it): fails without, never skips. Screens are polled, never slept for.
 
 mod tui_common;
 
 use std::time::{Duration, Instant};
 
-use tui_common::{BIN, COOKED, REPO, Session, have_tmux, tmux};
+use tui_common::{BIN, COOKED, REPO, Session, require_tmux, tmux};
 
 /// The command, then its exit status and whether the terminal is cooked again.
 fn then_report(cmd: &str) -> String {
@@ -19,9 +18,7 @@ fn then_report(cmd: &str) -> String {
 
 #[test]
 fn ctrl_z_suspends_to_the_shell_and_fg_brings_it_back() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let s = Session::start("e2e-suspend", "bash --norc --noprofile -i");
     s.keys(&format!("{BIN} --paused; echo EXITED:$?"));
     s.key_named("Enter");
@@ -54,9 +51,7 @@ fn ctrl_z_suspends_to_the_shell_and_fg_brings_it_back() {
 
 #[test]
 fn sigterm_and_a_worker_panic_restore_the_terminal() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let s = Session::start(
         "e2e-term",
         // (A background job's stdin is /dev/null: give it the terminal.)
@@ -84,9 +79,7 @@ fn sigterm_and_a_worker_panic_restore_the_terminal() {
 
 #[test]
 fn resize_redraws_and_sighup_saves_the_training_run() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let dir = tempfile::tempdir().expect("tempdir");
     let csv = dir.path().join("big.csv");
     let out = std::process::Command::new(BIN)
@@ -205,9 +198,7 @@ fn colour_codes(s: &Session) -> Vec<String> {
 
 #[test]
 fn sixteen_colours_256_colours_and_no_colour() {
-    if !have_tmux() {
-        return;
-    }
+    require_tmux();
     let run = |name: &str, env: &str| {
         let s = Session::start(
             name,

@@ -34,7 +34,7 @@ fn missing() -> Vec<&'static str> {
 
 /// Ok when Slurm's and munge's programs are installed, installing Debian's slurm-wlm and
 /// munge first when they are not and this is root with apt-get; else why not.
-pub fn install_or_skip() -> Result<(), String> {
+pub fn install_if_missing() -> Result<(), String> {
     if missing().is_empty() {
         return Ok(());
     }

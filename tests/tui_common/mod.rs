@@ -15,13 +15,13 @@ pub fn tmux(args: &[&str]) -> Option<String> {
         .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// Whether tmux is here; says SKIPPED when not (CI installs it).
-pub fn have_tmux() -> bool {
-    if Command::new("tmux").arg("-V").output().is_ok() {
-        return true;
-    }
-    eprintln!("SKIPPED: tmux is not installed (CI installs it in .ci/run)");
-    false
+/// Fails the test when tmux is missing: a test that needs it runs it, never skips (CI
+/// installs it).
+pub fn require_tmux() {
+    assert!(
+        Command::new("tmux").arg("-V").output().is_ok(),
+        "tmux is not installed (`bash .ci/run` installs it)"
+    );
 }
 
 /// The binary under test.
