@@ -98,6 +98,39 @@ pub extern "C" fn main(_argc: libc::c_int, _argv: *const *const libc::c_char) ->
     run()
 }
 
+/// Prints clap's error (or help) and gives its exit status. clap quotes a bad value as it came:
+/// an argument holding a newline or an escape sequence is shown escaped (`base::text`), so it
+/// can neither forge a line nor drive the terminal; clap's own line breaks are kept.
+fn command_line_error(e: &clap::Error) -> libc::c_int {
+    let raw: Vec<String> = std::env::args_os()
+        .skip(1)
+        .map(|a| a.to_string_lossy().into_owned())
+        .filter(|a| a.chars().any(char::is_control))
+        .collect();
+    if raw.is_empty() || !e.use_stderr() {
+        // (Help and version go to standard output, errors to standard error, coloured.)
+        let _ = e.print();
+    } else {
+        // The plain rendering drops escape sequences, the user's too: a quoted value is found
+        // as clap shows it and replaced by the whole value escaped.
+        let mut text = e.render().to_string();
+        for a in &raw {
+            let mut styled = clap::builder::StyledStr::new();
+            let _ = std::fmt::Write::write_str(&mut styled, a);
+            let shown = styled.to_string();
+            let escaped = anfis_osl::base::text::escape(a);
+            for (open, close) in [("'", "'"), ("`", "`")] {
+                text = text.replace(
+                    &format!("{open}{shown}{close}"),
+                    &format!("{open}{escaped}{close}"),
+                );
+            }
+        }
+        errln!("{}", text.trim_end());
+    }
+    e.exit_code()
+}
+
 /// The command line, parsed and run; the process's exit status.
 fn run() -> libc::c_int {
     // A closed pipe is a failed write like any other (`outln!` reports it and the exit is 1),
@@ -106,7 +139,10 @@ fn run() -> libc::c_int {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_IGN);
     }
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return command_line_error(&e),
+    };
     let result = match cli.command {
         #[cfg(feature = "tui")]
         None => cmd::tui::run(cli.dashboard),

@@ -168,6 +168,37 @@ fn messages_are_escaped_capped_and_located() {
     assert!(!err.contains('\x1b'), "a raw escape: {err:?}");
     assert!(err.contains("p\\u{1b}[2J\\nerror: forged.ron"), "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
+    // A value that the command line's parser refuses, and a swept field, quoted escaped.
+    let err = refused(
+        bin()
+            .args(["eval", "--navigator", "mo\x1b[2J\nth", "--seeds", "1"])
+            .output()
+            .unwrap(),
+    );
+    assert!(!err.contains('\x1b'), "a raw escape: {err:?}");
+    assert!(err.contains("invalid value 'mo\\u{1b}[2J\\nth'"), "{err}");
+    assert!(
+        err.contains("unknown navigator `mo\\u{1b}[2J\\nth`"),
+        "{err}"
+    );
+    let preset = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/paper-test2.ron");
+    let err = refused(
+        bin()
+            .args([
+                "eval",
+                "--preset",
+                preset,
+                "--navigator",
+                "moth",
+                "--seeds",
+                "1",
+            ])
+            .args(["--set", "noise.ze\nta=1"])
+            .output()
+            .unwrap(),
+    );
+    assert!(err.contains("has no field `ze\\nta`"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
     // A megabyte field in a data set, and a long sweep value.
     let big = "x".repeat(1 << 20);
     std::fs::write(d.join("d.csv"), format!("a,b\n1,{big}\n")).unwrap();

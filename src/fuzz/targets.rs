@@ -5,12 +5,12 @@ use std::path::{Path, PathBuf};
 
 use super::mutate::{Tally, Target, fuzz, iterations};
 
-fn root() -> PathBuf {
+pub(super) fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 /// Every file of `dir` ending in `ext`.
-fn files(dir: &str, ext: &str) -> Vec<Vec<u8>> {
+pub(super) fn files(dir: &str, ext: &str) -> Vec<Vec<u8>> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(root().join(dir))
         .map(|d| d.flatten().map(|e| e.path()).collect())
         .unwrap_or_default();
@@ -110,7 +110,7 @@ fn fis_corpus() -> Vec<Vec<u8>> {
         .collect()
 }
 
-fn run(name: &str, target: Target, corpus: Vec<Vec<u8>>, seed: u64) -> Tally {
+pub(super) fn run(name: &str, target: Target, corpus: Vec<Vec<u8>>, seed: u64) -> Tally {
     assert!(!corpus.is_empty(), "{name}: empty corpus");
     let t = fuzz(target, &corpus, iterations(300), seed);
     println!(

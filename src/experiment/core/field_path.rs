@@ -215,6 +215,8 @@ pub fn set_field(root: &mut Value, path: &str, new: &Value) -> Result<(), String
     let mut at = root;
     let mut walked = String::new();
     for seg in path.split('.') {
+        // (A field named on the command line: quoted escaped and capped.)
+        let quoted = crate::base::text::excerpt(seg);
         let here = if walked.is_empty() {
             "the preset".to_string()
         } else {
@@ -224,7 +226,10 @@ pub fn set_field(root: &mut Value, path: &str, new: &Value) -> Result<(), String
             Value::Map(m) => {
                 let names: Vec<String> = m.keys().map(key_text).collect();
                 m.get_mut(&Value::String(seg.to_string())).ok_or_else(|| {
-                    format!("{here} has no field `{seg}` (it has: {})", names.join(", "))
+                    format!(
+                        "{here} has no field `{quoted}` (it has: {})",
+                        names.join(", ")
+                    )
                 })?
             }
             Value::Seq(items) => {
@@ -232,15 +237,18 @@ pub fn set_field(root: &mut Value, path: &str, new: &Value) -> Result<(), String
                 seg.parse::<usize>()
                     .ok()
                     .and_then(|i| items.get_mut(i))
-                    .ok_or_else(|| format!("{here} is a tuple: pick a component 0 to {}", n - 1))?
+                    .ok_or_else(|| match n {
+                        0 => format!("{here} is an empty list: it has no component `{quoted}`"),
+                        _ => format!("{here} is a tuple: pick a component 0 to {}", n - 1),
+                    })?
             }
             Value::Option(Some(inner)) => match inner.as_mut() {
                 Value::Map(_) | Value::Seq(_) => {
                     return Err(format!("{here} is optional: set it whole"));
                 }
-                _ => return Err(format!("{here} is a value, it has no field `{seg}`")),
+                _ => return Err(format!("{here} is a value, it has no field `{quoted}`")),
             },
-            _ => return Err(format!("{here} is a value, it has no field `{seg}`")),
+            _ => return Err(format!("{here} is a value, it has no field `{quoted}`")),
         };
         if !walked.is_empty() {
             walked.push('.');
