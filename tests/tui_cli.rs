@@ -78,12 +78,7 @@ fn without_a_terminal(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn without_a_terminal_it_says_so_in_one_line_and_exits_2() {
-    for args in [
-        &[][..],
-        &["tui"],
-        &["--navigator", "moth", "--seed", "7"],
-        &["watch", "x.csv"],
-    ] {
+    for args in [&[][..], &["tui"], &["--navigator", "moth", "--seed", "7"]] {
         let out = without_a_terminal(args);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
@@ -156,4 +151,67 @@ fn a_fifo_given_as_the_preset_is_refused_without_blocking() {
         err.contains("p.ron") && err.contains("not a regular file"),
         "{err}"
     );
+}
+
+/// `watch LOG | cat`: one line per epoch as the training writes it, then a `done` line, exit 0
+/// (also with `TERM=dumb`, and on a log whose training had ended before).
+#[test]
+fn watch_without_a_terminal_prints_a_line_per_epoch_and_done() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let rows: String = (0..200)
+        .map(|i| {
+            let x = f64::from(i) * 0.03 - 3.0;
+            format!("{x},{}\n", x.sin())
+        })
+        .collect();
+    std::fs::write(d.join("d.csv"), rows).expect("data");
+    let bin = env!("CARGO_BIN_EXE_anfis-osl");
+    // Started before the log exists: it waits, follows the run, and ends when it ends.
+    let watch = Command::new(bin)
+        .current_dir(d)
+        .args(["watch", "log.csv", "--epochs", "40"])
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("watch");
+    let train = Command::new(bin)
+        .current_dir(d)
+        .args([
+            "train", "--data", "d.csv", "--epochs", "40", "--out", "m.ron",
+        ])
+        .args(["--log", "log.csv"])
+        .output()
+        .expect("train");
+    assert!(train.status.success(), "{train:?}");
+    let out = watch.wait_with_output().expect("watch ends by itself");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let epochs: Vec<&str> = text.lines().filter(|l| l.starts_with("epoch ")).collect();
+    assert_eq!(epochs.len(), 40, "{text}");
+    assert!(epochs[0].starts_with("epoch 1/40  train "), "{text}");
+    let last = text.lines().last().unwrap_or_default();
+    assert!(last.starts_with("done: 40 epochs · best train "), "{text}");
+    // A finished log, the terminal dumb: the same lines at once.
+    let again = Command::new(bin)
+        .current_dir(d)
+        .args(["watch", "log.csv"])
+        .env("TERM", "dumb")
+        .output()
+        .expect("watch");
+    let again_text = String::from_utf8_lossy(&again.stdout);
+    assert!(again.status.success(), "{again_text}");
+    assert_eq!(
+        again_text
+            .lines()
+            .filter(|l| l.starts_with("epoch "))
+            .count(),
+        40
+    );
+    assert_eq!(again_text.lines().last(), Some(last));
 }

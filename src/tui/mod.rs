@@ -25,6 +25,7 @@
 //!   file and edits; `train_run`: the training run, its job, progress and last set-up;
 //!   `watch`: the log view;
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
+//!   `watch_lines`: the same as plain lines, without a terminal;
 //! - `field_text`: the field panel as plain text, for drawing a world outside the dashboard;
 //! - `render`: one file per panel.
 
@@ -71,6 +72,7 @@ pub(crate) mod train_spec;
 pub(crate) mod trainer;
 pub(crate) mod view;
 pub(crate) mod watch;
+mod watch_lines;
 mod watch_screen;
 
 use std::io::Write;

@@ -98,6 +98,14 @@ impl WatchView {
     pub fn idle_s(&self) -> Option<f64> {
         Some(self.opened.elapsed().as_secs_f64() - self.last_arrival?)
     }
+    /// Whether the run is over: its rows read to the end of a log no training writes any
+    /// more (the in-progress `LOG.part` gone, or never there: a finished log).
+    pub fn done(&self) -> bool {
+        self.tail.state() == &crate::anfis::log::TailState::Reading
+            && !self.tail.live()
+            && !self.tail.has_partial_line()
+            && !self.rows().is_empty()
+    }
     /// (epoch, value) of the lowest training RMSE.
     pub fn best_train(&self) -> Option<(usize, f64)> {
         best(self.rows().iter().map(|r| (r.epoch, r.rmse_train)))

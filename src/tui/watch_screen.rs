@@ -1,5 +1,6 @@
 //! `anfis-osl watch LOG.csv`: the watch view (`watch.rs`) as a screen of its own on the shared
-//! event loop (`event_loop.rs`), until `q`, `esc` or `ctrl-c`.
+//! event loop (`event_loop.rs`), until `q`, `esc` or `ctrl-c`; without a terminal to draw on
+//! (standard output not one, or `TERM=dumb`), plain lines (`watch_lines.rs`).
 
 use std::path::PathBuf;
 
@@ -65,10 +66,15 @@ impl Screen for Watch {
 /// Runs the watch screen until `q`; the terminal is restored on every way out (SIGINT and
 /// SIGQUIT then end it with [`TuiError::Signal`]).
 pub fn run(opts: WatchOptions) -> Result<(), TuiError> {
+    let view = WatchView::new(&opts.log, opts.epochs);
+    // A pipe, a file or a terminal that cannot draw: plain lines until the run is done.
+    let dumb = std::env::var_os("TERM").is_some_and(|t| t == "dumb");
+    if dumb || !std::io::IsTerminal::is_terminal(&std::io::stdout()) {
+        return super::watch_lines::run(view, &mut std::io::stdout().lock());
+    }
     if !terminal::is_terminal() {
         return Err(TuiError::NoTerminal);
     }
-    let view = WatchView::new(&opts.log, opts.epochs);
     let theme = Theme::new(opts.colors);
     let stop = on_terminal(false, async |guard| {
         let mut screen = Watch {

@@ -47,6 +47,8 @@ pub struct LogTail {
     restarts: usize,
     state: TailState,
     id: Option<(u64, u64)>,
+    /// The last poll read the in-progress sibling: a training is writing it.
+    live: bool,
 }
 
 #[cfg(unix)]
@@ -75,6 +77,7 @@ impl LogTail {
             restarts: 0,
             state: TailState::Waiting,
             id: None,
+            live: false,
         }
     }
 
@@ -106,6 +109,11 @@ impl LogTail {
     pub fn has_partial_line(&self) -> bool {
         !self.partial.is_empty()
     }
+    /// Whether the last poll read the log's in-progress sibling (`LOG.part`): a training is
+    /// still writing it. False once the training renamed it onto the log.
+    pub fn live(&self) -> bool {
+        self.live
+    }
 
     fn start_over(&mut self) {
         let (path, restarts) = (std::mem::take(&mut self.path), self.restarts + 1);
@@ -120,10 +128,11 @@ impl LogTail {
         // A training writing the log writes its in-progress sibling, renamed onto the log when
         // it ends (the same file, so reading goes on): follow the sibling while it exists.
         let live = crate::base::live::live_path(&self.path);
-        let (reading, meta) = match std::fs::symlink_metadata(&live) {
-            Ok(m) if m.is_file() => (live, Ok(m)),
-            _ => (self.path.clone(), std::fs::metadata(&self.path)),
+        let (reading, meta, is_live) = match std::fs::symlink_metadata(&live) {
+            Ok(m) if m.is_file() => (live, Ok(m), true),
+            _ => (self.path.clone(), std::fs::metadata(&self.path), false),
         };
+        self.live = is_live;
         let meta = match meta {
             Ok(m) => m,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
@@ -144,6 +153,7 @@ impl LogTail {
             self.start_over();
         }
         self.id = id;
+        self.live = is_live;
         self.state = TailState::Reading;
         if meta.len() == self.read {
             return 0;
