@@ -224,3 +224,26 @@ fn sixteen_colours_256_colours_and_no_colour() {
     let codes = run("e2e-c0", "TERM=xterm-256color NO_COLOR=1");
     assert!(codes.is_empty(), "NO_COLOR still shows colours: {codes:?}");
 }
+
+#[test]
+fn term_dumb_is_told_it_cannot_draw_the_dashboard() {
+    require_tmux();
+    let s = Session::start("e2e-dumb", "bash --norc --noprofile -i");
+    s.keys(&format!("TERM=dumb {BIN}; echo EXITED:$?"));
+    s.key_named("Enter");
+    // (The typed line holds `EXITED:$?`: the status is the one followed by a digit.)
+    let exited = |t: &str| {
+        t.split("EXITED:")
+            .skip(1)
+            .any(|rest| rest.starts_with(|c: char| c.is_ascii_digit()))
+    };
+    let end = s
+        .wait_for_all(20.0, exited)
+        .unwrap_or_else(|t| panic!("no exit:\n{t}"));
+    assert!(!s.alternate_on(), "{end}");
+    assert!(
+        end.contains("TERM=dumb: this terminal cannot draw"),
+        "{end}"
+    );
+    assert!(end.contains("EXITED:2"), "{end}");
+}

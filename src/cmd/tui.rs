@@ -49,8 +49,8 @@ pub struct Args {
 /// SIGINT or SIGQUIT ended the dashboard; other errors go to `main`.
 pub(super) fn no_terminal_exits(result: Result<(), TuiError>) -> anyhow::Result<()> {
     match result {
-        Err(TuiError::NoTerminal) => {
-            errln!("anfis-osl: {}", TuiError::NoTerminal);
+        Err(e @ (TuiError::NoTerminal | TuiError::DumbTerminal)) => {
+            errln!("anfis-osl: {e}");
             std::process::exit(2);
         }
         Err(e @ TuiError::Signal { code, .. }) => {

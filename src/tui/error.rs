@@ -55,6 +55,11 @@ pub enum TuiError {
     /// Standard input or output is not a terminal (`ssh host anfis-osl` without `-t`).
     #[error("the dashboard needs a terminal: use ssh -t (or a subcommand: anfis-osl --help)")]
     NoTerminal,
+    /// `TERM=dumb`: the terminal says it cannot move the cursor or draw.
+    #[error(
+        "TERM=dumb: this terminal cannot draw the dashboard (set TERM to your terminal's, or use a subcommand: anfis-osl --help)"
+    )]
+    DumbTerminal,
     /// A signal ended the dashboard (SIGINT, SIGQUIT): the process exits with `code`.
     #[error("stopped by {name}")]
     Signal {

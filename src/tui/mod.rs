@@ -203,11 +203,15 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
 
 /// Opens the dashboard and runs it until the user quits; the terminal is restored on every
 /// way out. Without a terminal on standard input and output it touches nothing and returns
-/// [`TuiError::NoTerminal`].
+/// [`TuiError::NoTerminal`]; on a terminal that says it cannot draw (`TERM=dumb`),
+/// [`TuiError::DumbTerminal`].
 pub fn run(opts: Options) -> Result<(), TuiError> {
     let mut app = build_app(&opts)?;
     if !terminal::is_terminal() {
         return Err(TuiError::NoTerminal);
+    }
+    if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        return Err(TuiError::DumbTerminal);
     }
     let mut ui = Ui::new(Theme::new(opts.colors), opts.marker);
     // (The dashboard's folder is the working one: `app.root()` is `.`.)
