@@ -26,3 +26,24 @@ pub fn preset() -> Result<Checked<Preset>, TuiError> {
 pub fn model() -> Result<Model, TuiError> {
     builtin::model("fu-anfis").map_err(TuiError::Anfis)
 }
+
+/// How names of the built-in copies begin on screen and in the `o` and `l` prompts.
+pub const PREFIX: &str = "builtin:";
+
+/// The shipped name in `builtin:NAME` or `builtin:NAME.ron` (as the title shows it); `None`
+/// for a path.
+pub fn name_in(text: &std::path::Path) -> Option<String> {
+    let rest = text.to_str()?.strip_prefix(PREFIX)?;
+    Some(rest.strip_suffix(".ron").unwrap_or(rest).to_string())
+}
+
+/// The built-in copy of the shipped preset `name` (`builtin:paper-test2.ron`); an unknown
+/// name lists the built-in ones.
+pub fn preset_named(name: &str) -> Result<Checked<Preset>, TuiError> {
+    Ok(builtin::preset(name)?)
+}
+
+/// The built-in copy of the shipped model `name`; an unknown name lists the built-in ones.
+pub fn model_named(name: &str) -> Result<Model, TuiError> {
+    builtin::model(name).map_err(TuiError::Anfis)
+}

@@ -107,13 +107,24 @@ impl App {
             Purpose::SavePreset | Purpose::SaveModel | Purpose::ExportStats => {
                 self.save_to(purpose, &path)
             }
-            Purpose::LoadModel => model::load(&path).map(|m| {
-                let name = path.display().to_string();
-                match self.take_model(m, name, Some(path.clone())) {
-                    None => "model loaded".to_string(),
-                    Some(why) => format!("model loaded; {why}"),
-                }
-            }),
+            Purpose::LoadModel => {
+                // `builtin:NAME.ron`: the built-in copy of a shipped model, no file behind it.
+                let builtin = super::builtin::name_in(&path);
+                let loaded = match &builtin {
+                    Some(n) => super::builtin::model_named(n),
+                    None => model::load(&path),
+                };
+                loaded.map(|m| {
+                    let (name, file) = match &builtin {
+                        Some(n) => (format!("{}{n}.ron", super::builtin::PREFIX), None),
+                        None => (path.display().to_string(), Some(path.clone())),
+                    };
+                    match self.take_model(m, name, file) {
+                        None => "model loaded".to_string(),
+                        Some(why) => format!("model loaded; {why}"),
+                    }
+                })
+            }
             Purpose::OpenPreset => self.open_preset(&path),
             Purpose::Watch => {
                 self.mode = Mode::Watch(Box::new(super::watch::WatchView::new(&path, None)));
@@ -137,17 +148,28 @@ impl App {
         }
     }
 
-    /// Opens another preset: read, checked, its cost checked, then applied.
+    /// Opens another preset: read, checked, its cost checked, then applied. `builtin:NAME.ron`
+    /// is the built-in copy of a shipped preset (no file behind it).
     fn open_preset(&mut self, path: &Path) -> Result<String, TuiError> {
-        let preset = load_preset(path)?;
-        let name = path.file_name().map_or_else(
-            || path.display().to_string(),
-            |n| n.to_string_lossy().into_owned(),
-        );
+        let builtin = super::builtin::name_in(path);
+        let (preset, name) = match &builtin {
+            Some(n) => (
+                super::builtin::preset_named(n)?,
+                format!("{}{n}.ron", super::builtin::PREFIX),
+            ),
+            None => (
+                load_preset(path)?,
+                path.file_name().map_or_else(
+                    || path.display().to_string(),
+                    |n| n.to_string_lossy().into_owned(),
+                ),
+            ),
+        };
         let seed = preset.episode.seed;
         self.switch_preset(preset, name, seed)
             .map_err(Refusal::CannotRun)?;
-        self.preset_mut().set_path(Some(path.to_path_buf()));
+        let file = builtin.is_none().then(|| path.to_path_buf());
+        self.preset_mut().set_path(file);
         Ok("preset opened".into())
     }
 }

@@ -96,6 +96,43 @@ fn another_preset_file_opens_while_running() {
 }
 
 #[test]
+fn o_and_l_open_the_built_in_copies_by_their_builtin_names() {
+    let mut a = app();
+    let open = |a: &mut crate::tui::app::App, key: char, text: &str| {
+        press(a, key);
+        let Mode::Prompt(p) = &mut a.mode else {
+            panic!("{key} opens a prompt")
+        };
+        p.set_text(text);
+        code(a, KeyCode::Enter);
+    };
+    open(&mut a, 'o', "builtin:paper-test3.ron");
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    assert_eq!(a.preset().name(), "builtin:paper-test3.ron");
+    let shipped = crate::experiment::builtin::preset("paper-test3").unwrap();
+    assert_eq!(a.preset().get().wind.u0, shipped.wind.u0);
+    // Without `.ron` too; an unknown name stays in the prompt listing the built-in ones.
+    open(&mut a, 'o', "builtin:default");
+    assert_eq!(a.preset().name(), "builtin:default.ron");
+    open(&mut a, 'o', "builtin:nope.ron");
+    match &a.mode {
+        Mode::Prompt(p) => {
+            let e = p.error.as_deref().unwrap_or("");
+            assert!(e.contains("paper-test2") && e.contains("built in"), "{e}");
+        }
+        m => panic!("the prompt stays with the reason, got {m:?}"),
+    }
+    code(&mut a, KeyCode::Esc);
+    open(&mut a, 'l', "builtin:mo-anfis.ron");
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    let said = a.message().unwrap_or_default();
+    assert!(
+        said.contains("builtin:mo-anfis.ron: model loaded"),
+        "{said}"
+    );
+}
+
+#[test]
 fn saving_the_preset_asks_before_overwriting_and_defaults_to_a_fresh_name() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("presets").join("sub").join("p.ron");
