@@ -46,14 +46,18 @@ fn chars(s: &str) -> usize {
 }
 
 /// A navigator's name in `w` characters: whole, then without `.ron`, then the model's name
-/// alone (`anfis:fu-anfis.ron` -> `fu-anfis`), then cut.
+/// alone (`anfis:fu-anfis.ron` -> `fu-anfis`), then without `builtin:`
+/// (`anfis:builtin:fu-anfis.ron` -> `fu-anfis`), then cut.
 fn short_name(name: &str, w: usize) -> String {
     let bare = name.strip_suffix(".ron").unwrap_or(name);
     let model = bare.strip_prefix("anfis:").unwrap_or(bare);
-    [name, bare, model]
+    let stem = model
+        .strip_prefix(crate::tui::builtin::PREFIX)
+        .unwrap_or(model);
+    [name, bare, model, stem]
         .into_iter()
         .find(|s| chars(s) <= w)
-        .map_or_else(|| cut(model, w), str::to_string)
+        .map_or_else(|| cut(stem, w), str::to_string)
 }
 
 /// The table of `rows` for `width` columns, presets newest first, each one's groups newest

@@ -216,6 +216,21 @@ fn the_table_shortens_names_then_leaves_out_the_median_the_interval_and_the_mean
         "{:?}",
         wider.body
     );
+    // The built-in model's name loses `builtin:` before it is cut.
+    let mut b = short_app();
+    b.stats_mut().push(record(
+        "builtin:default.ron",
+        "anfis:builtin:fu-anfis.ron",
+        1,
+        true,
+        60.0,
+    ));
+    let built_in = table(b.stats().rows(), 40, ("builtin:default.ron", "zigzag"));
+    assert!(
+        matches!(&built_in.body[1], Body::Group(l, _) if l.starts_with("fu-anfis ")),
+        "{:?}",
+        built_in.body
+    );
 }
 
 #[test]
