@@ -188,7 +188,9 @@ fn an_incompatible_model_at_max_speed_and_q_quits_at_once() {
     let s = Session::start("e2e-incompat", &then_report(&cmd));
     s.expect(20.0, "plume · short.ron · anfis");
     s.keys("++++++++++");
-    s.expect(5.0, "max running");
+    // ("max running" until a second is measured, then what it reaches: "max at x...".)
+    s.wait_for_all(5.0, |t| t.contains("max running") || t.contains("max at x"))
+        .unwrap_or_else(|t| panic!("not at max:\n{t}"));
     s.keys("l");
     s.expect(5.0, "load a model from");
     s.key_named("C-u");

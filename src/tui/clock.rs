@@ -1,6 +1,14 @@
-//! The simulation clock: speed levels (real time x0.25 .. x100 and "max") and the fixed-step
-//! accumulator that turns wall time into whole control steps. Plain arithmetic, no timers:
-//! the loop in `run.rs` feeds it wall time.
+//! The simulation clock: speed levels (real time x0.25 .. x100 and "max"), the fixed-step
+//! accumulator that turns wall time into whole control steps, and the speed achieved over the
+//! last seconds (a heavy preset at x50 may step at x20). Plain arithmetic, no timers: the loop
+//! in `run.rs` feeds it wall time.
+
+use std::collections::VecDeque;
+
+/// Wall time (s) over which the achieved speed is measured.
+const RATE_WINDOW_S: f64 = 2.0;
+/// Below this fraction of the asked speed, the status shows the achieved one.
+const LAG: f64 = 0.9;
 
 /// Real-time factors; `None` is "as fast as possible".
 pub const SPEEDS: [Option<f64>; 10] = [
@@ -27,6 +35,9 @@ pub struct Clock {
     pub speed_index: usize,
     /// Simulated seconds owed but not yet stepped.
     accumulator: f64,
+    /// (wall s, simulated s) of the latest running turns, at most [`RATE_WINDOW_S`] of wall
+    /// time, at the current speed.
+    recent: VecDeque<(f64, f64)>,
 }
 
 impl Default for Clock {
@@ -34,6 +45,7 @@ impl Default for Clock {
         Self {
             speed_index: DEFAULT_INDEX,
             accumulator: 0.0,
+            recent: VecDeque::new(),
         }
     }
 }
@@ -55,11 +67,52 @@ impl Clock {
     pub fn faster(&mut self) {
         self.speed_index = (self.speed_index + 1).min(MAX_INDEX);
         self.accumulator = 0.0;
+        self.recent.clear();
     }
 
     pub fn slower(&mut self) {
         self.speed_index = self.speed_index.saturating_sub(1);
         self.accumulator = 0.0;
+        self.recent.clear();
+    }
+
+    /// Counts a running turn: `wall_s` of wall time in which `sim_s` were simulated.
+    pub fn record(&mut self, wall_s: f64, sim_s: f64) {
+        if !(wall_s.is_finite() && sim_s.is_finite() && wall_s >= 0.0) {
+            return;
+        }
+        self.recent.push_back((wall_s, sim_s));
+        let mut wall: f64 = self.recent.iter().map(|(w, _)| w).sum();
+        while wall > RATE_WINDOW_S && self.recent.len() > 1 {
+            if let Some((w, _)) = self.recent.pop_front() {
+                wall -= w;
+            }
+        }
+    }
+
+    /// The real-time factor achieved over the last [`RATE_WINDOW_S`] of running, once there
+    /// is half a window of it.
+    pub fn achieved(&self) -> Option<f64> {
+        let (wall, sim) = self
+            .recent
+            .iter()
+            .fold((0.0, 0.0), |(w, s), (dw, ds)| (w + dw, s + ds));
+        (wall >= RATE_WINDOW_S / 2.0).then(|| sim / wall)
+    }
+
+    /// What the status shows while running when the asked speed is not reached (or at "max",
+    /// what it reaches): `x50 at x19`, `max at x23`; `None` when the asked speed is reached.
+    pub fn lag_label(&self) -> Option<String> {
+        let a = self.achieved()?;
+        let shown = if a < 1.0 {
+            format!("x{a:.2}")
+        } else {
+            format!("x{a:.0}")
+        };
+        match self.factor() {
+            Some(f) if a >= LAG * f => None,
+            _ => Some(format!("{} at {shown}", self.label())),
+        }
     }
 
     /// Forgets owed time (on pause, reset or when the simulation could not keep up).
@@ -116,6 +169,33 @@ mod tests {
         }
         assert_eq!(c.factor(), Some(0.25));
         assert_eq!(c.label(), "x0.25");
+    }
+
+    #[test]
+    fn the_achieved_speed_is_shown_when_it_lags_the_asked_one() {
+        let mut c = Clock {
+            speed_index: 7,
+            ..Clock::default()
+        };
+        assert_eq!(c.label(), "x50");
+        // Half a second: not measured yet.
+        (0..15).for_each(|_| c.record(1.0 / 30.0, 50.0 / 30.0));
+        assert_eq!(c.achieved(), None);
+        // At the asked speed: nothing to say.
+        (0..60).for_each(|_| c.record(1.0 / 30.0, 50.0 / 30.0));
+        assert!((c.achieved().unwrap() - 50.0).abs() < 1e-9);
+        assert_eq!(c.lag_label(), None);
+        // The preset is heavy: 19 simulated seconds a wall second; the old turns leave the
+        // window.
+        (0..60).for_each(|_| c.record(1.0 / 30.0, 19.0 / 30.0));
+        assert_eq!(c.lag_label().as_deref(), Some("x50 at x19"));
+        // A new speed starts a new measure; "max" always says what it reaches.
+        for _ in 0..5 {
+            c.faster();
+        }
+        assert_eq!(c.lag_label(), None);
+        (0..60).for_each(|_| c.record(1.0 / 30.0, 23.0 / 30.0));
+        assert_eq!(c.lag_label().as_deref(), Some("max at x23"));
     }
 
     #[test]

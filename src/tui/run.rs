@@ -36,16 +36,24 @@ pub fn advance_by_clock(app: &mut App, wall: f64, budget: Duration) -> bool {
     let dt = app.preset().get().episode.dt;
     let owed = app.episode_mut().clock_mut().owed_steps(wall, dt, 100_000);
     let start = Instant::now();
+    let running = app.running();
     let mut left = owed;
-    let mut moved = false;
+    let (mut moved, mut stepped) = (false, 0usize);
     while left > 0 && app.running() {
         let n = app.advance(1);
         moved |= n > 0;
+        stepped += n;
         left = left.saturating_sub(n.max(1));
         if start.elapsed() >= budget {
             app.episode_mut().clock_mut().clear();
             break;
         }
+    }
+    if running {
+        // What the turn achieved, for the status when it lags the asked speed.
+        app.episode_mut()
+            .clock_mut()
+            .record(wall, stepped as f64 * dt);
     }
     moved
 }

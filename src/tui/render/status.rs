@@ -46,15 +46,17 @@ pub fn lines<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Line<'a>> {
             Span::styled(y, v),
         ])
     };
-    let run = if app.episode().paused() {
-        "paused"
-    } else {
-        "running"
+    let clock = app.episode().clock();
+    let speed = match (app.episode().paused(), clock.lag_label()) {
+        (true, _) => format!("{} paused", clock.label()),
+        // Running slower than asked (or at "max"): the speed achieved.
+        (false, Some(lag)) => lag,
+        (false, None) => format!("{} running", clock.label()),
     };
     let mut out = vec![Line::from(vec![
         Span::styled("time ", l),
         Span::styled(format!("{:<10}", format!("{:.1} s", world.time_s())), v),
-        Span::styled(format!("{} {run}", app.episode().clock().label()), v),
+        Span::styled(speed, v),
     ])];
     match ep.last() {
         Some((r, d)) => {
