@@ -1,6 +1,7 @@
 //! The training panel: how the run stands (epoch, rate, ETA, done / cancelled / failed; what
 //! it does before its epochs), the rows, the latest and best RMSEs, and the chart
-//! (`chart.rs`) of the training and checking RMSE.
+//! (`chart.rs`) of the training and checking RMSE. Before any run, the loaded model's own
+//! training curve as its file stores it.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -103,10 +104,14 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
     let inner = block.inner(area);
     block.render(area, buf);
     let Some(t) = app.training().progress() else {
-        Paragraph::new("no training yet: t sets one up")
-            .style(theme.dim)
-            .wrap(Wrap { trim: true })
-            .render(inner, buf);
+        let stored = app.model().get().and_then(|m| m.training.as_ref());
+        match stored.filter(|m| !m.rmse_train.is_empty()) {
+            Some(meta) => stored_curve(meta, theme, inner, buf),
+            None => Paragraph::new("no training yet: t sets one up")
+                .style(theme.dim)
+                .wrap(Wrap { trim: true })
+                .render(inner, buf),
+        }
         return;
     };
     let head = lines(t, theme, inner.width);
@@ -120,4 +125,45 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer, focused: b
     let h = &t.history;
     let at = |k: usize| (h[k].epoch, h[k].rmse_train, h[k].rmse_check);
     chart::draw(h.len(), &at, t.best_check(), theme, plot, buf);
+}
+
+/// The best (epoch, value) of `values` (1-based epochs), the first of equals.
+fn best_of(values: &[f64]) -> Option<(usize, f64)> {
+    crate::tui::train::best(values.iter().enumerate().map(|(k, &v)| (k + 1, v)))
+}
+
+/// The loaded model's stored curve: how it was trained, its best epoch's RMSEs and the chart.
+fn stored_curve(meta: &crate::anfis::TrainingMeta, theme: &Theme, inner: Rect, buf: &mut Buffer) {
+    let best_check = best_of(&meta.rmse_check);
+    let at_best = |v: &[f64]| v.get(meta.best_epoch.saturating_sub(1)).copied();
+    let mut now = match at_best(&meta.rmse_train) {
+        Some(t) => format!("train {t:.4}"),
+        None => String::new(),
+    };
+    if let Some(c) = at_best(&meta.rmse_check) {
+        now.push_str(&format!(" check {c:.4}"));
+    }
+    let head = vec![
+        Line::styled(
+            format!("stored: {} epochs, {}", meta.epochs_run, meta.method),
+            theme.label,
+        ),
+        Line::styled(
+            format!("best epoch {} · {now}", meta.best_epoch),
+            theme.value,
+        ),
+        chart::legend(theme, best_check),
+    ];
+    let n = (head.len() as u16).min(inner.height);
+    Paragraph::new(head)
+        .wrap(Wrap { trim: true })
+        .render(Rect { height: n, ..inner }, buf);
+    let plot = Rect {
+        y: inner.y + n,
+        height: inner.height - n,
+        ..inner
+    };
+    let (train, check) = (&meta.rmse_train, &meta.rmse_check);
+    let at = |k: usize| (k + 1, train[k], check.get(k).copied());
+    chart::draw(train.len(), &at, best_check, theme, plot, buf);
 }

@@ -62,6 +62,28 @@ fn s80x24_model_panel_says_which_model_and_hides_nothing_unsaid() {
 }
 
 #[test]
+fn s80x24_training_panel_shows_a_loaded_models_stored_curve_before_any_run() {
+    let mut a = app(300);
+    let shipped = crate::experiment::builtin::model("fu-anfis").unwrap();
+    let meta = shipped
+        .training
+        .clone()
+        .expect("the shipped model stores its training");
+    a.take_model(shipped, "fu-anfis.ron".into(), None);
+    a.view_mut().focus_on(Panel::Training);
+    let s = at80(&a);
+    let best = meta.rmse_train[meta.best_epoch - 1];
+    for want in [
+        format!("stored: {} epochs, {}", meta.epochs_run, meta.method),
+        format!("best epoch {} · train {best:.4}", meta.best_epoch),
+        format!("epoch {}", meta.rmse_train.len()),
+    ] {
+        assert!(s.contains(&want), "{want}:\n{s}");
+    }
+    assert!(!s.contains("no training yet"), "{s}");
+}
+
+#[test]
 fn s80x24_training_running_shows_rmse_curve_rate_and_eta() {
     let mut a = training_app(30, 100, TrainStatus::Running);
     a.training_mut().set_snapshot(six_input_model());
