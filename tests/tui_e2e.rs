@@ -81,9 +81,10 @@ fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
         &then_report(&format!("{BIN} --navigator zigzag")),
     );
     s.expect(20.0, "plume · default.ron · zigzag");
-    // The training panel in view, then the dialog: 3 searches of the moth, 15 epochs.
+    // The training panel in view (the loaded model's stored curve), then the dialog: 3
+    // searches of the moth, 15 epochs.
     s.key_named("Tab");
-    s.expect(5.0, "no training yet");
+    s.expect(5.0, "stored: 500 epochs, hybrid");
     s.keys("t");
     s.expect(5.0, "train an ANFIS model");
     for k in ["Down", "Down", "C-u"] {
