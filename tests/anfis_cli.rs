@@ -137,3 +137,50 @@ fn bad_input_exits_non_zero_with_a_located_message() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && err.contains("g.ron"), "{err}");
 }
+
+#[test]
+fn mf_takes_every_matlab_name_and_the_aliases() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("d.csv");
+    write_data(&data, 60, true);
+    let model = dir.path().join("m.ron");
+    for (given, stored) in [
+        ("gbell", "gbellmf"),
+        ("gaussmf", "gaussmf"),
+        ("pimf", "pimf"),
+    ] {
+        let out = bin()
+            .args(["train", "--data"])
+            .arg(&data)
+            .args(["--mf", given, "--epochs", "2", "--out"])
+            .arg(&model)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&model).unwrap();
+        assert!(
+            text.contains(&format!("kind: \"{stored}\"")),
+            "{given}: {text}"
+        );
+    }
+    let out = bin()
+        .args(["train", "--data"])
+        .arg(&data)
+        .args(["--mf", "triangle", "--out"])
+        .arg(&model)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--mf")
+            && err.contains("'triangle'")
+            && err.contains("gaussmf (gauss)")
+            && err.contains("zmf"),
+        "{err}"
+    );
+}

@@ -30,7 +30,7 @@ fn trained(kind: MfKind) -> Model {
 #[test]
 fn save_load_round_trip_is_exact() {
     let dir = tempfile::tempdir().unwrap();
-    for kind in [MfKind::Gauss, MfKind::GBell] {
+    for kind in MfKind::ALL {
         let m = trained(kind);
         let path = dir.path().join("m.ron");
         save_model(&m, &path).unwrap();
@@ -80,8 +80,28 @@ fn loading_names_the_bad_field() {
         e.contains("bad.ron") && e.contains("inputs[0].mfs[0].params[0]") && e.contains("positive"),
         "{e}"
     );
+    let e = load_err(&good.replacen("\"gaussmf\"", "\"foomf\"", 1));
+    assert!(
+        e.contains("inputs[0].mfs[0].kind") && e.contains("trimf"),
+        "{e}"
+    );
+    // A MATLAB type with the wrong parameter count, and one whose breakpoints are unordered.
     let e = load_err(&good.replacen("\"gaussmf\"", "\"trimf\"", 1));
-    assert!(e.contains("inputs[0].mfs[0].kind"), "{e}");
+    assert!(
+        e.contains("inputs[0].mfs[0].params") && e.contains("trimf needs 3"),
+        "{e}"
+    );
+    let mut tri = trained(MfKind::Tri);
+    tri.inputs[0].mfs[0] = anfis_osl::anfis::Mf::Tri {
+        a: 1.0,
+        b: 0.0,
+        c: 2.0,
+    };
+    let e = load_err(&to_ron(&tri).unwrap());
+    assert!(
+        e.contains("inputs[0].mfs[0].params[1]") && e.contains("non-decreasing"),
+        "{e}"
+    );
     let e = load_err(&good.replacen("version: 1", "version: 7", 1));
     assert!(e.contains("version"), "{e}");
     let e = load_err(&good.replacen("rules: [[1, 1], ", "rules: [", 1));

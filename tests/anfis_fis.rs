@@ -147,9 +147,52 @@ fn refuses_what_it_cannot_represent_with_located_errors() {
         "{e}"
     );
     let e = error_of(&HAND.replace("MF1='lo':'gaussmf',[1 0]", "MF1='lo':'gaussmf',[0 0]"));
-    assert!(e.contains("line 18") && e.contains("positive width"), "{e}");
+    assert!(
+        e.contains("line 18") && e.contains("width 0 must be positive"),
+        "{e}"
+    );
+    // Every type MATLAB's anfis trains is read; each keeps its constraints.
+    let tri = HAND
+        .replace("MF1='lo':'gaussmf',[1 0]", "MF1='lo':'trimf',[-1 0 1]")
+        .replace("MF2='hi':'gaussmf',[1 2]", "MF2='hi':'trimf',[2 1 3]");
+    let e = error_of(&tri);
+    assert!(
+        e.contains("line 19 ([Input1])") && e.contains("non-decreasing"),
+        "{e}"
+    );
+    let ok = parse_fis(&tri.replace("[2 1 3]", "[1 2 3]"), Path::new("tri.fis")).expect("valid");
+    assert_eq!(ok.inputs[0].mfs[1].params(), vec![1.0, 2.0, 3.0]);
     let e = error_of(&HAND.replace("[Input2]", "[InputTwo]"));
     assert!(e.contains("[Input2] is missing"), "{e}");
     let e = error_of(&HAND.replace("Range=[0 1]", "Range=[0 x]"));
     assert!(e.contains("line 23") && e.contains("`x`"), "{e}");
+}
+
+#[test]
+fn every_mf_type_round_trips_through_fis_text() {
+    use anfis_osl::anfis::{MfKind, Model};
+    let names = vec!["u".to_string(), "v".to_string()];
+    for kind in MfKind::ALL {
+        let mut m = Model::grid(
+            &names,
+            &[[-1.0, 2.0], [0.0, 0.5]],
+            &[3, 2],
+            kind,
+            "y",
+            [0.0, 1.0],
+        )
+        .expect("grid");
+        let c: Vec<f64> = (0..m.consequents().len())
+            .map(|k| k as f64 * 0.37 - 1.1)
+            .collect();
+        m.set_consequents(c).expect("consequents");
+        let text = to_fis(&m);
+        assert!(
+            text.contains(&format!(":'{}',[", kind.matlab_name())),
+            "{text}"
+        );
+        let back = parse_fis(&text, Path::new("k.fis")).expect("valid");
+        assert_eq!(back.inputs, m.inputs, "{}", kind.matlab_name());
+        assert_eq!(back.consequents(), m.consequents());
+    }
 }

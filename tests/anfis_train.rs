@@ -246,3 +246,92 @@ fn one_mf_count_on_many_inputs_is_refused_before_allocating() {
     .unwrap_err();
     assert!(e.to_string().contains("mfs"), "{e}");
 }
+
+#[test]
+fn every_mf_type_learns_and_keeps_its_constraints() {
+    let train = data(300, 0.0);
+    for kind in MfKind::ALL {
+        // Large steps (0.3 in input units) push breakpoints into each other: each step must
+        // leave them ordered and the widths positive.
+        let p = TrainParams {
+            mfs: vec![3],
+            mf_kind: kind,
+            epochs: 25,
+            initial_step: 0.3,
+            ..Default::default()
+        };
+        let mut curve = Vec::new();
+        let mut changed = false;
+        let mut initial: Option<Vec<f64>> = None;
+        let out = p
+            .check()
+            .unwrap()
+            .fit(&train, None, |r, m| {
+                curve.push(r.rmse_train);
+                for v in &m.inputs {
+                    for mf in &v.mfs {
+                        assert!(
+                            mf.check().is_none(),
+                            "{} epoch {}: {:?} {:?}",
+                            kind.matlab_name(),
+                            r.epoch,
+                            mf,
+                            mf.check()
+                        );
+                    }
+                }
+                // Epoch 1's model holds the initial premises (its RMSE precedes the step).
+                let p0 = initial.get_or_insert_with(|| m.premise_params());
+                changed |= *p0 != m.premise_params();
+                Control::Continue
+            })
+            .unwrap();
+        assert_eq!(curve.len(), 25, "{}", kind.matlab_name());
+        let best = curve.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(
+            best < curve[0],
+            "{}: the gradient steps never lowered the RMSE: {curve:?}",
+            kind.matlab_name()
+        );
+        assert!(changed, "{}: premises never moved", kind.matlab_name());
+        assert!(out.model.validate().is_ok());
+    }
+}
+
+#[test]
+fn a_trained_trimf_model_keeps_its_breakpoints_ordered() {
+    let p = TrainParams {
+        mfs: vec![4],
+        mf_kind: MfKind::Tri,
+        epochs: 40,
+        initial_step: 0.5,
+        ..Default::default()
+    };
+    let mut moved = 0usize;
+    let out = p
+        .check()
+        .unwrap()
+        .fit(&data(200, 0.5), None, |_, m| {
+            for v in &m.inputs {
+                for mf in &v.mfs {
+                    let q = mf.params();
+                    assert!(q[0] <= q[1] && q[1] <= q[2], "unordered trimf {q:?}");
+                }
+            }
+            moved += 1;
+            Control::Continue
+        })
+        .unwrap();
+    assert_eq!(moved, 40);
+    let initial = anfis_osl::anfis::Model::grid(
+        &["a".into(), "b".into(), "c".into()],
+        &[[-2.0, 2.0], [0.0, 2.0], [0.0, 1.0]],
+        &[4, 4, 4],
+        MfKind::Tri,
+        "y",
+        [0.0, 1.0],
+    )
+    .unwrap();
+    // The best model is not the initial one: the breakpoints did move.
+    assert_ne!(out.model.premise_params(), initial.premise_params());
+}

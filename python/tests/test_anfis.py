@@ -215,7 +215,9 @@ def test_bad_input_raises_the_cli_message(tmp_path: Path) -> None:
             anfis.train(X, y, **{key: value})
         assert str(e.value) == cli_error("train", "--data", d, cli_flag, str(value), "--out", out)
     with pytest.raises(
-        ValueError, match="^invalid training parameter mf: 'tri' is not one of gauss, gbell$"
+        ValueError,
+        match="^invalid training parameter mf: 'tri' is not one of gauss, gbell, trimf, trapmf, "
+        "gauss2mf, pimf, dsigmf, psigmf, sigmf, smf, zmf$",
     ):
         anfis.train(X, y, mf="tri")
 

@@ -40,9 +40,9 @@ struct InputFile {
 #[derive(Debug, Serialize, Deserialize)]
 struct MfFile {
     label: String,
-    /// MATLAB name: "gaussmf" or "gbellmf".
+    /// MATLAB name: "gaussmf", "gbellmf", "trimf", ...
     kind: String,
-    /// MATLAB order: gaussmf [sigma, c], gbellmf [a, b, c].
+    /// MATLAB order: gaussmf [sigma, c], gbellmf [a, b, c], trimf [a, b, c], ...
     params: Vec<f64>,
 }
 
@@ -137,7 +137,11 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
             let kind = MfKind::from_matlab_name(&mf.kind).ok_or_else(|| {
                 bad(
                     &format!("{field}.kind"),
-                    format!("'{}', expected gaussmf or gbellmf", mf.kind),
+                    format!(
+                        "'{}', expected one of {}",
+                        crate::base::text::excerpt(&mf.kind),
+                        super::fis_read::all_matlab_names()
+                    ),
                 )
             })?;
             let m = Mf::from_params(kind, &mf.params).ok_or_else(|| {

@@ -1,6 +1,6 @@
 //! MATLAB Fuzzy Logic Toolbox `.fis` text files (method.md section 6) for first-order Sugeno
-//! systems with gaussmf or gbellmf inputs and one linear output MF per rule: the form MATLAB's
-//! `anfis` produces. Writing keeps names and labels and prints every number exactly (shortest
+//! systems with inputs of any MF type MATLAB's `anfis` trains (one type per input) and one
+//! linear output MF per rule: the form MATLAB's `anfis` produces. Writing keeps names and labels and prints every number exactly (shortest
 //! round-trip form, at most 17 significant digits); reading refuses what this model cannot
 //! represent, naming the section and line (`fis_read`).
 

@@ -9,8 +9,8 @@ use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, checked_rules};
 
-/// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
-/// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
+/// Reads a MATLAB .fis file (a Sugeno system with any input MF type MATLAB's `anfis`
+/// trains, as `anfis` writes it) into a validated model; errors name the section and line.
 pub fn read_fis(path: &Path) -> Result<Model> {
     let text = super::data::read_text(path, crate::base::read::MAX_MODEL_FILE)?;
     parse_fis(&text, path)
@@ -70,23 +70,46 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
                 p.err(
                     sec.name,
                     line,
-                    format!("MF{k} is '{kind}': only gaussmf and gbellmf inputs can be imported"),
+                    format!(
+                        "MF{k} is '{kind}': not an input MF type ANFIS trains ({})",
+                        all_matlab_names()
+                    ),
                 )
             })?;
-            let mf = Mf::from_params(kind, &params)
-                .filter(|mf| mf.width() > 0.0)
-                .ok_or_else(|| {
-                    p.err(
-                        sec.name,
-                        line,
-                        format!(
-                            "MF{k}: {} needs {} parameters with a positive width, got {:?}",
-                            kind.matlab_name(),
-                            kind.n_params(),
-                            params
-                        ),
-                    )
-                })?;
+            let mf = Mf::from_params(kind, &params).ok_or_else(|| {
+                p.err(
+                    sec.name,
+                    line,
+                    format!(
+                        "MF{k}: {} needs {} parameters, got {:?}",
+                        kind.matlab_name(),
+                        kind.n_params(),
+                        params
+                    ),
+                )
+            })?;
+            if let Some((q, message)) = mf.check() {
+                return Err(p.err(
+                    sec.name,
+                    line,
+                    format!(
+                        "MF{k}: {} parameter {}: {message}",
+                        kind.matlab_name(),
+                        q + 1
+                    ),
+                ));
+            }
+            if let Some(first) = mfs.first().map(Mf::kind).filter(|&f| f != kind) {
+                return Err(p.err(
+                    sec.name,
+                    line,
+                    format!(
+                        "MF{k} is '{}' but MF1 is '{}': ANFIS takes one MF type per input",
+                        kind.matlab_name(),
+                        first.matlab_name()
+                    ),
+                ));
+            }
             mfs.push(mf);
             labels.push(label);
         }
@@ -250,4 +273,10 @@ fn parse_rule(
         r = r * v.mfs.len() + (k as usize - 1);
     }
     Ok((r, out - 1))
+}
+
+/// The MATLAB names of every input MF family, for messages.
+pub(crate) fn all_matlab_names() -> String {
+    let names: Vec<&str> = MfKind::ALL.iter().map(|k| k.matlab_name()).collect();
+    names.join(", ")
 }

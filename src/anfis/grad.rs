@@ -11,6 +11,7 @@
 
 use super::chunks::{CHUNK_ROWS, chunk, n_chunks};
 use super::eval::{fires, firing_from_grades};
+use super::mf::MAX_PARAMS;
 use super::model::Model;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
@@ -108,7 +109,7 @@ fn chunk_pass(
     let counts = model.mf_counts();
     let n_mu: usize = counts.iter().sum();
     let mut s = model.scratch();
-    let mut dmu = vec![0.0; n_mu * 3]; // dmu/dparam, 3 slots per MF
+    let mut dmu = vec![0.0; n_mu * MAX_PARAMS]; // dmu/dparam, MAX_PARAMS slots per MF
     let mut gw = vec![0.0; r]; // dE/dw_j * w_j
     let mut bucket = vec![0.0; n_mu]; // sum of gw_j per MF
     let mut out = Pass {
@@ -142,9 +143,10 @@ fn chunk_pass(
         let mut off = 0;
         for (v, &xi) in model.inputs.iter().zip(xr) {
             for (a, mf) in v.mfs.iter().enumerate() {
-                let mut d = [0.0; 3];
+                let mut d = [0.0; MAX_PARAMS];
                 s.mu[off + a] = mf.eval_grad(xi, &mut d);
-                dmu[(off + a) * 3..(off + a) * 3 + 3].copy_from_slice(&d);
+                let at = (off + a) * MAX_PARAMS;
+                dmu[at..at + MAX_PARAMS].copy_from_slice(&d);
             }
             off += v.mfs.len();
         }
@@ -205,7 +207,7 @@ fn chunk_pass(
                 };
                 let np = mf.kind().n_params();
                 for q in 0..np {
-                    out.premise[poff + q] += de_dmu * dmu[(off + a) * 3 + q];
+                    out.premise[poff + q] += de_dmu * dmu[(off + a) * MAX_PARAMS + q];
                 }
                 poff += np;
             }

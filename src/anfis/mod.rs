@@ -88,7 +88,7 @@ pub use error::{AnfisError, Result};
 pub use eval::Evaluator;
 pub use file::{load_model, save_model};
 pub use fis::{parse_fis, read_fis, to_fis};
-pub use mf::{MIN_WIDTH, Mf, MfKind};
+pub use mf::{MAX_PARAMS, MIN_WIDTH, Mf, MfKind};
 pub use model::{InputVar, Model, TrainingMeta};
 pub use params::{MAX_CONSEQUENTS, MAX_RULES, Method, TrainParams, ValidParams};
 pub use recipe::{Checking, Prepared, Recipe};

@@ -3,7 +3,7 @@
 //! access and validation. Evaluation is in `eval.rs`.
 
 use super::error::{AnfisError, Result, invalid_model};
-use super::mf::{Mf, MfKind};
+use super::mf::{Mf, MfKind, grid_mfs};
 use serde::{Deserialize, Serialize};
 
 /// One input variable: name, range of the training data (input units) and its MFs.
@@ -76,11 +76,12 @@ pub(crate) struct Scratch {
 }
 
 impl Model {
-    /// Grid-partition initialisation (MATLAB genfis): for input i with m MFs, centres
-    /// linspace(min_i, max_i, m); gaussmf sigma = (max-min)/(2(m-1)sqrt(2 ln 2)) so that
-    /// neighbours cross at 0.5; gbellmf a = (max-min)/(2(m-1)), b = 2. With m = 1 the
-    /// single MF is centred at the midpoint with 0.5 grade at both ends of the range
-    /// (our choice; its firing strength normalises to 1 anyway). Consequents start at 0.
+    /// Grid-partition initialisation (MATLAB genfis1's `genparam`, per family; see
+    /// docs/anfis.md): for input i with m MFs, centres linspace(min_i, max_i, m); gaussmf
+    /// sigma = (max-min)/(2(m-1)sqrt(2 ln 2)) so that neighbours cross at 0.5; gbellmf
+    /// a = (max-min)/(2(m-1)), b = 2; trimf, trapmf, ... as genparam places them. With
+    /// m = 1 the single MF is centred at the midpoint (our choice; its firing strength
+    /// normalises to 1 anyway). Consequents start at 0.
     pub fn grid(
         names: &[String],
         ranges: &[[f64; 2]],
@@ -118,25 +119,7 @@ impl Model {
                     value: lo,
                 });
             }
-            let span = hi - lo;
-            let gap = if m > 1 { span / (m - 1) as f64 } else { span };
-            let sigma = gap / (2.0 * (2.0 * std::f64::consts::LN_2).sqrt());
-            let mut list = Vec::with_capacity(m);
-            for a in 0..m {
-                let c = if m > 1 {
-                    lo + span * a as f64 / (m - 1) as f64
-                } else {
-                    0.5 * (lo + hi)
-                };
-                list.push(match kind {
-                    MfKind::Gauss => Mf::Gauss { sigma, c },
-                    MfKind::GBell => Mf::GBell {
-                        a: gap / 2.0,
-                        b: 2.0,
-                        c,
-                    },
-                });
-            }
+            let list = grid_mfs(kind, lo, hi, m);
             inputs.push(InputVar {
                 name: name.clone(),
                 range: [lo, hi],
@@ -192,7 +175,7 @@ impl Model {
     }
 
     /// All premise parameters: inputs in order, MFs in order, MATLAB parameter order
-    /// (gaussmf `[sigma c]`, gbellmf `[a b c]`; input units, b dimensionless).
+    /// (gaussmf `[sigma c]`, gbellmf `[a b c]`, trimf `[a b c]`, ...).
     pub fn premise_params(&self) -> Vec<f64> {
         self.inputs
             .iter()
@@ -201,7 +184,8 @@ impl Model {
             .collect()
     }
 
-    /// Replace all premise parameters (layout of `premise_params`); widths must be > 0.
+    /// Replace all premise parameters (layout of `premise_params`); each MF's constraints
+    /// (finite, widths > 0, ordered breakpoints) must hold.
     pub fn set_premise_params(&mut self, p: &[f64]) -> Result<()> {
         if p.len() != self.n_premise_params() {
             return Err(invalid_model(
@@ -218,16 +202,18 @@ impl Model {
             for (a, mf) in v.mfs.iter_mut().enumerate() {
                 let np = mf.kind().n_params();
                 let new = Mf::from_params(mf.kind(), &p[off..off + np]);
-                match new {
-                    Some(m)
-                        if m.width() > 0.0 && p[off..off + np].iter().all(|x| x.is_finite()) =>
-                    {
-                        *mf = m
+                match new.map(|m| (m, m.check())) {
+                    Some((m, None)) => *mf = m,
+                    Some((_, Some((k, message)))) => {
+                        return Err(invalid_model(
+                            format!("inputs[{i}].mfs[{a}].params[{k}]"),
+                            message,
+                        ));
                     }
-                    _ => {
+                    None => {
                         return Err(invalid_model(
                             format!("inputs[{i}].mfs[{a}].params"),
-                            "non-finite value or non-positive width",
+                            format!("{np} values needed"),
                         ));
                     }
                 }
@@ -272,13 +258,14 @@ impl Model {
     }
 
     /// Check every shape and value: at least one input, one MF per input, labels per MF,
-    /// finite parameters, positive widths, finite ranges, consequent count.
+    /// finite parameters, positive widths, ordered breakpoints, finite ranges, consequent
+    /// count.
     pub fn validate(&self) -> Result<()> {
         if self.inputs.is_empty() {
             return Err(invalid_model("inputs", "no inputs"));
         }
-        let mut kind = None;
         for (i, v) in self.inputs.iter().enumerate() {
+            let mut kind = None;
             if v.mfs.is_empty() {
                 return Err(invalid_model(format!("inputs[{i}].mfs"), "no MFs"));
             }
@@ -298,19 +285,13 @@ impl Model {
                 if *kind.get_or_insert(mf.kind()) != mf.kind() {
                     return Err(invalid_model(
                         format!("inputs[{i}].mfs[{a}]"),
-                        "all MFs must be of one type",
+                        "all MFs of an input must be of one type",
                     ));
                 }
-                if let Some(k) = mf.params().iter().position(|p| !p.is_finite()) {
+                if let Some((k, message)) = mf.check() {
                     return Err(invalid_model(
                         format!("inputs[{i}].mfs[{a}].params[{k}]"),
-                        "not finite",
-                    ));
-                }
-                if mf.width() <= 0.0 {
-                    return Err(invalid_model(
-                        format!("inputs[{i}].mfs[{a}].params[0]"),
-                        format!("width {} must be positive", mf.width()),
+                        message,
                     ));
                 }
             }

@@ -11,11 +11,9 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// MF family on the command line.
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum MfArg {
-    Gauss,
-    Gbell,
+/// `--mf`: a MATLAB name (`trimf`, `gaussmf`, ...) or an alias (`gauss`, `gbell`).
+fn parse_mf(s: &str) -> Result<MfKind, String> {
+    MfKind::from_name(s).ok_or_else(|| format!("'{s}' is not one of {}", MfKind::names_list()))
 }
 
 /// Learning method on the command line.
@@ -37,9 +35,10 @@ pub struct Args {
     /// MFs per input: one number for all inputs, or a comma list, one per input.
     #[arg(long, default_value = "2", value_delimiter = ',')]
     mfs: Vec<usize>,
-    /// Membership function type.
-    #[arg(long, value_enum, default_value = "gauss")]
-    mf: MfArg,
+    /// Membership function type: a MATLAB name (gaussmf, gbellmf, trimf, trapmf, gauss2mf,
+    /// pimf, dsigmf, psigmf, sigmf, smf, zmf) or the alias gauss or gbell.
+    #[arg(long, value_parser = parse_mf, default_value = "gauss")]
+    mf: MfKind,
     /// Maximum number of epochs.
     #[arg(long, default_value_t = 10)]
     epochs: usize,
@@ -104,10 +103,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let params = TrainParams {
         mfs: args.mfs.clone(),
-        mf_kind: match args.mf {
-            MfArg::Gauss => MfKind::Gauss,
-            MfArg::Gbell => MfKind::GBell,
-        },
+        mf_kind: args.mf,
         epochs: args.epochs,
         error_goal: args.error_goal,
         initial_step: args.step,

@@ -303,7 +303,13 @@ mod tests {
     #[test]
     fn the_dialog_offers_every_instructor_mf_family_and_method() {
         assert_eq!(Row::Instructor.choices(), ["moth", "bayes", "infotaxis"]);
-        assert_eq!(Row::MfType.choices(), ["gauss", "gbell"]);
+        assert_eq!(
+            Row::MfType.choices(),
+            [
+                "gauss", "gbell", "trimf", "trapmf", "gauss2mf", "pimf", "dsigmf", "psigmf",
+                "sigmf", "smf", "zmf"
+            ]
+        );
         assert_eq!(Row::Method.choices(), ["hybrid", "backprop"]);
         let mut s = TrainSetup::default();
         assert_eq!(s.instructor(), NavigatorKind::Moth);
@@ -326,5 +332,7 @@ mod tests {
         assert_eq!(s.instructor(), NavigatorKind::Moth);
         assert!(s.set_choice(Row::MfType, "gbell"));
         assert_eq!((s.mf_kind(), s.method()), (MfKind::GBell, Method::Hybrid));
+        assert!(s.set_choice(Row::MfType, "trimf"));
+        assert_eq!(s.mf_kind(), MfKind::Tri);
     }
 }

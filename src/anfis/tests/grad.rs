@@ -22,13 +22,17 @@ fn random_case(kind: MfKind) -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>
             let names: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
             let ranges: Vec<[f64; 2]> = (0..n).map(|i| [-1.0 - i as f64, 2.0 + i as f64]).collect();
             let mut m = Model::grid(&names, &ranges, &mfs, kind, "y", [-1.0, 1.0]).unwrap();
-            let p: Vec<f64> = m
-                .premise_params()
-                .iter()
-                .zip(jitter.iter().cycle())
-                .map(|(p, j)| p * (1.0 + j))
-                .collect();
-            m.set_premise_params(&p).unwrap();
+            // Relative jitter, applied as a learning step would (which keeps each family's
+            // constraints: breakpoints stay ordered).
+            let mut jit = jitter.iter().cycle();
+            for mf in m.inputs.iter_mut().flat_map(|v| v.mfs.iter_mut()) {
+                let delta: Vec<f64> = mf
+                    .params()
+                    .iter()
+                    .map(|p| -p * jit.next().unwrap_or(&0.0))
+                    .collect();
+                mf.step(&delta);
+            }
             let nc = m.consequents().len();
             m.set_consequents(cons[..nc].to_vec()).unwrap();
             let x: Vec<f64> = x01
@@ -84,7 +88,7 @@ fn check_premise_gradient(m: &Model, x: &[f64], y: &[f64]) -> Result<(), TestCas
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 48,
+        cases: 96,
         // The same cases every run (determinism): a failure is the code's, not the draw's.
         rng_seed: proptest::test_runner::RngSeed::Fixed(1),
         ..ProptestConfig::default()
@@ -97,6 +101,14 @@ proptest! {
 
     #[test]
     fn gbell_gradient_matches_finite_differences((m, x, y) in random_case(MfKind::GBell)) {
+        check_premise_gradient(&m, &x, &y)?;
+    }
+
+    #[test]
+    fn every_other_family_gradient_matches_finite_differences(
+        (k, (m, x, y)) in (2usize..MfKind::ALL.len()).prop_flat_map(|k| (Just(k), random_case(MfKind::ALL[k])))
+    ) {
+        prop_assert_eq!(m.inputs[0].mfs[0].kind(), MfKind::ALL[k]);
         check_premise_gradient(&m, &x, &y)?;
     }
 }

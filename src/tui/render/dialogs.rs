@@ -197,6 +197,11 @@ pub fn dialog_width(area: Rect, base: u16, max: u16) -> u16 {
         .min(area.width)
 }
 
+/// Columns a row of radio choices takes: `(•) name ` each.
+fn radio_width(choices: &[&str]) -> usize {
+    choices.iter().map(|c| c.chars().count() + 5).sum()
+}
+
 pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let w = dialog_width(area, 76, 120);
     let label_w = 20usize;
@@ -212,6 +217,20 @@ pub fn render_setup(s: &TrainSetup, theme: &Theme, area: Rect, buf: &mut Buffer)
         )];
         if r.choices().is_empty() {
             spans.extend(edit_line(s.edit(r), value_w, theme, active));
+        } else if radio_width(&r.choices()) > value_w {
+            // Too many choices for one line (the MF types): the chosen one, and where it is.
+            let choices = r.choices();
+            let k = s.choice(r).min(choices.len().saturating_sub(1));
+            let style = if active {
+                theme.highlight
+            } else {
+                theme.value.add_modifier(Modifier::BOLD)
+            };
+            spans.push(Span::styled(format!("< {} >", choices[k]), style));
+            spans.push(Span::styled(
+                format!("  {} of {}", k + 1, choices.len()),
+                theme.dim,
+            ));
         } else {
             for (i, c) in r.choices().iter().enumerate() {
                 let chosen = i == s.choice(r);
