@@ -180,3 +180,43 @@ fn shipped_models_load_and_save_to_the_same_bytes() {
     }
     assert!(seen >= 5, "{seen} shipped models");
 }
+
+#[test]
+fn constant_output_models_round_trip_and_old_files_read_as_linear() {
+    use anfis_osl::anfis::OutputKind;
+    let x: Vec<f64> = (0..60)
+        .flat_map(|i| [i as f64 * 0.1, (i as f64 * 0.37).sin()])
+        .collect();
+    let y: Vec<f64> = x.chunks_exact(2).map(|r| r[0] * r[1] + 0.1).collect();
+    let data = TrainData::new(x, y, 2).unwrap();
+    let p = TrainParams {
+        mfs: vec![2, 3],
+        output: OutputKind::Constant,
+        epochs: 5,
+        ..Default::default()
+    };
+    let m = p
+        .check()
+        .unwrap()
+        .fit(&data, None, |_, _| Control::Continue)
+        .unwrap()
+        .model;
+    assert_eq!(m.output, OutputKind::Constant);
+    let text = to_ron(&m).unwrap();
+    assert!(
+        text.contains("kind: Some(\"constant\")") || text.contains("kind: \"constant\""),
+        "{text}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.ron");
+    save_model(&m, &path).unwrap();
+    assert_eq!(load_model(&path).unwrap(), m);
+    // A linear model's file has no output kind (the files written before it existed).
+    let lin = to_ron(&trained(MfKind::Gauss)).unwrap();
+    assert!(
+        !lin.contains("constant") && !lin.contains("kind: Some"),
+        "{lin}"
+    );
+    let e = load_err(&text.replacen("\"constant\"", "\"quadratic\"", 1));
+    assert!(e.contains("output.kind") && e.contains("quadratic"), "{e}");
+}

@@ -135,8 +135,17 @@ fn refuses_what_it_cannot_represent_with_located_errors() {
         e.contains("line 7 ([System])") && e.contains("4 rules"),
         "{e}"
     );
+    // Constant outputs are read (below); mixing them with linear ones is not.
     let e = error_of(&HAND.replace("MF4='r4':'linear',[1 1 1]", "MF4='r4':'constant',[1]"));
-    assert!(e.contains("([Output1])") && e.contains("linear"), "{e}");
+    assert!(
+        e.contains("([Output1])") && e.contains("one output MF type"),
+        "{e}"
+    );
+    let e = error_of(&HAND.replace("MF4='r4':'linear',[1 1 1]", "MF4='r4':'triangular',[1]"));
+    assert!(
+        e.contains("([Output1])") && e.contains("constant or linear"),
+        "{e}"
+    );
     let e = error_of(&HAND.replace("MF3='r3':'linear',[0 0 2]", "MF3='r3':'linear',[0 2]"));
     assert!(e.contains("line 34") && e.contains("3 parameters"), "{e}");
     let e = error_of(&HAND.replace("2 1, 3 (1) : 1", "1 1, 3 (1) : 1"));
@@ -195,4 +204,34 @@ fn every_mf_type_round_trips_through_fis_text() {
         assert_eq!(back.inputs, m.inputs, "{}", kind.matlab_name());
         assert_eq!(back.consequents(), m.consequents());
     }
+}
+
+#[test]
+fn constant_outputs_round_trip_with_one_parameter_per_rule() {
+    use anfis_osl::anfis::{MfKind, Model, OutputKind};
+    let names = vec!["u".to_string(), "v".to_string()];
+    let mut m = Model::grid(
+        &names,
+        &[[-1.0, 2.0], [0.0, 0.5]],
+        &[3, 2],
+        MfKind::Trap,
+        "y",
+        [0.0, 1.0],
+    )
+    .expect("grid")
+    .with_output(OutputKind::Constant);
+    let c: Vec<f64> = (0..m.n_rules())
+        .flat_map(|j| [0.0, 0.0, j as f64 * 0.25 - 0.3])
+        .collect();
+    m.set_consequents(c).expect("consequents");
+    let text = to_fis(&m);
+    assert!(text.contains("MF1='out1mf1':'constant',[-0.3]"), "{text}");
+    let back = parse_fis(&text, Path::new("c.fis")).expect("valid");
+    assert_eq!(back, m);
+    assert_eq!(
+        back.eval(&[0.4, 0.1]).unwrap(),
+        m.eval(&[0.4, 0.1]).unwrap()
+    );
+    let e = error_of(&text.replace("'constant',[-0.3]", "'constant',[-0.3 1]"));
+    assert!(e.contains("constant needs 1 parameters"), "{e}");
 }

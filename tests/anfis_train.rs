@@ -335,3 +335,48 @@ fn a_trained_trimf_model_keeps_its_breakpoints_ordered() {
     // The best model is not the initial one: the breakpoints did move.
     assert_ne!(out.model.premise_params(), initial.premise_params());
 }
+
+#[test]
+fn constant_outputs_train_without_slopes_by_either_method() {
+    use anfis_osl::anfis::OutputKind;
+    let train = data(300, 0.0);
+    for method in [Method::Hybrid, Method::Backprop] {
+        let p = TrainParams {
+            mfs: vec![3],
+            output: OutputKind::Constant,
+            method,
+            epochs: 15,
+            initial_step: 0.05,
+            ..Default::default()
+        };
+        let mut curve = Vec::new();
+        let out = p
+            .clone()
+            .check()
+            .unwrap()
+            .fit(&train, None, |r, m| {
+                curve.push(r.rmse_train);
+                assert!(m.consequents().chunks_exact(4).all(|c| c[..3] == [0.0; 3]));
+                Control::Continue
+            })
+            .unwrap();
+        assert_eq!(out.model.output, OutputKind::Constant);
+        let best = curve.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(best < curve[0], "{method:?}: {curve:?}");
+        // Zero-order fits no better than first-order on the same grid (hybrid's epoch 1).
+        if method == Method::Hybrid {
+            let lin = TrainParams {
+                output: OutputKind::Linear,
+                epochs: 1,
+                ..p.clone()
+            };
+            let first = lin
+                .check()
+                .unwrap()
+                .fit(&train, None, |_, _| Control::Continue)
+                .unwrap();
+            let lin_rmse = first.model.training.unwrap().rmse_train[0];
+            assert!(lin_rmse <= curve[0], "{lin_rmse} vs {}", curve[0]);
+        }
+    }
+}

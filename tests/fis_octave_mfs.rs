@@ -1,6 +1,6 @@
 //! Every membership-function type against GNU Octave's fuzzy-logic-toolkit: the values of
-//! `Mf::eval` against `evalmf` to 1e-12, and a model of each type, trained by `anfis-osl
-//! train --mf TYPE`, exported to .fis and evaluated by `evalfis` against `anfis-osl predict`
+//! `Mf::eval` against `evalmf` to 1e-12, and a model of each type with linear and with
+//! constant outputs, trained by `anfis-osl train --mf TYPE --output KIND`, exported to .fis and evaluated by `evalfis` against `anfis-osl predict`
 //! to 1e-9. gbellmf is left out of the second check: the toolkit refuses a gbellmf whose b
 //! is not an integer, which training gives (MATLAB allows it); tests/anfis_fis.rs checks
 //! gbellmf models by their own round trip instead. Octave is a real part of these tests
@@ -162,21 +162,22 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
         .collect();
     let x = dir.path().join("x.csv");
     std::fs::write(&x, probe.join("\n") + "\n").expect("write");
-    let kinds: Vec<MfKind> = MfKind::ALL
+    // Every type but gbellmf, with linear (first-order) and constant (zero-order) outputs.
+    let cases: Vec<(MfKind, &str)> = MfKind::ALL
         .into_iter()
         .filter(|k| *k != MfKind::GBell)
+        .flat_map(|k| [(k, "linear"), (k, "constant")])
         .collect();
     let mut ours = Vec::new();
     let mut script = format!("x = csvread('{}');\n", x.display());
-    for kind in &kinds {
-        let name = kind.matlab_name();
+    for (kind, output) in &cases {
+        let name = format!("{}-{output}", kind.matlab_name());
         let model = dir.path().join(format!("{name}.ron"));
         let fis = dir.path().join(format!("{name}.fis"));
         run_ok(
             bin()
-                .args([
-                    "train", "--mfs", "3", "--epochs", "8", "--step", "0.05", "--mf", name,
-                ])
+                .args(["train", "--mfs", "3", "--epochs", "8", "--step", "0.05"])
+                .args(["--mf", kind.matlab_name(), "--output", output])
                 .arg("--data")
                 .arg(&data)
                 .arg("--out")
@@ -190,6 +191,8 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
                 .arg("--fis")
                 .arg(&fis),
         );
+        let text = std::fs::read_to_string(&fis).expect("fis");
+        assert!(text.contains(&format!("'out1mf1':'{output}',[")), "{text}");
         let printed = run_ok(
             bin()
                 .arg("predict")
@@ -216,10 +219,10 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
     let theirs = octave(&script);
     assert_eq!(
         theirs.len(),
-        probe.len() * kinds.len(),
+        probe.len() * cases.len(),
         "octave printed {theirs:?}"
     );
-    for ((kind, o), t) in kinds
+    for (((kind, output), o), t) in cases
         .iter()
         .zip(&ours)
         .zip(theirs.chunks_exact(probe.len()))
@@ -229,18 +232,12 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
             .zip(t)
             .map(|(a, b)| (a - b).abs() / (1.0 + a.abs()))
             .fold(0.0, f64::max);
-        eprintln!(
-            "{}: predict vs evalfis, largest relative difference {worst:e}",
-            kind.matlab_name()
-        );
-        assert!(
-            worst <= 1e-9,
-            "{}: predict {o:?} vs evalfis {t:?}",
-            kind.matlab_name()
-        );
+        let name = format!("{} {output}", kind.matlab_name());
+        eprintln!("{name}: predict vs evalfis, largest relative difference {worst:e}");
+        assert!(worst <= 1e-9, "{name}: predict {o:?} vs evalfis {t:?}");
     }
     // The trained trimf model still has ordered breakpoints (training kept them).
-    let tri = anfis_osl::anfis::load_model(&dir.path().join("trimf.ron")).expect("model");
+    let tri = anfis_osl::anfis::load_model(&dir.path().join("trimf-linear.ron")).expect("model");
     assert!(
         tri.inputs
             .iter()

@@ -164,6 +164,8 @@ fn train(
         step_decrease: step_dec,
         step_increase: step_inc,
         method: choice("method", method, &Method::ALL, Method::name)?,
+        // Python's train takes linear outputs only, as before.
+        ..TrainParams::default()
     };
     let finder = finder
         .map(|f| Finder::from_name(f).map_err(|e| value_error(format!("finder: {e}"))))

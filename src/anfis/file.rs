@@ -5,6 +5,7 @@
 use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, TrainingMeta, checked_rules};
+use super::output::OutputKind;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -22,7 +23,7 @@ struct ModelFile {
     output: OutputFile,
     /// Per rule, the 1-based MF index of every input (MATLAB genfis grid order).
     rules: Vec<Vec<usize>>,
-    /// Per rule, `[a_1 .. a_n, const]`.
+    /// Per rule, `[a_1 .. a_n, const]` (linear) or `[const]` (constant).
     consequents: Vec<Vec<f64>>,
     training: Option<TrainingMeta>,
     /// [`Model::navigator`], the navigation layer's tag (its field name is the file format's).
@@ -50,6 +51,10 @@ struct MfFile {
 struct OutputFile {
     name: String,
     range: (f64, f64),
+    /// MATLAB's output MF type: absent (linear, every file before it existed) or
+    /// "constant" (then each consequent row is `[const]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    kind: Option<String>,
 }
 
 /// The model as the RON text of a model file (what [`save_model`] writes).
@@ -80,6 +85,7 @@ pub fn to_ron(model: &Model) -> Result<String> {
         output: OutputFile {
             name: model.output_name.clone(),
             range: (model.output_range[0], model.output_range[1]),
+            kind: (model.output == OutputKind::Constant).then(|| "constant".to_string()),
         },
         rules: (0..model.n_rules())
             .map(|r| model.rule(r).iter().map(|a| a + 1).collect())
@@ -87,7 +93,10 @@ pub fn to_ron(model: &Model) -> Result<String> {
         consequents: model
             .consequents()
             .chunks_exact(n1)
-            .map(<[f64]>::to_vec)
+            .map(|c| match model.output {
+                OutputKind::Linear => c.to_vec(),
+                OutputKind::Constant => vec![c[n1 - 1]],
+            })
             .collect(),
         training: model.training.clone(),
         finder: model.navigator.clone(),
@@ -165,11 +174,24 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
         });
     }
     let n = inputs.len();
+    let output = match file.output.kind.as_deref() {
+        None => OutputKind::Linear,
+        Some(k) => OutputKind::from_name(k).ok_or_else(|| {
+            bad(
+                "output.kind",
+                format!(
+                    "'{}', expected linear or constant",
+                    crate::base::text::excerpt(k)
+                ),
+            )
+        })?,
+    };
     let mut model = Model {
         name: file.name,
         inputs,
         output_name: file.output.name,
         output_range: [file.output.range.0, file.output.range.1],
+        output,
         consequents: Vec::new(),
         training: file.training,
         navigator: file.finder,
@@ -210,15 +232,18 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
         ));
     }
     for (j, c) in file.consequents.iter().enumerate() {
-        if c.len() != n + 1 {
+        let (want, form) = match output {
+            OutputKind::Linear => (n + 1, format!("[a_1 .. a_{n}, const]")),
+            OutputKind::Constant => (1, "[const] of a constant output".to_string()),
+        };
+        if c.len() != want {
             return Err(bad(
                 &format!("consequents[{j}]"),
-                format!(
-                    "{} values, {} needed ([a_1 .. a_{n}, const])",
-                    c.len(),
-                    n + 1
-                ),
+                format!("{} values, {want} needed ({form})", c.len()),
             ));
+        }
+        if output == OutputKind::Constant {
+            model.consequents.extend(std::iter::repeat_n(0.0, n));
         }
         model.consequents.extend_from_slice(c);
     }

@@ -1,6 +1,6 @@
 //! MATLAB Fuzzy Logic Toolbox `.fis` text files (method.md section 6) for first-order Sugeno
 //! systems with inputs of any MF type MATLAB's `anfis` trains (one type per input) and one
-//! linear output MF per rule: the form MATLAB's `anfis` produces. Writing keeps names and labels and prints every number exactly (shortest
+//! linear or constant output MF per rule: the form MATLAB's `anfis` produces. Writing keeps names and labels and prints every number exactly (shortest
 //! round-trip form, at most 17 significant digits); reading refuses what this model cannot
 //! represent, naming the section and line (`fis_read`).
 
@@ -11,7 +11,7 @@ use super::model::Model;
 pub use super::fis_read::{parse_fis, read_fis};
 
 /// The model as MATLAB .fis text: `[System]`, one `[InputK]` per input, `[Output1]` with
-/// one linear MF per rule, `[Rules]` in grid order; [`parse_fis`] reads it back exactly.
+/// one linear or constant MF per rule, `[Rules]` in grid order; [`parse_fis`] reads it back exactly.
 pub fn to_fis(model: &Model) -> String {
     let mut s = String::new();
     let n = model.n_inputs();
@@ -55,13 +55,16 @@ pub fn to_fis(model: &Model) -> String {
         model.output_range[0],
         model.output_range[1]
     );
+    // MATLAB writes a constant output MF with its one parameter.
+    let skip = n - model.regressors();
     for (r, c) in model.consequents().chunks_exact(n + 1).enumerate() {
-        let params: Vec<String> = c.iter().map(|p| p.to_string()).collect();
+        let params: Vec<String> = c[skip..].iter().map(|p| p.to_string()).collect();
         let _ = writeln!(
             s,
-            "MF{}='out1mf{}':'linear',[{}]",
+            "MF{}='out1mf{}':'{}',[{}]",
             r + 1,
             r + 1,
+            model.output.name(),
             params.join(" ")
         );
     }

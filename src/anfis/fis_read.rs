@@ -8,6 +8,7 @@ use super::error::Result;
 use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, checked_rules};
+use super::output::OutputKind;
 
 /// Reads a MATLAB .fis file (a Sugeno system with any input MF type MATLAB's `anfis`
 /// trains, as `anfis` writes it) into a validated model; errors name the section and line.
@@ -143,31 +144,48 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
         return Err(p.err(
             out.name,
             m_line,
-            format!("NumMFs={m}: needs one linear output MF per rule ({n_rules})"),
+            format!("NumMFs={m}: needs one output MF per rule ({n_rules})"),
         ));
     }
     let mut outputs = Vec::new();
+    let mut output = None;
     for k in 1..=m {
         let (_, kind, params, line) = p.mf(out, k)?;
-        if kind != "linear" {
-            return Err(p.err(
-                out.name,
-                line,
-                format!("MF{k} is '{kind}': only linear (first-order) outputs can be imported"),
-            ));
-        }
-        if params.len() != n + 1 {
+        let Some(this) = OutputKind::from_name(&kind) else {
             return Err(p.err(
                 out.name,
                 line,
                 format!(
-                    "MF{k}: linear needs {} parameters, got {}",
-                    n + 1,
+                    "MF{k} is '{kind}': only constant or linear (Sugeno) outputs can be imported"
+                ),
+            ));
+        };
+        if let Some(first) = output.filter(|&f| f != this) {
+            return Err(p.err(
+                out.name,
+                line,
+                format!(
+                    "MF{k} is '{kind}' but MF1 is '{}': ANFIS needs one output MF type",
+                    OutputKind::name(first)
+                ),
+            ));
+        }
+        output = Some(this);
+        let want = this.regressors(n) + 1;
+        if params.len() != want {
+            return Err(p.err(
+                out.name,
+                line,
+                format!(
+                    "MF{k}: {kind} needs {want} parameters, got {}",
                     params.len()
                 ),
             ));
         }
-        outputs.push(params);
+        // The model keeps n + 1 values per rule; a constant output's slopes are 0.
+        let mut full = vec![0.0; n + 1 - want];
+        full.extend(params);
+        outputs.push(full);
     }
     let mut consequents = vec![f64::NAN; n_rules * (n + 1)];
     let mut seen = vec![false; n_rules];
@@ -192,6 +210,7 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
         inputs,
         output_name,
         output_range,
+        output: output.unwrap_or_default(),
         consequents,
         training: None,
         navigator: None,

@@ -65,6 +65,12 @@ pub(crate) fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) 
         add(&mut total.premise, &p.premise);
         add(&mut total.consequent, &p.consequent);
     }
+    // A constant-output model has no slopes to learn: they stay 0.
+    if model.regressors() == 0 && !total.consequent.is_empty() {
+        for c in total.consequent.chunks_exact_mut(n + 1) {
+            c[..n].fill(0.0);
+        }
+    }
     total
 }
 

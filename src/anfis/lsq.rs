@@ -2,7 +2,8 @@
 //! their Kronecker structure (never the 16823 x 448 matrix A), and the internal input
 //! scaling they are formed in. Solving them is `solve.rs`'s job.
 //!
-//! A[row, j(n+1)+k] = wbar_j x_k (x_{n+1} = 1), so
+//! A[row, j(n+1)+k] = wbar_j x_k (x_{n+1} = 1; a constant-output model has only the
+//! x_{n+1} column, and every "n + 1" below is 1), so
 //! (A^T A)[(j,k),(l,m)] = sum_rows wbar_j wbar_l x_k x_m. The product wbar_j wbar_l only
 //! depends, input by input, on the unordered pair of MF indices of rules j and l, so it
 //! takes Q = prod_i m_i(m_i+1)/2 distinct values per row (729 for 6 inputs x 2 MFs,
@@ -36,10 +37,12 @@ pub(crate) struct Scaling {
 }
 
 impl Scaling {
-    /// From the model's input ranges (the training data's ranges).
+    /// From the model's input ranges (the training data's ranges), for the inputs its
+    /// rule outputs regress on (all for linear outputs, none for constant ones).
     pub(crate) fn from_model(model: &Model) -> Scaling {
-        let centre = model.inputs.iter().map(|v| 0.5 * (v.range[0] + v.range[1]));
-        let half = model.inputs.iter().map(|v| {
+        let regressed = &model.inputs[..model.regressors()];
+        let centre = regressed.iter().map(|v| 0.5 * (v.range[0] + v.range[1]));
+        let half = regressed.iter().map(|v| {
             let h = 0.5 * (v.range[1] - v.range[0]);
             if h > 0.0 { h } else { 1.0 }
         });
@@ -74,7 +77,7 @@ impl Scaling {
 
 /// The normal equations in scaled coordinates: `ata` (full, symmetric) and `aty`.
 pub(crate) struct NormalEq {
-    /// A^T A, p x p with p = n_rules (n_inputs + 1), both triangles filled.
+    /// A^T A, p x p with p = n_rules (regressors + 1), both triangles filled.
     pub ata: Mat<f64>,
     /// A^T y, p values.
     pub aty: Vec<f64>,
@@ -85,13 +88,15 @@ pub(crate) struct NormalEq {
 /// Index tables of the Kronecker structure for one model.
 struct Layout {
     n: usize,
+    /// Regressors per rule output: n (linear) or 0 (constant).
+    d: usize,
     /// Per input: pair index of (a, b), m x m, symmetric.
     pair: Vec<Vec<usize>>,
     /// Per input: number of unordered pairs m(m+1)/2.
     npairs: Vec<usize>,
     /// Distinct wbar_j wbar_l patterns.
     q: usize,
-    /// Distinct x_k x_m products, (n+1)(n+2)/2.
+    /// Distinct x_k x_m products, (d+1)(d+2)/2.
     nz: usize,
 }
 
@@ -105,12 +110,14 @@ impl Layout {
             npairs.push(count);
         }
         let n = model.n_inputs();
+        let d = model.regressors();
         Layout {
             n,
+            d,
             q: npairs.iter().product(),
             pair,
             npairs,
-            nz: (n + 1) * (n + 2) / 2,
+            nz: (d + 1) * (d + 2) / 2,
         }
     }
 }
@@ -121,7 +128,8 @@ pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq 
     let lay = Layout::new(model);
     let scaling = Scaling::from_model(model);
     let n = lay.n;
-    let n1 = n + 1;
+    // Free consequents per rule: d slopes and the constant.
+    let n1 = lay.d + 1;
     let r = model.n_rules();
     let p = r * n1;
     let rows = y.len();
@@ -197,7 +205,7 @@ impl ChunkBuf {
             vt: vec![0.0; lay.q * rows],
             zt: vec![0.0; lay.nz * rows],
             wyt: vec![0.0; rules * rows],
-            xt: vec![0.0; (lay.n + 1) * rows],
+            xt: vec![0.0; (lay.d + 1) * rows],
         }
     }
 }
@@ -221,8 +229,8 @@ fn chunk_sums(
     aty: &mut [f64],
 ) {
     clear_upper_simd_state();
-    let n = lay.n;
-    let n1 = n + 1;
+    let (n, d) = (lay.n, lay.d);
+    let n1 = d + 1;
     let rows = y.len();
     let mut s = model.scratch();
     // Column-major q x rows and nz x rows: column r holds row r of V and of Z.
@@ -242,10 +250,10 @@ fn chunk_sums(
             continue;
         }
         let xs = &mut xt[row * n1..(row + 1) * n1];
-        for k in 0..n {
+        for k in 0..d {
             xs[k] = (xr[k] - scaling.centre[k]) / scaling.half[k];
         }
-        xs[n] = 1.0;
+        xs[d] = 1.0;
         let zc = &mut zt[row * lay.nz..(row + 1) * lay.nz];
         let mut idx = 0;
         for k in 0..n1 {
@@ -282,7 +290,7 @@ fn chunk_sums(
             *t = wj * inv;
         }
     }
-    // A^T y as an r x (n+1) row-major block: (wbar y)^T [x'; 1]^T.
+    // A^T y as an r x (d+1) row-major block: (wbar y)^T [x'; 1]^T.
     matmul(
         MatMut::from_row_major_slice_mut(aty, r, n1),
         Accum::Add,

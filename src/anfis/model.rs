@@ -4,6 +4,7 @@
 
 use super::error::{AnfisError, Result, invalid_model};
 use super::mf::{Mf, MfKind, grid_mfs};
+use super::output::OutputKind;
 use serde::{Deserialize, Serialize};
 
 /// One input variable: name, range of the training data (input units) and its MFs.
@@ -56,7 +57,9 @@ pub struct Model {
     pub output_name: String,
     /// [min, max] of the training outputs; the midpoint is the output when no rule fires.
     pub output_range: [f64; 2],
-    /// n_rules x (n_inputs + 1), row-major.
+    /// Constant (zero-order) or linear (first-order) rule outputs.
+    pub output: OutputKind,
+    /// n_rules x (n_inputs + 1), row-major; a constant model's slopes are 0.
     pub(crate) consequents: Vec<f64>,
     /// How the model was trained; `None` for a model not (yet) trained or imported.
     pub training: Option<TrainingMeta>,
@@ -140,6 +143,7 @@ impl Model {
             inputs,
             output_name: output_name.to_string(),
             output_range,
+            output: OutputKind::Linear,
             consequents: vec![0.0; n_cons],
             training: None,
             navigator: None,
@@ -149,6 +153,25 @@ impl Model {
     /// Number of inputs.
     pub fn n_inputs(&self) -> usize {
         self.inputs.len()
+    }
+
+    /// The same model with constant or linear rule outputs; to constant, the slopes are
+    /// dropped (set to 0).
+    pub fn with_output(mut self, output: OutputKind) -> Model {
+        self.output = output;
+        if output == OutputKind::Constant {
+            let n = self.n_inputs();
+            for c in self.consequents.chunks_exact_mut(n + 1) {
+                c[..n].fill(0.0);
+            }
+        }
+        self
+    }
+
+    /// Regressors of the inputs per rule output: n (linear) or 0 (constant); each rule
+    /// has this many + 1 free consequents.
+    pub fn regressors(&self) -> usize {
+        self.output.regressors(self.n_inputs())
     }
 
     /// Number of MFs of each input.
@@ -253,6 +276,7 @@ impl Model {
         if let Some(k) = c.iter().position(|v| !v.is_finite()) {
             return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
         }
+        check_constant(self.output, self.n_inputs(), &c)?;
         self.consequents = c;
         Ok(())
     }
@@ -303,7 +327,7 @@ impl Model {
         if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
             return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
         }
-        Ok(())
+        check_constant(self.output, self.n_inputs(), &self.consequents)
     }
 
     /// The shape evaluation relies on (inputs, MFs per input, rule and consequent counts),
@@ -342,4 +366,20 @@ impl Model {
 /// The number of rules of a grid of `mfs` MFs per input, `None` if it overflows.
 pub(crate) fn checked_rules(mfs: &[usize]) -> Option<usize> {
     mfs.iter().try_fold(1usize, |acc, &m| acc.checked_mul(m))
+}
+
+/// A constant-output model's slopes are all 0 (the layout keeps n + 1 values per rule).
+fn check_constant(output: OutputKind, n: usize, c: &[f64]) -> Result<()> {
+    if output == OutputKind::Linear {
+        return Ok(());
+    }
+    for (j, rule) in c.chunks_exact(n + 1).enumerate() {
+        if let Some(k) = rule[..n].iter().position(|v| *v != 0.0) {
+            return Err(invalid_model(
+                format!("consequents[{j}][{k}]"),
+                format!("{}: a constant-output rule has no slopes", rule[k]),
+            ));
+        }
+    }
+    Ok(())
 }

@@ -4,6 +4,7 @@
 use super::error::{AnfisError, Result, invalid_param};
 use super::mf::MfKind;
 use super::model::{Model, checked_rules};
+use super::output::OutputKind;
 use super::train_data::TrainData;
 use crate::base::{FieldErrors, Validate};
 
@@ -58,6 +59,9 @@ pub struct TrainParams {
     pub step_increase: f64,
     /// Hybrid (least squares + gradient) or backprop only.
     pub method: Method,
+    /// Constant (zero-order) or linear (first-order) rule outputs, MATLAB's
+    /// `OutputMembershipFunctionType`.
+    pub output: OutputKind,
 }
 
 impl Default for TrainParams {
@@ -71,6 +75,7 @@ impl Default for TrainParams {
             step_decrease: 0.9,
             step_increase: 1.1,
             method: Method::Hybrid,
+            output: OutputKind::Linear,
         }
     }
 }
@@ -163,13 +168,14 @@ impl ValidParams {
                 ),
             ));
         }
-        Model::grid(
+        Ok(Model::grid(
             &train.input_names,
             &train.input_ranges(),
             &mfs,
             self.0.mf_kind,
             &train.output_name,
             train.output_range(),
-        )
+        )?
+        .with_output(self.0.output))
     }
 }

@@ -52,11 +52,12 @@ pub(crate) fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
     theta.iter().all(|v| v.is_finite()).then_some(theta)
 }
 
-/// The design matrix A (rows x n_rules(n+1)) in the given scaling; used by the QR
+/// The design matrix A (rows x n_rules(d+1), d the regressors) in the given scaling; used by the QR
 /// fallback and by tests (it is large: avoid on big data).
 pub(crate) fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<f64> {
     let n = model.n_inputs();
-    let n1 = n + 1;
+    let d = model.regressors();
+    let n1 = d + 1;
     let rows = x.len() / n;
     let mut a = Mat::<f64>::zeros(rows, model.n_rules() * n1);
     let mut s = model.scratch();
@@ -67,10 +68,10 @@ pub(crate) fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<
         }
         for (j, wj) in s.w.iter().enumerate() {
             let wb = wj / total;
-            for k in 0..n {
+            for k in 0..d {
                 a[(row, j * n1 + k)] = wb * (xr[k] - scaling.centre[k]) / scaling.half[k];
             }
-            a[(row, j * n1 + n)] = wb;
+            a[(row, j * n1 + d)] = wb;
         }
     }
     a
@@ -98,12 +99,28 @@ pub(crate) fn solve(
         None => (solve_qr(model, x, y, &ne.scaling)?, SolveMethod::QrFallback),
     };
     ne.scaling.unscale(&mut theta);
+    let theta = widen(model, theta);
     if theta.iter().any(|v| !v.is_finite()) {
         return Err(AnfisError::Numerical(
             "least-squares consequents are not finite".into(),
         ));
     }
     Ok((theta, how))
+}
+
+/// Consequents of the model's layout (n + 1 per rule) from the solved ones (d + 1 per
+/// rule): a constant-output model's slopes are 0.
+fn widen(model: &Model, theta: Vec<f64>) -> Vec<f64> {
+    let (n, d) = (model.n_inputs(), model.regressors());
+    if d == n {
+        return theta;
+    }
+    let mut full = Vec::with_capacity(model.n_rules() * (n + 1));
+    for c in theta.chunks_exact(d + 1) {
+        full.extend(std::iter::repeat_n(0.0, n - d));
+        full.extend_from_slice(c);
+    }
+    full
 }
 
 /// Column-pivoted QR of [A; sqrt(lambda) I] against [y; 0]: the same ridge problem as

@@ -1,8 +1,8 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
 use anfis_osl::anfis::{
-    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, Recipe, TrainParams,
-    read_csv,
+    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, OutputKind, Recipe,
+    TrainParams, read_csv,
 };
 use anfis_osl::nav::Finder;
 use anyhow::Context;
@@ -14,6 +14,13 @@ use std::time::Instant;
 /// `--mf`: a MATLAB name (`trimf`, `gaussmf`, ...) or an alias (`gauss`, `gbell`).
 fn parse_mf(s: &str) -> Result<MfKind, String> {
     MfKind::from_name(s).ok_or_else(|| format!("'{s}' is not one of {}", MfKind::names_list()))
+}
+
+/// Rule outputs on the command line (MATLAB's OutputMembershipFunctionType).
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum OutputArg {
+    Linear,
+    Constant,
 }
 
 /// Learning method on the command line.
@@ -57,6 +64,9 @@ pub struct Args {
     /// Learning method.
     #[arg(long, value_enum, default_value = "hybrid")]
     method: MethodArg,
+    /// Rule outputs: linear (first-order Sugeno) or constant (zero-order).
+    #[arg(long, value_enum, default_value = "linear")]
+    output: OutputArg,
     /// Where to save the model of the lowest training RMSE (RON).
     #[arg(long)]
     out: PathBuf,
@@ -104,6 +114,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let params = TrainParams {
         mfs: args.mfs.clone(),
         mf_kind: args.mf,
+        output: match args.output {
+            OutputArg::Linear => OutputKind::Linear,
+            OutputArg::Constant => OutputKind::Constant,
+        },
         epochs: args.epochs,
         error_goal: args.error_goal,
         initial_step: args.step,

@@ -154,6 +154,8 @@ impl TrainSetup {
             step_decrease: dec,
             step_increase: inc,
             method: self.method(),
+            // The dialog offers linear outputs only, as before.
+            ..TrainParams::default()
         };
         // Every parameter out of range, named by its row, unless that row is already
         // refused (a value that did not parse).

@@ -172,3 +172,64 @@ fn qr_matches_cholesky(m: &Model, x: &[f64]) {
         assert!((a - b).abs() < 1e-4 * (1.0 + a.abs()), "{a} vs {b}");
     }
 }
+
+#[test]
+fn constant_outputs_solve_the_smaller_least_squares() {
+    use crate::anfis::OutputKind;
+    let (lin, ranges) = model(&[2, 3], MfKind::Tri);
+    let m = lin.clone().with_output(OutputKind::Constant);
+    let u = uniform(400, 401);
+    let x = rows(&ranges, &u);
+    let y: Vec<f64> = x
+        .chunks_exact(2)
+        .map(|r| (r[0] * 0.7).sin() + 0.01 * r[1] * r[1])
+        .collect();
+    // The normal equations have one unknown per rule, not n + 1.
+    let ne = lsq::normal_equations(&m, &x, &y);
+    assert_eq!(ne.ata.nrows(), m.n_rules());
+    let (theta, how) = solve::least_squares(&m, &x, &y).unwrap();
+    assert_eq!(how, SolveMethod::Cholesky);
+    assert_eq!(
+        theta.len(),
+        m.n_rules() * 3,
+        "the model's layout, n + 1 per rule"
+    );
+    assert!(theta.chunks_exact(3).all(|c| c[0] == 0.0 && c[1] == 0.0));
+    // The constants are the least-squares fit of y by the normalised firing strengths:
+    // the gradient A^T (A b - y) of the explicit wbar design matrix vanishes.
+    let a = solve::design_matrix(&m, &x, &Scaling::identity(0));
+    assert_eq!(a.ncols(), m.n_rules());
+    let b = Mat::<f64>::from_fn(m.n_rules(), 1, |j, _| theta[3 * j + 2]);
+    let ym = Mat::<f64>::from_fn(y.len(), 1, |i, _| y[i]);
+    let g = a.transpose() * (&a * &b - &ym);
+    let aty = a.transpose() * &ym;
+    let scale = (0..aty.nrows())
+        .map(|i| aty[(i, 0)].abs())
+        .fold(0.0f64, f64::max);
+    for i in 0..g.nrows() {
+        assert!(g[(i, 0)].abs() < 1e-8 * scale, "rule {i}: {}", g[(i, 0)]);
+    }
+    // A linear model fits at least as well (it has the constant model as a special case).
+    let mut fit = m.clone();
+    fit.set_consequents(theta).unwrap();
+    let (tl, _) = solve::least_squares(&lin, &x, &y).unwrap();
+    let mut fl = lin.clone();
+    fl.set_consequents(tl).unwrap();
+    let sse = |mm: &Model| -> f64 {
+        mm.eval_batch(&x)
+            .unwrap()
+            .iter()
+            .zip(&y)
+            .map(|(p, y)| (p - y).powi(2))
+            .sum()
+    };
+    assert!(sse(&fl) <= sse(&fit) + 1e-9);
+    // Slopes in a constant model are refused.
+    let mut bad = fit.consequents().to_vec();
+    bad[0] = 0.5;
+    let e = fit.set_consequents(bad).unwrap_err().to_string();
+    assert!(
+        e.contains("consequents[0][0]") && e.contains("constant"),
+        "{e}"
+    );
+}
