@@ -141,6 +141,16 @@ pub(crate) fn invalid_param(field: &str, message: impl Into<String>) -> AnfisErr
     }
 }
 
+/// Every field at fault as one error (the first named, all kept); `None` if there is none.
+pub(crate) fn invalid_params(errors: FieldErrors) -> Option<AnfisError> {
+    let first = errors.iter().next()?.clone();
+    Some(AnfisError::InvalidParam {
+        field: first.path,
+        message: first.message,
+        errors,
+    })
+}
+
 /// The lines of every parameter error after the first.
 fn further(errors: &FieldErrors) -> String {
     errors

@@ -53,6 +53,7 @@
 
 pub mod bench;
 mod chunks;
+pub mod cluster;
 pub mod cost;
 mod data;
 mod dataset;
