@@ -181,3 +181,12 @@ def train(
     callback: Optional[Callable[[dict[str, Any]], Optional[bool]]] = None,
     allow_long: bool = False,
 ) -> Model: ...
+
+def fcm(
+    data: npt.ArrayLike,
+    clusters: int,
+    exponent: float = 2.0,
+    max_iterations: int = 100,
+    min_improvement: float = 1e-5,
+    seed: int = 1,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...

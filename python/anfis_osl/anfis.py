@@ -37,11 +37,11 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _native
-from ._native import Model
+from ._native import Model, fcm
 
 # `AnfisRegressor` is public too, but made on first use (see `__getattr__`): listed here, a
 # star import would import scikit-learn, or fail without it.
-__all__ = ["Model", "expected_failed_checks", "train"]
+__all__ = ["Model", "expected_failed_checks", "fcm", "train"]
 
 ArrayLike = npt.ArrayLike
 MfsLike = Union[int, Sequence[int]]

@@ -5,6 +5,7 @@
 
 mod anfis_array;
 mod anfis_fis;
+mod cluster;
 mod error;
 mod model;
 mod policy;
@@ -29,6 +30,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(preset::builtin_presets, m)?)?;
     m.add_function(wrap_pyfunction!(model::builtin_models, m)?)?;
     m.add_function(wrap_pyfunction!(policy::navigator_names, m)?)?;
+    m.add_function(wrap_pyfunction!(cluster::fcm, m)?)?;
     train::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
