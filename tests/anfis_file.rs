@@ -30,7 +30,7 @@ fn trained(kind: MfKind) -> Model {
 #[test]
 fn save_load_round_trip_is_exact() {
     let dir = tempfile::tempdir().unwrap();
-    for kind in [MfKind::Gauss, MfKind::GBell] {
+    for kind in MfKind::ALL {
         let m = trained(kind);
         let path = dir.path().join("m.ron");
         save_model(&m, &path).unwrap();
@@ -80,8 +80,28 @@ fn loading_names_the_bad_field() {
         e.contains("bad.ron") && e.contains("inputs[0].mfs[0].params[0]") && e.contains("positive"),
         "{e}"
     );
+    let e = load_err(&good.replacen("\"gaussmf\"", "\"foomf\"", 1));
+    assert!(
+        e.contains("inputs[0].mfs[0].kind") && e.contains("trimf"),
+        "{e}"
+    );
+    // A MATLAB type with the wrong parameter count, and one whose breakpoints are unordered.
     let e = load_err(&good.replacen("\"gaussmf\"", "\"trimf\"", 1));
-    assert!(e.contains("inputs[0].mfs[0].kind"), "{e}");
+    assert!(
+        e.contains("inputs[0].mfs[0].params") && e.contains("trimf needs 3"),
+        "{e}"
+    );
+    let mut tri = trained(MfKind::Tri);
+    tri.inputs[0].mfs[0] = anfis_osl::anfis::Mf::Tri {
+        a: 1.0,
+        b: 0.0,
+        c: 2.0,
+    };
+    let e = load_err(&to_ron(&tri).unwrap());
+    assert!(
+        e.contains("inputs[0].mfs[0].params[1]") && e.contains("non-decreasing"),
+        "{e}"
+    );
     let e = load_err(&good.replacen("version: 1", "version: 7", 1));
     assert!(e.contains("version"), "{e}");
     let e = load_err(&good.replacen("rules: [[1, 1], ", "rules: [", 1));
@@ -159,4 +179,44 @@ fn shipped_models_load_and_save_to_the_same_bytes() {
         seen += 1;
     }
     assert!(seen >= 5, "{seen} shipped models");
+}
+
+#[test]
+fn constant_output_models_round_trip_and_old_files_read_as_linear() {
+    use anfis_osl::anfis::OutputKind;
+    let x: Vec<f64> = (0..60)
+        .flat_map(|i| [i as f64 * 0.1, (i as f64 * 0.37).sin()])
+        .collect();
+    let y: Vec<f64> = x.chunks_exact(2).map(|r| r[0] * r[1] + 0.1).collect();
+    let data = TrainData::new(x, y, 2).unwrap();
+    let p = TrainParams {
+        mfs: vec![2, 3],
+        output: OutputKind::Constant,
+        epochs: 5,
+        ..Default::default()
+    };
+    let m = p
+        .check()
+        .unwrap()
+        .fit(&data, None, |_, _| Control::Continue)
+        .unwrap()
+        .model;
+    assert_eq!(m.output, OutputKind::Constant);
+    let text = to_ron(&m).unwrap();
+    assert!(
+        text.contains("kind: Some(\"constant\")") || text.contains("kind: \"constant\""),
+        "{text}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.ron");
+    save_model(&m, &path).unwrap();
+    assert_eq!(load_model(&path).unwrap(), m);
+    // A linear model's file has no output kind (the files written before it existed).
+    let lin = to_ron(&trained(MfKind::Gauss)).unwrap();
+    assert!(
+        !lin.contains("constant") && !lin.contains("kind: Some"),
+        "{lin}"
+    );
+    let e = load_err(&text.replacen("\"constant\"", "\"quadratic\"", 1));
+    assert!(e.contains("output.kind") && e.contains("quadratic"), "{e}");
 }

@@ -8,9 +8,10 @@ use super::error::Result;
 use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, checked_rules};
+use super::output::OutputKind;
 
-/// Reads a MATLAB .fis file (a first-order Sugeno system with gaussmf or gbellmf inputs,
-/// as MATLAB's `anfis` writes) into a validated model; errors name the section and line.
+/// Reads a MATLAB .fis file (a Sugeno system with any input MF type MATLAB's `anfis`
+/// trains, as `anfis` writes it) into a validated model; errors name the section and line.
 pub fn read_fis(path: &Path) -> Result<Model> {
     let text = super::data::read_text(path, crate::base::read::MAX_MODEL_FILE)?;
     parse_fis(&text, path)
@@ -70,23 +71,46 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
                 p.err(
                     sec.name,
                     line,
-                    format!("MF{k} is '{kind}': only gaussmf and gbellmf inputs can be imported"),
+                    format!(
+                        "MF{k} is '{kind}': not an input MF type ANFIS trains ({})",
+                        all_matlab_names()
+                    ),
                 )
             })?;
-            let mf = Mf::from_params(kind, &params)
-                .filter(|mf| mf.width() > 0.0)
-                .ok_or_else(|| {
-                    p.err(
-                        sec.name,
-                        line,
-                        format!(
-                            "MF{k}: {} needs {} parameters with a positive width, got {:?}",
-                            kind.matlab_name(),
-                            kind.n_params(),
-                            params
-                        ),
-                    )
-                })?;
+            let mf = Mf::from_params(kind, &params).ok_or_else(|| {
+                p.err(
+                    sec.name,
+                    line,
+                    format!(
+                        "MF{k}: {} needs {} parameters, got {:?}",
+                        kind.matlab_name(),
+                        kind.n_params(),
+                        params
+                    ),
+                )
+            })?;
+            if let Some((q, message)) = mf.check() {
+                return Err(p.err(
+                    sec.name,
+                    line,
+                    format!(
+                        "MF{k}: {} parameter {}: {message}",
+                        kind.matlab_name(),
+                        q + 1
+                    ),
+                ));
+            }
+            if let Some(first) = mfs.first().map(Mf::kind).filter(|&f| f != kind) {
+                return Err(p.err(
+                    sec.name,
+                    line,
+                    format!(
+                        "MF{k} is '{}' but MF1 is '{}': ANFIS takes one MF type per input",
+                        kind.matlab_name(),
+                        first.matlab_name()
+                    ),
+                ));
+            }
             mfs.push(mf);
             labels.push(label);
         }
@@ -120,31 +144,48 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
         return Err(p.err(
             out.name,
             m_line,
-            format!("NumMFs={m}: needs one linear output MF per rule ({n_rules})"),
+            format!("NumMFs={m}: needs one output MF per rule ({n_rules})"),
         ));
     }
     let mut outputs = Vec::new();
+    let mut output = None;
     for k in 1..=m {
         let (_, kind, params, line) = p.mf(out, k)?;
-        if kind != "linear" {
-            return Err(p.err(
-                out.name,
-                line,
-                format!("MF{k} is '{kind}': only linear (first-order) outputs can be imported"),
-            ));
-        }
-        if params.len() != n + 1 {
+        let Some(this) = OutputKind::from_name(&kind) else {
             return Err(p.err(
                 out.name,
                 line,
                 format!(
-                    "MF{k}: linear needs {} parameters, got {}",
-                    n + 1,
+                    "MF{k} is '{kind}': only constant or linear (Sugeno) outputs can be imported"
+                ),
+            ));
+        };
+        if let Some(first) = output.filter(|&f| f != this) {
+            return Err(p.err(
+                out.name,
+                line,
+                format!(
+                    "MF{k} is '{kind}' but MF1 is '{}': ANFIS needs one output MF type",
+                    OutputKind::name(first)
+                ),
+            ));
+        }
+        output = Some(this);
+        let want = this.regressors(n) + 1;
+        if params.len() != want {
+            return Err(p.err(
+                out.name,
+                line,
+                format!(
+                    "MF{k}: {kind} needs {want} parameters, got {}",
                     params.len()
                 ),
             ));
         }
-        outputs.push(params);
+        // The model keeps n + 1 values per rule; a constant output's slopes are 0.
+        let mut full = vec![0.0; n + 1 - want];
+        full.extend(params);
+        outputs.push(full);
     }
     let mut consequents = vec![f64::NAN; n_rules * (n + 1)];
     let mut seen = vec![false; n_rules];
@@ -169,6 +210,7 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
         inputs,
         output_name,
         output_range,
+        output: output.unwrap_or_default(),
         consequents,
         training: None,
         navigator: None,
@@ -250,4 +292,10 @@ fn parse_rule(
         r = r * v.mfs.len() + (k as usize - 1);
     }
     Ok((r, out - 1))
+}
+
+/// The MATLAB names of every input MF family, for messages.
+pub(crate) fn all_matlab_names() -> String {
+    let names: Vec<&str> = MfKind::ALL.iter().map(|k| k.matlab_name()).collect();
+    names.join(", ")
 }

@@ -53,6 +53,7 @@
 
 pub mod bench;
 mod chunks;
+pub mod cluster;
 pub mod cost;
 mod data;
 mod dataset;
@@ -68,6 +69,7 @@ pub mod log;
 mod lsq;
 mod mf;
 mod model;
+mod output;
 mod params;
 mod recipe;
 mod report;
@@ -88,8 +90,9 @@ pub use error::{AnfisError, Result};
 pub use eval::Evaluator;
 pub use file::{load_model, save_model};
 pub use fis::{parse_fis, read_fis, to_fis};
-pub use mf::{MIN_WIDTH, Mf, MfKind};
+pub use mf::{MAX_PARAMS, MIN_WIDTH, Mf, MfKind};
 pub use model::{InputVar, Model, TrainingMeta};
+pub use output::OutputKind;
 pub use params::{MAX_CONSEQUENTS, MAX_RULES, Method, TrainParams, ValidParams};
 pub use recipe::{Checking, Prepared, Recipe};
 pub use report::{Control, EpochReport, PhaseTimes, StopReason, TrainOutcome, channel_callback};

@@ -3,7 +3,8 @@
 //! access and validation. Evaluation is in `eval.rs`.
 
 use super::error::{AnfisError, Result, invalid_model};
-use super::mf::{Mf, MfKind};
+use super::mf::{Mf, MfKind, grid_mfs};
+use super::output::OutputKind;
 use serde::{Deserialize, Serialize};
 
 /// One input variable: name, range of the training data (input units) and its MFs.
@@ -56,7 +57,9 @@ pub struct Model {
     pub output_name: String,
     /// [min, max] of the training outputs; the midpoint is the output when no rule fires.
     pub output_range: [f64; 2],
-    /// n_rules x (n_inputs + 1), row-major.
+    /// Constant (zero-order) or linear (first-order) rule outputs.
+    pub output: OutputKind,
+    /// n_rules x (n_inputs + 1), row-major; a constant model's slopes are 0.
     pub(crate) consequents: Vec<f64>,
     /// How the model was trained; `None` for a model not (yet) trained or imported.
     pub training: Option<TrainingMeta>,
@@ -76,11 +79,12 @@ pub(crate) struct Scratch {
 }
 
 impl Model {
-    /// Grid-partition initialisation (MATLAB genfis): for input i with m MFs, centres
-    /// linspace(min_i, max_i, m); gaussmf sigma = (max-min)/(2(m-1)sqrt(2 ln 2)) so that
-    /// neighbours cross at 0.5; gbellmf a = (max-min)/(2(m-1)), b = 2. With m = 1 the
-    /// single MF is centred at the midpoint with 0.5 grade at both ends of the range
-    /// (our choice; its firing strength normalises to 1 anyway). Consequents start at 0.
+    /// Grid-partition initialisation (MATLAB genfis1's `genparam`, per family; see
+    /// docs/anfis.md): for input i with m MFs, centres linspace(min_i, max_i, m); gaussmf
+    /// sigma = (max-min)/(2(m-1)sqrt(2 ln 2)) so that neighbours cross at 0.5; gbellmf
+    /// a = (max-min)/(2(m-1)), b = 2; trimf, trapmf, ... as genparam places them. With
+    /// m = 1 the single MF is centred at the midpoint (our choice; its firing strength
+    /// normalises to 1 anyway). Consequents start at 0.
     pub fn grid(
         names: &[String],
         ranges: &[[f64; 2]],
@@ -118,25 +122,7 @@ impl Model {
                     value: lo,
                 });
             }
-            let span = hi - lo;
-            let gap = if m > 1 { span / (m - 1) as f64 } else { span };
-            let sigma = gap / (2.0 * (2.0 * std::f64::consts::LN_2).sqrt());
-            let mut list = Vec::with_capacity(m);
-            for a in 0..m {
-                let c = if m > 1 {
-                    lo + span * a as f64 / (m - 1) as f64
-                } else {
-                    0.5 * (lo + hi)
-                };
-                list.push(match kind {
-                    MfKind::Gauss => Mf::Gauss { sigma, c },
-                    MfKind::GBell => Mf::GBell {
-                        a: gap / 2.0,
-                        b: 2.0,
-                        c,
-                    },
-                });
-            }
+            let list = grid_mfs(kind, lo, hi, m);
             inputs.push(InputVar {
                 name: name.clone(),
                 range: [lo, hi],
@@ -157,6 +143,7 @@ impl Model {
             inputs,
             output_name: output_name.to_string(),
             output_range,
+            output: OutputKind::Linear,
             consequents: vec![0.0; n_cons],
             training: None,
             navigator: None,
@@ -166,6 +153,25 @@ impl Model {
     /// Number of inputs.
     pub fn n_inputs(&self) -> usize {
         self.inputs.len()
+    }
+
+    /// The same model with constant or linear rule outputs; to constant, the slopes are
+    /// dropped (set to 0).
+    pub fn with_output(mut self, output: OutputKind) -> Model {
+        self.output = output;
+        if output == OutputKind::Constant {
+            let n = self.n_inputs();
+            for c in self.consequents.chunks_exact_mut(n + 1) {
+                c[..n].fill(0.0);
+            }
+        }
+        self
+    }
+
+    /// Regressors of the inputs per rule output: n (linear) or 0 (constant); each rule
+    /// has this many + 1 free consequents.
+    pub fn regressors(&self) -> usize {
+        self.output.regressors(self.n_inputs())
     }
 
     /// Number of MFs of each input.
@@ -192,7 +198,7 @@ impl Model {
     }
 
     /// All premise parameters: inputs in order, MFs in order, MATLAB parameter order
-    /// (gaussmf `[sigma c]`, gbellmf `[a b c]`; input units, b dimensionless).
+    /// (gaussmf `[sigma c]`, gbellmf `[a b c]`, trimf `[a b c]`, ...).
     pub fn premise_params(&self) -> Vec<f64> {
         self.inputs
             .iter()
@@ -201,7 +207,8 @@ impl Model {
             .collect()
     }
 
-    /// Replace all premise parameters (layout of `premise_params`); widths must be > 0.
+    /// Replace all premise parameters (layout of `premise_params`); each MF's constraints
+    /// (finite, widths > 0, ordered breakpoints) must hold.
     pub fn set_premise_params(&mut self, p: &[f64]) -> Result<()> {
         if p.len() != self.n_premise_params() {
             return Err(invalid_model(
@@ -218,16 +225,18 @@ impl Model {
             for (a, mf) in v.mfs.iter_mut().enumerate() {
                 let np = mf.kind().n_params();
                 let new = Mf::from_params(mf.kind(), &p[off..off + np]);
-                match new {
-                    Some(m)
-                        if m.width() > 0.0 && p[off..off + np].iter().all(|x| x.is_finite()) =>
-                    {
-                        *mf = m
+                match new.map(|m| (m, m.check())) {
+                    Some((m, None)) => *mf = m,
+                    Some((_, Some((k, message)))) => {
+                        return Err(invalid_model(
+                            format!("inputs[{i}].mfs[{a}].params[{k}]"),
+                            message,
+                        ));
                     }
-                    _ => {
+                    None => {
                         return Err(invalid_model(
                             format!("inputs[{i}].mfs[{a}].params"),
-                            "non-finite value or non-positive width",
+                            format!("{np} values needed"),
                         ));
                     }
                 }
@@ -267,18 +276,20 @@ impl Model {
         if let Some(k) = c.iter().position(|v| !v.is_finite()) {
             return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
         }
+        check_constant(self.output, self.n_inputs(), &c)?;
         self.consequents = c;
         Ok(())
     }
 
     /// Check every shape and value: at least one input, one MF per input, labels per MF,
-    /// finite parameters, positive widths, finite ranges, consequent count.
+    /// finite parameters, positive widths, ordered breakpoints, finite ranges, consequent
+    /// count.
     pub fn validate(&self) -> Result<()> {
         if self.inputs.is_empty() {
             return Err(invalid_model("inputs", "no inputs"));
         }
-        let mut kind = None;
         for (i, v) in self.inputs.iter().enumerate() {
+            let mut kind = None;
             if v.mfs.is_empty() {
                 return Err(invalid_model(format!("inputs[{i}].mfs"), "no MFs"));
             }
@@ -298,19 +309,13 @@ impl Model {
                 if *kind.get_or_insert(mf.kind()) != mf.kind() {
                     return Err(invalid_model(
                         format!("inputs[{i}].mfs[{a}]"),
-                        "all MFs must be of one type",
+                        "all MFs of an input must be of one type",
                     ));
                 }
-                if let Some(k) = mf.params().iter().position(|p| !p.is_finite()) {
+                if let Some((k, message)) = mf.check() {
                     return Err(invalid_model(
                         format!("inputs[{i}].mfs[{a}].params[{k}]"),
-                        "not finite",
-                    ));
-                }
-                if mf.width() <= 0.0 {
-                    return Err(invalid_model(
-                        format!("inputs[{i}].mfs[{a}].params[0]"),
-                        format!("width {} must be positive", mf.width()),
+                        message,
                     ));
                 }
             }
@@ -322,7 +327,7 @@ impl Model {
         if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
             return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
         }
-        Ok(())
+        check_constant(self.output, self.n_inputs(), &self.consequents)
     }
 
     /// The shape evaluation relies on (inputs, MFs per input, rule and consequent counts),
@@ -361,4 +366,20 @@ impl Model {
 /// The number of rules of a grid of `mfs` MFs per input, `None` if it overflows.
 pub(crate) fn checked_rules(mfs: &[usize]) -> Option<usize> {
     mfs.iter().try_fold(1usize, |acc, &m| acc.checked_mul(m))
+}
+
+/// A constant-output model's slopes are all 0 (the layout keeps n + 1 values per rule).
+fn check_constant(output: OutputKind, n: usize, c: &[f64]) -> Result<()> {
+    if output == OutputKind::Linear {
+        return Ok(());
+    }
+    for (j, rule) in c.chunks_exact(n + 1).enumerate() {
+        if let Some(k) = rule[..n].iter().position(|v| *v != 0.0) {
+            return Err(invalid_model(
+                format!("consequents[{j}][{k}]"),
+                format!("{}: a constant-output rule has no slopes", rule[k]),
+            ));
+        }
+    }
+    Ok(())
 }

@@ -1,8 +1,8 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
 use anfis_osl::anfis::{
-    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, Recipe, TrainParams,
-    read_csv,
+    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, OutputKind, Recipe,
+    TrainParams, read_csv,
 };
 use anfis_osl::nav::Finder;
 use anyhow::Context;
@@ -11,11 +11,16 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// MF family on the command line.
+/// `--mf`: a MATLAB name (`trimf`, `gaussmf`, ...) or an alias (`gauss`, `gbell`).
+fn parse_mf(s: &str) -> Result<MfKind, String> {
+    MfKind::from_name(s).ok_or_else(|| format!("'{s}' is not one of {}", MfKind::names_list()))
+}
+
+/// Rule outputs on the command line (MATLAB's OutputMembershipFunctionType).
 #[derive(Clone, Copy, clap::ValueEnum)]
-pub enum MfArg {
-    Gauss,
-    Gbell,
+pub enum OutputArg {
+    Linear,
+    Constant,
 }
 
 /// Learning method on the command line.
@@ -37,9 +42,10 @@ pub struct Args {
     /// MFs per input: one number for all inputs, or a comma list, one per input.
     #[arg(long, default_value = "2", value_delimiter = ',')]
     mfs: Vec<usize>,
-    /// Membership function type.
-    #[arg(long, value_enum, default_value = "gauss")]
-    mf: MfArg,
+    /// Membership function type: a MATLAB name (gaussmf, gbellmf, trimf, trapmf, gauss2mf,
+    /// pimf, dsigmf, psigmf, sigmf, smf, zmf) or the alias gauss or gbell.
+    #[arg(long, value_parser = parse_mf, default_value = "gauss")]
+    mf: MfKind,
     /// Maximum number of epochs.
     #[arg(long, default_value_t = 10)]
     epochs: usize,
@@ -58,6 +64,9 @@ pub struct Args {
     /// Learning method.
     #[arg(long, value_enum, default_value = "hybrid")]
     method: MethodArg,
+    /// Rule outputs: linear (first-order Sugeno) or constant (zero-order).
+    #[arg(long, value_enum, default_value = "linear")]
+    output: OutputArg,
     /// Where to save the model of the lowest training RMSE (RON).
     #[arg(long)]
     out: PathBuf,
@@ -104,9 +113,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let params = TrainParams {
         mfs: args.mfs.clone(),
-        mf_kind: match args.mf {
-            MfArg::Gauss => MfKind::Gauss,
-            MfArg::Gbell => MfKind::GBell,
+        mf_kind: args.mf,
+        output: match args.output {
+            OutputArg::Linear => OutputKind::Linear,
+            OutputArg::Constant => OutputKind::Constant,
         },
         epochs: args.epochs,
         error_goal: args.error_goal,
