@@ -52,6 +52,13 @@ pub const PUFF_BYTES: f64 = 96.0;
 /// Memory of one wind-grid node, its scratch copies included (bytes).
 pub const NODE_BYTES: f64 = 64.0;
 
+/// One movie value read from disk, decoded and checked when a movie is opened (s): a
+/// generous bound (a float32 value is 4 bytes, so 400 MB/s); not yet measured by a bench.
+pub const MOVIE_VALUE_S: f64 = 10e-9;
+/// Decoded movie frames held at most (bytes): a movie is read a chunk of frames at a time
+/// and never held whole.
+pub const MOVIE_CACHE_BYTES: usize = 64 << 20;
+
 /// Beyond `max`, or not a number (a cost that overflowed or was undefined).
 fn over(v: f64, max: f64) -> bool {
     v.is_nan() || v > max

@@ -13,6 +13,7 @@ pub mod cost;
 mod environment;
 pub mod geom;
 mod kernel;
+pub mod movie;
 mod noise;
 mod picture;
 mod plume;

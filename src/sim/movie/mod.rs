@@ -1,0 +1,32 @@
+//! Recorded plumes: plume movies (plume_nav_sim's Zarr datasets, numpy `.npy` arrays with
+//! their YAML sidecars) read a chunk of frames at a time through a bounded cache, checked
+//! before a search starts, and played as the world's plume ([`MovieField`]).
+//!
+//! Sampling: bilinear between pixel centres, linear between frames, zero outside the movie
+//! ([`MovieGrid::sample`]).
+
+mod cache;
+mod config;
+mod error;
+mod field;
+mod grid;
+mod npy;
+mod opened;
+mod shared;
+mod sidecar;
+mod source;
+#[cfg(test)]
+mod tests;
+mod write;
+mod zarr;
+
+pub use config::{EndPolicy, MovieConfig};
+pub use error::MovieError;
+pub use field::MovieField;
+pub use grid::MovieGrid;
+pub use opened::Movie;
+pub use shared::open_shared;
+pub use sidecar::{Sidecar, sidecar_path};
+pub use source::{Var, WindLayout};
+pub use write::ZarrWriter;
+pub use zarr::SCHEMA_VERSION;

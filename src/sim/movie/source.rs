@@ -1,0 +1,53 @@
+//! What a movie container hands out: frames of its variables, a slab of whole frames at a
+//! time. The readers (`npy.rs`, `zarr.rs`) implement it; the cache (`cache.rs`) asks it.
+
+use std::fmt::Debug;
+
+use super::error::MovieError;
+use super::grid::MovieGrid;
+
+/// A variable of a movie.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Var {
+    /// The concentration (the movie's units, scaled by the preset).
+    Concentration,
+    /// The wind's x component (m/s).
+    WindU,
+    /// The wind's y component (m/s).
+    WindV,
+}
+
+impl Var {
+    /// Its array's name in a dataset.
+    pub fn name(self) -> &'static str {
+        match self {
+            Var::Concentration => "concentration",
+            Var::WindU => "wind_u",
+            Var::WindV => "wind_v",
+        }
+    }
+}
+
+/// How a movie's wind is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WindLayout {
+    /// No wind arrays: the preset's wind field blows.
+    None,
+    /// `wind_u`, `wind_v` with dims `["t"]`: one wind vector per frame, uniform in space.
+    Uniform,
+    /// `wind_u`, `wind_v` with dims `["t", "y", "x"]`, on the concentration's grid.
+    Field,
+}
+
+/// A container of movie frames.
+pub trait FrameSource: Send + Sync + Debug {
+    /// The movie's grid (frames, size, frame rate, calibration).
+    fn grid(&self) -> &MovieGrid;
+    /// How its wind is given.
+    fn wind(&self) -> WindLayout;
+    /// Frames one read should cover (the container's chunk along t), at least 1.
+    fn slab(&self, var: Var) -> usize;
+    /// Frames `t0..t1` of `var` in row-major (t, y, x) order (`(t)` for a uniform wind), as
+    /// f32; a chunk that cannot be read or decoded is refused, naming it.
+    fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError>;
+}
