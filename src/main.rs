@@ -50,6 +50,8 @@ enum Command {
     Fuse(cmd::fuse::Args),
     /// Cross-wind concentration transect of a preset's plume, time-averaged (CSV).
     PlumeStats(cmd::plume_stats::Args),
+    /// Write a preset's plume (and wind) as a movie in plume_nav_sim's Zarr contract.
+    Record(cmd::record::Args),
     /// Wind statistics at a point over a time window (mean, std, direction spread).
     WindStats(cmd::wind_stats::Args),
     /// Train an ANFIS model on a CSV data set with hybrid (or backprop) learning.
@@ -126,6 +128,7 @@ fn run() -> libc::c_int {
         Some(Command::Merge(args)) => cmd::merge::run(args),
         Some(Command::Fuse(args)) => cmd::fuse::run(args),
         Some(Command::PlumeStats(args)) => cmd::plume_stats::run(args),
+        Some(Command::Record(args)) => cmd::record::run(args),
         Some(Command::WindStats(args)) => cmd::wind_stats::run(args),
         Some(Command::Train(args)) => cmd::train::run(args),
         Some(Command::Predict(args)) => cmd::predict::run(args),

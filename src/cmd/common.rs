@@ -28,6 +28,19 @@ pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> anyhow::Result<()> 
     Ok(())
 }
 
+/// `preset` with `--plume-movie PATH` applied, if given.
+pub fn with_plume_movie(
+    preset: Checked<Preset>,
+    movie: Option<&Path>,
+) -> anyhow::Result<Checked<Preset>> {
+    match movie {
+        None => Ok(preset),
+        Some(path) => preset
+            .with_plume_movie(path)
+            .map_err(|e| field_errors("--plume-movie", e)),
+    }
+}
+
 /// Turns field errors into one error; `context` says whose fields they are.
 pub fn field_errors(context: &str, errs: FieldErrors) -> anyhow::Error {
     anyhow::anyhow!(errs.with_context(context))
@@ -165,6 +178,10 @@ pub struct PresetArgs {
     /// (docs/navigators.md, "Source placement") on presets without a `layout` section.
     #[arg(long)]
     pub random_layout: bool,
+    /// A recorded plume (a Zarr dataset or a .npy movie with its sidecar) the sensor reads
+    /// instead of the simulator's, in every preset (docs/recorded-plumes.md).
+    #[arg(long, value_name = "MOVIE")]
+    pub plume_movie: Option<PathBuf>,
 }
 
 /// Presets ready for a sweep, with the names a parameter sweep gives them.
@@ -231,11 +248,11 @@ impl PresetArgs {
         );
         let named: Vec<(usize, &str)> = factors.iter().map(|(n, w)| (*n, w.as_str())).collect();
         checked_product(&named, MAX_GRID_PRESETS)?;
-        let bases = place_sources(
-            load_named_presets(&paths)?,
-            &self.sources,
-            self.random_layout,
-        )?;
+        let loaded = load_named_presets(&paths)?
+            .into_iter()
+            .map(|(n, p)| Ok((n, with_plume_movie(p, self.plume_movie.as_deref())?)))
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        let bases = place_sources(loaded, &self.sources, self.random_layout)?;
         let fields = grid.fields();
         let expanded = grid.expand(&bases)?;
         let labels = (!fields.is_empty()).then(|| {

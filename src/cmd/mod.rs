@@ -45,6 +45,7 @@ pub mod merge;
 pub mod plot;
 pub mod plume_stats;
 pub mod predict;
+pub mod record;
 pub mod run;
 pub mod summary;
 pub mod train;

@@ -42,12 +42,17 @@ pub struct Args {
     /// Seed of the wind and plume noise [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
+    /// A recorded plume (a Zarr dataset or a .npy movie with its sidecar) the sensor reads
+    /// instead of the simulator's (docs/recorded-plumes.md).
+    #[arg(long, value_name = "MOVIE")]
+    pub plume_movie: Option<PathBuf>,
     #[command(flatten)]
     pub cost: super::cost::AllowLong,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let preset = load_preset(&args.preset)?;
+    let preset =
+        super::common::with_plume_movie(load_preset(&args.preset)?, args.plume_movie.as_deref())?;
     let seed = args.seed.unwrap_or(preset.episode.seed);
     let y_range = Some((
         args.y_min.unwrap_or(preset.area.y_min),

@@ -35,6 +35,10 @@ pub struct Args {
     /// Write every control step to this CSV file (t, x, y, psi, rho, u_x, u_y, phase, psi_c, est_x, est_y).
     #[arg(long, value_name = "FILE.csv")]
     pub trace: Option<PathBuf>,
+    /// A recorded plume (a Zarr dataset or a .npy movie with its sidecar) the sensor reads
+    /// instead of the simulator's (docs/recorded-plumes.md).
+    #[arg(long, value_name = "MOVIE")]
+    pub plume_movie: Option<PathBuf>,
     #[command(flatten)]
     pub cost: super::cost::AllowLong,
 }
@@ -50,7 +54,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let named = vec![(
         args.preset.display().to_string(),
-        load_preset(&args.preset)?,
+        super::common::with_plume_movie(load_preset(&args.preset)?, args.plume_movie.as_deref())?,
     )];
     let sources: Vec<_> = args.source.into_iter().collect();
     let placed = super::common::place_sources(named, &sources, args.random_layout)?;

@@ -13,6 +13,9 @@ pub enum ExperimentError {
     /// A preset file could not be read or is malformed.
     #[error(transparent)]
     Preset(#[from] PresetError),
+    /// A plume movie could not be read or written.
+    #[error(transparent)]
+    Movie(#[from] crate::sim::movie::MovieError),
     /// Values out of range; `name` says whose (a preset, with its start; a request).
     #[error("{}", .errors.with_context(.name))]
     Invalid {

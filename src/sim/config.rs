@@ -290,6 +290,9 @@ pub struct WorldConfig {
     pub sensor: SensorConfig,
     /// Control step (s).
     pub dt: f64,
+    /// A recorded plume the chemical sensor reads instead of the puffs (and the anemometer,
+    /// where the movie records wind); `None`: the filament plume.
+    pub movie: Option<super::movie::MovieConfig>,
 }
 
 impl Default for WorldConfig {
@@ -303,6 +306,7 @@ impl Default for WorldConfig {
             robot: RobotConfig::default(),
             sensor: SensorConfig::default(),
             dt: 0.1,
+            movie: None,
         }
     }
 }

@@ -4,7 +4,8 @@
 use nalgebra::Point2;
 
 use super::config::{Area, WorldConfig};
-use crate::base::{FieldErrors, Validate};
+use super::movie::{MovieConfig, open_shared};
+use crate::base::{Allow, FieldErrors, Validate};
 
 fn positive(e: &mut FieldErrors, path: &str, v: f64) {
     e.need(v.is_finite() && v > 0.0, path, "a finite number > 0", v);
@@ -214,6 +215,30 @@ impl Validate for WorldConfig {
             self.dt.is_finite() && self.dt > 0.0 && self.dt <= 10.0,
             "dt",
             || format!("must be in (0, 10] s, got {}", self.dt),
+        );
+        if let Some(m) = &self.movie {
+            movie(e, m, &self.area);
+        }
+    }
+}
+
+/// A movie's settings, then the movie itself opened (once per process) and its extent
+/// against the search area, reported at `plume_movie.path`.
+fn movie(e: &mut FieldErrors, m: &MovieConfig, area: &Area) {
+    let own = m.errors();
+    let fine = own.is_empty() && e.is_empty();
+    e.nested("plume_movie", m);
+    if !fine {
+        return;
+    }
+    // The scan of a movie is bounded by the ceilings; a movie past them is refused here
+    // (it would take over an hour to read).
+    let opened = open_shared(&m.path, Allow::flag(false))
+        .and_then(|movie| movie.check_covers(area, m.m_per_unit));
+    if let Err(err) = opened {
+        e.push(
+            "plume_movie.path",
+            crate::base::text::message(&err.to_string()),
         );
     }
 }

@@ -89,6 +89,9 @@ impl Episode {
     fn advance(&mut self, psi_c: f64) {
         let moved = self.world.step(psi_c);
         self.search.moved(moved, self.world.distance_to_source());
+        if self.world.environment().movie().is_some_and(|m| m.ended()) {
+            self.search.plume_ended();
+        }
         self.readings = self.world.sense();
     }
 

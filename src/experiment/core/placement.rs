@@ -56,6 +56,17 @@ impl Checked<Preset> {
         p.robot.start = start;
         p.check()
     }
+
+    /// The same preset with the chemical sensor reading the movie at `path` (its
+    /// `plume_movie` section's other settings kept, or the defaults); the movie is opened,
+    /// scanned and checked against the area.
+    pub fn with_plume_movie(&self, path: &std::path::Path) -> Result<Checked<Preset>, FieldErrors> {
+        let mut p = (**self).clone();
+        let mut movie = p.plume_movie.take().unwrap_or_default();
+        movie.path = path.to_path_buf();
+        p.plume_movie = Some(movie);
+        p.check()
+    }
 }
 
 /// A preset with a layout draws its source and start per seed: fixing either is refused.

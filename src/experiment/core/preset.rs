@@ -11,6 +11,7 @@ use super::field_path::{PresetField, fields_in, locate};
 use super::layout::LayoutConfig;
 use crate::base::{Checked, FieldError, Validate};
 use crate::nav::{BayesParams, InfotaxisParams, MothParams, NavContext, ZigzagParams};
+use crate::sim::movie::MovieConfig;
 use crate::sim::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,
     WorldConfig,
@@ -77,6 +78,11 @@ pub struct Preset {
     /// Random layouts: when present, each episode seed draws the source, the start (and
     /// optionally the mean wind) from this region (`experiment::core::layout`).
     pub layout: Option<LayoutConfig>,
+    /// A recorded plume the chemical sensor reads instead of the filament plume
+    /// (docs/recorded-plumes.md); `None`: the simulator's puffs (and not written out, so a
+    /// preset without a movie reads and lists as before).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plume_movie: Option<MovieConfig>,
 }
 
 impl Default for Preset {
@@ -96,6 +102,7 @@ impl Default for Preset {
             bayes: BayesParams::default(),
             infotaxis: InfotaxisParams::default(),
             layout: None,
+            plume_movie: None,
         }
     }
 }
@@ -218,6 +225,7 @@ impl Preset {
             robot: self.robot.clone(),
             sensor: self.sensor.clone(),
             dt: self.episode.dt,
+            movie: self.plume_movie.clone(),
         }
     }
 

@@ -145,6 +145,14 @@ impl Search {
         self.check_end(distance_to_source_m);
     }
 
+    /// The world's recorded plume has run out under its `end` policy: the search ends as at
+    /// its time limit (a success on this step stands).
+    pub fn plume_ended(&mut self) {
+        if self.outcome.is_none() {
+            self.outcome = Some(Outcome::TimeLimit);
+        }
+    }
+
     /// The result so far, without the trace, the robot at `at` (m) after `time_s` (s): what
     /// [`Search::finish`] would give were the search to end now.
     pub fn result(&self, at: Point2<f64>, time_s: f64) -> EpisodeResult {

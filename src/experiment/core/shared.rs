@@ -74,9 +74,13 @@ pub(crate) fn run_shared(
         finish_ended(&mut live, &env, dt, &mut results);
         env.advance();
         k += 1;
+        let ended = env.movie().is_some_and(|m| m.ended());
         for r in &mut live {
             r.search
                 .moved(r.moved_m, distance(&r.robot.position, &source));
+            if ended {
+                r.search.plume_ended();
+            }
         }
     }
     results.into_iter().flatten().collect()
