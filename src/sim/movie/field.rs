@@ -27,8 +27,10 @@ struct Pair {
 pub struct MovieField {
     movie: Option<Arc<Movie>>,
     cfg: MovieConfig,
-    /// The world's time since it was made (s), warm-up included.
+    /// The world's time since it was made (s), warm-up included: `steps * dt`, so it does
+    /// not drift by repeated addition.
     t_s: f64,
+    steps: u64,
     pair: Option<Pair>,
     ended: bool,
     failure: Option<String>,
@@ -41,6 +43,7 @@ impl MovieField {
             movie: Some(movie),
             cfg,
             t_s: 0.0,
+            steps: 0,
             pair: None,
             ended: false,
             failure: None,
@@ -56,6 +59,7 @@ impl MovieField {
             movie: None,
             cfg,
             t_s: 0.0,
+            steps: 0,
             pair: None,
             ended: false,
             failure: Some(why),
@@ -90,7 +94,8 @@ impl MovieField {
 
     /// Advances the clock by `dt` (s) and loads the frames around the new time.
     pub fn advance(&mut self, dt: f64) {
-        self.t_s += dt;
+        self.steps += 1;
+        self.t_s = self.steps as f64 * dt;
         self.load();
     }
 
@@ -100,6 +105,13 @@ impl MovieField {
         let g = movie.grid();
         let n = g.frames;
         let s = (self.movie_time_s() * g.fps).max(0.0);
+        // A clock on a frame, but for rounding (0.1 s steps are not exact in binary), shows
+        // that frame alone.
+        let s = if (s - s.round()).abs() < 1e-9 {
+            s.round()
+        } else {
+            s
+        };
         let last = (n - 1) as f64;
         match self.cfg.end {
             EndPolicy::Loop => {
