@@ -27,9 +27,11 @@ struct Pair {
 pub struct MovieField {
     movie: Option<Arc<Movie>>,
     cfg: MovieConfig,
-    /// The world's time since it was made (s), warm-up included: `steps * dt`, so it does
-    /// not drift by repeated addition.
+    /// The world's time since it was made (s), warm-up included: `base_s + steps * dt`, so
+    /// it does not drift by repeated addition of a constant step.
     t_s: f64,
+    base_s: f64,
+    dt: f64,
     steps: u64,
     pair: Option<Pair>,
     ended: bool,
@@ -43,6 +45,8 @@ impl MovieField {
             movie: Some(movie),
             cfg,
             t_s: 0.0,
+            base_s: 0.0,
+            dt: 0.0,
             steps: 0,
             pair: None,
             ended: false,
@@ -59,6 +63,8 @@ impl MovieField {
             movie: None,
             cfg,
             t_s: 0.0,
+            base_s: 0.0,
+            dt: 0.0,
             steps: 0,
             pair: None,
             ended: false,
@@ -94,8 +100,11 @@ impl MovieField {
 
     /// Advances the clock by `dt` (s) and loads the frames around the new time.
     pub fn advance(&mut self, dt: f64) {
+        if dt != self.dt {
+            (self.base_s, self.dt, self.steps) = (self.t_s, dt, 0);
+        }
         self.steps += 1;
-        self.t_s = self.steps as f64 * dt;
+        self.t_s = self.base_s + self.steps as f64 * dt;
         self.load();
     }
 
