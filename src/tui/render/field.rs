@@ -42,9 +42,14 @@ impl<'a> Scene<'a> {
     pub fn of_app(app: &'a App) -> Self {
         let ep = app.episode().get();
         let nav = app.episode().nav();
+        // A recorded plume says so: the field is the movie's frame, not the simulator's.
+        let plume = match ep.world().environment().movie() {
+            Some(_) => "recorded plume",
+            None => "plume",
+        };
         Scene {
             title: format!(
-                "plume · {} · {} · seed {}",
+                "{plume} · {} · {} · seed {}",
                 app.preset().name(),
                 nav,
                 app.episode().seed()
