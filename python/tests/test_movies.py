@@ -13,10 +13,15 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 import zarr  # zarr < 3: the contract's writer
 
 from conftest import _cli  # noqa: E402
+
+# pompy 0.1.1 converts one-element arrays to floats, which numpy 2.x deprecates (a warning
+# per puff per step).
+pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
 FPS = 10.0  # frames per second (Hz): one frame per 0.1 s control step
 
