@@ -200,6 +200,7 @@ def test_a_pompy_movie_is_searched_by_moth_and_infotaxis(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "e.csv")))
     rate = {n: np.mean([r["success"] == "true" for r in rows if r["navigator"] == n]) for n in ("moth", "infotaxis")}
     assert rate["moth"] >= 0.8, out
-    # Infotaxis is calibrated on the simulator's plume; in pompy's it finds the source in
-    # about half the searches (docs/recorded-plumes.md): it must find it at least once.
+    # Infotaxis' likelihood is calibrated on the simulator's plume: in pompy's movie it finds
+    # the source far less often (docs/recorded-plumes.md has the measured rates; issue 22's
+    # 80% is not reached). Here it must run in the movie and find the source at least once.
     assert rate["infotaxis"] > 0.0, out
