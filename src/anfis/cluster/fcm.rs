@@ -80,20 +80,7 @@ pub struct Fcm {
 /// `max_iterations` or when the objective improves by less than `min_improvement`.
 /// Every bad option is reported at once (`AnfisError::InvalidParams`).
 pub fn fcm(data: &[f64], dims: usize, opt: &FcmOptions) -> Result<Fcm> {
-    if dims == 0 || !data.len().is_multiple_of(dims) {
-        return Err(AnfisError::InvalidData(format!(
-            "{} values do not make rows of {dims} columns",
-            data.len()
-        )));
-    }
-    if let Some(k) = data.iter().position(|v| !v.is_finite()) {
-        return Err(AnfisError::InvalidData(format!(
-            "row {}, column {}: not finite",
-            k / dims + 1,
-            k % dims + 1
-        )));
-    }
-    let rows = data.len() / dims;
+    let rows = super::rows_of(data, dims)?;
     let mut errors = FieldErrors::new();
     opt.check_for(rows, &mut errors);
     if let Some(e) = invalid_params(errors) {

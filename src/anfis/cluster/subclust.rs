@@ -82,23 +82,10 @@ impl SubclustOptions {
 /// Subtractive clustering of `data` (rows x `dims`, row-major); bad options are all
 /// reported at once (`AnfisError::InvalidParam`), a constant column is an error.
 pub fn subclust(data: &[f64], dims: usize, opt: &SubclustOptions) -> Result<Subclust> {
-    if dims == 0 || !data.len().is_multiple_of(dims) || data.is_empty() {
-        return Err(AnfisError::InvalidData(format!(
-            "{} values do not make rows of {dims} columns",
-            data.len()
-        )));
-    }
-    if let Some(k) = data.iter().position(|v| !v.is_finite()) {
-        return Err(AnfisError::InvalidData(format!(
-            "row {}, column {}: not finite",
-            k / dims + 1,
-            k % dims + 1
-        )));
-    }
+    let rows = super::rows_of(data, dims)?;
     if let Some(e) = invalid_params(opt.errors(dims)) {
         return Err(e);
     }
-    let rows = data.len() / dims;
     let radii: Vec<f64> = (0..dims)
         .map(|k| opt.radii[if opt.radii.len() == 1 { 0 } else { k }])
         .collect();

@@ -41,17 +41,7 @@ pub struct MovieField {
 impl MovieField {
     /// The movie at the world's time 0 (its frame at `cfg.time_offset_s`).
     pub fn new(movie: Arc<Movie>, cfg: MovieConfig) -> Self {
-        let mut f = Self {
-            movie: Some(movie),
-            cfg,
-            t_s: 0.0,
-            base_s: 0.0,
-            dt: 0.0,
-            steps: 0,
-            pair: None,
-            ended: false,
-            failure: None,
-        };
+        let mut f = Self::at_start(Some(movie), cfg, None);
         f.load();
         f
     }
@@ -59,8 +49,13 @@ impl MovieField {
     /// A movie that could not be opened (a checked configuration's movie removed since its
     /// check): it reads zero and reports `failure`.
     pub fn failed(cfg: MovieConfig, why: String) -> Self {
+        Self::at_start(None, cfg, Some(why))
+    }
+
+    /// At time 0, nothing loaded.
+    fn at_start(movie: Option<Arc<Movie>>, cfg: MovieConfig, failure: Option<String>) -> Self {
         Self {
-            movie: None,
+            movie,
             cfg,
             t_s: 0.0,
             base_s: 0.0,
@@ -68,7 +63,7 @@ impl MovieField {
             steps: 0,
             pair: None,
             ended: false,
-            failure: Some(why),
+            failure,
         }
     }
 
