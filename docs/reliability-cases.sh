@@ -2,7 +2,7 @@
 # Issue 25's cases (docs/reliability.md), from a fresh folder outside the repository: each
 # prints its exit status, wall seconds, peak memory (KB) and the first line it said.
 # Usage: bash docs/reliability-cases.sh target/release/anfis-osl "$PWD"
-BIN=$1; REPO=$2
+BIN=$(realpath "$1"); REPO=$(realpath "$2")
 W=$(mktemp -d); cd "$W" || exit 1
 cp -r "$REPO/presets" "$REPO/models" .
 python3 - <<'PY'
@@ -15,7 +15,7 @@ PY
 case_() { # name, command...
   local name=$1; shift
   local out
-  out=$( { /usr/bin/time -f "TIME %e %M" timeout 20 "$@" >/dev/null; } 2>&1 )
+  out=$( { /usr/bin/time -f "TIME %e %M" timeout 120 "$@" >/dev/null; } 2>&1 )
   local rc=$?
   local t=$(grep '^TIME' <<<"$out" | tail -1)
   local msg=$(grep -v '^TIME' <<<"$out" | grep -v '^Command exited' | head -1 | cut -c1-150)
