@@ -104,10 +104,20 @@ fn loading_names_the_bad_field() {
     );
     let e = load_err(&good.replacen("version: 1", "version: 7", 1));
     assert!(e.contains("version"), "{e}");
+    // Rules other than the grid are a rule list (genfis from clusters): one dropped leaves
+    // a consequent row too many; a repeated or out-of-range one is refused where it is.
     let e = load_err(&good.replacen("rules: [[1, 1], ", "rules: [", 1));
-    assert!(e.contains("rules") && e.contains("5 rules"), "{e}");
+    assert!(
+        e.contains("consequents") && e.contains("6 rows, one per rule (5)"),
+        "{e}"
+    );
     let e = load_err(&good.replacen("rules: [[1, 1]", "rules: [[1, 2]", 1));
-    assert!(e.contains("rules[0]"), "{e}");
+    assert!(
+        e.contains("rules[1]") && e.contains("the same antecedents as rules[0]"),
+        "{e}"
+    );
+    let e = load_err(&good.replacen("rules: [[1, 1]", "rules: [[1, 0]", 1));
+    assert!(e.contains("rules[0][1]") && e.contains("1-based"), "{e}");
     let e = load_err(&good.replacen("consequents: [[", "consequents: [[1.0, ", 1));
     assert!(
         e.contains("consequents[0]") && e.contains("4 values"),
@@ -149,7 +159,7 @@ fn csv_files_give_located_errors() {
 }
 
 #[test]
-fn a_grid_too_large_to_count_is_refused_naming_inputs() {
+fn a_model_without_rules_is_refused_naming_rules() {
     let input = r#"(name: "x", range: (0.0, 1.0), mfs: [(label: "a", kind: "gaussmf", params: [0.5, 0.0]), (label: "b", kind: "gaussmf", params: [0.5, 1.0])])"#;
     let text = format!(
         r#"(format: "anfis-osl-model", version: 1, name: "w", inputs: [{}], output: (name: "y", range: (0.0, 1.0)), rules: [], consequents: [], training: None)"#,
@@ -158,10 +168,7 @@ fn a_grid_too_large_to_count_is_refused_naming_inputs() {
     let e = from_ron(&text, Path::new("wide.ron"))
         .unwrap_err()
         .to_string();
-    assert!(
-        e.contains("wide.ron: inputs") && e.contains("too many rules"),
-        "{e}"
-    );
+    assert!(e.contains("wide.ron: rules: no rules"), "{e}");
 }
 
 #[test]

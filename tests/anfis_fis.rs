@@ -132,9 +132,20 @@ fn refuses_what_it_cannot_represent_with_located_errors() {
     assert!(e.contains("[Rules]") && e.contains("3 rule lines"), "{e}");
     let e = error_of(&HAND.replace("NumRules=4", "NumRules=5"));
     assert!(
-        e.contains("line 7 ([System])") && e.contains("4 rules"),
+        e.contains("([Output1])") && e.contains("NumMFs=4: needs one output MF per rule (5)"),
         "{e}"
     );
+    // Rules other than the whole grid are a rule list (as genfis from clusters writes).
+    let three = HAND
+        .replace("NumRules=4", "NumRules=3")
+        .replace("NumMFs=4", "NumMFs=3")
+        .replace("MF4='r4':'linear',[1 1 1]\n", "")
+        .replace("2 2, 4 (1) : 1\n", "");
+    let m = parse_fis(&three, Path::new("three.fis")).expect("a rule list");
+    assert_eq!(m.n_rules(), 3);
+    assert!(matches!(m.rule_base(), anfis_osl::anfis::RuleBase::List(_)));
+    let back = parse_fis(&anfis_osl::anfis::to_fis(&m), Path::new("back.fis")).expect("back");
+    assert_eq!(back, m, "a rule list is written and read back exactly");
     // Constant outputs are read (below); mixing them with linear ones is not.
     let e = error_of(&HAND.replace("MF4='r4':'linear',[1 1 1]", "MF4='r4':'constant',[1]"));
     assert!(

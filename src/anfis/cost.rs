@@ -118,8 +118,13 @@ impl Prepared {
 
     /// Training as prepared, checked against the ceilings (the checking rows add a forward
     /// pass each epoch, counted as rows).
+    /// A clustered start's clustering is checked here, its epochs by
+    /// [`Prepared::check_model_cost`] once its rules are known.
     pub fn check_cost(&self, names: [&str; 3], allow: Allow) -> Result<Estimate, TooCostly> {
         let p = self.params.params();
+        if p.genfis != super::genfis::Genfis::Grid {
+            return self.check_clustering(allow);
+        }
         let rows = self.train.rows() + self.check.as_ref().map_or(0, |c| c.rows());
         // A grid over the engine's limits is no cost --allow-long could lift: the engine
         // refuses it with its own message before the first epoch.

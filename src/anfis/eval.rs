@@ -1,10 +1,11 @@
-//! Evaluation of a model: MF grades, firing strengths by a Kronecker product (product
-//! AND, rule order of the grid), normalisation and the weighted rule outputs, for one row
+//! Evaluation of a model: MF grades, firing strengths (product AND: a Kronecker product
+//! in the grid's rule order, or rule by rule for a list), normalisation and the weighted rule outputs, for one row
 //! or a batch; [`Evaluator`] for row-after-row use without allocation.
 
 use super::error::{AnfisError, Result};
 use super::kron::kron_into;
-use super::model::{InputVar, Model, Scratch};
+use super::model::{Model, Scratch};
+use super::rules::{RuleBase, list_firing};
 
 impl Model {
     pub(crate) fn scratch(&self) -> Scratch {
@@ -14,8 +15,8 @@ impl Model {
         }
     }
 
-    /// Grades of all MFs at `x` into `s.mu`, then firing strengths into `s.w` by a
-    /// Kronecker product (last input fastest = rule order). Returns the total firing.
+    /// Grades of all MFs at `x` into `s.mu`, then firing strengths into `s.w`
+    /// ([`firing_from_grades`]). Returns the total firing.
     #[inline]
     pub(crate) fn fire(&self, x: &[f64], s: &mut Scratch) -> f64 {
         let mut off = 0;
@@ -25,7 +26,7 @@ impl Model {
             }
             off += v.mfs.len();
         }
-        firing_from_grades(&self.inputs, &s.mu, &mut s.w)
+        firing_from_grades(self, &s.mu, &mut s.w)
     }
 
     /// Output for a row whose firing strengths are in `w` with total `total`.
@@ -176,12 +177,16 @@ fn rule_output(c: &[f64], x: &[f64]) -> f64 {
     f
 }
 
-/// Firing strengths w = mu_1 (x) mu_2 (x) ... (x) mu_n (last input fastest: the rule order)
-/// from the grades `mu` (input by input) into `w`; returns the sum of `w`.
+/// Firing strengths from the grades `mu` (input by input) into `w`, in rule order; returns
+/// the sum of `w`. A grid's are w = mu_1 (x) mu_2 (x) ... (x) mu_n (last input fastest: the
+/// rule order); a list's are formed rule by rule.
 #[inline]
-pub(crate) fn firing_from_grades(inputs: &[InputVar], mu: &[f64], w: &mut [f64]) -> f64 {
+pub(crate) fn firing_from_grades(model: &Model, mu: &[f64], w: &mut [f64]) -> f64 {
+    if let RuleBase::List(t) = &model.rules {
+        return list_firing(t, &model.inputs, mu, w);
+    }
     let mut end = mu.len();
-    let last_input_first = inputs.iter().rev().map(move |v| {
+    let last_input_first = model.inputs.iter().rev().map(move |v| {
         let m = v.mfs.len();
         end -= m;
         &mu[end..end + m]

@@ -4,8 +4,9 @@
 
 use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
-use super::model::{InputVar, Model, TrainingMeta, checked_rules};
+use super::model::{InputVar, Model, TrainingMeta};
 use super::output::OutputKind;
+use super::rules::RuleBase;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -21,7 +22,8 @@ struct ModelFile {
     name: String,
     inputs: Vec<InputFile>,
     output: OutputFile,
-    /// Per rule, the 1-based MF index of every input (MATLAB genfis grid order).
+    /// Per rule, the 1-based MF index of every input: MATLAB genfis grid order for a grid,
+    /// any distinct rules for a rule list (genfis from clusters).
     rules: Vec<Vec<usize>>,
     /// Per rule, `[a_1 .. a_n, const]` (linear) or `[const]` (constant).
     consequents: Vec<Vec<f64>>,
@@ -192,6 +194,7 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
         output_name: file.output.name,
         output_range: [file.output.range.0, file.output.range.1],
         output,
+        rules: RuleBase::Grid,
         consequents: Vec::new(),
         training: file.training,
         navigator: file.finder,
@@ -199,32 +202,37 @@ pub fn from_ron(text: &str, path: &Path) -> Result<Model> {
     if n == 0 {
         return Err(bad("inputs", "no inputs".into()));
     }
-    if checked_rules(&model.mf_counts()).is_none() {
-        return Err(bad(
-            "inputs",
-            format!("the grid of {:?} MFs has too many rules", model.mf_counts()),
-        ));
-    }
-    let r = model.n_rules();
-    if file.rules.len() != r {
-        return Err(bad(
-            "rules",
-            format!(
-                "{} rules, the grid of {:?} MFs has {r}",
-                file.rules.len(),
-                model.mf_counts()
-            ),
-        ));
-    }
+    // The rules: the grid in grid order is stored as a grid; anything else is a rule list
+    // (1-based MF indices in the file).
+    let mut list = Vec::with_capacity(file.rules.len());
     for (j, rule) in file.rules.iter().enumerate() {
-        let want: Vec<usize> = model.rule(j).iter().map(|a| a + 1).collect();
-        if *rule != want {
+        if rule.len() != n {
             return Err(bad(
                 &format!("rules[{j}]"),
-                format!("{rule:?}, expected {want:?} (grid order, last input fastest)"),
+                format!("{} MF indices for {n} inputs", rule.len()),
             ));
         }
+        let mut zero_based = Vec::with_capacity(n);
+        for (i, (&a, v)) in rule.iter().zip(&model.inputs).enumerate() {
+            if a == 0 || a > v.mfs.len() {
+                return Err(bad(
+                    &format!("rules[{j}][{i}]"),
+                    format!("{a}: input {} has MFs 1..{} (1-based)", i + 1, v.mfs.len()),
+                ));
+            }
+            zero_based.push(a - 1);
+        }
+        list.push(zero_based);
     }
+    if list.is_empty() {
+        return Err(bad("rules", "no rules".into()));
+    }
+    model = model.with_rules(&list).map_err(|e| match e {
+        AnfisError::InvalidModel { field, message } => bad(&field, message),
+        other => other,
+    })?;
+    model.consequents.clear();
+    let r = model.n_rules();
     if file.consequents.len() != r {
         return Err(bad(
             "consequents",

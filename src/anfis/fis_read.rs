@@ -1,6 +1,6 @@
 //! Reading MATLAB .fis files (see `fis`): the system, input, output and rule lines
-//! (split by `fis_lex`), each checked against what a first-order Sugeno ANFIS grid can
-//! hold; errors name the section and line.
+//! (split by `fis_lex`), each checked against what a Sugeno ANFIS (a grid or a rule list)
+//! can hold; errors name the section and line.
 
 use std::path::Path;
 
@@ -9,6 +9,7 @@ use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, checked_rules};
 use super::output::OutputKind;
+use super::rules::RuleBase;
 
 /// Reads a MATLAB .fis file (a Sugeno system with any input MF type MATLAB's `anfis`
 /// trains, as `anfis` writes it) into a validated model; errors name the section and line.
@@ -121,20 +122,8 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
             labels,
         });
     }
-    let counts: Vec<usize> = inputs.iter().map(|v| v.mfs.len()).collect();
-    let Some(grid) = checked_rules(&counts) else {
-        return Err(p.err(
-            sys.name,
-            rules_line,
-            format!("NumRules={n_rules}: the grid of {counts:?} MFs has too many rules"),
-        ));
-    };
-    if n_rules != grid {
-        return Err(p.err(
-            sys.name,
-            rules_line,
-            format!("NumRules={n_rules}: an ANFIS grid of these inputs has {grid} rules"),
-        ));
+    if n_rules == 0 {
+        return Err(p.err(sys.name, rules_line, "NumRules=0: a model needs a rule"));
     }
     let out = p.section("[Output1]")?;
     let (output_name, _) = p.string(out, "Name")?;
@@ -187,8 +176,6 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
         full.extend(params);
         outputs.push(full);
     }
-    let mut consequents = vec![f64::NAN; n_rules * (n + 1)];
-    let mut seen = vec![false; n_rules];
     let rules = p.section("[Rules]")?;
     if rules.raw.len() != n_rules {
         return Err(p.err(
@@ -197,38 +184,71 @@ pub fn parse_fis(text: &str, path: &Path) -> Result<Model> {
             format!("{} rule lines for NumRules={n_rules}", rules.raw.len()),
         ));
     }
+    // Every rule's antecedents (0-based) and output MF, in file order; a duplicate is refused
+    // where it stands.
+    let mut list: Vec<Vec<usize>> = Vec::with_capacity(n_rules);
+    let mut outs_of_rule = Vec::with_capacity(n_rules);
+    let mut seen = std::collections::HashSet::new();
     for &(line, text) in &rules.raw {
-        let (idx, out_mf) = parse_rule(&p, &inputs, m, line, text)?;
-        if seen[idx] {
+        let (tuple, out_mf) = parse_rule(&p, &inputs, m, line, text)?;
+        if !seen.insert(tuple.clone()) {
             return Err(p.err(rules.name, line, "the same antecedents as an earlier rule"));
         }
-        seen[idx] = true;
-        consequents[idx * (n + 1)..(idx + 1) * (n + 1)].copy_from_slice(&outputs[out_mf]);
+        list.push(tuple);
+        outs_of_rule.push(out_mf);
     }
+    // The whole grid in any order is read as the grid (its rules in grid order); anything
+    // else as a rule list in the file's order.
+    let counts: Vec<usize> = inputs.iter().map(|v| v.mfs.len()).collect();
+    let order: Vec<usize> = if checked_rules(&counts) == Some(n_rules) {
+        let mut idx: Vec<usize> = (0..n_rules).collect();
+        idx.sort_by_key(|&j| grid_index(&list[j], &counts));
+        idx
+    } else {
+        (0..n_rules).collect()
+    };
+    let ordered: Vec<Vec<usize>> = order.iter().map(|&j| list[j].clone()).collect();
     let model = Model {
         name: name.trim().to_string(),
         inputs,
         output_name,
         output_range,
         output: output.unwrap_or_default(),
-        consequents,
+        rules: RuleBase::Grid,
+        consequents: Vec::new(),
         training: None,
         navigator: None,
     };
+    let mut model = model
+        .with_rules(&ordered)
+        .map_err(|e| p.err(rules.name, rules.line, e.to_string()))?;
+    let consequents: Vec<f64> = order
+        .iter()
+        .flat_map(|&j| outputs[outs_of_rule[j]].iter().copied())
+        .collect();
+    model
+        .set_consequents(consequents)
+        .map_err(|e| p.err(out.name, out.line, e.to_string()))?;
     model
         .validate()
         .map_err(|e| p.err(sys.name, sys.line, e.to_string()))?;
     Ok(model)
 }
 
-/// One rule line `i1 i2 .. in, o (w) : c` -> (grid index, 0-based output MF).
+/// A grid rule's index (last input fastest) from its 0-based MF indices; only called when
+/// the grid's rule count fits in a `usize`.
+fn grid_index(tuple: &[usize], counts: &[usize]) -> usize {
+    tuple.iter().zip(counts).fold(0, |r, (&a, &m)| r * m + a)
+}
+
+/// One rule line `i1 i2 .. in, o (w) : c` -> (0-based MF index per input, 0-based output MF).
 fn parse_rule(
     p: &Parser<'_>,
     inputs: &[InputVar],
     n_out: usize,
     line: usize,
     text: &str,
-) -> Result<(usize, usize)> {
+) -> Result<(Vec<usize>, usize)> {
     let sec = "[Rules]";
     let bad = |m: String| p.err(sec, line, m);
     let (lhs, rest) = text.split_once(',').ok_or_else(|| {
@@ -277,7 +297,7 @@ fn parse_rule(
             inputs.len()
         )));
     }
-    let mut r = 0;
+    let mut tuple = Vec::with_capacity(inputs.len());
     for (i, (s, v)) in idx.iter().zip(inputs).enumerate() {
         let k: i64 = s
             .parse()
@@ -289,9 +309,9 @@ fn parse_rule(
                 v.mfs.len()
             )));
         }
-        r = r * v.mfs.len() + (k as usize - 1);
+        tuple.push(k as usize - 1);
     }
-    Ok((r, out - 1))
+    Ok((tuple, out - 1))
 }
 
 /// The MATLAB names of every input MF family, for messages.

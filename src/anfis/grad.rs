@@ -13,6 +13,7 @@ use super::chunks::{CHUNK_ROWS, chunk, n_chunks};
 use super::eval::{fires, firing_from_grades};
 use super::mf::MAX_PARAMS;
 use super::model::Model;
+use super::rules::RuleBase;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
@@ -156,7 +157,7 @@ fn chunk_pass(
             }
             off += v.mfs.len();
         }
-        let total = firing_from_grades(&model.inputs, &s.mu, &mut s.w);
+        let total = firing_from_grades(model, &s.mu, &mut s.w);
         if !fires(total) {
             // No rule fires: the output is the range midpoint and nothing can be learned.
             let e = yr - 0.5 * (model.output_range[0] + model.output_range[1]);
@@ -181,25 +182,18 @@ fn chunk_pass(
                 gc[n] += t;
             }
         }
-        // Bucket sums of dE/dw_j * w_j over every axis but input i (Kronecker layout).
+        // Bucket sums of dE/dw_j * w_j over the rules using each MF.
         bucket.iter_mut().for_each(|b| *b = 0.0);
-        let mut inner = r;
-        let mut off = 0;
-        for &m in &counts {
-            inner /= m;
-            let outer = r / (inner * m);
-            for o in 0..outer {
-                for a in 0..m {
-                    // One bounds check per block; summed in index order as before.
-                    let base = (o * m + a) * inner;
-                    let mut acc = 0.0;
-                    for g in &gw[base..base + inner] {
-                        acc += g;
-                    }
-                    bucket[off + a] += acc;
+        if let RuleBase::List(t) = &model.rules {
+            for (g, rule) in gw.iter().zip(t.chunks_exact(n)) {
+                let mut off = 0;
+                for (&a, &m) in rule.iter().zip(&counts) {
+                    bucket[off + a] += g;
+                    off += m;
                 }
             }
-            off += m;
+        } else {
+            grid_buckets(&counts, &gw, &mut bucket);
         }
         let mut off = 0;
         let mut poff = 0;
@@ -221,6 +215,30 @@ fn chunk_pass(
         }
     }
     out
+}
+
+/// The bucket sums of a grid: for each MF a of input i, the sum of `gw` over the rules using
+/// it (Kronecker layout, the last input fastest).
+fn grid_buckets(counts: &[usize], gw: &[f64], bucket: &mut [f64]) {
+    let r = gw.len();
+    let mut inner = r;
+    let mut off = 0;
+    for &m in counts {
+        inner /= m;
+        let outer = r / (inner * m);
+        for o in 0..outer {
+            for a in 0..m {
+                // One bounds check per block; summed in index order as before.
+                let base = (o * m + a) * inner;
+                let mut acc = 0.0;
+                for g in &gw[base..base + inner] {
+                    acc += g;
+                }
+                bucket[off + a] += acc;
+            }
+        }
+        off += m;
+    }
 }
 
 /// sum over rules j with MF a on input i of dE/dw_j * prod_{i' != i} mu_{i', j_i'},

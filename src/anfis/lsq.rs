@@ -22,6 +22,7 @@ use super::chunks::{CHUNK_ROWS, segments};
 use super::eval::fires;
 use super::kron::kron_into;
 use super::model::Model;
+use super::rules::RuleBase;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
@@ -122,9 +123,13 @@ impl Layout {
     }
 }
 
-/// Form the normal equations for the model's current premises on `x` (row-major,
+/// Form the normal equations for the model's current premises (a rule list's by
+/// `lsq_list.rs`) on `x` (row-major,
 /// n_inputs columns) and `y`.
 pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
+    if matches!(model.rules, RuleBase::List(_)) {
+        return super::lsq_list::normal_equations(model, x, y);
+    }
     let lay = Layout::new(model);
     let scaling = Scaling::from_model(model);
     let n = lay.n;

@@ -1,10 +1,11 @@
-//! The first-order Sugeno model: inputs with their MFs, the full grid of rules in
-//! MATLAB genfis order, linear consequents; grid-partition initialisation, parameter
-//! access and validation. Evaluation is in `eval.rs`.
+//! The Sugeno model: inputs with their MFs, the rules (the full grid in MATLAB genfis
+//! order, or a list: `rules.rs`), constant or linear consequents; grid-partition
+//! initialisation, parameter access and validation. Evaluation is in `eval.rs`.
 
 use super::error::{AnfisError, Result, invalid_model};
 use super::mf::{Mf, MfKind, grid_mfs};
 use super::output::OutputKind;
+use super::rules::RuleBase;
 use serde::{Deserialize, Serialize};
 
 /// One input variable: name, range of the training data (input units) and its MFs.
@@ -41,11 +42,12 @@ pub struct TrainingMeta {
     pub stop_reason: String,
 }
 
-/// A first-order Sugeno ANFIS with every rule of the grid partition.
+/// A Sugeno ANFIS: product AND over its rules, weighted-average output.
 ///
-/// Rule r corresponds to the MF tuple of MATLAB's genfis grid order: the last input
-/// varies fastest (rule 0 = (0,..,0), rule 1 = (0,..,0,1), ...; 0-based here,
-/// 1-based in the file). Consequents of rule r are `[a_1 .. a_n, const]` (output units
+/// With a grid rule base, rule r corresponds to the MF tuple of MATLAB's genfis grid
+/// order: the last input varies fastest (rule 0 = (0,..,0), rule 1 = (0,..,0,1), ...;
+/// 0-based here, 1-based in the file); a rule list ([`RuleBase::List`], genfis from
+/// clusters) names each rule's MFs. Consequents of rule r are `[a_1 .. a_n, const]` (output units
 /// per input unit, and output units), so f_r(x) = a . x + const.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
@@ -59,6 +61,8 @@ pub struct Model {
     pub output_range: [f64; 2],
     /// Constant (zero-order) or linear (first-order) rule outputs.
     pub output: OutputKind,
+    /// The rules: the grid of every MF combination, or a list ([`Model::rule_base`]).
+    pub(crate) rules: RuleBase,
     /// n_rules x (n_inputs + 1), row-major; a constant model's slopes are 0.
     pub(crate) consequents: Vec<f64>,
     /// How the model was trained; `None` for a model not (yet) trained or imported.
@@ -144,6 +148,7 @@ impl Model {
             output_name: output_name.to_string(),
             output_range,
             output: OutputKind::Linear,
+            rules: RuleBase::Grid,
             consequents: vec![0.0; n_cons],
             training: None,
             navigator: None,
@@ -177,15 +182,6 @@ impl Model {
     /// Number of MFs of each input.
     pub fn mf_counts(&self) -> Vec<usize> {
         self.inputs.iter().map(|v| v.mfs.len()).collect()
-    }
-
-    /// Number of rules: the product of the MF counts (the full grid).
-    pub fn n_rules(&self) -> usize {
-        // Saturating: a grid too large to count (only in a model that fails `validate`)
-        // must not overflow here.
-        self.inputs
-            .iter()
-            .fold(1usize, |acc, v| acc.saturating_mul(v.mfs.len()))
     }
 
     /// Number of premise parameters (all MF parameters).
@@ -244,19 +240,6 @@ impl Model {
             }
         }
         Ok(())
-    }
-
-    /// 0-based MF index of every input for rule `r` (last input fastest); `r` is taken
-    /// modulo the number of rules.
-    pub fn rule(&self, mut r: usize) -> Vec<usize> {
-        let mut t = vec![0; self.n_inputs()];
-        for (i, v) in self.inputs.iter().enumerate().rev() {
-            // An input without MFs (an invalid model) gives index 0 rather than a panic.
-            let m = v.mfs.len().max(1);
-            t[i] = r % m;
-            r /= m;
-        }
-        t
     }
 
     /// All consequents, n_rules x (n_inputs + 1), row-major: `[a_1 .. a_n, const]` per rule.
@@ -324,6 +307,7 @@ impl Model {
             return Err(invalid_model("output.range", "not finite"));
         }
         self.check_consequent_count()?;
+        self.check_distinct_rules()?;
         if let Some(k) = self.consequents.iter().position(|v| !v.is_finite()) {
             return Err(invalid_model(format!("consequents[{k}]"), "not finite"));
         }
@@ -331,7 +315,7 @@ impl Model {
     }
 
     /// The shape evaluation relies on (inputs, MFs per input, rule and consequent counts),
-    /// checked in O(n_inputs): the fields are public, so a model changed in memory may
+    /// checked in O(n_inputs) (O(rules x inputs) for a rule list): the fields are public, so a model changed in memory may
     /// have lost it, and evaluating it must be an error rather than a panic.
     pub(crate) fn check_shape(&self) -> Result<()> {
         if self.inputs.is_empty() {
@@ -343,9 +327,15 @@ impl Model {
         self.check_consequent_count()
     }
 
-    /// The rule count fits in a `usize` and there are (n_inputs + 1) consequents per rule.
+    /// The rules are sound (a grid's count fits in a `usize`, a list's indices name MFs)
+    /// and there are (n_inputs + 1) consequents per rule.
     fn check_consequent_count(&self) -> Result<()> {
-        let want = checked_rules(&self.mf_counts())
+        self.check_rules()?;
+        let rules = match self.rules {
+            RuleBase::Grid => checked_rules(&self.mf_counts()),
+            RuleBase::List(_) => Some(self.n_rules()),
+        };
+        let want = rules
             .and_then(|r| r.checked_mul(self.n_inputs() + 1))
             .ok_or_else(|| {
                 invalid_model(

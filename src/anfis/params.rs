@@ -2,6 +2,7 @@
 //! [`TrainParams::check`] -> [`ValidParams`], whose `fit` trains (`train.rs`).
 
 use super::error::{AnfisError, Result, invalid_param};
+use super::genfis::Genfis;
 use super::mf::MfKind;
 use super::model::{Model, checked_rules};
 use super::output::OutputKind;
@@ -42,7 +43,10 @@ impl Method {
 /// decrease 0.9, increase 1.1, hybrid) except 2 gaussmf per input.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrainParams {
-    /// MFs per input: one value for every input, or one per input.
+    /// How the initial rules are made: a grid of `mfs` MFs per input (MATLAB's default) or
+    /// one rule per cluster.
+    pub genfis: Genfis,
+    /// MFs per input of a grid: one value for every input, or one per input.
     pub mfs: Vec<usize>,
     /// The MF family of every input.
     pub mf_kind: MfKind,
@@ -67,6 +71,7 @@ pub struct TrainParams {
 impl Default for TrainParams {
     fn default() -> Self {
         TrainParams {
+            genfis: Genfis::Grid,
             mfs: vec![2],
             mf_kind: MfKind::Gauss,
             epochs: 10,
@@ -92,6 +97,22 @@ impl Validate for TrainParams {
             !mfs_given || checked_rules(&self.mfs).is_some_and(|r| r <= MAX_RULES),
             "mfs",
             || "more than 65536 rules".into(),
+        );
+        match &self.genfis {
+            Genfis::Grid => {}
+            Genfis::Subclust(o) => e.extend(o.errors(o.radii.len())),
+            Genfis::Fcm(o) => o.validate(e),
+        }
+        e.require(
+            self.genfis == Genfis::Grid || self.mf_kind == MfKind::Gauss,
+            "mf",
+            || {
+                format!(
+                    "{}: clustering makes gaussmf inputs (genfis's), not {}",
+                    self.genfis.name(),
+                    self.mf_kind.matlab_name()
+                )
+            },
         );
         e.require(self.epochs > 0, "epochs", || "must be at least 1".into());
         e.require(
@@ -139,10 +160,21 @@ impl ValidParams {
         &self.0
     }
 
-    /// Grid-partition initial model for `train` (MF counts from the parameters, ranges
-    /// from the data; see [`Model::grid`]).
+    /// The initial model for `train`: a grid partition (MF counts from the parameters,
+    /// ranges from the data; see [`Model::grid`]) or one rule per cluster
+    /// ([`Model::from_subclust`], [`Model::from_fcm`]), with the parameters' outputs.
     pub fn initial_model(&self, train: &TrainData) -> Result<Model> {
         train.validate()?;
+        if train.rows() == 0 {
+            return Err(AnfisError::InvalidData("no training rows".into()));
+        }
+        match &self.0.genfis {
+            Genfis::Grid => {}
+            Genfis::Subclust(o) => {
+                return Ok(Model::from_subclust(train, o)?.with_output(self.0.output));
+            }
+            Genfis::Fcm(o) => return Ok(Model::from_fcm(train, o)?.with_output(self.0.output)),
+        }
         let n = train.n_inputs();
         let mfs = match self.0.mfs.len() {
             1 => vec![self.0.mfs[0]; n],
@@ -154,9 +186,6 @@ impl ValidParams {
                 ));
             }
         };
-        if train.rows() == 0 {
-            return Err(AnfisError::InvalidData("no training rows".into()));
-        }
         // One MF count for many inputs can still make an enormous grid: refuse it
         // before allocating its consequents.
         if checked_rules(&mfs).is_none_or(|r| r > MAX_RULES) {

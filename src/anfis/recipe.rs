@@ -91,6 +91,22 @@ impl Prepared {
         self.params.fit(&self.train, self.check.as_ref(), on_epoch)
     }
 
+    /// The initial model ([`ValidParams::initial_model`]): a grid, or the clusters' rules.
+    pub fn initial_model(&self) -> Result<Model> {
+        self.params.initial_model(&self.train)
+    }
+
+    /// Trains from `model` ([`ValidParams::fit_from`]), e.g. the one [`Prepared::initial_model`]
+    /// made and [`Prepared::check_model_cost`] checked.
+    pub fn fit_from(
+        &self,
+        model: Model,
+        on_epoch: impl FnMut(&EpochReport, &Model) -> Control,
+    ) -> Result<TrainOutcome> {
+        self.params
+            .fit_from(model, &self.train, self.check.as_ref(), on_epoch)
+    }
+
     /// Rows of the checking data (0 without).
     pub fn check_rows(&self) -> usize {
         self.check.as_ref().map_or(0, TrainData::rows)

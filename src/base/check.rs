@@ -79,6 +79,11 @@ impl FieldErrors {
         self.0.extend(inner.prefixed(prefix).0);
     }
 
+    /// Adds `other`'s errors after these.
+    pub fn extend(&mut self, other: FieldErrors) {
+        self.0.extend(other.0);
+    }
+
     /// The same errors with `prefix.` before every path.
     pub fn prefixed(self, prefix: &str) -> Self {
         Self(

@@ -1,8 +1,9 @@
 //! `anfis-osl train`: fit an ANFIS model to a CSV data set and save it as RON.
 
+use anfis_osl::anfis::cluster::{FcmOptions, SubclustOptions};
 use anfis_osl::anfis::{
-    self, AnfisError, Checking, Control, EpochReport, Method, MfKind, Model, OutputKind, Recipe,
-    TrainParams, read_csv,
+    self, AnfisError, Checking, Control, EpochReport, Genfis, Method, MfKind, Model, OutputKind,
+    Recipe, TrainParams, read_csv,
 };
 use anfis_osl::nav::Finder;
 use anyhow::Context;
@@ -23,6 +24,17 @@ pub enum OutputArg {
     Constant,
 }
 
+/// How the initial rules are made on the command line (MATLAB genfis's option sets).
+#[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
+pub enum GenfisArg {
+    /// Every combination of --mfs MFs per input.
+    Grid,
+    /// Subtractive clustering (genfis2), one rule per cluster; --radius.
+    Subclust,
+    /// Fuzzy c-means (genfis3), one rule per cluster; --clusters.
+    Fcm,
+}
+
 /// Learning method on the command line.
 #[derive(Clone, Copy, clap::ValueEnum)]
 pub enum MethodArg {
@@ -39,7 +51,21 @@ pub struct Args {
     /// Checking data (same columns); the best-checking model can be saved with --out-check.
     #[arg(long)]
     checking: Option<PathBuf>,
-    /// MFs per input: one number for all inputs, or a comma list, one per input.
+    /// The initial rule base: a grid partition (--mfs), or one rule per cluster of
+    /// subtractive clustering (--radius) or fuzzy c-means (--clusters), gaussmf inputs.
+    #[arg(long, value_enum, default_value = "grid")]
+    genfis: GenfisArg,
+    /// Subclust's cluster radius in (0, 1] of each column's range: one for every input and
+    /// the output, or a comma list, one per column (MATLAB's default 0.5).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    radius: Option<Vec<f64>>,
+    /// FCM's number of clusters (rules), at least 2.
+    #[arg(long)]
+    clusters: Option<usize>,
+    /// Seed of FCM's random initial partition.
+    #[arg(long, default_value_t = 1)]
+    cluster_seed: u64,
+    /// MFs per input of a grid: one number for all inputs, or a comma list, one per input.
     #[arg(long, default_value = "2", value_delimiter = ',')]
     mfs: Vec<usize>,
     /// Membership function type: a MATLAB name (gaussmf, gbellmf, trimf, trapmf, gauss2mf,
@@ -111,7 +137,40 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         },
         None => Checking::None,
     };
+    let genfis = match args.genfis {
+        GenfisArg::Grid => {
+            anyhow::ensure!(
+                args.radius.is_none() && args.clusters.is_none(),
+                "--radius and --clusters need --genfis subclust or --genfis fcm"
+            );
+            Genfis::Grid
+        }
+        GenfisArg::Subclust => {
+            anyhow::ensure!(
+                args.clusters.is_none(),
+                "--clusters is fcm's: subclust finds its clusters from --radius"
+            );
+            Genfis::Subclust(SubclustOptions {
+                radii: args.radius.clone().unwrap_or_else(|| vec![0.5]),
+                ..SubclustOptions::default()
+            })
+        }
+        GenfisArg::Fcm => {
+            anyhow::ensure!(
+                args.radius.is_none(),
+                "--radius is subclust's: fcm takes --clusters"
+            );
+            let clusters = args
+                .clusters
+                .ok_or_else(|| anyhow::anyhow!("--genfis fcm needs --clusters N"))?;
+            Genfis::Fcm(FcmOptions {
+                seed: args.cluster_seed,
+                ..FcmOptions::new(clusters)
+            })
+        }
+    };
     let params = TrainParams {
+        genfis,
         mfs: args.mfs.clone(),
         mf_kind: args.mf,
         output: match args.output {
@@ -134,7 +193,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         params,
     }
     .prepare()?;
-    prepared.check_cost(["--epochs", "--mfs", "--data"], args.cost.allow())?;
+    let names = ["--epochs", "--mfs", "--data"];
+    prepared.check_cost(names, args.cost.allow())?;
+    // A clustered rule base's size is known once it is made: its epochs are checked then.
+    let init = prepared
+        .initial_model()
+        .with_context(|| format!("the initial model of {}", args.data.display()))?;
+    prepared.check_model_cost(&init, names, args.cost.allow())?;
     let mut log = match &args.log {
         Some(p) => Some(anfis::log::LogWriter::create(p).map_err(cannot_write)?),
         None => None,
@@ -143,7 +208,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let bar = progress_bar(args.epochs as u64);
     let started = Instant::now();
     let mut outcome = prepared
-        .fit(|r: &EpochReport, _: &Model| {
+        .fit_from(init, |r: &EpochReport, _: &Model| {
             if let Some(Err(e)) = log.as_mut().map(|w| w.append(r)) {
                 log_error = Some(e);
                 return Control::Cancel;

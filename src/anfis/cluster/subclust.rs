@@ -45,7 +45,8 @@ pub struct Subclust {
 }
 
 impl SubclustOptions {
-    fn errors(&self, dims: usize) -> FieldErrors {
+    /// Every bad option, for data of `dims` columns.
+    pub(crate) fn errors(&self, dims: usize) -> FieldErrors {
         let mut e = FieldErrors::new();
         e.require(
             self.radii.len() == 1 || self.radii.len() == dims,

@@ -5,4 +5,5 @@
 mod grad;
 mod lsq;
 mod reference;
+mod rules;
 mod train;
