@@ -163,21 +163,34 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
     let x = dir.path().join("x.csv");
     std::fs::write(&x, probe.join("\n") + "\n").expect("write");
     // Every type but gbellmf, with linear (first-order) and constant (zero-order) outputs.
-    let cases: Vec<(MfKind, &str)> = MfKind::ALL
+    // And rule lists from clusters (gaussmf inputs, one MF per rule on each input).
+    let mut cases: Vec<(String, Vec<&str>, &str)> = MfKind::ALL
         .into_iter()
         .filter(|k| *k != MfKind::GBell)
-        .flat_map(|k| [(k, "linear"), (k, "constant")])
+        .flat_map(|k| {
+            [
+                (k.matlab_name().to_string(), vec!["--mf", k.matlab_name()], "linear"),
+                (k.matlab_name().to_string(), vec!["--mf", k.matlab_name()], "constant"),
+            ]
+        })
         .collect();
+    for output in ["linear", "constant"] {
+        let sub = vec!["--genfis", "subclust", "--radius", "0.4"];
+        cases.push(("subclust".to_string(), sub, output));
+        let fcm = vec!["--genfis", "fcm", "--clusters", "5"];
+        cases.push(("fcm".to_string(), fcm, output));
+    }
     let mut ours = Vec::new();
     let mut script = format!("x = csvread('{}');\n", x.display());
-    for (kind, output) in &cases {
-        let name = format!("{}-{output}", kind.matlab_name());
+    for (kind, how, output) in &cases {
+        let name = format!("{kind}-{output}");
         let model = dir.path().join(format!("{name}.ron"));
         let fis = dir.path().join(format!("{name}.fis"));
         run_ok(
             bin()
                 .args(["train", "--mfs", "3", "--epochs", "8", "--step", "0.05"])
-                .args(["--mf", kind.matlab_name(), "--output", output])
+                .args(how)
+                .args(["--output", output])
                 .arg("--data")
                 .arg(&data)
                 .arg("--out")
@@ -193,6 +206,16 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
         );
         let text = std::fs::read_to_string(&fis).expect("fis");
         assert!(text.contains(&format!("'out1mf1':'{output}',[")), "{text}");
+        if how[0] == "--genfis" {
+            // One rule per cluster: as many rules as each input has MFs (not their grid).
+            let count = |key: &str| {
+                text.lines()
+                    .find_map(|l| l.strip_prefix(key))
+                    .and_then(|v| v.trim().parse::<usize>().ok())
+            };
+            let (rules, mfs) = (count("NumRules="), count("NumMFs="));
+            assert!(rules.is_some_and(|r| r >= 2) && rules == mfs, "{name}: {text}");
+        }
         let printed = run_ok(
             bin()
                 .arg("predict")
@@ -222,7 +245,7 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
         probe.len() * cases.len(),
         "octave printed {theirs:?}"
     );
-    for (((kind, output), o), t) in cases
+    for (((kind, _, output), o), t) in cases
         .iter()
         .zip(&ours)
         .zip(theirs.chunks_exact(probe.len()))
@@ -232,7 +255,7 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
             .zip(t)
             .map(|(a, b)| (a - b).abs() / (1.0 + a.abs()))
             .fold(0.0, f64::max);
-        let name = format!("{} {output}", kind.matlab_name());
+        let name = format!("{kind} {output}");
         eprintln!("{name}: predict vs evalfis, largest relative difference {worst:e}");
         assert!(worst <= 1e-9, "{name}: predict {o:?} vs evalfis {t:?}");
     }
