@@ -173,6 +173,13 @@ fn chunk_pass(
         for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
             *g = k * (f - yhat) * w;
         }
+        if !k.is_finite() || gw.iter().any(|g| !g.is_finite()) {
+            // A total firing so small that 1 / S overflows (far from every rule, as in
+            // many clustered inputs): the same quantity from the normalised strengths.
+            for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
+                *g = -2.0 * e * (f - yhat) * (w / total);
+            }
+        }
         if with_consequents {
             for (j, gc) in out.consequent.chunks_exact_mut(n1).enumerate() {
                 let t = -2.0 * e * s.w[j] / total;
@@ -203,7 +210,7 @@ fn chunk_pass(
                 let de_dmu = if mu > MU_DIVIDE_MIN {
                     bucket[off + a] / mu
                 } else {
-                    others_product_sum(model, &counts, &s.mu, f, (k, yhat), i, a)
+                    others_product_sum(model, &counts, &s.mu, f, (k, yhat, e, total), i, a)
                 };
                 let np = mf.kind().n_params();
                 for q in 0..np {
@@ -242,13 +249,13 @@ fn grid_buckets(counts: &[usize], gw: &[f64], bucket: &mut [f64]) {
 }
 
 /// sum over rules j with MF a on input i of dE/dw_j * prod_{i' != i} mu_{i', j_i'},
-/// with dE/dw_j = k (f_j - yhat); the slow path for grades too small to divide by.
+/// with dE/dw_j = k (f_j - yhat), k = -2 e / S; the slow path for grades too small to divide by.
 fn others_product_sum(
     model: &Model,
     counts: &[usize],
     mu: &[f64],
     f: &[f64],
-    (k, yhat): (f64, f64),
+    (k, yhat, e, total): (f64, f64, f64, f64),
     i: usize,
     a: usize,
 ) -> f64 {
@@ -267,10 +274,16 @@ fn others_product_sum(
             continue;
         }
         let mut prod = k * (fj - yhat);
+        let mut others = 1.0;
         for (ii, &ti) in t.iter().enumerate() {
             if ii != i {
                 prod *= mu[offs[ii] + ti];
+                others *= mu[offs[ii] + ti];
             }
+        }
+        if !prod.is_finite() {
+            // 1 / S overflowed (see `chunk_pass`): the product over S instead.
+            prod = -2.0 * e * (fj - yhat) * (others / total);
         }
         acc += prod;
     }
