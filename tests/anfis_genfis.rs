@@ -39,13 +39,33 @@ fn a_clustered_model_over_many_inputs_trains_and_drives_the_navigator() {
     // Moth searches recorded with nine inputs (a grid of 2 MFs would have 512 rules).
     let inputs = "wind_rel,t_last,rho_mem,last_bearing,last_along,last_cross,u_x,u_y,rho";
     ok(bin(d)
-        .args(["generate", "--instructor", "moth", "--episodes", "6", "--seed", "11"])
+        .args([
+            "generate",
+            "--instructor",
+            "moth",
+            "--episodes",
+            "6",
+            "--seed",
+            "11",
+        ])
         .arg("--preset")
         .arg(&preset)
         .args(["--every", "3", "--inputs", inputs, "--out", "moth.csv"]));
     let json = ok(bin(d).args([
-        "train", "--data", "moth.csv", "--genfis", "subclust", "--radius", "0.6", "--epochs",
-        "5", "--finder", "infotaxis", "--out", "sub.ron", "--json",
+        "train",
+        "--data",
+        "moth.csv",
+        "--genfis",
+        "subclust",
+        "--radius",
+        "0.6",
+        "--epochs",
+        "5",
+        "--finder",
+        "infotaxis",
+        "--out",
+        "sub.ron",
+        "--json",
     ]));
     let v: serde_json::Value = serde_json::from_str(&json).expect("json");
     assert_eq!(v["epochs_run"], 5, "{json}");
@@ -53,11 +73,25 @@ fn a_clustered_model_over_many_inputs_trains_and_drives_the_navigator() {
     let rules = model.n_rules();
     assert!((2..=40).contains(&rules), "{rules} rules");
     assert_eq!(model.n_inputs(), 9);
-    assert!(model.inputs.iter().all(|v| v.mfs.len() == rules), "one MF per rule");
+    assert!(
+        model.inputs.iter().all(|v| v.mfs.len() == rules),
+        "one MF per rule"
+    );
     // FCM with 4 clusters: 4 rules.
     ok(bin(d).args([
-        "train", "--data", "moth.csv", "--genfis", "fcm", "--clusters", "4", "--epochs", "3",
-        "--output", "constant", "--out", "fcm.ron",
+        "train",
+        "--data",
+        "moth.csv",
+        "--genfis",
+        "fcm",
+        "--clusters",
+        "4",
+        "--epochs",
+        "3",
+        "--output",
+        "constant",
+        "--out",
+        "fcm.ron",
     ]));
     let fcm = anfis_osl::anfis::load_model(&d.join("fcm.ron")).expect("model");
     assert_eq!(fcm.n_rules(), 4);
@@ -87,11 +121,15 @@ fn options_that_cannot_work_are_refused_naming_them() {
     std::fs::write(d.join("d.csv"), s).expect("write");
     let train = |extra: &[&str]| {
         let mut c = bin(d);
-        c.args(["train", "--data", "d.csv", "--out", "m.ron"]).args(extra);
+        c.args(["train", "--data", "d.csv", "--out", "m.ron"])
+            .args(extra);
         c
     };
     let e = err(&mut train(&["--genfis", "subclust", "--radius", "1.5"]));
-    assert!(e.contains("radius[0]") && e.contains("outside (0, 1]"), "{e}");
+    assert!(
+        e.contains("radius[0]") && e.contains("outside (0, 1]"),
+        "{e}"
+    );
     let e = err(&mut train(&["--genfis", "fcm", "--clusters", "41"]));
     assert!(e.contains("41 clusters for 40 rows"), "{e}");
     let e = err(&mut train(&["--genfis", "fcm"]));

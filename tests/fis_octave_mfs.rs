@@ -169,8 +169,16 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
         .filter(|k| *k != MfKind::GBell)
         .flat_map(|k| {
             [
-                (k.matlab_name().to_string(), vec!["--mf", k.matlab_name()], "linear"),
-                (k.matlab_name().to_string(), vec!["--mf", k.matlab_name()], "constant"),
+                (
+                    k.matlab_name().to_string(),
+                    vec!["--mf", k.matlab_name()],
+                    "linear",
+                ),
+                (
+                    k.matlab_name().to_string(),
+                    vec!["--mf", k.matlab_name()],
+                    "constant",
+                ),
             ]
         })
         .collect();
@@ -214,7 +222,10 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
                     .and_then(|v| v.trim().parse::<usize>().ok())
             };
             let (rules, mfs) = (count("NumRules="), count("NumMFs="));
-            assert!(rules.is_some_and(|r| r >= 2) && rules == mfs, "{name}: {text}");
+            assert!(
+                rules.is_some_and(|r| r >= 2) && rules == mfs,
+                "{name}: {text}"
+            );
         }
         let printed = run_ok(
             bin()

@@ -207,14 +207,25 @@ fn chunk_pass(
         for (i, v) in model.inputs.iter().enumerate() {
             for (a, mf) in v.mfs.iter().enumerate() {
                 let mu = s.mu[off + a];
+                let np = mf.kind().n_params();
+                let dm = &dmu[(off + a) * MAX_PARAMS..(off + a) * MAX_PARAMS + np];
+                if mu <= MU_DIVIDE_MIN && !k.is_finite() {
+                    // 1 / S overflowed and the grade is too small to divide by: each
+                    // parameter's term with its derivative inside the product, over S.
+                    for (q, &d) in dm.iter().enumerate() {
+                        let t = (-2.0 * e, yhat, total, d);
+                        out.premise[poff + q] += overflow_sum(model, &counts, &s.mu, f, t, i, a);
+                    }
+                    poff += np;
+                    continue;
+                }
                 let de_dmu = if mu > MU_DIVIDE_MIN {
                     bucket[off + a] / mu
                 } else {
-                    others_product_sum(model, &counts, &s.mu, f, (k, yhat, e, total), i, a)
+                    others_product_sum(model, &counts, &s.mu, f, (k, yhat), i, a)
                 };
-                let np = mf.kind().n_params();
                 for q in 0..np {
-                    out.premise[poff + q] += de_dmu * dmu[(off + a) * MAX_PARAMS + q];
+                    out.premise[poff + q] += de_dmu * dm[q];
                 }
                 poff += np;
             }
@@ -222,6 +233,38 @@ fn chunk_pass(
         }
     }
     out
+}
+
+/// [`others_product_sum`] times one parameter's derivative `d` of the grade, where k =
+/// -2 e / S overflows: sum over rules j with MF a on input i of
+/// -2 e (f_j - yhat) (d prod_{i' != i} mu_{i', j_i'}) / S, the derivative inside so that the
+/// tiny products meet before the division.
+fn overflow_sum(
+    model: &Model,
+    counts: &[usize],
+    mu: &[f64],
+    f: &[f64],
+    (m2e, yhat, total, d): (f64, f64, f64, f64),
+    i: usize,
+    a: usize,
+) -> f64 {
+    let mut acc = 0.0;
+    for (j, fj) in f.iter().enumerate() {
+        let t = model.rule(j);
+        if t[i] != a {
+            continue;
+        }
+        let mut off = 0;
+        let mut others = d;
+        for (ii, (&ti, &m)) in t.iter().zip(counts).enumerate() {
+            if ii != i {
+                others *= mu[off + ti];
+            }
+            off += m;
+        }
+        acc += m2e * (fj - yhat) * (others / total);
+    }
+    acc
 }
 
 /// The bucket sums of a grid: for each MF a of input i, the sum of `gw` over the rules using
@@ -249,13 +292,13 @@ fn grid_buckets(counts: &[usize], gw: &[f64], bucket: &mut [f64]) {
 }
 
 /// sum over rules j with MF a on input i of dE/dw_j * prod_{i' != i} mu_{i', j_i'},
-/// with dE/dw_j = k (f_j - yhat), k = -2 e / S; the slow path for grades too small to divide by.
+/// with dE/dw_j = k (f_j - yhat); the slow path for grades too small to divide by.
 fn others_product_sum(
     model: &Model,
     counts: &[usize],
     mu: &[f64],
     f: &[f64],
-    (k, yhat, e, total): (f64, f64, f64, f64),
+    (k, yhat): (f64, f64),
     i: usize,
     a: usize,
 ) -> f64 {
@@ -274,16 +317,10 @@ fn others_product_sum(
             continue;
         }
         let mut prod = k * (fj - yhat);
-        let mut others = 1.0;
         for (ii, &ti) in t.iter().enumerate() {
             if ii != i {
                 prod *= mu[offs[ii] + ti];
-                others *= mu[offs[ii] + ti];
             }
-        }
-        if !prod.is_finite() {
-            // 1 / S overflowed (see `chunk_pass`): the product over S instead.
-            prod = -2.0 * e * (fj - yhat) * (others / total);
         }
         acc += prod;
     }

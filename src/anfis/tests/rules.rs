@@ -244,3 +244,23 @@ fn the_checked_parameters_refuse_what_cannot_work() {
         .to_string();
     assert!(e.contains("rules[1]") && e.contains("rules[0]"), "{e}");
 }
+
+#[test]
+fn gradients_stay_finite_where_one_over_the_total_firing_overflows() {
+    // Two gaussmf of width 1 at 0 and 1; at x = 39 the grades are 0 and about 3e-314 (a
+    // subnormal total firing: 1 / S overflows), as far from every cluster centre.
+    let names = ["x".to_string()];
+    let mut m = Model::grid(&names, &[[0.0, 1.0]], &[2], MfKind::Gauss, "y", [0.0, 1.0]).unwrap();
+    m.inputs[0].mfs = vec![
+        Mf::Gauss { sigma: 1.0, c: 0.0 },
+        Mf::Gauss { sigma: 1.0, c: 1.0 },
+    ];
+    m.set_consequents(vec![0.5, 0.1, -0.2, 0.3]).unwrap();
+    let total: f64 = m.inputs[0].mfs.iter().map(|mf| mf.eval(39.0)).sum();
+    assert!(total > 0.0 && !(1.0 / total).is_finite(), "{total}");
+    let g = grad::pass(&m, &[39.0, 0.5], &[0.7, 0.2], true);
+    assert!(
+        g.premise.iter().chain(&g.consequent).all(|v| v.is_finite()) && g.sse.is_finite(),
+        "{g:?}"
+    );
+}
