@@ -198,7 +198,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // A clustered rule base's size is known once it is made: its epochs are checked then.
     let init = prepared
         .initial_model()
-        .with_context(|| format!("the initial model of {}", args.data.display()))?;
+        .with_context(|| format!("training on {}", args.data.display()))?;
     prepared.check_model_cost(&init, names, args.cost.allow())?;
     let mut log = match &args.log {
         Some(p) => Some(anfis::log::LogWriter::create(p).map_err(cannot_write)?),
