@@ -123,9 +123,8 @@ fn cluster_model(
             "clustering found no cluster: no rule to start from".into(),
         ));
     }
-    let ranges = train.input_ranges();
     let mut inputs = Vec::with_capacity(n);
-    for i in 0..n {
+    for (i, range) in train.input_ranges().into_iter().enumerate().take(n) {
         let mut mfs = Vec::with_capacity(clusters);
         for j in 0..clusters {
             let mf =
@@ -136,7 +135,7 @@ fn cluster_model(
         }
         inputs.push(InputVar {
             name: train.input_names[i].clone(),
-            range: ranges[i],
+            range,
             labels: (1..=clusters)
                 .map(|a| format!("in{}cluster{a}", i + 1))
                 .collect(),
