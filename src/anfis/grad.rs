@@ -209,23 +209,23 @@ fn chunk_pass(
                 let mu = s.mu[off + a];
                 let np = mf.kind().n_params();
                 let dm = &dmu[(off + a) * MAX_PARAMS..(off + a) * MAX_PARAMS + np];
-                if mu <= MU_DIVIDE_MIN && !k.is_finite() {
-                    // 1 / S overflowed and the grade is too small to divide by: each
-                    // parameter's term with its derivative inside the product, over S.
-                    for (q, &d) in dm.iter().enumerate() {
-                        let t = (-2.0 * e, yhat, total, d);
-                        out.premise[poff + q] += overflow_sum(model, &counts, &s.mu, f, t, i, a);
-                    }
-                    poff += np;
-                    continue;
-                }
                 let de_dmu = if mu > MU_DIVIDE_MIN {
                     bucket[off + a] / mu
                 } else {
                     others_product_sum(model, &counts, &s.mu, f, (k, yhat), i, a)
                 };
-                for q in 0..np {
-                    out.premise[poff + q] += de_dmu * dm[q];
+                if de_dmu.is_finite() {
+                    for q in 0..np {
+                        out.premise[poff + q] += de_dmu * dm[q];
+                    }
+                } else {
+                    // k (f_j - yhat) overflowed (1 / S near the largest float, far from
+                    // every rule, as in many clustered inputs): each parameter's term with
+                    // its derivative inside the product, divided by S last.
+                    for (q, &d) in dm.iter().enumerate() {
+                        let t = (-2.0 * e, yhat, total, d);
+                        out.premise[poff + q] += overflow_sum(model, &counts, &s.mu, f, t, i, a);
+                    }
                 }
                 poff += np;
             }

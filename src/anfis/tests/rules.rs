@@ -263,4 +263,16 @@ fn gradients_stay_finite_where_one_over_the_total_firing_overflows() {
         g.premise.iter().chain(&g.consequent).all(|v| v.is_finite()) && g.sse.is_finite(),
         "{g:?}"
     );
+    // At x = 38.66 the total (about 5e-309) still inverts, but k (f_1 - yhat) does not:
+    // only the second rule fires, the first's output is 27 away and the error is 0.1.
+    let x = 38.66;
+    let total: f64 = m.inputs[0].mfs.iter().map(|mf| mf.eval(x)).sum();
+    let y = (-0.2 * x + 0.3) + 0.1;
+    let k = -2.0 * 0.1 / total;
+    assert!(k.is_finite() && !(k * 27.0).is_finite(), "{total:e}");
+    let g = grad::pass(&m, &[x], &[y], true);
+    assert!(
+        g.premise.iter().chain(&g.consequent).all(|v| v.is_finite()),
+        "{g:?}"
+    );
 }
