@@ -103,22 +103,32 @@ fn decision(c: &mut Criterion) {
             b
         })
     });
-    g.bench_function(
-        format!("prepare + {} candidates 100x100", p.headings),
-        |bench| {
-            let mut b = b.clone();
-            bench.iter(|| {
-                b.prepare();
-                (0..p.headings)
-                    .map(|i| {
-                        let h = i as f64 * std::f64::consts::TAU / p.headings as f64;
-                        let q = robot + Vector2::new(h.cos(), h.sin()) * p.lookahead_m;
-                        b.expected_entropy(&q, &lik, p.capture_radius_m)
-                    })
-                    .fold(f64::INFINITY, f64::min)
-            })
-        },
-    );
+    // The batched pass and, beside it, the straightforward loop it replaced (equal to the bit).
+    type Pass = fn(&Belief, &Point2<f64>, &PlumeLikelihood, f64) -> f64;
+    let passes: [(&str, Pass); 2] = [
+        ("", Belief::expected_entropy),
+        (" (reference loop)", |b, q, lik, cap| {
+            b.outcomes_reference(q, lik, cap).expected_entropy()
+        }),
+    ];
+    for (name, pass) in passes {
+        g.bench_function(
+            format!("prepare + {} candidates 100x100{name}", p.headings),
+            |bench| {
+                let mut b = b.clone();
+                bench.iter(|| {
+                    b.prepare();
+                    (0..p.headings)
+                        .map(|i| {
+                            let h = i as f64 * std::f64::consts::TAU / p.headings as f64;
+                            let q = robot + Vector2::new(h.cos(), h.sin()) * p.lookahead_m;
+                            pass(&b, &q, &lik, p.capture_radius_m)
+                        })
+                        .fold(f64::INFINITY, f64::min)
+                })
+            },
+        );
+    }
     g.finish();
 }
 

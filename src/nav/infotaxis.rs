@@ -330,10 +330,10 @@ impl Infotaxis {
             if !a.contains(&q) {
                 continue;
             }
-            let o = self.belief.outcomes(&q, lik, self.p.capture_radius_m);
+            let (b, cap) = (&self.belief, self.p.capture_radius_m);
             let e = match self.p.objective {
-                Objective::Entropy => o.expected_entropy(),
-                Objective::SpaceAware => o.space_aware(self.p.cell_m),
+                Objective::Entropy => b.expected_entropy(&q, lik, cap),
+                Objective::SpaceAware => b.outcomes(&q, lik, cap).space_aware(self.p.cell_m),
             };
             if best.is_none_or(|(be, _)| e < be - 1e-12) {
                 best = Some((e, h));

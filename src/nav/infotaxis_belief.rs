@@ -226,91 +226,18 @@ impl Belief {
     }
 
     /// Refreshes ln p and sum p: call after an update, before [`Belief::outcomes`].
+    // `!(v > 0)`: NaN gets 0, as in `if v > 0 { ln v } else { 0 }`.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn prepare(&mut self) {
+        vmath::ln_into(&self.p, &mut self.ln_p);
         let mut t = 0.0;
         for (l, &v) in self.ln_p.iter_mut().zip(&self.p) {
-            *l = if v > 0.0 { v.ln() } else { 0.0 };
+            if !(v > 0.0) {
+                *l = 0.0;
+            }
             t += v;
         }
         self.total = t;
-    }
-
-    /// What moving to `q` may lead to: the search ends there with the probability that the
-    /// source lies within `capture_m` (m) of it; otherwise the robot detects or not, with the
-    /// window's likelihood as the chance and the update's posterior (likelihood to the power
-    /// `evidence`) as the belief after.
-    pub fn outcomes(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> Outcomes {
-        let (eps, b) = (lik.eps, lik.evidence);
-        let r2 = capture_m * capture_m;
-        // Cells not in the capture disk: mass, sum p ln p and sum p d (d: the distance to q)
-        // of all and of the cone; per outcome o (a detection, none) over the cone: chance
-        // sum p f, posterior mass w = sum p f^b, t = sum p f^b (ln p + b ln f), sum p f^b d.
-        let (mut m_all, mut s_all, mut d_all) = (0.0, 0.0, 0.0);
-        let (mut mc, mut sc, mut dc) = (0.0, 0.0, 0.0);
-        let mut acc = [[0.0f64; 4]; 2];
-        for k in 0..self.p.len() {
-            let p = self.p[k];
-            if p <= 0.0 {
-                continue;
-            }
-            let c = self.centre(k);
-            let (dx, dy) = (q.x - c.x, q.y - c.y);
-            let d2 = dx * dx + dy * dy;
-            if d2 <= r2 {
-                continue;
-            }
-            let lp = self.ln_p[k];
-            let d = d2.sqrt();
-            m_all += p;
-            s_all += p * lp;
-            d_all += p * d;
-            let (x, y) = lik.offset(q, c.x, c.y);
-            let m = lik.plume(x, y);
-            if m <= 0.0 {
-                continue;
-            }
-            mc += p;
-            sc += p * lp;
-            dc += p * d;
-            let f = eps + (1.0 - eps) * m;
-            for (a, f) in acc.iter_mut().zip([f, 1.0 - f]) {
-                let lf = f.ln();
-                let fb = if b == 1.0 { f } else { (b * lf).exp() };
-                a[0] += p * f;
-                a[1] += p * fb;
-                a[2] += p * fb * (lp + b * lf);
-                a[3] += p * fb * d;
-            }
-        }
-        // The cells outside the cone share one likelihood.
-        let (mo, so, dout) = ((m_all - mc).max(0.0), s_all - sc, (d_all - dc).max(0.0));
-        let mut out = Outcomes {
-            found: (self.total - m_all).max(0.0),
-            chance: [0.0; 2],
-            entropy: [0.0; 2],
-            distance_m: [0.0; 2],
-        };
-        for (o, (a, f)) in acc.iter_mut().zip([eps, 1.0 - eps]).enumerate() {
-            let lf = f.ln();
-            let fb = (b * lf).exp();
-            a[0] += f * mo;
-            a[1] += fb * mo;
-            a[2] += fb * (so + b * mo * lf);
-            a[3] += fb * dout;
-            out.chance[o] = a[0];
-            if a[1] > 0.0 {
-                // The normalised posterior's entropy, ln w - t / w, and mean distance.
-                out.entropy[o] = a[1].ln() - a[2] / a[1];
-                out.distance_m[o] = a[3] / a[1];
-            }
-        }
-        out
-    }
-
-    /// The expected entropy (nats) after moving to `q` ([`Belief::outcomes`]; a search that
-    /// ends has entropy 0): infotaxis's objective (Vergassola et al. 2007).
-    pub fn expected_entropy(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> f64 {
-        self.outcomes(q, lik, capture_m).expected_entropy()
     }
 }
 
@@ -359,6 +286,11 @@ pub fn circular_std(r: f64) -> f64 {
         (-2.0 * r.min(1.0).ln()).sqrt().min(PI)
     }
 }
+
+mod libm_tables;
+mod outcomes;
+mod reference;
+mod vmath;
 
 #[cfg(test)]
 mod tests;
