@@ -126,7 +126,7 @@ def navigator_names() -> list[str]: ...
 # --- ANFIS (python/src/train.rs, python/src/model.rs)
 from typing import Callable
 class Model:
-    """A trained ANFIS model (a first-order Sugeno fuzzy inference system)."""
+    """A trained ANFIS model (a Sugeno fuzzy inference system, linear or constant outputs)."""
 
     @staticmethod
     def load(source: ModelLike) -> "Model": ...
@@ -142,6 +142,10 @@ class Model:
     def n_inputs(self) -> int: ...
     @property
     def n_rules(self) -> int: ...
+    @property
+    def output(self) -> str: ...
+    @property
+    def consequents(self) -> npt.NDArray[np.float64]: ...
     @property
     def mf_counts(self) -> list[int]: ...
     @property
@@ -166,8 +170,13 @@ def train(
     x: npt.ArrayLike,
     y: npt.ArrayLike,
     *,
+    genfis: str = "grid",
+    radius: Union[float, Sequence[float], None] = None,
+    clusters: Optional[int] = None,
+    cluster_seed: Optional[int] = None,
     mfs: Union[int, Sequence[int], None] = None,
     mf: str = "gauss",
+    output: str = "linear",
     epochs: int = 10,
     step: float = 0.01,
     step_dec: float = 0.9,

@@ -1,9 +1,9 @@
-"""The ANFIS engine from numpy: train a first-order Sugeno ANFIS, predict, save and export.
+"""The ANFIS engine from numpy: train a Sugeno ANFIS, predict, save and export.
 
 ``train(X, y, ...)`` runs the engine's own pipeline, the one ``anfis-osl train`` runs
-(grid-partition initialisation, hybrid learning in MATLAB's order, the same parameter
-checks and limits), so on the same data it gives the same RMSE sequence and the same model
-file. The GIL is released while it trains; Ctrl-C stops it between epochs.
+(initial rules from a grid partition, subtractive clustering or fuzzy c-means, hybrid
+learning in MATLAB's order, the same parameter checks and limits), so on the same data it
+gives the same RMSE sequence and the same model file. The GIL is released while it trains; Ctrl-C stops it between epochs.
 
 ``Model`` is the native model: ``predict``, ``save`` / ``load`` (the RON files of
 ``anfis-osl train`` and the dashboard), ``to_fis`` (MATLAB .fis text, as ``anfis-osl
@@ -45,6 +45,7 @@ __all__ = ["Model", "expected_failed_checks", "fcm", "train"]
 
 ArrayLike = npt.ArrayLike
 MfsLike = Union[int, Sequence[int]]
+RadiusLike = Union[float, Sequence[float], None]
 CheckLike = Union[tuple[ArrayLike, ArrayLike], int, None]
 
 
@@ -60,8 +61,13 @@ def train(
     X: ArrayLike,
     y: ArrayLike,
     *,
+    genfis: str = "grid",
+    radius: RadiusLike = None,
+    clusters: Optional[int] = None,
+    cluster_seed: int = 1,
     mfs: MfsLike = 2,
     mf: str = "gauss",
+    output: str = "linear",
     epochs: int = 10,
     step: float = 0.01,
     step_dec: float = 0.9,
@@ -85,10 +91,29 @@ def train(
         X: inputs, shape (n, inputs), any array-like of numbers (input units). A
             DataFrame's column names become the input names.
         y: outputs, shape (n,) (output units). A Series' name becomes the output name.
-        mfs: MFs per input: one count for every input, or one per input (``--mfs``). The
-            grid has prod(mfs) rules; more than 65536 rules, or more than 6000 consequent
-            parameters (rules x (inputs + 1)), is refused before any work.
-        mf: membership function family, ``"gauss"`` or ``"gbell"`` (``--mf``).
+        genfis: how the initial rules are made (``--genfis``, MATLAB genfis's option sets):
+            ``"grid"``, every combination of ``mfs`` MFs per input; ``"subclust"``,
+            subtractive clustering (genfis2) of the inputs and the output together, one
+            rule per cluster found; ``"fcm"``, fuzzy c-means (genfis3), ``clusters`` rules.
+            A clustered start has one gaussmf per input and rule.
+        radius: subclust's cluster radius in (0, 1] of each column's range (``--radius``):
+            one float for every input and the output, or a sequence of one per column
+            (inputs then output). None: MATLAB's 0.5. Only with ``genfis="subclust"``.
+        clusters: fcm's number of clusters, hence rules, at least 2 and at most the rows
+            (``--clusters``). Required with ``genfis="fcm"``, refused otherwise.
+        cluster_seed: seed of fcm's random initial partition (``--cluster-seed``): the
+            same seed gives the same model.
+        mfs: MFs per input of a grid: one count for every input, or one per input
+            (``--mfs``). The grid has prod(mfs) rules; more than 65536 rules, or more than
+            6000 consequent parameters (rules x (inputs + 1)), is refused before any work.
+        mf: membership function type (``--mf``): a MATLAB name (``"gaussmf"``,
+            ``"gbellmf"``, ``"trimf"``, ``"trapmf"``, ``"gauss2mf"``, ``"pimf"``,
+            ``"dsigmf"``, ``"psigmf"``, ``"sigmf"``, ``"smf"``, ``"zmf"``) or the alias
+            ``"gauss"`` or ``"gbell"``. Clustering makes gaussmf inputs: another type with
+            ``genfis="subclust"`` or ``"fcm"`` is refused.
+        output: rule outputs (``--output``, MATLAB's ``OutputMembershipFunctionType``):
+            ``"linear"`` (first-order Sugeno) or ``"constant"`` (zero-order: the slopes in
+            ``model.consequents`` stay 0).
         epochs: maximum number of epochs, at least 1 (``--epochs``).
         step: initial step size, > 0 (premise parameter units; ``--step``).
         step_dec: step-size decrease rate, in (0, 1) (``--step-dec``).
@@ -106,8 +131,10 @@ def train(
             model then says ``stop_reason == "cancelled"``). An exception it raises stops
             training and is raised from ``train``.
         allow_long: train even when the cost model (``anfis::cost``: rows x rules x
-            consequents per epoch, times the epochs) estimates more than an hour of CPU or
-            8 GB (``train --allow-long``); otherwise ``ValueError`` names the estimate.
+            consequents per epoch, times the epochs; for a clustered start, the clustering
+            first, then the epochs of the rules it found) estimates more than an hour of
+            CPU or 8 GB (``train --allow-long``); otherwise ``ValueError`` names the
+            estimate.
 
     Returns:
         The model of the lowest training RMSE (``anfis-osl train --out``), with its
@@ -121,8 +148,13 @@ def train(
     return _native.train(
         X,
         y,
+        genfis=genfis,
+        radius=radius,
+        clusters=clusters,
+        cluster_seed=cluster_seed,
         mfs=mfs,
         mf=mf,
+        output=output,
         epochs=epochs,
         step=step,
         step_dec=step_dec,
@@ -162,7 +194,14 @@ def expected_failed_checks(estimator: Any) -> dict[str, str]:
     rule (a linear model) and every check applies; with 2 or 3 the checks on 10 features
     cannot (docs/python.md, "ANFIS from numpy"). The list is for one MF count for every
     input: a per-input list fixes the number of features, which the checks vary.
+
+    A clustered start (``genfis="subclust"`` or ``"fcm"``) has one rule per cluster
+    whatever the number of features, and every check applies: the list is empty (fcm with
+    2 or 3 clusters passes them all, python/tests/test_anfis.py). Only fcm with more
+    clusters than a check's rows would fail, refused with a ValueError naming clusters.
     """
+    if getattr(estimator, "genfis", "grid") in ("subclust", "fcm"):
+        return {}
     mfs = getattr(estimator, "mfs", 2)
     if np.all(np.asarray(mfs) == 1):
         return {}
@@ -189,6 +228,11 @@ if TYPE_CHECKING:
             step_inc: float = 1.1,
             error_goal: float = 0.0,
             method: str = "hybrid",
+            genfis: str = "grid",
+            radius: RadiusLike = None,
+            clusters: Optional[int] = None,
+            cluster_seed: int = 1,
+            output: str = "linear",
         ) -> None: ...
         def fit(self, X: ArrayLike, y: ArrayLike) -> "AnfisRegressor": ...
         def predict(self, X: ArrayLike) -> npt.NDArray[np.float64]: ...
@@ -209,22 +253,30 @@ def _make_regressor() -> type:
         ) from e
 
     class AnfisRegressor(RegressorMixin, BaseEstimator):
-        """A first-order Sugeno ANFIS as a scikit-learn regressor.
+        """A Sugeno ANFIS (first-order, or zero-order with ``output="constant"``) as a
+        scikit-learn regressor.
 
         ``fit`` trains with :func:`anfis_osl.anfis.train` (the engine of ``anfis-osl
         train``); the parameters are its own, stored as given and checked at ``fit``.
 
         Parameters:
-            mfs: MFs per input, one count for all or one per input. The grid has
-                prod(mfs) rules: mind the number of features (2 MFs on 10 features is
+            mfs: MFs per input of a grid, one count for all or one per input. The grid
+                has prod(mfs) rules: mind the number of features (2 MFs on 10 features is
                 refused; see ``expected_failed_checks``).
-            mf: ``"gauss"`` or ``"gbell"``.
+            mf: membership function type, a MATLAB name or ``"gauss"`` / ``"gbell"``
+                (gaussmf only with clustering).
             epochs: maximum number of epochs.
             step: initial step size (premise parameter units).
             step_dec: step-size decrease rate, in (0, 1).
             step_inc: step-size increase rate, > 1.
             error_goal: stop once the training RMSE is at or below this.
             method: ``"hybrid"`` or ``"backprop"``.
+            genfis: ``"grid"``, ``"subclust"`` (one rule per cluster found from
+                ``radius``) or ``"fcm"`` (``clusters`` rules), as :func:`train`.
+            radius: subclust's cluster radius in (0, 1], one or one per column.
+            clusters: fcm's number of clusters (rules).
+            cluster_seed: seed of fcm's initial partition.
+            output: ``"linear"`` or ``"constant"`` rule outputs.
 
         Attributes:
             model_: the trained :class:`Model` (lowest training RMSE).
@@ -244,6 +296,11 @@ def _make_regressor() -> type:
             step_inc: float = 1.1,
             error_goal: float = 0.0,
             method: str = "hybrid",
+            genfis: str = "grid",
+            radius: RadiusLike = None,
+            clusters: Optional[int] = None,
+            cluster_seed: int = 1,
+            output: str = "linear",
         ) -> None:
             self.mfs = mfs
             self.mf = mf
@@ -253,6 +310,11 @@ def _make_regressor() -> type:
             self.step_inc = step_inc
             self.error_goal = error_goal
             self.method = method
+            self.genfis = genfis
+            self.radius = radius
+            self.clusters = clusters
+            self.cluster_seed = cluster_seed
+            self.output = output
 
         def fit(self, X: ArrayLike, y: ArrayLike) -> "AnfisRegressor":
             """Trains on ``X`` (n_samples, n_features) and ``y`` (n_samples,)."""
@@ -269,6 +331,11 @@ def _make_regressor() -> type:
                 step_inc=self.step_inc,
                 error_goal=self.error_goal,
                 method=self.method,
+                genfis=self.genfis,
+                radius=self.radius,
+                clusters=self.clusters,
+                cluster_seed=self.cluster_seed,
+                output=self.output,
                 input_names=None if names is None else [str(n) for n in names],
             )
             self.rmse_train_ = self.model_.rmse_train

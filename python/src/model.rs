@@ -8,7 +8,7 @@ use std::sync::Arc;
 use anfis_osl::anfis::{EpochReport, Model, TrainData};
 use anfis_osl::base::write_atomic_bytes;
 use anfis_osl::experiment::builtin;
-use numpy::PyArray1;
+use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
@@ -187,10 +187,36 @@ impl PyModel {
         self.model.n_inputs()
     }
 
-    /// Number of rules (the product of the MF counts).
+    /// Number of rules: the product of the MF counts for a grid, one per cluster for a
+    /// clustered start.
     #[getter]
     fn n_rules(&self) -> usize {
         self.model.n_rules()
+    }
+
+    /// The rule outputs' type (MATLAB's `OutputMembershipFunctionType`): `"linear"` or
+    /// `"constant"`.
+    #[getter]
+    fn output(&self) -> &'static str {
+        self.model.output.name()
+    }
+
+    /// The rules' consequents, shape (n_rules, n_inputs + 1): each row the slopes
+    /// `a_1 .. a_n` (output units per input unit) then the constant (output units); a
+    /// constant model's slopes are 0.
+    #[getter]
+    fn consequents<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let cols = self.model.n_inputs() + 1;
+        let rows: Vec<Vec<f64>> = self
+            .model
+            .consequents()
+            .chunks_exact(cols)
+            .map(<[f64]>::to_vec)
+            .collect();
+        if rows.is_empty() {
+            return Ok(PyArray2::zeros(py, [0, cols], false));
+        }
+        PyArray2::from_vec2(py, &rows).map_err(|e| value_error(e.to_string()))
     }
 
     /// MFs per input.

@@ -1,14 +1,17 @@
 //! `anfis_osl._native.train`: an ANFIS trained on numpy arrays through the engine's own
-//! pipeline, the one `anfis-osl train` follows (`anfis::Recipe` -> `prepare` ->
-//! `Prepared::fit`): the same parameter checks, the same epochs, the same RMSE sequence.
+//! pipeline, the one `anfis-osl train` follows (`anfis::Recipe` -> `prepare` -> cost check
+//! -> `Prepared::initial_model` -> `check_model_cost` -> `Prepared::fit_from`): the same
+//! parameter checks, the same initial rules, the same epochs, the same RMSE sequence.
 //! The GIL is released while training; on the main thread, or with a callback, each epoch
 //! takes it back briefly to see Ctrl-C and to call the callback.
 
 use std::sync::Arc;
 use std::time::Instant;
 
+use anfis_osl::anfis::cluster::{FcmOptions, SubclustOptions};
 use anfis_osl::anfis::{
-    AnfisError, Checking, Control, Dataset, EpochReport, Method, MfKind, Model, Recipe, TrainParams,
+    AnfisError, Checking, Control, Dataset, EpochReport, Genfis, Method, MfKind, Model, OutputKind,
+    Recipe, TrainParams,
 };
 use anfis_osl::nav::Finder;
 use pyo3::prelude::*;
@@ -64,6 +67,81 @@ fn choice<T: Copy>(
                 names.join(", ")
             ))
         })
+}
+
+/// `radius`: one radius for every column, or a sequence of one per column.
+fn radii(radius: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let bad = || {
+        value_error("invalid training parameter radius: expected a float or a sequence of floats")
+    };
+    if let Ok(r) = radius.extract::<f64>() {
+        return Ok(vec![r]);
+    }
+    radius
+        .try_iter()
+        .map_err(|_| bad())?
+        .map(|r| r.and_then(|r| r.extract::<f64>()).map_err(|_| bad()))
+        .collect()
+}
+
+/// The initial rule base, as `anfis-osl train --genfis --radius --clusters --cluster-seed`
+/// makes it: each option belongs to one choice and is refused with another.
+fn genfis(
+    name: &str,
+    radius: Option<&Bound<'_, PyAny>>,
+    clusters: Option<i64>,
+    cluster_seed: &Bound<'_, PyAny>,
+) -> PyResult<Genfis> {
+    let names = ["grid", "subclust", "fcm"];
+    let refused = |field: &str, why: &str| {
+        Err(value_error(format!(
+            "invalid training parameter {field}: {why}"
+        )))
+    };
+    let seed = cluster_seed.extract::<u64>().map_err(|_| {
+        value_error("invalid training parameter cluster_seed: expected an int >= 0")
+    })?;
+    match name {
+        "grid" => match (radius, clusters) {
+            (Some(_), _) => refused("radius", "needs genfis='subclust' (grid takes mfs)"),
+            (_, Some(_)) => refused("clusters", "needs genfis='fcm' (grid takes mfs)"),
+            _ => Ok(Genfis::Grid),
+        },
+        "subclust" => {
+            if clusters.is_some() {
+                return refused(
+                    "clusters",
+                    "is fcm's: subclust finds its clusters from radius",
+                );
+            }
+            Ok(Genfis::Subclust(SubclustOptions {
+                radii: match radius {
+                    Some(r) => radii(r)?,
+                    None => SubclustOptions::default().radii,
+                },
+                ..SubclustOptions::default()
+            }))
+        }
+        "fcm" => {
+            if radius.is_some() {
+                return refused("radius", "is subclust's: fcm takes clusters");
+            }
+            let Some(c) = clusters else {
+                return refused(
+                    "clusters",
+                    "genfis='fcm' needs clusters (the number of rules)",
+                );
+            };
+            Ok(Genfis::Fcm(FcmOptions {
+                seed,
+                ..FcmOptions::new(count(c))
+            }))
+        }
+        other => Err(value_error(format!(
+            "invalid training parameter genfis: '{other}' is not one of {}",
+            names.join(", ")
+        ))),
+    }
 }
 
 /// The rows of `x` and `y` as a data set: the input columns, named by `names` (given the
@@ -128,7 +206,8 @@ pub fn report_dict<'py>(py: Python<'py>, r: &EpochReport) -> PyResult<Bound<'py,
 /// Trains an ANFIS on rows `x` (n, inputs) and outputs `y` (n,); see `anfis_osl.anfis.train`.
 #[pyfunction]
 #[pyo3(signature = (
-    x, y, *, mfs = None, mf = "gauss", epochs = 10, step = 0.01, step_dec = 0.9,
+    x, y, *, genfis = "grid", radius = None, clusters = None, cluster_seed = None,
+    mfs = None, mf = "gauss", output = "linear", epochs = 10, step = 0.01, step_dec = 0.9,
     step_inc = 1.1, error_goal = 0.0, method = "hybrid", check = None, input_names = None,
     output_name = None, finder = None, callback = None, allow_long = false,
 ))]
@@ -137,8 +216,13 @@ fn train(
     py: Python<'_>,
     x: &Bound<'_, PyAny>,
     y: &Bound<'_, PyAny>,
+    genfis: &str,
+    radius: Option<&Bound<'_, PyAny>>,
+    clusters: Option<i64>,
+    cluster_seed: Option<&Bound<'_, PyAny>>,
     mfs: Option<&Bound<'_, PyAny>>,
     mf: &str,
+    output: &str,
     epochs: i64,
     step: f64,
     step_dec: f64,
@@ -152,25 +236,32 @@ fn train(
     callback: Option<Py<PyAny>>,
     allow_long: bool,
 ) -> PyResult<PyModel> {
+    let one = 1u64.into_pyobject(py)?.into_any();
     let params = TrainParams {
+        genfis: self::genfis(genfis, radius, clusters, cluster_seed.unwrap_or(&one))?,
         mfs: match mfs {
             Some(m) => mf_counts(m)?,
             None => TrainParams::default().mfs,
         },
-        mf_kind: choice("mf", mf, &MfKind::ALL, MfKind::name)?,
+        // A MATLAB name or an alias, as `--mf` takes.
+        mf_kind: MfKind::from_name(mf).ok_or_else(|| {
+            value_error(format!(
+                "invalid training parameter mf: '{mf}' is not one of {}",
+                MfKind::names_list()
+            ))
+        })?,
+        output: choice("output", output, &OutputKind::ALL, OutputKind::name)?,
         epochs: count(epochs),
         error_goal,
         initial_step: step,
         step_decrease: step_dec,
         step_increase: step_inc,
         method: choice("method", method, &Method::ALL, Method::name)?,
-        // Python's train takes linear outputs only, as before.
-        ..TrainParams::default()
     };
     let finder = finder
         .map(|f| Finder::from_name(f).map_err(|e| value_error(format!("finder: {e}"))))
         .transpose()?;
-    let output = output_name.unwrap_or_else(|| "y".into());
+    let output_name = output_name.unwrap_or_else(|| "y".into());
     let data = dataset(
         x,
         y,
@@ -183,7 +274,7 @@ fn train(
                 n.len()
             ))),
         },
-        &output,
+        &output_name,
     )?;
     let inputs = &data.names[..data.cols - 1];
     let checking = match check {
@@ -203,7 +294,7 @@ fn train(
                     default_names(cols)
                 })
             };
-            let set = dataset(&cx, &cy, ("check[0]", "check[1]"), names, &output)?;
+            let set = dataset(&cx, &cy, ("check[0]", "check[1]"), names, &output_name)?;
             // Checked by itself here so that an error names the set it is about.
             set.clone()
                 .into_train_data()
@@ -232,12 +323,18 @@ fn train(
         AnfisError::InvalidData(_) => to_py(&InSet("training data", e)),
         e => to_py(&e),
     })?;
-    // The cost model's estimate, before any epoch (`train --allow-long`'s check).
+    // The cost model's estimate, before any work (`train --allow-long`'s check): a grid's
+    // epochs, or a clustered start's clustering and then, its rules known, its epochs.
+    let names = ["epochs", "mfs", "X"];
+    let allow = anfis_osl::base::Allow::keyword(allow_long);
     prepared
-        .check_cost(
-            ["epochs", "mfs", "X"],
-            anfis_osl::base::Allow::keyword(allow_long),
-        )
+        .check_cost(names, allow)
+        .map_err(|e| value_error(e.to_string()))?;
+    let init = py
+        .detach(|| prepared.initial_model())
+        .map_err(|e| to_py(&e))?;
+    prepared
+        .check_model_cost(&init, names, allow)
         .map_err(|e| value_error(e.to_string()))?;
 
     // Signals are handled on the main thread only: elsewhere, without a callback, an epoch
@@ -250,7 +347,7 @@ fn train(
     let started = Instant::now();
     let mut stopped: Option<PyErr> = None;
     let outcome = py.detach(|| {
-        prepared.fit(|r: &EpochReport, _: &Model| {
+        prepared.fit_from(init, |r: &EpochReport, _: &Model| {
             if !needs_gil {
                 return Control::Continue;
             }

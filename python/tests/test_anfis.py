@@ -23,15 +23,17 @@ CLI = Path(os.environ.get("ANFIS_OSL_CLI", REPO / "target" / "release" / "anfis-
 
 def cli_error(*args: str) -> str:
     """The message `anfis-osl ARGS` fails with: its stderr without `error: ` and without the
-    `training on FILE: ` context it gives errors met while training (there is no file here)."""
+    `training on FILE: ` or `the initial model of FILE: ` context it gives errors met while
+    making the initial model or training (there is no file here)."""
     done = subprocess.run([str(CLI), *args], capture_output=True, text=True, check=False)
     assert done.returncode != 0, done.stdout
     text = done.stderr.strip()
     assert text.startswith("error: "), text
     text = text[len("error: ") :]
     if "--data" in args:
-        context = f"training on {args[args.index('--data') + 1]}: "
-        text = text[len(context) :] if text.startswith(context) else text
+        data = args[args.index("--data") + 1]
+        for context in (f"training on {data}: ", f"the initial model of {data}: "):
+            text = text[len(context) :] if text.startswith(context) else text
     return text
 
 
@@ -216,8 +218,8 @@ def test_bad_input_raises_the_cli_message(tmp_path: Path) -> None:
         assert str(e.value) == cli_error("train", "--data", d, cli_flag, str(value), "--out", out)
     with pytest.raises(
         ValueError,
-        match="^invalid training parameter mf: 'tri' is not one of gauss, gbell, trimf, trapmf, "
-        "gauss2mf, pimf, dsigmf, psigmf, sigmf, smf, zmf$",
+        match=r"^invalid training parameter mf: 'tri' is not one of gaussmf \(gauss\), "
+        r"gbellmf \(gbell\), trimf, trapmf, gauss2mf, pimf, dsigmf, psigmf, sigmf, smf, zmf$",
     ):
         anfis.train(X, y, mf="tri")
 
@@ -231,7 +233,7 @@ def test_bad_input_raises_the_cli_message(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="11264 consequents; at most 6000"):
         anfis.train(wide[:, :10], wide[:, 0])
 
-    # One row: every column is constant (the CLI adds `training on FILE: `).
+    # One row: every column is constant (the CLI adds its file as context).
     write_csv(tmp_path / "one.csv", X[:1], y[:1], ["x1", "x2", "y"])
     with pytest.raises(ValueError) as e:
         anfis.train(X[:1], y[:1])
@@ -315,6 +317,11 @@ def test_regressor_fits_like_train() -> None:
         step_inc=1.1,
         error_goal=0.0,
         method="hybrid",
+        genfis="grid",
+        radius=None,
+        clusters=None,
+        cluster_seed=1,
+        output="linear",
     )
     assert reg.fit(X[:200], y[:200]) is reg
     same = anfis.train(X[:200], y[:200], mfs=3, epochs=30, step=0.05)
@@ -337,7 +344,17 @@ def test_regressor_keeps_dataframe_feature_names() -> None:
     assert list(reg.feature_names_in_) == ["u", "v"] and reg.model_.input_names == ["u", "v"]
 
 
-@pytest.mark.parametrize("params", [{}, {"mfs": 1}, {"mfs": 3, "mf": "gbell", "epochs": 4}])
+@pytest.mark.parametrize(
+    "params",
+    [
+        {},
+        {"mfs": 1},
+        {"mfs": 3, "mf": "gbell", "epochs": 4},
+        # Clustered starts: a few rules on any number of features, so no grid limit.
+        {"genfis": "fcm", "clusters": 2},
+        {"genfis": "fcm", "clusters": 3, "output": "constant", "epochs": 4},
+    ],
+)
 def test_check_estimator(params: dict[str, Any]) -> None:
     pytest.importorskip("sklearn")
     from sklearn.utils.estimator_checks import check_estimator
@@ -354,7 +371,7 @@ def test_check_estimator(params: dict[str, Any]) -> None:
         assert isinstance(e, ValueError) and "consequents; at most 6000" in str(e)
     passed = sum(r["status"] == "passed" for r in results)
     assert passed >= 45
-    if params.get("mfs") == 1:
+    if params.get("mfs") == 1 or "genfis" in params:
         assert expected == {}
 
 
