@@ -9,6 +9,7 @@ use nalgebra::Point2;
 
 use crate::anfis::{self, Checking, Control, Dataset, Mf, Recipe};
 use crate::base::Checked;
+use crate::base::cost::Allow;
 use crate::experiment::core::generate::{GenerateSpec, Generated};
 use crate::experiment::{NavigatorKind, Preset, Sweep};
 use crate::nav::{Input, InputRow};
@@ -231,9 +232,30 @@ pub fn start_training(
         }
         .prepare()?;
         p.rows(prepared.train.rows(), prepared.check_rows());
+        // `anfis-osl train`'s flow: the cost (a clustered start's clustering first), the
+        // initial rules, then, a clustered start's rules known, its epochs' cost. What the
+        // dialog previewed (a grid's or fcm's epochs, any clustering) the user started,
+        // confirming it when long: its ceilings are lifted, as `--allow-long` lifts them.
+        // Subclust's epochs were not known to the dialog: they meet the ceilings.
+        let genfis = prepared.params.params().genfis.clone();
+        let names = ["epochs", "MFs per input", "the data"];
+        let allow = |long: bool| Allow {
+            long,
+            lift: "anfis-osl train --allow-long",
+        };
+        let refused = |e: crate::base::cost::TooCostly| Refusal::CannotRun(e.to_string());
+        prepared.check_cost(names, allow(true)).map_err(refused)?;
+        if genfis != anfis::Genfis::Grid {
+            p.status(format!("clustering ({})", genfis.name()));
+        }
+        let init = prepared.initial_model()?;
+        let previewed = !matches!(genfis, anfis::Genfis::Subclust(_));
+        prepared
+            .check_model_cost(&init, names, allow(previewed))
+            .map_err(refused)?;
         // Each epoch's model goes with its report: the MF panel draws it, and it is kept for
         // the autosave on SIGHUP.
-        let outcome = prepared.fit(|r, m| {
+        let outcome = prepared.fit_from(init, |r, m| {
             if p.report(r.clone(), Some(m.clone())) {
                 Control::Continue
             } else {

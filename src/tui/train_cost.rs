@@ -1,5 +1,7 @@
 //! What a training set-up will cost, shown in the dialog before `enter`: the rules and
-//! parameters (`anfis::epoch_cost`, which also refuses a grid over the engine's limits), the
+//! parameters (`anfis::epoch_cost`, which also refuses a grid over the engine's limits; fcm's
+//! clusters with `anfis::cost_cluster`'s rule-list epoch; subclust's rules are found by its
+//! clustering, so only the clustering's time is known before), the
 //! rows (counted from a CSV file's first 64 KiB, or about [`ROWS_PER_SEARCH`] a generated
 //! search), and the time of an epoch and of the run: the cost model's (`anfis::cost`, one
 //! thread, from unit costs measured with `anfis-osl bench anfis`); once this dashboard has
@@ -9,7 +11,8 @@
 use std::io::Read;
 use std::path::Path;
 
-use crate::anfis::{EpochCost, MfKind, epoch_cost};
+use crate::anfis::cost_cluster::{clustering_seconds, list_epoch};
+use crate::anfis::{EpochCost, Genfis, MfKind, OutputKind, TrainParams, epoch_cost};
 use crate::base::read::{MAX_DATA_FILE, check_readable, open_regular};
 
 /// Rows one generated search gives, about (10 moth searches of presets/default.ron gave
@@ -31,7 +34,13 @@ pub struct Measured {
 /// A set-up's sizes and times.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Preview {
-    pub cost: EpochCost,
+    /// `grid`, `subclust` or `fcm`.
+    pub genfis: &'static str,
+    /// The rules' sizes and one epoch's estimate; `None` for subclust, whose rules are
+    /// found by its clustering (the job checks their epochs' cost once they are).
+    pub cost: Option<EpochCost>,
+    /// The clustering's estimated time (s; 0 for a grid).
+    pub cluster_s: f64,
     /// Rows trained on (about, unless `exact`).
     pub rows: usize,
     pub exact: bool,
@@ -73,29 +82,61 @@ pub fn csv_shape(path: &Path) -> Option<(usize, usize, bool)> {
     Some((columns, rows, exact))
 }
 
-/// The preview of training `rows` rows of `inputs` inputs with these parameters for `epochs`
+/// The sizes and one epoch's estimate (s, one thread) of `clusters` rules from clustering on
+/// `rows` rows of `inputs` inputs (one gaussmf per input and rule).
+pub fn cluster_cost(rows: usize, inputs: usize, clusters: usize, output: OutputKind) -> EpochCost {
+    let d = output.regressors(inputs);
+    EpochCost {
+        rules: clusters,
+        consequents: clusters * (d + 1),
+        premises: clusters * inputs * MfKind::Gauss.n_params(),
+        seconds: list_epoch(rows, clusters, inputs, d, MfKind::Gauss.n_params()),
+    }
+}
+
+/// The unit costs' estimate of one epoch (s) on `rows` rows of `inputs` inputs with `p`:
+/// a grid's, or fcm's clusters'; `None` for subclust (its rules are not known before) or a
+/// grid the engine refuses.
+pub fn epoch_estimate(rows: usize, inputs: usize, p: &TrainParams) -> Option<f64> {
+    match &p.genfis {
+        Genfis::Grid => epoch_cost(rows, inputs, &p.mfs, p.mf_kind)
+            .ok()
+            .map(|c| c.seconds),
+        Genfis::Fcm(o) => Some(cluster_cost(rows, inputs, o.clusters, p.output).seconds),
+        Genfis::Subclust(_) => None,
+    }
+}
+
+/// The preview of training `rows` rows of `inputs` inputs with these parameters for their
 /// epochs (a hybrid epoch: a backprop one skips the solve, so this bounds it); an error
 /// (naming the MFs) when the engine would refuse the grid.
 pub fn preview(
     rows: (usize, bool),
     inputs: usize,
-    mfs: &[usize],
-    kind: MfKind,
-    epochs: usize,
+    p: &TrainParams,
     measured: Option<Measured>,
 ) -> Result<Preview, String> {
-    let cost = epoch_cost(rows.0, inputs, mfs, kind).map_err(|e| e.to_string())?;
-    let estimate = cost.seconds;
+    let cost = match &p.genfis {
+        Genfis::Grid => {
+            Some(epoch_cost(rows.0, inputs, &p.mfs, p.mf_kind).map_err(|e| e.to_string())?)
+        }
+        Genfis::Fcm(o) => Some(cluster_cost(rows.0, inputs, o.clusters, p.output)),
+        Genfis::Subclust(_) => None,
+    };
+    let estimate = cost.map_or(0.0, |c| c.seconds);
     let (epoch_s, is_measured) = match measured.filter(|m| m.estimated_s > 0.0) {
         Some(m) => (estimate * m.epoch_s / m.estimated_s, true),
         None => (estimate, false),
     };
+    let cluster_s = clustering_seconds(&p.genfis, rows.0, inputs + 1);
     Ok(Preview {
+        genfis: p.genfis.name(),
         cost,
+        cluster_s,
         rows: rows.0,
         exact: rows.1,
         epoch_s,
-        total_s: epoch_s * epochs as f64,
+        total_s: cluster_s + epoch_s * p.epochs as f64,
         measured: is_measured,
     })
 }
@@ -122,10 +163,26 @@ impl Preview {
         } else {
             "estimated"
         };
+        let Some(c) = self.cost else {
+            return [
+                format!(
+                    "rules found by clustering (subclust), {about}{} rows",
+                    self.rows
+                ),
+                format!(
+                    "clustering about {} (estimated); epochs checked once rules are found",
+                    duration(self.cluster_s)
+                ),
+            ];
+        };
+        let rules = match self.genfis {
+            "fcm" => format!("{} rules (fcm: one per cluster)", c.rules),
+            _ => format!("{} rules", c.rules),
+        };
         [
             format!(
-                "{} rules, {} + {} parameters, {about}{} rows",
-                self.cost.rules, self.cost.consequents, self.cost.premises, self.rows
+                "{rules}, {} + {} parameters, {about}{} rows",
+                c.consequents, c.premises, self.rows
             ),
             format!(
                 "about {} an epoch, {} in all ({how})",
@@ -154,19 +211,63 @@ mod tests {
 
     #[test]
     fn three_mfs_on_six_inputs_needs_a_confirmation_and_measured_times_scale() {
-        let p = preview((4000, false), 6, &[3], MfKind::Gauss, 2000, None).expect("fits");
-        assert_eq!(p.cost.rules, 729);
+        let grid = |mfs: usize| TrainParams {
+            mfs: vec![mfs],
+            epochs: 2000,
+            ..TrainParams::default()
+        };
+        let p = preview((4000, false), 6, &grid(3), None).expect("fits");
+        assert_eq!(p.cost.map(|c| c.rules), Some(729));
         assert!(p.needs_confirm(), "{p:?}");
         assert!(p.lines()[0].starts_with("729 rules, 5103 + 36 parameters, ~4000 rows"));
         let m = Measured {
             epoch_s: 2.0 * p.epoch_s,
             estimated_s: p.epoch_s,
         };
-        let q = preview((4000, false), 6, &[3], MfKind::Gauss, 2000, Some(m)).expect("fits");
+        let q = preview((4000, false), 6, &grid(3), Some(m)).expect("fits");
         assert!((q.epoch_s - 2.0 * p.epoch_s).abs() < 1e-12 && q.measured);
         assert!(q.lines()[1].ends_with("(measured here)"), "{:?}", q.lines());
-        let e = preview((10, true), 6, &[10], MfKind::Gauss, 1, None);
+        let e = preview((10, true), 6, &grid(10), None);
         assert!(e.unwrap_err().contains("65536 rules"));
+    }
+
+    #[test]
+    fn fcm_shows_its_clusters_as_rules_and_subclust_says_they_are_found() {
+        let fcm = TrainParams {
+            genfis: Genfis::Fcm(crate::anfis::cluster::FcmOptions::new(5)),
+            epochs: 100,
+            ..TrainParams::default()
+        };
+        let p = preview((4000, false), 6, &fcm, None).expect("fcm");
+        // 5 rules of 7 consequents, 5 gaussmf (2 parameters) on each of 6 inputs.
+        assert_eq!(
+            p.lines()[0],
+            "5 rules (fcm: one per cluster), 35 + 60 parameters, ~4000 rows"
+        );
+        assert!(p.cluster_s > 0.0 && p.total_s > p.cluster_s, "{p:?}");
+        let constant = TrainParams {
+            output: OutputKind::Constant,
+            ..fcm.clone()
+        };
+        let c = preview((4000, false), 6, &constant, None).expect("fcm");
+        assert_eq!(c.cost.map(|c| c.consequents), Some(5));
+        let sub = TrainParams {
+            genfis: Genfis::Subclust(crate::anfis::cluster::SubclustOptions::default()),
+            ..TrainParams::default()
+        };
+        let s = preview((4000, true), 6, &sub, None).expect("subclust");
+        assert_eq!(s.cost, None);
+        assert_eq!(
+            s.lines()[0],
+            "rules found by clustering (subclust), 4000 rows"
+        );
+        assert!(
+            s.lines()[1].starts_with("clustering about "),
+            "{:?}",
+            s.lines()
+        );
+        assert_eq!(epoch_estimate(4000, 6, &sub), None);
+        assert_eq!(epoch_estimate(4000, 6, &fcm), Some(p.epoch_s));
     }
 
     #[test]

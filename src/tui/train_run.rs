@@ -8,9 +8,9 @@ use std::time::Duration;
 use super::messages::Level;
 use super::model::Model;
 use super::train::{Job, JobMsg, TrainStatus, Training};
-use super::train_cost::Measured;
+use super::train_cost::{Measured, epoch_estimate};
 use super::train_setup::TrainSetup;
-use crate::anfis::{TrainParams, epoch_cost};
+use crate::anfis::TrainParams;
 
 /// What an ended run leaves for the dashboard.
 pub enum RunEnd {
@@ -71,7 +71,8 @@ impl TrainRun {
         self.plan = Some((inputs, params));
     }
     /// The mean wall time of the latest run's last 20 epochs on this machine, and what the
-    /// unit costs estimate for that run (its rows as trained), once it has epochs.
+    /// unit costs estimate for that run (its rows as trained), once it has epochs; `None`
+    /// after a subclust run (no estimate before its rules were found).
     pub fn measured(&self) -> Option<Measured> {
         let t = self.progress.as_ref()?;
         let (inputs, p) = self.plan.as_ref()?;
@@ -81,10 +82,9 @@ impl TrainRun {
             return None;
         }
         let epoch_s = recent.iter().map(|r| r.seconds).sum::<f64>() / recent.len() as f64;
-        let cost = epoch_cost(rows, *inputs, &p.mfs, p.mf_kind).ok()?;
         Some(Measured {
             epoch_s,
-            estimated_s: cost.seconds,
+            estimated_s: epoch_estimate(rows, *inputs, p)?,
         })
     }
 

@@ -1,14 +1,16 @@
 //! The training set-up dialog (`t`): where the data come from (generated now by an
 //! instructor: which, how many searches, from which starts; or a CSV file), the checking data
-//! (a split, a second file, or none), MFs per input, MF type, epochs, the initial step and the
-//! step rules, the method. Plain state: choices cycle with left/right, text fields edit with
+//! (a split, a second file, or none), the initial rules (a grid of MFs per input, or one rule
+//! per cluster of subtractive clustering at a radius or of fuzzy c-means with a number of
+//! clusters), MF type, the rule outputs, epochs, the initial step and the step rules, the
+//! method. Plain state: choices cycle with left/right, text fields edit with
 //! [`LineEdit`]; `train_spec.rs` checks it into a `TrainSpec`.
 
 use super::complete::complete;
 use super::keys::{Key, KeyCode};
 use super::lineedit::LineEdit;
 use super::train_cost::Preview;
-use crate::anfis::{Method, MfKind};
+use crate::anfis::{Method, MfKind, OutputKind};
 use crate::experiment::NavigatorKind;
 use crate::experiment::core::generate::GenerateSpec;
 
@@ -23,8 +25,12 @@ pub enum Row {
     Checking,
     SplitEvery,
     CheckFile,
+    Genfis,
+    Radius,
+    Clusters,
     Mfs,
     MfType,
+    Output,
     Epochs,
     Step,
     StepDecrease,
@@ -32,7 +38,7 @@ pub enum Row {
     Method,
 }
 
-const ROWS: [Row; 15] = [
+const ROWS: [Row; 19] = [
     Row::Data,
     Row::Instructor,
     Row::Searches,
@@ -41,8 +47,12 @@ const ROWS: [Row; 15] = [
     Row::Checking,
     Row::SplitEvery,
     Row::CheckFile,
+    Row::Genfis,
+    Row::Radius,
+    Row::Clusters,
     Row::Mfs,
     Row::MfType,
+    Row::Output,
     Row::Epochs,
     Row::Step,
     Row::StepDecrease,
@@ -54,6 +64,9 @@ const ROWS: [Row; 15] = [
 const DATA: [&str; 2] = ["generate now", "CSV file"];
 /// Where the checking rows come from, by index: a split, a file, none.
 const CHECKING: [&str; 3] = ["split", "CSV file", "none"];
+
+/// The initial rule bases, by index, as `train --genfis` names them.
+const GENFIS: [&str; 3] = ["grid", "subclust", "fcm"];
 
 /// Where the dialog's rows come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -77,12 +90,12 @@ pub enum Checking {
 
 impl Row {
     /// The row's group (what pgup/pgdn jump between): the data, the checking data, the
-    /// MFs, the learning.
+    /// rules and MFs, the learning.
     pub fn group(self) -> usize {
         match self {
             Row::Data | Row::Instructor | Row::Searches | Row::Starts | Row::CsvFile => 0,
             Row::Checking | Row::SplitEvery | Row::CheckFile => 1,
-            Row::Mfs | Row::MfType => 2,
+            Row::Genfis | Row::Radius | Row::Clusters | Row::Mfs | Row::MfType | Row::Output => 2,
             _ => 3,
         }
     }
@@ -97,8 +110,12 @@ impl Row {
             Row::Checking => "checking data",
             Row::SplitEvery => "every k-th row, k",
             Row::CheckFile => "checking CSV file",
+            Row::Genfis => "initial rules",
+            Row::Radius => "cluster radius",
+            Row::Clusters => "clusters (rules)",
             Row::Mfs => "MFs per input",
             Row::MfType => "MF type",
+            Row::Output => "rule outputs",
             Row::Epochs => "epochs",
             Row::Step => "initial step",
             Row::StepDecrease => "step decrease",
@@ -106,14 +123,16 @@ impl Row {
             Row::Method => "method",
         }
     }
-    /// The choices of a choice row: the instructors, MF families and methods from their
-    /// enums, in their order.
+    /// The choices of a choice row: the instructors, rule bases, MF families, outputs and
+    /// methods from their enums, in their order.
     pub fn choices(self) -> Vec<&'static str> {
         match self {
             Row::Data => DATA.to_vec(),
             Row::Instructor => GenerateSpec::INSTRUCTORS.map(NavigatorKind::name).to_vec(),
             Row::Checking => CHECKING.to_vec(),
+            Row::Genfis => GENFIS.to_vec(),
             Row::MfType => MfKind::ALL.map(MfKind::name).to_vec(),
+            Row::Output => OutputKind::ALL.map(OutputKind::name).to_vec(),
             Row::Method => Method::ALL.map(Method::name).to_vec(),
             _ => Vec::new(),
         }
@@ -146,6 +165,8 @@ impl Default for TrainSetup {
         let text = |r: Row| match r {
             Row::Searches => "20",
             Row::SplitEvery => "4",
+            Row::Radius => "0.5",
+            Row::Clusters => "4",
             Row::Mfs => "2",
             Row::Epochs => "100",
             Row::Step => "0.01",
@@ -174,12 +195,16 @@ impl TrainSetup {
     pub fn rows(&self) -> Vec<Row> {
         let generate = self.data() == Data::Generate;
         let checking = self.checking();
+        let genfis = self.genfis_name();
         ROWS.into_iter()
             .filter(|r| match r {
                 Row::Instructor | Row::Searches | Row::Starts => generate,
                 Row::CsvFile => !generate,
                 Row::SplitEvery => checking == Checking::Split,
                 Row::CheckFile => checking == Checking::File,
+                Row::Mfs => genfis == "grid",
+                Row::Radius => genfis == "subclust",
+                Row::Clusters => genfis == "fcm",
                 _ => true,
             })
             .collect()
@@ -205,6 +230,14 @@ impl TrainSetup {
     /// The chosen MF family.
     pub fn mf_kind(&self) -> MfKind {
         MfKind::ALL[self.choice(Row::MfType) % MfKind::ALL.len()]
+    }
+    /// The chosen initial rule base's name: `grid`, `subclust` or `fcm`.
+    pub fn genfis_name(&self) -> &'static str {
+        GENFIS[self.choice(Row::Genfis) % GENFIS.len()]
+    }
+    /// The chosen rule outputs.
+    pub fn output(&self) -> OutputKind {
+        OutputKind::ALL[self.choice(Row::Output) % OutputKind::ALL.len()]
     }
     /// The chosen learning method.
     pub fn method(&self) -> Method {
@@ -303,6 +336,8 @@ mod tests {
     #[test]
     fn the_dialog_offers_every_instructor_mf_family_and_method() {
         assert_eq!(Row::Instructor.choices(), ["moth", "bayes", "infotaxis"]);
+        assert_eq!(Row::Genfis.choices(), ["grid", "subclust", "fcm"]);
+        assert_eq!(Row::Output.choices(), ["linear", "constant"]);
         assert_eq!(
             Row::MfType.choices(),
             [

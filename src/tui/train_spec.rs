@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use nalgebra::Point2;
 
 use super::train_setup::{Checking, Data, Row, TrainSetup};
-use crate::anfis::TrainParams;
+use crate::anfis::cluster::{FcmOptions, SubclustOptions};
+use crate::anfis::{Genfis, TrainParams};
 use crate::base::Validate;
 use crate::experiment::{NavigatorKind, Preset};
 use crate::sim::geom::parse_point;
@@ -51,6 +52,38 @@ pub struct TrainSpec {
 }
 
 impl TrainSetup {
+    /// The chosen initial rule base with the radius or clusters its row holds (fcm's seed
+    /// is `train --cluster-seed`'s default, 1); an error names the row that does not
+    /// parse. The values' ranges are the engine's check (`TrainParams::check`).
+    pub fn genfis(&self) -> Result<Genfis, String> {
+        match self.genfis_name() {
+            "subclust" => {
+                let text = self.text(Row::Radius);
+                let radii = text
+                    .split(',')
+                    .map(|t| t.trim().parse::<f64>())
+                    .collect::<Result<Vec<f64>, _>>()
+                    .map_err(|_| {
+                        format!(
+                            "{}: `{text}` is not a number or a comma list of numbers",
+                            Row::Radius.label()
+                        )
+                    })?;
+                Ok(Genfis::Subclust(SubclustOptions {
+                    radii,
+                    ..SubclustOptions::default()
+                }))
+            }
+            "fcm" => {
+                let text = self.text(Row::Clusters);
+                let n = text.trim().parse::<usize>().map_err(|_| {
+                    format!("{}: `{text}` is not a whole number", Row::Clusters.label())
+                })?;
+                Ok(Genfis::Fcm(FcmOptions::new(n)))
+            }
+            _ => Ok(Genfis::Grid),
+        }
+    }
     /// The set-up checked: every problem found, each naming its row.
     pub fn spec(&self, preset: &Preset) -> Result<TrainSpec, Vec<String>> {
         let mut errors = Vec::new();
@@ -84,6 +117,11 @@ impl TrainSetup {
             num(Row::StepDecrease),
             num(Row::StepIncrease),
         );
+        let genfis = self.genfis().unwrap_or_else(|e| {
+            errors.push(e);
+            Genfis::Grid
+        });
+        let grid = self.genfis_name() == "grid";
         let mfs: Vec<usize> = match self
             .text(Row::Mfs)
             .split(',')
@@ -91,6 +129,8 @@ impl TrainSetup {
             .collect()
         {
             Ok(v) => v,
+            // A clustered start has no MF counts (its row is hidden).
+            Err(_) if !grid => TrainParams::default().mfs,
             Err(_) => {
                 errors.push(format!(
                     "{}: `{}` is not a number or a comma list of numbers",
@@ -146,16 +186,16 @@ impl TrainSetup {
             Checking::None => CheckSpec::None,
         };
         let params = TrainParams {
+            genfis,
             mfs,
             mf_kind: self.mf_kind(),
+            output: self.output(),
             epochs,
             error_goal: 0.0,
             initial_step: step,
             step_decrease: dec,
             step_increase: inc,
             method: self.method(),
-            // The dialog offers linear outputs only, as before.
-            ..TrainParams::default()
         };
         // Every parameter out of range, named by its row, unless that row is already
         // refused (a value that did not parse).
@@ -177,9 +217,13 @@ impl TrainSetup {
     }
 }
 
-/// The dialog row of a `TrainParams` field (the error goal has none: it is 0).
+/// The dialog row of a `TrainParams` field (the error goal has none: it is 0; nor have
+/// subclust's squash, accept and reject ratios, MATLAB's defaults here).
 fn param_row(field: &str) -> &'static str {
     match field {
+        f if f.starts_with("radius") => Row::Radius.label(),
+        "clusters" => Row::Clusters.label(),
+        "mf" => Row::MfType.label(),
         "mfs" => Row::Mfs.label(),
         "epochs" => Row::Epochs.label(),
         "initial_step" => Row::Step.label(),
@@ -192,6 +236,7 @@ fn param_row(field: &str) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::anfis::OutputKind;
     use crate::tui::keys::{Key, KeyCode};
 
     #[test]
@@ -224,5 +269,64 @@ mod tests {
         let e = s.spec(&p).unwrap_err();
         assert_eq!(e.len(), 2, "{e:?}");
         assert!(e[1].starts_with("step increase (step_increase)"), "{e:?}");
+    }
+
+    #[test]
+    fn the_rule_base_choice_shows_its_own_row() {
+        let mut s = TrainSetup::default();
+        let has = |s: &TrainSetup, r: Row| s.rows().contains(&r);
+        assert_eq!(s.genfis(), Ok(Genfis::Grid));
+        assert!(has(&s, Row::Mfs) && !has(&s, Row::Radius) && !has(&s, Row::Clusters));
+        s.selected = s.rows().iter().position(|&r| r == Row::Genfis).unwrap();
+        assert!(s.handle(Key::plain(KeyCode::Right)));
+        assert_eq!(s.genfis_name(), "subclust");
+        assert!(has(&s, Row::Radius) && !has(&s, Row::Mfs) && !has(&s, Row::Clusters));
+        s.set_text(Row::Radius, "0.4, 0.6");
+        let Ok(Genfis::Subclust(o)) = s.genfis() else {
+            panic!("{:?}", s.genfis())
+        };
+        assert_eq!(o.radii, [0.4, 0.6]);
+        s.set_text(Row::Radius, "wide");
+        assert!(s.genfis().unwrap_err().starts_with("cluster radius"));
+        assert!(s.handle(Key::plain(KeyCode::Right)));
+        assert_eq!(s.genfis_name(), "fcm");
+        assert!(has(&s, Row::Clusters) && !has(&s, Row::Mfs) && !has(&s, Row::Radius));
+        s.set_text(Row::Clusters, "3");
+        assert_eq!(s.genfis(), Ok(Genfis::Fcm(FcmOptions::new(3))));
+        assert!(s.set_choice(Row::Output, "constant"));
+        assert_eq!(s.output(), OutputKind::Constant);
+    }
+
+    #[test]
+    fn clustering_values_are_checked_by_the_engine_naming_their_rows() {
+        let p = Preset::default();
+        let mut s = TrainSetup::default();
+        assert!(s.set_choice(Row::Genfis, "subclust"));
+        s.set_text(Row::Mfs, "not read");
+        assert!(matches!(
+            s.spec(&p).unwrap().params.genfis,
+            Genfis::Subclust(_)
+        ));
+        s.set_text(Row::Radius, "1.5");
+        assert!(s.set_choice(Row::MfType, "trimf"));
+        let e = s.spec(&p).unwrap_err();
+        assert!(
+            e.iter()
+                .any(|x| x.starts_with("cluster radius (radius[0]): 1.5 is outside"))
+        );
+        assert!(
+            e.iter().any(|x| x.starts_with("MF type (mf): subclust")),
+            "{e:?}"
+        );
+        assert!(s.set_choice(Row::MfType, "gauss"));
+        assert!(s.set_choice(Row::Genfis, "fcm"));
+        s.set_text(Row::Clusters, "1");
+        let e = s.spec(&p).unwrap_err();
+        assert_eq!(e, ["clusters (rules) (clusters): need at least 2"]);
+        s.set_text(Row::Clusters, "3");
+        assert!(s.set_choice(Row::Output, "constant"));
+        let spec = s.spec(&p).unwrap();
+        assert_eq!(spec.params.genfis, Genfis::Fcm(FcmOptions::new(3)));
+        assert_eq!(spec.params.output, OutputKind::Constant);
     }
 }

@@ -260,12 +260,16 @@ fn preview_of(
     s: &TrainSetup,
     measured: Option<train_cost::Measured>,
 ) -> Option<Result<train_cost::Preview, String>> {
-    let mfs: Vec<usize> = s
-        .text(Row::Mfs)
-        .split(',')
-        .map(|t| t.trim().parse::<usize>())
-        .collect::<Result<_, _>>()
-        .ok()?;
+    let genfis = s.genfis().ok()?;
+    let mfs: Vec<usize> = if genfis == crate::anfis::Genfis::Grid {
+        s.text(Row::Mfs)
+            .split(',')
+            .map(|t| t.trim().parse::<usize>())
+            .collect::<Result<_, _>>()
+            .ok()?
+    } else {
+        crate::anfis::TrainParams::default().mfs
+    };
     let epochs = s.text(Row::Epochs).trim().parse::<usize>().ok()?;
     let (inputs, rows, exact) = match s.data() {
         Data::Generate => {
@@ -292,12 +296,18 @@ fn preview_of(
         },
         _ => rows,
     };
+    let params = crate::anfis::TrainParams {
+        genfis,
+        mfs,
+        mf_kind: s.mf_kind(),
+        output: s.output(),
+        epochs,
+        ..crate::anfis::TrainParams::default()
+    };
     Some(train_cost::preview(
         (train_rows, exact),
         inputs,
-        &mfs,
-        s.mf_kind(),
-        epochs,
+        &params,
         measured,
     ))
 }

@@ -110,12 +110,13 @@ fn it_reopens_on_its_first_row_without_old_errors_and_pages_by_group() {
     code(&mut a, KeyCode::PageDown);
     assert_eq!(setup(&a).current(), Row::Checking);
     code(&mut a, KeyCode::PageDown);
-    assert_eq!(setup(&a).current(), Row::Mfs);
+    assert_eq!(setup(&a).current(), Row::Genfis, "the rules' group");
     code(&mut a, KeyCode::Down);
+    assert_eq!(setup(&a).current(), Row::Mfs, "a grid's MF counts");
     code(&mut a, KeyCode::PageUp);
     assert_eq!(
         setup(&a).current(),
-        Row::Mfs,
+        Row::Genfis,
         "pgup: this group's first row"
     );
     code(&mut a, KeyCode::PageUp);

@@ -217,6 +217,34 @@ fn s80x24_training_dialog() {
     t.set_text(Row::CsvFile, "data/fused.csv");
     handle_key(&mut a, Key::plain(KeyCode::Enter));
     insta::assert_snapshot!("s80x24_training_dialog_csv_errors", at80(&a));
+    // The clustered starts: fcm shows its clusters row and counts them as rules; subclust
+    // its radius row, its rules found by clustering.
+    let Mode::TrainSetup(t) = &mut a.mode else {
+        panic!("the dialog stays open")
+    };
+    t.set_choice(Row::Data, "generate now");
+    t.set_choice(Row::Checking, "split");
+    t.set_choice(Row::Genfis, "fcm");
+    t.set_text(Row::Clusters, "3");
+    t.errors.clear();
+    a.refresh_train_preview();
+    let s = at80(&a);
+    assert!(
+        s.contains("clusters (rules)") && !s.contains("MFs per input"),
+        "{s}"
+    );
+    insta::assert_snapshot!("s80x24_training_dialog_fcm", s);
+    let Mode::TrainSetup(t) = &mut a.mode else {
+        panic!("the dialog stays open")
+    };
+    t.set_choice(Row::Genfis, "subclust");
+    a.refresh_train_preview();
+    let s = at80(&a);
+    assert!(
+        s.contains("cluster radius") && s.contains("found by clustering"),
+        "{s}"
+    );
+    insta::assert_snapshot!("s80x24_training_dialog_subclust", s);
 }
 
 #[test]

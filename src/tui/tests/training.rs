@@ -1,6 +1,7 @@
 //! Training in the dashboard: the set-up dialog, the job's messages (through stand-in jobs, so
-//! the seam works without the engine), a real run on a CSV file to done, cancelling with and
-//! without keeping the best model, and saving a new model under a fresh name.
+//! the seam works without the engine), a real run on a CSV file to done (a grid, and fcm's
+//! clusters picked in the dialog), cancelling with and without keeping the best model, and
+//! saving a new model under a fresh name.
 
 use crate::anfis::EpochReport;
 use crate::experiment::NavigatorKind;
@@ -223,4 +224,67 @@ fn generated_training_data_uses_seeds_no_episode_uses() {
         "{:?}",
         t.status
     );
+}
+
+#[test]
+fn fcm_with_3_clusters_picked_in_the_dialog_trains_a_3_rule_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = sinc_csv(dir.path());
+    let mut a = app();
+    press(&mut a, 't');
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("t opens the set-up dialog")
+    };
+    assert!(s.set_choice(Row::Data, "CSV file"));
+    s.set_text(Row::CsvFile, &data.display().to_string());
+    s.set_text(Row::Epochs, "5");
+    // Down to the rule-base row, then right twice: grid -> subclust -> fcm.
+    for _ in 0..20 {
+        let Mode::TrainSetup(s) = &a.mode else {
+            panic!("the dialog stays open")
+        };
+        if s.current() == Row::Genfis {
+            break;
+        }
+        code(&mut a, KeyCode::Down);
+    }
+    code(&mut a, KeyCode::Right);
+    let Mode::TrainSetup(s) = &a.mode else {
+        panic!("the dialog stays open")
+    };
+    assert_eq!(s.genfis_name(), "subclust");
+    assert!(s.rows().contains(&Row::Radius) && !s.rows().contains(&Row::Mfs));
+    let lines = s.preview.clone().unwrap().unwrap().lines();
+    assert!(
+        lines[0].starts_with("rules found by clustering"),
+        "{lines:?}"
+    );
+    code(&mut a, KeyCode::Right);
+    let Mode::TrainSetup(s) = &mut a.mode else {
+        panic!("the dialog stays open")
+    };
+    assert_eq!(s.genfis_name(), "fcm");
+    assert!(s.rows().contains(&Row::Clusters) && !s.rows().contains(&Row::Radius));
+    s.set_text(Row::Clusters, "3");
+    a.refresh_train_preview();
+    let Mode::TrainSetup(s) = &a.mode else {
+        panic!("the dialog stays open")
+    };
+    // 3 rules of 3 consequents; 3 gaussmf (2 parameters each) on 2 inputs; 121 - 30 rows.
+    let lines = s.preview.clone().unwrap().unwrap().lines();
+    assert_eq!(
+        lines[0], "3 rules (fcm: one per cluster), 9 + 12 parameters, 91 rows",
+        "{lines:?}"
+    );
+    code(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal, "{:?}", a.message());
+    drain(&mut a);
+    let t = a.training().progress().unwrap();
+    assert_eq!(t.status, TrainStatus::Done, "{:?}", a.message());
+    assert_eq!(t.history.len(), 5);
+    let m = a.model().get().unwrap();
+    assert_eq!(m.n_rules(), 3, "one rule per cluster");
+    assert_eq!(m.mf_counts(), [3, 3], "one gaussmf per input and rule");
+    assert_ne!(*m.rule_base(), crate::anfis::RuleBase::Grid);
+    assert!(t.history[4].rmse_train <= t.history[0].rmse_train);
 }
