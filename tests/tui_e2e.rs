@@ -91,7 +91,9 @@ fn training_set_up_in_the_dialog_runs_to_done_at_80x24() {
         s.key_named(k);
     }
     s.keys("3");
-    for _ in 0..6 {
+    // Starts, checking data, every k-th row, initial rules, MFs per input, MF type, rule
+    // outputs, epochs.
+    for _ in 0..8 {
         s.key_named("Down");
     }
     s.key_named("C-u");
