@@ -7,7 +7,7 @@ use super::cost::{EPOCH_FIXED_S, GRAD_TERM_S, SOLVE_MAC_S};
 use super::genfis::{Genfis, MAX_CLUSTER_ROWS};
 use super::model::Model;
 use super::recipe::Prepared;
-use super::rules::RuleBase;
+use super::rule_base::RuleBase;
 use crate::base::cost::{Allow, Estimate, TooCostly, check, seconds_text};
 
 /// One row pair and column of subtractive clustering's potentials (s, one thread):

@@ -5,7 +5,8 @@
 use super::error::{AnfisError, Result};
 use super::kron::kron_into;
 use super::model::{Model, Scratch};
-use super::rules::{RuleBase, list_firing};
+use super::rule_base::RuleBase;
+use super::rules::list_firing;
 
 impl Model {
     pub(crate) fn scratch(&self) -> Scratch {

@@ -6,7 +6,7 @@ use super::error::{AnfisError, Result};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, TrainingMeta};
 use super::output::OutputKind;
-use super::rules::RuleBase;
+use super::rule_base::RuleBase;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 

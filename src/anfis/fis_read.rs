@@ -9,7 +9,7 @@ use super::fis_lex::{Parser, split_sections};
 use super::mf::{Mf, MfKind};
 use super::model::{InputVar, Model, checked_rules};
 use super::output::OutputKind;
-use super::rules::RuleBase;
+use super::rule_base::RuleBase;
 
 /// Reads a MATLAB .fis file (a Sugeno system with any input MF type MATLAB's `anfis`
 /// trains, as `anfis` writes it) into a validated model; errors name the section and line.

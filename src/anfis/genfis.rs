@@ -13,7 +13,7 @@ use super::cluster::{FcmOptions, SubclustOptions, fcm, subclust};
 use super::error::{AnfisError, Result};
 use super::mf::{MIN_WIDTH, Mf, MfKind};
 use super::model::{InputVar, Model};
-use super::rules::RuleBase;
+use super::rule_base::RuleBase;
 use super::train_data::TrainData;
 
 /// How the initial rule base is made (MATLAB genfis's option sets).

@@ -13,7 +13,7 @@ use super::chunks::{CHUNK_ROWS, chunk, n_chunks};
 use super::eval::{fires, firing_from_grades};
 use super::mf::MAX_PARAMS;
 use super::model::Model;
-use super::rules::RuleBase;
+use super::rule_base::RuleBase;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};

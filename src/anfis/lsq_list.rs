@@ -9,8 +9,8 @@
 
 use super::chunks::{CHUNK_ROWS, segments};
 use super::eval::fires;
-use super::lsq::{NormalEq, Scaling};
 use super::model::Model;
+use super::scaling::{NormalEq, Scaling};
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};

@@ -5,7 +5,7 @@
 use super::error::{AnfisError, Result, invalid_model};
 use super::mf::{Mf, MfKind, grid_mfs};
 use super::output::OutputKind;
-use super::rules::RuleBase;
+use super::rule_base::RuleBase;
 use serde::{Deserialize, Serialize};
 
 /// One input variable: name, range of the training data (input units) and its MFs.

@@ -1,21 +1,10 @@
-//! The rule base: which MF of each input every rule takes. A grid partition has every
-//! combination, in MATLAB genfis's grid order (the last input fastest), and stores nothing;
-//! a rule list (genfis from clusters, a .fis file whose rules are not the grid) holds one
-//! MF index per input per rule.
+//! The model's methods on its rule base (`rule_base.rs`): counting, listing and checking
+//! the rules, replacing them, and the firing strengths of a rule list.
 
 use super::error::{Result, invalid_model};
 use super::model::{InputVar, Model, checked_rules};
+use super::rule_base::RuleBase;
 use std::collections::HashMap;
-
-/// The rules of a model.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub enum RuleBase {
-    /// Every combination of the inputs' MFs (the product of the MF counts).
-    #[default]
-    Grid,
-    /// The listed rules only: n_rules x n_inputs 0-based MF indices, row-major.
-    List(Vec<usize>),
-}
 
 impl Model {
     /// The model's rules: the full grid or a list.

@@ -5,8 +5,9 @@
 
 use super::error::{AnfisError, Result};
 use super::eval::fires;
-use super::lsq::{NormalEq, Scaling, normal_equations};
+use super::lsq::normal_equations;
 use super::model::Model;
+use super::scaling::{NormalEq, Scaling};
 use super::simd::clear_upper_simd_state;
 use faer::prelude::*;
 use faer::{Mat, Side};

@@ -2,7 +2,8 @@
 //! A^T y of the explicit design matrix, the solution satisfies the normal equations,
 //! and a known solution is reconstructed (proptest).
 
-use crate::anfis::lsq::{self, Scaling};
+use crate::anfis::lsq;
+use crate::anfis::scaling::Scaling;
 use crate::anfis::solve::{self, SolveMethod};
 use crate::anfis::{MfKind, Model};
 use faer::Mat;

@@ -3,7 +3,7 @@
 //! normalised step, step-size rules re-implemented here. The RMSE curves, steps and the
 //! returned model must agree.
 
-use crate::anfis::lsq::Scaling;
+use crate::anfis::scaling::Scaling;
 use crate::anfis::solve::design_matrix;
 use crate::anfis::{Control, Model, TrainData, TrainParams};
 use faer::Mat;
