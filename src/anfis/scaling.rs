@@ -40,6 +40,8 @@ impl Scaling {
     }
 
     /// Map consequents solved in scaled coordinates back to input units.
+    // The index loop mirrors c_k / half_k and the shift sum more clearly than a zip.
+    #[allow(clippy::needless_range_loop)]
     pub(crate) fn unscale(&self, theta: &mut [f64]) {
         let n = self.centre.len();
         for c in theta.chunks_exact_mut(n + 1) {
