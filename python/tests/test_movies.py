@@ -1,5 +1,5 @@
 """Recorded plumes against the field's own writers and readers (docs/recorded-plumes.md):
-zarr-python (< 3) and numpy write movies that `anfis-osl` reads back exactly at pixel
+zarr-python (< 3), h5py and numpy write movies that `anfis-osl` reads back exactly at pixel
 centres; `plume-stats --plume-movie` is the numpy mean of the same frames; pompy's
 ConcentrationArrayGenerator makes a movie moth and infotaxis search in; plume_nav_sim's own
 loader opens what `anfis-osl record` writes. Only the CLI is driven (ANFIS_OSL_CLI)."""
@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import h5py  # the PLIF and DNS recordings' writer
 import zarr  # zarr < 3: the contract's writer
 
 from conftest import _cli  # noqa: E402
@@ -104,6 +105,65 @@ def test_an_npy_movie_with_its_sidecar_reads_back_exactly(tmp_path):
     )
     # 2 pixels per mm: 0.5 mm pixels; the preset reads it at 1 m per mm.
     check_centres(tmp_path, path, c, 0.5, (0.0, 0.0))
+
+
+def write_h5(path: Path, c: np.ndarray, **layout) -> None:
+    with h5py.File(path, "w", libver=layout.pop("libver", "earliest")) as f:
+        f.create_dataset("exchange/data", data=c, **layout)
+    Path(f"{path}.plume-movie.yaml").write_text(
+        "version: 1\nfps: 10.0\nspatial_unit: mm\npixels_per_unit: [2.0, 2.0]\n"
+        "h5_dataset: /exchange/data\n"
+    )
+
+
+@pytest.mark.parametrize(
+    "layout",
+    [
+        {},  # contiguous
+        {"chunks": (4, 12, 16), "compression": "gzip", "shuffle": True},
+        {"chunks": (1, 6, 8), "compression": "gzip", "fletcher32": True, "libver": "latest"},
+    ],
+    ids=["contiguous", "gzip-shuffle", "tiled-checksummed-latest"],
+)
+def test_an_hdf5_movie_h5py_writes_reads_back_exactly(tmp_path, layout):
+    c = movie_frames()
+    path = tmp_path / "plif.h5"
+    write_h5(path, c, **layout)
+    check_centres(tmp_path, path, c, 0.5, (0.0, 0.0))
+
+
+def test_a_search_in_an_hdf5_movie_is_the_search_in_the_same_npy_movie(tmp_path):
+    c = movie_frames()
+    write_h5(tmp_path / "m.h5", c, chunks=(5, 12, 16), compression="gzip")
+    np.save(tmp_path / "m.npy", c.astype(np.float64))
+    (tmp_path / "m.npy.plume-movie.yaml").write_text(
+        "version: 1\nfps: 10.0\nspatial_unit: mm\npixels_per_unit: [2.0, 2.0]\n"
+    )
+    p = preset(tmp_path, x=(0.0, 8.0), y=(0.0, 6.0))
+    out = [
+        run("run", "--preset", str(p), "--plume-movie", str(tmp_path / name), "--navigator", "moth",
+            "--seed", "3", "--trace", str(tmp_path / f"{name}.csv")).stdout
+        for name in ("m.h5", "m.npy")
+    ]
+    assert out[0] == out[1]
+    assert (tmp_path / "m.h5.csv").read_bytes() == (tmp_path / "m.npy.csv").read_bytes()
+    done = run("run", "--preset", str(p), "--plume-movie", str(tmp_path / "m.h5"), "--navigator", "moth",
+               "--seed", "3", "--json").stdout
+    assert json.loads(done)
+
+
+def test_malformed_hdf5_movies_are_refused_with_the_dataset_and_the_fault(tmp_path):
+    c = movie_frames()
+    c[3, 2, 1] = np.nan
+    path = tmp_path / "bad.h5"
+    write_h5(path, c, chunks=(4, 12, 16), compression="gzip")
+    p = preset(tmp_path, x=(0.0, 8.0), y=(0.0, 6.0))
+    done = run("run", "--preset", str(p), "--plume-movie", str(path), ok=False)
+    assert done.returncode != 0 and "concentration[t=3, y=2, x=1]: NaN in frame 3" in done.stderr, done.stderr
+    Path(f"{path}.plume-movie.yaml").write_text("version: 1\nfps: 10.0\nspatial_unit: pixel\nh5_dataset: /exchange/movie\n")
+    done = run("run", "--preset", str(p), "--plume-movie", str(path), ok=False)
+    assert "bad.h5: /exchange/movie: cannot be opened as a dataset" in done.stderr, done.stderr
+    assert "/exchange holds data" in done.stderr, done.stderr
 
 
 def test_plume_stats_is_the_numpy_mean_of_the_same_frames(tmp_path):

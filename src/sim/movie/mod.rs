@@ -1,5 +1,5 @@
-//! Recorded plumes: plume movies (plume_nav_sim's Zarr datasets, numpy `.npy` arrays with
-//! their YAML sidecars) read a chunk of frames at a time through a bounded cache, checked
+//! Recorded plumes: plume movies (plume_nav_sim's Zarr datasets, numpy `.npy` arrays and
+//! HDF5 datasets with their YAML sidecars) read a chunk of frames at a time through a bounded cache, checked
 //! before a search starts, and played as the world's plume ([`MovieField`]).
 //!
 //! Sampling: bilinear between pixel centres, linear between frames, zero outside the movie
@@ -10,6 +10,7 @@ mod config;
 mod error;
 mod field;
 mod grid;
+mod h5;
 mod npy;
 mod opened;
 mod shared;
@@ -17,6 +18,8 @@ mod sidecar;
 mod source;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_h5;
 mod write;
 mod zarr;
 

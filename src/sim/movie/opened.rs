@@ -1,4 +1,4 @@
-//! An opened plume movie: its container (Zarr dataset or `.npy` with a sidecar) checked,
+//! An opened plume movie: its container (Zarr dataset, or `.npy` or HDF5 with a sidecar) checked,
 //! every frame scanned once for what would spoil a search (an undecodable chunk, NaN or
 //! infinite values), and frames handed out through a bounded cache.
 
@@ -8,6 +8,7 @@ use std::sync::{Arc, Mutex};
 use super::cache::FrameCache;
 use super::error::MovieError;
 use super::grid::MovieGrid;
+use super::h5::Hdf5Source;
 use super::npy::NpySource;
 use super::source::{FrameSource, Var, WindLayout};
 use super::zarr::ZarrSource;
@@ -35,15 +36,11 @@ fn source(path: &Path) -> Result<Box<dyn FrameSource>, MovieError> {
     }
     match ext.as_deref() {
         Some("npy") => Ok(Box::new(NpySource::open(path)?)),
-        Some("h5" | "hdf5") => Err(MovieError::invalid(
-            path,
-            "container",
-            "HDF5 movies are not read by this build: convert to Zarr (plume_nav_sim's video_ingest) or .npy",
-        )),
+        Some("h5" | "hdf5") => Ok(Box::new(Hdf5Source::open(path)?)),
         _ => Err(MovieError::invalid(
             path,
             "container",
-            "not a plume movie: give a Zarr dataset (a folder) or a .npy file with its .plume-movie.yaml sidecar",
+            "not a plume movie: give a Zarr dataset (a folder), or a .npy, .h5 or .hdf5 file with its .plume-movie.yaml sidecar",
         )),
     }
 }
