@@ -43,6 +43,9 @@ pub struct Args {
     /// Use the mouse: wheel for speed, click to run or pause (off by default).
     #[arg(long)]
     pub mouse: bool,
+    /// Play this plume movie (Zarr folder, .npy or HDF5 file) as the opened preset's plume.
+    #[arg(long, value_name = "MOVIE")]
+    pub plume_movie: Option<PathBuf>,
 }
 
 /// Exits with 2 and one line when there is no terminal, with 128 + the signal's number when
@@ -73,5 +76,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         keymap: args.keys,
         paused: args.paused,
         mouse: args.mouse,
+        plume_movie: args.plume_movie,
     }))
 }

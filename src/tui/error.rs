@@ -52,6 +52,9 @@ pub enum TuiError {
     /// What the user asked for cannot be done now (the message says why).
     #[error(transparent)]
     Refused(#[from] Refusal),
+    /// A flag's value could not be used (each line: the flag, the field, what is wrong).
+    #[error("{0}")]
+    Flag(String),
     /// Standard input or output is not a terminal (`ssh host anfis-osl` without `-t`).
     #[error("the dashboard needs a terminal: use ssh -t (or a subcommand: anfis-osl --help)")]
     NoTerminal,

@@ -116,6 +116,10 @@ pub struct Options {
     pub paused: bool,
     /// Mouse reports: wheel = speed, click = run/pause (off by default).
     pub mouse: bool,
+    /// A plume movie the opened preset plays instead of the simulator's plume (its
+    /// `plume_movie` section's path, the section's other settings kept), as `run
+    /// --plume-movie`; presets opened later play their own sections.
+    pub plume_movie: Option<PathBuf>,
 }
 
 pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
@@ -142,6 +146,12 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
             (files::load_preset(&p)?, file_name(&p), Some(p))
         }
         None => (builtin::preset()?, builtin::PRESET_NAME.to_string(), None),
+    };
+    let preset = match &opts.plume_movie {
+        None => preset,
+        Some(m) => preset
+            .with_plume_movie(m)
+            .map_err(|e| TuiError::Flag(e.with_context("--plume-movie")))?,
     };
     let keymap = match &opts.keymap {
         Some(p) => Keymap::load(p)?,
