@@ -52,9 +52,13 @@ pub const PUFF_BYTES: f64 = 96.0;
 /// Memory of one wind-grid node, its scratch copies included (bytes).
 pub const NODE_BYTES: f64 = 64.0;
 
-/// One movie value read from disk, decoded and checked when a movie is opened (s): a
-/// generous bound (a float32 value is 4 bytes, so 400 MB/s); not yet measured by a bench.
+/// One movie value read from disk, decoded and checked when a Zarr or `.npy` movie is opened
+/// (s): a bound over the 1.6 ns (Zarr, Blosc) and 2.9 ns (`.npy`) measured on 600 frames of
+/// 256 x 320 by `python python/bench/movie_open.py 600` (docs/benchmarks.md).
 pub const MOVIE_VALUE_S: f64 = 10e-9;
+/// The same for an HDF5 movie (s): a bound over the 9.0 ns (contiguous) to 17.4 ns (gzip 4
+/// with shuffle, one frame a chunk) measured by the same bench.
+pub const MOVIE_HDF5_VALUE_S: f64 = 25e-9;
 /// Decoded movie frames held at most (bytes): a movie is read a chunk of frames at a time
 /// and never held whole.
 pub const MOVIE_CACHE_BYTES: usize = 64 << 20;

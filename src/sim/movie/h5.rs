@@ -277,17 +277,22 @@ fn read_frames(v: &Var3, t0: usize, t1: usize) -> Result<Vec<f32>, hdf5_reader::
     }];
     selections.resize(v.data.ndim(), all);
     let sel = SliceInfo { selections };
+    // A fresh read is in row-major order: its values are taken as a slice, 5x faster than
+    // through ndarray's n-dimensional iterator (kept for any other layout).
+    macro_rules! flat {
+        ($t:ty, $f:expr) => {{
+            let a = v.data.read_slice::<$t>(&sel)?;
+            match a.as_slice() {
+                Some(s) => s.iter().map(|&x| $f(x)).collect(),
+                None => a.iter().map(|&x| $f(x)).collect(),
+            }
+        }};
+    }
     Ok(match v.kind {
-        Kind::F32 => v.data.read_slice::<f32>(&sel)?.iter().copied().collect(),
-        Kind::F64 => (v.data.read_slice::<f64>(&sel)?.iter())
-            .map(|&x| x as f32)
-            .collect(),
-        Kind::U8 => (v.data.read_slice::<u8>(&sel)?.iter())
-            .map(|&x| f32::from(x))
-            .collect(),
-        Kind::U16 => (v.data.read_slice::<u16>(&sel)?.iter())
-            .map(|&x| f32::from(x))
-            .collect(),
+        Kind::F32 => flat!(f32, |x: f32| x),
+        Kind::F64 => flat!(f64, |x: f64| x as f32),
+        Kind::U8 => flat!(u8, f32::from),
+        Kind::U16 => flat!(u16, f32::from),
     })
 }
 
@@ -300,6 +305,9 @@ impl FrameSource for Hdf5Source {
     }
     fn slab(&self, var: Var) -> usize {
         self.var(var).map_or(1, |v| v.slab)
+    }
+    fn value_s(&self) -> f64 {
+        crate::sim::cost::MOVIE_HDF5_VALUE_S
     }
     fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError> {
         let Some(v) = self.var(var) else {

@@ -14,7 +14,7 @@ use super::source::{FrameSource, Var, WindLayout};
 use super::zarr::ZarrSource;
 use crate::base::{Allow, Estimate};
 use crate::sim::Area;
-use crate::sim::cost::{MOVIE_CACHE_BYTES, MOVIE_VALUE_S};
+use crate::sim::cost::MOVIE_CACHE_BYTES;
 
 /// A plume movie, shared by every search that reads it.
 #[derive(Debug)]
@@ -58,9 +58,10 @@ impl Movie {
         g.frames as f64 * (frame + wind)
     }
 
-    /// What opening `path` costs: scanning every value once, and the cache it then holds.
-    pub fn scan_estimate(values: f64) -> Estimate {
-        Estimate::new(values * MOVIE_VALUE_S, MOVIE_CACHE_BYTES as f64)
+    /// What opening a movie of `values` values at `value_s` (s) each costs: scanning every
+    /// value once, and the cache it then holds.
+    pub fn scan_estimate(values: f64, value_s: f64) -> Estimate {
+        Estimate::new(values * value_s, MOVIE_CACHE_BYTES as f64)
     }
 
     /// Opens the movie at `path`, checks its container, and scans every frame (refusing an
@@ -72,7 +73,7 @@ impl Movie {
         let job = format!("reading the plume movie {}", crate::base::text::path(path));
         crate::base::cost::check(
             job,
-            Self::scan_estimate(values),
+            Self::scan_estimate(values, source.value_s()),
             || {
                 let g = source.grid();
                 format!("{} frames of {} x {} pixels", g.frames, g.ny, g.nx)

@@ -47,6 +47,10 @@ pub trait FrameSource: Send + Sync + Debug {
     fn wind(&self) -> WindLayout;
     /// Frames one read should cover (the container's chunk along t), at least 1.
     fn slab(&self, var: Var) -> usize;
+    /// What reading, decoding and checking one value costs when the movie is opened (s).
+    fn value_s(&self) -> f64 {
+        crate::sim::cost::MOVIE_VALUE_S
+    }
     /// Frames `t0..t1` of `var` in row-major (t, y, x) order (`(t)` for a uniform wind), as
     /// f32; a chunk that cannot be read or decoded is refused, naming it.
     fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError>;

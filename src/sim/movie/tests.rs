@@ -357,7 +357,7 @@ fn reading_a_movie_is_bounded_by_the_cost_ceilings() {
     let dir = tempfile::tempdir().unwrap();
     let path = write(dir.path(), 2, WindLayout::None);
     // The scan's estimate grows with the values; a movie of 10^12 values is over an hour.
-    let e = Movie::scan_estimate(1e12);
+    let e = Movie::scan_estimate(1e12, crate::sim::cost::MOVIE_VALUE_S);
     assert!(e.over_ceiling(), "{e:?}");
     assert!(Movie::open(&path, NO).is_ok());
 }
