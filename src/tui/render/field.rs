@@ -25,7 +25,7 @@ pub struct Scene<'a> {
     pub title: String,
     /// The phases the legend lists (the navigator's, [`NavigatorKind::phases`]).
     pub phases: &'a [Phase],
-    /// Whether the legend names the estimate's mark (the Bayesian navigator's).
+    /// Whether the legend names the estimate's mark (every navigator's that draws one).
     pub estimate_legend: bool,
     /// The world.
     pub world: &'a World,
@@ -55,7 +55,10 @@ impl<'a> Scene<'a> {
                 app.episode().seed()
             ),
             phases: nav.phases(),
-            estimate_legend: nav == NavigatorKind::Bayes,
+            // Bayes and infotaxis always draw one once searching; the others (an ANFIS
+            // navigator's finder) when they have one.
+            estimate_legend: matches!(nav, NavigatorKind::Bayes | NavigatorKind::Infotaxis)
+                || ep.navigator().estimate().is_some(),
             world: ep.world(),
             trace: ep.trace(),
             map: if app.view().show_map() {
@@ -129,27 +132,37 @@ fn shade(level: usize) -> char {
 
 /// The legend: the symbols, and the path's colours (letters without colour) in the phases
 /// of the running navigator ([`NavigatorKind::phases`], so a new navigator needs nothing here).
-fn legend(theme: &Theme, phases: &[Phase], estimate: bool) -> Line<'static> {
-    let mut spans = vec![
-        Span::styled(" ◎", theme.source),
-        Span::raw(" source "),
-        Span::styled("●", theme.robot),
-        Span::raw(" robot "),
-    ];
-    // Without colour the path is the phase's letter: `z=zigzag`.
-    let eq = if theme.color { "" } else { "=" };
-    for &ph in phases {
-        spans.push(Span::styled(
-            theme.phase_char(ph).to_string(),
-            theme.phase(ph),
-        ));
-        spans.push(Span::raw(format!("{eq}{} ", ph.name())));
-    }
-    if estimate {
-        spans.push(Span::styled("×", theme.estimate));
-        spans.push(Span::raw(" estimate "));
-    }
-    Line::from(spans)
+/// Where the full words do not fit in `room` columns, shorter ones are used (`src`, `est`),
+/// then the phases' first four letters, so nothing is cut at 80 columns.
+fn legend(theme: &Theme, phases: &[Phase], estimate: bool, room: usize) -> Line<'static> {
+    let build = |short: bool, phase_len: usize| {
+        let mut spans = vec![
+            Span::styled(" ◎", theme.source),
+            Span::raw(if short { " src " } else { " source " }),
+            Span::styled("●", theme.robot),
+            Span::raw(" robot "),
+        ];
+        // Without colour the path is the phase's letter: `z=zigzag`.
+        let eq = if theme.color { "" } else { "=" };
+        for &ph in phases {
+            spans.push(Span::styled(
+                theme.phase_char(ph).to_string(),
+                theme.phase(ph),
+            ));
+            let name: String = ph.name().chars().take(phase_len).collect();
+            spans.push(Span::raw(format!("{eq}{name} ")));
+        }
+        if estimate {
+            spans.push(Span::styled("×", theme.estimate));
+            spans.push(Span::raw(if short { " est " } else { " estimate " }));
+        }
+        Line::from(spans)
+    };
+    [(false, usize::MAX), (true, usize::MAX), (true, 4)]
+        .into_iter()
+        .map(|(short, len)| build(short, len))
+        .find(|l| l.width() <= room)
+        .unwrap_or_else(|| build(true, 4))
 }
 
 /// Draws the field panel into `area`.
@@ -165,10 +178,13 @@ pub fn render(
     // The title's room: the width less the corners, the spaces around it and the focus mark.
     let room = usize::from(area.width).saturating_sub(4 + usize::from(focused));
     let title = super::title::fit(&scene.title, room);
+    // The legend's room: the width less the two corners.
+    let legend_room = usize::from(area.width).saturating_sub(2);
     let block = super::block(title, focused, theme).title_bottom(legend(
         theme,
         scene.phases,
         scene.estimate_legend,
+        legend_room,
     ));
     let inner = block.inner(area);
     block.render(area, buf);

@@ -145,3 +145,32 @@ fn the_source_and_the_robot_keep_their_own_background_on_the_map() {
         assert_ne!(c.fg, c.bg, "{mark} is visible");
     }
 }
+
+#[test]
+fn the_legend_names_the_estimate_for_every_navigator_that_draws_one() {
+    use crate::experiment::NavigatorKind;
+    for (kind, named) in [
+        (NavigatorKind::Bayes, true),
+        (NavigatorKind::Infotaxis, true),
+        (NavigatorKind::Zigzag, false),
+    ] {
+        let mut a = super::common::app();
+        a.episode_mut().choose(kind);
+        a.reset();
+        a.advance(5);
+        let scene = Scene::of_app(&a);
+        assert_eq!(scene.estimate_legend, named, "{kind}");
+        // Whatever draws an estimate names it.
+        assert!(scene.estimate.is_none() || scene.estimate_legend, "{kind}");
+        // At 80 x 24 the legend is whole: shorter words rather than a cut one.
+        let s = super::render::screen(&a, 80, 24, Marker::Braille, false);
+        let bottom = s.lines().find(|l| l.contains("robot")).unwrap_or_default();
+        let legend = bottom.split('┘').next().unwrap_or_default();
+        assert!(legend.contains(&format!("{kind} ")), "{kind}: {legend}");
+        if named {
+            let word = legend.rsplit('×').next().unwrap_or_default();
+            let word = word.trim_end_matches('─');
+            assert!(word == " est " || word == " estimate ", "{kind}: {legend}");
+        }
+    }
+}
