@@ -6,6 +6,9 @@ best of 3 (the process's start included). Prints seconds per value beside the es
 ceilings use (sim::cost::MOVIE_VALUE_S, 10 ns; MOVIE_HDF5_VALUE_S, 25 ns for HDF5):
 
     python python/bench/movie_open.py FRAMES [ANFIS_OSL]   # e.g. 600 target/release/anfis-osl
+
+With `--tiles` after them, HDF5 files of the same frames in gzip chunks of one frame down to
+4 x 4 pixels, against MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S (25 us) / values a chunk.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ import zarr
 NY, NX, FPS = 256, 320, 10.0
 MOVIE_VALUE_S = 10e-9
 MOVIE_HDF5_VALUE_S = 25e-9
+MOVIE_HDF5_CHUNK_S = 25e-6
 
 
 def frames(n: int) -> np.ndarray:
@@ -91,5 +95,27 @@ def main(n: int, cli: str) -> None:
                   f" {unit_s * values / s:.1f}x |")
 
 
+def tiles(n: int, cli: str) -> None:
+    c = frames(n)
+    with tempfile.TemporaryDirectory() as d:
+        dir = Path(d)
+        print(f"{n} frames of {NY} x {NX} float32, HDF5 gzip 4")
+        print("| chunk (t, y, x) | open (s) | per value (ns) | per chunk (us) | estimate / measured |")
+        print("|---|---|---|---|---|")
+        for ch in [(1, NY, NX), (1, 64, 64), (1, 16, 16), (1, 4, 4)]:
+            h = dir / f"t{ch[1]}x{ch[2]}.h5"
+            with h5py.File(h, "w") as f:
+                f.create_dataset("d", data=c, chunks=ch, compression="gzip", compression_opts=4)
+            Path(f"{h}.plume-movie.yaml").write_text(
+                "version: 1\nfps: 10.0\nspatial_unit: pixel\nh5_dataset: /d\n")
+            s = open_s(cli, dir, h)
+            per_chunk = int(np.prod(ch))
+            est = c.size * (MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S / per_chunk)
+            print(f"| {ch} | {s:.2f} | {s / c.size * 1e9:.1f} | {s / (c.size / per_chunk) * 1e6:.1f} |"
+                  f" {est / s:.1f}x |")
+
+
 if __name__ == "__main__":
-    main(int(sys.argv[1]), sys.argv[2] if len(sys.argv) > 2 else "anfis-osl")
+    args = [a for a in sys.argv[1:] if a != "--tiles"]
+    run = tiles if "--tiles" in sys.argv else main
+    run(int(args[0]), args[1] if len(args) > 1 else "anfis-osl")

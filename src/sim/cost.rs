@@ -59,6 +59,10 @@ pub const MOVIE_VALUE_S: f64 = 10e-9;
 /// The same for an HDF5 movie (s): a bound over the 9.0 ns (contiguous) to 17.4 ns (gzip 4
 /// with shuffle, one frame a chunk) measured by the same bench.
 pub const MOVIE_HDF5_VALUE_S: f64 = 25e-9;
+/// What each chunk of an HDF5 movie costs besides its values (s): 15-19 us measured by
+/// `python python/bench/movie_open.py 100 BIN --tiles` (gzip chunks of 4 x 4 to 64 x 64
+/// pixels a frame), so a movie in small tiles is costed as it runs.
+pub const MOVIE_HDF5_CHUNK_S: f64 = 25e-6;
 /// Decoded movie frames held at most (bytes): a movie is read a chunk of frames at a time
 /// and never held whole.
 pub const MOVIE_CACHE_BYTES: usize = 64 << 20;

@@ -34,6 +34,8 @@ struct Var3 {
     data: Dataset,
     kind: Kind,
     slab: usize,
+    /// Values a chunk holds (the whole dataset's when contiguous).
+    chunk_values: f64,
 }
 
 /// An opened HDF5 movie.
@@ -140,15 +142,21 @@ fn open_var(path: &Path, file: &Hdf5File, name: &str) -> Result<Var3, MovieError
         )
     })?;
     let kind = kind(path, name, data.dtype())?;
-    let slab = data
-        .chunks()
+    let chunks = data.chunks();
+    let slab = chunks
+        .as_ref()
         .and_then(|c| c.first().copied())
         .map_or(1, |c| (c as usize).max(1));
+    let chunk_values = match &chunks {
+        Some(c) => c.iter().map(|&d| f64::from(d.max(1))).product(),
+        None => data.shape().iter().map(|&d| d.max(1) as f64).product(),
+    };
     Ok(Var3 {
         name: name.to_string(),
         data,
         kind,
         slab,
+        chunk_values,
     })
 }
 
@@ -306,8 +314,13 @@ impl FrameSource for Hdf5Source {
     fn slab(&self, var: Var) -> usize {
         self.var(var).map_or(1, |v| v.slab)
     }
+    // A value's decoding, and its share of its chunk's fixed cost (small chunks dominate).
     fn value_s(&self) -> f64 {
-        crate::sim::cost::MOVIE_HDF5_VALUE_S
+        use crate::sim::cost::{MOVIE_HDF5_CHUNK_S, MOVIE_HDF5_VALUE_S};
+        let vars = [Var::Concentration, Var::WindU, Var::WindV];
+        (vars.iter().filter_map(|&v| self.var(v)))
+            .map(|v| MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S / v.chunk_values)
+            .fold(0.0, f64::max)
     }
     fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError> {
         let Some(v) = self.var(var) else {

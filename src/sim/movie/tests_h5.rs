@@ -209,3 +209,21 @@ fn a_corrupted_hdf5_movie_opens_or_is_refused_never_a_panic() {
         );
     }
 }
+
+#[test]
+fn small_chunks_are_costed_by_their_number() {
+    use super::h5::Hdf5Source;
+    use super::source::FrameSource;
+    use crate::sim::cost::{MOVIE_HDF5_CHUNK_S, MOVIE_HDF5_VALUE_S};
+    let dir = tempfile::tempdir().unwrap();
+    let cost = |name: &str, dataset: &str| {
+        Hdf5Source::open(&movie(dir.path(), name, dataset, ""))
+            .unwrap()
+            .value_s()
+    };
+    // Contiguous: one "chunk" of 7 x 5 x 6 values; latest_u8: chunks of 3 x 5 x 6 (its wind's too).
+    let contiguous = cost("contig.h5", "f64");
+    let chunked = cost("latest_u8.h5", "data");
+    assert!((contiguous - (MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S / 210.0)).abs() < 1e-15);
+    assert!((chunked - (MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S / 90.0)).abs() < 1e-15);
+}
