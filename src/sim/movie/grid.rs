@@ -22,6 +22,14 @@ pub struct MovieGrid {
     pub origin: (f64, f64),
 }
 
+/// The values of a movie of `t` frames of `y` x `x` pixels, when that many f64 would still be
+/// addressable (a corrupt or hostile header must not overflow what is counted from it).
+pub fn checked_values(t: u64, y: u64, x: u64) -> Option<usize> {
+    let n = t.checked_mul(y)?.checked_mul(x)?;
+    usize::try_from(n.checked_mul(8)?).ok()?;
+    usize::try_from(n).ok()
+}
+
 impl MovieGrid {
     /// Values in one frame.
     pub fn frame_len(&self) -> usize {

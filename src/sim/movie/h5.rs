@@ -14,7 +14,7 @@ use hdf5_reader::messages::datatype::Datatype;
 use hdf5_reader::{Dataset, Hdf5File, OpenOptions, SliceInfo, SliceInfoElem};
 
 use super::error::MovieError;
-use super::grid::MovieGrid;
+use super::grid::{MovieGrid, checked_values};
 use super::sidecar::{Sidecar, sidecar_path};
 use super::source::{FrameSource, Var, WindLayout};
 
@@ -188,6 +188,14 @@ impl Hdf5Source {
                 path,
                 &name,
                 format!("shape {shape:?}: a movie needs a frame of at least 2 x 2 pixels"),
+            ));
+        }
+        // A corrupt or hostile header: the frame's size must not overflow what is counted.
+        if checked_values(t, y, x).is_none() {
+            return Err(MovieError::invalid(
+                path,
+                &name,
+                format!("shape {shape:?}: more values than this machine can count"),
             ));
         }
         let (wind, layout) = wind(path, &file, &name, &shape)?;

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use npyz::{NpyFile, NpyHeader, Order};
 
 use super::error::MovieError;
-use super::grid::MovieGrid;
+use super::grid::{MovieGrid, checked_values};
 use super::sidecar::{Sidecar, sidecar_path};
 use super::source::{FrameSource, Var, WindLayout};
 
@@ -67,6 +67,14 @@ impl NpySource {
                 path,
                 "header.shape",
                 format!("{shape:?}: a movie needs a frame of at least 2 x 2 pixels"),
+            ));
+        }
+        // A corrupt or hostile header: the movie's size must not overflow what is counted.
+        if checked_values(t, y, x).is_none() {
+            return Err(MovieError::invalid(
+                path,
+                "header.shape",
+                format!("{shape:?}: more values than this machine can count"),
             ));
         }
         let start = r

@@ -81,7 +81,9 @@ impl Movie {
             allow,
         )?;
         for var in [Var::Concentration, Var::WindU, Var::WindV] {
-            let slab_bytes = source.slab(var) * source.grid().frame_len() * size_of::<f32>();
+            let slab_bytes = (source.slab(var))
+                .saturating_mul(source.grid().frame_len())
+                .saturating_mul(size_of::<f32>());
             if slab_bytes * 2 > MOVIE_CACHE_BYTES {
                 return Err(MovieError::invalid(
                     path,

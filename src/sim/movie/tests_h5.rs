@@ -227,3 +227,19 @@ fn small_chunks_are_costed_by_their_number() {
     assert!((contiguous - (MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S / 210.0)).abs() < 1e-15);
     assert!((chunked - (MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S / 90.0)).abs() < 1e-15);
 }
+
+#[test]
+fn a_shape_too_large_to_count_is_refused_not_wrapped() {
+    use super::grid::checked_values;
+    assert_eq!(checked_values(7, 5, 6), Some(210));
+    assert_eq!(checked_values(u64::MAX, 2, 2), None);
+    assert_eq!(
+        checked_values(1 << 21, 1 << 21, 1 << 21),
+        None,
+        "2^63 values, 2^66 bytes"
+    );
+    assert!(
+        checked_values(1 << 20, 1 << 20, 1 << 20).is_some(),
+        "2^63 bytes still count"
+    );
+}

@@ -16,7 +16,7 @@ use zarrs::group::Group;
 use zarrs::metadata::v2::{ArrayMetadataV2Order, DataTypeMetadataV2};
 
 use super::error::MovieError;
-use super::grid::MovieGrid;
+use super::grid::{MovieGrid, checked_values};
 use super::source::{FrameSource, Var, WindLayout};
 
 /// The contract's schema version.
@@ -230,6 +230,13 @@ impl ZarrSource {
             ));
         }
         let shape = conc.shape().to_vec();
+        if checked_values(shape[0], shape[1], shape[2]).is_none() {
+            return Err(MovieError::invalid(
+                path,
+                "concentration.shape",
+                format!("{shape:?}: more values than this machine can count"),
+            ));
+        }
         let (t, y, x) = (to_usize(shape[0]), to_usize(shape[1]), to_usize(shape[2]));
         if t == 0 || y < 2 || x < 2 {
             return Err(MovieError::invalid(
