@@ -138,5 +138,14 @@ fn options_that_cannot_work_are_refused_naming_them() {
     assert!(e.contains("--genfis"), "{e}");
     let e = err(&mut train(&["--genfis", "subclust", "--mf", "trimf"]));
     assert!(e.contains("mf") && e.contains("gaussmf"), "{e}");
+    // Options another start uses are refused, not silently unused.
+    let e = err(&mut train(&["--genfis", "subclust", "--mfs", "3"]));
+    assert!(e.contains("--mfs is the grid's"), "{e}");
+    let e = err(&mut train(&["--genfis", "fcm", "--clusters", "3", "--mfs", "2"]));
+    assert!(e.contains("--mfs is the grid's"), "{e}");
+    let e = err(&mut train(&["--cluster-seed", "7"]));
+    assert!(e.contains("--cluster-seed is fcm's"), "{e}");
+    let e = err(&mut train(&["--genfis", "subclust", "--cluster-seed", "7"]));
+    assert!(e.contains("--cluster-seed are fcm's"), "{e}");
     assert!(!d.join("m.ron").exists(), "nothing written");
 }

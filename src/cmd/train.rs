@@ -62,12 +62,13 @@ pub struct Args {
     /// FCM's number of clusters (rules), at least 2.
     #[arg(long)]
     clusters: Option<usize>,
-    /// Seed of FCM's random initial partition.
-    #[arg(long, default_value_t = 1)]
-    cluster_seed: u64,
-    /// MFs per input of a grid: one number for all inputs, or a comma list, one per input.
-    #[arg(long, default_value = "2", value_delimiter = ',')]
-    mfs: Vec<usize>,
+    /// Seed of FCM's random initial partition [default: 1].
+    #[arg(long)]
+    cluster_seed: Option<u64>,
+    /// MFs per input of a grid: one number for all inputs, or a comma list, one per input
+    /// [default: 2].
+    #[arg(long, value_delimiter = ',')]
+    mfs: Option<Vec<usize>>,
     /// Membership function type: a MATLAB name (gaussmf, gbellmf, trimf, trapmf, gauss2mf,
     /// pimf, dsigmf, psigmf, sigmf, smf, zmf) or the alias gauss or gbell.
     #[arg(long, value_parser = parse_mf, default_value = "gauss")]
@@ -143,12 +144,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 args.radius.is_none() && args.clusters.is_none(),
                 "--radius and --clusters need --genfis subclust or --genfis fcm"
             );
+            anyhow::ensure!(
+                args.cluster_seed.is_none(),
+                "--cluster-seed is fcm's: a grid draws nothing"
+            );
             Genfis::Grid
         }
         GenfisArg::Subclust => {
             anyhow::ensure!(
-                args.clusters.is_none(),
-                "--clusters is fcm's: subclust finds its clusters from --radius"
+                args.clusters.is_none() && args.cluster_seed.is_none(),
+                "--clusters and --cluster-seed are fcm's: subclust finds its clusters from --radius"
             );
             Genfis::Subclust(SubclustOptions {
                 radii: args.radius.clone().unwrap_or_else(|| vec![0.5]),
@@ -164,14 +169,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 .clusters
                 .ok_or_else(|| anyhow::anyhow!("--genfis fcm needs --clusters N"))?;
             Genfis::Fcm(FcmOptions {
-                seed: args.cluster_seed,
+                seed: args.cluster_seed.unwrap_or(1),
                 ..FcmOptions::new(clusters)
             })
         }
     };
+    // A clustered start makes one MF per input per cluster: --mfs is the grid's alone.
+    anyhow::ensure!(
+        args.mfs.is_none() || matches!(genfis, Genfis::Grid),
+        "--mfs is the grid's: a clustered start makes one MF per input for each cluster"
+    );
     let params = TrainParams {
         genfis,
-        mfs: args.mfs.clone(),
+        mfs: args.mfs.clone().unwrap_or_else(|| vec![2]),
         mf_kind: args.mf,
         output: match args.output {
             OutputArg::Linear => OutputKind::Linear,
