@@ -141,7 +141,14 @@ fn options_that_cannot_work_are_refused_naming_them() {
     // Options another start uses are refused, not silently unused.
     let e = err(&mut train(&["--genfis", "subclust", "--mfs", "3"]));
     assert!(e.contains("--mfs is the grid's"), "{e}");
-    let e = err(&mut train(&["--genfis", "fcm", "--clusters", "3", "--mfs", "2"]));
+    let e = err(&mut train(&[
+        "--genfis",
+        "fcm",
+        "--clusters",
+        "3",
+        "--mfs",
+        "2",
+    ]));
     assert!(e.contains("--mfs is the grid's"), "{e}");
     let e = err(&mut train(&["--cluster-seed", "7"]));
     assert!(e.contains("--cluster-seed is fcm's"), "{e}");
