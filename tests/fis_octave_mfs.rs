@@ -171,12 +171,12 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
             [
                 (
                     k.matlab_name().to_string(),
-                    vec!["--mf", k.matlab_name()],
+                    vec!["--mf", k.matlab_name(), "--mfs", "3"],
                     "linear",
                 ),
                 (
                     k.matlab_name().to_string(),
-                    vec!["--mf", k.matlab_name()],
+                    vec!["--mf", k.matlab_name(), "--mfs", "3"],
                     "constant",
                 ),
             ]
@@ -196,7 +196,7 @@ fn a_trained_model_of_each_type_matches_octave_evalfis() {
         let fis = dir.path().join(format!("{name}.fis"));
         run_ok(
             bin()
-                .args(["train", "--mfs", "3", "--epochs", "8", "--step", "0.05"])
+                .args(["train", "--epochs", "8", "--step", "0.05"])
                 .args(how)
                 .args(["--output", output])
                 .arg("--data")
