@@ -92,15 +92,7 @@ impl NpySource {
                 format!("truncated: {size} bytes, the header's shape {shape:?} needs {want}"),
             ));
         }
-        let size_of = |v: u64| usize::try_from(v).unwrap_or(usize::MAX);
-        let grid = MovieGrid {
-            frames: size_of(t),
-            ny: size_of(y),
-            nx: size_of(x),
-            fps: sidecar.fps,
-            pixel_to_grid: sidecar.pixel_to_grid(),
-            origin: (0.0, 0.0),
-        };
+        let grid = sidecar.grid(t, y, x);
         Ok(Self {
             path: path.to_path_buf(),
             grid,

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::error::MovieError;
+use super::grid::MovieGrid;
 use crate::base::read::{MAX_SMALL_FILE, read_text};
 
 /// The sidecar as written (plume_nav_sim's `MovieMetadataSidecar`; unknown fields refused).
@@ -107,6 +108,20 @@ impl Sidecar {
                 "must not be set for a movie that is not HDF5".into(),
             ),
             _ => Ok(s),
+        }
+    }
+
+    /// The grid of a movie of `t` frames of `y` x `x` pixels it describes: its frame rate
+    /// and calibration, starting at (0, 0) (a sidecar gives no origin).
+    pub fn grid(&self, t: u64, y: u64, x: u64) -> MovieGrid {
+        let size_of = |v: u64| usize::try_from(v).unwrap_or(usize::MAX);
+        MovieGrid {
+            frames: size_of(t),
+            ny: size_of(y),
+            nx: size_of(x),
+            fps: self.fps,
+            pixel_to_grid: self.pixel_to_grid(),
+            origin: (0.0, 0.0),
         }
     }
 
