@@ -137,7 +137,7 @@ pub fn record(
     let mut writer = ZarrWriter::create(
         out,
         grid.clone(),
-        chunk_t,
+        [chunk_t, grid.ny, grid.nx],
         WindLayout::Field,
         "float32",
         cli_args,

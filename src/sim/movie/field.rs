@@ -2,24 +2,74 @@
 //! the current time held, and concentration (and wind, where the movie has it) sampled at any
 //! point: bilinear between pixel centres, linear between frames, zero outside the movie.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use nalgebra::{Point2, Vector2};
 
 use super::config::{EndPolicy, MovieConfig};
 use super::opened::Movie;
 use super::source::{Var, WindLayout};
+use super::tiles::Tiling;
+
+/// One frame of one variable, each tile read when a point in it is first sampled.
+#[derive(Debug, Clone)]
+struct Lazy {
+    var: Var,
+    k: usize,
+    tiling: Tiling,
+    tiles: Box<[OnceLock<Arc<[f32]>>]>,
+}
+
+impl Lazy {
+    fn new(movie: &Movie, var: Var, k: usize) -> Self {
+        let tiling = movie.tiling(var);
+        Self {
+            var,
+            k,
+            tiling,
+            tiles: (0..tiling.count()).map(|_| OnceLock::new()).collect(),
+        }
+    }
+
+    /// Pixel (row `i`, column `j`); a tile that cannot be read reads zero, and the first
+    /// such failure is kept in `failure`.
+    fn value(&self, movie: &Movie, i: usize, j: usize, failure: &OnceLock<String>) -> f64 {
+        let (n, at) = self.tiling.locate(i, j);
+        let Some(slot) = self.tiles.get(n) else {
+            return 0.0;
+        };
+        let tile = slot.get_or_init(|| {
+            movie.tile(self.var, self.k, n).unwrap_or_else(|e| {
+                let _ = failure.set(e.to_string());
+                Arc::from([])
+            })
+        });
+        tile.get(at).map_or(0.0, |&x| f64::from(x))
+    }
+}
 
 /// Two frames of one variable.
-type Frames = (Arc<[f32]>, Arc<[f32]>);
+type Frames = [Lazy; 2];
 
 /// The frames around one instant and the weight of the later one.
 #[derive(Debug, Clone)]
 struct Pair {
     k: (usize, usize),
     w: f64,
-    conc: (Arc<[f32]>, Arc<[f32]>),
+    conc: Frames,
     wind: Option<[Frames; 2]>,
+}
+
+impl Pair {
+    /// Frame `k` of `var` as this pair holds it, with the tiles it has read.
+    fn reuse(&self, var: Var, k: usize) -> Option<Lazy> {
+        let frames = match var {
+            Var::Concentration => &self.conc,
+            Var::WindU => &self.wind.as_ref()?[0],
+            Var::WindV => &self.wind.as_ref()?[1],
+        };
+        frames.iter().find(|f| f.k == k).cloned()
+    }
 }
 
 /// A movie played as a plume.
@@ -36,6 +86,8 @@ pub struct MovieField {
     pair: Option<Pair>,
     ended: bool,
     failure: Option<String>,
+    /// A tile that could not be read while sampling.
+    late_failure: OnceLock<String>,
 }
 
 impl MovieField {
@@ -64,6 +116,7 @@ impl MovieField {
             pair: None,
             ended: false,
             failure,
+            late_failure: OnceLock::new(),
         }
     }
 
@@ -86,7 +139,7 @@ impl MovieField {
     /// A frame that could not be read after the movie was opened (the file changed under
     /// it): the search reads zero from then on, and should be stopped.
     pub fn failure(&self) -> Option<&str> {
-        self.failure.as_deref()
+        (self.failure.as_deref()).or(self.late_failure.get().map(String::as_str))
     }
     /// The frames and the later one's weight at the current time.
     pub fn frames(&self) -> Option<((usize, usize), f64)> {
@@ -145,28 +198,22 @@ impl MovieField {
             p.w = w;
             return;
         }
-        let m = &movie;
-        let both = |var: Var| Ok::<_, super::MovieError>((m.frame(var, k0)?, m.frame(var, k1)?));
-        let read = (|| {
-            let conc = both(Var::Concentration)?;
-            let wind = match m.wind() {
-                WindLayout::None => None,
-                _ => Some([both(Var::WindU)?, both(Var::WindV)?]),
-            };
-            Ok::<_, super::MovieError>(Pair {
-                k: (k0, k1),
-                w,
-                conc,
-                wind,
-            })
-        })();
-        match read {
-            Ok(p) => self.pair = Some(p),
-            Err(e) => {
-                self.failure.get_or_insert_with(|| e.to_string());
-                self.pair = None;
-            }
-        }
+        let old = self.pair.take();
+        let frame = |var: Var, k: usize| {
+            (old.as_ref().and_then(|p| p.reuse(var, k)))
+                .unwrap_or_else(|| Lazy::new(&movie, var, k))
+        };
+        let both = |var: Var| [frame(var, k0), frame(var, k1)];
+        let wind = match movie.wind() {
+            WindLayout::None => None,
+            _ => Some([both(Var::WindU), both(Var::WindV)]),
+        };
+        self.pair = Some(Pair {
+            k: (k0, k1),
+            w,
+            conc: both(Var::Concentration),
+            wind,
+        });
     }
 
     /// The movie's concentration at `p` (m), times `scale` (concentration units).
@@ -176,12 +223,9 @@ impl MovieField {
         };
         let (gx, gy) = (p.x / self.cfg.m_per_unit, p.y / self.cfg.m_per_unit);
         let g = movie.grid();
-        let a = g.sample(&pair.conc.0, gx, gy);
-        let b = if pair.w > 0.0 {
-            g.sample(&pair.conc.1, gx, gy)
-        } else {
-            a
-        };
+        let at = |f: &Lazy| g.sample_with(gx, gy, |i, j| f.value(movie, i, j, &self.late_failure));
+        let a = at(&pair.conc[0]);
+        let b = if pair.w > 0.0 { at(&pair.conc[1]) } else { a };
         self.cfg.scale * (a * (1.0 - pair.w) + b * pair.w)
     }
 
@@ -191,12 +235,13 @@ impl MovieField {
         let [u, v] = pair.wind.as_ref()?;
         let g = movie.grid();
         let (gx, gy) = (p.x / self.cfg.m_per_unit, p.y / self.cfg.m_per_unit);
+        let fail = &self.late_failure;
         let at = |f: &Frames| {
-            let one = |frame: &[f32]| match movie.wind() {
-                WindLayout::Uniform => frame.first().map_or(0.0, |&x| f64::from(x)),
-                _ => g.sample(frame, gx, gy),
+            let one = |frame: &Lazy| match movie.wind() {
+                WindLayout::Uniform => frame.value(movie, 0, 0, fail),
+                _ => g.sample_with(gx, gy, |i, j| frame.value(movie, i, j, fail)),
             };
-            one(&f.0) * (1.0 - pair.w) + one(&f.1) * pair.w
+            one(&f[0]) * (1.0 - pair.w) + one(&f[1]) * pair.w
         };
         Some(Vector2::new(at(u), at(v)))
     }

@@ -61,9 +61,18 @@ impl MovieGrid {
     /// between the four nearest pixel centres; within the movie but beyond the outermost
     /// centres, the nearest centres' values (the edge held); outside the movie, zero.
     pub fn sample(&self, frame: &[f32], gx: f64, gy: f64) -> f64 {
+        if frame.len() < self.frame_len() {
+            return 0.0;
+        }
+        self.sample_with(gx, gy, |i, j| f64::from(frame[i * self.nx + j]))
+    }
+
+    /// [`MovieGrid::sample`] with pixel (row, column)'s value from `at`, asked only for the
+    /// four pixels the point lies between (a tiled frame reads only their tiles).
+    pub fn sample_with(&self, gx: f64, gy: f64, mut at: impl FnMut(usize, usize) -> f64) -> f64 {
         let (x0, x1, y0, y1) = self.bounds();
         // Outside (or NaN): nothing was recorded there.
-        if !(gx >= x0 && gx <= x1 && gy >= y0 && gy <= y1) || frame.len() < self.frame_len() {
+        if !(gx >= x0 && gx <= x1 && gy >= y0 && gy <= y1) || self.ny == 0 || self.nx == 0 {
             return 0.0;
         }
         // Continuous pixel coordinates, 0 at the first centre.
@@ -72,7 +81,6 @@ impl MovieGrid {
         let (j, i) = (cx.floor() as usize, cy.floor() as usize);
         let (j1, i1) = ((j + 1).min(self.nx - 1), (i + 1).min(self.ny - 1));
         let (fx, fy) = (cx - j as f64, cy - i as f64);
-        let at = |i: usize, j: usize| f64::from(frame[i * self.nx + j]);
         let south = at(i, j) * (1.0 - fx) + at(i, j1) * fx;
         let north = at(i1, j) * (1.0 - fx) + at(i1, j1) * fx;
         south * (1.0 - fy) + north * fy

@@ -20,6 +20,9 @@ mod source;
 mod tests;
 #[cfg(test)]
 mod tests_h5;
+#[cfg(test)]
+mod tests_tiles;
+mod tiles;
 mod write;
 mod zarr;
 

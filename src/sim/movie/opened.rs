@@ -1,6 +1,6 @@
 //! An opened plume movie: its container (Zarr dataset, or `.npy` or HDF5 with a sidecar) checked,
 //! every frame scanned once for what would spoil a search (an undecodable chunk, NaN or
-//! infinite values), and frames handed out through a bounded cache.
+//! infinite values), and frames handed out a tile at a time through a bounded cache.
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -11,6 +11,7 @@ use super::grid::MovieGrid;
 use super::h5::Hdf5Source;
 use super::npy::NpySource;
 use super::source::{FrameSource, Var, WindLayout};
+use super::tiles::Tiling;
 use super::zarr::ZarrSource;
 use crate::base::{Allow, Estimate};
 use crate::sim::Area;
@@ -25,6 +26,19 @@ pub struct Movie {
 }
 
 /// The container `path` is, opened (not yet scanned).
+/// How `source` cuts `var`'s frames into tiles: its chunks in y and x, or one value a frame
+/// for a uniform wind.
+fn tiling(source: &dyn FrameSource, var: Var) -> Tiling {
+    let g = source.grid();
+    match (var, source.wind()) {
+        (Var::WindU | Var::WindV, WindLayout::Uniform) => Tiling::whole(1, 1),
+        _ => {
+            let (th, tw) = source.tile(var);
+            Tiling::new(g.ny, g.nx, th, tw)
+        }
+    }
+}
+
 fn source(path: &Path) -> Result<Box<dyn FrameSource>, MovieError> {
     let meta = std::fs::metadata(path).map_err(|e| MovieError::io(path, "the movie", e))?;
     let ext = path
@@ -81,16 +95,19 @@ impl Movie {
             allow,
         )?;
         for var in [Var::Concentration, Var::WindU, Var::WindV] {
+            let t = tiling(source.as_ref(), var);
             let slab_bytes = (source.slab(var))
-                .saturating_mul(source.grid().frame_len())
+                .saturating_mul(t.tile_len())
                 .saturating_mul(size_of::<f32>());
-            if slab_bytes * 2 > MOVIE_CACHE_BYTES {
+            if slab_bytes.saturating_mul(2) > MOVIE_CACHE_BYTES {
                 return Err(MovieError::invalid(
                     path,
                     format!("{}.chunks", var.name()),
                     format!(
-                        "a chunk of {} frames decodes to {} bytes, more than half the {} bytes of frames held: rechunk along t",
+                        "a chunk of {} frames of {} x {} pixels decodes to {} bytes, more than half the {} bytes of frames held: rechunk along t, or in y and x",
                         source.slab(var),
+                        t.th,
+                        t.tw,
                         slab_bytes,
                         MOVIE_CACHE_BYTES
                     ),
@@ -113,36 +130,73 @@ impl Movie {
         }
     }
 
-    /// Every slab of every variable decoded once and its values checked finite.
+    /// Every chunk of every variable decoded once and its values checked finite.
     fn scan(&self) -> Result<(), MovieError> {
         let frames = self.grid().frames;
         for &var in self.vars() {
             let slab = self.source.slab(var).max(1);
-            let per = self.values_per_frame(var);
+            let t = self.tiling(var);
             for t0 in (0..frames).step_by(slab) {
                 let t1 = (t0 + slab).min(frames);
-                let v = self.source.read(var, t0, t1)?;
-                if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-                    let (t, rest) = (t0 + i / per, i % per);
-                    let at = if per > 1 {
+                for n in 0..t.count() {
+                    let v = self.read(var, t0, t1, n)?;
+                    let Some(i) = v.iter().position(|x| !x.is_finite()) else {
+                        continue;
+                    };
+                    let r = t.rect(n);
+                    let (k, rest) = (t0 + i / r.len(), i % r.len());
+                    let w = r.x1 - r.x0;
+                    let at = if self.values_per_frame(var) > 1 {
                         format!(
-                            "{}[t={t}, y={}, x={}]",
+                            "{}[t={k}, y={}, x={}]",
                             var.name(),
-                            rest / self.grid().nx,
-                            rest % self.grid().nx
+                            r.y0 + rest / w,
+                            r.x0 + rest % w
                         )
                     } else {
-                        format!("{}[t={t}]", var.name())
+                        format!("{}[t={k}]", var.name())
                     };
                     return Err(MovieError::invalid(
                         &self.path,
                         at,
-                        format!("{} in frame {t}: a movie's values must be finite", v[i]),
+                        format!("{} in frame {k}: a movie's values must be finite", v[i]),
                     ));
                 }
             }
         }
         Ok(())
+    }
+
+    /// How `var`'s frames are cut into the tiles read and cached.
+    pub fn tiling(&self, var: Var) -> Tiling {
+        tiling(self.source.as_ref(), var)
+    }
+
+    /// Frames `t0..t1` of tile `n` of `var`, checked to be as many values as asked for.
+    fn read(&self, var: Var, t0: usize, t1: usize, n: usize) -> Result<Vec<f32>, MovieError> {
+        let t = self.tiling(var);
+        let r = t.rect(n);
+        let v = if t.count() == 1 {
+            self.source.read(var, t0, t1)?
+        } else {
+            self.source.read_tile(var, t0, t1, r)?
+        };
+        let want = (t1 - t0) * r.len();
+        if v.len() != want {
+            return Err(MovieError::invalid(
+                &self.path,
+                format!(
+                    "{}[t={t0}..{t1}, y={}..{}, x={}..{}]",
+                    var.name(),
+                    r.y0,
+                    r.y1,
+                    r.x0,
+                    r.x1
+                ),
+                format!("{} values read, {want} expected", v.len()),
+            ));
+        }
+        Ok(v)
     }
 
     fn values_per_frame(&self, var: Var) -> usize {
@@ -172,25 +226,33 @@ impl Movie {
             .used_bytes()
     }
 
-    /// Frame `k` of `var` (`ny * nx` values row-major, or 1 for a uniform wind), read with
-    /// the slab around it on a cache miss.
-    pub fn frame(&self, var: Var, k: usize) -> Result<Arc<[f32]>, MovieError> {
+    /// Tile `n` of frame `k` of `var` (row-major, see [`Movie::tiling`]), read with the
+    /// slab of frames around it on a cache miss.
+    pub fn tile(&self, var: Var, k: usize, n: usize) -> Result<Arc<[f32]>, MovieError> {
         let mut cache = self.cache.lock().unwrap_or_else(|p| p.into_inner());
-        if let Some(f) = cache.get(var, k) {
+        if let Some(f) = cache.get(var, k, n) {
             return Ok(f);
+        }
+        let (frames, tiles) = (self.grid().frames, self.tiling(var).count());
+        if k >= frames || n >= tiles {
+            return Err(MovieError::invalid(
+                &self.path,
+                format!("{}[t={k}] tile {n}", var.name()),
+                "no such frame",
+            ));
         }
         let slab = self.source.slab(var).max(1);
         let t0 = k - k % slab;
-        let t1 = (t0 + slab).min(self.grid().frames);
-        let values = self.source.read(var, t0, t1)?;
-        let per = self.values_per_frame(var);
+        let t1 = (t0 + slab).min(frames);
+        let values = self.read(var, t0, t1, n)?;
+        let per = values.len() / (t1 - t0);
         let mut want = None;
-        for (i, chunk) in values.chunks(per).enumerate() {
+        for (i, chunk) in values.chunks(per.max(1)).enumerate() {
             let f: Arc<[f32]> = chunk.into();
             if t0 + i == k {
                 want = Some(f.clone());
             }
-            cache.put(var, t0 + i, f);
+            cache.put(var, t0 + i, n, f);
         }
         want.ok_or_else(|| {
             MovieError::invalid(
@@ -199,6 +261,22 @@ impl Movie {
                 "no such frame",
             )
         })
+    }
+
+    /// Frame `k` of `var` whole (`ny * nx` values row-major, or 1 for a uniform wind), put
+    /// together from its tiles.
+    pub fn frame(&self, var: Var, k: usize) -> Result<Arc<[f32]>, MovieError> {
+        let t = self.tiling(var);
+        let mut f = vec![0.0; t.ny * t.nx];
+        for n in 0..t.count() {
+            let tile = self.tile(var, k, n)?;
+            let r = t.rect(n);
+            let w = r.x1 - r.x0;
+            for (i, row) in (r.y0..r.y1).zip(tile.chunks(w)) {
+                f[i * t.nx + r.x0..i * t.nx + r.x1].copy_from_slice(row);
+            }
+        }
+        Ok(f.into())
     }
 
     /// Refuses a search `area` (m) the movie does not cover at `m_per_unit` (m per grid

@@ -1,10 +1,12 @@
-//! What a movie container hands out: frames of its variables, a slab of whole frames at a
-//! time. The readers (`npy.rs`, `zarr.rs`) implement it; the cache (`cache.rs`) asks it.
+//! What a movie container hands out: frames of its variables, a slab of frames at a time,
+//! whole or a tile of them (its chunks in y and x). The readers (`npy.rs`, `h5.rs`,
+//! `zarr.rs`) implement it; the opened movie (`opened.rs`) asks it.
 
 use std::fmt::Debug;
 
 use super::error::MovieError;
 use super::grid::MovieGrid;
+use super::tiles::Rect;
 
 /// A variable of a movie.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -54,4 +56,30 @@ pub trait FrameSource: Send + Sync + Debug {
     /// Frames `t0..t1` of `var` in row-major (t, y, x) order (`(t)` for a uniform wind), as
     /// f32; a chunk that cannot be read or decoded is refused, naming it.
     fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError>;
+    /// The container's chunk in y and x (rows, columns) for a variable on the frame's grid:
+    /// a tile read costs its chunks alone. The whole frame where the container has no
+    /// cheaper part (`.npy`, HDF5).
+    fn tile(&self, _var: Var) -> (usize, usize) {
+        (self.grid().ny, self.grid().nx)
+    }
+    /// Frames `t0..t1` of the pixels `r` of `var`, row-major (t, y, x).
+    fn read_tile(&self, var: Var, t0: usize, t1: usize, r: Rect) -> Result<Vec<f32>, MovieError> {
+        let whole = self.read(var, t0, t1)?;
+        let (ny, nx) = (self.grid().ny, self.grid().nx);
+        if r == (Rect {
+            y0: 0,
+            y1: ny,
+            x0: 0,
+            x1: nx,
+        }) {
+            return Ok(whole);
+        }
+        let mut v = Vec::with_capacity((t1 - t0) * r.len());
+        for frame in whole.chunks(ny * nx) {
+            for i in r.y0..r.y1 {
+                v.extend_from_slice(frame.get(i * nx + r.x0..i * nx + r.x1).unwrap_or(&[]));
+            }
+        }
+        Ok(v)
+    }
 }

@@ -43,7 +43,8 @@ fn frame(g: &MovieGrid, t: usize) -> Vec<f32> {
 fn write(dir: &Path, frames: usize, wind: WindLayout) -> PathBuf {
     let path = dir.join("m.zarr");
     let g = grid(frames);
-    let mut w = ZarrWriter::create(&path, g.clone(), 2, wind, "uint8", &["test".into()]).unwrap();
+    let mut w =
+        ZarrWriter::create(&path, g.clone(), [2, 3, 4], wind, "uint8", &["test".into()]).unwrap();
     for t in 0..frames {
         let (u, v) = match wind {
             WindLayout::Uniform => (vec![t as f32], vec![-1.0]),
@@ -240,7 +241,15 @@ fn nan_frames_and_a_movie_smaller_than_the_area_are_refused_before_a_search() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("nan.zarr");
     let g = grid(3);
-    let mut w = ZarrWriter::create(&path, g.clone(), 2, WindLayout::None, "float32", &[]).unwrap();
+    let mut w = ZarrWriter::create(
+        &path,
+        g.clone(),
+        [2, 3, 4],
+        WindLayout::None,
+        "float32",
+        &[],
+    )
+    .unwrap();
     let mut bad = frame(&g, 2);
     bad[5] = f32::NAN;
     for f in [frame(&g, 0), frame(&g, 1), bad] {

@@ -1,5 +1,5 @@
 //! Writing a movie in plume_nav_sim's Zarr v2 contract: the group's attrs, a float32
-//! `concentration` (t, y, x) chunked along t, optional `wind_u`/`wind_v` (m/s), and
+//! `concentration` (t, y, x) chunked along t (and in y and x if asked), optional `wind_u`/`wind_v` (m/s), and
 //! `manifest.json`. The fill value is NaN, never 0: xarray turns values equal to an array's
 //! fill value into NaN, so a zero must not be one. Frames are written a chunk at a time.
 
@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use serde_json::{Value, json};
-use zarrs::array::{Array, ArrayMetadata, ArrayMetadataV2};
+use zarrs::array::{Array, ArrayMetadata, ArrayMetadataV2, ArraySubset};
 use zarrs::filesystem::FilesystemStore;
 use zarrs::group::{Group, GroupMetadata};
 use zarrs::metadata::v2::{DataTypeMetadataV2, GroupMetadataV2, MetadataV2};
@@ -45,12 +45,13 @@ fn zerr(path: &Path, field: &str, e: impl std::fmt::Display) -> MovieError {
 
 impl ZarrWriter {
     /// Starts the dataset `path` (written as `path.part`, renamed when whole) for `grid`'s
-    /// frames, chunked `chunk_t` frames along t, with `wind` arrays or none; `source_dtype`
-    /// and `cli_args` go into the attrs and the manifest.
+    /// frames, in chunks of `chunk` (t, y, x; frames, rows, columns; each clamped to the
+    /// movie's), with `wind` arrays or none; `source_dtype` and `cli_args` go into the attrs
+    /// and the manifest.
     pub fn create(
         path: &Path,
         grid: MovieGrid,
-        chunk_t: usize,
+        chunk: [usize; 3],
         wind: WindLayout,
         source_dtype: &str,
         cli_args: &[String],
@@ -92,14 +93,18 @@ impl ZarrWriter {
         group
             .store_metadata()
             .map_err(|e| zerr(path, ".zgroup", e))?;
-        let chunk_t = chunk_t.clamp(1, grid.frames.max(1));
+        let chunk_t = chunk[0].clamp(1, grid.frames.max(1));
         let (t, y, x) = (grid.frames as u64, grid.ny as u64, grid.nx as u64);
+        let (cy, cx) = (
+            chunk[1].clamp(1, grid.ny.max(1)) as u64,
+            chunk[2].clamp(1, grid.nx.max(1)) as u64,
+        );
         let mut arrays = vec![array(
             &store,
             path,
             "concentration",
             vec![t, y, x],
-            vec![chunk_t as u64, y, x],
+            vec![chunk_t as u64, cy, cx],
             &["t", "y", "x"],
         )?];
         match wind {
@@ -111,7 +116,7 @@ impl ZarrWriter {
                         path,
                         n,
                         vec![t, y, x],
-                        vec![chunk_t as u64, y, x],
+                        vec![chunk_t as u64, cy, cx],
                         &["t", "y", "x"],
                     )?);
                 }
@@ -186,21 +191,13 @@ impl ZarrWriter {
     }
 
     fn flush(&mut self) -> Result<(), MovieError> {
-        let chunk = ((self.frames - 1) / self.chunk_t) as u64;
+        let t0 = ((self.frames - 1) / self.chunk_t * self.chunk_t) as u64;
         for (a, buf) in self.arrays.iter().zip(&mut self.buffers) {
             let name = a.path().as_str().trim_start_matches('/').to_owned();
-            let mut idx = vec![chunk];
-            idx.extend(std::iter::repeat_n(0, a.shape().len() - 1));
-            // The last chunk is short: pad it to the chunk's shape (the pad lies outside the
-            // array and is never read).
-            let full: usize = a
-                .chunk_shape(&idx)
-                .map_err(|e| zerr(&self.path, &name, e))?
-                .iter()
-                .map(|n| n.get() as usize)
-                .product();
-            buf.resize(full, f32::NAN);
-            a.store_chunk(&idx, buf.as_slice())
+            let ranges: Vec<_> = std::iter::once(t0..self.frames as u64)
+                .chain(a.shape()[1..].iter().map(|&n| 0..n))
+                .collect();
+            a.store_array_subset(&ArraySubset::new_with_ranges(&ranges), buf.as_slice())
                 .map_err(|e| zerr(&self.path, &name, e))?;
             buf.clear();
         }

@@ -3,8 +3,8 @@
 //! `schema_version` "1.0.0", `fps`, `source_dtype`, `pixel_to_grid`, `origin` and `extent`
 //! (y, x), a float32 array `concentration` with `_ARRAY_DIMENSIONS` ["t", "y", "x"], a
 //! `manifest.json` at the root; optionally `wind_u` and `wind_v` (m/s) with dims
-//! ["t", "y", "x"] on the same grid or ["t"]. Read through `zarrs`, a slab of whole frames at
-//! a time.
+//! ["t", "y", "x"] on the same grid or ["t"]. Read through `zarrs`, a slab of frames at a
+//! time, whole or one chunk in y and x.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -18,6 +18,7 @@ use zarrs::metadata::v2::{ArrayMetadataV2Order, DataTypeMetadataV2};
 use super::error::MovieError;
 use super::grid::{MovieGrid, checked_values};
 use super::source::{FrameSource, Var, WindLayout};
+use super::tiles::Rect;
 
 /// The contract's schema version.
 pub const SCHEMA_VERSION: &str = "1.0.0";
@@ -354,36 +355,61 @@ impl FrameSource for ZarrSource {
         self.layout
     }
     fn slab(&self, var: Var) -> usize {
-        let a = match (var, &self.wind) {
-            (Var::WindU, Some((u, _))) => u,
-            (Var::WindV, Some((_, v))) => v,
-            _ => &self.conc,
-        };
-        match a.metadata() {
+        match self.array(var).unwrap_or(&self.conc).metadata() {
             ArrayMetadata::V2(m) => m.chunks.first().map_or(1, |c| to_usize(c.get())),
             ArrayMetadata::V3(_) => 1,
         }
     }
     fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError> {
-        let at = format!("{}[t={t0}..{t1}]", var.name());
-        let a = match (var, &self.wind) {
-            (Var::Concentration, _) => &self.conc,
-            (Var::WindU, Some((u, _))) => u,
-            (Var::WindV, Some((_, v))) => v,
-            _ => {
-                return Err(MovieError::invalid(
-                    &self.path,
-                    at,
-                    "the dataset has no wind",
-                ));
-            }
+        let whole = Rect {
+            y0: 0,
+            y1: self.grid.ny,
+            x0: 0,
+            x1: self.grid.nx,
         };
-        if t0 >= t1 || t1 > self.grid.frames {
+        self.region(var, t0, t1, whole)
+    }
+    fn tile(&self, var: Var) -> (usize, usize) {
+        match self.array(var).map(Array::metadata) {
+            Some(ArrayMetadata::V2(m)) if m.chunks.len() == 3 => {
+                (to_usize(m.chunks[1].get()), to_usize(m.chunks[2].get()))
+            }
+            _ => (self.grid.ny, self.grid.nx),
+        }
+    }
+    fn read_tile(&self, var: Var, t0: usize, t1: usize, r: Rect) -> Result<Vec<f32>, MovieError> {
+        self.region(var, t0, t1, r)
+    }
+}
+
+impl ZarrSource {
+    fn array(&self, var: Var) -> Option<&ZArray> {
+        match (var, &self.wind) {
+            (Var::Concentration, _) => Some(&self.conc),
+            (Var::WindU, Some((u, _))) => Some(u),
+            (Var::WindV, Some((_, v))) => Some(v),
+            _ => None,
+        }
+    }
+
+    /// Frames `t0..t1` of the pixels `r` of `var` (all of a 1-D wind), as f32.
+    fn region(&self, var: Var, t0: usize, t1: usize, r: Rect) -> Result<Vec<f32>, MovieError> {
+        let at = format!("{}[t={t0}..{t1}]", var.name());
+        let Some(a) = self.array(var) else {
+            return Err(MovieError::invalid(
+                &self.path,
+                at,
+                "the dataset has no wind",
+            ));
+        };
+        if t0 >= t1 || t1 > self.grid.frames || r.y1 > self.grid.ny || r.x1 > self.grid.nx {
             return Err(MovieError::invalid(&self.path, at, "no such frames"));
         }
-        let ranges: Vec<_> = std::iter::once(t0 as u64..t1 as u64)
-            .chain(a.shape()[1..].iter().map(|&n| 0..n))
-            .collect();
+        let mut ranges = vec![t0 as u64..t1 as u64];
+        if a.shape().len() == 3 {
+            ranges.push(r.y0 as u64..r.y1 as u64);
+            ranges.push(r.x0 as u64..r.x1 as u64);
+        }
         let subset = ArraySubset::new_with_ranges(&ranges);
         let bad = |e: zarrs::array::ArrayError| {
             MovieError::invalid(
