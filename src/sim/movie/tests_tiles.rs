@@ -101,7 +101,10 @@ fn a_tiled_movie_reads_the_same_values_as_one_in_whole_frames_everywhere() {
                 let (x, y) = g.centre(i, j);
                 let p = Point2::new(x * 2.0, y * 2.0);
                 if step % 2 == 0 {
-                    assert_eq!(ft.concentration_at(&p), f64::from(value((step / 2).min(4), i, j)));
+                    assert_eq!(
+                        ft.concentration_at(&p),
+                        f64::from(value((step / 2).min(4), i, j))
+                    );
                 }
                 for d in [(0.0, 0.0), (0.23, 0.41), (-0.37, 0.13), (0.5, -0.5)] {
                     let q = p + Vector2::new(d.0, d.1);

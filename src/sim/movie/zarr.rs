@@ -405,7 +405,8 @@ impl ZarrSource {
         if t0 >= t1 || t1 > self.grid.frames || r.y1 > self.grid.ny || r.x1 > self.grid.nx {
             return Err(MovieError::invalid(&self.path, at, "no such frames"));
         }
-        let mut ranges = vec![t0 as u64..t1 as u64];
+        let mut ranges = Vec::with_capacity(3);
+        ranges.push(t0 as u64..t1 as u64);
         if a.shape().len() == 3 {
             ranges.push(r.y0 as u64..r.y1 as u64);
             ranges.push(r.x0 as u64..r.x1 as u64);
