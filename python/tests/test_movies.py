@@ -63,9 +63,10 @@ def transect(preset_path: Path, movie: Path, x: float, y0: float, y1: float, dy:
     return np.array([float(r["y"]) for r in rows]), np.array([float(r["mean_concentration"]) for r in rows])
 
 
-def write_zarr(path: Path, c: np.ndarray, pixel: float, origin: tuple) -> None:
+def write_zarr(path: Path, c: np.ndarray, pixel: float, origin: tuple, chunks: tuple = (), **kw) -> None:
     root = zarr.open_group(str(path), mode="w")
-    arr = root.create_dataset("concentration", data=c, chunks=(7, c.shape[1], c.shape[2]), dtype="f4")
+    chunks = chunks or (7, c.shape[1], c.shape[2])
+    arr = root.create_dataset("concentration", data=c, chunks=chunks, dtype="f4", **kw)
     arr.attrs["_ARRAY_DIMENSIONS"] = ["t", "y", "x"]
     root.attrs.update(
         schema_version="1.0.0", fps=FPS, source_dtype="float32",
@@ -93,6 +94,19 @@ def test_a_zarr_python_dataset_reads_back_exactly_at_pixel_centres(tmp_path):
     c = movie_frames()
     path = tmp_path / "zp.zarr"
     write_zarr(path, c, 0.5, (-3.0, 2.0))
+    check_centres(tmp_path, path, c, 0.5, (-3.0, 2.0))
+
+
+def test_a_zarr_python_dataset_in_plume_nav_sims_chunks_reads_back_exactly(tmp_path):
+    """plume_nav_sim's chunk policy (zarr_chunking_compression.md: (8, 64, 64), Blosc/Zstd
+    level 5) scaled to the small frame: tiles of 5 x 6 pixels that do not divide it, read a
+    tile at a time."""
+    from numcodecs import Blosc
+
+    c = movie_frames()
+    path = tmp_path / "tiles.zarr"
+    write_zarr(path, c, 0.5, (-3.0, 2.0), chunks=(8, 5, 6),
+               compressor=Blosc(cname="zstd", clevel=5, shuffle=Blosc.SHUFFLE))
     check_centres(tmp_path, path, c, 0.5, (-3.0, 2.0))
 
 
