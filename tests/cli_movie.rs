@@ -186,3 +186,67 @@ fn searches_run_in_a_recorded_movie_and_bad_movies_are_refused_before_them() {
         "a movie needs a path"
     );
 }
+
+/// The end policy is read bare (`end: hold`) or as a string (`end: "hold"`), and a movie's
+/// preset passes through parameter sweeps (which handle presets as RON values, where a bare
+/// variant name was lost: "Expected enum EndPolicy but found a unit value").
+#[test]
+fn a_movie_preset_passes_through_parameter_sweeps_with_its_end_policy() {
+    let dir = tempfile::tempdir().unwrap();
+    let movie = record(dir.path());
+    let write = |name: &str, end: &str| {
+        let p = dir.path().join(name);
+        let text = PRESET.replace("warmup_s: 60.0", "warmup_s: 0.0").replacen(
+            "(area:",
+            &format!("(plume_movie: Some((path: {movie:?}, end: {end})), area:"),
+            1,
+        );
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let eval = |preset: &Path, set: &[&str]| {
+        let csv = dir.path().join("e.csv");
+        ok(bin()
+            .args([
+                "eval",
+                "--navigator",
+                "moth",
+                "--navigator",
+                "infotaxis",
+                "--seeds",
+                "2",
+                "--preset",
+            ])
+            .arg(preset)
+            .args(set)
+            .arg("--csv")
+            .arg(&csv)
+            .output()
+            .unwrap());
+        std::fs::read_to_string(&csv).unwrap()
+    };
+    let bare = eval(&write("bare.ron", "hold"), &[]);
+    assert_eq!(
+        eval(&write("quoted.ron", "\"hold\""), &[]).replace("quoted,", "bare,"),
+        bare
+    );
+    let looped = write("loop.ron", "loop");
+    let swept = eval(&looped, &["--set", "infotaxis.rate_hz=4,10"]);
+    assert!(
+        swept.contains("rate_hz=4") && swept.contains("rate_hz=10"),
+        "{swept}"
+    );
+    let e = refused(
+        bin()
+            .args(["run", "--preset"])
+            .arg(write("bad.ron", "forever"))
+            .output()
+            .unwrap(),
+    );
+    assert!(
+        e.contains("bad.ron:1:")
+            && e.contains("`forever`")
+            && e.contains("`loop`, `hold`, or `end`"),
+        "{e}"
+    );
+}

@@ -7,9 +7,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::base::{FieldErrors, Validate};
 
-/// What happens when the search outlasts the movie.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+/// What happens when the search outlasts the movie. Written as its name, a string
+/// (`"loop"`), so that a preset passes through parameter sweeps, which handle presets as RON
+/// values (where a bare variant name is lost); read from either the string or the bare name
+/// (`end: loop`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum EndPolicy {
     /// Start again from the first frame (the last frame blends into the first).
     #[default]
@@ -21,6 +23,10 @@ pub enum EndPolicy {
 }
 
 impl EndPolicy {
+    /// Every policy.
+    pub const ALL: [EndPolicy; 3] = [EndPolicy::Loop, EndPolicy::Hold, EndPolicy::End];
+    const NAMES: [&'static str; 3] = ["loop", "hold", "end"];
+
     /// Its name in presets.
     pub fn name(self) -> &'static str {
         match self {
@@ -28,6 +34,27 @@ impl EndPolicy {
             EndPolicy::Hold => "hold",
             EndPolicy::End => "end",
         }
+    }
+}
+
+impl Serialize for EndPolicy {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> Deserialize<'de> for EndPolicy {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        // Untagged, serde buffers what it reads, and ron hands a buffer a bare name as its
+        // text: `loop` and `"loop"` (in a file or a RON value) read alike.
+        #[derive(Deserialize)]
+        #[serde(untagged, expecting = "loop, hold or end")]
+        enum Raw {
+            Name(String),
+        }
+        let Raw::Name(name) = Raw::deserialize(d)?;
+        (EndPolicy::ALL.into_iter().find(|p| p.name() == name))
+            .ok_or_else(|| serde::de::Error::unknown_variant(&name, &EndPolicy::NAMES))
     }
 }
 
