@@ -274,7 +274,9 @@ def test_a_pompy_movie_is_searched_by_moth_and_infotaxis(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "e.csv")))
     rate = {n: np.mean([r["success"] == "true" for r in rows if r["navigator"] == n]) for n in ("moth", "infotaxis")}
     assert rate["moth"] >= 0.8, out
-    # Infotaxis' likelihood is calibrated on the simulator's plume: in pompy's movie it finds
-    # the source far less often (docs/recorded-plumes.md has the measured rates; issue 22's
-    # 80% is not reached). Here it must run in the movie and find the source at least once.
+    # With the defaults, infotaxis's likelihood is calibrated on the simulator's denser plume:
+    # in this short movie of pompy's demo it finds the source far less often. Calibrated on a
+    # developed pompy movie (python/bench/pompy-movie.ron, 300 s of movie: too long to make
+    # here) it finds it in 86% of 50 searches (docs/recorded-plumes.md). Here it must run in
+    # the movie and find the source at least once.
     assert rate["infotaxis"] > 0.0, out
