@@ -38,6 +38,10 @@ enum Command {
     /// Follow a training log (train --log) full screen as it grows: curves, best, rate, ETA.
     #[cfg(feature = "tui")]
     Watch(cmd::watch::Args),
+    /// Reopen a recorded search (run --trace) in its world, simulated again from its preset
+    /// and seed, with a timeline; --at T prints one frame as text.
+    #[cfg(feature = "tui")]
+    Replay(cmd::replay::Args),
     /// Run one search episode headless and print its outcome.
     Run(cmd::run::Args),
     /// Run many episodes in parallel and summarise them as in the paper's Table III.
@@ -158,6 +162,8 @@ fn run() -> libc::c_int {
         Some(Command::Tui(args)) => cmd::tui::run(args),
         #[cfg(feature = "tui")]
         Some(Command::Watch(args)) => cmd::watch::run(args),
+        #[cfg(feature = "tui")]
+        Some(Command::Replay(args)) => cmd::replay::run(args),
         Some(Command::Run(args)) => cmd::run::run(args),
         Some(Command::Eval(args)) => cmd::eval::run(args),
         Some(Command::Generate(args)) => cmd::generate::run(args),

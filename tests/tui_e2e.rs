@@ -236,3 +236,156 @@ fn started_outside_the_repository_it_opens_on_the_built_in_preset_and_model() {
     s.keys("q");
     expect_clean_exit(&s, 10.0);
 }
+
+/// A `run --trace` of moth on paper-test2, seed 2, in `dir`; its rows' (t, x, y).
+fn moth_trace(dir: &std::path::Path) -> (std::path::PathBuf, Vec<(f64, f64, f64)>) {
+    let trace = dir.join("moth.csv");
+    let out = std::process::Command::new(BIN)
+        .args([
+            "run",
+            "--preset",
+            &format!("{REPO}/presets/paper-test2.ron"),
+        ])
+        .args(["--navigator", "moth", "--seed", "2", "--trace"])
+        .arg(&trace)
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&trace).expect("trace");
+    let rows = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split(',')
+                .take(3)
+                .map(|x| x.parse().expect("number"))
+                .collect();
+            (v[0], v[1], v[2])
+        })
+        .collect();
+    (trace, rows)
+}
+
+#[test]
+fn replay_at_shows_the_robot_at_the_traces_position_and_refuses_another_world() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (trace, rows) = moth_trace(dir.path());
+    let preset = format!("{REPO}/presets/paper-test2.ron");
+    let replay = |extra: &[&str]| {
+        std::process::Command::new(BIN)
+            .arg("replay")
+            .arg(&trace)
+            .args(["--preset", &preset])
+            .args(extra)
+            .output()
+            .expect("replay")
+    };
+    let end = rows.last().expect("rows").0;
+    for &k in &[0, 300, rows.len() - 1] {
+        let (t, x, y) = rows[k];
+        let out = replay(&["--seed", "2", "--at", &t.to_string()]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let screen = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(
+            screen.lines().count(),
+            23,
+            "80x24, the empty key line cut:\n{screen}"
+        );
+        assert!(
+            screen.contains("replay · moth.csv · paper-test2 · seed 2"),
+            "{screen}"
+        );
+        assert!(
+            screen.contains(&format!("t {t:.1} / {end:.1} s")),
+            "{screen}"
+        );
+        assert!(
+            screen.contains(&format!("pos ({x:.1}, {y:.1}) m")),
+            "{screen}"
+        );
+        // The robot once on the field, and once in the legend.
+        assert_eq!(screen.matches('●').count(), 2, "{screen}");
+        // The path so far, drawn by phase letter inside the field (`z` zigzag): none at the
+        // start, where the robot covers its one step.
+        let field: String = screen.lines().skip(1).take(19).collect();
+        assert_eq!(field.contains('z'), k > 0, "{screen}");
+    }
+    // Another seed's world is not the one the search met: refused, naming the first row.
+    let out = replay(&["--seed", "3", "--at", "1"]);
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        e.contains("moth.csv:2: at t 0.0 s the trace read") && e.contains("with seed 3"),
+        "{e}"
+    );
+    // A damaged row is named by its line.
+    let text = std::fs::read_to_string(&trace).expect("trace");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut cells: Vec<&str> = lines[5].split(',').collect();
+    cells[1] = "inf";
+    lines[5] = cells.join(",");
+    std::fs::write(&trace, lines.join("\n")).expect("write");
+    let e = String::from_utf8_lossy(&replay(&["--seed", "2", "--at", "1"]).stderr).into_owned();
+    assert!(
+        e.contains("moth.csv:6: `x`: inf is not a finite number"),
+        "{e}"
+    );
+}
+
+#[test]
+fn replay_moves_through_a_trace_by_keys_at_80x24_from_outside_the_repository() {
+    require_tmux();
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (trace, rows) = moth_trace(dir.path());
+    let end = rows.last().expect("rows").0;
+    let cmd = format!(
+        "{BIN} replay {} --preset {REPO}/presets/paper-test2.ron --seed 2",
+        trace.display()
+    );
+    let s = Session::start_in(
+        "e2e-replay",
+        &dir.path().display().to_string(),
+        (80, 24),
+        &then_report(&cmd),
+    );
+    s.expect(10.0, &format!("t 0.0 / {end:.1} s"));
+    s.expect(1.0, "space play");
+    let at = |t: f64| {
+        let (_, x, y) = rows[(t * 10.0).round() as usize];
+        let screen = s.expect(5.0, &format!("t {t:.1} / {end:.1} s"));
+        assert!(
+            screen.contains(&format!("pos ({x:.1}, {y:.1}) m")),
+            "{screen}"
+        );
+    };
+    s.key_named("End");
+    at(end);
+    s.key_named("Home");
+    at(0.0);
+    s.key_named("PageDown");
+    at(10.0);
+    s.key_named("Right");
+    at(10.1);
+    s.key_named("Left");
+    s.key_named("Left");
+    at(9.9);
+    // Play at 64x real time runs to the end and stops there.
+    for _ in 0..8 {
+        s.keys("+");
+    }
+    s.expect(5.0, "x64 ⏸");
+    s.keys(" ");
+    let screen = s.expect(10.0, &format!("t {end:.1} / {end:.1} s"));
+    assert!(screen.contains("x64 ⏸"), "stopped at the end:\n{screen}");
+    s.keys("q");
+    expect_clean_exit(&s, 10.0);
+}

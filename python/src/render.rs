@@ -86,6 +86,7 @@ pub fn text(name: &str, ep: &Episode, width: u16, height: u16) -> Result<String,
         trace: ep.trace(),
         map: None,
         estimate: None,
+        robot: ep.world().robot().position,
     };
     Ok(anfis_osl::tui::field_text(&scene, width, height))
 }

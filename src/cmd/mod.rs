@@ -46,6 +46,8 @@ pub mod plot;
 pub mod plume_stats;
 pub mod predict;
 pub mod record;
+#[cfg(feature = "tui")]
+pub mod replay;
 pub mod run;
 pub mod summary;
 pub mod train;

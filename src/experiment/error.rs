@@ -64,6 +64,17 @@ pub enum ExperimentError {
         /// What is wrong.
         what: String,
     },
+    /// A trace file that cannot be replayed: unreadable, malformed, or not a search of the
+    /// preset and seed given.
+    #[error("{file}{}: {what}", .line.map_or(String::new(), |l| format!(":{l}")))]
+    Trace {
+        /// The file.
+        file: String,
+        /// 1-based line, when one is at fault.
+        line: Option<usize>,
+        /// What is wrong.
+        what: String,
+    },
     /// A set of shards that does not make a whole sweep (one missing, one twice).
     #[error("{what}")]
     Merge {

@@ -29,8 +29,10 @@ pub use core::navigators::{
 pub use core::outcome::{EpisodeResult, Outcome};
 pub use core::placement::{with_random_layouts, with_sources};
 pub use core::preset::{EpisodeConfig, LocatedError, Preset, PresetError};
+pub use core::replay::Replay;
 pub use core::shape::{MAX_RUN_EPISODES, Shape, checked_product};
 pub use core::shard::Shard;
 pub use core::sweep::{Job, Prepared, RunOptions, Sweep};
 pub use core::trace::{TRACE_COLUMNS, TraceRow, TraceWriter, write_trace};
+pub use core::trace_read::{parse_trace, read_trace};
 pub use error::ExperimentError;

@@ -35,6 +35,8 @@ pub struct Scene<'a> {
     pub map: Option<MapView<'a>>,
     /// The navigator's source estimate (m).
     pub estimate: Option<Point2<f64>>,
+    /// Where the robot is drawn (m): the world's robot, or a replayed trace's position.
+    pub robot: Point2<f64>,
 }
 
 impl<'a> Scene<'a> {
@@ -67,6 +69,7 @@ impl<'a> Scene<'a> {
                 None
             },
             estimate: ep.navigator().estimate(),
+            robot: ep.world().robot().position,
         }
     }
 }
@@ -337,7 +340,7 @@ pub fn render(
         put(&est, '×', theme.estimate);
     }
     put(&world.config().source.position, '◎', theme.source);
-    put(&world.robot().position, '●', theme.robot);
+    put(&scene.robot, '●', theme.robot);
 
     axes(
         theme,

@@ -48,6 +48,7 @@ fn draw(f: impl Fn(Point2<f64>, Point2<f64>, Point2<f64>) -> f64) -> (Buffer, Th
             values: &values,
         }),
         estimate: None,
+        robot,
     };
     let area = Rect::new(0, 0, W, H);
     let mut buf = Buffer::empty(area);

@@ -1,0 +1,143 @@
+//! `anfis-osl replay`'s screen on the shared event loop: the replay (`replay.rs`) with a
+//! cursor moved by keys, and play at a speed. `q`, `esc` or `ctrl-c` quit.
+
+use std::time::Duration;
+
+use ratatui::Frame;
+
+use super::error::TuiError;
+use super::event_loop::{self, Screen, Stop, on_terminal};
+use super::keys::{Key, KeyCode};
+use super::render::field::FieldScratch;
+use super::replay::{ReplayView, SPEEDS, render};
+use super::terminal;
+use super::theme::{Colors, Theme};
+use crate::experiment::Replay;
+
+/// How often play moves the cursor.
+const TICK: Duration = Duration::from_millis(50);
+
+/// The keys, as the screen's last line says them.
+pub const HINTS: &str = "←/→ step  pgup/pgdn 10 s  home/end  space play  +/- speed  q quits";
+
+struct ReplayScreen {
+    replay: Replay,
+    view: ReplayView,
+    theme: Theme,
+    scratch: FieldScratch,
+    tick: tokio::time::Interval,
+    /// Trace time owed to play (s), carried between ticks.
+    owed_s: f64,
+    quit: bool,
+    suspend: bool,
+}
+
+impl ReplayScreen {
+    fn steps_of(&self, seconds: f64) -> usize {
+        (seconds / self.replay.world().config().dt).round() as usize
+    }
+    fn speed(&mut self, up: bool) {
+        let i = SPEEDS
+            .iter()
+            .position(|&s| s == self.view.speed)
+            .unwrap_or(2);
+        let j = if up {
+            (i + 1).min(SPEEDS.len() - 1)
+        } else {
+            i.saturating_sub(1)
+        };
+        self.view.speed = SPEEDS[j];
+    }
+}
+
+impl Screen for ReplayScreen {
+    fn done(&self) -> bool {
+        self.quit
+    }
+
+    fn take_suspend(&mut self) -> bool {
+        std::mem::take(&mut self.suspend)
+    }
+
+    fn draw(&mut self, f: &mut Frame<'_>) {
+        let area = f.area();
+        render(
+            &self.replay,
+            &self.view,
+            &self.theme,
+            &mut self.scratch,
+            area,
+            f.buffer_mut(),
+            HINTS,
+        );
+    }
+
+    fn key(&mut self, key: Key) {
+        let at = self.replay.at();
+        let ten = self.steps_of(10.0);
+        match key.code {
+            KeyCode::Char('q') | KeyCode::Esc => self.quit = true,
+            KeyCode::Char('c') if key.ctrl => self.quit = true,
+            KeyCode::Char('z') if key.ctrl => self.suspend = true,
+            KeyCode::Right => self.replay.seek(at + 1),
+            KeyCode::Left => self.replay.seek(at.saturating_sub(1)),
+            KeyCode::PageDown => self.replay.seek(at + ten),
+            KeyCode::PageUp => self.replay.seek(at.saturating_sub(ten)),
+            KeyCode::Home => self.replay.seek(0),
+            KeyCode::End => self.replay.seek(usize::MAX),
+            KeyCode::Char(' ') => {
+                // Play from the start again once at the end.
+                if !self.view.playing && at + 1 == self.replay.rows().len() {
+                    self.replay.seek(0);
+                }
+                self.view.playing = !self.view.playing;
+                self.owed_s = 0.0;
+            }
+            KeyCode::Char('+') | KeyCode::Char('=') => self.speed(true),
+            KeyCode::Char('-') => self.speed(false),
+            _ => {}
+        }
+    }
+
+    /// Play's ticks.
+    async fn wake(&mut self) -> bool {
+        self.tick.tick().await;
+        if !self.view.playing {
+            return false;
+        }
+        self.owed_s += TICK.as_secs_f64() * self.view.speed;
+        let steps = self.steps_of(self.owed_s);
+        if steps == 0 {
+            return false;
+        }
+        self.owed_s -= steps as f64 * self.replay.world().config().dt;
+        let at = self.replay.at();
+        self.replay.seek(at + steps);
+        if self.replay.at() + 1 == self.replay.rows().len() {
+            self.view.playing = false;
+        }
+        true
+    }
+}
+
+/// Runs the replay screen until `q`; the terminal is restored on every way out.
+pub fn run(replay: Replay, view: ReplayView, colors: Colors) -> Result<(), TuiError> {
+    if !terminal::is_terminal() || std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        return Err(TuiError::NoTerminal);
+    }
+    let theme = Theme::new(colors);
+    let stop = on_terminal(false, async |guard| {
+        let mut screen = ReplayScreen {
+            replay,
+            view,
+            theme,
+            scratch: FieldScratch::default(),
+            tick: tokio::time::interval(TICK),
+            owed_s: 0.0,
+            quit: false,
+            suspend: false,
+        };
+        event_loop::run(guard, &mut screen).await
+    })?;
+    Stop::outcome(stop)
+}
