@@ -389,3 +389,80 @@ fn replay_moves_through_a_trace_by_keys_at_80x24_from_outside_the_repository() {
     s.keys("q");
     expect_clean_exit(&s, 10.0);
 }
+
+#[test]
+fn two_traces_of_one_world_replay_as_a_race() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (moth, moth_rows) = moth_trace(dir.path());
+    let bayes = dir.path().join("bayes.csv");
+    let preset = format!("{REPO}/presets/paper-test2.ron");
+    let out = std::process::Command::new(BIN)
+        .args([
+            "run",
+            "--preset",
+            &preset,
+            "--navigator",
+            "bayes",
+            "--seed",
+            "2",
+            "--trace",
+        ])
+        .arg(&bayes)
+        .output()
+        .expect("run");
+    assert!(out.status.success());
+    let bayes_rows: Vec<(f64, f64)> = std::fs::read_to_string(&bayes)
+        .expect("trace")
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split(',')
+                .skip(1)
+                .take(2)
+                .map(|x| x.parse().expect("x"))
+                .collect();
+            (v[0], v[1])
+        })
+        .collect();
+    let at = |t: &str| {
+        let out = std::process::Command::new(BIN)
+            .arg("replay")
+            .args([&moth, &bayes])
+            .args(["--preset", &preset, "--seed", "2", "--at", t])
+            .output()
+            .expect("replay");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    // The longer search (bayes) leads the timeline; moth's robot is `2` on the field.
+    let screen = at("50");
+    let (bx, by) = bayes_rows[500];
+    let (_, mx, my) = moth_rows[500];
+    assert!(
+        screen.contains("replay · bayes.csv vs moth.csv · paper-test2 · seed 2"),
+        "{screen}"
+    );
+    assert!(
+        screen.contains(&format!("● bayes.csv ({bx:.1}, {by:.1})")),
+        "{screen}"
+    );
+    assert!(
+        screen.contains(&format!("2 moth.csv ({mx:.1}, {my:.1})")),
+        "{screen}"
+    );
+    let field: String = screen.lines().skip(1).take(18).collect();
+    assert!(field.contains('●') && field.contains('2'), "{screen}");
+    // After moth's search ended, it stays where it ended.
+    let (t_end, mx, my) = *moth_rows.last().expect("rows");
+    let screen = at("90");
+    assert!(
+        screen.contains(&format!("2 moth.csv ({mx:.1}, {my:.1})"))
+            && screen.contains(&format!("ended at {t_end:.1} s")),
+        "{screen}"
+    );
+}

@@ -1,7 +1,8 @@
-//! `anfis-osl replay TRACE.csv`: a recorded search (`run --trace`) reopened in its world,
-//! simulated again from the preset and seed it ran with (a trace does not store them: give
-//! the same `--preset`, `--seed` and `--plume-movie` as the run), with a timeline to move
-//! through it; `--at T` prints the frame at T s as text instead.
+//! `anfis-osl replay TRACE.csv [MORE.csv ...]`: recorded searches (`run --trace`) reopened in
+//! their world, simulated again from the preset and seed they ran with (a trace does not
+//! store them: give the same `--preset`, `--seed` and `--plume-movie` as the runs), with a
+//! timeline to move through them; several traces of one preset and seed replay as a race.
+//! `--at T` prints the frame at T s as text instead.
 
 use std::path::PathBuf;
 
@@ -13,8 +14,10 @@ use super::common::{DEFAULT_PRESET, load_preset, with_plume_movie};
 /// Arguments of `replay`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The trace (CSV, as `run --trace` writes it).
-    pub trace: PathBuf,
+    /// The traces (CSV, as `run --trace` writes them), one to four of the same preset and
+    /// seed.
+    #[arg(required = true, num_args = 1..)]
+    pub traces: Vec<PathBuf>,
     /// The preset the search ran with (RON).
     #[arg(long, default_value = DEFAULT_PRESET)]
     pub preset: PathBuf,
@@ -52,14 +55,26 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         || args.preset.display().to_string(),
         |s| s.to_string_lossy().into_owned(),
     );
-    let file = anfis_osl::base::text::path(&args.trace).to_string();
-    let rows = read_trace(&args.trace)?;
-    let mut replay = Replay::new(&preset, &name, seed, rows, &file)?;
-    let view = ReplayView {
-        file: args
-            .trace
+    anyhow::ensure!(
+        args.traces.len() <= tui::MAX_REPLAY_TRACES,
+        "{} traces: replay takes at most {} at once",
+        args.traces.len(),
+        tui::MAX_REPLAY_TRACES
+    );
+    let mut shown = Vec::new();
+    for path in &args.traces {
+        let file = anfis_osl::base::text::path(path).to_string();
+        let rows = read_trace(path)?;
+        let short = path
             .file_name()
-            .map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned()),
+            .map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
+        shown.push((short, Replay::new(&preset, &name, seed, rows, &file)?));
+    }
+    // The longest first: its world is the one drawn, to the end of the timeline.
+    shown.sort_by_key(|(_, r)| std::cmp::Reverse(r.rows().len()));
+    let (files, mut replays): (Vec<String>, Vec<Replay>) = shown.into_iter().unzip();
+    let view = ReplayView {
+        files,
         preset: name,
         seed,
         playing: false,
@@ -70,16 +85,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             t.is_finite() && t >= 0.0,
             "--at {t}: give a time >= 0 s since the search started"
         );
-        replay.seek(replay.row_at(t));
+        let k = replays[0].row_at(t);
+        for r in &mut replays {
+            r.seek(k);
+        }
         let (w, h) = args.size;
         outln!(
             "{}",
-            tui::replay_text(&replay, &view, w, h).trim_end_matches('\n')
+            tui::replay_text(&replays, &view, w, h).trim_end_matches('\n')
         )?;
         return Ok(());
     }
     super::tui::no_terminal_exits(tui::replay(
-        replay,
+        replays,
         view,
         Colors::detect(args.no_color, None),
     ))

@@ -1,4 +1,4 @@
-//! `anfis-osl replay`'s screen on the shared event loop: the replay (`replay.rs`) with a
+//! `anfis-osl replay`'s screen on the shared event loop: the replays (`replay.rs`) with one
 //! cursor moved by keys, and play at a speed. `q`, `esc` or `ctrl-c` quit.
 
 use std::time::Duration;
@@ -21,7 +21,8 @@ const TICK: Duration = Duration::from_millis(50);
 pub const HINTS: &str = "←/→ step  pgup/pgdn 10 s  home/end  space play  +/- speed  q quits";
 
 struct ReplayScreen {
-    replay: Replay,
+    /// The longest trace first; every one at the same step (or its last).
+    replays: Vec<Replay>,
     view: ReplayView,
     theme: Theme,
     scratch: FieldScratch,
@@ -33,8 +34,22 @@ struct ReplayScreen {
 }
 
 impl ReplayScreen {
+    fn main(&self) -> &Replay {
+        &self.replays[0]
+    }
+    fn dt(&self) -> f64 {
+        self.main().world().config().dt
+    }
     fn steps_of(&self, seconds: f64) -> usize {
-        (seconds / self.replay.world().config().dt).round() as usize
+        (seconds / self.dt()).round() as usize
+    }
+    fn seek(&mut self, k: usize) {
+        for r in &mut self.replays {
+            r.seek(k);
+        }
+    }
+    fn last(&self) -> usize {
+        self.main().rows().len() - 1
     }
     fn speed(&mut self, up: bool) {
         let i = SPEEDS
@@ -62,7 +77,7 @@ impl Screen for ReplayScreen {
     fn draw(&mut self, f: &mut Frame<'_>) {
         let area = f.area();
         render(
-            &self.replay,
+            &self.replays,
             &self.view,
             &self.theme,
             &mut self.scratch,
@@ -73,22 +88,22 @@ impl Screen for ReplayScreen {
     }
 
     fn key(&mut self, key: Key) {
-        let at = self.replay.at();
+        let at = self.main().at();
         let ten = self.steps_of(10.0);
         match key.code {
             KeyCode::Char('q') | KeyCode::Esc => self.quit = true,
             KeyCode::Char('c') if key.ctrl => self.quit = true,
             KeyCode::Char('z') if key.ctrl => self.suspend = true,
-            KeyCode::Right => self.replay.seek(at + 1),
-            KeyCode::Left => self.replay.seek(at.saturating_sub(1)),
-            KeyCode::PageDown => self.replay.seek(at + ten),
-            KeyCode::PageUp => self.replay.seek(at.saturating_sub(ten)),
-            KeyCode::Home => self.replay.seek(0),
-            KeyCode::End => self.replay.seek(usize::MAX),
+            KeyCode::Right => self.seek((at + 1).min(self.last())),
+            KeyCode::Left => self.seek(at.saturating_sub(1)),
+            KeyCode::PageDown => self.seek((at + ten).min(self.last())),
+            KeyCode::PageUp => self.seek(at.saturating_sub(ten)),
+            KeyCode::Home => self.seek(0),
+            KeyCode::End => self.seek(self.last()),
             KeyCode::Char(' ') => {
                 // Play from the start again once at the end.
-                if !self.view.playing && at + 1 == self.replay.rows().len() {
-                    self.replay.seek(0);
+                if !self.view.playing && at == self.last() {
+                    self.seek(0);
                 }
                 self.view.playing = !self.view.playing;
                 self.owed_s = 0.0;
@@ -110,25 +125,29 @@ impl Screen for ReplayScreen {
         if steps == 0 {
             return false;
         }
-        self.owed_s -= steps as f64 * self.replay.world().config().dt;
-        let at = self.replay.at();
-        self.replay.seek(at + steps);
-        if self.replay.at() + 1 == self.replay.rows().len() {
+        self.owed_s -= steps as f64 * self.dt();
+        let at = self.main().at();
+        self.seek((at + steps).min(self.last()));
+        if self.main().at() == self.last() {
             self.view.playing = false;
         }
         true
     }
 }
 
-/// Runs the replay screen until `q`; the terminal is restored on every way out.
-pub fn run(replay: Replay, view: ReplayView, colors: Colors) -> Result<(), TuiError> {
+/// Runs the replay screen until `q` (`replays`: the longest trace first, see
+/// [`ReplayView`]); the terminal is restored on every way out.
+pub fn run(replays: Vec<Replay>, view: ReplayView, colors: Colors) -> Result<(), TuiError> {
+    if replays.is_empty() {
+        return Ok(());
+    }
     if !terminal::is_terminal() || std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
         return Err(TuiError::NoTerminal);
     }
     let theme = Theme::new(colors);
     let stop = on_terminal(false, async |guard| {
         let mut screen = ReplayScreen {
-            replay,
+            replays,
             view,
             theme,
             scratch: FieldScratch::default(),

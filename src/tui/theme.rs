@@ -217,6 +217,21 @@ impl Theme {
         }
     }
 
+    /// The colour of the `k`-th other robot of a replay of several traces, and of its path:
+    /// the MF panel's colours in turn, bold (plain without colour).
+    pub fn racer(&self, k: usize) -> Style {
+        self.mf[(k + 1) % self.mf.len()].add_modifier(Modifier::BOLD)
+    }
+
+    /// That robot's mark: `●` in its colour, its number (2, 3, ...) without colour.
+    pub fn racer_char(&self, k: usize) -> char {
+        if self.color {
+            '●'
+        } else {
+            char::from_digit((k as u32 + 2).min(9), 10).unwrap_or('+')
+        }
+    }
+
     /// Colour of the path in a phase.
     pub fn phase(&self, phase: Phase) -> Style {
         if !self.color {

@@ -37,6 +37,20 @@ pub struct Scene<'a> {
     pub estimate: Option<Point2<f64>>,
     /// Where the robot is drawn (m): the world's robot, or a replayed trace's position.
     pub robot: Point2<f64>,
+    /// Other robots in the same world (a replay of several traces), drawn after the first.
+    pub others: &'a [Racer<'a>],
+}
+
+/// Another robot in a scene: its path and position, drawn in racer colour `k`
+/// ([`Theme::racer`]; numbered `k + 2` without colour).
+#[derive(Debug, Clone, Copy)]
+pub struct Racer<'a> {
+    /// Its path so far.
+    pub trace: &'a [TraceRow],
+    /// Where it is (m).
+    pub robot: Point2<f64>,
+    /// Its place among the others (0 for the second robot).
+    pub k: usize,
 }
 
 impl<'a> Scene<'a> {
@@ -70,6 +84,7 @@ impl<'a> Scene<'a> {
             },
             estimate: ep.navigator().estimate(),
             robot: ep.world().robot().position,
+            others: &[],
         }
     }
 }
@@ -339,7 +354,16 @@ pub fn render(
     if let Some(est) = scene.estimate {
         put(&est, '×', theme.estimate);
     }
+    for r in scene.others {
+        let style = theme.racer(r.k);
+        for row in r.trace {
+            put(&row.readings.position, theme.phase_char(row.phase), style);
+        }
+    }
     put(&world.config().source.position, '◎', theme.source);
+    for r in scene.others {
+        put(&r.robot, theme.racer_char(r.k), theme.racer(r.k));
+    }
     put(&scene.robot, '●', theme.robot);
 
     axes(
