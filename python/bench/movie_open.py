@@ -8,7 +8,9 @@ ceilings use (sim::cost::MOVIE_VALUE_S, 10 ns; MOVIE_HDF5_VALUE_S, 25 ns for HDF
     python python/bench/movie_open.py FRAMES [ANFIS_OSL]   # e.g. 600 target/release/anfis-osl
 
 With `--tiles` after them, HDF5 files of the same frames in gzip chunks of one frame down to
-4 x 4 pixels, against MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S (25 us) / values a chunk.
+4 x 4 pixels, against MOVIE_HDF5_VALUE_S + MOVIE_HDF5_CHUNK_S (25 us) / values a chunk; with
+`--zarr-tiles`, Zarr datasets in chunks of 8 frames, whole down to 4 x 4 pixels, against
+MOVIE_VALUE_S + MOVIE_ZARR_CHUNK_S / values a chunk.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ NY, NX, FPS = 256, 320, 10.0
 MOVIE_VALUE_S = 10e-9
 MOVIE_HDF5_VALUE_S = 25e-9
 MOVIE_HDF5_CHUNK_S = 25e-6
+MOVIE_ZARR_CHUNK_S = 15e-6
 
 
 def frames(n: int) -> np.ndarray:
@@ -115,7 +118,30 @@ def tiles(n: int, cli: str) -> None:
                   f" {est / s:.1f}x |")
 
 
+def zarr_tiles(n: int, cli: str) -> None:
+    c = frames(n)
+    with tempfile.TemporaryDirectory() as d:
+        dir = Path(d)
+        print(f"{n} frames of {NY} x {NX} float32, Zarr (zarr-python's default Blosc)")
+        print("| chunk (t, y, x) | open (s) | per value (ns) | per chunk (us) | estimate / measured |")
+        print("|---|---|---|---|---|")
+        for ch in [(8, NY, NX), (8, 64, 64), (8, 16, 16), (8, 4, 4)]:
+            z = dir / f"t{ch[1]}x{ch[2]}.zarr"
+            root = zarr.open_group(str(z), mode="w")
+            arr = root.create_dataset("concentration", data=c, chunks=ch, dtype="f4")
+            arr.attrs["_ARRAY_DIMENSIONS"] = ["t", "y", "x"]
+            root.attrs.update(schema_version="1.0.0", fps=FPS, source_dtype="float32",
+                              pixel_to_grid=[1.0, 1.0], origin=[0.0, 0.0],
+                              extent=[float(NY), float(NX)])
+            (z / "manifest.json").write_text(json.dumps({"source_dtype": "float32", "cli_args": ["bench"]}))
+            s = open_s(cli, dir, z)
+            per_chunk = int(np.prod(ch))
+            est = c.size * (MOVIE_VALUE_S + MOVIE_ZARR_CHUNK_S / per_chunk)
+            print(f"| {ch} | {s:.2f} | {s / c.size * 1e9:.1f} | {s / (c.size / per_chunk) * 1e6:.1f} |"
+                  f" {est / s:.1f}x |")
+
+
 if __name__ == "__main__":
-    args = [a for a in sys.argv[1:] if a != "--tiles"]
-    run = tiles if "--tiles" in sys.argv else main
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    run = tiles if "--tiles" in sys.argv else zarr_tiles if "--zarr-tiles" in sys.argv else main
     run(int(args[0]), args[1] if len(args) > 1 else "anfis-osl")

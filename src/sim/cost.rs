@@ -63,6 +63,11 @@ pub const MOVIE_HDF5_VALUE_S: f64 = 25e-9;
 /// `python python/bench/movie_open.py 100 BIN --tiles` (gzip chunks of 4 x 4 to 64 x 64
 /// pixels a frame), so a movie in small tiles is costed as it runs.
 pub const MOVIE_HDF5_CHUNK_S: f64 = 25e-6;
+/// What each chunk of a Zarr movie costs besides its values (s): 6.7 us measured quiet,
+/// 11.2 us with a build beside it, by `python python/bench/movie_open.py 100 BIN
+/// --zarr-tiles` (Blosc chunks of 8 frames of 4 x 4 pixels), so a movie in small chunks is
+/// costed as it runs.
+pub const MOVIE_ZARR_CHUNK_S: f64 = 15e-6;
 /// Decoded movie frames held at most (bytes): a movie is read a chunk of frames at a time
 /// and never held whole.
 pub const MOVIE_CACHE_BYTES: usize = 64 << 20;

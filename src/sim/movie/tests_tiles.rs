@@ -171,3 +171,15 @@ fn a_nan_in_a_tile_is_located_in_the_frame() {
         "{e}"
     );
 }
+
+#[test]
+fn a_zarr_movie_in_small_chunks_costs_its_chunks_on_opening() {
+    use super::source::FrameSource;
+    use crate::sim::cost::{MOVIE_VALUE_S, MOVIE_ZARR_CHUNK_S};
+    let dir = tempfile::tempdir().unwrap();
+    let small = write(dir.path(), "small.zarr", 2, [1, 2, 2]);
+    let whole = write(dir.path(), "whole.zarr", 2, [2, 6, 7]);
+    let value_s = |p: &Path| super::zarr::ZarrSource::open(p).unwrap().value_s();
+    assert_eq!(value_s(&small), MOVIE_VALUE_S + MOVIE_ZARR_CHUNK_S / 4.0);
+    assert_eq!(value_s(&whole), MOVIE_VALUE_S + MOVIE_ZARR_CHUNK_S / 84.0);
+}

@@ -360,6 +360,20 @@ impl FrameSource for ZarrSource {
             ArrayMetadata::V3(_) => 1,
         }
     }
+    // A value's decoding, and its share of its chunk's fixed cost (small chunks dominate).
+    fn value_s(&self) -> f64 {
+        use crate::sim::cost::{MOVIE_VALUE_S, MOVIE_ZARR_CHUNK_S};
+        let vars = [Var::Concentration, Var::WindU, Var::WindV];
+        (vars.iter().filter_map(|&v| self.array(v)))
+            .map(|a| {
+                let values: f64 = match a.metadata() {
+                    ArrayMetadata::V2(m) => m.chunks.iter().map(|c| c.get() as f64).product(),
+                    ArrayMetadata::V3(_) => 1.0,
+                };
+                MOVIE_VALUE_S + MOVIE_ZARR_CHUNK_S / values.max(1.0)
+            })
+            .fold(0.0, f64::max)
+    }
     fn read(&self, var: Var, t0: usize, t1: usize) -> Result<Vec<f32>, MovieError> {
         let whole = Rect {
             y0: 0,
