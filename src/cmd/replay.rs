@@ -24,6 +24,12 @@ pub struct Args {
     /// The seed it ran with [default: the preset's episode.seed].
     #[arg(long)]
     pub seed: Option<u64>,
+    /// The source position X,Y (m) it ran with (`run --source`).
+    #[arg(long, value_parser = super::common::parse_point, allow_hyphen_values = true)]
+    pub source: Option<anfis_osl::sim::Point2<f64>>,
+    /// It ran with `run --random-layout`.
+    #[arg(long)]
+    pub random_layout: bool,
     /// The recorded plume it ran in, if any (docs/recorded-plumes.md).
     #[arg(long, value_name = "MOVIE")]
     pub plume_movie: Option<PathBuf>,
@@ -50,6 +56,12 @@ fn parse_size(s: &str) -> Result<(u16, u16), String> {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     let preset = with_plume_movie(load_preset(&args.preset)?, args.plume_movie.as_deref())?;
+    let sources: Vec<_> = args.source.into_iter().collect();
+    let placed =
+        super::common::place_sources(vec![(String::new(), preset)], &sources, args.random_layout)?;
+    let Some((_, preset)) = placed.into_iter().next() else {
+        anyhow::bail!("no preset");
+    };
     let seed = args.seed.unwrap_or(preset.episode.seed);
     let name = args.preset.file_stem().map_or_else(
         || args.preset.display().to_string(),

@@ -63,7 +63,7 @@ impl Replay {
             return Err(bad(
                 Some(2),
                 format!(
-                    "the trace starts at ({}, {}) m, but {} with seed {seed} starts the robot at ({}, {}) m: give the preset and seed the search ran with",
+                    "the trace starts at ({}, {}) m, but {} with seed {seed} starts the robot at ({}, {}) m: give the --preset, --seed, --source and --random-layout it ran with",
                     first.x, first.y, name, start.x, start.y
                 ),
             ));
@@ -90,7 +90,7 @@ impl Replay {
                 return Err(bad(
                     Some(k + 2),
                     format!(
-                        "at t {:.1} s the trace read rho {} and wind ({}, {}) m/s at ({}, {}) m, where {name} with seed {seed} gives rho {rho} and wind ({}, {}) m/s: it is not a search of this world (give the --preset, --seed and --plume-movie it ran with)",
+                        "at t {:.1} s the trace read rho {} and wind ({}, {}) m/s at ({}, {}) m, where {name} with seed {seed} gives rho {rho} and wind ({}, {}) m/s: it is not a search of this world (give the --preset, --seed, --source, --random-layout and --plume-movie it ran with)",
                         r.t, r.rho, r.wind.x, r.wind.y, r.position.x, r.position.y, wind.x, wind.y
                     ),
                 ));
