@@ -42,7 +42,7 @@ pub struct Scene<'a> {
 }
 
 /// Another robot in a scene: its path and position, drawn in racer colour `k`
-/// ([`Theme::racer`]; numbered `k + 2` without colour).
+/// (`Theme::racer`; numbered `k + 2` without colour).
 #[derive(Debug, Clone, Copy)]
 pub struct Racer<'a> {
     /// Its path so far.
