@@ -5,7 +5,7 @@
 
 use super::preset::Preset;
 use super::trace::TraceRow;
-use crate::base::Checked;
+use crate::base::{Allow, Checked, Estimate};
 use crate::experiment::ExperimentError;
 use crate::sim::World;
 use crate::sim::geom::distance;
@@ -42,6 +42,9 @@ impl Replay {
             line,
             what,
         };
+        if rows.is_empty() {
+            return Err(bad(None, "the trace has no rows".into()));
+        }
         let p = preset.for_seed(seed);
         let ep = &p.episode;
         let most = (ep.time_limit_s / ep.dt).ceil() as usize + 1;
@@ -68,6 +71,24 @@ impl Replay {
                 ),
             ));
         }
+        // Simulating the world to the trace's end, and the copies kept of it, checked before
+        // any of it is done.
+        let whole = super::cost::world(&p);
+        let share = (ep.warmup_s + rows.len() as f64 * ep.dt) / (ep.warmup_s + ep.time_limit_s);
+        let copies = (rows.len() / CHECKPOINT_STEPS + 2) as f64;
+        let estimate = Estimate::new(whole.cpu_s * share.min(1.0), whole.bytes * copies);
+        crate::base::cost::check(
+            format!("replaying {file}"),
+            estimate,
+            || {
+                format!(
+                    "{} rows, and a copy of the world every {CHECKPOINT_STEPS} steps",
+                    rows.len()
+                )
+            },
+            Allow::flag(false),
+        )
+        .map_err(|e| bad(None, e.to_string()))?;
         let threshold = p.sensor.threshold;
         for r in &mut rows {
             r.readings.detected = r.readings.rho > threshold;

@@ -25,7 +25,6 @@ pub struct Movie {
     cache: Mutex<FrameCache>,
 }
 
-/// The container `path` is, opened (not yet scanned).
 /// How `source` cuts `var`'s frames into tiles: its chunks in y and x, or one value a frame
 /// for a uniform wind.
 fn tiling(source: &dyn FrameSource, var: Var) -> Tiling {
@@ -39,6 +38,7 @@ fn tiling(source: &dyn FrameSource, var: Var) -> Tiling {
     }
 }
 
+/// The container `path` is, opened (not yet scanned).
 fn source(path: &Path) -> Result<Box<dyn FrameSource>, MovieError> {
     let meta = std::fs::metadata(path).map_err(|e| MovieError::io(path, "the movie", e))?;
     let ext = path
