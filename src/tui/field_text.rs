@@ -24,6 +24,12 @@ pub fn field_text(scene: &Scene<'_>, width: u16, height: u16) -> String {
         &mut buf,
         false,
     );
+    buffer_text(&buf)
+}
+
+/// A drawn buffer's characters, one line per row, trailing spaces cut.
+pub(crate) fn buffer_text(buf: &Buffer) -> String {
+    let (width, height) = (buf.area.width, buf.area.height);
     let mut out = String::with_capacity(usize::from(width + 1) * usize::from(height));
     for y in 0..height {
         let line: String = (0..width)

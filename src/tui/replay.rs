@@ -206,13 +206,5 @@ pub fn replay_text(replays: &[Replay], view: &ReplayView, width: u16, height: u1
         &mut buf,
         "",
     );
-    let mut out = String::new();
-    for y in 0..height {
-        let line: String = (0..width)
-            .filter_map(|x| buf.cell((x, y)).map(|c| c.symbol().to_string()))
-            .collect();
-        out.push_str(line.trim_end());
-        out.push('\n');
-    }
-    out
+    super::field_text::buffer_text(&buf)
 }
