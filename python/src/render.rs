@@ -87,7 +87,7 @@ pub fn text(name: &str, ep: &Episode, width: u16, height: u16) -> Result<String,
         map: None,
         estimate: None,
         robot: ep.world().robot().position,
-        others: &[],
+        others: Vec::new(),
     };
     Ok(anfis_osl::tui::field_text(&scene, width, height))
 }

@@ -46,6 +46,10 @@ pub struct Args {
     /// Play this plume movie (Zarr folder, .npy or HDF5 file) as the opened preset's plume.
     #[arg(long, value_name = "MOVIE")]
     pub plume_movie: Option<PathBuf>,
+    /// Race this navigator (zigzag, moth, bayes, infotaxis, anfis) or model file beside the
+    /// first one, in the same world; up to 3 times (R in the dashboard sets a race too).
+    #[arg(long, value_name = "NAV|MODEL")]
+    pub race: Vec<String>,
 }
 
 /// Exits with 2 and one line when there is no terminal, with 128 + the signal's number when
@@ -77,5 +81,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         paused: args.paused,
         mouse: args.mouse,
         plume_movie: args.plume_movie,
+        race: args.race,
     }))
 }

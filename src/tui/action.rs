@@ -15,6 +15,7 @@ pub enum Action {
     NewSeed,
     NextNavigator,
     SwitchNavigator,
+    Race,
     ToggleMap,
     ToggleAuto,
     FocusNext,
@@ -39,7 +40,7 @@ pub enum Action {
 
 impl Action {
     /// Every action, in the order of the help and the key table.
-    pub const ALL: [Action; 30] = [
+    pub const ALL: [Action; 31] = [
         Action::Quit,
         Action::Help,
         Action::Pause,
@@ -50,6 +51,7 @@ impl Action {
         Action::NewSeed,
         Action::NextNavigator,
         Action::SwitchNavigator,
+        Action::Race,
         Action::ToggleMap,
         Action::ToggleAuto,
         Action::FocusNext,
@@ -85,6 +87,7 @@ impl Action {
             Action::NewSeed => "new_seed",
             Action::NextNavigator => "next_navigator",
             Action::SwitchNavigator => "switch_navigator",
+            Action::Race => "race",
             Action::ToggleMap => "toggle_map",
             Action::ToggleAuto => "toggle_auto",
             Action::FocusNext => "focus_next",
@@ -121,6 +124,7 @@ impl Action {
             Action::NewSeed => "seed",
             Action::NextNavigator => "nav",
             Action::SwitchNavigator => "nav now",
+            Action::Race => "race",
             Action::ToggleMap => "map",
             Action::ToggleAuto => "auto",
             Action::FocusNext => "panel",
@@ -157,6 +161,7 @@ impl Action {
             Action::NewSeed => "Restart the episode with the next seed",
             Action::NextNavigator => "Choose the next navigator (used from the next reset)",
             Action::SwitchNavigator => "Switch to the next navigator now (restarts the episode)",
+            Action::Race => "Race up to 3 more navigators or models in this world (prompt)",
             Action::ToggleMap => "Show or hide the Bayesian probability map",
             Action::ToggleAuto => "Start the next episode by itself when one ends",
             Action::FocusNext => "Next panel of the right column (the focused one is shown)",

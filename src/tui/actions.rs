@@ -118,6 +118,7 @@ impl App {
                 }
             }
             Action::LoadModel => self.open_prompt(Purpose::LoadModel),
+            Action::Race => self.open_prompt(Purpose::Race),
             Action::EditPreset => {
                 self.mode = Mode::Form(Form::from_preset(
                     self.preset().get(),

@@ -164,6 +164,27 @@ pub fn check(p: &Preset, nav: NavigatorKind) -> Result<Cost, String> {
     }
 }
 
+/// The estimate if a race of `navs` (the episode's navigator first) can run on `p`: every
+/// navigator's bounds, and one control step of every robot's copy of the world within
+/// [`MAX_STEP_S`] (each copy simulates the world again).
+pub fn check_race(p: &Preset, navs: &[NavigatorKind]) -> Result<Cost, String> {
+    let mut c = estimate(p);
+    for &nav in navs {
+        c = check(p, nav).map_err(|e| format!("{nav}: {e}"))?;
+    }
+    let n = navs.len() as f64;
+    if !within(n * c.step_s, MAX_STEP_S) {
+        return Err(format!(
+            "too costly for the dashboard: a race of {} robots would take about {} a control \
+             step (at most {}; each robot's world is simulated again)",
+            navs.len(),
+            ms(n * c.step_s),
+            ms(MAX_STEP_S)
+        ));
+    }
+    Ok(c)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

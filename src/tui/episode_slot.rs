@@ -1,14 +1,16 @@
 //! The dashboard's episode and what goes with it: the running episode, its seed and navigator
 //! (and the name the statistics give it), the navigator the next reset uses, the episodes being
 //! built (the next seed's, and a costly warm-up a reset asked for), how the last one ended,
-//! and the playback (paused, the clock, auto-next). Changed only through its methods; the
+//! the race beside it (`race.rs`), and the playback (paused, the clock, auto-next). Changed only through its methods; the
 //! lifecycle that needs the preset and the model is `episodes.rs`.
 
 use crate::experiment::{Episode, NavigatorKind, Outcome};
+use crate::sim::World;
 
 use super::clock::Clock;
 use super::error::TuiError;
 use super::prefetch::Prefetch;
+use super::race::Race;
 
 /// How an episode ended, for the status panel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,6 +44,8 @@ pub struct EpisodeSlot {
     clock: Clock,
     /// Start the next episode (next seed) when one ends.
     auto_next: bool,
+    /// The searches racing beside the episode, and who races.
+    race: Race,
 }
 
 impl EpisodeSlot {
@@ -61,12 +65,40 @@ impl EpisodeSlot {
             paused: false,
             clock: Clock::default(),
             auto_next: true,
+            race: Race::default(),
         }
     }
 
     /// The running episode.
     pub fn get(&self) -> &Episode {
         &self.episode
+    }
+    /// The race beside it.
+    pub fn race(&self) -> &Race {
+        &self.race
+    }
+    /// The race, to change who races or start and count its searches.
+    pub fn race_mut(&mut self) -> &mut Race {
+        &mut self.race
+    }
+    /// The race and the episode, to start the race beside it.
+    pub fn race_and_episode(&mut self) -> (&mut Race, &Episode) {
+        (&mut self.race, &self.episode)
+    }
+    /// Whether the episode and every search racing beside it have ended.
+    pub fn over(&self) -> bool {
+        self.episode.outcome().is_some() && self.race.ended()
+    }
+    /// The world as far as it has run: the episode's, or a rival's that runs on after the
+    /// episode ended (the copies are one world at equal times).
+    pub fn world(&self) -> &World {
+        self.race
+            .rivals()
+            .iter()
+            .map(|r| r.episode().world())
+            .fold(self.episode.world(), |a, b| {
+                if b.time_s() > a.time_s() { b } else { a }
+            })
     }
     /// Its seed (the next reset's, once changed).
     pub fn seed(&self) -> u64 {
@@ -174,13 +206,15 @@ impl EpisodeSlot {
         self.recorded = false;
         self.clock.clear();
     }
-    /// Takes one control step unless the episode has ended; true when it took one.
+    /// Takes one control step of the episode and of every search racing beside it, each
+    /// unless it has ended; true when any took one.
     pub fn step(&mut self) -> bool {
-        if self.episode.outcome().is_some() {
-            return false;
+        let mut stepped = self.race.step();
+        if self.episode.outcome().is_none() {
+            self.episode.step();
+            stepped = true;
         }
-        self.episode.step();
-        true
+        stepped
     }
     /// How the episode ended, the first time this is asked after it ended (it is counted
     /// once); `None` while it runs or once counted.

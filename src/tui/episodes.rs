@@ -98,13 +98,11 @@ impl App {
                 self.cut_short();
                 // The model by its file name, or its name without what is in parentheses.
                 let label = match (nav, self.model().name()) {
-                    (NavigatorKind::Anfis, Some(name)) => {
-                        let file = name.rsplit('/').next().unwrap_or(name);
-                        format!("anfis:{}", file.split(" (").next().unwrap_or(file))
-                    }
+                    (NavigatorKind::Anfis, Some(name)) => super::race::anfis_label(name),
                     _ => nav.to_string(),
                 };
                 self.episode_mut().install(e, nav, label, seed);
+                self.start_race(seed);
             }
             Err(e) => self.halt(format!("cannot start {nav} on seed {seed}: {e}")),
         }
@@ -135,8 +133,11 @@ impl App {
             if self.episode_mut().step() {
                 taken += 1;
             }
+            self.record_rival_ends();
             if self.episode().get().outcome().is_some() {
                 self.record_end();
+            }
+            if self.episode().over() {
                 if !self.episode().auto_next() {
                     self.episode_mut().set_paused(true);
                     break;
@@ -144,7 +145,7 @@ impl App {
                 let seed = next_seed(self.episode().seed());
                 self.episode_mut().set_seed(seed);
                 self.reset();
-                if self.episode().building().is_some() || self.episode().get().outcome().is_some() {
+                if self.episode().building().is_some() || self.episode().over() {
                     break;
                 }
             }
@@ -156,6 +157,16 @@ impl App {
     /// the statistics' cut column, a line in the log. Called before it is replaced, with the
     /// preset it ran on in place.
     pub fn cut_short(&mut self) {
+        let seed = self.episode().running_seed();
+        let start = self.preset().get().robot.start;
+        let preset = self.preset().name().to_string();
+        for (nav, time_s) in self.episode_mut().race_mut().take_cut() {
+            self.stats_mut().push_cut(&preset, &nav, start);
+            self.say(
+                Level::Episode,
+                format!("{nav}, seed {seed}: cut short at {time_s:.1} s (stats: cut)"),
+            );
+        }
         if !self.episode_mut().take_cut() {
             return;
         }
@@ -169,6 +180,45 @@ impl App {
             Level::Episode,
             format!("{nav}, seed {seed}: cut short at {time_s:.1} s (stats: cut)"),
         );
+    }
+
+    /// Starts the searches racing beside the episode just installed, if a race is on; when
+    /// one cannot be built the race ends, saying why.
+    fn start_race(&mut self, seed: u64) {
+        if !self.episode().race().on() {
+            return;
+        }
+        // The preset may have changed since the race was set (the form, another preset).
+        let entries = self.episode().race().entries().to_vec();
+        if let Err(why) = self.check_race(&entries) {
+            self.episode_mut().race_mut().set_entries(Vec::new());
+            self.say(Level::Error, format!("the race ends: {why}"));
+            return;
+        }
+        let preset = self.preset().get().clone();
+        let (race, leader) = self.episode_mut().race_and_episode();
+        if let Err(e) = race.start(leader, &preset, seed) {
+            race.set_entries(Vec::new());
+            self.say(Level::Error, format!("the race ends: {e}"));
+        }
+    }
+
+    /// Counts the searches racing beside the episode that have ended (each once): the
+    /// statistics and a line in the log each.
+    fn record_rival_ends(&mut self) {
+        let ended = self.episode_mut().race_mut().take_ends();
+        let start = self.preset().get().robot.start;
+        for result in ended {
+            self.say(Level::Episode, end_line(&result));
+            let preset = self.preset().name().to_string();
+            self.stats_mut().push(EpisodeRecord {
+                preset,
+                navigator: result.navigator.clone(),
+                start_x: start.x,
+                start_y: start.y,
+                result,
+            });
+        }
     }
 
     /// Counts an ended episode (once): the statistics, the status panel, a line in the log.
@@ -202,15 +252,7 @@ impl App {
             time_s: result.time_s,
             seed,
         });
-        let words = match outcome {
-            Outcome::Found => "found the source in",
-            Outcome::TimeLimit => "time limit at",
-            Outcome::WrongDeclaration => "declared the wrong place at",
-        };
-        self.say(
-            Level::Episode,
-            format!("{navigator}, seed {seed}: {words} {:.1} s", result.time_s),
-        );
+        self.say(Level::Episode, end_line(&result));
         let preset = self.preset().name().to_string();
         self.stats_mut().push(EpisodeRecord {
             preset,
@@ -220,4 +262,17 @@ impl App {
             result,
         });
     }
+}
+
+/// The log's line for an ended search: `moth, seed 3: found the source in 61.8 s`.
+fn end_line(r: &EpisodeResult) -> String {
+    let words = match r.outcome {
+        Outcome::Found => "found the source in",
+        Outcome::TimeLimit => "time limit at",
+        Outcome::WrongDeclaration => "declared the wrong place at",
+    };
+    format!(
+        "{}, seed {}: {words} {:.1} s",
+        r.navigator, r.seed, r.time_s
+    )
 }

@@ -58,6 +58,7 @@ impl App {
             Purpose::SavePreset => fresh_path(Path::new("presets"), "custom", "ron"),
             Purpose::ExportStats => fresh_path(Path::new("presets"), "dashboard-episodes", "csv"),
             Purpose::Watch => PathBuf::new(),
+            Purpose::Race => PathBuf::from(self.race_line()),
         }
     }
 
@@ -130,6 +131,14 @@ impl App {
                 self.mode = Mode::Watch(Box::new(super::watch::WatchView::new(&path, None)));
                 return;
             }
+            Purpose::Race => match self.set_race(&path.to_string_lossy()) {
+                Ok(done) => {
+                    self.mode = Mode::Normal;
+                    self.say(Level::Info, done);
+                    return;
+                }
+                Err(e) => Err(Refusal::CannotRun(e).into()),
+            },
         };
         match result {
             Ok(done) => {

@@ -31,6 +31,7 @@ fn default_keys(a: Action) -> Vec<Key> {
         Action::NewSeed => vec![Key::ch('s')],
         Action::NextNavigator => vec![Key::ch('n')],
         Action::SwitchNavigator => vec![Key::ch('N')],
+        Action::Race => vec![Key::ch('R')],
         Action::ToggleMap => vec![Key::ch('m')],
         Action::ToggleAuto => vec![Key::ch('a')],
         Action::FocusNext => vec![Key::plain(KeyCode::Tab)],

@@ -56,6 +56,8 @@ pub(crate) mod model_slot;
 pub(crate) mod prefetch;
 pub(crate) mod preset_slot;
 pub(crate) mod prompt;
+pub(crate) mod race;
+mod racing;
 pub(crate) mod render;
 mod replay;
 mod replay_screen;
@@ -124,6 +126,8 @@ pub struct Options {
     /// `plume_movie` section's path, the section's other settings kept), as `run
     /// --plume-movie`; presets opened later play their own sections.
     pub plume_movie: Option<PathBuf>,
+    /// Navigators or model files racing beside the episode's (up to 3; `--race`).
+    pub race: Vec<String>,
 }
 
 pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
@@ -208,8 +212,14 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         }
         app.episode_mut().choose(k);
     }
-    // With a model that can drive, the dashboard opens on the anfis navigator.
-    if app.episode().next_nav() != app.episode().nav() || opts.seed.is_some() {
+    if !opts.race.is_empty() {
+        // (Restarts the episode with the race.)
+        let said = app
+            .set_race(&opts.race.join(" "))
+            .map_err(|e| TuiError::Flag(format!("--race: {e}")))?;
+        app.say(Level::Info, said);
+    } else if app.episode().next_nav() != app.episode().nav() || opts.seed.is_some() {
+        // With a model that can drive, the dashboard opens on the anfis navigator.
         app.reset();
     }
     Ok(app)

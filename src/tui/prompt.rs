@@ -19,6 +19,8 @@ pub enum Purpose {
     OpenPreset,
     ExportStats,
     Watch,
+    /// Who races beside the episode (not a path: navigator names or model files).
+    Race,
 }
 
 impl Purpose {
@@ -31,6 +33,7 @@ impl Purpose {
             Purpose::OpenPreset => "open the preset",
             Purpose::ExportStats => "export the episodes (CSV) to",
             Purpose::Watch => "watch the training log (train --log)",
+            Purpose::Race => "race beside the episode (1-3 of moth bayes ... or model files)",
         }
     }
     fn writes(self) -> bool {
@@ -143,6 +146,10 @@ impl Prompt {
     /// Enter.
     pub fn submit(&mut self) -> Submit {
         let path = PathBuf::from(self.edit.text().trim());
+        // An empty race line ends the race.
+        if path.as_os_str().is_empty() && self.purpose == Purpose::Race {
+            return Submit::Go(path);
+        }
         if path.as_os_str().is_empty() {
             self.error = Some("type a file name".into());
             return Submit::Invalid;

@@ -156,7 +156,7 @@ pub fn render(
         map: None,
         estimate: main.row().estimate,
         robot: main.row().readings.position,
-        others: &others,
+        others,
     };
     field(
         &scene,

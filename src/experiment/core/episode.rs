@@ -40,6 +40,32 @@ impl Episode {
         }
     }
 
+    /// Another search of the same `preset` and `seed` by `nav`, in a copy of this episode's
+    /// world, or `None` once this one has taken a step. The world depends only on the
+    /// preset and the seed (the robot changes neither wind nor plume), so the copy is the
+    /// world [`Episode::new`] would build, without its warm-up: the new episode is bit for
+    /// bit the one `Episode::new(preset, nav, seed, keep_trace)` gives (the dashboard's race).
+    pub fn beside(
+        &self,
+        preset: &Checked<Preset>,
+        nav: Box<dyn Navigator>,
+        seed: u64,
+        keep_trace: bool,
+    ) -> Option<Self> {
+        if self.world.time_s() > 0.0 || self.search.last().is_some() {
+            return None;
+        }
+        let preset = preset.for_seed(seed);
+        let world = self.world.clone();
+        let search = Search::new(&preset, nav, seed, keep_trace, world.distance_to_source());
+        let readings = world.sense();
+        Some(Self {
+            world,
+            search,
+            readings,
+        })
+    }
+
     /// The world.
     pub fn world(&self) -> &World {
         &self.world
@@ -148,6 +174,36 @@ mod tests {
     use super::super::navigators::{NavigatorKind, build_navigator};
     use super::super::trace::{TraceWriter, write_trace};
     use super::*;
+
+    /// A search beside another (the dashboard's race) is the search built on its own: the
+    /// same trace bytes and result; none is built once the first has stepped.
+    #[test]
+    fn a_search_beside_another_is_the_one_built_alone() {
+        let p = Preset::parse("(episode: (warmup_s: 20.0, time_limit_s: 60.0))", "t").unwrap();
+        let nav = |k| build_navigator(k, &p, None).unwrap();
+        let mut first = Episode::new(&p, nav(NavigatorKind::Moth), 3, true);
+        let beside = first
+            .beside(&p, nav(NavigatorKind::Bayes), 3, true)
+            .unwrap();
+        let alone = run_episode(&p, nav(NavigatorKind::Bayes), 3, true);
+        let raced = beside.finish();
+        let bytes = |r: &EpisodeResult| {
+            let mut b = Vec::new();
+            write_trace(&mut b, &r.trace).unwrap();
+            b
+        };
+        assert_eq!(bytes(&raced), bytes(&alone));
+        assert_eq!(
+            (raced.outcome, raced.steps, raced.time_s.to_bits()),
+            (alone.outcome, alone.steps, alone.time_s.to_bits())
+        );
+        first.step();
+        assert!(
+            first
+                .beside(&p, nav(NavigatorKind::Bayes), 3, true)
+                .is_none()
+        );
+    }
 
     /// A trace written in chunks as the episode runs (`run --trace`) is the file of the
     /// whole trace, byte for byte, and the result is the same.

@@ -38,7 +38,7 @@ pub struct Scene<'a> {
     /// Where the robot is drawn (m): the world's robot, or a replayed trace's position.
     pub robot: Point2<f64>,
     /// Other robots in the same world (a replay of several traces), drawn after the first.
-    pub others: &'a [Racer<'a>],
+    pub others: Vec<Racer<'a>>,
 }
 
 /// Another robot in a scene: its path and position, drawn in racer colour `k`
@@ -58,16 +58,30 @@ impl<'a> Scene<'a> {
     pub fn of_app(app: &'a App) -> Self {
         let ep = app.episode().get();
         let nav = app.episode().nav();
+        // The plume as far as the race has run (a rival may run on after the episode ended).
+        let world = app.episode().world();
         // A recorded plume says so: the field is the movie's frame, not the simulator's.
-        let plume = match ep.world().environment().movie() {
+        let plume = match world.environment().movie() {
             Some(_) => "recorded plume",
             None => "plume",
         };
+        let rivals = app.episode().race().rivals();
+        let others = (rivals.iter().enumerate())
+            .map(|(k, r)| Racer {
+                trace: r.episode().trace(),
+                robot: r.episode().world().robot().position,
+                k,
+            })
+            .collect();
+        // A race names its size, not every navigator (the status lists them).
+        let who = match rivals.len() {
+            0 => nav.to_string(),
+            n => format!("race of {}", n + 1),
+        };
         Scene {
             title: format!(
-                "{plume} · {} · {} · seed {}",
+                "{plume} · {} · {who} · seed {}",
                 app.preset().name(),
-                nav,
                 app.episode().seed()
             ),
             phases: nav.phases(),
@@ -75,7 +89,7 @@ impl<'a> Scene<'a> {
             // navigator's finder) when they have one.
             estimate_legend: matches!(nav, NavigatorKind::Bayes | NavigatorKind::Infotaxis)
                 || ep.navigator().estimate().is_some(),
-            world: ep.world(),
+            world,
             trace: ep.trace(),
             map: if app.view().show_map() {
                 ep.navigator().map()
@@ -84,7 +98,7 @@ impl<'a> Scene<'a> {
             },
             estimate: ep.navigator().estimate(),
             robot: ep.world().robot().position,
-            others: &[],
+            others,
         }
     }
 }
@@ -354,14 +368,14 @@ pub fn render(
     if let Some(est) = scene.estimate {
         put(&est, '×', theme.estimate);
     }
-    for r in scene.others {
+    for r in &scene.others {
         let style = theme.racer(r.k);
         for row in r.trace {
             put(&row.readings.position, theme.phase_char(row.phase), style);
         }
     }
     put(&world.config().source.position, '◎', theme.source);
-    for r in scene.others {
+    for r in &scene.others {
         put(&r.robot, theme.racer_char(r.k), theme.racer(r.k));
     }
     put(&scene.robot, '●', theme.robot);

@@ -1,6 +1,6 @@
 //! The sensor and status panel, two readings a line so it fits 80 x 24: time and speed, rho
-//! and detection, wind, headings, phase, navigator, the episode's state, the toggles, the
-//! last result and the model in use.
+//! and detection, wind, headings, phase, navigator, the searches racing beside it (a line
+//! each), the episode's state, the toggles, the last result and the model in use.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -55,7 +55,11 @@ pub fn lines<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Line<'a>> {
     };
     let mut out = vec![Line::from(vec![
         Span::styled("time ", l),
-        Span::styled(format!("{:<10}", format!("{:.1} s", world.time_s())), v),
+        // The race's time: a rival runs on after the episode ended.
+        Span::styled(
+            format!("{:<10}", format!("{:.1} s", app.episode().world().time_s())),
+            v,
+        ),
         Span::styled(speed, v),
     ])];
     match ep.last() {
@@ -120,13 +124,15 @@ pub fn lines<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Line<'a>> {
         }
     };
     out.push(Line::styled(state.0, state.1));
+    // The searches racing beside it, after its own state.
+    out.extend(rival_lines(app, theme, room));
     out.push(Line::from(vec![
         Span::styled("auto ", l),
         Span::styled(format!("{} ", on(app.episode().auto_next())), v),
         Span::styled("map ", l),
         Span::styled(format!("{} ", on(app.view().show_map())), v),
         Span::styled("puffs ", l),
-        Span::styled(world.plume().len().to_string(), v),
+        Span::styled(app.episode().world().plume().len().to_string(), v),
     ]));
     if let Some(last) = app.episode().last_result() {
         let (what, short) = match last.outcome {
@@ -155,6 +161,45 @@ pub fn lines<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Line<'a>> {
     out
 }
 
+/// A line per search racing beside the episode: its mark (its number without colour), its
+/// name (shortened to the room, never its state) and its phase or how it ended and when.
+fn rival_lines<'a>(app: &App, theme: &Theme, room: usize) -> Vec<Line<'a>> {
+    let rivals = app.episode().race().rivals();
+    (rivals.iter().enumerate())
+        .map(|(k, r)| {
+            let ep = r.episode();
+            let t = ep.world().time_s();
+            let (state, style) = match ep.outcome() {
+                None => match ep.last() {
+                    Some((_, d)) => (d.phase.name().to_string(), theme.phase(d.phase)),
+                    None => ("-".to_string(), theme.dim),
+                },
+                Some(Outcome::Found) => (format!("found {t:.1} s"), theme.good),
+                Some(Outcome::TimeLimit) => (format!("time limit {t:.0} s"), theme.bad),
+                Some(Outcome::WrongDeclaration) => (format!("wrong place {t:.1} s"), theme.bad),
+            };
+            let mark = if theme.color {
+                format!("{} {} ", theme.racer_char(k), k + 2)
+            } else {
+                format!("{} ", k + 2)
+            };
+            let name_room = room.saturating_sub(mark.chars().count() + state.chars().count() + 1);
+            let label = &r.entry().label;
+            let name: String = if label.chars().count() <= name_room {
+                label.clone()
+            } else {
+                let keep = name_room.saturating_sub(1);
+                label.chars().take(keep).chain(['…']).collect()
+            };
+            Line::from(vec![
+                Span::styled(mark, theme.racer(k)),
+                Span::styled(format!("{name} "), theme.value),
+                Span::styled(state, style),
+            ])
+        })
+        .collect()
+}
+
 /// Rows the panel takes in a column `avail` rows high: all its lines (as [`lines`] makes
 /// them) and its borders when they fit, leaving a lower panel its rows.
 pub fn height(app: &App, avail: u16) -> u16 {
@@ -163,7 +208,8 @@ pub fn height(app: &App, avail: u16) -> u16 {
     } else {
         2
     };
-    let want = 2 + 1 + readings + 3 + u16::from(app.episode().last_result().is_some()) + 1;
+    let rivals = app.episode().race().rivals().len() as u16;
+    let want = 2 + 1 + readings + 3 + rivals + u16::from(app.episode().last_result().is_some()) + 1;
     want.min(avail.saturating_sub(super::LOWER_MIN_H)).max(6)
 }
 

@@ -49,7 +49,7 @@ fn draw(f: impl Fn(Point2<f64>, Point2<f64>, Point2<f64>) -> f64) -> (Buffer, Th
         }),
         estimate: None,
         robot,
-        others: &[],
+        others: Vec::new(),
     };
     let area = Rect::new(0, 0, W, H);
     let mut buf = Buffer::empty(area);

@@ -1,7 +1,7 @@
 //! The dashboard's tests without a terminal: state transitions ([`app`], [`training`],
 //! [`presets`]), what a quit key closes ([`close`]), saves, backups and autosaves
 //! ([`save`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
-//! insta snapshots ([`render`], [`screens`], the statistics [`stats`]), the maps over the plume ([`map`]), a recorded plume ([`movie`]), nothing
+//! insta snapshots ([`render`], [`screens`], the statistics [`stats`]), the maps over the plume ([`map`]), a recorded plume ([`movie`]), races ([`race`]), nothing
 //! cut at 80 x 24 ([`fit80`]), and the keymap table of docs/dashboard.md ([`docs`]). The
 //! end-to-end tests in tmux are `tests/tui_e2e.rs`.
 
@@ -16,6 +16,7 @@ mod map;
 mod mfs;
 mod movie;
 mod presets;
+mod race;
 mod render;
 mod save;
 mod screens;

@@ -30,6 +30,7 @@ fn options(dir: &Path, movie: PathBuf) -> Options {
         paused: false,
         mouse: false,
         plume_movie: Some(movie),
+        race: Vec::new(),
     }
 }
 
