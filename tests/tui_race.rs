@@ -1,7 +1,8 @@
 //! End to end: a race in the dashboard, in tmux at 80 x 24 from a folder outside the
 //! repository: the shipped FU-ANFIS model and the moth instructor in one world, two robots
 //! over one plume, and each search ending as `anfis-osl run` of its navigator and seed ends
-//! (the same outcome and time, read from the dashboard's message log). Needs tmux (CI
+//! (the same outcome and time, read from the dashboard's message log); `f` writes the view
+//! as text and SVG into `figures/` there. Needs tmux (CI
 //! installs it): fails without, never skips. Screens are polled, never slept for.
 
 mod tui_common;
@@ -77,6 +78,20 @@ fn a_race_of_moth_and_fu_anfis_ends_as_run_does_at_80x24() {
         assert!(braille_count(&field) > 20, "a plume on the field:\n{end}");
         assert!(field.matches('●').count() >= 1, "{end}");
         assert!(end.contains("● 2 moth "), "{end}");
+        // One key writes the view as text and SVG into figures/ of the folder it runs in.
+        s.keys("f");
+        s.expect(5.0, "frame written to");
+        let stem = format!("paper-test2-anfis-fu-anfis-vs-moth-seed{seed}");
+        let files: Vec<String> = std::fs::read_dir(dir.path().join("figures"))
+            .expect("figures/")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .filter(|n| n.starts_with(&stem))
+            .collect();
+        assert_eq!(files.len(), 2, "{files:?}");
+        let txt = files.iter().find(|n| n.ends_with(".txt")).expect(".txt");
+        let text = std::fs::read_to_string(dir.path().join("figures").join(txt)).expect("text");
+        assert!(text.contains(&format!("race of 2 · seed {seed}")), "{text}");
+        assert!(files.iter().any(|n| n.ends_with(".svg")), "{files:?}");
         s.keys("L");
         let log = s.expect(5.0, "messages: lines");
         for line in &expected {

@@ -82,5 +82,43 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         mouse: args.mouse,
         plume_movie: args.plume_movie,
         race: args.race,
+        figure: figure_writer(),
     }))
+}
+
+/// The figure layer's trajectory figure of an exported frame: the plume now (a 200 x 200
+/// picture of the area), every robot's path by phase, the source; without the `plot`
+/// feature, none (the dashboard then writes only the frame's text).
+#[cfg(feature = "plot")]
+fn figure_writer() -> Option<tui::FigureWriter> {
+    use anfis_osl::plot::trajectory::{self, Trace, TracePoint};
+    use anfis_osl::sim::{Picture, PictureGrid, Weighting};
+    Some(tui::FigureWriter(std::sync::Arc::new(
+        |f: &tui::FrameFigure<'_>, path: &std::path::Path| {
+            let mut picture = Picture::new(PictureGrid::covering(&f.preset.area, 200, 200));
+            f.world.picture(&mut picture, Weighting::Concentration);
+            let traces: Vec<Trace> = (f.paths.iter())
+                .map(|(label, rows)| Trace {
+                    label: label.clone(),
+                    points: (rows.iter())
+                        .map(|r| TracePoint {
+                            t: r.readings.t,
+                            x: r.readings.position.x,
+                            y: r.readings.position.y,
+                            phase: r.phase,
+                        })
+                        .collect(),
+                })
+                .collect();
+            let svg = trajectory::draw(f.preset, &picture, &traces, Some(&f.title));
+            anfis_osl::plot::write_figure(path, &svg)
+                .map(drop)
+                .map_err(|e| e.to_string())
+        },
+    )))
+}
+
+#[cfg(not(feature = "plot"))]
+fn figure_writer() -> Option<tui::FigureWriter> {
+    None
 }

@@ -35,12 +35,13 @@ pub enum Action {
     OpenPreset,
     SavePreset,
     ExportStats,
+    ExportFrame,
     Suspend,
 }
 
 impl Action {
     /// Every action, in the order of the help and the key table.
-    pub const ALL: [Action; 31] = [
+    pub const ALL: [Action; 32] = [
         Action::Quit,
         Action::Help,
         Action::Pause,
@@ -71,6 +72,7 @@ impl Action {
         Action::OpenPreset,
         Action::SavePreset,
         Action::ExportStats,
+        Action::ExportFrame,
         Action::Suspend,
     ];
 
@@ -107,6 +109,7 @@ impl Action {
             Action::OpenPreset => "open_preset",
             Action::SavePreset => "save_preset",
             Action::ExportStats => "export_stats",
+            Action::ExportFrame => "export_frame",
             Action::Suspend => "suspend",
         }
     }
@@ -144,6 +147,7 @@ impl Action {
             Action::OpenPreset => "open preset",
             Action::SavePreset => "save preset",
             Action::ExportStats => "export",
+            Action::ExportFrame => "frame",
             Action::Suspend => "suspend",
         }
     }
@@ -181,6 +185,7 @@ impl Action {
             Action::OpenPreset => "Open another preset file (file prompt, presets/)",
             Action::SavePreset => "Save the preset (file prompt, presets/)",
             Action::ExportStats => "Export the episodes behind the statistics as CSV",
+            Action::ExportFrame => "Write the view as text and an SVG figure (figures/)",
             Action::Suspend => "Suspend to the shell (fg resumes)",
         }
     }

@@ -134,6 +134,14 @@ impl App {
                     self.open_prompt(Purpose::ExportStats);
                 }
             }
+            Action::ExportFrame => {
+                // The text is the dashboard at the terminal's size (80 x 24 without one).
+                let size = crossterm::terminal::size().unwrap_or((80, 24));
+                match self.export_frame(size) {
+                    Ok(done) => self.say(Level::Info, done),
+                    Err(e) => self.say(Level::Error, format!("frame not written: {e}")),
+                }
+            }
             Action::Suspend => self.request_suspend(),
         }
     }

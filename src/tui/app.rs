@@ -12,6 +12,7 @@ use super::cost;
 pub use super::episode_slot::{EpisodeSlot, LastResult};
 use super::error::{Refusal, TuiError};
 use super::form::Form;
+use super::frame_export::FigureWriter;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
 use super::model::{self, Model};
@@ -74,6 +75,8 @@ pub struct App {
     root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     suspend: bool,
+    /// What draws an exported frame's figure (the binary's figure layer), if any.
+    figure: Option<FigureWriter>,
 }
 
 /// The owners, read and changed through their own methods.
@@ -143,6 +146,14 @@ impl App {
     pub fn take_suspend(&mut self) -> bool {
         std::mem::take(&mut self.suspend)
     }
+    /// What draws an exported frame's figure, if anything does.
+    pub fn figure_writer(&self) -> Option<&FigureWriter> {
+        self.figure.as_ref()
+    }
+    /// Exported frames get their figure drawn by `w`.
+    pub fn set_figure_writer(&mut self, w: Option<FigureWriter>) {
+        self.figure = w;
+    }
     /// The folder saves are confined to.
     pub fn root(&self) -> &Path {
         &self.root
@@ -176,6 +187,7 @@ impl App {
             save_on_quit: false,
             root: PathBuf::from("."),
             suspend: false,
+            figure: None,
         })
     }
 

@@ -51,6 +51,7 @@ fn default_keys(a: Action) -> Vec<Key> {
         Action::OpenPreset => vec![Key::ch('o')],
         Action::SavePreset => vec![Key::ch('W')],
         Action::ExportStats => vec![Key::ch('c')],
+        Action::ExportFrame => vec![Key::ch('f')],
         Action::Suspend => vec![Key::ctrl('z')],
     }
 }

@@ -46,6 +46,7 @@ mod field_text;
 pub(crate) mod files;
 pub(crate) mod form;
 pub(crate) mod form_ron;
+mod frame_export;
 pub(crate) mod input;
 pub(crate) mod keymap;
 pub(crate) mod keys;
@@ -128,9 +129,12 @@ pub struct Options {
     pub plume_movie: Option<PathBuf>,
     /// Navigators or model files racing beside the episode's (up to 3; `--race`).
     pub race: Vec<String>,
+    /// What draws an exported frame's figure (`f`); without one only its text is written.
+    pub figure: Option<FigureWriter>,
 }
 
 pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
+pub use frame_export::{FigureWriter, FrameFigure};
 /// The folder a training run is autosaved to, as `autosave-N.ron` (the next free N), on
 /// SIGHUP, SIGTERM, SIGINT and the quit dialog's `s`.
 pub const AUTOSAVE_DIR: &str = save::AUTOSAVE_DIR;
@@ -169,6 +173,7 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     app.preset_mut().rename(name);
     app.preset_mut().set_path(path);
     app.episode_mut().set_paused(opts.paused);
+    app.set_figure_writer(opts.figure.clone());
     let mut built_in = Vec::new();
     if app.preset().path().is_none() {
         built_in.push(SHIPPED_PRESET);

@@ -1,5 +1,5 @@
 //! Where the dashboard may write and how it writes without destroying anything: every save
-//! lands in `models/` or `presets/` of the folder it runs in (a path that leaves them through
+//! lands in `models/`, `presets/` or (exported frames) `figures/` of the folder it runs in (a path that leaves them through
 //! `..`, an absolute path or a symbolic link, or that goes through one of the two folders
 //! being itself a link, is [`Place::Outside`], written only once the user confirmed it); a
 //! file being replaced is first kept as a numbered backup (`NAME.~1~`, `~2~`, ... as `cp
@@ -11,8 +11,11 @@ use std::path::{Component, Path, PathBuf};
 
 use super::error::{Refusal, TuiError};
 
-/// The folders of the dashboard's folder that saves are confined to.
-pub const FOLDERS: [&str; 2] = ["models", "presets"];
+/// The folders of the dashboard's folder that saves are confined to (the prompts' saves to
+/// the first two; exported frames to [`FIGURES_DIR`]).
+pub const FOLDERS: [&str; 3] = ["models", "presets", FIGURES_DIR];
+/// The folder exported frames go to.
+pub const FIGURES_DIR: &str = "figures";
 /// The folder autosaves go to.
 pub const AUTOSAVE_DIR: &str = "models";
 /// Autosaves are `AUTOSAVE_STEM-N.ron`.

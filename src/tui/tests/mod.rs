@@ -1,7 +1,7 @@
 //! The dashboard's tests without a terminal: state transitions ([`app`], [`training`],
 //! [`presets`]), what a quit key closes ([`close`]), saves, backups and autosaves
 //! ([`save`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
-//! insta snapshots ([`render`], [`screens`], the statistics [`stats`]), the maps over the plume ([`map`]), a recorded plume ([`movie`]), races ([`race`]), nothing
+//! insta snapshots ([`render`], [`screens`], the statistics [`stats`]), the maps over the plume ([`map`]), a recorded plume ([`movie`]), races ([`race`]), exported frames (`frame`), nothing
 //! cut at 80 x 24 ([`fit80`]), and the keymap table of docs/dashboard.md ([`docs`]). The
 //! end-to-end tests in tmux are `tests/tui_e2e.rs`.
 
@@ -11,6 +11,8 @@ mod common;
 mod dialog;
 mod docs;
 mod fit80;
+#[cfg(feature = "plot")]
+mod frame;
 mod freeze;
 mod map;
 mod mfs;

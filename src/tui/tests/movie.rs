@@ -31,6 +31,7 @@ fn options(dir: &Path, movie: PathBuf) -> Options {
         mouse: false,
         plume_movie: Some(movie),
         race: Vec::new(),
+        figure: None,
     }
 }
 
