@@ -166,8 +166,39 @@ fn shade(level: usize) -> char {
 /// of the running navigator ([`NavigatorKind::phases`], so a new navigator needs nothing here).
 /// Where the full words do not fit in `room` columns, shorter ones are used (`src`, `est`),
 /// then the phases' first four letters, so nothing is cut at 80 columns.
-fn legend(theme: &Theme, phases: &[Phase], estimate: bool, room: usize) -> Line<'static> {
-    let build = |short: bool, phase_len: usize| {
+/// The colour scales: the plume's levels (half decades, `|` at the detection threshold:
+/// what is right of it the sensor detects) and, with a map drawn, the map's shades (2, 8 and
+/// 32 times the average cell). Only with colour: without, levels are dot densities.
+fn scales(theme: &Theme, map: bool) -> Vec<Span<'static>> {
+    let mut spans = vec![Span::raw("ρ")];
+    for l in 1..=LEVELS {
+        if l == LEVELS - 1 {
+            spans.push(Span::raw("|"));
+        }
+        spans.push(Span::styled("■", Style::new().fg(theme.plume[l])));
+    }
+    spans.push(Span::raw(" "));
+    if map {
+        spans.push(Span::raw("p"));
+        for k in 1..theme.map.len() {
+            spans.push(Span::styled(" ", Style::new().bg(theme.map[k])));
+        }
+        spans.push(Span::raw(" "));
+    }
+    spans
+}
+
+/// The bottom border: markers, the phases' path colours, the estimate, then the colour
+/// scales; where the room is short, words shorten first, then the scales go (the map's
+/// first).
+fn legend(
+    theme: &Theme,
+    phases: &[Phase],
+    estimate: bool,
+    map: bool,
+    room: usize,
+) -> Line<'static> {
+    let build = |short: bool, phase_len: usize, scale: Option<bool>| {
         let mut spans = vec![
             Span::styled(" ◎", theme.source),
             Span::raw(if short { " src " } else { " source " }),
@@ -188,13 +219,23 @@ fn legend(theme: &Theme, phases: &[Phase], estimate: bool, room: usize) -> Line<
             spans.push(Span::styled("×", theme.estimate));
             spans.push(Span::raw(if short { " est " } else { " estimate " }));
         }
+        if let Some(map) = scale.filter(|_| theme.color) {
+            spans.extend(scales(theme, map));
+        }
         Line::from(spans)
     };
-    [(false, usize::MAX), (true, usize::MAX), (true, 4)]
-        .into_iter()
-        .map(|(short, len)| build(short, len))
+    let forms = [(false, usize::MAX), (true, usize::MAX), (true, 4)];
+    let kept: &[Option<bool>] = if map {
+        &[Some(true), Some(false), None]
+    } else {
+        &[Some(false), None]
+    };
+    kept.iter()
+        .copied()
+        .flat_map(|s| forms.map(|(short, len)| (short, len, s)))
+        .map(|(short, len, s)| build(short, len, s))
         .find(|l| l.width() <= room)
-        .unwrap_or_else(|| build(true, 4))
+        .unwrap_or_else(|| build(true, 4, None))
 }
 
 /// Draws the field panel into `area`.
@@ -216,6 +257,7 @@ pub fn render(
         theme,
         scene.phases,
         scene.estimate_legend,
+        scene.map.is_some(),
         legend_room,
     ));
     let inner = block.inner(area);

@@ -66,9 +66,13 @@ fn draw(f: impl Fn(Point2<f64>, Point2<f64>, Point2<f64>) -> f64) -> (Buffer, Th
     (buf, theme)
 }
 
+/// Cells of the field shaded by the map (the bottom border, whose scale shows the shades,
+/// left out).
 fn shaded(buf: &Buffer, theme: &Theme) -> usize {
-    buf.content()
-        .iter()
+    let a = buf.area;
+    (a.y..a.y + a.height - 1)
+        .flat_map(|y| (a.x..a.x + a.width).map(move |x| (x, y)))
+        .filter_map(|p| buf.cell(p))
         .filter(|c| theme.map[1..].contains(&c.bg))
         .count()
 }
@@ -174,5 +178,32 @@ fn the_legend_names_the_estimate_for_every_navigator_that_draws_one() {
             let word = word.trim_end_matches('─');
             assert!(word == " est " || word == " estimate ", "{kind}: {legend}");
         }
+    }
+}
+
+/// The legend's colour scales: the plume's levels with the detection mark, and the map's
+/// shades where a map is drawn (from 120 columns); words shorten before a scale goes.
+#[test]
+fn the_legend_shows_the_colour_scales_that_fit() {
+    use crate::experiment::NavigatorKind;
+    for (kind, map) in [(NavigatorKind::Bayes, true), (NavigatorKind::Moth, false)] {
+        let mut a = super::common::app();
+        a.episode_mut().choose(kind);
+        a.reset();
+        a.advance(5);
+        for (w, h) in [(80, 24), (120, 40)] {
+            let s = super::render::screen(&a, w, h, Marker::Braille, true);
+            let bottom = s.lines().find(|l| l.contains("robot")).unwrap_or_default();
+            let legend = bottom.split('┘').next().unwrap_or_default();
+            assert!(legend.contains("ρ■■■■|■■"), "{kind} {w}x{h}: {legend}");
+            // (At 80 x 24 the map's scale does not fit beside the rest: it goes first.)
+            if w > 80 {
+                assert_eq!(legend.contains(" p   "), map, "{kind} {w}x{h}: {legend}");
+            }
+            assert!(legend.contains("zigzag "), "{kind} {w}x{h}: {legend}");
+        }
+        // Without colour the plume is dot density: no colour scale.
+        let plain = super::render::screen(&a, 80, 24, Marker::Braille, false);
+        assert!(!plain.contains('ρ'), "{plain}");
     }
 }
