@@ -27,6 +27,8 @@
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //!   `watch_lines`: the same as plain lines, without a terminal;
 //! - `field_text`: the field panel as plain text, for drawing a world outside the dashboard;
+//! - `race`: searches racing beside the episode in copies of its world, `racing`: setting one
+//!   on the app; `frame_export`: the view written as text and an SVG figure (`f`);
 //! - `render`: one file per panel.
 
 pub(crate) mod action;

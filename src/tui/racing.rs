@@ -44,12 +44,12 @@ impl App {
             return Ok(if was { "the race ends" } else { "no race" }.into());
         }
         self.check_race(&entries)?;
-        let names: Vec<String> = std::iter::once(self.episode().next_nav().to_string())
-            .chain(entries.iter().map(|e| e.label.clone()))
-            .collect();
+        let names: Vec<String> = entries.iter().map(|e| e.label.clone()).collect();
         self.episode_mut().race_mut().set_entries(entries);
         self.reset();
-        Ok(format!("race: {}", names.join(" vs ")))
+        // (The episode's name once it is installed: the anfis navigator with its model.)
+        let first = self.episode().nav_label().to_string();
+        Ok(format!("race: {first} vs {}", names.join(" vs ")))
     }
 
     /// Whether the preset bears a race of `entries` beside the next episode's navigator.

@@ -33,7 +33,7 @@ fn app(limit_s: f64, seed: u64) -> App {
 fn each_search_of_a_race_ends_as_its_own_run_and_is_counted() {
     let mut a = app(200.0, 4);
     let said = a.set_race("moth bayes").expect("a race of three");
-    assert_eq!(said, "race: anfis vs moth vs bayes");
+    assert_eq!(said, "race: anfis:fu-anfis.ron vs moth vs bayes");
     assert_eq!(a.episode().race().rivals().len(), 2);
     while !a.episode().over() {
         assert!(a.advance(500) > 0 || a.episode().over());
