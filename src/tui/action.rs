@@ -182,7 +182,7 @@ impl Action {
             Action::SaveModel => "Save the current ANFIS model (file prompt, models/)",
             Action::LoadModel => "Load an ANFIS model (file prompt, models/)",
             Action::EditPreset => "Edit every preset field, grouped, and apply them",
-            Action::OpenPreset => "Open another preset file (file prompt, presets/)",
+            Action::OpenPreset => "Open another preset, or replay a trace (.csv; prompt)",
             Action::SavePreset => "Save the preset (file prompt, presets/)",
             Action::ExportStats => "Export the episodes behind the statistics as CSV",
             Action::ExportFrame => "Write the view as text and an SVG figure (figures/)",

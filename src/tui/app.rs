@@ -20,6 +20,7 @@ use super::model_slot::ModelSlot;
 use super::prefetch;
 use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
+use super::replay_screen::ReplayPlayer;
 use super::stats::Stats;
 pub use super::train::{TrainStatus, Training};
 use super::train_run::TrainRun;
@@ -48,6 +49,8 @@ pub enum Mode {
     QuitSave,
     /// A training log followed full screen (`v`).
     Watch(Box<WatchView>),
+    /// A recorded search replayed full screen (`o` on a trace).
+    Replay(Box<ReplayPlayer>),
 }
 
 /// The dashboard's state: a few owners, each changed through its own methods, reached by

@@ -126,6 +126,15 @@ impl App {
                     }
                 })
             }
+            Purpose::OpenPreset if super::trace_open::is_trace(&path) => {
+                match self.open_trace(&path) {
+                    Ok(done) => {
+                        self.say(Level::Info, done);
+                        return;
+                    }
+                    Err(e) => Err(e),
+                }
+            }
             Purpose::OpenPreset => self.open_preset(&path),
             Purpose::Watch => {
                 self.mode = Mode::Watch(Box::new(super::watch::WatchView::new(&path, None)));

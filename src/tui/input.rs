@@ -7,6 +7,7 @@ use crossterm::event::{KeyCode, MouseEvent, MouseEventKind};
 use super::app::{App, Mode};
 use super::keymap::{Action, Key};
 use super::prompt::Submit;
+use super::replay_screen::KeyDid;
 
 /// New scroll position after a scrolling key (`None`: not one).
 fn scrolled(scroll: usize, key: Key) -> Option<usize> {
@@ -109,6 +110,15 @@ pub fn handle_key(app: &mut App, key: Key) {
             _ if action == Some(Action::Quit) => app.apply(Action::Quit),
             _ if action == Some(Action::Suspend) => app.apply(Action::Suspend),
             _ => {}
+        },
+        // ctrl-c quits the dashboard from here too; q and esc go back to it.
+        Mode::Replay(p) => match key.code {
+            KeyCode::Char('c') if key.ctrl => app.apply(Action::Quit),
+            _ => match p.key(key) {
+                KeyDid::Close => app.mode = Mode::Normal,
+                KeyDid::Suspend => app.apply(Action::Suspend),
+                KeyDid::Handled => {}
+            },
         },
     }
 }

@@ -71,6 +71,7 @@ pub(crate) mod terminal;
 #[cfg(test)]
 mod tests;
 pub(crate) mod theme;
+mod trace_open;
 pub(crate) mod train;
 pub(crate) mod train_cost;
 pub(crate) mod train_run;

@@ -30,7 +30,7 @@ impl Purpose {
             Purpose::SaveModel => "save the model to",
             Purpose::LoadModel => "load a model from",
             Purpose::SavePreset => "save the preset to",
-            Purpose::OpenPreset => "open the preset",
+            Purpose::OpenPreset => "open the preset (or a run --trace CSV to replay it)",
             Purpose::ExportStats => "export the episodes (CSV) to",
             Purpose::Watch => "watch the training log (train --log)",
             Purpose::Race => "race beside the episode (1-3 of moth bayes ... or model files)",

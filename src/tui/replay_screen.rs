@@ -20,20 +20,37 @@ const TICK: Duration = Duration::from_millis(50);
 /// The keys, as the screen's last line says them.
 pub const HINTS: &str = "←/→ step  pgup/pgdn 10 s  home/end  space play  +/- speed  q quits";
 
-struct ReplayScreen {
-    /// The longest trace first; every one at the same step (or its last).
-    replays: Vec<Replay>,
-    view: ReplayView,
-    theme: Theme,
-    scratch: FieldScratch,
-    tick: tokio::time::Interval,
-    /// Trace time owed to play (s), carried between ticks.
-    owed_s: f64,
-    quit: bool,
-    suspend: bool,
+/// What a key did to a replay.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KeyDid {
+    /// Moved, played or changed speed (or nothing).
+    Handled,
+    /// `q`, `esc` or `ctrl-c`: close the replay.
+    Close,
+    /// `ctrl-z`.
+    Suspend,
 }
 
-impl ReplayScreen {
+/// Replays with one cursor, moved by keys and by play at a speed: `anfis-osl replay`'s
+/// screen, and a trace opened in the dashboard (`o`).
+#[derive(Debug, Clone)]
+pub struct ReplayPlayer {
+    /// The longest trace first; every one at the same step (or its last).
+    pub replays: Vec<Replay>,
+    pub view: ReplayView,
+    /// Trace time owed to play (s), carried between ticks.
+    owed_s: f64,
+}
+
+impl ReplayPlayer {
+    /// `replays` (not empty: the longest first) shown as `view` says.
+    pub fn new(replays: Vec<Replay>, view: ReplayView) -> Self {
+        Self {
+            replays,
+            view,
+            owed_s: 0.0,
+        }
+    }
     fn main(&self) -> &Replay {
         &self.replays[0]
     }
@@ -63,37 +80,15 @@ impl ReplayScreen {
         };
         self.view.speed = SPEEDS[j];
     }
-}
 
-impl Screen for ReplayScreen {
-    fn done(&self) -> bool {
-        self.quit
-    }
-
-    fn take_suspend(&mut self) -> bool {
-        std::mem::take(&mut self.suspend)
-    }
-
-    fn draw(&mut self, f: &mut Frame<'_>) {
-        let area = f.area();
-        render(
-            &self.replays,
-            &self.view,
-            &self.theme,
-            &mut self.scratch,
-            area,
-            f.buffer_mut(),
-            HINTS,
-        );
-    }
-
-    fn key(&mut self, key: Key) {
+    /// One key.
+    pub fn key(&mut self, key: Key) -> KeyDid {
         let at = self.main().at();
         let ten = self.steps_of(10.0);
         match key.code {
-            KeyCode::Char('q') | KeyCode::Esc => self.quit = true,
-            KeyCode::Char('c') if key.ctrl => self.quit = true,
-            KeyCode::Char('z') if key.ctrl => self.suspend = true,
+            KeyCode::Char('q') | KeyCode::Esc => return KeyDid::Close,
+            KeyCode::Char('c') if key.ctrl => return KeyDid::Close,
+            KeyCode::Char('z') if key.ctrl => return KeyDid::Suspend,
             KeyCode::Right => self.seek((at + 1).min(self.last())),
             KeyCode::Left => self.seek(at.saturating_sub(1)),
             KeyCode::PageDown => self.seek((at + ten).min(self.last())),
@@ -112,15 +107,15 @@ impl Screen for ReplayScreen {
             KeyCode::Char('-') => self.speed(false),
             _ => {}
         }
+        KeyDid::Handled
     }
 
-    /// Play's ticks.
-    async fn wake(&mut self) -> bool {
-        self.tick.tick().await;
+    /// Play for `wall_s` seconds of wall time; whether the cursor moved.
+    pub fn play(&mut self, wall_s: f64) -> bool {
         if !self.view.playing {
             return false;
         }
-        self.owed_s += TICK.as_secs_f64() * self.view.speed;
+        self.owed_s += wall_s * self.view.speed;
         let steps = self.steps_of(self.owed_s);
         if steps == 0 {
             return false;
@@ -132,6 +127,62 @@ impl Screen for ReplayScreen {
             self.view.playing = false;
         }
         true
+    }
+}
+
+/// Two players are alike when they show the same traces at the same step, playing alike.
+impl PartialEq for ReplayPlayer {
+    fn eq(&self, o: &Self) -> bool {
+        let at = |p: &Self| p.replays.iter().map(Replay::at).collect::<Vec<_>>();
+        self.view.files == o.view.files
+            && (self.view.playing, self.view.speed) == (o.view.playing, o.view.speed)
+            && at(self) == at(o)
+    }
+}
+
+struct ReplayScreen {
+    player: ReplayPlayer,
+    theme: Theme,
+    scratch: FieldScratch,
+    tick: tokio::time::Interval,
+    quit: bool,
+    suspend: bool,
+}
+
+impl Screen for ReplayScreen {
+    fn done(&self) -> bool {
+        self.quit
+    }
+
+    fn take_suspend(&mut self) -> bool {
+        std::mem::take(&mut self.suspend)
+    }
+
+    fn draw(&mut self, f: &mut Frame<'_>) {
+        let area = f.area();
+        render(
+            &self.player.replays,
+            &self.player.view,
+            &self.theme,
+            &mut self.scratch,
+            area,
+            f.buffer_mut(),
+            HINTS,
+        );
+    }
+
+    fn key(&mut self, key: Key) {
+        match self.player.key(key) {
+            KeyDid::Close => self.quit = true,
+            KeyDid::Suspend => self.suspend = true,
+            KeyDid::Handled => {}
+        }
+    }
+
+    /// Play's ticks.
+    async fn wake(&mut self) -> bool {
+        self.tick.tick().await;
+        self.player.play(TICK.as_secs_f64())
     }
 }
 
@@ -147,12 +198,10 @@ pub fn run(replays: Vec<Replay>, view: ReplayView, colors: Colors) -> Result<(),
     let theme = Theme::new(colors);
     let stop = on_terminal(false, async |guard| {
         let mut screen = ReplayScreen {
-            replays,
-            view,
+            player: ReplayPlayer::new(replays, view),
             theme,
             scratch: FieldScratch::default(),
             tick: tokio::time::interval(TICK),
-            owed_s: 0.0,
             quit: false,
             suspend: false,
         };

@@ -160,8 +160,10 @@ impl Screen for Dashboard<'_> {
             self.train_started = None;
         }
         // A watched log is polled, a background warm-up looked at, while there is one.
-        let polling =
-            matches!(self.app.mode, Mode::Watch(_)) || self.app.episode().building().is_some();
+        let replaying = matches!(&self.app.mode, Mode::Replay(p) if p.view.playing);
+        let polling = matches!(self.app.mode, Mode::Watch(_))
+            || self.app.episode().building().is_some()
+            || replaying;
         tokio::select! {
             msg = self.app.training_mut().next_msg() => {
                 match msg {
@@ -186,10 +188,14 @@ impl Screen for Dashboard<'_> {
             }
             _ = sleep_until(self.next_poll.into()), if polling => {
                 let app = &mut *self.app;
-                self.next_poll = Instant::now() + if app.episode().building().is_some() { FRAME } else { POLL };
+                let fast = app.episode().building().is_some() || replaying;
+                self.next_poll = Instant::now() + if fast { FRAME } else { POLL };
                 let mut changed = false;
                 if let Mode::Watch(v) = &mut app.mode {
                     changed |= v.poll() || v.idle_s().is_some();
+                }
+                if let Mode::Replay(p) = &mut app.mode {
+                    changed |= p.play(FRAME.as_secs_f64());
                 }
                 changed | app.poll_building()
             }

@@ -51,7 +51,7 @@ pub fn spans<'a>(app: &App, theme: &Theme, width: u16) -> Vec<Span<'a>> {
             ),
             ("esc".into(), "stay".into()),
         ],
-        Mode::Watch(_) => pairs(&[("q/esc", "back")]),
+        Mode::Watch(_) | Mode::Replay(_) => pairs(&[("q/esc", "back")]),
     };
     let mut out = Vec::new();
     let mut used = 0usize;

@@ -125,6 +125,11 @@ impl Ui {
             watch::render(v, t, area, buf, "q or esc: back to the dashboard");
             return;
         }
+        if let Mode::Replay(p) = &app.mode {
+            let hints = "←/→ step  pgup/pgdn 10 s  home/end  space play  +/-  q back";
+            crate::tui::replay::render(&p.replays, &p.view, t, &mut self.field, area, buf, hints);
+            return;
+        }
         let msg_h = messages::rows(app, area.width);
         let [main, msg_area, bar_area] = Layout::vertical([
             Constraint::Min(1),
@@ -141,7 +146,7 @@ impl Ui {
         }
         let t = &self.theme;
         match &app.mode {
-            Mode::Normal | Mode::Watch(_) => {}
+            Mode::Normal | Mode::Watch(_) | Mode::Replay(_) => {}
             Mode::Help { scroll } => help::render(app, *scroll, t, area, buf),
             Mode::Log { scroll } => messages::render_log(app, *scroll, t, area, buf),
             Mode::Form(f) => form::render_form(f, t, area, buf),
