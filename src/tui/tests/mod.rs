@@ -2,7 +2,7 @@
 //! [`presets`]), what a quit key closes ([`close`]), saves, backups and autosaves
 //! ([`save`]), the freezes users hit ([`freeze`]), drawing with ratatui's TestBackend and
 //! insta snapshots ([`render`], [`screens`], the statistics [`stats`]), the maps over the plume ([`map`]), a recorded plume ([`movie`]), races ([`race`]), a trace replayed ([`replay`]), exported frames (`frame`), nothing
-//! cut at 80 x 24 ([`fit80`]), and the keymap table of docs/dashboard.md ([`docs`]). The
+//! cut at 80 x 24 ([`fit80`]) or in any panel at 80 x 24 and 120 x 40 ([`panels`]), and the keymap table of docs/dashboard.md ([`docs`]). The
 //! end-to-end tests in tmux are `tests/tui_e2e.rs`.
 
 mod app;
@@ -17,6 +17,7 @@ mod freeze;
 mod map;
 mod mfs;
 mod movie;
+mod panels;
 mod presets;
 mod race;
 mod render;
