@@ -5,50 +5,22 @@
 //! (`paper-test2-anfis-vs-moth-seed2-t61.8s.svg`), never replacing a file (a fresh number
 //! instead) and never written outside (a `figures` that is a link elsewhere is refused, as
 //! `save.rs` rules). The figure is drawn by the figure layer (`plot`), which the binary hands
-//! the dashboard as a [`FigureWriter`]: the dashboard does not import it.
+//! the dashboard as a `FigureWriter` (`figure.rs`): the dashboard does not import it.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 
-use crate::experiment::{Preset, TraceRow};
-use crate::sim::World;
-
 use super::app::App;
 use super::error::{Refusal, TuiError};
 use super::field_text::buffer_text;
+use super::figure::FrameFigure;
 use super::files::fresh_path;
 use super::render::Ui;
 use super::save::{self, FIGURES_DIR, Place};
 use super::theme::Colors;
 use super::theme::{Marker, Theme};
-
-/// What a frame's figure shows.
-pub struct FrameFigure<'a> {
-    /// The preset in use (its area and source).
-    pub preset: &'a Preset,
-    /// The world at the frame's time (the plume drawn is its concentration now).
-    pub world: &'a World,
-    /// Every robot's path so far, with its name (the episode's first).
-    pub paths: Vec<(String, &'a [TraceRow])>,
-    /// `paper-test2.ron · anfis vs moth · seed 2 · t = 61.8 s`.
-    pub title: String,
-}
-
-/// Writes a frame's figure as SVG to a path (atomically); an error in words.
-pub type DrawFigure = dyn Fn(&FrameFigure<'_>, &Path) -> Result<(), String> + Send + Sync;
-
-/// What draws exported frames' figures.
-#[derive(Clone)]
-pub struct FigureWriter(pub Arc<DrawFigure>);
-
-impl std::fmt::Debug for FigureWriter {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("FigureWriter")
-    }
-}
 
 /// A name's characters kept in a file name: letters, digits, `.`, `_`; the rest become `-`.
 fn file_part(s: &str) -> String {

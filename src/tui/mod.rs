@@ -45,6 +45,7 @@ pub(crate) mod episodes;
 mod error;
 mod event_loop;
 mod field_text;
+mod figure;
 pub(crate) mod files;
 pub(crate) mod form;
 pub(crate) mod form_ron;
@@ -137,7 +138,7 @@ pub struct Options {
 }
 
 pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
-pub use frame_export::{FigureWriter, FrameFigure};
+pub use figure::{FigureWriter, FrameFigure};
 /// The folder a training run is autosaved to, as `autosave-N.ron` (the next free N), on
 /// SIGHUP, SIGTERM, SIGINT and the quit dialog's `s`.
 pub const AUTOSAVE_DIR: &str = save::AUTOSAVE_DIR;

@@ -321,7 +321,11 @@ fn the_clock_turns_wall_time_into_steps() {
         press(&mut a, '-');
     }
     // (A budget no loaded machine runs out of: this is about steps owed, not the budget.)
-    assert!(advance_by_clock(&mut a, 1.0, std::time::Duration::from_secs(10)));
+    assert!(advance_by_clock(
+        &mut a,
+        1.0,
+        std::time::Duration::from_secs(10)
+    ));
     assert_eq!(
         a.episode().get().trace().len(),
         10,
