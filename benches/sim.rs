@@ -11,8 +11,49 @@ use std::path::Path;
 
 use anfis_osl::base::Validate;
 use anfis_osl::experiment::Preset;
-use anfis_osl::sim::{Picture, PictureGrid, PlumeIndex, Point2, Weighting, World};
-use criterion::{Criterion, criterion_group, criterion_main};
+use anfis_osl::sim::{Environment, Picture, PictureGrid, PlumeIndex, Point2, Weighting, World};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+
+fn preset(name: &str) -> Preset {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("presets")
+        .join(name);
+    (*Preset::load(&path).unwrap_or_else(|e| panic!("{e}"))).clone()
+}
+
+/// One environment step from the same state, the puffs stepped by the vector step and by the
+/// scalar reference, and with no puffs at all: paper-test2 (about 800 puffs) and paper-test1
+/// after 300 s (slow wind, about 3000).
+fn puffs(c: &mut Criterion) {
+    let mut g = c.benchmark_group("puffs");
+    g.sample_size(40);
+    for (name, warmup_s) in [("paper-test2.ron", 120.0), ("paper-test1.ron", 300.0)] {
+        let p = preset(name).check().unwrap_or_else(|e| panic!("{e}"));
+        let mut env = Environment::new(p.world(), 1);
+        env.warm_up(warmup_s);
+        let mut bare = preset(name);
+        bare.source.release_rate = 0.0;
+        let bare = bare.check().unwrap_or_else(|e| panic!("{e}"));
+        let mut no_puffs = Environment::new(bare.world(), 1);
+        no_puffs.warm_up(warmup_s);
+        eprintln!("puffs bench {name}: {} puffs", env.plume().len());
+        let n = env.plume().len();
+        g.bench_function(format!("{name} {n} puffs, vector"), |b| {
+            b.iter_batched_ref(|| env.clone(), |e| e.advance(), BatchSize::SmallInput)
+        });
+        g.bench_function(format!("{name} {n} puffs, scalar reference"), |b| {
+            b.iter_batched_ref(
+                || env.clone(),
+                |e| e.advance_scalar_reference(),
+                BatchSize::SmallInput,
+            )
+        });
+        g.bench_function(format!("{name} no puffs"), |b| {
+            b.iter_batched_ref(|| no_puffs.clone(), |e| e.advance(), BatchSize::SmallInput)
+        });
+    }
+    g.finish();
+}
 
 fn world(preset: &str, warmup_s: f64) -> World {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -44,6 +85,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| slow.picture(&mut pic, Weighting::Concentration))
     });
     g.finish();
+    puffs(c);
     concentration(c);
 }
 

@@ -101,6 +101,22 @@ impl Environment {
         }
     }
 
+    /// [`Environment::advance`] with the puffs stepped by the scalar loop the vector step
+    /// replaced, one puff after another: the same state to the bit, slower. For the
+    /// benchmark that times the two side by side (`cargo bench --bench sim`) and the tests.
+    #[doc(hidden)]
+    pub fn advance_scalar_reference(&mut self) {
+        let dt = self.cfg.dt;
+        self.wind.update(dt, &mut self.wind_rng);
+        match &mut self.movie {
+            None => {
+                self.plume
+                    .update_reference(dt, &self.wind, &self.cfg.area, &mut self.plume_rng)
+            }
+            Some(m) => m.advance(dt),
+        }
+    }
+
     /// The recorded plume, when the world plays one.
     pub fn movie(&self) -> Option<&MovieField> {
         self.movie.as_ref()

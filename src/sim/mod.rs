@@ -15,9 +15,15 @@ pub mod geom;
 mod kernel;
 pub mod movie;
 mod noise;
+mod normals;
 mod picture;
 mod plume;
 mod puff_index;
+mod puff_step;
+#[cfg(test)]
+mod puff_step_tests;
+#[cfg(target_arch = "x86_64")]
+mod puff_step_x86;
 mod robot;
 mod substeps;
 mod wind;

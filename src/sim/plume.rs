@@ -8,7 +8,9 @@ use rand_distr::{Distribution, Poisson, StandardNormal};
 
 use super::config::{Area, PlumeConfig, SourceConfig};
 use super::kernel::{TWO_PI_POW_1_5, contribution};
+use super::normals::NormalPairs;
 use super::puff_index::{Drift, IndexCache, PuffIndex};
+use super::puff_step::{self, Walk};
 use super::wind::WindField;
 
 /// A spatial index over a plume's puffs as they are now, built once: what benchmarks measure
@@ -45,6 +47,8 @@ pub struct Plume {
     release_rate: f64,
     /// The spatial index over the puffs, built on demand.
     index: IndexCache,
+    /// The random walk's normals of the step under way (scratch).
+    normals: NormalPairs,
 }
 
 /// One puff: its centre (m) and squared radius (m^2).
@@ -68,6 +72,7 @@ impl Plume {
             release: None,
             release_rate: source.release_rate,
             index: IndexCache::default(),
+            normals: NormalPairs::default(),
         }
     }
 
@@ -102,8 +107,41 @@ impl Plume {
         })
     }
 
-    /// One step of `dt` (s): release, move, grow, remove those outside `area`.
+    /// One step of `dt` (s): release, move, grow, remove those outside `area`. The normals
+    /// of the random walk are drawn first, two a puff in the puffs' order, then the puffs
+    /// move several at a time (`super::puff_step`).
     pub(crate) fn update<R: Rng + ?Sized>(
+        &mut self,
+        dt: f64,
+        wind: &WindField,
+        area: &Area,
+        rng: &mut R,
+    ) {
+        self.release_puffs(dt, rng);
+        let n = self.xs.len();
+        self.normals.draw(n, rng);
+        let walk = Walk {
+            dt,
+            spread: self.cfg.sigma * dt.sqrt(),
+            grow: self.cfg.growth * dt,
+        };
+        let (xs, ys, r2s) = (&mut self.xs, &mut self.ys, &mut self.r2s);
+        let left = puff_step::advance(xs, ys, r2s, &self.normals, &wind.lookup(), area, &walk);
+        let keep = if left {
+            puff_step::retain_inside(xs, ys, r2s, area)
+        } else {
+            n
+        };
+        self.index.next_state(keep < n);
+        self.xs.truncate(keep);
+        self.ys.truncate(keep);
+        self.r2s.truncate(keep);
+    }
+
+    /// [`Plume::update`] as it was written before the columns were stepped several puffs at
+    /// a time: one puff after another, its two normals drawn as it moves. The reference the
+    /// tests pin the step to, and what `cargo bench --bench sim` times beside it.
+    pub(crate) fn update_reference<R: Rng + ?Sized>(
         &mut self,
         dt: f64,
         wind: &WindField,
@@ -114,7 +152,6 @@ impl Plume {
         let spread = self.cfg.sigma * dt.sqrt();
         let grow = self.cfg.growth * dt;
         let mut keep = 0;
-        // Scalars, not points, in this loop: it runs once per puff and step.
         for k in 0..self.xs.len() {
             let (x, y) = (self.xs[k], self.ys[k]);
             let (u, v) = wind.at_xy(x, y);

@@ -42,6 +42,46 @@ pub struct WindField {
     held: bool,
 }
 
+/// A wind field's grid borrowed for bilinear lookups: what [`WindField::at`] reads, laid open
+/// so that the puffs' step can look up several puffs at once with the same operations.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WindLookup<'a> {
+    /// Nodes per axis including the boundary ring.
+    pub nx: usize,
+    pub ny: usize,
+    /// Node spacing (m).
+    pub dx: f64,
+    pub dy: f64,
+    /// Position of node (0, 0) (m).
+    pub x0: f64,
+    pub y0: f64,
+    /// Row-major by y (m/s).
+    pub u: &'a [f64],
+    pub v: &'a [f64],
+}
+
+impl WindLookup<'_> {
+    /// Wind (u, v) at (x, y) (m, m/s), bilinear between nodes; points beyond the boundary
+    /// ring take the nearest ring value. The one scalar definition: the puffs' vector step
+    /// is tested against it to the bit.
+    #[inline(always)]
+    pub fn at(&self, x: f64, y: f64) -> (f64, f64) {
+        let fx = ((x - self.x0) / self.dx).clamp(0.0, (self.nx - 1) as f64);
+        let fy = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
+        let i = (fx as usize).min(self.nx - 2);
+        let j = (fy as usize).min(self.ny - 2);
+        let (tx, ty) = (fx - i as f64, fy - j as f64);
+        let c = j * self.nx + i;
+        let n = self.nx;
+        let lerp2 = |f: &[f64]| {
+            let bottom = f[c] + tx * (f[c + 1] - f[c]);
+            let top = f[c + n] + tx * (f[c + n + 1] - f[c + n]);
+            bottom + ty * (top - bottom)
+        };
+        (lerp2(self.u), lerp2(self.v))
+    }
+}
+
 /// A node faster than this multiple of the speed the sub-steps were sized for is held at it.
 /// Centred differences overshoot at high cell Peclet numbers (|u| dx / (K/2) well above 2, as
 /// with paper-test5's noise), and an overshoot can feed itself until the field is infinite,
@@ -192,23 +232,27 @@ impl WindField {
         Vector2::new(u, v)
     }
 
-    /// [`WindField::at`] on scalars: the puffs' hot loop calls it once per puff and step, and
-    /// a pair of floats travels in registers where a nalgebra vector would not.
+    /// [`WindField::at`] on scalars: a pair of floats travels in registers where a nalgebra
+    /// vector would not.
     #[inline(always)]
     pub(crate) fn at_xy(&self, x: f64, y: f64) -> (f64, f64) {
-        let fx = ((x - self.x0) / self.dx).clamp(0.0, (self.nx - 1) as f64);
-        let fy = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
-        let i = (fx as usize).min(self.nx - 2);
-        let j = (fy as usize).min(self.ny - 2);
-        let (tx, ty) = (fx - i as f64, fy - j as f64);
-        let c = j * self.nx + i;
-        let n = self.nx;
-        let lerp2 = |f: &[f64]| {
-            let bottom = f[c] + tx * (f[c + 1] - f[c]);
-            let top = f[c + n] + tx * (f[c + n + 1] - f[c + n]);
-            bottom + ty * (top - bottom)
-        };
-        (lerp2(&self.u), lerp2(&self.v))
+        self.lookup().at(x, y)
+    }
+
+    /// The grid as the puffs' step reads it (`super::puff_step`): its geometry and both
+    /// components, borrowed.
+    #[inline(always)]
+    pub(crate) fn lookup(&self) -> WindLookup<'_> {
+        WindLookup {
+            nx: self.nx,
+            ny: self.ny,
+            dx: self.dx,
+            dy: self.dy,
+            x0: self.x0,
+            y0: self.y0,
+            u: &self.u,
+            v: &self.v,
+        }
     }
 
     /// Interior node positions (m) and their wind (m/s), for drawing and statistics.

@@ -1,0 +1,245 @@
+//! The puffs' step in AVX2 (four puffs a vector) and AVX-512F (eight): the operations of
+//! [`super::puff_step::step_one`] lane by lane, in its order, without fused multiply-adds.
+//! Where the scalar code clamps, `max(0, f)` then `min(top, f)` keep its answers for -0.0
+//! (a lane whose grid coordinate is NaN is stepped by the scalar code instead), and the
+//! truncation to a node index is exact in 32 bits (grids have at most 1002 x 1002 nodes; the
+//! caller checks the node count fits).
+
+use std::arch::x86_64::*;
+
+use super::config::Area;
+use super::puff_step::{Walk, inside, step_one};
+use super::wind::WindLookup;
+
+/// Steps the first multiple of four puffs; returns how many were stepped and whether any of
+/// them left `area`. Every slice as long as `xs`.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn lanes4(
+    xs: &mut [f64],
+    ys: &mut [f64],
+    r2s: &mut [f64],
+    na: &[f64],
+    nb: &[f64],
+    w: &WindLookup<'_>,
+    area: &Area,
+    walk: &Walk,
+) -> (usize, bool) {
+    let n = xs.len() / 4 * 4;
+    assert!(ys.len() >= n && r2s.len() >= n && na.len() >= n && nb.len() >= n);
+    let s = _mm256_set1_pd;
+    let (x0, y0, dx, dy) = (s(w.x0), s(w.y0), s(w.dx), s(w.dy));
+    let (fx_top, fy_top) = (s((w.nx - 1) as f64), s((w.ny - 1) as f64));
+    let (i_top, j_top) = (
+        _mm_set1_epi32(w.nx as i32 - 2),
+        _mm_set1_epi32(w.ny as i32 - 2),
+    );
+    let row = _mm_set1_epi32(w.nx as i32);
+    let (dt, spread, grow) = (s(walk.dt), s(walk.spread), s(walk.grow));
+    let (x_min, x_max, y_min, y_max) = (s(area.x_min), s(area.x_max), s(area.y_min), s(area.y_max));
+    let zero = _mm256_setzero_pd();
+    let mut left = false;
+    let mut k = 0;
+    while k < n {
+        // SAFETY: k + 4 <= n <= every slice's length.
+        let (x, y) = unsafe {
+            (
+                _mm256_loadu_pd(xs.as_ptr().add(k)),
+                _mm256_loadu_pd(ys.as_ptr().add(k)),
+            )
+        };
+        let fx = _mm256_div_pd(_mm256_sub_pd(x, x0), dx);
+        let fy = _mm256_div_pd(_mm256_sub_pd(y, y0), dy);
+        if _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_UNORD_Q>(fx, fy)) != 0 {
+            for q in k..k + 4 {
+                let (px, py, pr) = step_one(w, walk, (xs[q], ys[q], r2s[q]), (na[q], nb[q]));
+                left |= !inside(area, px, py);
+                (xs[q], ys[q], r2s[q]) = (px, py, pr);
+            }
+            k += 4;
+            continue;
+        }
+        let fx = _mm256_min_pd(fx_top, _mm256_max_pd(zero, fx));
+        let fy = _mm256_min_pd(fy_top, _mm256_max_pd(zero, fy));
+        let i = _mm_min_epi32(_mm256_cvttpd_epi32(fx), i_top);
+        let j = _mm_min_epi32(_mm256_cvttpd_epi32(fy), j_top);
+        let tx = _mm256_sub_pd(fx, _mm256_cvtepi32_pd(i));
+        let ty = _mm256_sub_pd(fy, _mm256_cvtepi32_pd(j));
+        let c = _mm_add_epi32(_mm_mullo_epi32(j, row), i);
+        // SAFETY: c + nx + 1 <= nx * ny - 1, the last node of either component.
+        let (u, v) = unsafe { (lerp4(w.u, c, w.nx, tx, ty), lerp4(w.v, c, w.nx, tx, ty)) };
+        // SAFETY: k + 4 <= n <= every slice's length.
+        let (ga, gb, r2) = unsafe {
+            (
+                _mm256_loadu_pd(na.as_ptr().add(k)),
+                _mm256_loadu_pd(nb.as_ptr().add(k)),
+                _mm256_loadu_pd(r2s.as_ptr().add(k)),
+            )
+        };
+        let x = _mm256_add_pd(
+            _mm256_add_pd(x, _mm256_mul_pd(u, dt)),
+            _mm256_mul_pd(spread, ga),
+        );
+        let y = _mm256_add_pd(
+            _mm256_add_pd(y, _mm256_mul_pd(v, dt)),
+            _mm256_mul_pd(spread, gb),
+        );
+        let r2 = _mm256_add_pd(r2, grow);
+        let inx = _mm256_and_pd(
+            _mm256_cmp_pd::<_CMP_GE_OQ>(x, x_min),
+            _mm256_cmp_pd::<_CMP_LE_OQ>(x, x_max),
+        );
+        let iny = _mm256_and_pd(
+            _mm256_cmp_pd::<_CMP_GE_OQ>(y, y_min),
+            _mm256_cmp_pd::<_CMP_LE_OQ>(y, y_max),
+        );
+        left |= _mm256_movemask_pd(_mm256_and_pd(inx, iny)) != 0b1111;
+        // SAFETY: k + 4 <= n <= every slice's length.
+        unsafe {
+            _mm256_storeu_pd(xs.as_mut_ptr().add(k), x);
+            _mm256_storeu_pd(ys.as_mut_ptr().add(k), y);
+            _mm256_storeu_pd(r2s.as_mut_ptr().add(k), r2);
+        }
+        k += 4;
+    }
+    (n, left)
+}
+
+/// Bilinear in four lanes: `f` at node c, c + 1, c + row, c + row + 1, as [`WindLookup::at`].
+///
+/// # Safety
+/// The CPU must have AVX2; every c + row + 1 must index `f`.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn lerp4(f: &[f64], c: __m128i, row: usize, tx: __m256d, ty: __m256d) -> __m256d {
+    let p = f.as_ptr();
+    // SAFETY: the caller's bound on c.
+    let (f00, f10, f01, f11) = unsafe {
+        (
+            _mm256_i32gather_pd::<8>(p, c),
+            _mm256_i32gather_pd::<8>(p.add(1), c),
+            _mm256_i32gather_pd::<8>(p.add(row), c),
+            _mm256_i32gather_pd::<8>(p.add(row + 1), c),
+        )
+    };
+    let bottom = _mm256_add_pd(f00, _mm256_mul_pd(tx, _mm256_sub_pd(f10, f00)));
+    let top = _mm256_add_pd(f01, _mm256_mul_pd(tx, _mm256_sub_pd(f11, f01)));
+    _mm256_add_pd(bottom, _mm256_mul_pd(ty, _mm256_sub_pd(top, bottom)))
+}
+
+/// [`lanes4`] eight puffs a vector.
+///
+/// # Safety
+/// The CPU must have AVX-512F.
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx512f,avx2")]
+pub(super) unsafe fn lanes8(
+    xs: &mut [f64],
+    ys: &mut [f64],
+    r2s: &mut [f64],
+    na: &[f64],
+    nb: &[f64],
+    w: &WindLookup<'_>,
+    area: &Area,
+    walk: &Walk,
+) -> (usize, bool) {
+    let n = xs.len() / 8 * 8;
+    assert!(ys.len() >= n && r2s.len() >= n && na.len() >= n && nb.len() >= n);
+    let s = _mm512_set1_pd;
+    let (x0, y0, dx, dy) = (s(w.x0), s(w.y0), s(w.dx), s(w.dy));
+    let (fx_top, fy_top) = (s((w.nx - 1) as f64), s((w.ny - 1) as f64));
+    let (i_top, j_top) = (
+        _mm256_set1_epi32(w.nx as i32 - 2),
+        _mm256_set1_epi32(w.ny as i32 - 2),
+    );
+    let row = _mm256_set1_epi32(w.nx as i32);
+    let (dt, spread, grow) = (s(walk.dt), s(walk.spread), s(walk.grow));
+    let (x_min, x_max, y_min, y_max) = (s(area.x_min), s(area.x_max), s(area.y_min), s(area.y_max));
+    let zero = _mm512_setzero_pd();
+    let mut left = false;
+    let mut k = 0;
+    while k < n {
+        // SAFETY: k + 8 <= n <= every slice's length.
+        let (x, y) = unsafe {
+            (
+                _mm512_loadu_pd(xs.as_ptr().add(k)),
+                _mm512_loadu_pd(ys.as_ptr().add(k)),
+            )
+        };
+        let fx = _mm512_div_pd(_mm512_sub_pd(x, x0), dx);
+        let fy = _mm512_div_pd(_mm512_sub_pd(y, y0), dy);
+        if _mm512_cmp_pd_mask::<_CMP_UNORD_Q>(fx, fy) != 0 {
+            for q in k..k + 8 {
+                let (px, py, pr) = step_one(w, walk, (xs[q], ys[q], r2s[q]), (na[q], nb[q]));
+                left |= !inside(area, px, py);
+                (xs[q], ys[q], r2s[q]) = (px, py, pr);
+            }
+            k += 8;
+            continue;
+        }
+        let fx = _mm512_min_pd(fx_top, _mm512_max_pd(zero, fx));
+        let fy = _mm512_min_pd(fy_top, _mm512_max_pd(zero, fy));
+        let i = _mm256_min_epi32(_mm512_cvttpd_epi32(fx), i_top);
+        let j = _mm256_min_epi32(_mm512_cvttpd_epi32(fy), j_top);
+        let tx = _mm512_sub_pd(fx, _mm512_cvtepi32_pd(i));
+        let ty = _mm512_sub_pd(fy, _mm512_cvtepi32_pd(j));
+        let c = _mm256_add_epi32(_mm256_mullo_epi32(j, row), i);
+        // SAFETY: c + nx + 1 <= nx * ny - 1, the last node of either component.
+        let (u, v) = unsafe { (lerp8(w.u, c, w.nx, tx, ty), lerp8(w.v, c, w.nx, tx, ty)) };
+        // SAFETY: k + 8 <= n <= every slice's length.
+        let (ga, gb, r2) = unsafe {
+            (
+                _mm512_loadu_pd(na.as_ptr().add(k)),
+                _mm512_loadu_pd(nb.as_ptr().add(k)),
+                _mm512_loadu_pd(r2s.as_ptr().add(k)),
+            )
+        };
+        let x = _mm512_add_pd(
+            _mm512_add_pd(x, _mm512_mul_pd(u, dt)),
+            _mm512_mul_pd(spread, ga),
+        );
+        let y = _mm512_add_pd(
+            _mm512_add_pd(y, _mm512_mul_pd(v, dt)),
+            _mm512_mul_pd(spread, gb),
+        );
+        let r2 = _mm512_add_pd(r2, grow);
+        let inx =
+            _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, x_min) & _mm512_cmp_pd_mask::<_CMP_LE_OQ>(x, x_max);
+        let iny =
+            _mm512_cmp_pd_mask::<_CMP_GE_OQ>(y, y_min) & _mm512_cmp_pd_mask::<_CMP_LE_OQ>(y, y_max);
+        left |= inx & iny != 0xff;
+        // SAFETY: k + 8 <= n <= every slice's length.
+        unsafe {
+            _mm512_storeu_pd(xs.as_mut_ptr().add(k), x);
+            _mm512_storeu_pd(ys.as_mut_ptr().add(k), y);
+            _mm512_storeu_pd(r2s.as_mut_ptr().add(k), r2);
+        }
+        k += 8;
+    }
+    (n, left)
+}
+
+/// [`lerp4`] in eight lanes.
+///
+/// # Safety
+/// The CPU must have AVX-512F; every c + row + 1 must index `f`.
+#[inline]
+#[target_feature(enable = "avx512f,avx2")]
+unsafe fn lerp8(f: &[f64], c: __m256i, row: usize, tx: __m512d, ty: __m512d) -> __m512d {
+    let p = f.as_ptr();
+    // SAFETY: the caller's bound on c.
+    let (f00, f10, f01, f11) = unsafe {
+        (
+            _mm512_i32gather_pd::<8>(c, p),
+            _mm512_i32gather_pd::<8>(c, p.add(1)),
+            _mm512_i32gather_pd::<8>(c, p.add(row)),
+            _mm512_i32gather_pd::<8>(c, p.add(row + 1)),
+        )
+    };
+    let bottom = _mm512_add_pd(f00, _mm512_mul_pd(tx, _mm512_sub_pd(f10, f00)));
+    let top = _mm512_add_pd(f01, _mm512_mul_pd(tx, _mm512_sub_pd(f11, f01)));
+    _mm512_add_pd(bottom, _mm512_mul_pd(ty, _mm512_sub_pd(top, bottom)))
+}
