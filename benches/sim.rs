@@ -39,17 +39,21 @@ fn puffs(c: &mut Criterion) {
         eprintln!("puffs bench {name}: {} puffs", env.plume().len());
         let n = env.plume().len();
         g.bench_function(format!("{name} {n} puffs, vector"), |b| {
-            b.iter_batched_ref(|| env.clone(), |e| e.advance(), BatchSize::SmallInput)
+            b.iter_batched_ref(|| env.clone(), |e| e.advance(), BatchSize::PerIteration)
         });
         g.bench_function(format!("{name} {n} puffs, scalar reference"), |b| {
             b.iter_batched_ref(
                 || env.clone(),
                 |e| e.advance_scalar_reference(),
-                BatchSize::SmallInput,
+                BatchSize::PerIteration,
             )
         });
         g.bench_function(format!("{name} no puffs"), |b| {
-            b.iter_batched_ref(|| no_puffs.clone(), |e| e.advance(), BatchSize::SmallInput)
+            b.iter_batched_ref(
+                || no_puffs.clone(),
+                |e| e.advance(),
+                BatchSize::PerIteration,
+            )
         });
     }
     g.finish();

@@ -6,7 +6,7 @@ use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 /// Two columns of normals, `a[k]` and `b[k]` the k-th pair of draws (x, then y). Scratch:
-/// a clone starts empty, as its values are drawn anew before each use.
+/// a clone has the same room but no values, as they are drawn anew before each use.
 #[derive(Debug, Default)]
 pub(super) struct NormalPairs {
     pub a: Vec<f64>,
@@ -15,7 +15,10 @@ pub(super) struct NormalPairs {
 
 impl Clone for NormalPairs {
     fn clone(&self) -> Self {
-        Self::default()
+        Self {
+            a: Vec::with_capacity(self.a.len()),
+            b: Vec::with_capacity(self.b.len()),
+        }
     }
 }
 

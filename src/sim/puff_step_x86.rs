@@ -3,7 +3,8 @@
 //! Where the scalar code clamps, `max(0, f)` then `min(top, f)` keep its answers for -0.0
 //! (a lane whose grid coordinate is NaN is stepped by the scalar code instead), and the
 //! truncation to a node index is exact in 32 bits (grids have at most 1002 x 1002 nodes; the
-//! caller checks the node count fits).
+//! caller checks the node count fits). The wind at the corners of the puffs' cells is read
+//! by 128-bit loads of neighbouring nodes, not gathers (see [`lerp4`]).
 
 use std::arch::x86_64::*;
 
@@ -108,26 +109,53 @@ pub(super) unsafe fn lanes4(
     (n, left)
 }
 
-/// Bilinear in four lanes: `f` at node c, c + 1, c + row, c + row + 1, as [`WindLookup::at`].
+/// Bilinear in four lanes, as [`WindLookup::at`]: `f` at node c, c + 1, c + row and
+/// c + row + 1 of each lane's c. Each pair of neighbours along x is one 128-bit load, two
+/// puffs' pairs one vector; unpacking two such vectors gives four puffs' f(c) and f(c + 1)
+/// in lane order (cheaper than gathers: 2.9 against 3.9 ns a puff for the whole step).
 ///
 /// # Safety
 /// The CPU must have AVX2; every c + row + 1 must index `f`.
 #[inline]
 #[target_feature(enable = "avx2")]
 unsafe fn lerp4(f: &[f64], c: __m128i, row: usize, tx: __m256d, ty: __m256d) -> __m256d {
-    let p = f.as_ptr();
-    // SAFETY: the caller's bound on c.
+    let mut cs = [0i32; 4];
+    // SAFETY: `cs` holds four i32; the caller's bound on c.
     let (f00, f10, f01, f11) = unsafe {
-        (
-            _mm256_i32gather_pd::<8>(p, c),
-            _mm256_i32gather_pd::<8>(p.add(1), c),
-            _mm256_i32gather_pd::<8>(p.add(row), c),
-            _mm256_i32gather_pd::<8>(p.add(row + 1), c),
-        )
+        _mm_storeu_si128(cs.as_mut_ptr().cast(), c);
+        corners4(f.as_ptr(), &cs, row)
     };
     let bottom = _mm256_add_pd(f00, _mm256_mul_pd(tx, _mm256_sub_pd(f10, f00)));
     let top = _mm256_add_pd(f01, _mm256_mul_pd(tx, _mm256_sub_pd(f11, f01)));
     _mm256_add_pd(bottom, _mm256_mul_pd(ty, _mm256_sub_pd(top, bottom)))
+}
+
+/// The four corners of four cells (`cs[..4]`, node indices of their lower-left corners):
+/// f(c), f(c + 1), f(c + row), f(c + row + 1), each a vector in the cells' order.
+///
+/// # Safety
+/// The CPU must have AVX2; every c + row + 1 must index the values behind `f`.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn corners4(f: *const f64, cs: &[i32], row: usize) -> (__m256d, __m256d, __m256d, __m256d) {
+    // SAFETY: the caller's bound on every c.
+    unsafe {
+        let p = |k: usize| f.add(cs[k] as usize);
+        // Lane pairs [cell 0 | cell 2] and [cell 1 | cell 3]: unpacking them interleaves
+        // the cells back into order 0, 1, 2, 3.
+        let (a, b) = (
+            _mm256_loadu2_m128d(p(2), p(0)),
+            _mm256_loadu2_m128d(p(3), p(1)),
+        );
+        let at = _mm256_loadu2_m128d(p(2).add(row), p(0).add(row));
+        let bt = _mm256_loadu2_m128d(p(3).add(row), p(1).add(row));
+        (
+            _mm256_unpacklo_pd(a, b),
+            _mm256_unpackhi_pd(a, b),
+            _mm256_unpacklo_pd(at, bt),
+            _mm256_unpackhi_pd(at, bt),
+        )
+    }
 }
 
 /// [`lanes4`] eight puffs a vector.
@@ -222,22 +250,21 @@ pub(super) unsafe fn lanes8(
     (n, left)
 }
 
-/// [`lerp4`] in eight lanes.
+/// [`lerp4`] in eight lanes: two halves of four cells each, joined.
 ///
 /// # Safety
 /// The CPU must have AVX-512F; every c + row + 1 must index `f`.
 #[inline]
 #[target_feature(enable = "avx512f,avx2")]
 unsafe fn lerp8(f: &[f64], c: __m256i, row: usize, tx: __m512d, ty: __m512d) -> __m512d {
-    let p = f.as_ptr();
-    // SAFETY: the caller's bound on c.
+    let mut cs = [0i32; 8];
+    // SAFETY: `cs` holds eight i32; the caller's bound on c.
     let (f00, f10, f01, f11) = unsafe {
-        (
-            _mm512_i32gather_pd::<8>(c, p),
-            _mm512_i32gather_pd::<8>(c, p.add(1)),
-            _mm512_i32gather_pd::<8>(c, p.add(row)),
-            _mm512_i32gather_pd::<8>(c, p.add(row + 1)),
-        )
+        _mm256_storeu_si256(cs.as_mut_ptr().cast(), c);
+        let (a0, a1, a2, a3) = corners4(f.as_ptr(), &cs[..4], row);
+        let (b0, b1, b2, b3) = corners4(f.as_ptr(), &cs[4..], row);
+        let join = |a: __m256d, b: __m256d| _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(a), b);
+        (join(a0, b0), join(a1, b1), join(a2, b2), join(a3, b3))
     };
     let bottom = _mm512_add_pd(f00, _mm512_mul_pd(tx, _mm512_sub_pd(f10, f00)));
     let top = _mm512_add_pd(f01, _mm512_mul_pd(tx, _mm512_sub_pd(f11, f01)));
