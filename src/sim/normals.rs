@@ -27,9 +27,10 @@ impl NormalPairs {
     pub fn draw<R: Rng + ?Sized>(&mut self, n: usize, rng: &mut R) {
         self.a.resize(n, 0.0);
         self.b.resize(n, 0.0);
-        for (a, b) in self.a.iter_mut().zip(self.b.iter_mut()) {
-            *a = StandardNormal.sample(rng);
-            *b = StandardNormal.sample(rng);
+        let (a, b) = (&mut self.a[..n], &mut self.b[..n]);
+        for k in 0..n {
+            a[k] = StandardNormal.sample(rng);
+            b[k] = StandardNormal.sample(rng);
         }
     }
 }

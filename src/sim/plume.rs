@@ -109,7 +109,8 @@ impl Plume {
 
     /// One step of `dt` (s): release, move, grow, remove those outside `area`. The normals
     /// of the random walk are drawn first, two a puff in the puffs' order, then the puffs
-    /// move several at a time (`super::puff_step`).
+    /// move several at a time and the columns close up over those that left, in one pass
+    /// (`super::puff_step`).
     pub(crate) fn update<R: Rng + ?Sized>(
         &mut self,
         dt: f64,
@@ -126,12 +127,7 @@ impl Plume {
             grow: self.cfg.growth * dt,
         };
         let (xs, ys, r2s) = (&mut self.xs, &mut self.ys, &mut self.r2s);
-        let left = puff_step::advance(xs, ys, r2s, &self.normals, &wind.lookup(), area, &walk);
-        let keep = if left {
-            puff_step::retain_inside(xs, ys, r2s, area)
-        } else {
-            n
-        };
+        let keep = puff_step::advance(xs, ys, r2s, &self.normals, &wind.lookup(), area, &walk);
         self.index.next_state(keep < n);
         self.xs.truncate(keep);
         self.ys.truncate(keep);

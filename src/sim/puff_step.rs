@@ -39,8 +39,30 @@ pub(super) fn step_one(
     )
 }
 
-/// Moves and grows every puff in place (`normals` holds a pair per puff); returns whether
-/// any puff is now outside `area` (they are still in the columns: see [`retain_inside`]).
+/// The columns as they are stepped and compacted in place: entries `..keep` are the puffs
+/// kept so far, with their new values; `keep` is never past the next puff to step, so a write
+/// never reaches a puff not yet read.
+pub(super) struct Columns<'a> {
+    pub xs: &'a mut [f64],
+    pub ys: &'a mut [f64],
+    pub r2s: &'a mut [f64],
+    pub keep: usize,
+}
+
+impl Columns<'_> {
+    /// Keeps a stepped puff (centre m, squared radius m^2) if it is inside `area`.
+    #[inline(always)]
+    pub fn keep_if_inside(&mut self, area: &Area, (x, y, r2): (f64, f64, f64)) {
+        if inside(area, x, y) {
+            let k = self.keep;
+            (self.xs[k], self.ys[k], self.r2s[k]) = (x, y, r2);
+            self.keep += 1;
+        }
+    }
+}
+
+/// Moves and grows every puff (`normals` holds a pair per puff) and keeps those inside
+/// `area`, in their order, at the columns' start; returns how many were kept.
 pub(super) fn advance(
     xs: &mut [f64],
     ys: &mut [f64],
@@ -49,40 +71,31 @@ pub(super) fn advance(
     wind: &WindLookup<'_>,
     area: &Area,
     walk: &Walk,
-) -> bool {
+) -> usize {
     let n = xs.len();
-    let (ys, r2s) = (&mut ys[..n], &mut r2s[..n]);
+    let mut cols = Columns {
+        xs,
+        ys: &mut ys[..n],
+        r2s: &mut r2s[..n],
+        keep: 0,
+    };
     let (na, nb) = (&normals.a[..n], &normals.b[..n]);
-    let (mut done, mut left) = (0, false);
+    let mut done = 0;
     #[cfg(target_arch = "x86_64")]
     if wind.u.len() <= i32::MAX as usize && wind.v.len() == wind.u.len() {
+        use super::puff_step_x86::{lanes4, lanes8};
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the CPU has AVX-512F (checked just above).
-            (done, left) =
-                unsafe { super::puff_step_x86::lanes8(xs, ys, r2s, na, nb, wind, area, walk) };
+            done = unsafe { lanes8(&mut cols, na, nb, wind, area, walk) };
         } else if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked just above).
-            (done, left) =
-                unsafe { super::puff_step_x86::lanes4(xs, ys, r2s, na, nb, wind, area, walk) };
+            done = unsafe { lanes4(&mut cols, na, nb, wind, area, walk) };
         }
     }
     for k in done..n {
-        let (x, y, r2) = step_one(wind, walk, (xs[k], ys[k], r2s[k]), (na[k], nb[k]));
-        left |= !inside(area, x, y);
-        (xs[k], ys[k], r2s[k]) = (x, y, r2);
+        let puff = (cols.xs[k], cols.ys[k], cols.r2s[k]);
+        let stepped = step_one(wind, walk, puff, (na[k], nb[k]));
+        cols.keep_if_inside(area, stepped);
     }
-    left
-}
-
-/// Keeps the puffs inside `area`, in their order; returns how many (the columns' first
-/// entries; the rest is left over).
-pub(super) fn retain_inside(xs: &mut [f64], ys: &mut [f64], r2s: &mut [f64], area: &Area) -> usize {
-    let mut keep = 0;
-    for k in 0..xs.len() {
-        if inside(area, xs[k], ys[k]) {
-            (xs[keep], ys[keep], r2s[keep]) = (xs[k], ys[k], r2s[k]);
-            keep += 1;
-        }
-    }
-    keep
+    cols.keep
 }

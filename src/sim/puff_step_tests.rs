@@ -11,7 +11,7 @@ use super::config::{Area, WorldConfig};
 use super::environment::Environment;
 use super::normals::NormalPairs;
 use super::plume::{Plume, Puff};
-use super::puff_step::{Walk, advance, inside, retain_inside, step_one};
+use super::puff_step::{Columns, Walk, advance, inside, step_one};
 use super::wind::WindField;
 use crate::base::Validate;
 
@@ -147,9 +147,17 @@ fn every_kernel_equals_the_scalar_step() {
         let r2s: Vec<f64> = plume.puffs().map(|p| p.r2).collect();
         (xs, ys, r2s)
     };
-    let check = |xs: &[f64], ys: &[f64], r2s: &[f64], done: usize, what: &str| {
-        for k in 0..done {
-            let e = expect[k];
+    // What each kernel must leave: the stepped puffs inside the area, in order.
+    let kept: Vec<(f64, f64, f64)> = expect
+        .iter()
+        .copied()
+        .filter(|e| inside(&area, e.0, e.1))
+        .collect();
+    let check = |xs: &[f64], ys: &[f64], r2s: &[f64], keep: usize, done: usize, what: &str| {
+        let due = kept_among(&expect[..done], &area);
+        assert_eq!(keep, due, "{what}: kept");
+        for k in 0..keep {
+            let e = kept[k];
             assert_eq!(
                 [xs[k].to_bits(), ys[k].to_bits(), r2s[k].to_bits()],
                 [e.0.to_bits(), e.1.to_bits(), e.2.to_bits()],
@@ -158,31 +166,45 @@ fn every_kernel_equals_the_scalar_step() {
         }
     };
     let (mut xs, mut ys, mut r2s) = columns();
-    let left = advance(&mut xs, &mut ys, &mut r2s, &normals, &look, &area, &walk);
-    check(&xs, &ys, &r2s, xs.len(), "dispatched");
-    assert!(left);
-    let keep = retain_inside(&mut xs, &mut ys, &mut r2s, &area);
-    let inside_expected: Vec<_> = expect.iter().filter(|e| inside(&area, e.0, e.1)).collect();
-    assert_eq!(keep, inside_expected.len());
+    let keep = advance(&mut xs, &mut ys, &mut r2s, &normals, &look, &area, &walk);
+    check(&xs, &ys, &r2s, keep, expect.len(), "dispatched");
+    assert!(keep < expect.len() && keep == kept.len());
     #[cfg(target_arch = "x86_64")]
     {
         use super::puff_step_x86::{lanes4, lanes8};
         let (na, nb) = (&normals.a[..], &normals.b[..]);
         if std::arch::is_x86_feature_detected!("avx2") {
             let (mut xs, mut ys, mut r2s) = columns();
+            let mut cols = Columns {
+                xs: &mut xs,
+                ys: &mut ys,
+                r2s: &mut r2s,
+                keep: 0,
+            };
             // SAFETY: the CPU has AVX2 (checked just above).
-            let (done, _) =
-                unsafe { lanes4(&mut xs, &mut ys, &mut r2s, na, nb, &look, &area, &walk) };
-            check(&xs, &ys, &r2s, done, "avx2");
+            let done = unsafe { lanes4(&mut cols, na, nb, &look, &area, &walk) };
+            let keep = cols.keep;
+            check(&xs, &ys, &r2s, keep, done, "avx2");
         }
         if std::arch::is_x86_feature_detected!("avx512f") {
             let (mut xs, mut ys, mut r2s) = columns();
+            let mut cols = Columns {
+                xs: &mut xs,
+                ys: &mut ys,
+                r2s: &mut r2s,
+                keep: 0,
+            };
             // SAFETY: the CPU has AVX-512F (checked just above).
-            let (done, _) =
-                unsafe { lanes8(&mut xs, &mut ys, &mut r2s, na, nb, &look, &area, &walk) };
-            check(&xs, &ys, &r2s, done, "avx512f");
+            let done = unsafe { lanes8(&mut cols, na, nb, &look, &area, &walk) };
+            let keep = cols.keep;
+            check(&xs, &ys, &r2s, keep, done, "avx512f");
         }
     }
+}
+
+/// How many of these stepped puffs are inside `area`.
+fn kept_among(stepped: &[(f64, f64, f64)], area: &Area) -> usize {
+    stepped.iter().filter(|e| inside(area, e.0, e.1)).count()
 }
 
 #[test]

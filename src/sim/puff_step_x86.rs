@@ -9,28 +9,28 @@
 use std::arch::x86_64::*;
 
 use super::config::Area;
-use super::puff_step::{Walk, inside, step_one};
+use super::puff_step::{Columns, Walk, step_one};
 use super::wind::WindLookup;
 
-/// Steps the first multiple of four puffs; returns how many were stepped and whether any of
-/// them left `area`. Every slice as long as `xs`.
+/// Steps the first multiple of four puffs of `cols` and keeps those inside `area`
+/// ([`Columns`]); returns how many were stepped. `na` and `nb` at least as long as the
+/// columns.
 ///
 /// # Safety
 /// The CPU must have AVX2.
 #[allow(clippy::too_many_arguments)]
 #[target_feature(enable = "avx2")]
 pub(super) unsafe fn lanes4(
-    xs: &mut [f64],
-    ys: &mut [f64],
-    r2s: &mut [f64],
+    cols: &mut Columns<'_>,
     na: &[f64],
     nb: &[f64],
     w: &WindLookup<'_>,
     area: &Area,
     walk: &Walk,
-) -> (usize, bool) {
-    let n = xs.len() / 4 * 4;
-    assert!(ys.len() >= n && r2s.len() >= n && na.len() >= n && nb.len() >= n);
+) -> usize {
+    let n = cols.xs.len() / 4 * 4;
+    assert!(cols.ys.len() >= n && cols.r2s.len() >= n && na.len() >= n && nb.len() >= n);
+    assert!(cols.keep == 0);
     let s = _mm256_set1_pd;
     let (x0, y0, dx, dy) = (s(w.x0), s(w.y0), s(w.dx), s(w.dy));
     let (fx_top, fy_top) = (s((w.nx - 1) as f64), s((w.ny - 1) as f64));
@@ -42,23 +42,22 @@ pub(super) unsafe fn lanes4(
     let (dt, spread, grow) = (s(walk.dt), s(walk.spread), s(walk.grow));
     let (x_min, x_max, y_min, y_max) = (s(area.x_min), s(area.x_max), s(area.y_min), s(area.y_max));
     let zero = _mm256_setzero_pd();
-    let mut left = false;
     let mut k = 0;
     while k < n {
         // SAFETY: k + 4 <= n <= every slice's length.
         let (x, y) = unsafe {
             (
-                _mm256_loadu_pd(xs.as_ptr().add(k)),
-                _mm256_loadu_pd(ys.as_ptr().add(k)),
+                _mm256_loadu_pd(cols.xs.as_ptr().add(k)),
+                _mm256_loadu_pd(cols.ys.as_ptr().add(k)),
             )
         };
         let fx = _mm256_div_pd(_mm256_sub_pd(x, x0), dx);
         let fy = _mm256_div_pd(_mm256_sub_pd(y, y0), dy);
         if _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_UNORD_Q>(fx, fy)) != 0 {
             for q in k..k + 4 {
-                let (px, py, pr) = step_one(w, walk, (xs[q], ys[q], r2s[q]), (na[q], nb[q]));
-                left |= !inside(area, px, py);
-                (xs[q], ys[q], r2s[q]) = (px, py, pr);
+                let puff = (cols.xs[q], cols.ys[q], cols.r2s[q]);
+                let stepped = step_one(w, walk, puff, (na[q], nb[q]));
+                cols.keep_if_inside(area, stepped);
             }
             k += 4;
             continue;
@@ -77,7 +76,7 @@ pub(super) unsafe fn lanes4(
             (
                 _mm256_loadu_pd(na.as_ptr().add(k)),
                 _mm256_loadu_pd(nb.as_ptr().add(k)),
-                _mm256_loadu_pd(r2s.as_ptr().add(k)),
+                _mm256_loadu_pd(cols.r2s.as_ptr().add(k)),
             )
         };
         let x = _mm256_add_pd(
@@ -97,16 +96,32 @@ pub(super) unsafe fn lanes4(
             _mm256_cmp_pd::<_CMP_GE_OQ>(y, y_min),
             _mm256_cmp_pd::<_CMP_LE_OQ>(y, y_max),
         );
-        left |= _mm256_movemask_pd(_mm256_and_pd(inx, iny)) != 0b1111;
-        // SAFETY: k + 4 <= n <= every slice's length.
-        unsafe {
-            _mm256_storeu_pd(xs.as_mut_ptr().add(k), x);
-            _mm256_storeu_pd(ys.as_mut_ptr().add(k), y);
-            _mm256_storeu_pd(r2s.as_mut_ptr().add(k), r2);
+        let kept = _mm256_movemask_pd(_mm256_and_pd(inx, iny));
+        if kept == 0b1111 {
+            let at = cols.keep;
+            // SAFETY: at <= k, and k + 4 <= n <= every column's length; the puffs at
+            // at.. not yet stepped are at k + 4.. .
+            unsafe {
+                _mm256_storeu_pd(cols.xs.as_mut_ptr().add(at), x);
+                _mm256_storeu_pd(cols.ys.as_mut_ptr().add(at), y);
+                _mm256_storeu_pd(cols.r2s.as_mut_ptr().add(at), r2);
+            }
+            cols.keep += 4;
+        } else {
+            let (mut lx, mut ly, mut lr) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+            // SAFETY: each array holds four f64.
+            unsafe {
+                _mm256_storeu_pd(lx.as_mut_ptr(), x);
+                _mm256_storeu_pd(ly.as_mut_ptr(), y);
+                _mm256_storeu_pd(lr.as_mut_ptr(), r2);
+            }
+            for q in 0..4 {
+                cols.keep_if_inside(area, (lx[q], ly[q], lr[q]));
+            }
         }
         k += 4;
     }
-    (n, left)
+    n
 }
 
 /// Bilinear in four lanes, as [`WindLookup::at`]: `f` at node c, c + 1, c + row and
@@ -165,17 +180,16 @@ unsafe fn corners4(f: *const f64, cs: &[i32], row: usize) -> (__m256d, __m256d, 
 #[allow(clippy::too_many_arguments)]
 #[target_feature(enable = "avx512f,avx2")]
 pub(super) unsafe fn lanes8(
-    xs: &mut [f64],
-    ys: &mut [f64],
-    r2s: &mut [f64],
+    cols: &mut Columns<'_>,
     na: &[f64],
     nb: &[f64],
     w: &WindLookup<'_>,
     area: &Area,
     walk: &Walk,
-) -> (usize, bool) {
-    let n = xs.len() / 8 * 8;
-    assert!(ys.len() >= n && r2s.len() >= n && na.len() >= n && nb.len() >= n);
+) -> usize {
+    let n = cols.xs.len() / 8 * 8;
+    assert!(cols.ys.len() >= n && cols.r2s.len() >= n && na.len() >= n && nb.len() >= n);
+    assert!(cols.keep == 0);
     let s = _mm512_set1_pd;
     let (x0, y0, dx, dy) = (s(w.x0), s(w.y0), s(w.dx), s(w.dy));
     let (fx_top, fy_top) = (s((w.nx - 1) as f64), s((w.ny - 1) as f64));
@@ -187,23 +201,22 @@ pub(super) unsafe fn lanes8(
     let (dt, spread, grow) = (s(walk.dt), s(walk.spread), s(walk.grow));
     let (x_min, x_max, y_min, y_max) = (s(area.x_min), s(area.x_max), s(area.y_min), s(area.y_max));
     let zero = _mm512_setzero_pd();
-    let mut left = false;
     let mut k = 0;
     while k < n {
         // SAFETY: k + 8 <= n <= every slice's length.
         let (x, y) = unsafe {
             (
-                _mm512_loadu_pd(xs.as_ptr().add(k)),
-                _mm512_loadu_pd(ys.as_ptr().add(k)),
+                _mm512_loadu_pd(cols.xs.as_ptr().add(k)),
+                _mm512_loadu_pd(cols.ys.as_ptr().add(k)),
             )
         };
         let fx = _mm512_div_pd(_mm512_sub_pd(x, x0), dx);
         let fy = _mm512_div_pd(_mm512_sub_pd(y, y0), dy);
         if _mm512_cmp_pd_mask::<_CMP_UNORD_Q>(fx, fy) != 0 {
             for q in k..k + 8 {
-                let (px, py, pr) = step_one(w, walk, (xs[q], ys[q], r2s[q]), (na[q], nb[q]));
-                left |= !inside(area, px, py);
-                (xs[q], ys[q], r2s[q]) = (px, py, pr);
+                let puff = (cols.xs[q], cols.ys[q], cols.r2s[q]);
+                let stepped = step_one(w, walk, puff, (na[q], nb[q]));
+                cols.keep_if_inside(area, stepped);
             }
             k += 8;
             continue;
@@ -222,7 +235,7 @@ pub(super) unsafe fn lanes8(
             (
                 _mm512_loadu_pd(na.as_ptr().add(k)),
                 _mm512_loadu_pd(nb.as_ptr().add(k)),
-                _mm512_loadu_pd(r2s.as_ptr().add(k)),
+                _mm512_loadu_pd(cols.r2s.as_ptr().add(k)),
             )
         };
         let x = _mm512_add_pd(
@@ -238,16 +251,31 @@ pub(super) unsafe fn lanes8(
             _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, x_min) & _mm512_cmp_pd_mask::<_CMP_LE_OQ>(x, x_max);
         let iny =
             _mm512_cmp_pd_mask::<_CMP_GE_OQ>(y, y_min) & _mm512_cmp_pd_mask::<_CMP_LE_OQ>(y, y_max);
-        left |= inx & iny != 0xff;
-        // SAFETY: k + 8 <= n <= every slice's length.
-        unsafe {
-            _mm512_storeu_pd(xs.as_mut_ptr().add(k), x);
-            _mm512_storeu_pd(ys.as_mut_ptr().add(k), y);
-            _mm512_storeu_pd(r2s.as_mut_ptr().add(k), r2);
+        if inx & iny == 0xff {
+            let at = cols.keep;
+            // SAFETY: at <= k, and k + 8 <= n <= every column's length; the puffs at
+            // at.. not yet stepped are at k + 8.. .
+            unsafe {
+                _mm512_storeu_pd(cols.xs.as_mut_ptr().add(at), x);
+                _mm512_storeu_pd(cols.ys.as_mut_ptr().add(at), y);
+                _mm512_storeu_pd(cols.r2s.as_mut_ptr().add(at), r2);
+            }
+            cols.keep += 8;
+        } else {
+            let (mut lx, mut ly, mut lr) = ([0.0; 8], [0.0; 8], [0.0; 8]);
+            // SAFETY: each array holds eight f64.
+            unsafe {
+                _mm512_storeu_pd(lx.as_mut_ptr(), x);
+                _mm512_storeu_pd(ly.as_mut_ptr(), y);
+                _mm512_storeu_pd(lr.as_mut_ptr(), r2);
+            }
+            for q in 0..8 {
+                cols.keep_if_inside(area, (lx[q], ly[q], lr[q]));
+            }
         }
         k += 8;
     }
-    (n, left)
+    n
 }
 
 /// [`lerp4`] in eight lanes: two halves of four cells each, joined.
