@@ -36,8 +36,10 @@ pub struct WorldCost {
 /// the puffs' share (3.2 ns measured).
 pub const WIND_NODE_S: f64 = 3.5e-9;
 /// One live puff in one control step: moved, grown, sensed by one robot (s): `bench sim` on
-/// paper-test2 and paper-test1 (21 ns and 19 ns per puff measured).
-pub const PUFF_STEP_S: f64 = 30e-9;
+/// paper-test2 and paper-test1 (`--warmup 300 --seconds 300`), the step over the mean live
+/// puffs: 15.0 ns and 11.4 ns per puff with the vector step, 26.4 and 24.2 ns with the scalar
+/// loop before it, the two builds alternating at load 6 (docs/benchmarks.md, "Simulator").
+pub const PUFF_STEP_S: f64 = 20e-9;
 /// One control step's fixed work besides the wind grid and the puffs (s): the robot, the
 /// release draw, the bookkeeping.
 pub const STEP_S: f64 = 1e-6;

@@ -127,7 +127,7 @@ pub(super) unsafe fn lanes4(
 /// Bilinear in four lanes, as [`WindLookup::at`]: `f` at node c, c + 1, c + row and
 /// c + row + 1 of each lane's c. Each pair of neighbours along x is one 128-bit load, two
 /// puffs' pairs one vector; unpacking two such vectors gives four puffs' f(c) and f(c + 1)
-/// in lane order (cheaper than gathers: 2.9 against 3.9 ns a puff for the whole step).
+/// in lane order (cheaper than gathers on this project's AMD EPYC machine).
 ///
 /// # Safety
 /// The CPU must have AVX2; every c + row + 1 must index `f`.
