@@ -24,6 +24,7 @@ mod puff_step;
 mod puff_step_tests;
 #[cfg(target_arch = "x86_64")]
 mod puff_step_x86;
+mod puff_walk;
 mod robot;
 mod substeps;
 mod wind;

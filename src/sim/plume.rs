@@ -10,7 +10,8 @@ use super::config::{Area, PlumeConfig, SourceConfig};
 use super::kernel::{TWO_PI_POW_1_5, contribution};
 use super::normals::NormalPairs;
 use super::puff_index::{Drift, IndexCache, PuffIndex};
-use super::puff_step::{self, Walk};
+use super::puff_step;
+use super::puff_walk::Walk;
 use super::wind::WindField;
 
 /// A spatial index over a plume's puffs as they are now, built once: what benchmarks measure

@@ -11,7 +11,8 @@ use super::config::{Area, WorldConfig};
 use super::environment::Environment;
 use super::normals::NormalPairs;
 use super::plume::{Plume, Puff};
-use super::puff_step::{Columns, Walk, advance, inside, step_one};
+use super::puff_step::advance;
+use super::puff_walk::{Columns, Walk, inside, step_one};
 use super::wind::WindField;
 use crate::base::Validate;
 

@@ -1,5 +1,5 @@
 //! The puffs' step in AVX2 (four puffs a vector) and AVX-512F (eight): the operations of
-//! [`super::puff_step::step_one`] lane by lane, in its order, without fused multiply-adds.
+//! [`super::puff_walk::step_one`] lane by lane, in its order, without fused multiply-adds.
 //! Where the scalar code clamps, `max(0, f)` then `min(top, f)` keep its answers for -0.0
 //! (a lane whose grid coordinate is NaN is stepped by the scalar code instead), and the
 //! truncation to a node index is exact in 32 bits (grids have at most 1002 x 1002 nodes; the
@@ -9,7 +9,7 @@
 use std::arch::x86_64::*;
 
 use super::config::Area;
-use super::puff_step::{Columns, Walk, step_one};
+use super::puff_walk::{Columns, Walk, step_one};
 use super::wind::WindLookup;
 
 /// Steps the first multiple of four puffs of `cols` and keeps those inside `area`
