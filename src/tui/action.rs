@@ -15,6 +15,7 @@ pub enum Action {
     NewSeed,
     NextNavigator,
     SwitchNavigator,
+    Race,
     ToggleMap,
     ToggleAuto,
     FocusNext,
@@ -34,12 +35,13 @@ pub enum Action {
     OpenPreset,
     SavePreset,
     ExportStats,
+    ExportFrame,
     Suspend,
 }
 
 impl Action {
     /// Every action, in the order of the help and the key table.
-    pub const ALL: [Action; 30] = [
+    pub const ALL: [Action; 32] = [
         Action::Quit,
         Action::Help,
         Action::Pause,
@@ -50,6 +52,7 @@ impl Action {
         Action::NewSeed,
         Action::NextNavigator,
         Action::SwitchNavigator,
+        Action::Race,
         Action::ToggleMap,
         Action::ToggleAuto,
         Action::FocusNext,
@@ -69,6 +72,7 @@ impl Action {
         Action::OpenPreset,
         Action::SavePreset,
         Action::ExportStats,
+        Action::ExportFrame,
         Action::Suspend,
     ];
 
@@ -85,6 +89,7 @@ impl Action {
             Action::NewSeed => "new_seed",
             Action::NextNavigator => "next_navigator",
             Action::SwitchNavigator => "switch_navigator",
+            Action::Race => "race",
             Action::ToggleMap => "toggle_map",
             Action::ToggleAuto => "toggle_auto",
             Action::FocusNext => "focus_next",
@@ -104,6 +109,7 @@ impl Action {
             Action::OpenPreset => "open_preset",
             Action::SavePreset => "save_preset",
             Action::ExportStats => "export_stats",
+            Action::ExportFrame => "export_frame",
             Action::Suspend => "suspend",
         }
     }
@@ -121,6 +127,7 @@ impl Action {
             Action::NewSeed => "seed",
             Action::NextNavigator => "nav",
             Action::SwitchNavigator => "nav now",
+            Action::Race => "race",
             Action::ToggleMap => "map",
             Action::ToggleAuto => "auto",
             Action::FocusNext => "panel",
@@ -140,6 +147,7 @@ impl Action {
             Action::OpenPreset => "open preset",
             Action::SavePreset => "save preset",
             Action::ExportStats => "export",
+            Action::ExportFrame => "frame",
             Action::Suspend => "suspend",
         }
     }
@@ -157,6 +165,7 @@ impl Action {
             Action::NewSeed => "Restart the episode with the next seed",
             Action::NextNavigator => "Choose the next navigator (used from the next reset)",
             Action::SwitchNavigator => "Switch to the next navigator now (restarts the episode)",
+            Action::Race => "Race up to 3 more navigators or models in this world (prompt)",
             Action::ToggleMap => "Show or hide the Bayesian probability map",
             Action::ToggleAuto => "Start the next episode by itself when one ends",
             Action::FocusNext => "Next panel of the right column (the focused one is shown)",
@@ -173,9 +182,10 @@ impl Action {
             Action::SaveModel => "Save the current ANFIS model (file prompt, models/)",
             Action::LoadModel => "Load an ANFIS model (file prompt, models/)",
             Action::EditPreset => "Edit every preset field, grouped, and apply them",
-            Action::OpenPreset => "Open another preset file (file prompt, presets/)",
+            Action::OpenPreset => "Open another preset, or replay a trace (.csv; prompt)",
             Action::SavePreset => "Save the preset (file prompt, presets/)",
             Action::ExportStats => "Export the episodes behind the statistics as CSV",
+            Action::ExportFrame => "Write the view as text and an SVG figure (figures/)",
             Action::Suspend => "Suspend to the shell (fg resumes)",
         }
     }

@@ -12,6 +12,7 @@ use super::cost;
 pub use super::episode_slot::{EpisodeSlot, LastResult};
 use super::error::{Refusal, TuiError};
 use super::form::Form;
+use super::frame_export::FigureWriter;
 use super::keymap::Keymap;
 use super::messages::{Level, Messages};
 use super::model::{self, Model};
@@ -19,6 +20,7 @@ use super::model_slot::ModelSlot;
 use super::prefetch;
 use super::preset_slot::PresetSlot;
 use super::prompt::Prompt;
+use super::replay_screen::ReplayPlayer;
 use super::stats::Stats;
 pub use super::train::{TrainStatus, Training};
 use super::train_run::TrainRun;
@@ -47,6 +49,8 @@ pub enum Mode {
     QuitSave,
     /// A training log followed full screen (`v`).
     Watch(Box<WatchView>),
+    /// A recorded search replayed full screen (`o` on a trace).
+    Replay(Box<ReplayPlayer>),
 }
 
 /// The dashboard's state: a few owners, each changed through its own methods, reached by
@@ -74,6 +78,8 @@ pub struct App {
     root: PathBuf,
     /// Suspend to the shell (ctrl-z) at the loop's next turn.
     suspend: bool,
+    /// What draws an exported frame's figure (the binary's figure layer), if any.
+    figure: Option<FigureWriter>,
 }
 
 /// The owners, read and changed through their own methods.
@@ -143,6 +149,14 @@ impl App {
     pub fn take_suspend(&mut self) -> bool {
         std::mem::take(&mut self.suspend)
     }
+    /// What draws an exported frame's figure, if anything does.
+    pub fn figure_writer(&self) -> Option<&FigureWriter> {
+        self.figure.as_ref()
+    }
+    /// Exported frames get their figure drawn by `w`.
+    pub fn set_figure_writer(&mut self, w: Option<FigureWriter>) {
+        self.figure = w;
+    }
     /// The folder saves are confined to.
     pub fn root(&self) -> &Path {
         &self.root
@@ -176,6 +190,7 @@ impl App {
             save_on_quit: false,
             root: PathBuf::from("."),
             suspend: false,
+            figure: None,
         })
     }
 

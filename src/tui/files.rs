@@ -58,6 +58,7 @@ impl App {
             Purpose::SavePreset => fresh_path(Path::new("presets"), "custom", "ron"),
             Purpose::ExportStats => fresh_path(Path::new("presets"), "dashboard-episodes", "csv"),
             Purpose::Watch => PathBuf::new(),
+            Purpose::Race => PathBuf::from(self.race_line()),
         }
     }
 
@@ -125,11 +126,28 @@ impl App {
                     }
                 })
             }
+            Purpose::OpenPreset if super::trace_open::is_trace(&path) => {
+                match self.open_trace(&path) {
+                    Ok(done) => {
+                        self.say(Level::Info, done);
+                        return;
+                    }
+                    Err(e) => Err(e),
+                }
+            }
             Purpose::OpenPreset => self.open_preset(&path),
             Purpose::Watch => {
                 self.mode = Mode::Watch(Box::new(super::watch::WatchView::new(&path, None)));
                 return;
             }
+            Purpose::Race => match self.set_race(&path.to_string_lossy()) {
+                Ok(done) => {
+                    self.mode = Mode::Normal;
+                    self.say(Level::Info, done);
+                    return;
+                }
+                Err(e) => Err(Refusal::CannotRun(e).into()),
+            },
         };
         match result {
             Ok(done) => {

@@ -19,6 +19,8 @@ pub enum Purpose {
     OpenPreset,
     ExportStats,
     Watch,
+    /// Who races beside the episode (not a path: navigator names or model files).
+    Race,
 }
 
 impl Purpose {
@@ -28,9 +30,10 @@ impl Purpose {
             Purpose::SaveModel => "save the model to",
             Purpose::LoadModel => "load a model from",
             Purpose::SavePreset => "save the preset to",
-            Purpose::OpenPreset => "open the preset",
+            Purpose::OpenPreset => "open the preset (or a run --trace CSV to replay it)",
             Purpose::ExportStats => "export the episodes (CSV) to",
             Purpose::Watch => "watch the training log (train --log)",
+            Purpose::Race => "race beside the episode (1-3 of moth bayes ... or model files)",
         }
     }
     fn writes(self) -> bool {
@@ -143,6 +146,10 @@ impl Prompt {
     /// Enter.
     pub fn submit(&mut self) -> Submit {
         let path = PathBuf::from(self.edit.text().trim());
+        // An empty race line ends the race.
+        if path.as_os_str().is_empty() && self.purpose == Purpose::Race {
+            return Submit::Go(path);
+        }
         if path.as_os_str().is_empty() {
             self.error = Some("type a file name".into());
             return Submit::Invalid;

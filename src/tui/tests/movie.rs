@@ -30,6 +30,8 @@ fn options(dir: &Path, movie: PathBuf) -> Options {
         paused: false,
         mouse: false,
         plume_movie: Some(movie),
+        race: Vec::new(),
+        figure: None,
     }
 }
 
