@@ -193,6 +193,9 @@ pub struct Bayes {
     detected_since_update: bool,
     steps_since_update: usize,
     declared: Option<Point2<f64>>,
+    /// The map's most probable cell, found once per map update (the map changes once per
+    /// `update_every_s`, while the planner and the estimate ask for it every control step).
+    best: Option<usize>,
 }
 
 impl Bayes {
@@ -212,7 +215,13 @@ impl Bayes {
             detected_since_update: false,
             steps_since_update: 0,
             declared: None,
+            best: None,
         }
+    }
+
+    /// The map's most probable cell (cached until the map changes).
+    fn best_cell(&mut self) -> usize {
+        *self.best.get_or_insert_with(|| self.map.argmax())
     }
 
     /// The source probability map.
@@ -275,12 +284,13 @@ impl Navigator for Bayes {
             );
             self.detected_since_update = false;
             self.steps_since_update = 0;
+            self.best = None;
         }
         self.detected_once |= r.detected;
         if !self.detected_once {
             return self.zigzag.decide(r);
         }
-        let best = self.map.argmax();
+        let best = self.best_cell();
         let keep = self.target.filter(|&t| {
             self.map.p[t] >= self.p.keep_target * self.map.p[best]
                 && distance(&self.map.centre(t), &r.position) > self.p.cell_m
@@ -316,8 +326,10 @@ impl Navigator for Bayes {
         if let Some(d) = self.declared {
             return Some(d);
         }
-        self.detected_once
-            .then(|| self.map.centre(self.map.argmax()))
+        self.detected_once.then(|| {
+            let best = self.best.unwrap_or_else(|| self.map.argmax());
+            self.map.centre(best)
+        })
     }
 }
 
