@@ -15,6 +15,7 @@ pub mod placement;
 pub mod preset;
 mod preset_check;
 pub mod replay;
+mod schedule;
 mod search;
 pub mod shape;
 pub mod shard;

@@ -127,6 +127,11 @@ pub trait NavigatorFactory: Send + Sync {
     fn identity(&self) -> String {
         self.name().to_string()
     }
+    /// The built-in navigator this is, if it is one: lets a sweep estimate its cost and start
+    /// the costliest work first. `None` by default (the cost of a user's own is unknown).
+    fn built_in(&self) -> Option<&BuiltIn> {
+        None
+    }
 }
 
 /// A built-in navigator with its model.
@@ -144,6 +149,9 @@ impl NavigatorFactory for BuiltIn {
     }
     fn build(&self, preset: &Checked<Preset>) -> Result<Box<dyn Navigator>, NavError> {
         build_navigator(self.kind, preset, self.model.as_ref())
+    }
+    fn built_in(&self) -> Option<&BuiltIn> {
+        Some(self)
     }
     fn identity(&self) -> String {
         match &self.model {

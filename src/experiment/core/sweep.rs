@@ -14,6 +14,7 @@ use super::episode::run_episode;
 use super::navigators::NavigatorFactory;
 use super::outcome::EpisodeResult;
 use super::preset::Preset;
+use super::schedule::{estimated_s, longest_first, run_greedy};
 use super::shape::{Place, Shape};
 use super::shard::Shard;
 use super::shared::{Entrant, run_shared};
@@ -232,9 +233,10 @@ impl Prepared<'_> {
     }
 
     /// Runs the episodes of `opts.shard` in parallel, each with the navigator (and a state
-    /// `S`) that `start` makes for its job; `end` turns each result into a `T`. Results come
-    /// in job order whatever the thread count, and are the same with or without
-    /// `opts.share_world`. The first error stops the run.
+    /// `S`) that `start` makes for its job; `end` turns each result into a `T`. The worlds
+    /// estimated costliest start first (module `schedule`); results come in job order
+    /// whatever the thread count, and are the same with or without `opts.share_world`. The
+    /// first error stops the run.
     pub fn run_episodes<S, T>(
         &self,
         opts: &RunOptions,
@@ -247,55 +249,64 @@ impl Prepared<'_> {
         T: Send,
     {
         self.shape.shard_len(opts.shard)?;
+        let navigators: Vec<&dyn NavigatorFactory> =
+            self.sweep.navigators.iter().map(|n| n.as_ref()).collect();
         if !opts.share_world {
-            let jobs = self.shape.shard_jobs(opts.shard);
-            return jobs
-                .into_par_iter()
-                .map(|i| {
-                    let job = self.job(i);
-                    let (nav, state) = start(job)?;
-                    end(
-                        job,
-                        run_episode(job.preset, nav, job.seed, keep_trace),
-                        state,
-                    )
-                })
+            // Each job's world and navigator, by (preset with start, navigator).
+            let costs: Vec<f64> = self
+                .variants
+                .iter()
+                .flat_map(|p| navigators.iter().map(|&n| estimated_s(p, 1.0, &[n], 1.0)))
                 .collect();
+            let jobs = longest_first(self.shape.shard_jobs(opts.shard), |i| {
+                let at = self.shape.place(i);
+                costs[(at.preset * self.shape.starts + at.start) * self.shape.navigators
+                    + at.navigator]
+            });
+            let mut all = run_greedy(jobs, |i| {
+                let job = self.job(i);
+                let (nav, state) = start(job)?;
+                let r = run_episode(job.preset, nav, job.seed, keep_trace);
+                Ok(vec![(i, end(job, r, state)?)])
+            })?;
+            all.sort_unstable_by_key(|(i, _)| *i);
+            return Ok(all.into_iter().map(|(_, t)| t).collect());
         }
-        let pairs: Vec<usize> = (0..self.shape.pairs())
-            .filter(|&g| opts.shard.holds(g))
+        // A pair's world, with every navigator driving a robot from every start.
+        let starts = self.shape.starts as f64;
+        let costs: Vec<f64> = (0..self.shape.presets)
+            .map(|p| {
+                let preset = &self.variants[p * self.shape.starts];
+                estimated_s(preset, 1.0, &navigators, starts)
+            })
             .collect();
+        let pairs = longest_first(
+            (0..self.shape.pairs())
+                .filter(|&g| opts.shard.holds(g))
+                .collect(),
+            |g| costs[g / self.shape.seeds],
+        );
         // Each pair's results are appended to its worker's list at once, so that a run holds
         // one copy of them (and briefly a second while the lists are joined).
-        let mut all: Vec<(usize, T)> = pairs
-            .into_par_iter()
-            .map(|g| -> Result<Vec<(usize, T)>, ExperimentError> {
-                let jobs: Vec<Job<'_>> = self.shape.pair_jobs(g).map(|i| self.job(i)).collect();
-                let seed = self.sweep.seeds[g % self.sweep.seeds.len()];
-                // A preset with a `layout` draws its source and start from the seed, the same
-                // for every search of the pair (as `Episode::new` does for one).
-                let placed: Vec<_> = jobs.iter().map(|j| j.preset.for_seed(seed)).collect();
-                let mut states = Vec::with_capacity(jobs.len());
-                let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
-                for (job, preset) in jobs.iter().zip(&placed) {
-                    let (nav, state) = start(*job)?;
-                    entrants.push((preset, nav));
-                    states.push(state);
-                }
-                let results = run_shared(entrants, seed, keep_trace);
-                jobs.into_iter()
-                    .zip(results.into_iter().zip(states))
-                    .map(|(job, (r, state))| Ok((job.index, end(job, r, state)?)))
-                    .collect()
-            })
-            .try_fold(Vec::new, |mut acc, pair| {
-                acc.extend(pair?);
-                Ok::<_, ExperimentError>(acc)
-            })
-            .try_reduce(Vec::new, |mut a, b| {
-                a.extend(b);
-                Ok(a)
-            })?;
+        let mut all: Vec<(usize, T)> = run_greedy(pairs, |g| {
+            let jobs: Vec<Job<'_>> = self.shape.pair_jobs(g).map(|i| self.job(i)).collect();
+            let seed = self.sweep.seeds[g % self.sweep.seeds.len()];
+            // A preset with a `layout` draws its source and start from the seed, the same
+            // for every search of the pair (as `Episode::new` does for one).
+            let placed: Vec<_> = jobs.iter().map(|j| j.preset.for_seed(seed)).collect();
+            let mut states = Vec::with_capacity(jobs.len());
+            let mut entrants: Vec<Entrant<'_>> = Vec::with_capacity(jobs.len());
+            for (job, preset) in jobs.iter().zip(&placed) {
+                let (nav, state) = start(*job)?;
+                entrants.push((preset, nav));
+                states.push(state);
+            }
+            let results = run_shared(entrants, seed, keep_trace);
+            jobs.into_iter()
+                .zip(results.into_iter().zip(states))
+                .map(|(job, (r, state))| Ok((job.index, end(job, r, state)?)))
+                .collect()
+        })?;
         all.sort_unstable_by_key(|(i, _)| *i);
         Ok(all.into_iter().map(|(_, t)| t).collect())
     }
