@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use nalgebra::Point2;
 
 use super::cells::{Cells, argmax};
+use super::ln_1p::ln_1p_into;
 use crate::sim::Area;
 use crate::sim::geom::distance;
 
@@ -22,6 +23,9 @@ pub struct SourceMap {
     touched: Vec<usize>,
     wx: Vec<f64>,
     wy: Vec<f64>,
+    /// Scratch: -q of a release's window, then ln(1 - q), row by row.
+    neg_q: Vec<f64>,
+    ln_miss: Vec<f64>,
 }
 
 impl SourceMap {
@@ -35,6 +39,8 @@ impl SourceMap {
             touched: Vec::new(),
             wx: Vec::new(),
             wy: Vec::new(),
+            neg_q: Vec::new(),
+            ln_miss: Vec::new(),
         }
     }
 
@@ -78,15 +84,25 @@ impl SourceMap {
             return;
         };
         let area = c * c;
-        for (dj, &gy) in self.wy.iter().enumerate() {
+        // The window's ln(1 - q) at once (four at a time: `ln_1p`), then added cell by cell
+        // in the same order as one at a time.
+        self.neg_q.clear();
+        for &gy in &self.wy {
+            for &gx in &self.wx {
+                self.neg_q.push(-(area * gx * gy).min(0.999_999));
+            }
+        }
+        self.ln_miss.resize(self.neg_q.len(), 0.0);
+        ln_1p_into(&self.neg_q, &mut self.ln_miss);
+        let w = self.wx.len().max(1);
+        for (dj, ln_row) in self.ln_miss.chunks_exact(w).enumerate() {
             let row = (j0 + dj) * g.nx + i0;
-            for (di, &gx) in self.wx.iter().enumerate() {
+            for (di, &l) in ln_row.iter().enumerate() {
                 let k = row + di;
-                let q = (area * gx * gy).min(0.999_999);
                 if self.log_miss[k] == 0.0 {
                     self.touched.push(k);
                 }
-                self.log_miss[k] += (-q).ln_1p();
+                self.log_miss[k] += l;
             }
         }
     }

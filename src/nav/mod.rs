@@ -34,6 +34,7 @@ mod infotaxis;
 mod infotaxis_belief;
 pub mod inputs;
 mod labels;
+mod ln_1p;
 mod memory;
 mod moth;
 mod shadow;
