@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use nalgebra::Point2;
 
 use super::cells::{Cells, argmax};
+use super::infotaxis_belief::vmath::exp_into;
 use super::ln_1p::ln_1p_into;
 use crate::sim::Area;
 use crate::sim::geom::distance;
@@ -23,7 +24,8 @@ pub struct SourceMap {
     touched: Vec<usize>,
     wx: Vec<f64>,
     wy: Vec<f64>,
-    /// Scratch: -q of a release's window, then ln(1 - q), row by row.
+    /// Scratch: -q of a release's window, then ln(1 - q), row by row (in the update's last
+    /// pass: the touched cells' sums, then their exponentials).
     neg_q: Vec<f64>,
     ln_miss: Vec<f64>,
 }
@@ -86,15 +88,15 @@ impl SourceMap {
         let area = c * c;
         // The window's ln(1 - q) at once (four at a time: `ln_1p`), then added cell by cell
         // in the same order as one at a time.
-        self.neg_q.clear();
-        for &gy in &self.wy {
-            for &gx in &self.wx {
-                self.neg_q.push(-(area * gx * gy).min(0.999_999));
+        let w = self.wx.len().max(1);
+        self.neg_q.resize(w * self.wy.len(), 0.0);
+        for (row, &gy) in self.neg_q.chunks_exact_mut(w).zip(&self.wy) {
+            for (v, &gx) in row.iter_mut().zip(&self.wx) {
+                *v = -(area * gx * gy).min(0.999_999);
             }
         }
         self.ln_miss.resize(self.neg_q.len(), 0.0);
         ln_1p_into(&self.neg_q, &mut self.ln_miss);
-        let w = self.wx.len().max(1);
         for (dj, ln_row) in self.ln_miss.chunks_exact(w).enumerate() {
             let row = (j0 + dj) * g.nx + i0;
             for (di, &l) in ln_row.iter().enumerate() {
@@ -132,8 +134,16 @@ impl SourceMap {
                 *v *= eps;
             }
         }
-        for &k in &self.touched {
-            let alpha = 1.0 - self.log_miss[k].exp();
+        // exp of every touched cell's sum at once (four at a time: `vmath`), then the update.
+        self.neg_q.clear();
+        self.neg_q
+            .extend(self.touched.iter().map(|&k| self.log_miss[k]));
+        self.ln_miss.resize(self.neg_q.len(), 0.0);
+        exp_into(&self.neg_q, &mut self.ln_miss);
+        for (&k, &miss) in self.touched.iter().zip(&self.ln_miss) {
+            // A cell listed twice (a sum back at 0) is reset by its first visit: exp(0) = 1.
+            let miss = if self.log_miss[k] == 0.0 { 1.0 } else { miss };
+            let alpha = 1.0 - miss;
             self.p[k] *= if detected {
                 (mu * alpha + eps) / eps
             } else {

@@ -290,7 +290,7 @@ pub fn circular_std(r: f64) -> f64 {
 mod libm_tables;
 mod outcomes;
 mod reference;
-mod vmath;
+pub(crate) mod vmath;
 
 #[cfg(test)]
 mod tests;

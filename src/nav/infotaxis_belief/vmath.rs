@@ -11,7 +11,7 @@
 use super::libm_tables::{EXP_TAB, LOG_TAB};
 
 /// `out[t] = x[t].exp()` for every t (`out` at least as long as `x`).
-pub(super) fn exp_into(x: &[f64], out: &mut [f64]) {
+pub(crate) fn exp_into(x: &[f64], out: &mut [f64]) {
     let out = &mut out[..x.len()];
     let mut done = 0;
     #[cfg(target_arch = "x86_64")]
