@@ -38,7 +38,7 @@ pub struct Scene<'a> {
     /// Where the robot is drawn (m): the world's robot, or a replayed trace's position.
     pub robot: Point2<f64>,
     /// Other robots in the same world (a replay of several traces), drawn after the first.
-    pub others: &'a [Racer<'a>],
+    pub others: Vec<Racer<'a>>,
 }
 
 /// Another robot in a scene: its path and position, drawn in racer colour `k`
@@ -58,16 +58,30 @@ impl<'a> Scene<'a> {
     pub fn of_app(app: &'a App) -> Self {
         let ep = app.episode().get();
         let nav = app.episode().nav();
+        // The plume as far as the race has run (a rival may run on after the episode ended).
+        let world = app.episode().world();
         // A recorded plume says so: the field is the movie's frame, not the simulator's.
-        let plume = match ep.world().environment().movie() {
+        let plume = match world.environment().movie() {
             Some(_) => "recorded plume",
             None => "plume",
         };
+        let rivals = app.episode().race().rivals();
+        let others = (rivals.iter().enumerate())
+            .map(|(k, r)| Racer {
+                trace: r.episode().trace(),
+                robot: r.episode().world().robot().position,
+                k,
+            })
+            .collect();
+        // A race names its size, not every navigator (the status lists them).
+        let who = match rivals.len() {
+            0 => nav.to_string(),
+            n => format!("race of {}", n + 1),
+        };
         Scene {
             title: format!(
-                "{plume} · {} · {} · seed {}",
+                "{plume} · {} · {who} · seed {}",
                 app.preset().name(),
-                nav,
                 app.episode().seed()
             ),
             phases: nav.phases(),
@@ -75,7 +89,7 @@ impl<'a> Scene<'a> {
             // navigator's finder) when they have one.
             estimate_legend: matches!(nav, NavigatorKind::Bayes | NavigatorKind::Infotaxis)
                 || ep.navigator().estimate().is_some(),
-            world: ep.world(),
+            world,
             trace: ep.trace(),
             map: if app.view().show_map() {
                 ep.navigator().map()
@@ -84,7 +98,7 @@ impl<'a> Scene<'a> {
             },
             estimate: ep.navigator().estimate(),
             robot: ep.world().robot().position,
-            others: &[],
+            others,
         }
     }
 }
@@ -152,8 +166,39 @@ fn shade(level: usize) -> char {
 /// of the running navigator ([`NavigatorKind::phases`], so a new navigator needs nothing here).
 /// Where the full words do not fit in `room` columns, shorter ones are used (`src`, `est`),
 /// then the phases' first four letters, so nothing is cut at 80 columns.
-fn legend(theme: &Theme, phases: &[Phase], estimate: bool, room: usize) -> Line<'static> {
-    let build = |short: bool, phase_len: usize| {
+/// The colour scales: the plume's levels (half decades, `|` at the detection threshold:
+/// what is right of it the sensor detects) and, with a map drawn, the map's shades (2, 8 and
+/// 32 times the average cell). Only with colour: without, levels are dot densities.
+fn scales(theme: &Theme, map: bool) -> Vec<Span<'static>> {
+    let mut spans = vec![Span::raw("ρ")];
+    for l in 1..=LEVELS {
+        if l == LEVELS - 1 {
+            spans.push(Span::raw("|"));
+        }
+        spans.push(Span::styled("■", Style::new().fg(theme.plume[l])));
+    }
+    spans.push(Span::raw(" "));
+    if map {
+        spans.push(Span::raw("p"));
+        for k in 1..theme.map.len() {
+            spans.push(Span::styled(" ", Style::new().bg(theme.map[k])));
+        }
+        spans.push(Span::raw(" "));
+    }
+    spans
+}
+
+/// The bottom border: markers, the phases' path colours, the estimate, then the colour
+/// scales; where the room is short, words shorten first, then the scales go (the map's
+/// first).
+fn legend(
+    theme: &Theme,
+    phases: &[Phase],
+    estimate: bool,
+    map: bool,
+    room: usize,
+) -> Line<'static> {
+    let build = |short: bool, phase_len: usize, scale: Option<bool>| {
         let mut spans = vec![
             Span::styled(" ◎", theme.source),
             Span::raw(if short { " src " } else { " source " }),
@@ -174,13 +219,23 @@ fn legend(theme: &Theme, phases: &[Phase], estimate: bool, room: usize) -> Line<
             spans.push(Span::styled("×", theme.estimate));
             spans.push(Span::raw(if short { " est " } else { " estimate " }));
         }
+        if let Some(map) = scale.filter(|_| theme.color) {
+            spans.extend(scales(theme, map));
+        }
         Line::from(spans)
     };
-    [(false, usize::MAX), (true, usize::MAX), (true, 4)]
-        .into_iter()
-        .map(|(short, len)| build(short, len))
+    let forms = [(false, usize::MAX), (true, usize::MAX), (true, 4)];
+    let kept: &[Option<bool>] = if map {
+        &[Some(true), Some(false), None]
+    } else {
+        &[Some(false), None]
+    };
+    kept.iter()
+        .copied()
+        .flat_map(|s| forms.map(|(short, len)| (short, len, s)))
+        .map(|(short, len, s)| build(short, len, s))
         .find(|l| l.width() <= room)
-        .unwrap_or_else(|| build(true, 4))
+        .unwrap_or_else(|| build(true, 4, None))
 }
 
 /// Draws the field panel into `area`.
@@ -202,6 +257,7 @@ pub fn render(
         theme,
         scene.phases,
         scene.estimate_legend,
+        scene.map.is_some(),
         legend_room,
     ));
     let inner = block.inner(area);
@@ -354,14 +410,14 @@ pub fn render(
     if let Some(est) = scene.estimate {
         put(&est, '×', theme.estimate);
     }
-    for r in scene.others {
+    for r in &scene.others {
         let style = theme.racer(r.k);
         for row in r.trace {
             put(&row.readings.position, theme.phase_char(row.phase), style);
         }
     }
     put(&world.config().source.position, '◎', theme.source);
-    for r in scene.others {
+    for r in &scene.others {
         put(&r.robot, theme.racer_char(r.k), theme.racer(r.k));
     }
     put(&scene.robot, '●', theme.robot);
