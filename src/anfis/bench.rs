@@ -6,7 +6,7 @@
 //! rad). [`measure`] times whole hybrid epochs and reports where the time goes; [`Phases`]
 //! runs each phase of an epoch alone, for a benchmark harness to repeat.
 
-use super::chunks::CHUNK_ROWS;
+use super::bound;
 use super::dataset::Dataset;
 use super::error::Result;
 use super::grad;
@@ -72,8 +72,16 @@ pub struct AnfisSpeed {
     pub solve_seconds_per_epoch: f64,
     /// Forward pass, error and premise gradient, per epoch.
     pub gradient_seconds_per_epoch: f64,
-    /// How the initial model's consequents were solved: `Cholesky` or `QrFallback`.
+    /// How the initial model's consequents were solved: `Cholesky`, `QrFallback` or `Dual`.
     pub solve_method: &'static str,
+    /// Flops of one epoch's least squares as formed and solved ([`bound::lsq_flops`]).
+    pub lsq_flops: bound::LsqFlops,
+    /// Side of the square GEMM timed for the rate.
+    pub gemm_side: usize,
+    /// Flops per second of faer's square GEMM on the same threads ([`bound::gemm_rate`]).
+    pub gemm_flops_per_s: f64,
+    /// The floating-point bound: the least squares' flops over the GEMM rate (s).
+    pub bound_seconds: f64,
     /// Training RMSE of the first epoch (output units).
     pub rmse_train_first: f64,
     /// Lowest training RMSE of the run (output units).
@@ -92,6 +100,9 @@ pub fn measure(data: &TrainData, mfs: usize, epochs: usize) -> Result<AnfisSpeed
         forward = forward.min(t.elapsed().as_secs_f64());
     }
     let gemm = gemm_only(&model, data.rows());
+    let flops = bound::lsq_flops(&model, data.rows());
+    let side = bound::gemm_side(model.consequents().len());
+    let rate = bound::gemm_rate(side);
     let t = Instant::now();
     let out = params.fit_from(model.clone(), data, None, |_, _| Control::Continue)?;
     let total = t.elapsed().as_secs_f64();
@@ -114,6 +125,10 @@ pub fn measure(data: &TrainData, mfs: usize, epochs: usize) -> Result<AnfisSpeed
         solve_seconds_per_epoch: tm.solve / e,
         gradient_seconds_per_epoch: tm.gradient / e,
         solve_method: how.name(),
+        lsq_flops: flops,
+        gemm_side: side,
+        gemm_flops_per_s: rate,
+        bound_seconds: (flops.form + flops.solve) / rate,
         rmse_train_first: out.history.first().map_or(f64::NAN, |r| r.rmse_train),
         rmse_train_best: out
             .history
@@ -191,7 +206,7 @@ fn gemm_only(model: &Model, rows: usize) -> f64 {
     use faer::{Accum, Mat, Par, linalg::matmul::matmul};
     let q: usize = model.mf_counts().iter().map(|m| m * (m + 1) / 2).product();
     let nz = (model.n_inputs() + 1) * (model.n_inputs() + 2) / 2;
-    let chunk = CHUNK_ROWS;
+    let chunk = super::lsq::chunk_rows(q);
     let vt = Mat::<f64>::from_fn(q, chunk, |i, j| ((i * 31 + j * 17) % 97) as f64 * 1e-2);
     let zt = Mat::<f64>::from_fn(nz, chunk, |i, j| ((i * 13 + j * 7) % 89) as f64 * 1e-2);
     let mut g = Mat::<f64>::zeros(q, nz);

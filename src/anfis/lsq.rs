@@ -160,7 +160,7 @@ impl ChunkBuf {
 
 /// Rows per chunk when forming: CHUNK_ROWS, fewer when V is wide (keeps the V buffer
 /// near 4 MB); depends on the model only, never on the thread count.
-fn chunk_rows(q: usize) -> usize {
+pub(crate) fn chunk_rows(q: usize) -> usize {
     ((1 << 19) / q.max(1)).clamp(8, CHUNK_ROWS)
 }
 

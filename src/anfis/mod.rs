@@ -52,12 +52,14 @@
 #![warn(missing_docs)]
 
 pub mod bench;
+pub mod bound;
 mod chunks;
 pub mod cluster;
 pub mod cost;
 pub mod cost_cluster;
 mod data;
 mod dataset;
+mod dual;
 mod error;
 mod eval;
 pub mod file;

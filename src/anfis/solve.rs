@@ -3,6 +3,7 @@
 //! design matrix as the fallback; results mapped back to input units and checked finite.
 //! [`least_squares`] forms and solves in one call.
 
+use super::dual;
 use super::error::{AnfisError, Result};
 use super::eval::fires;
 use super::lsq::normal_equations;
@@ -22,6 +23,8 @@ pub(crate) enum SolveMethod {
     Cholesky,
     /// Column-pivoted QR of the ridged design matrix, after Cholesky failed.
     QrFallback,
+    /// Cholesky of the ridged dual system A A^T + lambda I (fewer rows than consequents).
+    Dual,
 }
 
 impl SolveMethod {
@@ -30,6 +33,7 @@ impl SolveMethod {
         match self {
             SolveMethod::Cholesky => "Cholesky",
             SolveMethod::QrFallback => "QrFallback",
+            SolveMethod::Dual => "Dual",
         }
     }
 }
@@ -78,13 +82,39 @@ pub(crate) fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<
     a
 }
 
-/// Least-squares consequents (input units) for the model's premises on (x, y).
+/// Least-squares consequents (input units) for the model's premises on (x, y), in the
+/// formulation its size takes ([`by_size`]).
 pub(crate) fn least_squares(
     model: &Model,
     x: &[f64],
     y: &[f64],
 ) -> Result<(Vec<f64>, SolveMethod)> {
-    solve(model, x, y, &normal_equations(model, x, y))
+    let mut form = 0.0;
+    by_size(model, x, y, &mut form)
+}
+
+/// Least-squares consequents (input units), formed and solved by size: the dual form for a
+/// large grid with fewer rows than consequents (`dual.rs`), else the normal equations
+/// (Cholesky, QR if that fails). Adds the seconds spent forming the system to `form_s`.
+pub(crate) fn by_size(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+    form_s: &mut f64,
+) -> Result<(Vec<f64>, SolveMethod)> {
+    let t = std::time::Instant::now();
+    if dual::uses_dual(model, y.len()) {
+        let de = dual::gram(model, x);
+        *form_s += t.elapsed().as_secs_f64();
+        let scaling = de.scaling.clone();
+        if let Some(theta) = dual::solve(model, x, y, de) {
+            return finish(model, &scaling, theta, SolveMethod::Dual);
+        }
+    }
+    let t = std::time::Instant::now();
+    let ne = normal_equations(model, x, y);
+    *form_s += t.elapsed().as_secs_f64();
+    solve(model, x, y, &ne)
 }
 
 /// Solve formed normal equations: Cholesky with a tiny ridge, column-pivoted QR of A if
@@ -95,11 +125,22 @@ pub(crate) fn solve(
     y: &[f64],
     ne: &NormalEq,
 ) -> Result<(Vec<f64>, SolveMethod)> {
-    let (mut theta, how) = match solve_cholesky(ne) {
+    let (theta, how) = match solve_cholesky(ne) {
         Some(t) => (t, SolveMethod::Cholesky),
         None => (solve_qr(model, x, y, &ne.scaling)?, SolveMethod::QrFallback),
     };
-    ne.scaling.unscale(&mut theta);
+    finish(model, &ne.scaling, theta, how)
+}
+
+/// Consequents solved in `scaling`'s coordinates mapped to input units and the model's
+/// layout, checked finite.
+fn finish(
+    model: &Model,
+    scaling: &Scaling,
+    mut theta: Vec<f64>,
+    how: SolveMethod,
+) -> Result<(Vec<f64>, SolveMethod)> {
+    scaling.unscale(&mut theta);
     let theta = widen(model, theta);
     if theta.iter().any(|v| !v.is_finite()) {
         return Err(AnfisError::Numerical(

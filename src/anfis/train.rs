@@ -5,7 +5,6 @@
 
 use super::error::{AnfisError, Result, invalid_param};
 use super::grad;
-use super::lsq;
 use super::model::{Model, TrainingMeta};
 use super::params::{MAX_CONSEQUENTS, Method, ValidParams};
 use super::report::{Control, EpochReport, PhaseTimes, StopReason, TrainOutcome};
@@ -76,12 +75,11 @@ impl ValidParams {
         for epoch in 1..=p.epochs {
             let t0 = Instant::now();
             if p.method == Method::Hybrid {
-                let ne = lsq::normal_equations(&model, &train.x, &train.y);
-                let t1 = Instant::now();
-                times.form += (t1 - t0).as_secs_f64();
-                let (theta, _) = solve::solve(&model, &train.x, &train.y, &ne)?;
+                let mut form = 0.0;
+                let (theta, _) = solve::by_size(&model, &train.x, &train.y, &mut form)?;
                 model.set_consequents(theta)?;
-                times.solve += t1.elapsed().as_secs_f64();
+                times.form += form;
+                times.solve += t0.elapsed().as_secs_f64() - form;
             }
             let t2 = Instant::now();
             let g = grad::pass(&model, &train.x, &train.y, p.method == Method::Backprop);

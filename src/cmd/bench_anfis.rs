@@ -75,6 +75,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "solve_seconds_per_epoch": s.solve_seconds_per_epoch,
             "gradient_seconds_per_epoch": s.gradient_seconds_per_epoch,
             "solve_method": s.solve_method,
+            "formulation": s.lsq_flops.formulation,
+            "form_flops": s.lsq_flops.form,
+            "solve_flops": s.lsq_flops.solve,
+            "gemm_side": s.gemm_side,
+            "gemm_flops_per_s": s.gemm_flops_per_s,
+            "bound_seconds": s.bound_seconds,
+            "epoch_over_bound": s.seconds_per_epoch / s.bound_seconds,
             "rmse_train_first": s.rmse_train_first,
             "rmse_train_best": s.rmse_train_best,
         });
@@ -115,6 +122,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         outln!(
             "  (G = V^T Z gemms alone, 1 thread  {:8.2} ms)",
             s.gemm_only_seconds * 1e3
+        )?;
+        let f = s.lsq_flops;
+        outln!(
+            "  bound: {:.3e} flops ({}: form {:.3e}, solve {:.3e}) / {:.1} GFLOP/s (faer gemm {}^2, {} threads) = {:.2} ms; epoch / bound = {:.2}",
+            f.form + f.solve,
+            f.formulation,
+            f.form,
+            f.solve,
+            s.gemm_flops_per_s / 1e9,
+            s.gemm_side,
+            s.threads,
+            s.bound_seconds * 1e3,
+            s.seconds_per_epoch / s.bound_seconds
         )?;
         outln!(
             "  training RMSE {:.6} -> {:.6}",

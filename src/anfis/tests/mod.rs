@@ -2,6 +2,7 @@
 //! against a naive reference and against the engine's own error pass). Public behaviour
 //! is tested from `tests/anfis_*.rs`.
 
+mod dual;
 mod grad;
 mod lsq;
 mod reference;
