@@ -15,9 +15,7 @@ use super::model::Model;
 use super::rule_base::RuleBase;
 use super::scaling::Scaling;
 use super::simd::clear_upper_simd_state;
-use super::solve::RIDGE;
-use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
-use faer::linalg::cholesky::llt;
+use super::solve::{RIDGE, cholesky_solve_in_place};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use rayon::prelude::*;
@@ -25,14 +23,6 @@ use rayon::prelude::*;
 /// Consequents at or above which a grid with fewer rows than consequents is solved in the
 /// dual form; smaller systems keep the normal equations (and their exact bytes).
 pub(crate) const DUAL_MIN_CONSEQUENTS: usize = 2048;
-
-/// The parallelism of the dual system's factorisation and solve: a fixed degree, because
-/// faer splits the factorisation by the degree asked, not by the threads there are (with
-/// the global setting, 1 and 2 threads gave different bits at 2000 rows), so the bytes do
-/// not depend on the thread count.
-fn factor_par() -> Par {
-    Par::rayon(2)
-}
 
 /// Whether the consequents of `model` on `rows` rows are solved in the dual form.
 pub(crate) fn uses_dual(model: &Model, rows: usize) -> bool {
@@ -130,30 +120,13 @@ pub(crate) fn solve(model: &Model, x: &[f64], y: &[f64], de: DualEq) -> Option<V
     for i in 0..rows {
         k[i * rows + i] += lambda;
     }
-    let par = factor_par();
-    let mut l = MatMut::from_column_major_slice_mut(&mut k, rows, rows);
-    let mut mem = MemBuffer::new(llt::factor::cholesky_in_place_scratch::<f64>(
-        rows,
-        par,
-        Default::default(),
-    ));
-    let factored = llt::factor::cholesky_in_place(
-        l.as_mut(),
-        Default::default(),
-        par,
-        MemStack::new(&mut mem),
-        Default::default(),
-    );
-    clear_upper_simd_state();
-    factored.ok()?;
     let mut alpha = y.to_vec();
-    llt::solve::solve_in_place(
-        l.as_ref(),
-        MatMut::from_column_major_slice_mut(&mut alpha, rows, 1),
-        par,
-        MemStack::new(&mut MemBuffer::new(StackReq::EMPTY)),
-    );
-    clear_upper_simd_state();
+    if !cholesky_solve_in_place(
+        MatMut::from_column_major_slice_mut(&mut k, rows, rows),
+        &mut alpha,
+    ) {
+        return None;
+    }
     drop(k);
     // theta (r x n1, row-major) = sum over rows of (wbar alpha)(r) [x'; 1](r)^T, chunk by
     // chunk in order.

@@ -21,6 +21,7 @@
 use super::chunks::{CHUNK_ROWS, segments};
 use super::eval::fires;
 use super::kron::kron_into;
+use super::lsq_wide::WIDE_Q;
 use super::model::Model;
 use super::rule_base::RuleBase;
 use super::scaling::{NormalEq, Scaling};
@@ -70,6 +71,17 @@ impl Layout {
 /// `lsq_list.rs`) on `x` (row-major,
 /// n_inputs columns) and `y`.
 pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq {
+    normal_equations_with(model, x, y, WIDE_Q)
+}
+
+/// [`normal_equations`], G formed by `lsq_wide.rs` when Q is above `wide_q` (tests compare
+/// the two ways).
+pub(crate) fn normal_equations_with(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+    wide_q: usize,
+) -> NormalEq {
     if matches!(model.rules, RuleBase::List(_)) {
         return super::lsq_list::normal_equations(model, x, y);
     }
@@ -80,6 +92,54 @@ pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq 
     let n1 = lay.d + 1;
     let r = model.n_rules();
     let p = r * n1;
+    let (g, aty) = if lay.q > wide_q {
+        let (g, aty) = super::lsq_wide::sums(model, &lay.npairs, lay.nz, &scaling, x, y);
+        (
+            MatRef::from_column_major_slice(&g, lay.q, lay.nz).to_owned(),
+            aty,
+        )
+    } else {
+        whole_sums(model, &lay, &scaling, x, y)
+    };
+    // Scatter G into the full A^T A.
+    let tuples: Vec<Vec<usize>> = (0..r).map(|j| model.rule(j)).collect();
+    let (zidx, _) = pair_index(n1);
+    let mut ata = Mat::<f64>::zeros(p, p);
+    // G row-major: a pattern's nz values in a few cache lines (G can be 10 MB).
+    let gt: Vec<f64> = (0..lay.q)
+        .flat_map(|q| (0..lay.nz).map(move |z| (q, z)))
+        .map(|(q, z)| g[(q, z)])
+        .collect();
+    // Block column outer: A^T A is column-major, so its writes run down the columns.
+    for l in 0..r {
+        for j in 0..r {
+            let mut pat = 0;
+            // First input fastest, as `chunk_sums` lays V out.
+            for i in (0..n).rev() {
+                let m = model.inputs[i].mfs.len();
+                pat = pat * lay.npairs[i] + lay.pair[i][tuples[j][i] * m + tuples[l][i]];
+            }
+            for k in 0..n1 {
+                for m in 0..n1 {
+                    ata[(j * n1 + k, l * n1 + m)] = gt[pat * lay.nz + zidx[k * n1 + m]];
+                }
+            }
+        }
+    }
+    NormalEq { ata, aty, scaling }
+}
+
+/// G = V^T Z and A^T y with V's rows written whole (Q at most `WIDE_Q`).
+fn whole_sums(
+    model: &Model,
+    lay: &Layout,
+    scaling: &Scaling,
+    x: &[f64],
+    y: &[f64],
+) -> (Mat<f64>, Vec<f64>) {
+    let n = lay.n;
+    let r = model.n_rules();
+    let p = r * (lay.d + 1);
     let rows = y.len();
     // Fixed row segments, each summed sequentially chunk by chunk, then the segment sums
     // added in segment order: the result does not depend on the thread count, and memory
@@ -88,23 +148,14 @@ pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq 
     let partials: Vec<(Mat<f64>, Vec<f64>)> = segments(rows)
         .par_iter()
         .map(|&(lo, hi)| {
-            let mut buf = ChunkBuf::new(&lay, r, chunk);
+            let mut buf = ChunkBuf::new(lay, r, chunk);
             let mut g = Mat::<f64>::zeros(lay.q, lay.nz);
             let mut aty = vec![0.0; p];
             let mut a = lo;
             while a < hi {
                 let b = (a + chunk).min(hi);
                 let (xs, ys) = (&x[a * n..b * n], &y[a..b]);
-                chunk_sums(
-                    model,
-                    &lay,
-                    &scaling,
-                    xs,
-                    ys,
-                    &mut buf,
-                    g.as_mut(),
-                    &mut aty,
-                );
+                chunk_sums(model, lay, scaling, xs, ys, &mut buf, g.as_mut(), &mut aty);
                 a = b;
             }
             (g, aty)
@@ -116,26 +167,7 @@ pub(crate) fn normal_equations(model: &Model, x: &[f64], y: &[f64]) -> NormalEq 
         g += gc;
         aty.iter_mut().zip(ac).for_each(|(s, v)| *s += v);
     }
-    // Scatter G into the full A^T A.
-    let tuples: Vec<Vec<usize>> = (0..r).map(|j| model.rule(j)).collect();
-    let (zidx, _) = pair_index(n1);
-    let mut ata = Mat::<f64>::zeros(p, p);
-    for j in 0..r {
-        for l in 0..r {
-            let mut pat = 0;
-            // First input fastest, as `chunk_sums` lays V out.
-            for i in (0..n).rev() {
-                let m = model.inputs[i].mfs.len();
-                pat = pat * lay.npairs[i] + lay.pair[i][tuples[j][i] * m + tuples[l][i]];
-            }
-            for k in 0..n1 {
-                for m in 0..n1 {
-                    ata[(j * n1 + k, l * n1 + m)] = g[(pat, zidx[k * n1 + m])];
-                }
-            }
-        }
-    }
-    NormalEq { ata, aty, scaling }
+    (g, aty)
 }
 
 /// Reusable buffers of one worker, column-major with one column per row of the chunk:

@@ -72,6 +72,7 @@ mod kron;
 pub mod log;
 mod lsq;
 mod lsq_list;
+mod lsq_wide;
 mod mf;
 mod model;
 mod output;

@@ -5,6 +5,7 @@
 mod dual;
 mod grad;
 mod lsq;
+mod lsq_wide;
 mod reference;
 mod rules;
 mod train;
