@@ -6,8 +6,8 @@
 //! part O (the others, Qo), V_q = I_qi O_qo with q = qi + Qi qo. Column-major G (Q x nz)
 //! is then, read as a Qi x (Qo nz) matrix, I^T W with W[row, qo + Qo z] = O_qo Z_z: one
 //! well-shaped gemm per chunk of rows, whose operands are Qi + Qo nz values a row instead
-//! of Q (46656 -> 1224 at 729 rules), and whose output is read and written once a chunk of
-//! hundreds of rows instead of once every 11. Rows are summed in the same fixed segments
+//! of Q (46656 -> 2304 at 729 rules), and whose output is read and written once a chunk of
+//! 227 rows at 729 rules instead of once every 11. Rows are summed in the same fixed segments
 //! and chunks (`chunks.rs`), so the result does not depend on the thread count.
 
 use super::chunks::{CHUNK_ROWS, segments};
