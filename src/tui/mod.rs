@@ -27,6 +27,8 @@
 //!   `watch_screen`: the log view as a screen of its own (`anfis-osl watch`);
 //!   `watch_lines`: the same as plain lines, without a terminal;
 //! - `field_text`: the field panel as plain text, for drawing a world outside the dashboard;
+//! - `race`: searches racing beside the episode in copies of its world, `racing`: setting one
+//!   on the app; `frame_export`: the view written as text and an SVG figure (`f`);
 //! - `render`: one file per panel.
 
 pub(crate) mod action;
@@ -46,6 +48,7 @@ mod field_text;
 pub(crate) mod files;
 pub(crate) mod form;
 pub(crate) mod form_ron;
+mod frame_export;
 pub(crate) mod input;
 pub(crate) mod keymap;
 pub(crate) mod keys;
@@ -56,6 +59,8 @@ pub(crate) mod model_slot;
 pub(crate) mod prefetch;
 pub(crate) mod preset_slot;
 pub(crate) mod prompt;
+pub(crate) mod race;
+mod racing;
 pub(crate) mod render;
 mod replay;
 mod replay_screen;
@@ -124,9 +129,14 @@ pub struct Options {
     /// `plume_movie` section's path, the section's other settings kept), as `run
     /// --plume-movie`; presets opened later play their own sections.
     pub plume_movie: Option<PathBuf>,
+    /// Navigators or model files racing beside the episode's (up to 3; `--race`).
+    pub race: Vec<String>,
+    /// What draws an exported frame's figure (`f`); without one only its text is written.
+    pub figure: Option<FigureWriter>,
 }
 
 pub use builtin::{SHIPPED_MODEL, SHIPPED_PRESET};
+pub use frame_export::{FigureWriter, FrameFigure};
 /// The folder a training run is autosaved to, as `autosave-N.ron` (the next free N), on
 /// SIGHUP, SIGTERM, SIGINT and the quit dialog's `s`.
 pub const AUTOSAVE_DIR: &str = save::AUTOSAVE_DIR;
@@ -165,6 +175,7 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
     app.preset_mut().rename(name);
     app.preset_mut().set_path(path);
     app.episode_mut().set_paused(opts.paused);
+    app.set_figure_writer(opts.figure.clone());
     let mut built_in = Vec::new();
     if app.preset().path().is_none() {
         built_in.push(SHIPPED_PRESET);
@@ -208,8 +219,14 @@ pub(crate) fn build_app(opts: &Options) -> Result<App, TuiError> {
         }
         app.episode_mut().choose(k);
     }
-    // With a model that can drive, the dashboard opens on the anfis navigator.
-    if app.episode().next_nav() != app.episode().nav() || opts.seed.is_some() {
+    if !opts.race.is_empty() {
+        // (Restarts the episode with the race.)
+        let said = app
+            .set_race(&opts.race.join(" "))
+            .map_err(|e| TuiError::Flag(format!("--race: {e}")))?;
+        app.say(Level::Info, said);
+    } else if app.episode().next_nav() != app.episode().nav() || opts.seed.is_some() {
+        // With a model that can drive, the dashboard opens on the anfis navigator.
         app.reset();
     }
     Ok(app)
