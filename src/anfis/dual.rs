@@ -9,13 +9,13 @@
 //! A itself. Rows are handled in fixed chunks summed in order, so the result does not
 //! depend on the number of threads.
 
+use super::cholesky::{RIDGE, cholesky_solve_in_place};
 use super::chunks::{CHUNK_ROWS, chunk, n_chunks};
 use super::eval::fires;
 use super::model::Model;
 use super::rule_base::RuleBase;
 use super::scaling::Scaling;
 use super::simd::clear_upper_simd_state;
-use super::solve::{RIDGE, cholesky_solve_in_place};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use rayon::prelude::*;

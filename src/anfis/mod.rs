@@ -53,6 +53,7 @@
 
 pub mod bench;
 pub mod bound;
+mod cholesky;
 mod chunks;
 pub mod cluster;
 pub mod cost;

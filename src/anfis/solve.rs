@@ -3,6 +3,8 @@
 //! design matrix as the fallback; results mapped back to input units and checked finite.
 //! [`least_squares`] forms and solves in one call.
 
+pub(crate) use super::cholesky::RIDGE;
+use super::cholesky::cholesky_solve_in_place;
 use super::dual;
 use super::error::{AnfisError, Result};
 use super::eval::fires;
@@ -10,13 +12,8 @@ use super::lsq::normal_equations;
 use super::model::Model;
 use super::scaling::{NormalEq, Scaling};
 use super::simd::clear_upper_simd_state;
-use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
-use faer::linalg::cholesky::llt;
+use faer::Mat;
 use faer::prelude::*;
-use faer::{Mat, MatMut, Par};
-
-/// Relative ridge added to the diagonal of A^T A: lambda = RIDGE * trace / size.
-pub(crate) const RIDGE: f64 = 1e-10;
 
 /// How the consequents were solved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,47 +35,6 @@ impl SolveMethod {
             SolveMethod::Dual => "Dual",
         }
     }
-}
-
-/// The parallelism of the Cholesky factorisations and solves: a fixed degree, because faer
-/// splits a factorisation by the degree asked, not by the threads there are (with its
-/// global setting, 1 and 2 threads gave different bits at 5103 unknowns), so the bytes do
-/// not depend on the thread count. 2 is what the global setting gave on the 2-core
-/// machines the shipped models were trained on, so their bytes stay.
-pub(crate) fn factor_par() -> Par {
-    Par::rayon(2)
-}
-
-/// Factor the lower triangle of `a` (column-major n x n) in place and solve for `rhs` in
-/// place; `false` if a pivot is not positive.
-pub(crate) fn cholesky_solve_in_place(a: MatMut<'_, f64>, rhs: &mut [f64]) -> bool {
-    let n = a.nrows();
-    let par = factor_par();
-    let mut a = a;
-    let mut mem = MemBuffer::new(llt::factor::cholesky_in_place_scratch::<f64>(
-        n,
-        par,
-        Default::default(),
-    ));
-    let factored = llt::factor::cholesky_in_place(
-        a.as_mut(),
-        Default::default(),
-        par,
-        MemStack::new(&mut mem),
-        Default::default(),
-    );
-    clear_upper_simd_state();
-    if factored.is_err() {
-        return false;
-    }
-    llt::solve::solve_in_place(
-        a.as_ref(),
-        MatMut::from_column_major_slice_mut(rhs, n, 1),
-        par,
-        MemStack::new(&mut MemBuffer::new(StackReq::EMPTY)),
-    );
-    clear_upper_simd_state();
-    true
 }
 
 /// Solve (A^T A + lambda I) theta = A^T y by Cholesky; `None` if it fails or is not finite.
