@@ -52,12 +52,15 @@
 #![warn(missing_docs)]
 
 pub mod bench;
+pub mod bound;
+mod cholesky;
 mod chunks;
 pub mod cluster;
 pub mod cost;
 pub mod cost_cluster;
 mod data;
 mod dataset;
+mod dual;
 mod error;
 mod eval;
 pub mod file;
@@ -70,6 +73,7 @@ mod kron;
 pub mod log;
 mod lsq;
 mod lsq_list;
+mod lsq_wide;
 mod mf;
 mod model;
 mod output;

@@ -3,17 +3,17 @@
 //! design matrix as the fallback; results mapped back to input units and checked finite.
 //! [`least_squares`] forms and solves in one call.
 
+pub(crate) use super::cholesky::RIDGE;
+use super::cholesky::cholesky_solve_in_place;
+use super::dual;
 use super::error::{AnfisError, Result};
 use super::eval::fires;
 use super::lsq::normal_equations;
 use super::model::Model;
 use super::scaling::{NormalEq, Scaling};
 use super::simd::clear_upper_simd_state;
+use faer::Mat;
 use faer::prelude::*;
-use faer::{Mat, Side};
-
-/// Relative ridge added to the diagonal of A^T A: lambda = RIDGE * trace / size.
-pub(crate) const RIDGE: f64 = 1e-10;
 
 /// How the consequents were solved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -22,6 +22,8 @@ pub(crate) enum SolveMethod {
     Cholesky,
     /// Column-pivoted QR of the ridged design matrix, after Cholesky failed.
     QrFallback,
+    /// Cholesky of the ridged dual system A A^T + lambda I (fewer rows than consequents).
+    Dual,
 }
 
 impl SolveMethod {
@@ -30,6 +32,7 @@ impl SolveMethod {
         match self {
             SolveMethod::Cholesky => "Cholesky",
             SolveMethod::QrFallback => "QrFallback",
+            SolveMethod::Dual => "Dual",
         }
     }
 }
@@ -43,13 +46,10 @@ pub(crate) fn solve_cholesky(ne: &NormalEq) -> Option<Vec<f64>> {
     for i in 0..p {
         m[(i, i)] += lambda;
     }
-    let llt = m.llt(Side::Lower);
-    clear_upper_simd_state();
-    let llt = llt.ok()?;
-    let rhs = Mat::<f64>::from_fn(p, 1, |i, _| ne.aty[i]);
-    let sol = llt.solve(&rhs);
-    clear_upper_simd_state();
-    let theta: Vec<f64> = (0..p).map(|i| sol[(i, 0)]).collect();
+    let mut theta = ne.aty.clone();
+    if !cholesky_solve_in_place(m.as_mut(), &mut theta) {
+        return None;
+    }
     theta.iter().all(|v| v.is_finite()).then_some(theta)
 }
 
@@ -78,13 +78,39 @@ pub(crate) fn design_matrix(model: &Model, x: &[f64], scaling: &Scaling) -> Mat<
     a
 }
 
-/// Least-squares consequents (input units) for the model's premises on (x, y).
+/// Least-squares consequents (input units) for the model's premises on (x, y), in the
+/// formulation its size takes ([`by_size`]).
 pub(crate) fn least_squares(
     model: &Model,
     x: &[f64],
     y: &[f64],
 ) -> Result<(Vec<f64>, SolveMethod)> {
-    solve(model, x, y, &normal_equations(model, x, y))
+    let mut form = 0.0;
+    by_size(model, x, y, &mut form)
+}
+
+/// Least-squares consequents (input units), formed and solved by size: the dual form for a
+/// large grid with fewer rows than consequents (`dual.rs`), else the normal equations
+/// (Cholesky, QR if that fails). Adds the seconds spent forming the system to `form_s`.
+pub(crate) fn by_size(
+    model: &Model,
+    x: &[f64],
+    y: &[f64],
+    form_s: &mut f64,
+) -> Result<(Vec<f64>, SolveMethod)> {
+    let t = std::time::Instant::now();
+    if dual::uses_dual(model, y.len()) {
+        let de = dual::gram(model, x);
+        *form_s += t.elapsed().as_secs_f64();
+        let scaling = de.scaling.clone();
+        if let Some(theta) = dual::solve(model, x, y, de) {
+            return finish(model, &scaling, theta, SolveMethod::Dual);
+        }
+    }
+    let t = std::time::Instant::now();
+    let ne = normal_equations(model, x, y);
+    *form_s += t.elapsed().as_secs_f64();
+    solve(model, x, y, &ne)
 }
 
 /// Solve formed normal equations: Cholesky with a tiny ridge, column-pivoted QR of A if
@@ -95,11 +121,22 @@ pub(crate) fn solve(
     y: &[f64],
     ne: &NormalEq,
 ) -> Result<(Vec<f64>, SolveMethod)> {
-    let (mut theta, how) = match solve_cholesky(ne) {
+    let (theta, how) = match solve_cholesky(ne) {
         Some(t) => (t, SolveMethod::Cholesky),
         None => (solve_qr(model, x, y, &ne.scaling)?, SolveMethod::QrFallback),
     };
-    ne.scaling.unscale(&mut theta);
+    finish(model, &ne.scaling, theta, how)
+}
+
+/// Consequents solved in `scaling`'s coordinates mapped to input units and the model's
+/// layout, checked finite.
+fn finish(
+    model: &Model,
+    scaling: &Scaling,
+    mut theta: Vec<f64>,
+    how: SolveMethod,
+) -> Result<(Vec<f64>, SolveMethod)> {
+    scaling.unscale(&mut theta);
     let theta = widen(model, theta);
     if theta.iter().any(|v| !v.is_finite()) {
         return Err(AnfisError::Numerical(

@@ -2,8 +2,10 @@
 //! against a naive reference and against the engine's own error pass). Public behaviour
 //! is tested from `tests/anfis_*.rs`.
 
+mod dual;
 mod grad;
 mod lsq;
+mod lsq_wide;
 mod reference;
 mod rules;
 mod train;
