@@ -91,27 +91,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// feature, none (the dashboard then writes only the frame's text).
 #[cfg(feature = "plot")]
 fn figure_writer() -> Option<tui::FigureWriter> {
-    use anfis_osl::plot::trajectory::{self, Trace, TracePoint};
-    use anfis_osl::sim::{Picture, PictureGrid, Weighting};
+    use anfis_osl::plot::{trajectory, write_figure};
     Some(tui::FigureWriter(std::sync::Arc::new(
         |f: &tui::FrameFigure<'_>, path: &std::path::Path| {
-            let mut picture = Picture::new(PictureGrid::covering(&f.preset.area, 200, 200));
-            f.world.picture(&mut picture, Weighting::Concentration);
-            let traces: Vec<Trace> = (f.paths.iter())
-                .map(|(label, rows)| Trace {
-                    label: label.clone(),
-                    points: (rows.iter())
-                        .map(|r| TracePoint {
-                            t: r.readings.t,
-                            x: r.readings.position.x,
-                            y: r.readings.position.y,
-                            phase: r.phase,
-                        })
-                        .collect(),
-                })
-                .collect();
-            let svg = trajectory::draw(f.preset, &picture, &traces, Some(&f.title));
-            anfis_osl::plot::write_figure(path, &svg)
+            let svg = trajectory::draw_now(f.preset, f.world, &f.paths, &f.title, 200);
+            write_figure(path, &svg)
                 .map(drop)
                 .map_err(|e| e.to_string())
         },

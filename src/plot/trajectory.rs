@@ -185,6 +185,34 @@ const MIN_STEP_M: f64 = 0.3;
 
 const DASHES: [Option<&str>; 4] = [None, Some("7 4"), Some("2 3"), Some("9 3 2 3")];
 
+/// The figure of a world as it is now: its concentration picture (`n` x `n` cells of the
+/// area) behind the paths of `paths` (label, rows), titled `title` (the dashboard's exported
+/// frame).
+pub fn draw_now(
+    preset: &Preset,
+    world: &World,
+    paths: &[(String, &[crate::experiment::TraceRow])],
+    title: &str,
+    n: usize,
+) -> Svg {
+    let mut picture = Picture::new(PictureGrid::covering(&preset.area, n.max(1), n.max(1)));
+    world.picture(&mut picture, Weighting::Concentration);
+    let traces: Vec<Trace> = (paths.iter())
+        .map(|(label, rows)| Trace {
+            label: label.clone(),
+            points: (rows.iter())
+                .map(|r| TracePoint {
+                    t: r.readings.t,
+                    x: r.readings.position.x,
+                    y: r.readings.position.y,
+                    phase: r.phase,
+                })
+                .collect(),
+        })
+        .collect();
+    draw(preset, &picture, &traces, Some(title))
+}
+
 /// Draws the figure: `picture` as background (usually [`mean_picture`]), then the traces.
 pub fn draw(preset: &Preset, picture: &Picture, traces: &[Trace], title: Option<&str>) -> Svg {
     let a = &preset.area;

@@ -1,8 +1,9 @@
 //! The dashboard's episode and what goes with it: the running episode, its seed and navigator
 //! (and the name the statistics give it), the navigator the next reset uses, the episodes being
 //! built (the next seed's, and a costly warm-up a reset asked for), how the last one ended,
-//! the race beside it (`race.rs`), and the playback (paused, the clock, auto-next). Changed only through its methods; the
-//! lifecycle that needs the preset and the model is `episodes.rs`.
+//! the race beside it (`race.rs`), and the playback (paused, the clock, auto-next). Changed
+//! only through its methods; the lifecycle that needs the preset and the model is
+//! `episodes.rs`.
 
 use crate::experiment::{Episode, NavigatorKind, Outcome};
 use crate::sim::World;

@@ -10,28 +10,12 @@ use crate::tui::{FigureWriter, FrameFigure};
 
 use super::common::preset_with;
 
-/// The figure writer the binary hands the dashboard (cmd/tui.rs), here from the plot layer.
+/// The figure writer the binary hands the dashboard (cmd/tui.rs), on a coarser picture.
 fn writer() -> FigureWriter {
-    use crate::plot::trajectory::{self, Trace, TracePoint};
-    use crate::sim::{Picture, PictureGrid, Weighting};
+    use crate::plot::{trajectory, write_figure};
     FigureWriter(std::sync::Arc::new(|f: &FrameFigure<'_>, path: &Path| {
-        let mut picture = Picture::new(PictureGrid::covering(&f.preset.area, 50, 50));
-        f.world.picture(&mut picture, Weighting::Concentration);
-        let traces: Vec<Trace> = (f.paths.iter())
-            .map(|(label, rows)| Trace {
-                label: label.clone(),
-                points: (rows.iter())
-                    .map(|r| TracePoint {
-                        t: r.readings.t,
-                        x: r.readings.position.x,
-                        y: r.readings.position.y,
-                        phase: r.phase,
-                    })
-                    .collect(),
-            })
-            .collect();
-        let svg = trajectory::draw(f.preset, &picture, &traces, Some(&f.title));
-        crate::plot::write_figure(path, &svg)
+        let svg = trajectory::draw_now(f.preset, f.world, &f.paths, &f.title, 50);
+        write_figure(path, &svg)
             .map(drop)
             .map_err(|e| e.to_string())
     }))
