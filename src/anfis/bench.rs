@@ -62,6 +62,9 @@ pub struct AnfisSpeed {
     pub seconds: f64,
     /// The whole run per epoch.
     pub seconds_per_epoch: f64,
+    /// The fastest epoch of the run (least squares and gradient pass): on a loaded machine
+    /// the figure to set beside [`AnfisSpeed::bound_seconds`], which is also a fastest run.
+    pub fastest_epoch_seconds: f64,
     /// Forward pass, error only (grades, firing, outputs), best of 5.
     pub forward_seconds: f64,
     /// The gemms of forming A^T A alone (G = V^T Z per chunk of rows), 1 thread, best of 3.
@@ -119,6 +122,11 @@ pub fn measure(data: &TrainData, mfs: usize, epochs: usize) -> Result<AnfisSpeed
         threads: rayon::current_num_threads(),
         seconds: total,
         seconds_per_epoch: total / e,
+        fastest_epoch_seconds: out
+            .history
+            .iter()
+            .map(|r| r.seconds)
+            .fold(f64::INFINITY, f64::min),
         forward_seconds: forward,
         gemm_only_seconds: gemm,
         form_seconds_per_epoch: tm.form / e,

@@ -12,7 +12,7 @@
 use super::chunks::{CHUNK_ROWS, chunk, n_chunks};
 use super::eval::{fires, firing_from_grades};
 use super::mf::MAX_PARAMS;
-use super::model::Model;
+use super::model::{Model, Scratch};
 use super::rule_base::RuleBase;
 use super::simd::clear_upper_simd_state;
 use faer::linalg::matmul::matmul;
@@ -21,7 +21,7 @@ use rayon::prelude::*;
 
 /// Below this grade, w_j / mu is not trusted and the product of the other grades is
 /// formed explicitly.
-const MU_DIVIDE_MIN: f64 = 1e-150;
+pub(super) const MU_DIVIDE_MIN: f64 = 1e-150;
 
 /// Sum of squared errors and gradients for one pass.
 #[derive(Debug, Clone)]
@@ -52,15 +52,7 @@ pub(crate) fn pass(model: &Model, x: &[f64], y: &[f64], with_consequents: bool) 
             },
         )
         .collect();
-    let mut total = Pass {
-        sse: 0.0,
-        premise: vec![0.0; model.n_premise_params()],
-        consequent: if with_consequents {
-            vec![0.0; model.consequents().len()]
-        } else {
-            Vec::new()
-        },
-    };
+    let mut total = Pass::zero(model, with_consequents);
     for p in &parts {
         total.sse += p.sse;
         add(&mut total.premise, &p.premise);
@@ -113,21 +105,6 @@ fn chunk_pass(
     let n = model.n_inputs();
     let n1 = n + 1;
     let r = model.n_rules();
-    let counts = model.mf_counts();
-    let n_mu: usize = counts.iter().sum();
-    let mut s = model.scratch();
-    let mut dmu = vec![0.0; n_mu * MAX_PARAMS]; // dmu/dparam, MAX_PARAMS slots per MF
-    let mut gw = vec![0.0; r]; // dE/dw_j * w_j
-    let mut bucket = vec![0.0; n_mu]; // sum of gw_j per MF
-    let mut out = Pass {
-        sse: 0.0,
-        premise: vec![0.0; model.n_premise_params()],
-        consequent: if with_consequents {
-            vec![0.0; r * n1]
-        } else {
-            Vec::new()
-        },
-    };
     // Rule outputs of every row at once: F (r x rows) = C (r x (n+1)) [x; 1] (gemm).
     let rows = y.len();
     let xt = &mut xt[..n1 * rows];
@@ -145,94 +122,162 @@ fn chunk_pass(
         Par::Seq,
     );
     clear_upper_simd_state();
+    if !with_consequents && matches!(model.rules, RuleBase::Grid) {
+        return super::grad_grid::chunk_pass(model, x, y, ft);
+    }
+    let mut out = Pass::zero(model, with_consequents);
+    let mut bufs = RowBufs::new(model);
     for (row, (xr, &yr)) in x.chunks_exact(n).zip(y).enumerate() {
-        // Grades and their parameter derivatives.
-        let mut off = 0;
-        for (v, &xi) in model.inputs.iter().zip(xr) {
-            for (a, mf) in v.mfs.iter().enumerate() {
-                let mut d = [0.0; MAX_PARAMS];
-                s.mu[off + a] = mf.eval_grad(xi, &mut d);
-                let at = (off + a) * MAX_PARAMS;
-                dmu[at..at + MAX_PARAMS].copy_from_slice(&d);
-            }
-            off += v.mfs.len();
-        }
-        let total = firing_from_grades(model, &s.mu, &mut s.w);
-        if !fires(total) {
-            // No rule fires: the output is the range midpoint and nothing can be learned.
-            let e = yr - 0.5 * (model.output_range[0] + model.output_range[1]);
-            out.sse += e * e;
-            continue;
-        }
         let f = &ft[row * r..(row + 1) * r];
-        let yhat = s.w.iter().zip(f).map(|(w, f)| w * f).sum::<f64>() / total;
-        let e = yr - yhat;
-        out.sse += e * e;
-        // gw_j = dE/dw_j * w_j = -2 e (f_j - yhat) w_j / S.
-        let k = -2.0 * e / total;
-        for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
-            *g = k * (f - yhat) * w;
-        }
-        if !k.is_finite() || gw.iter().any(|g| !g.is_finite()) {
-            // A total firing so small that 1 / S overflows (far from every rule, as in
-            // many clustered inputs): the same quantity from the normalised strengths.
-            for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
-                *g = -2.0 * e * (f - yhat) * (w / total);
-            }
-        }
-        if with_consequents {
-            for (j, gc) in out.consequent.chunks_exact_mut(n1).enumerate() {
-                let t = -2.0 * e * s.w[j] / total;
-                for kk in 0..n {
-                    gc[kk] += t * xr[kk];
-                }
-                gc[n] += t;
-            }
-        }
-        // Bucket sums of dE/dw_j * w_j over the rules using each MF.
-        bucket.iter_mut().for_each(|b| *b = 0.0);
-        if let RuleBase::List(t) = &model.rules {
-            for (g, rule) in gw.iter().zip(t.chunks_exact(n)) {
-                let mut off = 0;
-                for (&a, &m) in rule.iter().zip(&counts) {
-                    bucket[off + a] += g;
-                    off += m;
-                }
-            }
-        } else {
-            grid_buckets(&counts, &gw, &mut bucket);
-        }
-        let mut off = 0;
-        let mut poff = 0;
-        for (i, v) in model.inputs.iter().enumerate() {
-            for (a, mf) in v.mfs.iter().enumerate() {
-                let mu = s.mu[off + a];
-                let np = mf.kind().n_params();
-                let dm = &dmu[(off + a) * MAX_PARAMS..(off + a) * MAX_PARAMS + np];
-                let de_dmu = if mu > MU_DIVIDE_MIN {
-                    bucket[off + a] / mu
-                } else {
-                    others_product_sum(model, &counts, &s.mu, f, (k, yhat), i, a)
-                };
-                if de_dmu.is_finite() {
-                    for q in 0..np {
-                        out.premise[poff + q] += de_dmu * dm[q];
-                    }
-                } else {
-                    // k (f_j - yhat) overflowed (1 / S near the largest float, far from
-                    // every rule, as in many clustered inputs): each parameter's term with
-                    // its derivative inside the product, divided by S last.
-                    for (q, &d) in dm.iter().enumerate() {
-                        let t = (-2.0 * e, yhat, total, d);
-                        out.premise[poff + q] += overflow_sum(model, &counts, &s.mu, f, t, i, a);
-                    }
-                }
-                poff += np;
-            }
-            off += v.mfs.len();
-        }
+        row_pass(model, xr, yr, f, &mut bufs, &mut out);
     }
     out
+}
+
+impl Pass {
+    /// Zero error and gradients for `model` (consequent gradients only if asked for).
+    pub(super) fn zero(model: &Model, with_consequents: bool) -> Pass {
+        Pass {
+            sse: 0.0,
+            premise: vec![0.0; model.n_premise_params()],
+            consequent: if with_consequents {
+                vec![0.0; model.consequents().len()]
+            } else {
+                Vec::new()
+            },
+        }
+    }
+}
+
+/// One worker's buffers for [`row_pass`].
+pub(super) struct RowBufs {
+    s: Scratch,
+    counts: Vec<usize>,
+    /// dmu/dparam, MAX_PARAMS slots per MF.
+    dmu: Vec<f64>,
+    /// dE/dw_j * w_j.
+    gw: Vec<f64>,
+    /// Sum of gw_j per MF.
+    bucket: Vec<f64>,
+}
+
+impl RowBufs {
+    pub(super) fn new(model: &Model) -> RowBufs {
+        let counts = model.mf_counts();
+        let n_mu: usize = counts.iter().sum();
+        RowBufs {
+            s: model.scratch(),
+            counts,
+            dmu: vec![0.0; n_mu * MAX_PARAMS],
+            gw: vec![0.0; model.n_rules()],
+            bucket: vec![0.0; n_mu],
+        }
+    }
+}
+
+/// Adds one row's squared error and gradients to `out`; `f` holds its rule outputs.
+pub(super) fn row_pass(
+    model: &Model,
+    xr: &[f64],
+    yr: f64,
+    f: &[f64],
+    bufs: &mut RowBufs,
+    out: &mut Pass,
+) {
+    let n = model.n_inputs();
+    let n1 = n + 1;
+    let RowBufs {
+        s,
+        counts,
+        dmu,
+        gw,
+        bucket,
+    } = bufs;
+    let counts = &counts[..];
+    // Grades and their parameter derivatives.
+    let mut off = 0;
+    for (v, &xi) in model.inputs.iter().zip(xr) {
+        for (a, mf) in v.mfs.iter().enumerate() {
+            let mut d = [0.0; MAX_PARAMS];
+            s.mu[off + a] = mf.eval_grad(xi, &mut d);
+            let at = (off + a) * MAX_PARAMS;
+            dmu[at..at + MAX_PARAMS].copy_from_slice(&d);
+        }
+        off += v.mfs.len();
+    }
+    let total = firing_from_grades(model, &s.mu, &mut s.w);
+    if !fires(total) {
+        // No rule fires: the output is the range midpoint and nothing can be learned.
+        let e = yr - 0.5 * (model.output_range[0] + model.output_range[1]);
+        out.sse += e * e;
+        return;
+    }
+    let yhat = s.w.iter().zip(f).map(|(w, f)| w * f).sum::<f64>() / total;
+    let e = yr - yhat;
+    out.sse += e * e;
+    // gw_j = dE/dw_j * w_j = -2 e (f_j - yhat) w_j / S.
+    let k = -2.0 * e / total;
+    for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
+        *g = k * (f - yhat) * w;
+    }
+    if !k.is_finite() || gw.iter().any(|g| !g.is_finite()) {
+        // A total firing so small that 1 / S overflows (far from every rule, as in
+        // many clustered inputs): the same quantity from the normalised strengths.
+        for ((g, f), w) in gw.iter_mut().zip(f).zip(&s.w) {
+            *g = -2.0 * e * (f - yhat) * (w / total);
+        }
+    }
+    if !out.consequent.is_empty() {
+        for (j, gc) in out.consequent.chunks_exact_mut(n1).enumerate() {
+            let t = -2.0 * e * s.w[j] / total;
+            for kk in 0..n {
+                gc[kk] += t * xr[kk];
+            }
+            gc[n] += t;
+        }
+    }
+    // Bucket sums of dE/dw_j * w_j over the rules using each MF.
+    bucket.iter_mut().for_each(|b| *b = 0.0);
+    if let RuleBase::List(t) = &model.rules {
+        for (g, rule) in gw.iter().zip(t.chunks_exact(n)) {
+            let mut off = 0;
+            for (&a, &m) in rule.iter().zip(counts) {
+                bucket[off + a] += g;
+                off += m;
+            }
+        }
+    } else {
+        grid_buckets(counts, gw, bucket);
+    }
+    let mut off = 0;
+    let mut poff = 0;
+    for (i, v) in model.inputs.iter().enumerate() {
+        for (a, mf) in v.mfs.iter().enumerate() {
+            let mu = s.mu[off + a];
+            let np = mf.kind().n_params();
+            let dm = &dmu[(off + a) * MAX_PARAMS..(off + a) * MAX_PARAMS + np];
+            let de_dmu = if mu > MU_DIVIDE_MIN {
+                bucket[off + a] / mu
+            } else {
+                others_product_sum(model, counts, &s.mu, f, (k, yhat), i, a)
+            };
+            if de_dmu.is_finite() {
+                for q in 0..np {
+                    out.premise[poff + q] += de_dmu * dm[q];
+                }
+            } else {
+                // k (f_j - yhat) overflowed (1 / S near the largest float, far from
+                // every rule, as in many clustered inputs): each parameter's term with
+                // its derivative inside the product, divided by S last.
+                for (q, &d) in dm.iter().enumerate() {
+                    let t = (-2.0 * e, yhat, total, d);
+                    out.premise[poff + q] += overflow_sum(model, counts, &s.mu, f, t, i, a);
+                }
+            }
+            poff += np;
+        }
+        off += v.mfs.len();
+    }
 }
 
 /// [`others_product_sum`] times one parameter's derivative `d` of the grade, where k =

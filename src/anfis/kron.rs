@@ -8,7 +8,7 @@
 /// the length written, the product of the factor lengths (`out` must hold it, and every
 /// factor must be non-empty). Built in place from the fastest factor on, so that the inner
 /// loops run over contiguous blocks (vectorisable).
-#[inline]
+#[inline(always)]
 pub(crate) fn kron_into<'a>(
     factors: impl IntoIterator<Item = &'a [f64]>,
     scale: f64,

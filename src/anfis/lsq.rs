@@ -21,11 +21,12 @@
 use super::chunks::{CHUNK_ROWS, segments};
 use super::eval::fires;
 use super::kron::kron_into;
+use super::lanes::{LANES, fire_grid};
 use super::lsq_wide::WIDE_Q;
 use super::model::Model;
 use super::rule_base::RuleBase;
 use super::scaling::{NormalEq, Scaling};
-use super::simd::clear_upper_simd_state;
+use super::simd::{clear_upper_simd_state, wide_fn};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use rayon::prelude::*;
@@ -155,7 +156,14 @@ fn whole_sums(
             while a < hi {
                 let b = (a + chunk).min(hi);
                 let (xs, ys) = (&x[a * n..b * n], &y[a..b]);
-                chunk_sums(model, lay, scaling, xs, ys, &mut buf, g.as_mut(), &mut aty);
+                chunk_sums(
+                    (model, lay, scaling),
+                    xs,
+                    ys,
+                    &mut buf,
+                    g.as_mut(),
+                    &mut aty,
+                );
                 a = b;
             }
             (g, aty)
@@ -196,12 +204,21 @@ pub(crate) fn chunk_rows(q: usize) -> usize {
     ((1 << 19) / q.max(1)).clamp(8, CHUNK_ROWS)
 }
 
-/// Add V^T Z to `g` and A^T y to `aty` for one chunk of rows.
-#[allow(clippy::too_many_arguments)]
-fn chunk_sums(
-    model: &Model,
-    lay: &Layout,
-    scaling: &Scaling,
+wide_fn! {
+    /// Add V^T Z to `g` and A^T y to `aty` for one chunk of rows.
+    fn chunk_sums(
+        ctx: (&Model, &Layout, &Scaling),
+        x: &[f64],
+        y: &[f64],
+        buf: &mut ChunkBuf,
+        g: MatMut<'_, f64>,
+        aty: &mut [f64],
+    ) -> () => chunk_sums_body
+}
+
+#[inline(always)]
+fn chunk_sums_body(
+    (model, lay, scaling): (&Model, &Layout, &Scaling),
     x: &[f64],
     y: &[f64],
     buf: &mut ChunkBuf,
@@ -212,7 +229,7 @@ fn chunk_sums(
     let (n, d) = (lay.n, lay.d);
     let n1 = d + 1;
     let rows = y.len();
-    let mut s = model.scratch();
+    let counts = model.mf_counts();
     // Column-major q x rows and nz x rows: column r holds row r of V and of Z.
     let r = model.n_rules();
     let vt = &mut buf.vt[..lay.q * rows];
@@ -220,54 +237,59 @@ fn chunk_sums(
     let wyt = &mut buf.wyt[..r * rows];
     let xt = &mut buf.xt[..n1 * rows];
     let mut pp = vec![0.0; lay.npairs.iter().sum()];
-    for (row, (xr, &yr)) in x.chunks_exact(n).zip(y).enumerate() {
-        let total = model.fire(xr, &mut s);
-        if !fires(total) {
-            // No rule fires: a zero row of A.
-            vt[row * lay.q..(row + 1) * lay.q].fill(0.0);
-            zt[row * lay.nz..(row + 1) * lay.nz].fill(0.0);
-            wyt[row * r..(row + 1) * r].fill(0.0);
-            continue;
-        }
-        let xs = &mut xt[row * n1..(row + 1) * n1];
-        for k in 0..d {
-            xs[k] = (xr[k] - scaling.centre[k]) / scaling.half[k];
-        }
-        xs[d] = 1.0;
-        let zc = &mut zt[row * lay.nz..(row + 1) * lay.nz];
-        let mut idx = 0;
-        for k in 0..n1 {
-            for m in k..n1 {
-                zc[idx] = xs[k] * xs[m];
-                idx += 1;
+    let mut mu = vec![[0.0; LANES]; counts.iter().sum()];
+    let mut w = vec![[0.0; LANES]; r];
+    for g0 in (0..rows).step_by(LANES) {
+        // Firing strengths LANES rows at a time, as `Model::fire` row by row.
+        let totals = fire_grid(model, &counts, x, (g0, rows), &mut mu, &mut w);
+        for l in 0..LANES.min(rows - g0) {
+            let row = g0 + l;
+            let (xr, yr, total) = (&x[row * n..(row + 1) * n], y[row], totals[l]);
+            if !fires(total) {
+                // No rule fires: a zero row of A.
+                vt[row * lay.q..(row + 1) * lay.q].fill(0.0);
+                zt[row * lay.nz..(row + 1) * lay.nz].fill(0.0);
+                wyt[row * r..(row + 1) * r].fill(0.0);
+                continue;
             }
-        }
-        // Pair products per input, then their Kronecker product scaled by 1/total^2.
-        let mut off = 0;
-        let mut poff = 0;
-        for v in &model.inputs {
-            let m = v.mfs.len();
-            let g = &s.mu[off..off + m];
-            for a in 0..m {
-                for b in a..m {
-                    pp[poff] = g[a] * g[b];
-                    poff += 1;
+            let xs = &mut xt[row * n1..(row + 1) * n1];
+            for k in 0..d {
+                xs[k] = (xr[k] - scaling.centre[k]) / scaling.half[k];
+            }
+            xs[d] = 1.0;
+            let zc = &mut zt[row * lay.nz..(row + 1) * lay.nz];
+            let mut idx = 0;
+            for k in 0..n1 {
+                for m in k..n1 {
+                    zc[idx] = xs[k] * xs[m];
+                    idx += 1;
                 }
             }
-            off += m;
-        }
-        // V's row: the Kronecker product of the pair products, first input fastest.
-        let vc = &mut vt[row * lay.q..(row + 1) * lay.q];
-        let mut poff = 0;
-        let first_input_first = lay.npairs.iter().map(|&q| {
-            let g = &pp[poff..poff + q];
-            poff += q;
-            g
-        });
-        kron_into(first_input_first, 1.0 / (total * total), vc);
-        let inv = yr / total;
-        for (t, wj) in wyt[row * r..(row + 1) * r].iter_mut().zip(&s.w) {
-            *t = wj * inv;
+            // Pair products per input, then their Kronecker product scaled by 1/total^2.
+            let mut off = 0;
+            let mut poff = 0;
+            for &m in &counts {
+                for a in 0..m {
+                    for b in a..m {
+                        pp[poff] = mu[off + a][l] * mu[off + b][l];
+                        poff += 1;
+                    }
+                }
+                off += m;
+            }
+            // V's row: the Kronecker product of the pair products, first input fastest.
+            let vc = &mut vt[row * lay.q..(row + 1) * lay.q];
+            let mut poff = 0;
+            let first_input_first = lay.npairs.iter().map(|&q| {
+                let g = &pp[poff..poff + q];
+                poff += q;
+                g
+            });
+            kron_into(first_input_first, 1.0 / (total * total), vc);
+            let inv = yr / total;
+            for (t, wj) in wyt[row * r..(row + 1) * r].iter_mut().zip(&w) {
+                *t = wj[l] * inv;
+            }
         }
     }
     // A^T y as an r x (d+1) row-major block: (wbar y)^T [x'; 1]^T.

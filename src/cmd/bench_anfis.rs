@@ -82,6 +82,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "gemm_flops_per_s": s.gemm_flops_per_s,
             "bound_seconds": s.bound_seconds,
             "epoch_over_bound": s.seconds_per_epoch / s.bound_seconds,
+            "fastest_epoch_seconds": s.fastest_epoch_seconds,
+            "fastest_epoch_over_bound": s.fastest_epoch_seconds / s.bound_seconds,
             "rmse_train_first": s.rmse_train_first,
             "rmse_train_best": s.rmse_train_best,
         });
@@ -135,6 +137,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             s.threads,
             s.bound_seconds * 1e3,
             s.seconds_per_epoch / s.bound_seconds
+        )?;
+        outln!(
+            "  fastest epoch {:.2} ms: fastest epoch / bound = {:.2}",
+            s.fastest_epoch_seconds * 1e3,
+            s.fastest_epoch_seconds / s.bound_seconds
         )?;
         outln!(
             "  training RMSE {:.6} -> {:.6}",
