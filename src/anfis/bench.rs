@@ -152,21 +152,21 @@ pub struct Phases {
     params: ValidParams,
     model: Model,
     data: TrainData,
-    normal: NormalEq,
+    /// Formed on the first [`Phases::solve_cholesky`] (5103 unknowns at 729 rules: 208 MB).
+    normal: std::sync::OnceLock<NormalEq>,
 }
 
 impl Phases {
     /// Phases on `data` with `mfs` gaussmf per input (the normal equations formed once,
-    /// for [`Phases::solve_cholesky`]).
+    /// on the first [`Phases::solve_cholesky`]).
     pub fn new(data: TrainData, mfs: usize) -> Result<Phases> {
         let params = bench_params(mfs, 1)?;
         let model = params.initial_model(&data)?;
-        let normal = normal_equations(&model, &data.x, &data.y);
         Ok(Phases {
             params,
             model,
             data,
-            normal,
+            normal: std::sync::OnceLock::new(),
         })
     }
 
@@ -184,7 +184,10 @@ impl Phases {
 
     /// The Cholesky solve of the normal equations; whether it succeeded.
     pub fn solve_cholesky(&self) -> bool {
-        solve_cholesky(&self.normal).is_some()
+        let ne = self
+            .normal
+            .get_or_init(|| normal_equations(&self.model, &self.data.x, &self.data.y));
+        solve_cholesky(ne).is_some()
     }
 
     /// Forward pass, error and premise gradient; returns the sum of squared errors.
