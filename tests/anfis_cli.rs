@@ -66,7 +66,8 @@ fn train_then_predict() {
     assert!(v["rmse_train_best"].as_f64() <= v["rmse_train_first"].as_f64());
     let curve = std::fs::read_to_string(&log).unwrap();
     assert_eq!(curve.lines().count(), 13);
-    assert!(curve.starts_with("epoch,rmse_train,rmse_check,step\n1,"));
+    assert!(curve.starts_with("epoch,rmse_train,rmse_check,step,epochs\n1,"));
+    assert!(curve.lines().skip(1).all(|l| l.ends_with(",12")), "{curve}");
     assert!(model_chk.exists());
     // Predict with and without the output column.
     for (file, header) in [(&data, true), (&dir.path().join("in.csv"), false)] {

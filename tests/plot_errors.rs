@@ -147,4 +147,13 @@ fn non_finite_numbers_anywhere_in_a_trace_or_log_are_refused() {
         m.starts_with("l.csv:3: `step` is not a finite number"),
         "{m}"
     );
+    let m = msg(rmse::parse_log(
+        "epoch,rmse_train,rmse_check,step,epochs\n1,0.5,,0.01,2\n3,0.4,,0.01,2\n",
+        "l.csv",
+        "L",
+    ));
+    assert!(
+        m.starts_with("l.csv:3: `epochs` is not a count of epochs no less than the epoch: `2`"),
+        "{m}"
+    );
 }

@@ -153,8 +153,9 @@ fn a_fifo_given_as_the_preset_is_refused_without_blocking() {
     );
 }
 
-/// `watch LOG | cat`: one line per epoch as the training writes it, then a `done` line, exit 0
-/// (also with `TERM=dumb`, and on a log whose training had ended before).
+/// `watch LOG | cat`: one line per epoch as the training writes it, each with the planned
+/// epochs the log records, then a `done` line, exit 0 (also with `TERM=dumb`, and on a log
+/// whose training had ended before).
 #[test]
 fn watch_without_a_terminal_prints_a_line_per_epoch_and_done() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -170,7 +171,7 @@ fn watch_without_a_terminal_prints_a_line_per_epoch_and_done() {
     // Started before the log exists: it waits, follows the run, and ends when it ends.
     let watch = Command::new(bin)
         .current_dir(d)
-        .args(["watch", "log.csv", "--epochs", "40"])
+        .args(["watch", "log.csv"])
         .stdin(std::process::Stdio::null())
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
@@ -209,7 +210,7 @@ fn watch_without_a_terminal_prints_a_line_per_epoch_and_done() {
     assert_eq!(
         again_text
             .lines()
-            .filter(|l| l.starts_with("epoch "))
+            .filter(|l| l.starts_with("epoch ") && l.contains("/40 "))
             .count(),
         40
     );

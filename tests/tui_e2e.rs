@@ -132,19 +132,22 @@ fn watch_follows_a_log_that_grows_at_80x24() {
     require_tmux();
     let dir = tempfile::tempdir().expect("tempdir");
     let log = dir.path().join("rmse.csv");
-    let cmd = format!("{BIN} watch {} --epochs 6", log.display());
+    // Written as `train --log` writes it: into `rmse.csv.part`, renamed onto the log at the
+    // end, each row with the planned epochs (no `--epochs` given).
+    let part = dir.path().join("rmse.csv.part");
+    let cmd = format!("{BIN} watch {}", log.display());
     let s = Session::start("e2e-watch", &then_report(&cmd));
     s.expect(10.0, "waiting for");
-    let mut f = std::fs::File::create(&log).expect("log");
+    let mut f = std::fs::File::create(&part).expect("log");
     write!(
         f,
-        "epoch,rmse_train,rmse_check,step\n1,0.5,0.6,0.01\n2,0.45"
+        "epoch,rmse_train,rmse_check,step,epochs\n1,0.5,0.6,0.01,6\n2,0.45"
     )
     .expect("write");
     f.flush().expect("flush");
     s.expect(5.0, "partial last line");
     s.expect(5.0, "epoch 1/6");
-    write!(f, ",0.55,0.01\nthree,x,,0.01\n3,0.41,0.52,0.011\n").expect("write");
+    write!(f, ",0.55,0.01,6\nthree,x,,0.01,6\n3,0.41,0.52,0.011,6\n").expect("write");
     f.flush().expect("flush");
     let screen = s.expect(5.0, "epoch 3/6");
     assert!(
@@ -153,7 +156,7 @@ fn watch_follows_a_log_that_grows_at_80x24() {
     );
     for e in 4..=6 {
         std::thread::sleep(Duration::from_millis(300));
-        writeln!(f, "{e},{},{},0.012", 0.4 - 0.01 * e as f64, 0.5).expect("write");
+        writeln!(f, "{e},{},{},0.012,6", 0.4 - 0.01 * e as f64, 0.5).expect("write");
         f.flush().expect("flush");
     }
     let end = s.expect(5.0, "epoch 6/6");
@@ -162,6 +165,10 @@ fn watch_follows_a_log_that_grows_at_80x24() {
         "{end}"
     );
     assert!(braille_count(&end) > 10, "a chart:\n{end}");
+    // The training ends: its log takes the place of the old one, and the view says so.
+    std::fs::rename(&part, &log).expect("rename");
+    let done = s.expect(5.0, "epoch 6/6 · done");
+    assert!(!done.contains("epochs/s"), "{done}");
     s.keys("q");
     expect_clean_exit(&s, 10.0);
 }

@@ -127,7 +127,7 @@ def train(
         finder: the plume finder the model's navigator runs before its first detection,
             recorded in the model (``--finder``): ``"zigzag"`` or ``"infotaxis"``.
         callback: called after every epoch with a dict of ``epoch``, ``rmse_train``,
-            ``rmse_check``, ``step`` and ``seconds``; returning False stops training (the
+            ``rmse_check``, ``step``, ``epochs`` (planned) and ``seconds``; returning False stops training (the
             model then says ``stop_reason == "cancelled"``). An exception it raises stops
             training and is raised from ``train``.
         allow_long: train even when the cost model (``anfis::cost``: rows x rules x

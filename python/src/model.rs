@@ -272,8 +272,9 @@ impl PyModel {
     }
 
     /// Every epoch of the run that trained this model in this process: dicts of `epoch`,
-    /// `rmse_train`, `rmse_check` (None without checking data), `step` and `seconds` (the
-    /// columns of `anfis-osl train --log`, and the epoch's wall time); `None` for a model
+    /// `rmse_train`, `rmse_check` (None without checking data), `step`, `epochs` (planned)
+    /// and `seconds` (the columns of `anfis-osl train --log`, and the epoch's wall time);
+    /// `None` for a model
     /// loaded or unpickled.
     #[getter]
     fn history<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyList>>> {

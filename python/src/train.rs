@@ -199,6 +199,7 @@ pub fn report_dict<'py>(py: Python<'py>, r: &EpochReport) -> PyResult<Bound<'py,
     d.set_item("rmse_train", r.rmse_train)?;
     d.set_item("rmse_check", r.rmse_check)?;
     d.set_item("step", r.step)?;
+    d.set_item("epochs", r.epochs)?;
     d.set_item("seconds", r.seconds)?;
     Ok(d)
 }

@@ -46,6 +46,10 @@ def write_csv(path: Path, X: np.ndarray, y: np.ndarray, names: list[str]) -> Non
             w.writerow([repr(float(v)) for v in row] + [repr(float(out))])
 
 
+# The columns of `anfis-osl train --log`, which `Model.history`'s dicts also carry.
+LOG_KEYS = ("epoch", "rmse_train", "rmse_check", "step", "epochs")
+
+
 def read_log(path: Path) -> list[dict[str, Any]]:
     with path.open() as f:
         return [
@@ -54,6 +58,7 @@ def read_log(path: Path) -> list[dict[str, Any]]:
                 "rmse_train": float(r["rmse_train"]),
                 "rmse_check": float(r["rmse_check"]) if r["rmse_check"] else None,
                 "step": float(r["step"]),
+                "epochs": int(r["epochs"]),
             }
             for r in csv.DictReader(f)
         ]
@@ -98,9 +103,7 @@ def test_train_equals_the_cli(tmp_path: Path, options: dict[str, Any]) -> None:
     model = anfis.train(X, y, check=(Xc, yc), input_names=names[:3], output_name="out", **options)
 
     log = read_log(tmp_path / "log.csv")
-    history = [
-        {k: r[k] for k in ("epoch", "rmse_train", "rmse_check", "step")} for r in model.history
-    ]
+    history = [{k: r[k] for k in LOG_KEYS} for r in model.history]
     assert len(log) == options["epochs"]
     assert history == log  # exact: the same doubles, epoch by epoch
     assert model.rmse_train.tolist() == [r["rmse_train"] for r in log]

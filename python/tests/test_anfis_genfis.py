@@ -15,7 +15,7 @@ import pytest
 
 import anfis_osl.anfis as anfis
 
-from test_anfis import CLI, read_log, write_csv
+from test_anfis import CLI, LOG_KEYS, read_log, write_csv
 
 # Three well separated blobs in the (x1, x2) plane, each with its own linear output.
 CENTRES = np.array([[-1.5, -1.5], [0.0, 1.5], [1.5, -1.0]])
@@ -70,9 +70,7 @@ def test_clustered_training_equals_the_cli(tmp_path: Path, options: dict[str, An
     model = anfis.train(X, y, input_names=names[:2], output_name="out", **options)
 
     log = read_log(tmp_path / "log.csv")
-    history = [
-        {k: r[k] for k in ("epoch", "rmse_train", "rmse_check", "step")} for r in model.history
-    ]
+    history = [{k: r[k] for k in LOG_KEYS} for r in model.history]
     assert history == log  # exact: the same clustering, the same epochs
     model.save(tmp_path / "py.ron")
     assert (tmp_path / "py.ron").read_bytes() == (tmp_path / "cli.ron").read_bytes()

@@ -32,7 +32,7 @@ pub enum AnfisError {
     /// A value of a training log (`log`) that is not a number (or, in column 1, not an
     /// epoch); `line` and `column` are 1-based, `column` one of
     /// [`log::COLUMNS`](super::log::COLUMNS).
-    #[error("{}: line {line}, column {column}: '{value}' is not {}", crate::base::text::path(path), if *column == 1 { "an epoch" } else { "a number" })]
+    #[error("{}: line {line}, column {column}: '{value}' is not {}", crate::base::text::path(path), log_value_kind(*column))]
     LogValue {
         /// The log (or the name given to parsed text).
         path: PathBuf,
@@ -164,5 +164,15 @@ pub(crate) fn invalid_model(field: impl Into<String>, message: impl Into<String>
     AnfisError::InvalidModel {
         field: field.into(),
         message: message.into(),
+    }
+}
+
+/// What a training log's `column` (1-based, [`log::COLUMNS`](super::log::COLUMNS)) must
+/// hold, as errors word it.
+pub(crate) fn log_value_kind(column: usize) -> &'static str {
+    match column {
+        1 => "an epoch",
+        5 => "a count of epochs no less than the epoch",
+        _ => "a number",
     }
 }

@@ -1,7 +1,8 @@
 //! The training log (`anfis-osl train --log`): the one definition of its columns
-//! ([`COLUMNS`]: `epoch,rmse_train,rmse_check,step`) and of its bytes, written and read
+//! ([`COLUMNS`]: `epoch,rmse_train,rmse_check,step,epochs`) and of its bytes, written and read
 //! through the `csv` crate. Numbers are in Rust's shortest round-trip form, `rmse_check`
-//! is empty without checking data. A finished log is saved atomically ([`save_log`]); a
+//! is empty without checking data, `epochs` is the run's planned epochs (so a reader knows
+//! how far a run has come). Logs written before that column ([`COLUMNS_V1`]) are still read. A finished log is saved atomically ([`save_log`]); a
 //! log written while training runs ([`LogWriter`], `train --log`) gets one whole row per
 //! epoch, flushed, into its in-progress sibling `LOG.part`, renamed onto `LOG` when training
 //! ends; [`LogTail`] reads such a file as it grows (`anfis-osl watch`), the sibling while it
@@ -18,9 +19,10 @@
 //! let mut bytes = Vec::new();
 //! write_log(&mut bytes, &[report(1, 0.25), report(2, 0.125)])?;
 //! let text = String::from_utf8(bytes)?;
-//! assert_eq!(text, "epoch,rmse_train,rmse_check,step\n1,0.25,,0.01\n2,0.125,,0.01\n");
+//! assert_eq!(text, "epoch,rmse_train,rmse_check,step,epochs\n1,0.25,,0.01,2\n2,0.125,,0.01,2\n");
 //! let rows = parse_log(&text, Path::new("log.csv"))?;
-//! assert_eq!(rows[1], LogRow { epoch: 2, rmse_train: 0.125, rmse_check: None, step: 0.01 });
+//! let epochs = Some(2);
+//! assert_eq!(rows[1], LogRow { epoch: 2, rmse_train: 0.125, rmse_check: None, step: 0.01, epochs });
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -30,7 +32,11 @@ use super::report::EpochReport;
 use std::path::Path;
 
 /// The columns of a training log, in order.
-pub const COLUMNS: [&str; 4] = ["epoch", "rmse_train", "rmse_check", "step"];
+pub const COLUMNS: [&str; 5] = ["epoch", "rmse_train", "rmse_check", "step", "epochs"];
+
+/// The columns of a log written before the planned epochs were recorded (2026-12-25): still
+/// read, with [`LogRow::epochs`] `None`.
+pub const COLUMNS_V1: [&str; 4] = ["epoch", "rmse_train", "rmse_check", "step"];
 
 /// One epoch of a training log.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,6 +49,8 @@ pub struct LogRow {
     pub rmse_check: Option<f64>,
     /// Step size used for the epoch's gradient step.
     pub step: f64,
+    /// The run's planned epochs (`train --epochs`); `None` in a [`COLUMNS_V1`] log.
+    pub epochs: Option<usize>,
 }
 
 impl From<&EpochReport> for LogRow {
@@ -52,6 +60,7 @@ impl From<&EpochReport> for LogRow {
             rmse_train: r.rmse_train,
             rmse_check: r.rmse_check,
             step: r.step,
+            epochs: Some(r.epochs),
         }
     }
 }
@@ -67,13 +76,14 @@ pub fn write_log<W: std::io::Write>(w: W, history: &[EpochReport]) -> std::io::R
 }
 
 /// One epoch's fields as the log writes them.
-fn record(r: &EpochReport) -> [String; 4] {
+fn record(r: &EpochReport) -> [String; 5] {
     let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
     [
         r.epoch.to_string(),
         r.rmse_train.to_string(),
         chk,
         r.step.to_string(),
+        r.epochs.to_string(),
     ]
 }
 
@@ -124,7 +134,7 @@ impl LogWriter {
         file.commit().map_err(io)
     }
 
-    fn write(&mut self, fields: [String; 4]) -> Result<()> {
+    fn write(&mut self, fields: [String; 5]) -> Result<()> {
         let io = |source| AnfisError::Io {
             path: crate::base::live::live_path(&self.path),
             source,
@@ -149,12 +159,14 @@ pub fn read_log(path: &Path) -> Result<Vec<LogRow>> {
     parse_log(&read_text(path, crate::base::read::MAX_DATA_FILE)?, path)
 }
 
-/// Parses training-log text: the header must be [`COLUMNS`]; `path` only names the
-/// source in errors ([`AnfisError::Csv`], with line and column).
+/// Parses training-log text: the header must be [`COLUMNS`] (or [`COLUMNS_V1`]), every row
+/// as long as the header; `path` only names the source in errors ([`AnfisError::Csv`], with
+/// line and column).
 pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
     let err = |line, column, message| csv_error(path, line, column, message);
     let mut reader = csv_reader(text);
     let mut rows = Vec::new();
+    let mut columns = COLUMNS.len();
     for (k, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| {
             let line = e.position().map_or(0, |p| p.line());
@@ -162,10 +174,10 @@ pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
         })?;
         let line = rec.position().map_or(k as u64 + 1, |p| p.line());
         if k == 0 {
-            check_header(&rec, line, path)?;
+            columns = check_header(&rec, line, path)?;
             continue;
         }
-        rows.push(row_from_record(&rec, line, path)?);
+        rows.push(row_from_record(&rec, columns, line, path)?);
     }
     if rows.is_empty() {
         return Err(err(1, None, "no epochs in the log".into()));
@@ -173,20 +185,29 @@ pub fn parse_log(text: &str, path: &Path) -> Result<Vec<LogRow>> {
     Ok(rows)
 }
 
-/// The header record (at `line` of `path`): it must be [`COLUMNS`].
-fn check_header(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<()> {
+/// The header record (at `line` of `path`): it must be [`COLUMNS`] or [`COLUMNS_V1`];
+/// returns how many columns the rows have.
+fn check_header(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<usize> {
     if rec.iter().eq(COLUMNS) {
-        return Ok(());
+        return Ok(COLUMNS.len());
+    }
+    if rec.iter().eq(COLUMNS_V1) {
+        return Ok(COLUMNS_V1.len());
     }
     let got: Vec<&str> = rec.iter().collect();
     let message = format!("header {}, expected {}", got.join(","), COLUMNS.join(","));
     Err(csv_error(path, line, None, message))
 }
 
-/// One data row of a log (the record at `line` of `path`).
-fn row_from_record(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<LogRow> {
-    if rec.len() != COLUMNS.len() {
-        let message = format!("{} fields, expected {}", rec.len(), COLUMNS.len());
+/// One data row of a log with `columns` columns (the record at `line` of `path`).
+fn row_from_record(
+    rec: &csv::StringRecord,
+    columns: usize,
+    line: u64,
+    path: &Path,
+) -> Result<LogRow> {
+    if rec.len() != columns {
+        let message = format!("{} fields, expected {columns}", rec.len());
         return Err(csv_error(path, line, None, message));
     }
     let bad = |c: usize| AnfisError::LogValue {
@@ -203,6 +224,16 @@ fn row_from_record(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<Lo
             .ok_or_else(|| bad(c))
     };
     let epoch = rec[0].parse::<usize>().map_err(|_| bad(0))?;
+    // A run's planned epochs are at least the epoch it has reached.
+    let epochs = match rec.get(4) {
+        Some(e) => Some(
+            e.parse::<usize>()
+                .ok()
+                .filter(|&n| n >= epoch)
+                .ok_or_else(|| bad(4))?,
+        ),
+        None => None,
+    };
     Ok(LogRow {
         epoch,
         rmse_train: number(1)?,
@@ -212,6 +243,7 @@ fn row_from_record(rec: &csv::StringRecord, line: u64, path: &Path) -> Result<Lo
             Some(number(2)?)
         },
         step: number(3)?,
+        epochs,
     })
 }
 
@@ -240,20 +272,37 @@ mod tests {
             report(2, 1e21, None, 0.011000000000000001),
             report(3, 5e-324, Some(123.0), 0.0099),
         ];
-        // The format `train --log` wrote before the log had a module of its own.
-        let mut old = String::from("epoch,rmse_train,rmse_check,step\n");
+        // The format `train --log` wrote before the log had a module of its own, and the
+        // planned epochs after it.
+        let mut text = String::from("epoch,rmse_train,rmse_check,step,epochs\n");
         for r in &h {
             let chk = r.rmse_check.map(|c| c.to_string()).unwrap_or_default();
-            old.push_str(&format!(
-                "{},{},{},{}\n",
-                r.epoch, r.rmse_train, chk, r.step
+            text.push_str(&format!(
+                "{},{},{},{},{}\n",
+                r.epoch, r.rmse_train, chk, r.step, r.epochs
             ));
         }
         let mut bytes = Vec::new();
         write_log(&mut bytes, &h).unwrap();
-        assert_eq!(String::from_utf8(bytes).unwrap(), old);
-        let back = parse_log(&old, Path::new("l.csv")).unwrap();
+        assert_eq!(String::from_utf8(bytes).unwrap(), text);
+        let back = parse_log(&text, Path::new("l.csv")).unwrap();
         assert_eq!(back, h.iter().map(LogRow::from).collect::<Vec<_>>());
+        assert!(back.iter().all(|r| r.epochs == Some(3)));
+    }
+
+    #[test]
+    fn a_log_written_before_the_epochs_column_is_still_read() {
+        let old = "epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n2,0.25,0.5,0.02\n";
+        let rows = parse_log(old, Path::new("old.csv")).unwrap();
+        let want = LogRow {
+            epoch: 2,
+            rmse_train: 0.25,
+            rmse_check: Some(0.5),
+            step: 0.02,
+            epochs: None,
+        };
+        assert_eq!(rows.len(), 2);
+        assert_eq!(rows[1], want);
     }
 
     #[test]
@@ -266,5 +315,15 @@ mod tests {
         let e = p("epoch,rmse_train,rmse_check,step\n1,0.5,0.01\n");
         assert!(e.contains("line 2") && e.contains("3 fields"), "{e}");
         assert!(p("epoch,rmse_train,rmse_check,step\n").contains("no epochs"));
+        // Rows as long as their header; planned epochs a count no less than the epoch.
+        let e = p("epoch,rmse_train,rmse_check,step,epochs\n1,0.5,,0.01\n");
+        assert!(
+            e.contains("line 2") && e.contains("4 fields, expected 5"),
+            "{e}"
+        );
+        let e = p("epoch,rmse_train,rmse_check,step,epochs\n1,0.5,,0.01,9\n4,0.4,,0.01,3\n");
+        assert!(e.contains("line 3, column 5") && e.contains("'3'"), "{e}");
+        let e = p("epoch,rmse_train,rmse_check,step,epochs\n1,0.5,,0.01,-1\n");
+        assert!(e.contains("line 2, column 5"), "{e}");
     }
 }

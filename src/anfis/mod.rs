@@ -96,6 +96,7 @@ mod tests;
 pub use cost::{EpochCost, epoch_cost};
 pub use data::{parse_csv, read_csv};
 pub use dataset::Dataset;
+pub(crate) use error::log_value_kind;
 pub use error::{AnfisError, Result};
 pub use eval::Evaluator;
 pub use file::{load_model, save_model};

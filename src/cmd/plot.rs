@@ -54,7 +54,7 @@ pub struct TrajectoryArgs {
 
 #[derive(clap::Args)]
 pub struct RmseArgs {
-    /// Training log CSV from `anfis-osl train --log` (epoch,rmse_train,rmse_check,step); repeat.
+    /// Training log CSV from `anfis-osl train --log` (epoch,rmse_train,rmse_check,step,epochs); repeat.
     #[arg(long = "log", value_name = "FILE.csv")]
     pub logs: Vec<PathBuf>,
     /// Model file (RON) whose stored training record to draw; repeat. Drawn after the logs.

@@ -100,7 +100,7 @@ pub struct Args {
     /// Where to save the model of the lowest checking RMSE (needs --checking).
     #[arg(long)]
     out_check: Option<PathBuf>,
-    /// Write the learning curve as CSV: epoch,rmse_train,rmse_check,step, one row per epoch
+    /// Write the learning curve as CSV: epoch,rmse_train,rmse_check,step,epochs, one row per epoch
     /// as training runs (`anfis-osl watch FILE` follows it).
     #[arg(long)]
     log: Option<PathBuf>,

@@ -7,9 +7,10 @@ use anfis_osl::tui::{self, Colors};
 /// Arguments of `watch`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The training log (CSV: epoch,rmse_train,rmse_check,step); it may not exist yet.
+    /// The training log (CSV: epoch,rmse_train,rmse_check,step,epochs); it may not exist yet.
     pub log: PathBuf,
-    /// The run's epochs (train --epochs), for the ETA.
+    /// The run's epochs (train --epochs), for the ETA; by default the log's `epochs` column
+    /// (a log written before that column needs this).
     #[arg(long)]
     pub epochs: Option<usize>,
     /// No colours (also when the NO_COLOR environment variable is set).

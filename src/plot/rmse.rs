@@ -24,7 +24,7 @@ pub struct RmseSeries {
 }
 
 /// Parses a training log with the log's own reader ([`log::parse_log`]: the header
-/// `epoch,rmse_train,rmse_check,step`, `rmse_check` may be empty); `file` names it in errors,
+/// `epoch,rmse_train,rmse_check,step,epochs`, `rmse_check` may be empty); `file` names it in errors,
 /// worded as the figures' other inputs word theirs (`file:line: what`); `label` is the
 /// series' legend label.
 pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
@@ -63,7 +63,11 @@ fn located(e: AnfisError, file: &str) -> PlotError {
                 .and_then(|c| log::COLUMNS.get(c))
                 .copied()
                 .unwrap_or("?");
-            parse(line, format!("`{name}` is not a finite number: `{value}`"))
+            let what = match name {
+                "epoch" | "rmse_train" | "rmse_check" | "step" => "a finite number",
+                _ => crate::anfis::log_value_kind(column),
+            };
+            parse(line, format!("`{name}` is not {what}: `{value}`"))
         }
         AnfisError::Csv { line, message, .. } => parse(line, message),
         other => PlotError::Model(other),

@@ -21,7 +21,7 @@ const RATE_WINDOW_S: f64 = 60.0;
 #[derive(Debug, Clone, PartialEq)]
 pub struct WatchView {
     pub tail: LogTail,
-    /// The run's epochs, when given (`--epochs`): the ETA needs them.
+    /// The run's epochs given on the command line (`--epochs`), over what the log says.
     pub epochs: Option<usize>,
     opened: Instant,
     /// (wall seconds since opening, epochs read) whenever epochs arrived after the first read.
@@ -88,9 +88,14 @@ impl WatchView {
         let (t1, n1) = *self.arrivals.back()?;
         (t1 > t0 && n1 > n0).then(|| (n1 - n0) as f64 / (t1 - t0))
     }
-    /// Seconds left, with `--epochs` and a rate.
+    /// The run's planned epochs: `--epochs` if given, else the log's `epochs` column (a log
+    /// written before it has none).
+    pub fn planned_epochs(&self) -> Option<usize> {
+        self.epochs.or_else(|| self.rows().last()?.epochs)
+    }
+    /// Seconds left, with the planned epochs and a rate.
     pub fn eta_s(&self) -> Option<f64> {
-        let total = self.epochs?;
+        let total = self.planned_epochs()?;
         let last = self.rows().last()?.epoch;
         Some(total.saturating_sub(last) as f64 / self.rate()?)
     }
@@ -117,5 +122,27 @@ impl WatchView {
                 .iter()
                 .filter_map(|r| Some((r.epoch, r.rmse_check?))),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_planned_epochs_come_from_the_log_unless_given() {
+        let dir = tempfile::tempdir().unwrap();
+        let (new, old) = (dir.path().join("new.csv"), dir.path().join("old.csv"));
+        let head = "epoch,rmse_train,rmse_check,step";
+        std::fs::write(
+            &new,
+            format!("{head},epochs\n1,0.5,,0.01,30\n2,0.4,,0.01,30\n"),
+        )
+        .unwrap();
+        std::fs::write(&old, format!("{head}\n1,0.5,,0.01\n")).unwrap();
+        assert_eq!(WatchView::new(&new, None).planned_epochs(), Some(30));
+        assert_eq!(WatchView::new(&new, Some(50)).planned_epochs(), Some(50));
+        assert_eq!(WatchView::new(&old, None).planned_epochs(), None);
+        assert!(WatchView::new(&new, None).done(), "no training writes it");
     }
 }

@@ -12,7 +12,7 @@ use crate::base::text;
 
 /// One epoch's line: `epoch 12/100  train 0.2563  check 0.2811  step 0.0121  ETA 3 s`.
 fn epoch_line(v: &WatchView, r: &LogRow) -> String {
-    let mut s = match v.epochs {
+    let mut s = match v.planned_epochs() {
         Some(n) => format!("epoch {}/{n}", r.epoch),
         None => format!("epoch {}", r.epoch),
     };

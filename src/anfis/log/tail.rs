@@ -49,6 +49,9 @@ pub struct LogTail {
     id: Option<(u64, u64)>,
     /// The last poll read the in-progress sibling: a training is writing it.
     live: bool,
+    /// Columns the header names ([`super::COLUMNS`] or [`super::COLUMNS_V1`]); `None`
+    /// before the header or after a malformed one, when either length is taken.
+    columns: Option<usize>,
 }
 
 #[cfg(unix)]
@@ -78,6 +81,7 @@ impl LogTail {
             state: TailState::Waiting,
             id: None,
             live: false,
+            columns: None,
         }
     }
 
@@ -224,12 +228,17 @@ impl LogTail {
             None => return,
         };
         if line == 1 {
-            if let Err(e) = check_header(&rec, line, &self.path) {
-                self.keep_malformed(e.to_string());
+            match check_header(&rec, line, &self.path) {
+                Ok(n) => self.columns = Some(n),
+                Err(e) => self.keep_malformed(e.to_string()),
             }
             return;
         }
-        match row_from_record(&rec, line, &self.path) {
+        let columns = self.columns.unwrap_or(match rec.len() {
+            n if n == super::COLUMNS_V1.len() => n,
+            _ => super::COLUMNS.len(),
+        });
+        match row_from_record(&rec, columns, line, &self.path) {
             Ok(row) => {
                 // Epochs going back mean the file now holds another run.
                 if self.rows.last().is_some_and(|last| row.epoch <= last.epoch) {
@@ -325,6 +334,10 @@ mod tests {
             "the renamed file is the one read: nothing new"
         );
         assert_eq!(t.rows().len(), 3);
+        assert!(
+            t.rows().iter().all(|r| r.epochs == Some(3)),
+            "the planned epochs"
+        );
         assert_eq!(t.restarts(), 0);
         let mut whole = Vec::new();
         super::super::write_log(&mut whole, &h).unwrap();

@@ -1,4 +1,4 @@
-//! The watch view, full screen: the file and how it stands, epoch, rate, ETA, the latest and
+//! The watch view, full screen: the file and how it stands, epoch, rate, ETA (or done), the latest and
 //! best RMSEs, the chart, and the malformed lines (the latest of them, located).
 
 use ratatui::buffer::Buffer;
@@ -32,21 +32,28 @@ pub fn lines<'a>(v: &WatchView, theme: &Theme) -> Vec<Line<'a>> {
     let Some(last) = rows.last() else {
         return out;
     };
-    let mut pace = vec![match v.epochs {
+    let planned = v.planned_epochs();
+    let mut pace = vec![match planned {
         Some(n) => format!("epoch {}/{n}", last.epoch),
         None => format!("epoch {}", last.epoch),
     }];
-    match v.rate() {
-        Some(r) => pace.push(format!("{r:.2} epochs/s")),
-        None => pace.push("rate: once epochs arrive".into()),
-    }
-    match (v.eta_s(), v.epochs) {
-        (Some(s), _) => pace.push(format!("ETA {s:.0} s")),
-        (None, None) => pace.push("ETA: give --epochs N".into()),
-        _ => {}
-    }
-    if let Some(s) = v.idle_s().filter(|s| *s >= 5.0) {
-        pace.push(format!("no new epoch for {s:.0} s"));
+    if v.done() {
+        // No training writes the log any more: no rate, ETA or idle time to speak of.
+        pace.push("done".into());
+    } else {
+        match v.rate() {
+            Some(r) => pace.push(format!("{r:.2} epochs/s")),
+            None => pace.push("rate: once epochs arrive".into()),
+        }
+        match (v.eta_s(), planned) {
+            (Some(s), _) => pace.push(format!("ETA {s:.0} s")),
+            // A log written before the `epochs` column does not say how long the run is.
+            (None, None) => pace.push("ETA: give --epochs N".into()),
+            _ => {}
+        }
+        if let Some(s) = v.idle_s().filter(|s| *s >= 5.0) {
+            pace.push(format!("no new epoch for {s:.0} s"));
+        }
     }
     out.push(Line::styled(pace.join(" · "), theme.label));
     let best =
