@@ -84,6 +84,7 @@ fn log_corpus() -> Vec<Vec<u8>> {
     vec![
         b"epoch,rmse_train,rmse_check,step\n1,0.5,0.6,0.01\n2,0.4,0.55,0.01\n".to_vec(),
         b"epoch,rmse_train,rmse_check,step\n1,0.5,,0.01\n".to_vec(),
+        b"epoch,rmse_train,rmse_check,step,epochs\n1,0.5,0.6,0.01,9\n2,0.4,,0.01,9\n".to_vec(),
     ]
 }
 
