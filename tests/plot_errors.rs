@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use anfis_osl::plot::{Format, eval_chart, rmse, trajectory};
+use anfis_osl::plot::{Format, epoch_chart, eval_chart, rmse, trajectory};
 
 fn msg<T: std::fmt::Debug>(r: anfis_osl::plot::Result<T>) -> String {
     r.expect_err("expected an error").to_string()
@@ -156,4 +156,26 @@ fn non_finite_numbers_anywhere_in_a_trace_or_log_are_refused() {
         m.starts_with("l.csv:3: `epochs` is not a count of epochs no less than the epoch: `2`"),
         "{m}"
     );
+}
+
+#[test]
+fn malformed_bench_output_is_located() {
+    let m = |t: &str| msg(epoch_chart::parse_epochs(t, "b.json"));
+    let e = m("{\n\"rows\": 5,\n");
+    assert!(e.starts_with("b.json:3:"), "{e}");
+    let e = m("{\"rows\": 5, \"rules\": 2, \"seconds_per_epoch\": 0.1}");
+    assert!(
+        e.contains("b.json") && e.contains("missing field `bound_seconds`"),
+        "{e}"
+    );
+    let e = m("[]");
+    assert!(e.contains("b.json") && e.contains("empty"), "{e}");
+    let ok = "{\"rows\": 5, \"rules\": 2, \"seconds_per_epoch\": 0.1, \"bound_seconds\": 0.01}";
+    let e = m(&format!("[{ok}, {}]", ok.replace("0.01}", "0}")));
+    assert!(
+        e.contains("measurement 2") && e.contains("bound_seconds 0"),
+        "{e}"
+    );
+    let e = m(&ok.replace("\"rows\": 5", "\"rows\": 0"));
+    assert!(e.contains("measurement 1") && e.contains("positive"), "{e}");
 }

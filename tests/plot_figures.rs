@@ -5,7 +5,7 @@
 mod plot_common;
 
 use anfis_osl::experiment::Preset;
-use anfis_osl::plot::{eval_chart, mfs, rmse, trajectory};
+use anfis_osl::plot::{epoch_chart, eval_chart, mfs, rmse, trajectory};
 use anfis_osl::sim::{Picture, PictureGrid};
 use plot_common::{check_xml, count, texts};
 
@@ -231,4 +231,54 @@ fn png_is_a_deterministic_raster_of_the_drawing() {
     )
     .unwrap();
     assert_eq!(png, again);
+}
+
+/// `bench anfis --json` output of two rule counts, one file an array, one a single object.
+#[test]
+fn epoch_chart_draws_epochs_beside_their_bounds() {
+    let one = |rows: usize, rules: usize, epoch: f64, bound: f64| {
+        format!(
+            "{{\"rows\": {rows}, \"rules\": {rules}, \"mfs\": 2, \"seconds_per_epoch\": {epoch}, \"bound_seconds\": {bound}}}"
+        )
+    };
+    let many = format!(
+        "[{}, {}]",
+        one(16823, 64, 0.0665, 0.00774),
+        one(2000, 64, 0.0117, 0.00067)
+    );
+    let mut rows = epoch_chart::parse_epochs(&many, "a.json").unwrap();
+    rows.extend(epoch_chart::parse_epochs(&one(2000, 729, 0.407, 0.0891), "b.json").unwrap());
+    assert_eq!(rows.len(), 3);
+    let doc = epoch_chart::draw(&rows, Some("epochs")).finish();
+    let names = check_xml(&doc);
+    // An epoch and a bound line for 64 rules (729 has one measurement: no line); a dot and
+    // a ring per measurement.
+    assert_eq!(count(&names, "polyline"), 2);
+    assert!(count(&names, "circle") >= 6);
+    let t = texts(&doc);
+    for want in [
+        "64 rules: epoch",
+        "64 rules: bound",
+        "729 rules: epoch",
+        "8.6x",
+        "17.5x",
+        "4.6x",
+        "1000",
+        "100000",
+        "rows of data",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no text `{want}` in {t:?}");
+    }
+    // The 64-rule epoch line runs from 2000 rows up to 16823 rows, whatever the file order.
+    let series = doc.split("data-label=\"64 rules\"").nth(1).unwrap_or("");
+    let line = series.split("points=\"").nth(1).unwrap_or("");
+    let xs: Vec<f64> = line
+        .split('"')
+        .next()
+        .unwrap_or("")
+        .split_whitespace()
+        .filter_map(|p| p.split(',').next()?.parse().ok())
+        .collect();
+    assert_eq!(xs.len(), 2);
+    assert!(xs[0] < xs[1], "{xs:?}");
 }

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anfis_osl::plot::{Format, Svg, eval_chart, mfs, rmse, trajectory, write_figure};
+use anfis_osl::plot::{Format, Svg, epoch_chart, eval_chart, mfs, rmse, trajectory, write_figure};
 use anyhow::Context;
 use clap::Subcommand;
 
@@ -19,6 +19,8 @@ pub enum Args {
     Mfs(MfsArgs),
     /// Success rate and mean search time per preset and navigator from `eval --json` output.
     Eval(EvalArgs),
+    /// Seconds per ANFIS epoch against rows, beside the floating-point bound, from `bench anfis --json` output.
+    Epochs(EpochsArgs),
 }
 
 #[derive(clap::Args)]
@@ -103,12 +105,26 @@ pub struct EvalArgs {
     pub out: PathBuf,
 }
 
+#[derive(clap::Args)]
+pub struct EpochsArgs {
+    /// Output of `anfis-osl bench anfis --json` (one measurement, or an array); repeat.
+    #[arg(long = "json", value_name = "BENCH.json", required = true)]
+    pub jsons: Vec<PathBuf>,
+    /// Title above the figure.
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Output figure (.svg, or .png: a raster of the same drawing with a bitmap font).
+    #[arg(long, value_name = "FIG.svg")]
+    pub out: PathBuf,
+}
+
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args {
         Args::Trajectory(a) => trajectory_fig(a),
         Args::Rmse(a) => rmse_fig(a),
         Args::Mfs(a) => mfs_fig(a),
         Args::Eval(a) => eval_fig(a),
+        Args::Epochs(a) => epochs_fig(a),
     }
 }
 
@@ -234,5 +250,17 @@ fn eval_fig(a: EvalArgs) -> anyhow::Result<()> {
     super::common::check_outputs(&[&a.out], &[a.json.as_path()])?;
     let rows = eval_chart::read_eval(&a.json)?;
     let doc = eval_chart::draw(&rows, a.title.as_deref());
+    done(&a.out, &doc)
+}
+
+fn epochs_fig(a: EpochsArgs) -> anyhow::Result<()> {
+    Format::from_path(&a.out)?;
+    let inputs: Vec<&Path> = a.jsons.iter().map(PathBuf::as_path).collect();
+    super::common::check_outputs(&[&a.out], &inputs)?;
+    let mut rows = Vec::new();
+    for path in &inputs {
+        rows.extend(epoch_chart::read_epochs(path)?);
+    }
+    let doc = epoch_chart::draw(&rows, a.title.as_deref());
     done(&a.out, &doc)
 }

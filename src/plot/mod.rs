@@ -1,6 +1,7 @@
 //! Figures as SVG or PNG, drawn by hand with no system font or display dependency: search
 //! trajectories over the mean plume ([`trajectory`]), training RMSE curves ([`rmse`]), a model's
-//! membership functions ([`mfs`]) and a chart of `eval` summaries ([`eval_chart`]). Inputs are
+//! membership functions ([`mfs`]), a chart of `eval` summaries ([`eval_chart`]) and one of
+//! ANFIS epoch times against their floating-point bound ([`epoch_chart`]). Inputs are
 //! read here too (trace and log CSV, eval JSON), with errors ([`PlotError`]) that name the file
 //! and line. Imports the simulator, the ANFIS engine and the experiment layer; no UI code.
 //!
@@ -9,6 +10,7 @@
 
 #![warn(missing_docs)]
 
+pub mod epoch_chart;
 pub mod eval_chart;
 pub mod mfs;
 pub mod rmse;
