@@ -49,6 +49,12 @@ fn random_case(kind: MfKind) -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>
 
 fn check_premise_gradient(m: &Model, x: &[f64], y: &[f64]) -> Result<(), TestCaseError> {
     let g = grad::pass(m, x, y, true);
+    // Without consequent gradients a grid takes the lane path (`grad_grid.rs`): the same bits
+    // as the row-by-row code the consequent gradients take.
+    let fast = grad::pass(m, x, y, false);
+    prop_assert_eq!(fast.sse.to_bits(), g.sse.to_bits());
+    let bits = |v: &[f64]| v.iter().map(|p| p.to_bits()).collect::<Vec<_>>();
+    prop_assert_eq!(bits(&fast.premise), bits(&g.premise));
     let p0 = m.premise_params();
     for k in 0..p0.len() {
         let h = 1e-6 * p0[k].abs().max(1.0);
