@@ -229,3 +229,74 @@ fn normals_in_bulk_are_the_draws_one_at_a_time() {
     }
     assert_eq!(bulk.random::<u64>(), one.random::<u64>());
 }
+
+/// Prints the least time per puff of a plume's step and of its parts, on a paper-test2-like
+/// world after 120 s (`cargo test --release --lib puff_step_tests::time -- --ignored
+/// --nocapture`): a development aid; `cargo bench --bench sim` is the measurement.
+#[test]
+#[ignore]
+fn time_the_step_and_its_parts() {
+    use std::hint::black_box;
+    use std::time::Instant;
+    let least = |mut f: Box<dyn FnMut() + '_>| {
+        let mut best = f64::INFINITY;
+        for _ in 0..300 {
+            let t = Instant::now();
+            f();
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        best * 1e9
+    };
+    let cfg = world((1.0, 0.0), 3.0, 0.6, 10.0)
+        .check()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut env = Environment::new(cfg.clone(), 1);
+    env.warm_up(120.0);
+    let (plume, wind, area) = (env.plume().clone(), env.wind().clone(), cfg.area.clone());
+    let n = plume.len() as f64;
+    let rng = Xoshiro256PlusPlus::seed_from_u64(4);
+    let mut p = plume.clone();
+    let clone = least(Box::new(|| p.clone_from(black_box(&plume))));
+    let whole = least(Box::new(|| {
+        p.clone_from(&plume);
+        p.update(0.1, &wind, &area, &mut rng.clone());
+    })) - clone;
+    let mut normals = NormalPairs::default();
+    let mut r = rng.clone();
+    let draw = least(Box::new(|| normals.draw(plume.len(), &mut r)));
+    let mut r = rng.clone();
+    let one = least(Box::new(|| normals.draw_one_at_a_time(plume.len(), &mut r)));
+    let walk = Walk {
+        dt: 0.1,
+        spread: 0.1,
+        grow: 0.001,
+    };
+    let (xs0, ys0, r2s0): (Vec<f64>, Vec<f64>, Vec<f64>) = (
+        plume.puffs().map(|q| q.position.x).collect(),
+        plume.puffs().map(|q| q.position.y).collect(),
+        plume.puffs().map(|q| q.r2).collect(),
+    );
+    let (mut xs, mut ys, mut r2s) = (xs0.clone(), ys0.clone(), r2s0.clone());
+    let copy = least(Box::new(|| {
+        xs.copy_from_slice(&xs0);
+        ys.copy_from_slice(&ys0);
+        r2s.copy_from_slice(&r2s0);
+        black_box((&xs, &ys, &r2s));
+    }));
+    let look = wind.lookup();
+    let kernel = least(Box::new(|| {
+        xs.copy_from_slice(&xs0);
+        ys.copy_from_slice(&ys0);
+        r2s.copy_from_slice(&r2s0);
+        black_box(advance(
+            &mut xs, &mut ys, &mut r2s, &normals, &look, &area, &walk,
+        ));
+    })) - copy;
+    eprintln!(
+        "{n} puffs, ns a puff: plume update {:.2}, normals {:.2} (one at a time {:.2}), kernel {:.2}",
+        whole / n,
+        draw / n,
+        one / n,
+        kernel / n
+    );
+}
