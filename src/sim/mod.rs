@@ -16,8 +16,6 @@ mod kernel;
 pub mod movie;
 mod noise;
 mod normals;
-#[cfg(target_arch = "x86_64")]
-mod normals_x86;
 mod picture;
 mod plume;
 mod puff_index;
@@ -31,7 +29,6 @@ mod robot;
 mod substeps;
 mod wind;
 mod world;
-mod ziggurat;
 
 pub use config::{
     Area, NoiseConfig, PlumeConfig, RobotConfig, SensorConfig, SourceConfig, WindConfig,

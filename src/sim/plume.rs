@@ -13,7 +13,6 @@ use super::puff_index::{Drift, IndexCache, PuffIndex};
 use super::puff_step;
 use super::puff_walk::Walk;
 use super::wind::WindField;
-use crate::base::StreamRng;
 
 /// A spatial index over a plume's puffs as they are now, built once: what benchmarks measure
 /// (a plume keeps its own, carried from state to state).
@@ -113,7 +112,13 @@ impl Plume {
     /// of the random walk are drawn first, two a puff in the puffs' order, then the puffs
     /// move several at a time and the columns close up over those that left, in one pass
     /// (`super::puff_step`).
-    pub(crate) fn update(&mut self, dt: f64, wind: &WindField, area: &Area, rng: &mut StreamRng) {
+    pub(crate) fn update<R: Rng + ?Sized>(
+        &mut self,
+        dt: f64,
+        wind: &WindField,
+        area: &Area,
+        rng: &mut R,
+    ) {
         self.release_puffs(dt, rng);
         let n = self.xs.len();
         self.normals.draw(n, rng);
