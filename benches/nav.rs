@@ -103,12 +103,32 @@ fn decision(c: &mut Criterion) {
             b
         })
     });
-    // The batched pass and, beside it, the straightforward loop it replaced (equal to the bit).
-    type Pass = fn(&Belief, &Point2<f64>, &PlumeLikelihood, f64) -> f64;
-    let passes: [(&str, Pass); 2] = [
-        ("", Belief::expected_entropy),
-        (" (reference loop)", |b, q, lik, cap| {
-            b.outcomes_reference(q, lik, cap).expected_entropy()
+    // The decision's path (the candidates' shared sums in one pass over the belief, then
+    // each one's cone in batches), and beside it the same one candidate at a time and the
+    // straightforward loop (all equal to the bit).
+    let points: Vec<Point2<f64>> = (0..p.headings)
+        .map(|i| {
+            let h = i as f64 * std::f64::consts::TAU / p.headings as f64;
+            robot + Vector2::new(h.cos(), h.sin()) * p.lookahead_m
+        })
+        .collect();
+    let cap = p.capture_radius_m;
+    type Pass = fn(&Belief, &[Point2<f64>], &PlumeLikelihood, f64) -> f64;
+    let passes: [(&str, Pass); 3] = [
+        ("", |b, qs, lik, cap| {
+            b.expected_entropies(qs, lik, cap)
+                .into_iter()
+                .fold(f64::INFINITY, f64::min)
+        }),
+        (" (one by one)", |b, qs, lik, cap| {
+            qs.iter()
+                .map(|q| b.expected_entropy(q, lik, cap))
+                .fold(f64::INFINITY, f64::min)
+        }),
+        (" (reference loop)", |b, qs, lik, cap| {
+            qs.iter()
+                .map(|q| b.outcomes_reference(q, lik, cap).expected_entropy())
+                .fold(f64::INFINITY, f64::min)
         }),
     ];
     for (name, pass) in passes {
@@ -118,13 +138,7 @@ fn decision(c: &mut Criterion) {
                 let mut b = b.clone();
                 bench.iter(|| {
                     b.prepare();
-                    (0..p.headings)
-                        .map(|i| {
-                            let h = i as f64 * std::f64::consts::TAU / p.headings as f64;
-                            let q = robot + Vector2::new(h.cos(), h.sin()) * p.lookahead_m;
-                            pass(&b, &q, &lik, p.capture_radius_m)
-                        })
-                        .fold(f64::INFINITY, f64::min)
+                    pass(&b, black_box(&points), &lik, cap)
                 })
             },
         );

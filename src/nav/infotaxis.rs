@@ -321,20 +321,27 @@ impl Infotaxis {
         self.belief.prepare();
         let k = self.p.headings;
         let a = &self.ctx.area;
+        // Offsets 0, +1, -1, +2, -2, ... steps of 2 pi / k from the current heading; the
+        // candidates whose point ahead leaves the area are skipped.
+        let (hs, qs): (Vec<f64>, Vec<Point2<f64>>) = (0..k)
+            .map(|i| {
+                let step = i.div_ceil(2) as f64 * if i % 2 == 1 { 1.0 } else { -1.0 };
+                let h = r.psi + step * std::f64::consts::TAU / k as f64;
+                (h, r.position + direction(h) * self.p.lookahead_m)
+            })
+            .filter(|(_, q)| a.contains(q))
+            .unzip();
+        let (b, cap) = (&self.belief, self.p.capture_radius_m);
+        let es = match self.p.objective {
+            Objective::Entropy => b.expected_entropies(&qs, lik, cap),
+            Objective::SpaceAware => b
+                .outcomes_of(&qs, lik, cap)
+                .iter()
+                .map(|o| o.space_aware(self.p.cell_m))
+                .collect(),
+        };
         let mut best: Option<(f64, f64)> = None;
-        // Offsets 0, +1, -1, +2, -2, ... steps of 2 pi / k from the current heading.
-        for i in 0..k {
-            let step = i.div_ceil(2) as f64 * if i % 2 == 1 { 1.0 } else { -1.0 };
-            let h = r.psi + step * std::f64::consts::TAU / k as f64;
-            let q = r.position + direction(h) * self.p.lookahead_m;
-            if !a.contains(&q) {
-                continue;
-            }
-            let (b, cap) = (&self.belief, self.p.capture_radius_m);
-            let e = match self.p.objective {
-                Objective::Entropy => b.expected_entropy(&q, lik, cap),
-                Objective::SpaceAware => b.outcomes(&q, lik, cap).space_aware(self.p.cell_m),
-            };
+        for (e, h) in es.into_iter().zip(hs) {
             if best.is_none_or(|(be, _)| e < be - 1e-12) {
                 best = Some((e, h));
             }

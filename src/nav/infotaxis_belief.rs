@@ -290,6 +290,8 @@ pub fn circular_std(r: f64) -> f64 {
 mod libm_tables;
 mod outcomes;
 mod reference;
+mod select;
+mod totals;
 pub(crate) mod vmath;
 
 #[cfg(test)]

@@ -1,35 +1,34 @@
-//! [`Belief::outcomes`] in batches: a row's cells are first measured against the point in a
-//! loop without branches (which the compiler vectorises: four lanes under AVX2), the cells
-//! of the plume's cone then gathered a chunk at a time, their likelihoods and logarithms
-//! computed in tight loops (`vmath`, no accumulator living across a call into libm), and
-//! the chunk summed in cell order. Every value is the one the straightforward loop
-//! (`reference`) computes, by the same operations, and every sum adds the same terms in the
-//! same order: the results are equal to the bit.
+//! [`Belief::outcomes`] in batches. The sums over every cell that counts are taken for up to
+//! eight points at once (`totals`: one pass over the belief for all the candidates of a
+//! decision); per point, the cells of the plume's cone are then picked a block of a row at a
+//! time (`select`, blocks the cone cannot reach skipped), gathered a chunk at a time, their
+//! likelihoods and logarithms computed in tight loops (`vmath`, no accumulator living across
+//! a call into libm), and the chunk summed in cell order. Every value is the one the
+//! straightforward loop (`reference`) computes, by the same operations, and every sum adds
+//! the same terms in the same order: the results are equal to the bit.
 
 use nalgebra::Point2;
 
+use super::select::{BLOCK, may_reach, select};
+use super::totals::{LANES, Totals, totals};
 use super::vmath::{exp_into, exp_m1_into, ln_into};
 use super::{Belief, Outcomes, PlumeLikelihood};
 
 /// Cone cells gathered before their likelihoods are computed.
 const CHUNK: usize = 256;
 
-/// Cells of a row measured at once.
-const BLOCK: usize = 64;
-
-/// The cone cells of one chunk: what the sums need of each, and the likelihood's parts.
+/// The cone cells of one chunk: where each is, what the sums need of it, and the
+/// likelihood's parts.
 struct Cone {
+    /// Cell index and centre (m).
+    k: [usize; CHUNK],
+    cx: [f64; CHUNK],
+    cy: [f64; CHUNK],
     /// Probability, ln p, distance to the point (m).
     p: [f64; CHUNK],
     lp: [f64; CHUNK],
     d: [f64; CHUNK],
-    /// The cell upwind of the point's source (x <= 0), x^2 + y^2 then, and y^2 and w^2
-    /// downwind (`PlumeLikelihood::lambda`).
-    up: [bool; CHUNK],
-    du: [f64; CHUNK],
-    y: [f64; CHUNK],
-    w2: [f64; CHUNK],
-    /// Lambda = pre exp(arg).
+    /// Lambda = pre exp(arg) (`PlumeLikelihood::lambda`).
     pre: [f64; CHUNK],
     arg: [f64; CHUNK],
     /// Per outcome (a detection, none): f, ln f, f^b; `m` holds exp(arg), then 1 - exp(-Lambda).
@@ -39,25 +38,9 @@ struct Cone {
     fb: [[f64; CHUNK]; 2],
 }
 
-/// A block of a row measured against the point: per cell, whether it counts (p > 0, outside
-/// the capture disk), whether it lies in the cone, its distance (or squared distance) and
-/// the cone's geometry (as in [`Cone`]).
-struct Block {
-    keep: [bool; BLOCK],
-    cone: [bool; BLOCK],
-    d: [f64; BLOCK],
-    up: [bool; BLOCK],
-    du: [f64; BLOCK],
-    y: [f64; BLOCK],
-    w2: [f64; BLOCK],
-}
-
-/// The running sums of [`Belief::outcomes`] (see there).
+/// The cone's running sums of [`Belief::outcomes`] (see there).
 #[derive(Default)]
 struct Sums {
-    m_all: f64,
-    s_all: f64,
-    d_all: f64,
     mc: f64,
     sc: f64,
     dc: f64,
@@ -70,38 +53,55 @@ impl Belief {
     /// window's likelihood as the chance and the update's posterior (likelihood to the power
     /// `evidence`) as the belief after.
     pub fn outcomes(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> Outcomes {
-        self.outcomes_with::<true>(q, lik, capture_m)
+        self.outcomes_with::<true>(std::slice::from_ref(q), lik, capture_m)[0]
+    }
+
+    /// [`Belief::outcomes`] of each point of `qs`, in one pass over the belief for the sums
+    /// all points share the cells of (equal to the bit to one call per point).
+    pub fn outcomes_of(
+        &self,
+        qs: &[Point2<f64>],
+        lik: &PlumeLikelihood,
+        capture_m: f64,
+    ) -> Vec<Outcomes> {
+        self.outcomes_with::<true>(qs, lik, capture_m)
     }
 
     /// The expected entropy (nats) after moving to `q` ([`Belief::outcomes`]; a search that
     /// ends has entropy 0): infotaxis's objective (Vergassola et al. 2007). The distances,
     /// which it does not need, are not computed.
     pub fn expected_entropy(&self, q: &Point2<f64>, lik: &PlumeLikelihood, capture_m: f64) -> f64 {
-        self.outcomes_with::<false>(q, lik, capture_m)
-            .expected_entropy()
+        self.expected_entropies(std::slice::from_ref(q), lik, capture_m)[0]
     }
 
-    /// [`Belief::outcomes`]; its distances 0 unless `DIST`.
-    fn outcomes_with<const DIST: bool>(
+    /// [`Belief::expected_entropy`] of each point of `qs`, batched as [`Belief::outcomes_of`].
+    pub fn expected_entropies(
         &self,
-        q: &Point2<f64>,
+        qs: &[Point2<f64>],
         lik: &PlumeLikelihood,
         capture_m: f64,
-    ) -> Outcomes {
-        let (eps, b) = (lik.eps, lik.evidence);
+    ) -> Vec<f64> {
+        self.outcomes_with::<false>(qs, lik, capture_m)
+            .iter()
+            .map(Outcomes::expected_entropy)
+            .collect()
+    }
+
+    /// [`Belief::outcomes`] of each point; the distances 0 unless `DIST`.
+    fn outcomes_with<const DIST: bool>(
+        &self,
+        qs: &[Point2<f64>],
+        lik: &PlumeLikelihood,
+        capture_m: f64,
+    ) -> Vec<Outcomes> {
         let r2 = capture_m * capture_m;
-        // Cells not in the capture disk: mass, sum p ln p and sum p d (d: the distance to q)
-        // of all and of the cone; per outcome o (a detection, none) over the cone: chance
-        // sum p f, posterior mass w = sum p f^b, t = sum p f^b (ln p + b ln f), sum p f^b d.
-        let mut s = Sums::default();
         let mut cone = Box::new(Cone {
+            k: [0; CHUNK],
+            cx: [0.0; CHUNK],
+            cy: [0.0; CHUNK],
             p: [0.0; CHUNK],
             lp: [0.0; CHUNK],
             d: [0.0; CHUNK],
-            up: [false; CHUNK],
-            du: [0.0; CHUNK],
-            y: [0.0; CHUNK],
-            w2: [0.0; CHUNK],
             pre: [0.0; CHUNK],
             arg: [0.0; CHUNK],
             m: [0.0; CHUNK],
@@ -109,21 +109,32 @@ impl Belief {
             lf: [[0.0; CHUNK]; 2],
             fb: [[0.0; CHUNK]; 2],
         });
-        let mut blk = Block {
-            keep: [false; BLOCK],
-            cone: [false; BLOCK],
-            d: [0.0; BLOCK],
-            up: [false; BLOCK],
-            du: [0.0; BLOCK],
-            y: [0.0; BLOCK],
-            w2: [0.0; BLOCK],
-        };
+        let mut out = Vec::with_capacity(qs.len());
+        for group in qs.chunks(LANES) {
+            let all = totals::<DIST>(self, group, r2);
+            for (l, q) in group.iter().enumerate() {
+                let s = self.cone_sums::<DIST>(&mut cone, q, lik, r2);
+                out.push(self.finish(&all, l, s, lik));
+            }
+        }
+        out
+    }
+
+    /// The sums over the cone of the cells that count (p > 0, outside the capture disk of
+    /// squared radius `r2`), gathered a chunk at a time in cell order.
+    fn cone_sums<const DIST: bool>(
+        &self,
+        cone: &mut Cone,
+        q: &Point2<f64>,
+        lik: &PlumeLikelihood,
+        r2: f64,
+    ) -> Sums {
+        let mut s = Sums::default();
+        let mut sel = [false; BLOCK];
         let g = self.cells;
-        // The centres of the columns, as `Cells::centre` computes them.
         let xs: Vec<f64> = (0..g.nx)
             .map(|i| g.x_min + (i as f64 + 0.5) * g.cell_m)
             .collect();
-        // Cone cells gathered in `cone`.
         let mut n = 0;
         for j in 0..g.ny {
             let cy = g.y_min + (j as f64 + 0.5) * g.cell_m;
@@ -131,38 +142,35 @@ impl Belief {
                 let i1 = (i0 + BLOCK).min(g.nx);
                 let k0 = j * g.nx + i0;
                 let p = &self.p[k0..k0 + (i1 - i0)];
-                let lp = &self.ln_p[k0..k0 + (i1 - i0)];
-                measure::<DIST>(&mut blk, p, &xs[i0..i1], cy, q, lik, r2);
-                // Without branches: a cell that does not count adds +0, which leaves every
-                // sum as it is (none is ever -0: they start at +0).
-                for t in 0..p.len() {
-                    let (keep, p, lp, d) = (blk.keep[t], p[t], lp[t], blk.d[t]);
-                    s.m_all += if keep { p } else { 0.0 };
-                    s.s_all += if keep { p * lp } else { 0.0 };
-                    if DIST {
-                        s.d_all += if keep { p * d } else { 0.0 };
-                    }
-                    let c = n;
-                    cone.p[c] = p;
-                    cone.lp[c] = lp;
-                    cone.d[c] = d;
-                    cone.up[c] = blk.up[t];
-                    cone.du[c] = blk.du[t];
-                    cone.y[c] = blk.y[t];
-                    cone.w2[c] = blk.w2[t];
-                    n += usize::from(keep && blk.cone[t]);
+                let xs = &xs[i0..i1];
+                if !may_reach(q, lik, xs[0], xs[xs.len() - 1], cy) {
+                    continue;
+                }
+                if !select(&mut sel, p, xs, cy, q, lik, r2) {
+                    continue;
+                }
+                // Without branches: every cell is written, only the selected ones kept.
+                for (t, &x) in xs.iter().enumerate() {
+                    cone.k[n] = k0 + t;
+                    cone.cx[n] = x;
+                    cone.cy[n] = cy;
+                    n += usize::from(sel[t]);
                     if n == CHUNK {
-                        add_cone::<DIST>(&mut s, &mut cone, n, lik, eps, b);
+                        add_cone::<DIST>(self, &mut s, cone, n, q, lik);
                         n = 0;
                     }
                 }
             }
         }
-        add_cone::<DIST>(&mut s, &mut cone, n, lik, eps, b);
+        add_cone::<DIST>(self, &mut s, cone, n, q, lik);
+        s
+    }
+
+    /// The outcomes of point `l` of a group from its totals and its cone's sums.
+    fn finish(&self, all: &Totals, l: usize, s: Sums, lik: &PlumeLikelihood) -> Outcomes {
+        let (eps, b) = (lik.eps, lik.evidence);
+        let (m_all, s_all, d_all) = (all.m[l], all.s[l], all.d[l]);
         let Sums {
-            m_all,
-            s_all,
-            d_all,
             mc,
             sc,
             dc,
@@ -194,126 +202,87 @@ impl Belief {
     }
 }
 
-/// Lambda = pre exp(arg) of the first `n` cone cells, as `PlumeLikelihood::lambda` computes
-/// it; AVX2 where the CPU has it.
-fn lambda_parts(c: &mut Cone, n: usize, lik: &PlumeLikelihood) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above).
-        return unsafe { lambda_parts_avx2(c, n, lik) };
-    }
-    lambda_parts_any(c, n, lik)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn lambda_parts_avx2(c: &mut Cone, n: usize, lik: &PlumeLikelihood) {
-    lambda_parts_any(c, n, lik)
-}
-
-#[inline(always)]
-fn lambda_parts_any(c: &mut Cone, n: usize, lik: &PlumeLikelihood) {
-    let n2 = lik.near_m * lik.near_m;
-    let pre_up = lik.hits_m / lik.near_m;
-    for t in 0..n {
-        let (y, w2) = (c.y[t], c.w2[t]);
-        c.pre[t] = if c.up[t] {
-            pre_up
-        } else {
-            lik.hits_m / w2.sqrt()
-        };
-        c.arg[t] = if c.up[t] {
-            -0.5 * c.du[t] / n2
-        } else {
-            -0.5 * y * y / w2
-        };
-    }
-}
-
-/// Measures a block of a row (probabilities `p`, column centres `xs`, row centre `cy`, m)
-/// against the point `q`; AVX2 where the CPU has it (the same operations, four at a time).
-#[inline]
-fn measure<const DIST: bool>(
-    blk: &mut Block,
-    p: &[f64],
-    xs: &[f64],
-    cy: f64,
+/// Per cone cell gathered, p, ln p, the distance to `q` (if `DIST`) and Lambda = pre
+/// exp(arg), as the reference and `PlumeLikelihood::lambda` compute them; AVX2 where the CPU
+/// has it.
+fn geometry<const DIST: bool>(
+    b: &Belief,
+    c: &mut Cone,
+    n: usize,
     q: &Point2<f64>,
     lik: &PlumeLikelihood,
-    r2: f64,
 ) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked just above).
-        return unsafe { measure_avx2::<DIST>(blk, p, xs, cy, q, lik, r2) };
+        return unsafe { geometry_avx2::<DIST>(b, c, n, q, lik) };
     }
-    measure_any::<DIST>(blk, p, xs, cy, q, lik, r2)
+    geometry_any::<DIST>(b, c, n, q, lik)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn measure_avx2<const DIST: bool>(
-    blk: &mut Block,
-    p: &[f64],
-    xs: &[f64],
-    cy: f64,
+unsafe fn geometry_avx2<const DIST: bool>(
+    b: &Belief,
+    c: &mut Cone,
+    n: usize,
     q: &Point2<f64>,
     lik: &PlumeLikelihood,
-    r2: f64,
 ) {
-    measure_any::<DIST>(blk, p, xs, cy, q, lik, r2)
+    geometry_any::<DIST>(b, c, n, q, lik)
 }
 
-/// The cell tests and `PlumeLikelihood::lambda`'s geometry and cone test, as the reference
-/// computes them, each branch's value computed and the right one selected. The tests are
-/// the negations of the reference's `continue` conditions, so that a NaN goes where it goes
-/// there.
-#[allow(clippy::neg_cmp_op_on_partial_ord)]
+/// Each branch's value computed and the right one selected.
 #[inline(always)]
-fn measure_any<const DIST: bool>(
-    blk: &mut Block,
-    p: &[f64],
-    xs: &[f64],
-    cy: f64,
+fn geometry_any<const DIST: bool>(
+    b: &Belief,
+    c: &mut Cone,
+    n: usize,
     q: &Point2<f64>,
     lik: &PlumeLikelihood,
-    r2: f64,
 ) {
     let n2 = lik.near_m * lik.near_m;
     let a = lik.along;
-    for t in 0..p.len() {
-        let (dx, dy) = (q.x - xs[t], q.y - cy);
-        let d2 = dx * dx + dy * dy;
-        blk.keep[t] = !(p[t] <= 0.0) && !(d2 <= r2);
-        blk.d[t] = if DIST { d2.sqrt() } else { d2 };
+    // The gather first, so that the arithmetic below is one loop without branches (which
+    // the compiler vectorises).
+    for t in 0..n {
+        c.p[t] = b.p[c.k[t]];
+        c.lp[t] = b.ln_p[c.k[t]];
+    }
+    for t in 0..n {
+        let (dx, dy) = (q.x - c.cx[t], q.y - c.cy[t]);
+        if DIST {
+            c.d[t] = (dx * dx + dy * dy).sqrt();
+        }
         // `PlumeLikelihood::offset`; upwind of the source its near field, downwind the plume.
         let (x, y) = (dx * a.x + dy * a.y, dy * a.x - dx * a.y);
         let up = x <= 0.0;
         let du = x * x + y * y;
         let mx = lik.meander * x;
         let w2 = n2 + lik.spread_m * x + mx * mx;
-        blk.cone[t] = if up {
-            !(du > 25.0 * n2)
+        // pre = h / near upwind, h / w downwind; arg = -0.5 du / near^2 or -0.5 y^2 / w^2:
+        // one division each, of the operands of the lane's branch.
+        c.pre[t] = lik.hits_m / if up { lik.near_m } else { w2.sqrt() };
+        let (num, den) = if up {
+            (-0.5 * du, n2)
         } else {
-            !(y * y > 25.0 * w2)
+            (-0.5 * y * y, w2)
         };
-        blk.up[t] = up;
-        blk.du[t] = du;
-        blk.y[t] = y;
-        blk.w2[t] = w2;
+        c.arg[t] = num / den;
     }
 }
 
 /// Adds the first `n` cone cells gathered to the sums, in their order.
 fn add_cone<const DIST: bool>(
+    belief: &Belief,
     s: &mut Sums,
     c: &mut Cone,
     n: usize,
+    q: &Point2<f64>,
     lik: &PlumeLikelihood,
-    eps: f64,
-    b: f64,
 ) {
-    lambda_parts(c, n, lik);
+    let (eps, b) = (lik.eps, lik.evidence);
+    geometry::<DIST>(belief, c, n, q, lik);
     // Per cell: m = 1 - exp(-Lambda) (`PlumeLikelihood::plume`), the detection's likelihood
     // f and the non-detection's 1 - f, their logarithms and their powers b.
     exp_into(&c.arg[..n], &mut c.m);

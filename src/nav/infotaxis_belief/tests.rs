@@ -177,6 +177,31 @@ fn the_batched_outcomes_equal_the_straightforward_loop_to_the_bit() {
             );
             nan += usize::from(slow.entropy[1].is_nan());
         }
+        // The batched passes (more points than a group's lanes, some off the area) against
+        // the reference, point by point.
+        let qs: Vec<Point2<f64>> = (0..11)
+            .map(|h| {
+                let a = h as f64 * std::f64::consts::TAU / 8.0 + 0.3 * r.next();
+                robot + Vector2::new(a.cos(), a.sin()) * (2.0 + 60.0 * r.next() * r.next())
+            })
+            .collect();
+        for capture in [2.0, 0.3, 5.0] {
+            let (all, es) = (
+                b.outcomes_of(&qs, &l, capture),
+                b.expected_entropies(&qs, &l, capture),
+            );
+            assert_eq!((all.len(), es.len()), (qs.len(), qs.len()));
+            for (h, q) in qs.iter().enumerate() {
+                let slow = b.outcomes_reference(q, &l, capture);
+                assert!(
+                    same_bits(&all[h], &slow),
+                    "case {case} point {h}: {:?} vs {slow:?}",
+                    all[h]
+                );
+                let want = slow.expected_entropy();
+                assert_eq!(es[h].to_bits(), want.to_bits(), "case {case} point {h}");
+            }
+        }
     }
     assert!(nan < 40 * 8, "most cases are finite ({nan} NaN)");
 }
