@@ -19,6 +19,8 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use rayon::prelude::*;
 
+mod grid;
+
 /// Below this grade, w_j / mu is not trusted and the product of the other grades is
 /// formed explicitly.
 pub(super) const MU_DIVIDE_MIN: f64 = 1e-150;
@@ -123,7 +125,7 @@ fn chunk_pass(
     );
     clear_upper_simd_state();
     if !with_consequents && matches!(model.rules, RuleBase::Grid) {
-        return super::grad_grid::chunk_pass(model, x, y, ft);
+        return grid::chunk_pass(model, x, y, ft);
     }
     let mut out = Pass::zero(model, with_consequents);
     let mut bufs = RowBufs::new(model);

@@ -2,10 +2,10 @@
 //! ([`COLUMNS`]: `epoch,rmse_train,rmse_check,step,epochs`) and of its bytes, written and read
 //! through the `csv` crate. Numbers are in Rust's shortest round-trip form, `rmse_check`
 //! is empty without checking data, `epochs` is the run's planned epochs (so a reader knows
-//! how far a run has come). Logs written before that column ([`COLUMNS_V1`]) are still read. A finished log is saved atomically ([`save_log`]); a
-//! log written while training runs ([`LogWriter`], `train --log`) gets one whole row per
-//! epoch, flushed, into its in-progress sibling `LOG.part`, renamed onto `LOG` when training
-//! ends; [`LogTail`] reads such a file as it grows (`anfis-osl watch`), the sibling while it
+//! how far a run has come). Logs written before that column ([`COLUMNS_V1`]) are still read.
+//! A finished log is saved atomically ([`save_log`]); a log written while training runs
+//! ([`LogWriter`], `train --log`) gets one whole row per epoch, flushed, into its in-progress
+//! sibling `LOG.part`, renamed onto `LOG` when training ends; [`LogTail`] reads such a file as it grows (`anfis-osl watch`), the sibling while it
 //! exists, keeping a partial last line until its end arrives.
 //!
 //! ```

@@ -69,7 +69,6 @@ mod fis_lex;
 mod fis_read;
 mod genfis;
 mod grad;
-mod grad_grid;
 mod kron;
 mod lanes;
 pub mod log;

@@ -24,8 +24,8 @@ pub struct RmseSeries {
 }
 
 /// Parses a training log with the log's own reader ([`log::parse_log`]: the header
-/// `epoch,rmse_train,rmse_check,step,epochs`, `rmse_check` may be empty); `file` names it in errors,
-/// worded as the figures' other inputs word theirs (`file:line: what`); `label` is the
+/// `epoch,rmse_train,rmse_check,step,epochs`, `rmse_check` may be empty); `file` names it in
+/// errors, worded as the figures' other inputs word theirs (`file:line: what`); `label` is the
 /// series' legend label.
 pub fn parse_log(text: &str, file: &str, label: &str) -> Result<RmseSeries> {
     let rows = log::parse_log(text, Path::new(file)).map_err(|e| located(e, file))?;

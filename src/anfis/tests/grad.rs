@@ -49,7 +49,7 @@ fn random_case(kind: MfKind) -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>
 
 fn check_premise_gradient(m: &Model, x: &[f64], y: &[f64]) -> Result<(), TestCaseError> {
     let g = grad::pass(m, x, y, true);
-    // Without consequent gradients a grid takes the lane path (`grad_grid.rs`): the same bits
+    // Without consequent gradients a grid takes the lane path (`grad/grid.rs`): the same bits
     // as the row-by-row code the consequent gradients take.
     let fast = grad::pass(m, x, y, false);
     prop_assert_eq!(fast.sse.to_bits(), g.sse.to_bits());

@@ -1,5 +1,5 @@
-//! The watch view, full screen: the file and how it stands, epoch, rate, ETA (or done), the latest and
-//! best RMSEs, the chart, and the malformed lines (the latest of them, located).
+//! The watch view, full screen: the file and how it stands, epoch, rate, ETA (or done), the
+//! latest and best RMSEs, the chart, and the malformed lines (the latest of them, located).
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;

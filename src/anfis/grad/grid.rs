@@ -7,12 +7,12 @@
 // Lane loops index several arrays at once.
 #![allow(clippy::needless_range_loop)]
 
-use super::eval::fires;
-use super::grad::{MU_DIVIDE_MIN, Pass, RowBufs, row_pass};
-use super::lanes::{LANES, Lanes, add, grid_buckets, grid_firing, mul};
-use super::mf::MAX_PARAMS;
-use super::model::Model;
-use super::simd::wide_fn;
+use super::super::eval::fires;
+use super::super::lanes::{LANES, Lanes, add, grid_buckets, grid_firing, mul};
+use super::super::mf::MAX_PARAMS;
+use super::super::model::Model;
+use super::super::simd::wide_fn;
+use super::{MU_DIVIDE_MIN, Pass, RowBufs, row_pass};
 
 wide_fn! {
     /// Sum of squared errors and premise gradient of a grid `model` on the rows `x`, `y`
